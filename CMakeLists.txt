@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(wpg VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Walking-pattern generation by quintic spline collocation, closed-loop in MuJoCo")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WPG_WERROR "Treat compiler warnings as errors" OFF)
+option(WPG_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WPG_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+
+# Warnings for the project's own targets only.
+add_library(wpg_warnings INTERFACE)
+target_compile_options(wpg_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${WPG_WERROR}>:-Werror>)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(planner)
+
+if(WPG_BUILD_TESTS OR WPG_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Exported package: find_package(wpg) gives wpg::planner.
+install(EXPORT wpgTargets NAMESPACE wpg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wpg)
+configure_package_config_file(cmake/wpgConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wpgConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wpg)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wpgConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wpgConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wpgConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wpg)

@@ -1,0 +1,93 @@
+#pragma once
+// Spline collocation of the over-determined second-order linear boundary value problem
+//
+//   alpha(t) F''(t) + beta(t) F'(t) + gamma(t) F(t) = tau(t),   t in [t_0, t_n],
+//   (F, F', F'')(t_0) and (F, F', F'')(t_n) given (six conditions),
+//
+// which is eq. (5) of the paper for the horizontal torso motion x_t(t), y_t(t) (there
+// alpha = m_t z_t, beta = 0, gamma = -m_t (z''_t + g), tau = RHS_1 or RHS_2). With six boundary
+// conditions a true solution usually does not exist; collocation finds a spline that meets the
+// boundary conditions and satisfies the ODE at the collocation sites, the interior knots.
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "wpg/planner/piecewise_polynomial.h"
+#include "wpg/planner/spline_interpolation.h"
+
+namespace wpg::planner {
+
+/// alpha, beta, gamma and tau of the ODE at one instant; units follow the ODE (for eq. 5:
+/// alpha [kg m], beta [kg m/s] (zero), gamma [kg/s^2], tau [N m]).
+struct OdeCoefficients {
+  double alpha = 0.0;
+  double beta = 0.0;
+  double gamma = 0.0;
+  double tau = 0.0;
+};
+
+/// t -> (alpha, beta, gamma, tau)(t). Called once per collocation site and residual sample.
+using OdeCoefficientFunction = std::function<OdeCoefficients(double t)>;
+
+/// The boundary value problem: knots t_0 < ... < t_n (n >= 2 segments; the sites are
+/// t_1..t_{n-1}), the ODE coefficients and the end conditions.
+struct CollocationProblem {
+  std::vector<double> knots;
+  OdeCoefficientFunction coefficients;
+  BoundaryTriple start;  ///< (F, F', F'')(t_0)
+  BoundaryTriple end;    ///< (F, F', F'')(t_n)
+};
+
+/// How the collocation system is solved.
+enum class CollocationSolver {
+  kBanded,   ///< O(n) banded LU with partial pivoting (the planner's solver)
+  kDenseQr,  ///< O(n^3) dense Householder QR of the same equations: a test oracle only
+};
+
+struct CollocationOptions {
+  /// Residual samples per segment for residualRms, at the midpoints of m equal sub-intervals;
+  /// 0 skips the residual (residualRms is then NaN).
+  int residualSamplesPerSegment = 8;
+  CollocationSolver solver = CollocationSolver::kBanded;
+};
+
+struct CollocationResult {
+  /// The collocation spline F(t) on [t_0, t_n]. Quintic: breakpoints are the knots. Cubic: the
+  /// knots plus the two virtual knots at the midpoints of the first and last segment.
+  PiecewisePolynomial spline;
+  /// RMS of r(t) = alpha F'' + beta F' + gamma F - tau over the residual samples, in the unit of
+  /// tau; the paper's divergence indicator (Sec. IV, Stage 4).
+  double residualRms = 0.0;
+  std::size_t residualSamples = 0;
+};
+
+/// Quintic spline collocation (the paper's method, Seiwald & Rixen [5]). F is a C4 quintic
+/// spline on the knots; each segment is the quintic Hermite polynomial of its end triples
+/// (F, F', F''), so C2 holds by construction and the six boundary conditions are the end triples
+/// themselves, met exactly. Per interior knot t_i three equations fix its triple:
+/// [F'''](t_i) = 0, [F''''](t_i) = 0 and alpha_i F''_i + beta_i F'_i + gamma_i F_i = tau_i.
+/// The banded solver eliminates F''_i with the ODE row (needs alpha_i != 0) and solves the
+/// remaining 2(n-1) unknowns (kl = ku = 3) in O(n); the dense oracle solves all 3(n-1).
+///
+/// Throws InvalidArgumentError for n < 2 segments, non-increasing or non-finite knots, non-finite
+/// boundary values or coefficients, alpha vanishing at a site, a missing coefficient function;
+/// SingularSystemError when the collocation matrix is singular.
+CollocationResult collocateQuintic(const CollocationProblem& problem, const CollocationOptions& options = {});
+
+/// Cubic spline collocation (the earlier method, Buschmann et al. [4]). F is a C2 cubic spline
+/// stored by knot values and moments F''. F(t_0), F''(t_0), F(t_n), F''(t_n) hold by
+/// construction. F'(t_0) and F'(t_n) are met through two virtual knots at the midpoints of the
+/// first and last segment, whose two extra (value, moment) pairs are fixed by the two derivative
+/// conditions and C1 continuity there. At each original interior knot: C1 continuity and the ODE,
+/// with F'(t_i) the mean of its two one-sided formulas (equal under C1). 2(n+1) unknowns,
+/// banded (kl = ku = 3), O(n). Same errors as collocateQuintic.
+CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options = {});
+
+/// RMS of alpha F'' + beta F' + gamma F - tau for F = spline, sampled at the midpoints of
+/// samplesPerSegment equal sub-intervals of every interval between consecutive `knots`
+/// (samplesPerSegment >= 1).
+double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<double>& knots,
+                      const OdeCoefficientFunction& coefficients, int samplesPerSegment);
+
+}  // namespace wpg::planner

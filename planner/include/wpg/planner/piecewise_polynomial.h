@@ -1,0 +1,69 @@
+#pragma once
+// A spline: polynomial segments of degree <= 5 joined at increasing breakpoints.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "wpg/planner/polynomial.h"
+
+namespace wpg::planner {
+
+/// f(t) = p_i(t - t_i) for t in [t_i, t_{i+1}], i = 0..n-1, with breakpoints t_0 < ... < t_n.
+/// At an interior breakpoint the right-hand segment is used (the last segment owns t_n).
+class PiecewisePolynomial {
+ public:
+  PiecewisePolynomial() = default;
+
+  /// Requires breakpoints.size() == segments.size() + 1 >= 2, all finite and strictly
+  /// increasing; throws InvalidArgumentError otherwise.
+  PiecewisePolynomial(std::vector<double> breakpoints, std::vector<Polynomial> segments);
+
+  std::size_t segmentCount() const { return segments_.size(); }
+  bool empty() const { return segments_.empty(); }
+  double startTime() const { return breakpoints_.front(); }
+  double endTime() const { return breakpoints_.back(); }
+  const std::vector<double>& breakpoints() const { return breakpoints_; }
+  const Polynomial& segment(std::size_t i) const { return segments_[i]; }
+
+  /// Index i of the segment with t_i <= t < t_{i+1} by binary search, O(log n).
+  /// Requires t_0 <= t <= t_n (up to kDomainTolerance); throws InvalidArgumentError otherwise.
+  std::size_t segmentIndex(double t) const;
+
+  /// d^derivative f / dt^derivative at t (derivative 0..5), O(log n).
+  double evaluate(double t, int derivative = 0) const;
+
+  /// Values at the nondecreasing times `times`, amortised O(1) per sample.
+  std::vector<double> sample(const std::vector<double>& times, int derivative = 0) const;
+
+  /// Times slightly outside [t_0, t_n] that still count as inside (rounding of sample grids), s.
+  static constexpr double kDomainTolerance = 1e-9;
+
+ private:
+  std::vector<double> breakpoints_;
+  std::vector<Polynomial> segments_;
+};
+
+/// Evaluates a PiecewisePolynomial along nondecreasing times in amortised O(1): it remembers
+/// the last segment and walks forward. Holds a reference; the spline must outlive it.
+class MonotoneEvaluator {
+ public:
+  explicit MonotoneEvaluator(const PiecewisePolynomial& spline);
+
+  /// d^derivative f / dt^derivative at t. Requires t >= the previous t (InvalidArgumentError
+  /// otherwise) and t within the spline's domain.
+  double evaluate(double t, int derivative = 0);
+
+  /// f, f', f'' at t; same requirements as evaluate().
+  std::array<double, 3> evaluateUpToSecond(double t);
+
+ private:
+  /// Moves to the segment containing t and returns the local time t - t_i.
+  double advanceTo(double t);
+
+  const PiecewisePolynomial& spline_;
+  std::size_t index_ = 0;
+  double lastTime_;
+};
+
+}  // namespace wpg::planner

@@ -1,0 +1,366 @@
+#include "wpg/planner/collocation.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "spline_equations.h"
+#include "wpg/planner/banded_lu.h"
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+/// Dense counterpart of BandedSystem for the QR oracle.
+struct DenseSystem {
+  explicit DenseSystem(std::size_t n) : matrix(Eigen::MatrixXd::Zero(n, n)), rhs(Eigen::VectorXd::Zero(n)) {}
+  void add(std::size_t i, std::size_t j, double value) { matrix(i, j) += value; }
+  void addRhs(std::size_t i, double value) { rhs(i) += value; }
+
+  std::vector<double> solve(const char* where) const {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(matrix);
+    qr.setThreshold(kSingularTolerance);
+    if (qr.rank() < matrix.rows()) {
+      throw SingularSystemError(std::string(where) + ": the collocation matrix is singular to working precision");
+    }
+    const Eigen::VectorXd x = qr.solve(rhs);
+    return std::vector<double>(x.data(), x.data() + x.size());
+  }
+
+  Eigen::MatrixXd matrix;
+  Eigen::VectorXd rhs;
+};
+
+std::string timeText(double t) {
+  std::ostringstream s;
+  s.precision(12);
+  s << t;
+  return s.str();
+}
+
+void checkProblem(const char* where, const CollocationProblem& problem, const CollocationOptions& options) {
+  detail::checkKnots(where, problem.knots, 3);
+  if (!problem.coefficients) throw InvalidArgumentError(std::string(where) + ": no coefficient function given");
+  const char* names[3] = {"value", "derivative", "second derivative"};
+  for (int end = 0; end < 2; ++end) {
+    const BoundaryTriple& b = end == 0 ? problem.start : problem.end;
+    const double v[3] = {b.value, b.derivative, b.second};
+    for (int d = 0; d < 3; ++d) {
+      detail::checkFinite(where, v[d],
+                          [&] { return std::string(end == 0 ? "start " : "end ") + names[d] + " boundary condition"; });
+    }
+  }
+  if (options.residualSamplesPerSegment < 0) {
+    throw InvalidArgumentError(std::string(where) + ": residualSamplesPerSegment must be >= 0, got " +
+                               std::to_string(options.residualSamplesPerSegment));
+  }
+}
+
+/// The coefficients at site t, checked: all finite and alpha not vanishing relative to the
+/// other terms on the length scale `s` of the neighbouring segments.
+OdeCoefficients siteCoefficients(const char* where, const OdeCoefficientFunction& f, double t, double s) {
+  const OdeCoefficients c = f(t);
+  auto at = [t] { return " at the collocation site t = " + timeText(t) + " s"; };
+  detail::checkFinite(where, c.alpha, [&] { return "alpha" + at(); });
+  detail::checkFinite(where, c.beta, [&] { return "beta" + at(); });
+  detail::checkFinite(where, c.gamma, [&] { return "gamma" + at(); });
+  detail::checkFinite(where, c.tau, [&] { return "tau" + at(); });
+  const double reference = std::max(std::abs(c.beta) * s, std::abs(c.gamma) * s * s);
+  if (c.alpha == 0.0 || std::abs(c.alpha) <= 1e-12 * reference) {
+    throw InvalidArgumentError(std::string(where) + ": alpha vanishes" + at() + " (alpha = " + timeText(c.alpha) +
+                               "); the ODE is not second order there");
+  }
+  return c;
+}
+
+CollocationResult finish(const char* where, PiecewisePolynomial spline, const CollocationProblem& problem,
+                         const CollocationOptions& options) {
+  CollocationResult result;
+  result.spline = std::move(spline);
+  if (options.residualSamplesPerSegment == 0) {
+    result.residualRms = std::numeric_limits<double>::quiet_NaN();
+    result.residualSamples = 0;
+  } else {
+    result.residualRms =
+        odeResidualRms(result.spline, problem.knots, problem.coefficients, options.residualSamplesPerSegment);
+    result.residualSamples = (problem.knots.size() - 1) * static_cast<std::size_t>(options.residualSamplesPerSegment);
+    if (!std::isfinite(result.residualRms)) {
+      throw InvalidArgumentError(std::string(where) +
+                                 ": the ODE residual is not finite (coefficients between the sites "
+                                 "are NaN or inf)");
+    }
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Quintic
+
+/// Reference length s_i = (h_{i-1} + h_i) / 2 of every knot (the mean segment length at the ends).
+std::vector<double> knotScales(const std::vector<double>& t) {
+  const std::size_t n = t.size() - 1;
+  std::vector<double> s(n + 1);
+  s[0] = t[1] - t[0];
+  s[n] = t[n] - t[n - 1];
+  for (std::size_t i = 1; i < n; ++i) s[i] = 0.5 * (t[i + 1] - t[i - 1]);
+  return s;
+}
+
+/// The quintic collocation equations in unreduced form: unknowns (F_i, s_i F'_i, s_i^2 F''_i) per
+/// interior knot, rows C3 * s_i^3, C4 * s_i^4 and ODE * s_i^2 / alpha_i.
+std::vector<double> solveQuinticDense(const std::vector<double>& t, const std::vector<double>& s,
+                                      const std::vector<OdeCoefficients>& site, const BoundaryTriple& start,
+                                      const BoundaryTriple& end) {
+  const std::size_t n = t.size() - 1;
+  DenseSystem system(3 * (n - 1));
+  const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
+  for (std::size_t i = 1; i < n; ++i) {
+    const auto jumps = detail::quinticKnotJumps(t[i] - t[i - 1], t[i + 1] - t[i]);
+    const double rowScale[2] = {std::pow(s[i], 3), std::pow(s[i], 4)};
+    for (int r = 0; r < 2; ++r) {
+      const std::size_t row = 3 * (i - 1) + r;
+      for (std::size_t k = i - 1; k <= i + 1; ++k) {
+        for (int order = 0; order < 3; ++order) {
+          const double c = jumps.coefficient[r][3 * (k - (i - 1)) + order] * rowScale[r];
+          if (k == 0 || k == n) {
+            system.addRhs(row, -c * known[k == 0 ? 0 : 1][order]);
+          } else {
+            system.add(row, 3 * (k - 1) + order, c / std::pow(s[k], order));
+          }
+        }
+      }
+    }
+    const OdeCoefficients& c = site[i];
+    const std::size_t row = 3 * (i - 1) + 2;
+    system.add(row, row - 2, c.gamma * s[i] * s[i] / c.alpha);
+    system.add(row, row - 1, c.beta * s[i] / c.alpha);
+    system.add(row, row, 1.0);
+    system.addRhs(row, c.tau * s[i] * s[i] / c.alpha);
+  }
+  std::vector<double> x = system.solve("collocateQuintic (dense QR)");
+  for (std::size_t i = 1; i < n; ++i) {
+    x[3 * (i - 1) + 1] /= s[i];
+    x[3 * (i - 1) + 2] /= s[i] * s[i];
+  }
+  return x;
+}
+
+/// The same equations with F''_i = (tau_i - beta_i F'_i - gamma_i F_i) / alpha_i substituted:
+/// unknowns (F_i, s_i F'_i), rows C3 * s_i^3 and C4 * s_i^4, banded with kl = ku = 3.
+std::vector<double> solveQuinticBanded(const std::vector<double>& t, const std::vector<double>& s,
+                                       const std::vector<OdeCoefficients>& site, const BoundaryTriple& start,
+                                       const BoundaryTriple& end) {
+  const std::size_t n = t.size() - 1;
+  BandedSystem<3, 3> system(2 * (n - 1));
+  const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
+  for (std::size_t i = 1; i < n; ++i) {
+    const auto jumps = detail::quinticKnotJumps(t[i] - t[i - 1], t[i + 1] - t[i]);
+    const double s3 = s[i] * s[i] * s[i];
+    const double rowScale[2] = {s3, s3 * s[i]};
+    for (int r = 0; r < 2; ++r) {
+      const std::size_t row = 2 * (i - 1) + r;
+      for (std::size_t k = i - 1; k <= i + 1; ++k) {
+        const double* c = &jumps.coefficient[r][3 * (k - (i - 1))];
+        const double cy = c[0] * rowScale[r], cd = c[1] * rowScale[r], ca = c[2] * rowScale[r];
+        if (k == 0 || k == n) {
+          const double* b = known[k == 0 ? 0 : 1];
+          system.addRhs(row, -(cy * b[0] + cd * b[1] + ca * b[2]));
+        } else {
+          const OdeCoefficients& o = site[k];
+          system.add(row, 2 * (k - 1), cy - ca * o.gamma / o.alpha);
+          system.add(row, 2 * (k - 1) + 1, (cd - ca * o.beta / o.alpha) / s[k]);
+          system.addRhs(row, -ca * o.tau / o.alpha);
+        }
+      }
+    }
+  }
+  const std::vector<double> x = system.solve();
+  std::vector<double> triples(3 * (n - 1));
+  for (std::size_t i = 1; i < n; ++i) {
+    const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] / s[i];
+    const OdeCoefficients& o = site[i];
+    triples[3 * (i - 1)] = y;
+    triples[3 * (i - 1) + 1] = d;
+    triples[3 * (i - 1) + 2] = (o.tau - o.beta * d - o.gamma * y) / o.alpha;
+  }
+  return triples;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cubic
+
+/// Writes the cubic collocation equations into `system` (BandedSystem or DenseSystem).
+/// Spline knots u_0..u_N, N = n + 2: u_0 = t_0, u_1 virtual, u_{k} = t_{k-1} for k = 2..N-2,
+/// u_{N-1} virtual, u_N = t_n. Unknowns per inner spline knot k = 1..N-1: (F_k, s_k^2 M_k).
+template <class System>
+void assembleCubic(System& system, const std::vector<double>& u, const std::vector<double>& s,
+                   const std::vector<OdeCoefficients>& site, const BoundaryTriple& start, const BoundaryTriple& end) {
+  const std::size_t N = u.size() - 1;
+  enum Kind { kValue = 0, kMoment = 1 };
+  // coefficient * (F_k or M_k) in `row`, known end values moved to the right-hand side.
+  auto term = [&](std::size_t row, std::size_t k, Kind kind, double coefficient) {
+    if (k == 0 || k == N) {
+      const BoundaryTriple& b = k == 0 ? start : end;
+      system.addRhs(row, -coefficient * (kind == kValue ? b.value : b.second));
+    } else {
+      system.add(row, 2 * (k - 1) + kind, kind == kValue ? coefficient : coefficient / (s[k] * s[k]));
+    }
+  };
+  // weight * F'(u_k^-) (left-sided, from segment k-1) or F'(u_k^+) (right-sided, from segment k).
+  auto slopeFromLeft = [&](std::size_t row, std::size_t k, double weight) {
+    const double g = u[k] - u[k - 1];
+    term(row, k, kValue, weight / g);
+    term(row, k - 1, kValue, -weight / g);
+    term(row, k - 1, kMoment, weight * g / 6.0);
+    term(row, k, kMoment, weight * g / 3.0);
+  };
+  auto slopeFromRight = [&](std::size_t row, std::size_t k, double weight) {
+    const double g = u[k + 1] - u[k];
+    term(row, k + 1, kValue, weight / g);
+    term(row, k, kValue, -weight / g);
+    term(row, k, kMoment, -weight * g / 3.0);
+    term(row, k + 1, kMoment, -weight * g / 6.0);
+  };
+  // C1 at u_k, scaled by s_k: s_k (F'(u_k^-) - F'(u_k^+)) = 0.
+  auto continuity = [&](std::size_t row, std::size_t k) {
+    slopeFromLeft(row, k, s[k]);
+    slopeFromRight(row, k, -s[k]);
+  };
+
+  for (std::size_t k = 1; k <= N - 1; ++k) {
+    const std::size_t rowA = 2 * (k - 1), rowB = rowA + 1;
+    if (k == 1) {
+      // F'(t_0) = F'_0, scaled by the first segment length.
+      const double g = u[1] - u[0];
+      slopeFromRight(rowA, 0, g);
+      system.addRhs(rowA, g * start.derivative);
+      continuity(rowB, k);
+    } else if (k == N - 1) {
+      continuity(rowA, k);
+      const double g = u[N] - u[N - 1];
+      slopeFromLeft(rowB, N, g);
+      system.addRhs(rowB, g * end.derivative);
+    } else {
+      continuity(rowA, k);
+      // ODE at the original knot t_{k-1} = u_k, scaled by s_k^2 / alpha.
+      const OdeCoefficients& c = site[k - 1];
+      const double w = s[k] * s[k] / c.alpha;
+      term(rowB, k, kMoment, w * c.alpha);
+      term(rowB, k, kValue, w * c.gamma);
+      slopeFromLeft(rowB, k, 0.5 * w * c.beta);
+      slopeFromRight(rowB, k, 0.5 * w * c.beta);
+      system.addRhs(rowB, w * c.tau);
+    }
+  }
+}
+
+}  // namespace
+
+double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<double>& knots,
+                      const OdeCoefficientFunction& coefficients, int samplesPerSegment) {
+  if (samplesPerSegment < 1) {
+    throw InvalidArgumentError("odeResidualRms: samplesPerSegment must be >= 1, got " +
+                               std::to_string(samplesPerSegment));
+  }
+  detail::checkKnots("odeResidualRms", knots, 2);
+  MonotoneEvaluator evaluator(spline);
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const double h = (knots[i + 1] - knots[i]) / samplesPerSegment;
+    for (int j = 0; j < samplesPerSegment; ++j) {
+      const double t = knots[i] + (j + 0.5) * h;
+      const auto f = evaluator.evaluateUpToSecond(t);
+      const OdeCoefficients c = coefficients(t);
+      const double r = c.alpha * f[2] + c.beta * f[1] + c.gamma * f[0] - c.tau;
+      sum += r * r;
+      ++count;
+    }
+  }
+  return std::sqrt(sum / static_cast<double>(count));
+}
+
+CollocationResult collocateQuintic(const CollocationProblem& problem, const CollocationOptions& options) {
+  constexpr const char* kWhere = "collocateQuintic";
+  checkProblem(kWhere, problem, options);
+  const std::vector<double>& t = problem.knots;
+  const std::size_t n = t.size() - 1;
+  const std::vector<double> s = knotScales(t);
+
+  std::vector<OdeCoefficients> site(n + 1);
+  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i]);
+
+  const std::vector<double> triples = options.solver == CollocationSolver::kBanded
+                                          ? solveQuinticBanded(t, s, site, problem.start, problem.end)
+                                          : solveQuinticDense(t, s, site, problem.start, problem.end);
+
+  // Knot triple (F, F', F'') for knot k: the boundary conditions at the ends, the solution inside.
+  auto triple = [&](std::size_t k) -> BoundaryTriple {
+    if (k == 0) return problem.start;
+    if (k == n) return problem.end;
+    return {triples[3 * (k - 1)], triples[3 * (k - 1) + 1], triples[3 * (k - 1) + 2]};
+  };
+  std::vector<Polynomial> segments;
+  segments.reserve(n);
+  BoundaryTriple left = triple(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BoundaryTriple right = triple(i + 1);
+    segments.push_back(Polynomial::quinticHermite(t[i + 1] - t[i], left.value, left.derivative, left.second,
+                                                  right.value, right.derivative, right.second));
+    left = right;
+  }
+  return finish(kWhere, PiecewisePolynomial(t, std::move(segments)), problem, options);
+}
+
+CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options) {
+  constexpr const char* kWhere = "collocateCubic";
+  checkProblem(kWhere, problem, options);
+  const std::vector<double>& t = problem.knots;
+  const std::size_t n = t.size() - 1;
+
+  // Spline knots with the two virtual knots at the midpoints of the first and last segment.
+  std::vector<double> u;
+  u.reserve(n + 3);
+  u.push_back(t[0]);
+  u.push_back(0.5 * (t[0] + t[1]));
+  for (std::size_t i = 1; i < n; ++i) u.push_back(t[i]);
+  u.push_back(0.5 * (t[n - 1] + t[n]));
+  u.push_back(t[n]);
+  const std::size_t N = u.size() - 1;
+  const std::vector<double> s = knotScales(u);
+
+  std::vector<OdeCoefficients> site(n + 1);
+  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i + 1]);
+
+  std::vector<double> x;
+  if (options.solver == CollocationSolver::kBanded) {
+    BandedSystem<3, 3> system(2 * (N - 1));
+    assembleCubic(system, u, s, site, problem.start, problem.end);
+    x = system.solve();
+  } else {
+    DenseSystem system(2 * (N - 1));
+    assembleCubic(system, u, s, site, problem.start, problem.end);
+    x = system.solve("collocateCubic (dense QR)");
+  }
+
+  std::vector<double> values(N + 1), moments(N + 1);
+  values[0] = problem.start.value;
+  moments[0] = problem.start.second;
+  values[N] = problem.end.value;
+  moments[N] = problem.end.second;
+  for (std::size_t k = 1; k < N; ++k) {
+    values[k] = x[2 * (k - 1)];
+    moments[k] = x[2 * (k - 1) + 1] / (s[k] * s[k]);
+  }
+  std::vector<Polynomial> segments;
+  segments.reserve(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    segments.push_back(
+        Polynomial::cubicFromMoments(u[k + 1] - u[k], values[k], values[k + 1], moments[k], moments[k + 1]));
+  }
+  return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), problem, options);
+}
+
+}  // namespace wpg::planner

@@ -1,0 +1,97 @@
+#include "wpg/planner/piecewise_polynomial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+[[noreturn]] void throwOutOfDomain(const char* where, double t, double t0, double tn) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << where << ": time " << t << " s is outside the spline's domain [" << t0 << ", " << tn << "] s";
+  throw InvalidArgumentError(msg.str());
+}
+
+}  // namespace
+
+PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breakpoints, std::vector<Polynomial> segments)
+    : breakpoints_(std::move(breakpoints)), segments_(std::move(segments)) {
+  if (segments_.empty() || breakpoints_.size() != segments_.size() + 1) {
+    throw InvalidArgumentError("PiecewisePolynomial: need n >= 1 segments and n + 1 breakpoints, got " +
+                               std::to_string(segments_.size()) + " segments and " +
+                               std::to_string(breakpoints_.size()) + " breakpoints");
+  }
+  for (std::size_t i = 0; i < breakpoints_.size(); ++i) {
+    if (!std::isfinite(breakpoints_[i])) {
+      throw InvalidArgumentError("PiecewisePolynomial: breakpoint " + std::to_string(i) + " is not finite");
+    }
+    if (i > 0 && !(breakpoints_[i] > breakpoints_[i - 1])) {
+      throw InvalidArgumentError("PiecewisePolynomial: breakpoints must increase strictly, but t_" + std::to_string(i) +
+                                 " <= t_" + std::to_string(i - 1));
+    }
+  }
+}
+
+std::size_t PiecewisePolynomial::segmentIndex(double t) const {
+  const double t0 = breakpoints_.front(), tn = breakpoints_.back();
+  if (!(t >= t0 - kDomainTolerance && t <= tn + kDomainTolerance)) {
+    throwOutOfDomain("PiecewisePolynomial::segmentIndex", t, t0, tn);
+  }
+  // First breakpoint > t, minus one, clamped to a valid segment.
+  const auto upper = std::upper_bound(breakpoints_.begin() + 1, breakpoints_.end() - 1, t);
+  return static_cast<std::size_t>(upper - breakpoints_.begin()) - 1;
+}
+
+double PiecewisePolynomial::evaluate(double t, int derivative) const {
+  const std::size_t i = segmentIndex(t);
+  return segments_[i].evaluate(t - breakpoints_[i], derivative);
+}
+
+std::vector<double> PiecewisePolynomial::sample(const std::vector<double>& times, int derivative) const {
+  std::vector<double> values;
+  values.reserve(times.size());
+  MonotoneEvaluator evaluator(*this);
+  for (double t : times) values.push_back(evaluator.evaluate(t, derivative));
+  return values;
+}
+
+MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
+    : spline_(spline), lastTime_(-std::numeric_limits<double>::infinity()) {
+  if (spline.empty()) throw InvalidArgumentError("MonotoneEvaluator: the spline has no segments");
+}
+
+double MonotoneEvaluator::advanceTo(double t) {
+  const auto& breaks = spline_.breakpoints();
+  if (!(t >= lastTime_)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "MonotoneEvaluator: times must not decrease, got " << t << " s after " << lastTime_ << " s";
+    throw InvalidArgumentError(msg.str());
+  }
+  if (t > breaks.back() + PiecewisePolynomial::kDomainTolerance ||
+      t < breaks.front() - PiecewisePolynomial::kDomainTolerance) {
+    throwOutOfDomain("MonotoneEvaluator", t, breaks.front(), breaks.back());
+  }
+  lastTime_ = t;
+  const std::size_t last = spline_.segmentCount() - 1;
+  while (index_ < last && t >= breaks[index_ + 1]) ++index_;
+  return t - breaks[index_];
+}
+
+double MonotoneEvaluator::evaluate(double t, int derivative) {
+  const double tau = advanceTo(t);
+  return spline_.segment(index_).evaluate(tau, derivative);
+}
+
+std::array<double, 3> MonotoneEvaluator::evaluateUpToSecond(double t) {
+  const double tau = advanceTo(t);
+  return spline_.segment(index_).evaluateUpToSecond(tau);
+}
+
+}  // namespace wpg::planner

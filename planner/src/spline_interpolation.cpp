@@ -1,0 +1,130 @@
+#include "wpg/planner/spline_interpolation.h"
+
+#include <string>
+
+#include "spline_equations.h"
+#include "wpg/planner/banded_lu.h"
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+void checkValues(const char* where, const std::vector<double>& knots, const std::vector<double>& values) {
+  if (values.size() != knots.size()) {
+    throw InvalidArgumentError(std::string(where) + ": " + std::to_string(knots.size()) + " knots but " +
+                               std::to_string(values.size()) + " values");
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    detail::checkFinite(where, values[i], [i] { return "value " + std::to_string(i); });
+  }
+}
+
+void checkEnds(const char* where, const BoundaryTriple& start, const BoundaryTriple& end, bool second) {
+  detail::checkFinite(where, start.derivative, "start derivative");
+  detail::checkFinite(where, end.derivative, "end derivative");
+  if (second) {
+    detail::checkFinite(where, start.second, "start second derivative");
+    detail::checkFinite(where, end.second, "end second derivative");
+  }
+}
+
+}  // namespace
+
+PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const std::vector<double>& values,
+                                       const BoundaryTriple& start, const BoundaryTriple& end) {
+  constexpr const char* kWhere = "interpolateQuintic";
+  detail::checkKnots(kWhere, knots, 2);
+  checkValues(kWhere, knots, values);
+  checkEnds(kWhere, start, end, true);
+
+  const std::size_t n = knots.size() - 1;  // segments
+  std::vector<double> d(n + 1), a(n + 1);
+  d[0] = start.derivative;
+  a[0] = start.second;
+  d[n] = end.derivative;
+  a[n] = end.second;
+
+  if (n >= 2) {
+    // Unknowns per interior knot i: (D_i, A_i) = (s_i F'_i, s_i^2 F''_i) with the reference length
+    // s_i = (h_{i-1} + h_i) / 2; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every
+    // block has entries of similar magnitude.
+    const std::size_t interior = n - 1;
+    BandedSystem<3, 3> system(2 * interior);
+    std::vector<double> scale(n + 1, 1.0);
+    for (std::size_t i = 1; i < n; ++i) scale[i] = 0.5 * (knots[i + 1] - knots[i - 1]);
+
+    for (std::size_t i = 1; i < n; ++i) {
+      const auto jumps = detail::quinticKnotJumps(knots[i] - knots[i - 1], knots[i + 1] - knots[i]);
+      const double s = scale[i];
+      const double rowScale[2] = {s * s * s, s * s * s * s};
+      for (int r = 0; r < 2; ++r) {
+        const std::size_t row = 2 * (i - 1) + r;
+        for (std::size_t k = i - 1; k <= i + 1; ++k) {
+          for (int order = 0; order < 3; ++order) {
+            const double c = jumps.coefficient[r][3 * (k - (i - 1)) + order] * rowScale[r];
+            if (order == 0) {
+              system.addRhs(row, -c * values[k]);
+            } else if (k == 0 || k == n) {
+              system.addRhs(row, -c * (order == 1 ? d[k] : a[k]));
+            } else {
+              const double unscale = order == 1 ? 1.0 / scale[k] : 1.0 / (scale[k] * scale[k]);
+              system.add(row, 2 * (k - 1) + (order - 1), c * unscale);
+            }
+          }
+        }
+      }
+    }
+    const std::vector<double> x = system.solve();
+    for (std::size_t i = 1; i < n; ++i) {
+      d[i] = x[2 * (i - 1)] / scale[i];
+      a[i] = x[2 * (i - 1) + 1] / (scale[i] * scale[i]);
+    }
+  }
+
+  std::vector<Polynomial> segments;
+  segments.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    segments.push_back(
+        Polynomial::quinticHermite(knots[i + 1] - knots[i], values[i], d[i], a[i], values[i + 1], d[i + 1], a[i + 1]));
+  }
+  return PiecewisePolynomial(knots, std::move(segments));
+}
+
+PiecewisePolynomial interpolateCubic(const std::vector<double>& knots, const std::vector<double>& values,
+                                     const BoundaryTriple& start, const BoundaryTriple& end) {
+  constexpr const char* kWhere = "interpolateCubic";
+  detail::checkKnots(kWhere, knots, 2);
+  checkValues(kWhere, knots, values);
+  checkEnds(kWhere, start, end, false);
+
+  // Unknown moments M_i = s''(t_i), i = 0..n. Rows: clamped start, C1 at interior knots (scaled
+  // by 6 / (h_{i-1} + h_i), diagonal 2), clamped end.
+  const std::size_t n = knots.size() - 1;
+  BandedSystem<1, 1> system(n + 1);
+  const double h0 = knots[1] - knots[0];
+  system.add(0, 0, -2.0);
+  system.add(0, 1, -1.0);
+  system.addRhs(0, 6.0 / h0 * (start.derivative - (values[1] - values[0]) / h0));
+  for (std::size_t i = 1; i < n; ++i) {
+    const double l = knots[i] - knots[i - 1], r = knots[i + 1] - knots[i];
+    system.add(i, i - 1, l / (l + r));
+    system.add(i, i, 2.0);
+    system.add(i, i + 1, r / (l + r));
+    system.addRhs(i, 6.0 / (l + r) * ((values[i + 1] - values[i]) / r - (values[i] - values[i - 1]) / l));
+  }
+  const double hn = knots[n] - knots[n - 1];
+  system.add(n, n - 1, 1.0);
+  system.add(n, n, 2.0);
+  system.addRhs(n, 6.0 / hn * (end.derivative - (values[n] - values[n - 1]) / hn));
+  const std::vector<double> moments = system.solve();
+
+  std::vector<Polynomial> segments;
+  segments.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    segments.push_back(
+        Polynomial::cubicFromMoments(knots[i + 1] - knots[i], values[i], values[i + 1], moments[i], moments[i + 1]));
+  }
+  return PiecewisePolynomial(knots, std::move(segments));
+}
+
+}  // namespace wpg::planner

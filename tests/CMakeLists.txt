@@ -1,0 +1,27 @@
+if(WPG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  add_executable(wpg_planner_tests
+    planner/polynomial_test.cpp
+    planner/banded_lu_test.cpp
+    planner/spline_interpolation_test.cpp
+    planner/collocation_test.cpp
+  )
+  target_link_libraries(wpg_planner_tests PRIVATE wpg::planner GTest::gtest_main wpg_warnings)
+  target_include_directories(wpg_planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(wpg_planner_tests PROPERTIES LABELS planner)
+
+  # Install the project to a scratch prefix and build a consumer with find_package(wpg).
+  add_test(NAME package.find_package_consumer
+           COMMAND ${CMAKE_COMMAND}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
+  set_tests_properties(package.find_package_consumer PROPERTIES LABELS package TIMEOUT 300)
+endif()
+
+if(WPG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
