@@ -5,6 +5,7 @@ if(WPG_BUILD_TESTS)
   add_executable(wpg_planner_tests
     planner/polynomial_test.cpp
     planner/banded_lu_test.cpp
+    planner/block_tridiagonal_test.cpp
     planner/spline_interpolation_test.cpp
     planner/collocation_test.cpp
   )

@@ -8,6 +8,7 @@
 
 #include "spline_equations.h"
 #include "wpg/planner/banded_lu.h"
+#include "wpg/planner/block_tridiagonal.h"
 #include "wpg/planner/error.h"
 
 namespace wpg::planner {
@@ -75,10 +76,11 @@ OdeCoefficients siteCoefficients(const char* where, const OdeCoefficientFunction
   return c;
 }
 
-CollocationResult finish(const char* where, PiecewisePolynomial spline, const CollocationProblem& problem,
-                         const CollocationOptions& options) {
+CollocationResult finish(const char* where, PiecewisePolynomial spline, CollocationSolver used,
+                         const CollocationProblem& problem, const CollocationOptions& options) {
   CollocationResult result;
   result.spline = std::move(spline);
+  result.solverUsed = used;
   if (options.residualSamplesPerSegment == 0) {
     result.residualRms = std::numeric_limits<double>::quiet_NaN();
     result.residualSamples = 0;
@@ -98,36 +100,26 @@ CollocationResult finish(const char* where, PiecewisePolynomial spline, const Co
 // ---------------------------------------------------------------------------------------------
 // Quintic
 
-/// Reference length s_i = (h_{i-1} + h_i) / 2 of every knot (the mean segment length at the ends).
-std::vector<double> knotScales(const std::vector<double>& t) {
-  const std::size_t n = t.size() - 1;
-  std::vector<double> s(n + 1);
-  s[0] = t[1] - t[0];
-  s[n] = t[n] - t[n - 1];
-  for (std::size_t i = 1; i < n; ++i) s[i] = 0.5 * (t[i + 1] - t[i - 1]);
-  return s;
-}
-
 /// The quintic collocation equations in unreduced form: unknowns (F_i, s_i F'_i, s_i^2 F''_i) per
 /// interior knot, rows C3 * s_i^3, C4 * s_i^4 and ODE * s_i^2 / alpha_i.
-std::vector<double> solveQuinticDense(const std::vector<double>& t, const std::vector<double>& s,
-                                      const std::vector<OdeCoefficients>& site, const BoundaryTriple& start,
-                                      const BoundaryTriple& end) {
-  const std::size_t n = t.size() - 1;
+std::vector<double> solveQuinticDense(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
+                                      const BoundaryTriple& start, const BoundaryTriple& end) {
+  const std::size_t n = k.inverseLength.size();
+  const std::vector<double>& s = k.scale;
   DenseSystem system(3 * (n - 1));
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
   for (std::size_t i = 1; i < n; ++i) {
-    const auto jumps = detail::quinticKnotJumps(t[i] - t[i - 1], t[i + 1] - t[i]);
+    const auto jumps = detail::quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
     const double rowScale[2] = {std::pow(s[i], 3), std::pow(s[i], 4)};
     for (int r = 0; r < 2; ++r) {
       const std::size_t row = 3 * (i - 1) + r;
-      for (std::size_t k = i - 1; k <= i + 1; ++k) {
+      for (std::size_t j = i - 1; j <= i + 1; ++j) {
         for (int order = 0; order < 3; ++order) {
-          const double c = jumps.coefficient[r][3 * (k - (i - 1)) + order] * rowScale[r];
-          if (k == 0 || k == n) {
-            system.addRhs(row, -c * known[k == 0 ? 0 : 1][order]);
+          const double c = jumps.coefficient[r][3 * (j - (i - 1)) + order] * rowScale[r];
+          if (j == 0 || j == n) {
+            system.addRhs(row, -c * known[j == 0 ? 0 : 1][order]);
           } else {
-            system.add(row, 3 * (k - 1) + order, c / std::pow(s[k], order));
+            system.add(row, 3 * (j - 1) + order, c / std::pow(s[j], order));
           }
         }
       }
@@ -148,38 +140,43 @@ std::vector<double> solveQuinticDense(const std::vector<double>& t, const std::v
 }
 
 /// The same equations with F''_i = (tau_i - beta_i F'_i - gamma_i F_i) / alpha_i substituted:
-/// unknowns (F_i, s_i F'_i), rows C3 * s_i^3 and C4 * s_i^4, banded with kl = ku = 3.
-std::vector<double> solveQuinticBanded(const std::vector<double>& t, const std::vector<double>& s,
-                                       const std::vector<OdeCoefficients>& site, const BoundaryTriple& start,
-                                       const BoundaryTriple& end) {
-  const std::size_t n = t.size() - 1;
-  BandedSystem<3, 3> system(2 * (n - 1));
+/// unknowns (F_i, s_i F'_i), block row i - 1 = the C3 * s_i^3 and C4 * s_i^4 rows of knot i.
+std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
+                                      const BoundaryTriple& start, const BoundaryTriple& end,
+                                      CollocationSolver& solver) {
+  const std::size_t n = k.inverseLength.size();
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
-  for (std::size_t i = 1; i < n; ++i) {
-    const auto jumps = detail::quinticKnotJumps(t[i] - t[i - 1], t[i + 1] - t[i]);
-    const double s3 = s[i] * s[i] * s[i];
-    const double rowScale[2] = {s3, s3 * s[i]};
-    for (int r = 0; r < 2; ++r) {
-      const std::size_t row = 2 * (i - 1) + r;
-      for (std::size_t k = i - 1; k <= i + 1; ++k) {
-        const double* c = &jumps.coefficient[r][3 * (k - (i - 1))];
+  auto assembleKnot = [&](std::size_t row, BlockTridiagonalSystem& system) {
+    const std::size_t i = row + 1;
+    const auto jumps = detail::quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
+    const double s = k.scale[i], s3 = s * s * s;
+    const double rowScale[2] = {s3, s3 * s};
+    Eigen::Vector2d& rhs = system.rhsBlock(row);
+    for (int offset = -1; offset <= 1; ++offset) {
+      const std::size_t j = i + offset;
+      for (int r = 0; r < 2; ++r) {
+        const double* c = &jumps.coefficient[r][3 * (offset + 1)];
         const double cy = c[0] * rowScale[r], cd = c[1] * rowScale[r], ca = c[2] * rowScale[r];
-        if (k == 0 || k == n) {
-          const double* b = known[k == 0 ? 0 : 1];
-          system.addRhs(row, -(cy * b[0] + cd * b[1] + ca * b[2]));
+        if (j == 0 || j == n) {
+          const double* b = known[j == 0 ? 0 : 1];
+          rhs(r) -= cy * b[0] + cd * b[1] + ca * b[2];
         } else {
-          const OdeCoefficients& o = site[k];
-          system.add(row, 2 * (k - 1), cy - ca * o.gamma / o.alpha);
-          system.add(row, 2 * (k - 1) + 1, (cd - ca * o.beta / o.alpha) / s[k]);
-          system.addRhs(row, -ca * o.tau / o.alpha);
+          const OdeCoefficients& o = site[j];
+          const double inverseAlpha = 1.0 / o.alpha;
+          Eigen::Matrix2d& block = system.block(row, offset);
+          block(r, 0) += cy - ca * o.gamma * inverseAlpha;
+          block(r, 1) += (cd - ca * o.beta * inverseAlpha) * k.inverseScale[j];
+          rhs(r) -= ca * o.tau * inverseAlpha;
         }
       }
     }
-  }
-  const std::vector<double> x = system.solve();
+  };
+  BlockTridiagonalSystem system(n - 1);
+  const std::vector<double> x = system.assembleAndSolve(assembleKnot, solver == CollocationSolver::kBlockLu);
+  if (!system.solvedByBlockLu()) solver = CollocationSolver::kBandedLu;
   std::vector<double> triples(3 * (n - 1));
   for (std::size_t i = 1; i < n; ++i) {
-    const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] / s[i];
+    const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] * k.inverseScale[i];
     const OdeCoefficients& o = site[i];
     triples[3 * (i - 1)] = y;
     triples[3 * (i - 1) + 1] = d;
@@ -287,14 +284,15 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
   checkProblem(kWhere, problem, options);
   const std::vector<double>& t = problem.knots;
   const std::size_t n = t.size() - 1;
-  const std::vector<double> s = knotScales(t);
+  const detail::KnotScales scales = detail::knotScales(t);
 
   std::vector<OdeCoefficients> site(n + 1);
-  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i]);
+  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], scales.scale[i]);
 
-  const std::vector<double> triples = options.solver == CollocationSolver::kBanded
-                                          ? solveQuinticBanded(t, s, site, problem.start, problem.end)
-                                          : solveQuinticDense(t, s, site, problem.start, problem.end);
+  CollocationSolver used = options.solver;
+  const std::vector<double> triples = used == CollocationSolver::kDenseQr
+                                          ? solveQuinticDense(scales, site, problem.start, problem.end)
+                                          : solveQuinticBlock(scales, site, problem.start, problem.end, used);
 
   // Knot triple (F, F', F'') for knot k: the boundary conditions at the ends, the solution inside.
   auto triple = [&](std::size_t k) -> BoundaryTriple {
@@ -311,7 +309,7 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
                                                   right.value, right.derivative, right.second));
     left = right;
   }
-  return finish(kWhere, PiecewisePolynomial(t, std::move(segments)), problem, options);
+  return finish(kWhere, PiecewisePolynomial(t, std::move(segments)), used, problem, options);
 }
 
 CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options) {
@@ -329,16 +327,18 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
   u.push_back(0.5 * (t[n - 1] + t[n]));
   u.push_back(t[n]);
   const std::size_t N = u.size() - 1;
-  const std::vector<double> s = knotScales(u);
+  const std::vector<double> s = detail::knotScales(u).scale;
 
   std::vector<OdeCoefficients> site(n + 1);
   for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i + 1]);
 
   std::vector<double> x;
-  if (options.solver == CollocationSolver::kBanded) {
-    BandedSystem<3, 3> system(2 * (N - 1));
+  CollocationSolver used = options.solver;
+  if (options.solver != CollocationSolver::kDenseQr) {
+    BlockTridiagonalSystem system(N - 1);
     assembleCubic(system, u, s, site, problem.start, problem.end);
-    x = system.solve();
+    x = options.solver == CollocationSolver::kBlockLu ? system.solve() : system.solveBandedLu();
+    if (!system.solvedByBlockLu()) used = CollocationSolver::kBandedLu;
   } else {
     DenseSystem system(2 * (N - 1));
     assembleCubic(system, u, s, site, problem.start, problem.end);
@@ -360,7 +360,7 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
     segments.push_back(
         Polynomial::cubicFromMoments(u[k + 1] - u[k], values[k], values[k + 1], moments[k], moments[k + 1]));
   }
-  return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), problem, options);
+  return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), used, problem, options);
 }
 
 }  // namespace wpg::planner

@@ -12,21 +12,21 @@ namespace wpg::planner::detail {
 
 /// Jumps of F''' and F'''' at an interior knot t_i, (left limit) - (right limit), as linear
 /// functions of the knot triples (F, F', F'') at t_{i-1}, t_i, t_{i+1} of two quintic Hermite
-/// segments of lengths hLeft and hRight:
+/// segments of lengths 1 / inverseLeft and 1 / inverseRight:
 ///   jump[r] = sum_{k=0..2} sum_{d=0..2} coefficient[r][3 k + d] * F^(d)(t_{i-1+k}),
 /// r = 0 for F''' and r = 1 for F''''.
 struct QuinticKnotJumps {
   std::array<std::array<double, 9>, 2> coefficient;
 };
 
-inline QuinticKnotJumps quinticKnotJumps(double hLeft, double hRight) {
+inline QuinticKnotJumps quinticKnotJumps(double inverseLeft, double inverseRight) {
   // One Hermite segment of length h with data (y0, d0, a0, y1, d1, a1):
   //   F'''(0+)  = (-60 y0 + 60 y1 - 36 h d0 - 24 h d1 -  9 h^2 a0 +  3 h^2 a1) / h^3
   //   F'''(h-)  = (-60 y0 + 60 y1 - 24 h d0 - 36 h d1 -  3 h^2 a0 +  9 h^2 a1) / h^3
   //   F''''(0+) = (360 y0 - 360 y1 + 192 h d0 + 168 h d1 + 36 h^2 a0 - 24 h^2 a1) / h^4
   //   F''''(h-) = (-360 y0 + 360 y1 - 168 h d0 - 192 h d1 - 24 h^2 a0 + 36 h^2 a1) / h^4
-  const double l1 = 1.0 / hLeft, l2 = l1 * l1, l3 = l2 * l1, l4 = l3 * l1;
-  const double r1 = 1.0 / hRight, r2 = r1 * r1, r3 = r2 * r1, r4 = r3 * r1;
+  const double l1 = inverseLeft, l2 = l1 * l1, l3 = l2 * l1, l4 = l3 * l1;
+  const double r1 = inverseRight, r2 = r1 * r1, r3 = r2 * r1, r4 = r3 * r1;
   QuinticKnotJumps j{};
   // Third derivative: right end of the left segment minus left end of the right segment.
   j.coefficient[0] = {-60.0 * l3,       -24.0 * l2,       -3.0 * l1,        // knot i-1
@@ -37,6 +37,24 @@ inline QuinticKnotJumps quinticKnotJumps(double hLeft, double hRight) {
                       360.0 * (l4 - r4), -192.0 * (l3 + r3), 36.0 * (l2 - r2),  // knot i
                       360.0 * r4,        -168.0 * r3,        24.0 * r2};        // knot i+1
   return j;
+}
+
+/// 1 / (t_{i+1} - t_i) for every segment, and the reference length s_i = (h_{i-1} + h_i) / 2 of
+/// every knot with its inverse (s_0 = h_0, s_n = h_{n-1}): the scales that make the blocks of
+/// the spline systems of similar magnitude.
+struct KnotScales {
+  std::vector<double> inverseLength, scale, inverseScale;
+};
+
+inline KnotScales knotScales(const std::vector<double>& t) {
+  const std::size_t n = t.size() - 1;
+  KnotScales k{std::vector<double>(n), std::vector<double>(n + 1), std::vector<double>(n + 1)};
+  for (std::size_t i = 0; i < n; ++i) k.inverseLength[i] = 1.0 / (t[i + 1] - t[i]);
+  k.scale[0] = t[1] - t[0];
+  k.scale[n] = t[n] - t[n - 1];
+  for (std::size_t i = 1; i < n; ++i) k.scale[i] = 0.5 * (t[i + 1] - t[i - 1]);
+  for (std::size_t i = 0; i <= n; ++i) k.inverseScale[i] = 1.0 / k.scale[i];
+  return k;
 }
 
 /// Throws InvalidArgumentError unless there are >= minKnots finite, strictly increasing knots.

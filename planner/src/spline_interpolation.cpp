@@ -4,6 +4,7 @@
 
 #include "spline_equations.h"
 #include "wpg/planner/banded_lu.h"
+#include "wpg/planner/block_tridiagonal.h"
 #include "wpg/planner/error.h"
 
 namespace wpg::planner {
@@ -48,36 +49,38 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
     // Unknowns per interior knot i: (D_i, A_i) = (s_i F'_i, s_i^2 F''_i) with the reference length
     // s_i = (h_{i-1} + h_i) / 2; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every
     // block has entries of similar magnitude.
-    const std::size_t interior = n - 1;
-    BandedSystem<3, 3> system(2 * interior);
-    std::vector<double> scale(n + 1, 1.0);
-    for (std::size_t i = 1; i < n; ++i) scale[i] = 0.5 * (knots[i + 1] - knots[i - 1]);
+    BlockTridiagonalSystem system(n - 1);
+    const detail::KnotScales scales = detail::knotScales(knots);
+    const std::vector<double>& inverseScale = scales.inverseScale;
 
-    for (std::size_t i = 1; i < n; ++i) {
-      const auto jumps = detail::quinticKnotJumps(knots[i] - knots[i - 1], knots[i + 1] - knots[i]);
-      const double s = scale[i];
-      const double rowScale[2] = {s * s * s, s * s * s * s};
-      for (int r = 0; r < 2; ++r) {
-        const std::size_t row = 2 * (i - 1) + r;
-        for (std::size_t k = i - 1; k <= i + 1; ++k) {
-          for (int order = 0; order < 3; ++order) {
-            const double c = jumps.coefficient[r][3 * (k - (i - 1)) + order] * rowScale[r];
-            if (order == 0) {
-              system.addRhs(row, -c * values[k]);
-            } else if (k == 0 || k == n) {
-              system.addRhs(row, -c * (order == 1 ? d[k] : a[k]));
-            } else {
-              const double unscale = order == 1 ? 1.0 / scale[k] : 1.0 / (scale[k] * scale[k]);
-              system.add(row, 2 * (k - 1) + (order - 1), c * unscale);
-            }
+    // Block row i - 1 holds the C3 and C4 rows of interior knot i.
+    auto assembleKnot = [&](std::size_t row, BlockTridiagonalSystem& system) {
+      const std::size_t i = row + 1;
+      const auto jumps = detail::quinticKnotJumps(scales.inverseLength[i - 1], scales.inverseLength[i]);
+      const double s = scales.scale[i], s3 = s * s * s;
+      const double rowScale[2] = {s3, s3 * s};
+      Eigen::Vector2d& rhs = system.rhsBlock(row);
+      for (int offset = -1; offset <= 1; ++offset) {
+        const std::size_t k = i + offset;
+        const bool known = k == 0 || k == n;
+        const double inv = inverseScale[k];
+        for (int r = 0; r < 2; ++r) {
+          const double* c = &jumps.coefficient[r][3 * (offset + 1)];
+          rhs(r) -= rowScale[r] * c[0] * values[k];
+          if (known) {
+            rhs(r) -= rowScale[r] * (c[1] * d[k] + c[2] * a[k]);
+          } else {
+            Eigen::Matrix2d& block = system.block(row, offset);
+            block(r, 0) += rowScale[r] * c[1] * inv;
+            block(r, 1) += rowScale[r] * c[2] * inv * inv;
           }
         }
       }
-    }
-    const std::vector<double> x = system.solve();
+    };
+    const std::vector<double> x = system.assembleAndSolve(assembleKnot);
     for (std::size_t i = 1; i < n; ++i) {
-      d[i] = x[2 * (i - 1)] / scale[i];
-      a[i] = x[2 * (i - 1) + 1] / (scale[i] * scale[i]);
+      d[i] = x[2 * (i - 1)] * inverseScale[i];
+      a[i] = x[2 * (i - 1) + 1] * inverseScale[i] * inverseScale[i];
     }
   }
 

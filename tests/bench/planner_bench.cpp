@@ -45,18 +45,22 @@ void collocate(benchmark::State& state, Collocate method, CollocationSolver solv
   state.counters["segments"] = static_cast<double>(state.range(0));
 }
 
-void BM_CollocateQuintic(benchmark::State& s) { collocate(s, &collocateQuintic, CollocationSolver::kBanded, 0); }
+void BM_CollocateQuintic(benchmark::State& s) { collocate(s, &collocateQuintic, CollocationSolver::kBlockLu, 0); }
 void BM_CollocateQuinticWithResidual(benchmark::State& s) {
-  collocate(s, &collocateQuintic, CollocationSolver::kBanded, 8);
+  collocate(s, &collocateQuintic, CollocationSolver::kBlockLu, 8);
+}
+void BM_CollocateQuinticBandedLu(benchmark::State& s) {
+  collocate(s, &collocateQuintic, CollocationSolver::kBandedLu, 0);
 }
 void BM_CollocateQuinticDenseQr(benchmark::State& s) {
   collocate(s, &collocateQuintic, CollocationSolver::kDenseQr, 0);
 }
-void BM_CollocateCubic(benchmark::State& s) { collocate(s, &collocateCubic, CollocationSolver::kBanded, 0); }
+void BM_CollocateCubic(benchmark::State& s) { collocate(s, &collocateCubic, CollocationSolver::kBlockLu, 0); }
 void BM_CollocateCubicDenseQr(benchmark::State& s) { collocate(s, &collocateCubic, CollocationSolver::kDenseQr, 0); }
 
 BENCHMARK(BM_CollocateQuintic)->Arg(176)->Arg(1760)->Arg(17600)->Unit(benchmark::kMicrosecond)->Complexity();
 BENCHMARK(BM_CollocateQuinticWithResidual)->Arg(176)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollocateQuinticBandedLu)->Arg(176)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CollocateQuinticDenseQr)->Arg(176)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CollocateCubic)->Arg(176)->Arg(1760)->Arg(17600)->Unit(benchmark::kMicrosecond)->Complexity();
 BENCHMARK(BM_CollocateCubicDenseQr)->Arg(176)->Unit(benchmark::kMicrosecond);
@@ -83,7 +87,7 @@ BENCHMARK(BM_InterpolateCubic)->Arg(176)->Unit(benchmark::kMicrosecond);
 // Sampling a 176-knot spline at 1 kHz over its 17.5 s: monotone walk vs binary search.
 void BM_SampleMonotone(benchmark::State& state) {
   const auto problem = platformLikeProblem(176);
-  const auto spline = collocateQuintic(problem, {0, CollocationSolver::kBanded}).spline;
+  const auto spline = collocateQuintic(problem, {0, CollocationSolver::kBlockLu}).spline;
   std::vector<double> times;
   for (double t = 0.0; t <= spline.endTime(); t += 0.001) times.push_back(t);
   for (auto _ : state) {

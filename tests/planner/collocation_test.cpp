@@ -153,25 +153,57 @@ TEST(Collocation, DerivativesAreConsistentWithCentralDifferences) {
   }
 }
 
-// The O(n) banded solver against the dense QR oracle of the (for the quintic: unreduced) system.
-TEST(Collocation, BandedEqualsDenseReferenceUpTo200Segments) {
+/// max over a dense grid and derivatives 0..2 of |a - b|, and of |b|.
+std::pair<double, double> difference(const PiecewisePolynomial& a, const PiecewisePolynomial& b, std::size_t samples) {
+  double scale = 0.0, diff = 0.0;
+  for (double t : grid(b.startTime(), b.endTime(), samples)) {
+    for (int d = 0; d <= 2; ++d) {
+      scale = std::max(scale, std::abs(b.evaluate(t, d)));
+      diff = std::max(diff, std::abs(a.evaluate(t, d) - b.evaluate(t, d)));
+    }
+  }
+  return {diff, scale};
+}
+
+// The O(n) solvers against the dense QR oracle of the (for the quintic: unreduced) system.
+TEST(Collocation, LinearTimeSolversEqualDenseReferenceUpTo200Segments) {
   for (Collocate method : {&collocateQuintic, &collocateCubic}) {
     for (std::size_t n : {2u, 3u, 5u, 17u, 64u, 128u, 200u}) {
       for (bool uniform : {true, false}) {
         CollocationProblem p = inconsistentProblem(n);
         p.knots = testing::knots(0.0, 0.1 * n, n, uniform);  // the planner's 0.1 s spacing
-        const auto banded = method(p, {8, CollocationSolver::kBanded});
         const auto dense = method(p, {8, CollocationSolver::kDenseQr});
-        double scale = 0.0, difference = 0.0;
-        for (double t : grid(p.knots.front(), p.knots.back(), 20 * n + 1)) {
-          for (int d = 0; d <= 2; ++d) {
-            scale = std::max(scale, std::abs(dense.spline.evaluate(t, d)));
-            difference = std::max(difference, std::abs(banded.spline.evaluate(t, d) - dense.spline.evaluate(t, d)));
-          }
+        for (auto solver : {CollocationSolver::kBlockLu, CollocationSolver::kBandedLu}) {
+          const auto fast = method(p, {8, solver});
+          EXPECT_EQ(fast.solverUsed, solver);
+          const auto [diff, scale] = difference(fast.spline, dense.spline, 20 * n + 1);
+          EXPECT_LE(diff, 1e-9 * scale) << n << " segments, uniform " << uniform;
+          EXPECT_NEAR(fast.residualRms, dense.residualRms, 1e-9 * (1.0 + dense.residualRms));
         }
-        EXPECT_LE(difference, 1e-9 * scale) << n << " segments, uniform " << uniform;
-        EXPECT_NEAR(banded.residualRms, dense.residualRms, 1e-9 * (1.0 + dense.residualRms));
       }
+    }
+  }
+}
+
+// Beyond the reach of the dense oracle: block LU (no pivoting) against banded LU with partial
+// pivoting on long horizons of eq. (5)-like problems (m_t z_t ~ 50 kg m, 0.1 s knots).
+TEST(Collocation, BlockLuEqualsPivotingLuOnLongHorizons) {
+  for (Collocate method : {&collocateQuintic, &collocateCubic}) {
+    for (std::size_t n : {2000u, 17600u}) {
+      CollocationProblem p = inconsistentProblem(n);
+      p.knots = testing::knots(0.0, 0.1 * n, n, false);
+      const double horizon = 0.1 * n;
+      p.coefficients = [horizon](double t) {
+        const double x = t / horizon;
+        return OdeCoefficients{54.0 * (0.9 + 0.05 * std::sin(40.0 * x)), 0.0, -54.0 * 9.81 * (1.0 + 0.1 * x),
+                               300.0 * std::sin(60.0 * x)};
+      };
+      const auto block = method(p, {0, CollocationSolver::kBlockLu});
+      const auto pivoting = method(p, {0, CollocationSolver::kBandedLu});
+      EXPECT_EQ(block.solverUsed, CollocationSolver::kBlockLu) << "no fallback expected on these systems";
+      EXPECT_EQ(pivoting.solverUsed, CollocationSolver::kBandedLu);
+      const auto [diff, scale] = difference(block.spline, pivoting.spline, 4 * n + 1);
+      EXPECT_LE(diff, 1e-9 * scale) << n << " segments";
     }
   }
 }
@@ -182,7 +214,7 @@ TEST(Collocation, ResidualRmsIsTheRmsOfTheOdeResidual) {
   const OdeCoefficientFunction f = [](double t) { return OdeCoefficients{1.0, 0.0, 1.0, 2.0 + t * t + 0.75}; };
   EXPECT_NEAR(odeResidualRms(s, {0.0, 0.5, 1.0}, f, 7), 0.75, 1e-12);
   EXPECT_THROW(odeResidualRms(s, {0.0, 1.0}, f, 0), InvalidArgumentError);
-  const auto r = collocateQuintic(inconsistentProblem(10), {0, CollocationSolver::kBanded});
+  const auto r = collocateQuintic(inconsistentProblem(10), {0, CollocationSolver::kBlockLu});
   EXPECT_TRUE(std::isnan(r.residualRms));
   EXPECT_EQ(r.residualSamples, 0u);
 }
@@ -236,7 +268,7 @@ TEST(Collocation, DetectsSingularSystems) {
     p.knots = {0.0, 1.0, 2.0};
     const double gamma = c.gamma;
     p.coefficients = [gamma](double) { return OdeCoefficients{1.0, 0.0, gamma, 0.0}; };
-    for (auto solver : {CollocationSolver::kBanded, CollocationSolver::kDenseQr}) {
+    for (auto solver : {CollocationSolver::kBlockLu, CollocationSolver::kBandedLu, CollocationSolver::kDenseQr}) {
       EXPECT_THROW(c.method(p, {8, solver}), SingularSystemError) << "gamma " << gamma;
     }
     // A nearby gamma is regular: the singularity is a property of the equations.

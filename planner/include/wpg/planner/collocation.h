@@ -41,15 +41,17 @@ struct CollocationProblem {
 
 /// How the collocation system is solved.
 enum class CollocationSolver {
-  kBanded,   ///< O(n) banded LU with partial pivoting (the planner's solver)
-  kDenseQr,  ///< O(n^3) dense Householder QR of the same equations: a test oracle only
+  kBlockLu,   ///< O(n) block LU of the 2x2 block-tridiagonal system, kBandedLu if a pivot block is
+              ///< near singular (the planner's solver)
+  kBandedLu,  ///< O(n) banded LU with partial pivoting of the same system
+  kDenseQr,   ///< O(n^3) dense Householder QR of the same equations: a test oracle only
 };
 
 struct CollocationOptions {
   /// Residual samples per segment for residualRms, at the midpoints of m equal sub-intervals;
   /// 0 skips the residual (residualRms is then NaN).
   int residualSamplesPerSegment = 8;
-  CollocationSolver solver = CollocationSolver::kBanded;
+  CollocationSolver solver = CollocationSolver::kBlockLu;
 };
 
 struct CollocationResult {
@@ -60,6 +62,8 @@ struct CollocationResult {
   /// tau; the paper's divergence indicator (Sec. IV, Stage 4).
   double residualRms = 0.0;
   std::size_t residualSamples = 0;
+  /// The solver that produced the spline: kBlockLu may have fallen back to kBandedLu.
+  CollocationSolver solverUsed = CollocationSolver::kBlockLu;
 };
 
 /// Quintic spline collocation (the paper's method, Seiwald & Rixen [5]). F is a C4 quintic
@@ -67,8 +71,8 @@ struct CollocationResult {
 /// (F, F', F''), so C2 holds by construction and the six boundary conditions are the end triples
 /// themselves, met exactly. Per interior knot t_i three equations fix its triple:
 /// [F'''](t_i) = 0, [F''''](t_i) = 0 and alpha_i F''_i + beta_i F'_i + gamma_i F_i = tau_i.
-/// The banded solver eliminates F''_i with the ODE row (needs alpha_i != 0) and solves the
-/// remaining 2(n-1) unknowns (kl = ku = 3) in O(n); the dense oracle solves all 3(n-1).
+/// The O(n) solvers eliminate F''_i with the ODE row (needs alpha_i != 0) and solve the
+/// remaining 2(n-1) unknowns, a 2x2 block-tridiagonal system; the dense oracle solves all 3(n-1).
 ///
 /// Throws InvalidArgumentError for n < 2 segments, non-increasing or non-finite knots, non-finite
 /// boundary values or coefficients, alpha vanishing at a site, a missing coefficient function;
@@ -81,7 +85,7 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
 /// first and last segment, whose two extra (value, moment) pairs are fixed by the two derivative
 /// conditions and C1 continuity there. At each original interior knot: C1 continuity and the ODE,
 /// with F'(t_i) the mean of its two one-sided formulas (equal under C1). 2(n+1) unknowns,
-/// banded (kl = ku = 3), O(n). Same errors as collocateQuintic.
+/// 2x2 block-tridiagonal, O(n). Same errors as collocateQuintic.
 CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options = {});
 
 /// RMS of alpha F'' + beta F' + gamma F - tau for F = spline, sampled at the midpoints of
