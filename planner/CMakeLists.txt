@@ -1,6 +1,5 @@
 # wpg::planner — the walking-pattern generator (Eigen only, no MuJoCo).
 add_library(wpg_planner
-  src/block_tridiagonal.cpp
   src/polynomial.cpp
   src/piecewise_polynomial.cpp
   src/spline_interpolation.cpp

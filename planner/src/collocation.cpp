@@ -146,12 +146,12 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
                                       CollocationSolver& solver) {
   const std::size_t n = k.inverseLength.size();
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
-  auto assembleKnot = [&](std::size_t row, BlockTridiagonalSystem& system) {
+  auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
     const std::size_t i = row + 1;
     const auto jumps = detail::quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
     const double s = k.scale[i], s3 = s * s * s;
     const double rowScale[2] = {s3, s3 * s};
-    Eigen::Vector2d& rhs = system.rhsBlock(row);
+    Eigen::Vector2d& rhs = equations.b;
     for (int offset = -1; offset <= 1; ++offset) {
       const std::size_t j = i + offset;
       for (int r = 0; r < 2; ++r) {
@@ -163,7 +163,7 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
         } else {
           const OdeCoefficients& o = site[j];
           const double inverseAlpha = 1.0 / o.alpha;
-          Eigen::Matrix2d& block = system.block(row, offset);
+          Eigen::Matrix2d& block = equations.block(offset);
           block(r, 0) += cy - ca * o.gamma * inverseAlpha;
           block(r, 1) += (cd - ca * o.beta * inverseAlpha) * k.inverseScale[j];
           rhs(r) -= ca * o.tau * inverseAlpha;
@@ -171,9 +171,11 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
       }
     }
   };
-  BlockTridiagonalSystem system(n - 1);
-  const std::vector<double> x = system.assembleAndSolve(assembleKnot, solver == CollocationSolver::kBlockLu);
-  if (!system.solvedByBlockLu()) solver = CollocationSolver::kBandedLu;
+  const BlockTridiagonalSolution solution = solveBlockTridiagonal(
+      n - 1, assembleKnot,
+      solver == CollocationSolver::kBlockLu ? BlockTridiagonalSolver::kBlockLu : BlockTridiagonalSolver::kBandedLu);
+  if (solution.solvedBy == BlockTridiagonalSolver::kBandedLu) solver = CollocationSolver::kBandedLu;
+  const std::vector<double>& x = solution.x;
   std::vector<double> triples(3 * (n - 1));
   for (std::size_t i = 1; i < n; ++i) {
     const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] * k.inverseScale[i];
@@ -188,69 +190,95 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
 // ---------------------------------------------------------------------------------------------
 // Cubic
 
-/// Writes the cubic collocation equations into `system` (BandedSystem or DenseSystem).
-/// Spline knots u_0..u_N, N = n + 2: u_0 = t_0, u_1 virtual, u_{k} = t_{k-1} for k = 2..N-2,
-/// u_{N-1} virtual, u_N = t_n. Unknowns per inner spline knot k = 1..N-1: (F_k, s_k^2 M_k).
-template <class System>
-void assembleCubic(System& system, const std::vector<double>& u, const std::vector<double>& s,
-                   const std::vector<OdeCoefficients>& site, const BoundaryTriple& start, const BoundaryTriple& end) {
-  const std::size_t N = u.size() - 1;
-  enum Kind { kValue = 0, kMoment = 1 };
-  // coefficient * (F_k or M_k) in `row`, known end values moved to the right-hand side.
-  auto term = [&](std::size_t row, std::size_t k, Kind kind, double coefficient) {
-    if (k == 0 || k == N) {
-      const BoundaryTriple& b = k == 0 ? start : end;
-      system.addRhs(row, -coefficient * (kind == kValue ? b.value : b.second));
-    } else {
-      system.add(row, 2 * (k - 1) + kind, kind == kValue ? coefficient : coefficient / (s[k] * s[k]));
-    }
-  };
-  // weight * F'(u_k^-) (left-sided, from segment k-1) or F'(u_k^+) (right-sided, from segment k).
-  auto slopeFromLeft = [&](std::size_t row, std::size_t k, double weight) {
-    const double g = u[k] - u[k - 1];
-    term(row, k, kValue, weight / g);
-    term(row, k - 1, kValue, -weight / g);
-    term(row, k - 1, kMoment, weight * g / 6.0);
-    term(row, k, kMoment, weight * g / 3.0);
-  };
-  auto slopeFromRight = [&](std::size_t row, std::size_t k, double weight) {
-    const double g = u[k + 1] - u[k];
-    term(row, k + 1, kValue, weight / g);
-    term(row, k, kValue, -weight / g);
-    term(row, k, kMoment, -weight * g / 3.0);
-    term(row, k + 1, kMoment, -weight * g / 6.0);
-  };
-  // C1 at u_k, scaled by s_k: s_k (F'(u_k^-) - F'(u_k^+)) = 0.
-  auto continuity = [&](std::size_t row, std::size_t k) {
-    slopeFromLeft(row, k, s[k]);
-    slopeFromRight(row, k, -s[k]);
-  };
+/// The cubic collocation equations, one block row per inner spline knot. Spline knots u_0..u_N,
+/// N = n + 2: u_0 = t_0, u_1 virtual, u_k = t_{k-1} for k = 2..N-2, u_{N-1} virtual, u_N = t_n.
+/// Unknowns of inner knot k = 1..N-1 (block row k - 1): (F_k, s_k^2 M_k).
+struct CubicCollocationRows {
+  const std::vector<double>& u;
+  const std::vector<double>& s;
+  const std::vector<OdeCoefficients>& site;
+  const BoundaryTriple& start;
+  const BoundaryTriple& end;
 
-  for (std::size_t k = 1; k <= N - 1; ++k) {
-    const std::size_t rowA = 2 * (k - 1), rowB = rowA + 1;
+  enum Kind { kValue = 0, kMoment = 1 };
+
+  void operator()(std::size_t blockRow, BlockRow& eq) const {
+    const std::size_t N = u.size() - 1, k = blockRow + 1;
+    // coefficient * (F_j or M_j) in row r, known end values moved to the right-hand side.
+    auto term = [&](int r, std::size_t j, Kind kind, double coefficient) {
+      if (j == 0 || j == N) {
+        const BoundaryTriple& b = j == 0 ? start : end;
+        eq.b(r) -= coefficient * (kind == kValue ? b.value : b.second);
+      } else {
+        eq.block(static_cast<int>(j) - static_cast<int>(k))(r, kind) +=
+            kind == kValue ? coefficient : coefficient / (s[j] * s[j]);
+      }
+    };
+    // weight * F'(u_j^-) (from segment j-1) or weight * F'(u_j^+) (from segment j).
+    auto slopeFromLeft = [&](int r, std::size_t j, double weight) {
+      const double g = u[j] - u[j - 1];
+      term(r, j, kValue, weight / g);
+      term(r, j - 1, kValue, -weight / g);
+      term(r, j - 1, kMoment, weight * g / 6.0);
+      term(r, j, kMoment, weight * g / 3.0);
+    };
+    auto slopeFromRight = [&](int r, std::size_t j, double weight) {
+      const double g = u[j + 1] - u[j];
+      term(r, j + 1, kValue, weight / g);
+      term(r, j, kValue, -weight / g);
+      term(r, j, kMoment, -weight * g / 3.0);
+      term(r, j + 1, kMoment, -weight * g / 6.0);
+    };
+    // C1 at u_k, scaled by s_k: s_k (F'(u_k^-) - F'(u_k^+)) = 0.
+    auto continuity = [&](int r) {
+      slopeFromLeft(r, k, s[k]);
+      slopeFromRight(r, k, -s[k]);
+    };
+
     if (k == 1) {
-      // F'(t_0) = F'_0, scaled by the first segment length.
+      // F'(t_0) = F'_0, scaled by the first segment length; C1 at the first virtual knot.
       const double g = u[1] - u[0];
-      slopeFromRight(rowA, 0, g);
-      system.addRhs(rowA, g * start.derivative);
-      continuity(rowB, k);
+      slopeFromRight(0, 0, g);
+      eq.b(0) += g * start.derivative;
+      continuity(1);
     } else if (k == N - 1) {
-      continuity(rowA, k);
+      // C1 at the last virtual knot; F'(t_n) = F'_n, scaled by the last segment length.
+      continuity(0);
       const double g = u[N] - u[N - 1];
-      slopeFromLeft(rowB, N, g);
-      system.addRhs(rowB, g * end.derivative);
+      slopeFromLeft(1, N, g);
+      eq.b(1) += g * end.derivative;
     } else {
-      continuity(rowA, k);
-      // ODE at the original knot t_{k-1} = u_k, scaled by s_k^2 / alpha.
+      // C1 and the ODE at the original knot t_{k-1} = u_k, the latter scaled by s_k^2 / alpha.
+      continuity(0);
       const OdeCoefficients& c = site[k - 1];
       const double w = s[k] * s[k] / c.alpha;
-      term(rowB, k, kMoment, w * c.alpha);
-      term(rowB, k, kValue, w * c.gamma);
-      slopeFromLeft(rowB, k, 0.5 * w * c.beta);
-      slopeFromRight(rowB, k, 0.5 * w * c.beta);
-      system.addRhs(rowB, w * c.tau);
+      term(1, k, kMoment, w * c.alpha);
+      term(1, k, kValue, w * c.gamma);
+      slopeFromLeft(1, k, 0.5 * w * c.beta);
+      slopeFromRight(1, k, 0.5 * w * c.beta);
+      eq.b(1) += w * c.tau;
     }
   }
+};
+
+/// The dense matrix of m block rows, for the QR oracle.
+template <class AssembleRow>
+DenseSystem denseFromBlockRows(std::size_t m, const AssembleRow& assembleRow) {
+  DenseSystem dense(2 * m);
+  for (std::size_t i = 0; i < m; ++i) {
+    BlockRow row;
+    row.setZero();
+    assembleRow(i, row);
+    for (int offset = -1; offset <= 1; ++offset) {
+      if ((offset < 0 && i == 0) || (offset > 0 && i + 1 == m)) continue;
+      for (std::size_t r = 0; r < 2; ++r) {
+        for (std::size_t c = 0; c < 2; ++c) dense.add(2 * i + r, 2 * (i + offset) + c, row.block(offset)(r, c));
+      }
+    }
+    dense.addRhs(2 * i, row.b(0));
+    dense.addRhs(2 * i + 1, row.b(1));
+  }
+  return dense;
 }
 
 }  // namespace
@@ -332,17 +360,17 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
   std::vector<OdeCoefficients> site(n + 1);
   for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i + 1]);
 
+  const CubicCollocationRows rows{u, s, site, problem.start, problem.end};
   std::vector<double> x;
   CollocationSolver used = options.solver;
-  if (options.solver != CollocationSolver::kDenseQr) {
-    BlockTridiagonalSystem system(N - 1);
-    assembleCubic(system, u, s, site, problem.start, problem.end);
-    x = options.solver == CollocationSolver::kBlockLu ? system.solve() : system.solveBandedLu();
-    if (!system.solvedByBlockLu()) used = CollocationSolver::kBandedLu;
+  if (options.solver == CollocationSolver::kDenseQr) {
+    x = denseFromBlockRows(N - 1, rows).solve("collocateCubic (dense QR)");
   } else {
-    DenseSystem system(2 * (N - 1));
-    assembleCubic(system, u, s, site, problem.start, problem.end);
-    x = system.solve("collocateCubic (dense QR)");
+    BlockTridiagonalSolution solution = solveBlockTridiagonal(
+        N - 1, rows,
+        used == CollocationSolver::kBlockLu ? BlockTridiagonalSolver::kBlockLu : BlockTridiagonalSolver::kBandedLu);
+    if (solution.solvedBy == BlockTridiagonalSolver::kBandedLu) used = CollocationSolver::kBandedLu;
+    x = std::move(solution.x);
   }
 
   std::vector<double> values(N + 1), moments(N + 1);

@@ -31,22 +31,8 @@ std::array<double, 3> Polynomial::evaluateUpToSecond(double tau) const {
   return {p, dp, ddp};
 }
 
-Polynomial Polynomial::quinticHermite(double h, double y0, double d0, double a0, double y1, double d1, double a1) {
-  if (!(h > 0.0)) throw InvalidArgumentError("Polynomial::quinticHermite: segment length h must be > 0");
-  // Coefficients of s = tau/h with D = h d and A = h^2 a, then rescaled to tau.
-  const double D0 = h * d0, D1 = h * d1, A0 = h * h * a0, A1 = h * h * a1;
-  const double dy = y1 - y0;
-  const double s3 = 10.0 * dy - 6.0 * D0 - 4.0 * D1 - 1.5 * A0 + 0.5 * A1;
-  const double s4 = -15.0 * dy + 8.0 * D0 + 7.0 * D1 + 1.5 * A0 - A1;
-  const double s5 = 6.0 * dy - 3.0 * D0 - 3.0 * D1 - 0.5 * A0 + 0.5 * A1;
-  const double g = 1.0 / h, g3 = g * g * g;
-  return Polynomial({y0, d0, 0.5 * a0, s3 * g3, s4 * g3 * g, s5 * g3 * g * g});
-}
-
-Polynomial Polynomial::cubicFromMoments(double h, double y0, double y1, double m0, double m1) {
-  if (!(h > 0.0)) throw InvalidArgumentError("Polynomial::cubicFromMoments: segment length h must be > 0");
-  const double slope0 = (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0;
-  return Polynomial({y0, slope0, 0.5 * m0, (m1 - m0) / (6.0 * h), 0.0, 0.0});
+void Polynomial::throwNonPositiveLength(const char* where) {
+  throw InvalidArgumentError(std::string("Polynomial::") + where + ": segment length h must be > 0");
 }
 
 }  // namespace wpg::planner

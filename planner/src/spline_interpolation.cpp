@@ -49,17 +49,16 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
     // Unknowns per interior knot i: (D_i, A_i) = (s_i F'_i, s_i^2 F''_i) with the reference length
     // s_i = (h_{i-1} + h_i) / 2; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every
     // block has entries of similar magnitude.
-    BlockTridiagonalSystem system(n - 1);
     const detail::KnotScales scales = detail::knotScales(knots);
     const std::vector<double>& inverseScale = scales.inverseScale;
 
     // Block row i - 1 holds the C3 and C4 rows of interior knot i.
-    auto assembleKnot = [&](std::size_t row, BlockTridiagonalSystem& system) {
+    auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
       const std::size_t i = row + 1;
       const auto jumps = detail::quinticKnotJumps(scales.inverseLength[i - 1], scales.inverseLength[i]);
       const double s = scales.scale[i], s3 = s * s * s;
       const double rowScale[2] = {s3, s3 * s};
-      Eigen::Vector2d& rhs = system.rhsBlock(row);
+      Eigen::Vector2d& rhs = equations.b;
       for (int offset = -1; offset <= 1; ++offset) {
         const std::size_t k = i + offset;
         const bool known = k == 0 || k == n;
@@ -70,14 +69,14 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
           if (known) {
             rhs(r) -= rowScale[r] * (c[1] * d[k] + c[2] * a[k]);
           } else {
-            Eigen::Matrix2d& block = system.block(row, offset);
+            Eigen::Matrix2d& block = equations.block(offset);
             block(r, 0) += rowScale[r] * c[1] * inv;
             block(r, 1) += rowScale[r] * c[2] * inv * inv;
           }
         }
       }
     };
-    const std::vector<double> x = system.assembleAndSolve(assembleKnot);
+    const std::vector<double> x = solveBlockTridiagonal(n - 1, assembleKnot).x;
     for (std::size_t i = 1; i < n; ++i) {
       d[i] = x[2 * (i - 1)] * inverseScale[i];
       a[i] = x[2 * (i - 1) + 1] * inverseScale[i] * inverseScale[i];

@@ -10,86 +10,75 @@
 namespace wpg::planner {
 namespace {
 
-/// A random block-tridiagonal system and its dense copy; `weakDiagonal` leaves the diagonal
-/// blocks unboosted so that block pivots can be arbitrarily bad.
-struct RandomSystem {
-  BlockTridiagonalSystem system;
-  Eigen::MatrixXd dense;
-  Eigen::VectorXd rhs;
+/// A block-tridiagonal matrix kept dense, with the row callback the solver wants.
+struct DenseBlockSystem {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  std::size_t blocks() const { return static_cast<std::size_t>(b.size()) / 2; }
+
+  void operator()(std::size_t i, BlockRow& row) const {
+    for (int offset = -1; offset <= 1; ++offset) {
+      if ((offset < 0 && i == 0) || (offset > 0 && i + 1 == blocks())) continue;
+      row.block(offset) = A.block<2, 2>(2 * i, 2 * (i + offset));
+    }
+    row.b = b.segment<2>(2 * i);
+  }
 };
 
-RandomSystem randomSystem(std::mt19937& rng, std::size_t blocks, bool weakDiagonal) {
+/// Random entries in the block band; `boost` is added to the diagonal (0: pivots can be bad).
+DenseBlockSystem randomSystem(std::mt19937& rng, std::size_t blocks, double boost) {
   std::uniform_real_distribution<double> value(-1.0, 1.0);
-  RandomSystem r{BlockTridiagonalSystem(blocks), Eigen::MatrixXd::Zero(2 * blocks, 2 * blocks),
-                 Eigen::VectorXd(2 * blocks)};
   const std::size_t n = 2 * blocks;
+  DenseBlockSystem s{Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd(n)};
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t first = i / 2 == 0 ? 0 : 2 * (i / 2 - 1);
     const std::size_t last = std::min(n - 1, 2 * (i / 2 + 1) + 1);
-    for (std::size_t j = first; j <= last; ++j) {
-      const double v = value(rng) + (!weakDiagonal && i == j ? 6.0 : 0.0);
-      r.system.add(i, j, v);
-      r.dense(i, j) = v;
-    }
-    r.rhs(i) = value(rng);
-    r.system.addRhs(i, r.rhs(i));
+    for (std::size_t j = first; j <= last; ++j) s.A(i, j) = value(rng) + (i == j ? boost : 0.0);
+    s.b(i) = value(rng);
   }
-  return r;
+  return s;
 }
 
-TEST(BlockTridiagonalSystem, MatchesDenseLuOnRandomSystems) {
+TEST(BlockTridiagonal, BothSolversMatchDenseLuOnRandomSystems) {
   std::mt19937 rng(11);
-  for (std::size_t blocks : {1u, 2u, 5u, 50u, 400u}) {
-    for (bool weak : {false, true}) {
+  for (std::size_t blocks : {1u, 2u, 3u, 4u, 5u, 50u, 401u}) {
+    for (double boost : {8.0, 0.0}) {
       for (int draw = 0; draw < 5; ++draw) {
-        RandomSystem r = randomSystem(rng, blocks, weak);
-        Eigen::PartialPivLU<Eigen::MatrixXd> lu(r.dense);
+        const DenseBlockSystem s = randomSystem(rng, blocks, boost);
+        Eigen::PartialPivLU<Eigen::MatrixXd> lu(s.A);
         if (!(lu.rcond() >= 1e-9)) continue;  // nearly singular draw: nothing to compare
-        const Eigen::VectorXd expected = lu.solve(r.rhs);
-        const std::vector<double> x = r.system.solve();
-        if (!weak) {
-          EXPECT_TRUE(r.system.solvedByBlockLu()) << "a diagonally dominant system needs no pivoting";
+        const Eigen::VectorXd expected = lu.solve(s.b);
+        for (auto solver : {BlockTridiagonalSolver::kBlockLu, BlockTridiagonalSolver::kBandedLu}) {
+          const auto solution = solveBlockTridiagonal(blocks, s, solver);
+          const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(solution.x.data(), solution.x.size());
+          EXPECT_LT((s.A * x - s.b).norm(), 1e-9 * (1.0 + s.b.norm())) << blocks << " blocks, boost " << boost;
+          EXPECT_LT((x - expected).norm(), 1e-7 * (1.0 + expected.norm()));
+          if (solver == BlockTridiagonalSolver::kBandedLu || boost > 0.0) {
+            // Strictly block diagonally dominant systems need no pivoting.
+            EXPECT_EQ(solution.solvedBy, solver) << blocks << " blocks";
+          }
         }
-        const Eigen::VectorXd actual = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
-        EXPECT_LT((r.dense * actual - r.rhs).norm(), 1e-9 * (1.0 + r.rhs.norm()))
-            << blocks << " blocks, weak diagonal " << weak;
-        EXPECT_LT((actual - expected).norm(), 1e-7 * (1.0 + expected.norm()));
       }
     }
   }
 }
 
-TEST(BlockTridiagonalSystem, FallsBackToPivotingWhenABlockPivotIsSingular) {
-  // D_0 = [[1, 1], [1, 1]] is singular, the whole matrix is not: block LU breaks down at once.
-  BlockTridiagonalSystem system(2);
-  const double A[4][4] = {{1, 1, 1, 0}, {1, 1, 0, 1}, {1, 0, 2, 0}, {0, 1, 0, 3}};
-  Eigen::Matrix4d dense;
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = 0; j < 4; ++j) {
-      system.add(i, j, A[i][j]);
-      dense(i, j) = A[i][j];
-    }
-    system.addRhs(i, 1.0 + i);
-  }
-  const std::vector<double> x = system.solve();
-  EXPECT_FALSE(system.solvedByBlockLu());
-  const Eigen::Vector4d expected = dense.partialPivLu().solve(Eigen::Vector4d(1, 2, 3, 4));
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(x[i], expected(i), 1e-12);
+TEST(BlockTridiagonal, FallsBackToPivotingWhenABlockPivotIsSingular) {
+  // D_0 = [[1, 1], [1, 1]] is singular, the whole matrix is not: block LU gives up at once.
+  DenseBlockSystem s{Eigen::MatrixXd(4, 4), Eigen::VectorXd(4)};
+  s.A << 1, 1, 1, 0, 1, 1, 0, 1, 1, 0, 2, 0, 0, 1, 0, 3;
+  s.b << 1, 2, 3, 4;
+  const auto solution = solveBlockTridiagonal(2, s);
+  EXPECT_EQ(solution.solvedBy, BlockTridiagonalSolver::kBandedLu);
+  const Eigen::Vector4d expected = s.A.partialPivLu().solve(s.b);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(solution.x[i], expected(i), 1e-12);
 }
 
-TEST(BlockTridiagonalSystem, DetectsSingularMatricesAndRejectsOutOfBlockEntries) {
-  BlockTridiagonalSystem singular(2);
-  for (std::size_t i = 0; i < 4; ++i) singular.add(i, 0, 1.0);  // rank one in column 0
-  EXPECT_THROW(singular.solve(), SingularSystemError);
-
-  BlockTridiagonalSystem system(3);
-  EXPECT_THROW(system.add(0, 4, 1.0), InvalidArgumentError);
-  EXPECT_THROW(system.add(5, 1, 1.0), InvalidArgumentError);
-  EXPECT_THROW(system.add(6, 0, 1.0), InvalidArgumentError);
-  EXPECT_THROW(BlockTridiagonalSystem(0), InvalidArgumentError);
-  system.add(1, 3, 2.5);
-  EXPECT_EQ(system.coefficient(1, 3), 2.5);
-  EXPECT_EQ(system.coefficient(0, 5), 0.0);
+TEST(BlockTridiagonal, DetectsSingularMatrices) {
+  DenseBlockSystem s{Eigen::MatrixXd::Zero(4, 4), Eigen::VectorXd::Ones(4)};
+  s.A.col(0).setOnes();  // rank one
+  EXPECT_THROW(solveBlockTridiagonal(2, s), SingularSystemError);
+  EXPECT_THROW(solveBlockTridiagonal(0, s), InvalidArgumentError);
 }
 
 }  // namespace

@@ -1,131 +1,226 @@
 #pragma once
 // Block-tridiagonal linear systems with 2 x 2 blocks, the shape of every spline system in the
-// planner (two unknowns per knot, equations coupling a knot to its two neighbours):
+// planner (two unknowns per knot, two equations per knot coupling it to its neighbours):
 //
-//   L_i x_{i-1} + D_i x_i + U_i x_{i+1} = b_i,   i = 0..m-1,  x_i in R^2.
+//   L_i x_{i-1} + D_i x_i + U_i x_{i+1} = b_i,   i = 0..m-1,  x_i in R^2  (L_0, U_{m-1} unused).
 //
-// Solved by block LU without pivoting between blocks (the block Thomas algorithm, O(m)); when a
-// pivot block is near singular that elimination is abandoned and the same matrix is solved by
-// banded LU with partial pivoting (also O(m), about twice the time). Block LU without pivoting is
-// not backward stable for every matrix; the spline systems of the planner are checked against
-// the pivoting and the dense QR solvers in the tests.
+// A callback assembles row i right before it is eliminated, so the processor assembles the next
+// rows while the elimination, a chain of dependent operations, waits on the current one. The
+// elimination is block LU without pivoting between blocks, run from both ends towards the middle
+// row at once (a twisted factorisation: two independent chains of half the length). Block LU
+// without pivoting is not backward stable for every matrix, so its answer is accepted only when
+// its componentwise backward error (Oettli-Prager: max_i |b - A x|_i / (|A| |x| + |b|)_i) is at
+// most kBlockLuBackwardError; otherwise, or when a pivot block is near singular, the stored rows
+// are solved by banded LU with partial pivoting (also O(m)).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
+
+#include "wpg/planner/banded_lu.h"
+#include "wpg/planner/error.h"
 
 namespace wpg::planner {
 
-class BlockTridiagonalSystem {
- public:
-  /// A system of `blocks` block rows, i.e. 2 * blocks scalar unknowns, all entries zero.
-  explicit BlockTridiagonalSystem(std::size_t blocks);
+/// One block row L x_{i-1} + D x_i + U x_{i+1} = b. The solver zeroes it before handing it to
+/// the assembly callback (not the constructor: a vector of them is allocated uninitialised).
+struct BlockRow {
+  BlockRow() {}  // user-provided: std::vector<BlockRow>(m) must not zero-initialise (slow rep stos)
 
-  std::size_t blockCount() const { return diagonal_.size(); }
-  std::size_t size() const { return 2 * diagonal_.size(); }
+  Eigen::Matrix2d L, D, U;
+  Eigen::Vector2d b;
 
-  /// A(i, j) += value in scalar indices. Throws InvalidArgumentError unless |i/2 - j/2| <= 1.
-  void add(std::size_t i, std::size_t j, double value);
-  /// b(i) += value.
-  void addRhs(std::size_t i, double value) { rhs_[i / 2](i % 2) += value; }
-
-  /// The block coupling block row i to block column i + offset (offset -1: L_i, 0: D_i, +1: U_i).
-  /// Requires i < blockCount() and i + offset in range (unchecked: for assembly loops).
-  Eigen::Matrix2d& block(std::size_t i, int offset) {
-    return offset < 0 ? lower_[i] : (offset == 0 ? diagonal_[i] : upper_[i]);
+  void setZero() {
+    L.setZero();
+    D.setZero();
+    U.setZero();
+    b.setZero();
   }
-  /// b_i.
-  Eigen::Vector2d& rhsBlock(std::size_t i) { return rhs_[i]; }
-
-  /// A(i, j) as assembled; zero outside the blocks.
-  double coefficient(std::size_t i, std::size_t j) const;
-
-  /// Solves A x = b: block LU without pivoting when every pivot block is well conditioned
-  /// (no cancellation in its determinant beyond kBlockPivotTolerance), else banded LU with
-  /// partial pivoting. Throws SingularSystemError when A is singular to working precision.
-  std::vector<double> solve();
-
-  /// Calls assembleRow(i, *this) for i = 0..m-1, each right before block row i is eliminated,
-  /// then solves as solve() does. Interleaving lets the processor assemble the next rows while
-  /// the elimination, a chain of dependent operations, waits on the current one. assembleRow
-  /// may only write block row i (block(i, .), rhsBlock(i)).
-  /// With blockLu = false every row is assembled first and banded LU with partial pivoting
-  /// solves the system.
-  template <class AssembleRow>
-  std::vector<double> assembleAndSolve(AssembleRow&& assembleRow, bool blockLu = true);
-
-  /// Whether the last solve() / assembleAndSolve() completed by block LU (false: banded LU).
-  bool solvedByBlockLu() const { return solvedByBlockLu_; }
-
-  /// The banded LU with partial pivoting of solve(), public for tests and benchmarks.
-  std::vector<double> solveBandedLu() const;
-
-  static constexpr double kBlockPivotTolerance = 1e-8;
-
- private:
-  /// Forward elimination of block row i; false when its pivot block is near singular.
-  bool eliminate(std::size_t i);
-  /// Back substitution after all rows were eliminated.
-  std::vector<double> backSubstitute() const;
-
-  std::vector<Eigen::Matrix2d> lower_, diagonal_, upper_;
-  std::vector<Eigen::Vector2d> rhs_;
-  // Elimination state: G_i = S_i^-1 U_i and g_i = S_i^-1 (b_i - L_i g_{i-1}).
-  std::vector<Eigen::Matrix2d> G_;
-  std::vector<Eigen::Vector2d> g_;
-  bool solvedByBlockLu_ = false;
+  /// The block of block column i + offset: offset -1 is L, 0 is D, +1 is U.
+  Eigen::Matrix2d& block(int offset) { return offset < 0 ? L : (offset == 0 ? D : U); }
+  const Eigen::Matrix2d& block(int offset) const { return offset < 0 ? L : (offset == 0 ? D : U); }
 };
 
-inline bool BlockTridiagonalSystem::eliminate(std::size_t i) {
-  // S_i = D_i - L_i G_{i-1} and r_i = b_i - L_i g_{i-1}, in scalars to keep the dependency chain
-  // from one block to the next short.
-  static const Eigen::Matrix2d kZeroBlock = Eigen::Matrix2d::Zero();
-  static const Eigen::Vector2d kZeroVector = Eigen::Vector2d::Zero();
-  const Eigen::Matrix2d& L = lower_[i];
-  const Eigen::Matrix2d& D = diagonal_[i];
-  const Eigen::Matrix2d& U = upper_[i];
-  const Eigen::Matrix2d& Gp = i > 0 ? G_[i - 1] : kZeroBlock;
-  const Eigen::Vector2d& gp = i > 0 ? g_[i - 1] : kZeroVector;
-  const double S00 = D(0, 0) - (L(0, 0) * Gp(0, 0) + L(0, 1) * Gp(1, 0));
-  const double S01 = D(0, 1) - (L(0, 0) * Gp(0, 1) + L(0, 1) * Gp(1, 1));
-  const double S10 = D(1, 0) - (L(1, 0) * Gp(0, 0) + L(1, 1) * Gp(1, 0));
-  const double S11 = D(1, 1) - (L(1, 0) * Gp(0, 1) + L(1, 1) * Gp(1, 1));
-  const double r0 = rhs_[i](0) - (L(0, 0) * gp(0) + L(0, 1) * gp(1));
-  const double r1 = rhs_[i](1) - (L(1, 0) * gp(0) + L(1, 1) * gp(1));
-  // The pivot block is near singular when its determinant cancels.
+namespace detail {
+/// Zeroes rows[i] and lets assembleRow fill it.
+template <class AssembleRow>
+inline BlockRow& assemble(std::vector<BlockRow>& rows, std::size_t i, AssembleRow& assembleRow) {
+  rows[i].setZero();
+  assembleRow(i, rows[i]);
+  return rows[i];
+}
+}  // namespace detail
+
+enum class BlockTridiagonalSolver {
+  kBlockLu,   ///< twisted block LU, banded LU when a pivot block is near singular
+  kBandedLu,  ///< banded LU with partial pivoting (kl = ku = 3)
+};
+
+struct BlockTridiagonalSolution {
+  std::vector<double> x;            ///< x_0, x_1, ... as 2m scalars
+  BlockTridiagonalSolver solvedBy;  ///< kBandedLu also when block LU fell back
+};
+
+/// Relative cancellation in the determinant of a pivot block that makes block LU give up.
+inline constexpr double kBlockPivotTolerance = 1e-8;
+/// Largest componentwise backward error of a block LU solution that is accepted.
+inline constexpr double kBlockLuBackwardError = 1e-12;
+
+namespace detail {
+
+/// One elimination step: S = D - C P, r = b - C p, then F = S^-1 Far and f = S^-1 r. From the
+/// top C = L, Far = U, (P, p) = (G, g) of the row above; from the bottom C = U, Far = L.
+/// False when S is near singular.
+inline bool eliminateBlock(const Eigen::Matrix2d& C, const Eigen::Matrix2d& D, const Eigen::Matrix2d& Far,
+                           const Eigen::Vector2d& b, const Eigen::Matrix2d& P, const Eigen::Vector2d& p,
+                           Eigen::Matrix2d& F, Eigen::Vector2d& f) {
+  const double S00 = D(0, 0) - (C(0, 0) * P(0, 0) + C(0, 1) * P(1, 0));
+  const double S01 = D(0, 1) - (C(0, 0) * P(0, 1) + C(0, 1) * P(1, 1));
+  const double S10 = D(1, 0) - (C(1, 0) * P(0, 0) + C(1, 1) * P(1, 0));
+  const double S11 = D(1, 1) - (C(1, 0) * P(0, 1) + C(1, 1) * P(1, 1));
+  const double r0 = b(0) - (C(0, 0) * p(0) + C(0, 1) * p(1));
+  const double r1 = b(1) - (C(1, 0) * p(0) + C(1, 1) * p(1));
   const double det = S00 * S11 - S01 * S10;
-  const double magnitude = std::abs(S00 * S11) + std::abs(S01 * S10);
-  if (!(std::abs(det) > kBlockPivotTolerance * magnitude)) return false;
-  const double f = 1.0 / det;
-  const double I00 = S11 * f, I01 = -S01 * f, I10 = -S10 * f, I11 = S00 * f;
-  Eigen::Matrix2d& G = G_[i];
-  G(0, 0) = I00 * U(0, 0) + I01 * U(1, 0);
-  G(0, 1) = I00 * U(0, 1) + I01 * U(1, 1);
-  G(1, 0) = I10 * U(0, 0) + I11 * U(1, 0);
-  G(1, 1) = I10 * U(0, 1) + I11 * U(1, 1);
-  g_[i](0) = I00 * r0 + I01 * r1;
-  g_[i](1) = I10 * r0 + I11 * r1;
+  if (!(std::abs(det) > kBlockPivotTolerance * (std::abs(S00 * S11) + std::abs(S01 * S10)))) return false;
+  const double q = 1.0 / det;
+  const double I00 = S11 * q, I01 = -S01 * q, I10 = -S10 * q, I11 = S00 * q;
+  F(0, 0) = I00 * Far(0, 0) + I01 * Far(1, 0);
+  F(0, 1) = I00 * Far(0, 1) + I01 * Far(1, 1);
+  F(1, 0) = I10 * Far(0, 0) + I11 * Far(1, 0);
+  F(1, 1) = I10 * Far(0, 1) + I11 * Far(1, 1);
+  f(0) = I00 * r0 + I01 * r1;
+  f(1) = I10 * r0 + I11 * r1;
   return true;
 }
 
+/// Twisted block LU of the stored rows; an empty vector when a pivot block is near singular,
+/// x is not finite or its backward error exceeds kBlockLuBackwardError. rows[i] is assembled by
+/// assembleRow right before its elimination.
 template <class AssembleRow>
-std::vector<double> BlockTridiagonalSystem::assembleAndSolve(AssembleRow&& assembleRow, bool blockLu) {
-  const std::size_t m = diagonal_.size();
-  G_.resize(m);
-  g_.resize(m);
-  std::size_t i = 0;
-  bool stable = blockLu;
-  for (; i < m && stable; ++i) {
-    assembleRow(i, *this);
-    stable = eliminate(i);
+std::vector<double> twistedBlockLu(std::vector<BlockRow>& rows, AssembleRow& assembleRow) {
+  // Rows 0..p-1 eliminated downwards (x_i = g_i - G_i x_{i+1}), rows m-1..p+1 upwards
+  // (x_i = g_i - G_i x_{i-1}), the middle row p last.
+  const std::size_t m = rows.size(), p = m / 2, bottomRows = m - 1 - p;
+  std::vector<Eigen::Matrix2d> G(m);
+  std::vector<Eigen::Vector2d> g(m);
+  const Eigen::Matrix2d zero = Eigen::Matrix2d::Zero();
+  const Eigen::Vector2d zeroVector = Eigen::Vector2d::Zero();
+  bool stable = true;
+  std::size_t j = 0;
+  for (; j < p && stable; ++j) {
+    BlockRow& top = assemble(rows, j, assembleRow);
+    stable =
+        eliminateBlock(top.L, top.D, top.U, top.b, j > 0 ? G[j - 1] : zero, j > 0 ? g[j - 1] : zeroVector, G[j], g[j]);
+    if (j < bottomRows) {
+      const std::size_t i = m - 1 - j;
+      BlockRow& bottom = assemble(rows, i, assembleRow);
+      stable = stable && eliminateBlock(bottom.U, bottom.D, bottom.L, bottom.b, j > 0 ? G[i + 1] : zero,
+                                        j > 0 ? g[i + 1] : zeroVector, G[i], g[i]);
+    }
   }
-  for (; i < m; ++i) assembleRow(i, *this);
-  std::vector<double> x;
-  if (stable) x = backSubstitute();
-  solvedByBlockLu_ = !x.empty();
-  if (x.empty()) x = solveBandedLu();
+  if (!stable) {
+    // Assemble the rows not reached for the banded fallback.
+    for (; j < p; ++j) {
+      assemble(rows, j, assembleRow);
+      if (j < bottomRows) assemble(rows, m - 1 - j, assembleRow);
+    }
+    assemble(rows, p, assembleRow);
+    return {};
+  }
+  // Middle row: (D - L G_{p-1} - U G_{p+1}) x_p = b - L g_{p-1} - U g_{p+1}.
+  BlockRow& middle = assemble(rows, p, assembleRow);
+  Eigen::Matrix2d M = middle.D;
+  Eigen::Vector2d r = middle.b;
+  if (p > 0) {
+    M -= middle.L * G[p - 1];
+    r -= middle.L * g[p - 1];
+  }
+  if (p + 1 < m) {
+    M -= middle.U * G[p + 1];
+    r -= middle.U * g[p + 1];
+  }
+  Eigen::Matrix2d unusedF;
+  Eigen::Vector2d xp;
+  if (!eliminateBlock(zero, M, zero, r, zero, zeroVector, unusedF, xp)) return {};
+
+  std::vector<double> x(2 * m);
+  x[2 * p] = xp(0);
+  x[2 * p + 1] = xp(1);
+  Eigen::Vector2d next = xp;
+  for (std::size_t i = p; i-- > 0;) {
+    next = g[i] - G[i] * next;
+    x[2 * i] = next(0);
+    x[2 * i + 1] = next(1);
+  }
+  next = xp;
+  for (std::size_t i = p + 1; i < m; ++i) {
+    next = g[i] - G[i] * next;
+    x[2 * i] = next(0);
+    x[2 * i + 1] = next(1);
+  }
+
+  // Componentwise backward error: |b - A x|_k <= kBlockLuBackwardError (|A| |x| + |b|)_k for every
+  // row k; the comparison also fails for non-finite x.
+  bool accurate = true;
+  for (std::size_t i = 0; i < m; ++i) {
+    const BlockRow& row = rows[i];
+    const Eigen::Vector2d xi(x[2 * i], x[2 * i + 1]);
+    Eigen::Vector2d residual = row.b - row.D * xi;
+    Eigen::Vector2d magnitude = row.b.cwiseAbs() + row.D.cwiseAbs() * xi.cwiseAbs();
+    if (i > 0) {
+      const Eigen::Vector2d xl(x[2 * i - 2], x[2 * i - 1]);
+      residual -= row.L * xl;
+      magnitude += row.L.cwiseAbs() * xl.cwiseAbs();
+    }
+    if (i + 1 < m) {
+      const Eigen::Vector2d xr(x[2 * i + 2], x[2 * i + 3]);
+      residual -= row.U * xr;
+      magnitude += row.U.cwiseAbs() * xr.cwiseAbs();
+    }
+    accurate &= std::abs(residual(0)) <= kBlockLuBackwardError * magnitude(0);
+    accurate &= std::abs(residual(1)) <= kBlockLuBackwardError * magnitude(1);
+  }
+  if (!accurate) return {};
   return x;
+}
+
+/// Banded LU with partial pivoting of the stored rows.
+inline std::vector<double> blockRowsBandedLu(const std::vector<BlockRow>& rows) {
+  const std::size_t m = rows.size();
+  BandedSystem<3, 3> banded(2 * m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const BlockRow& row = rows[i];
+    for (std::size_t r = 0; r < 2; ++r) {
+      for (std::size_t c = 0; c < 2; ++c) {
+        if (i > 0) banded.add(2 * i + r, 2 * (i - 1) + c, row.L(r, c));
+        banded.add(2 * i + r, 2 * i + c, row.D(r, c));
+        if (i + 1 < m) banded.add(2 * i + r, 2 * (i + 1) + c, row.U(r, c));
+      }
+      banded.addRhs(2 * i + r, row.b(r));
+    }
+  }
+  return banded.solve();
+}
+
+}  // namespace detail
+
+/// Solves the m-block system whose block row i assembleRow(i, row) writes into a zeroed BlockRow,
+/// once per row. Throws SingularSystemError when the matrix is singular to working precision.
+template <class AssembleRow>
+BlockTridiagonalSolution solveBlockTridiagonal(std::size_t m, AssembleRow&& assembleRow,
+                                               BlockTridiagonalSolver solver = BlockTridiagonalSolver::kBlockLu) {
+  if (m == 0) throw InvalidArgumentError("solveBlockTridiagonal: the system must have at least one block row");
+  std::vector<BlockRow> rows(m);
+  if (solver == BlockTridiagonalSolver::kBlockLu) {
+    std::vector<double> x = detail::twistedBlockLu(rows, assembleRow);
+    if (!x.empty()) return {std::move(x), BlockTridiagonalSolver::kBlockLu};
+  } else {
+    for (std::size_t i = 0; i < m; ++i) detail::assemble(rows, i, assembleRow);
+  }
+  return {detail::blockRowsBandedLu(rows), BlockTridiagonalSolver::kBandedLu};
 }
 
 }  // namespace wpg::planner

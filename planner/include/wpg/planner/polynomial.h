@@ -13,6 +13,7 @@ class Polynomial {
 
   Polynomial() : c_{} {}
   explicit Polynomial(const Coefficients& coefficients) : c_(coefficients) {}
+  Polynomial(double c0, double c1, double c2, double c3, double c4, double c5) : c_{c0, c1, c2, c3, c4, c5} {}
 
   /// d^derivative p / d tau^derivative at tau; derivative in 0..5 (higher ones are 0).
   /// Throws InvalidArgumentError for a negative derivative order.
@@ -25,12 +26,30 @@ class Polynomial {
 
   /// Quintic Hermite segment on [0, h] with p(0) = y0, p'(0) = d0, p''(0) = a0 and
   /// p(h) = y1, p'(h) = d1, p''(h) = a1. Requires h > 0.
-  static Polynomial quinticHermite(double h, double y0, double d0, double a0, double y1, double d1, double a1);
+  /// Inline: spline builders call it once per segment, and a result that stays in registers
+  /// avoids a store-forwarding stall per segment.
+  static Polynomial quinticHermite(double h, double y0, double d0, double a0, double y1, double d1, double a1) {
+    if (!(h > 0.0)) throwNonPositiveLength("quinticHermite");
+    // Coefficients of s = tau/h with D = h d and A = h^2 a, then rescaled to tau.
+    const double D0 = h * d0, D1 = h * d1, A0 = h * h * a0, A1 = h * h * a1;
+    const double dy = y1 - y0;
+    const double s3 = 10.0 * dy - 6.0 * D0 - 4.0 * D1 - 1.5 * A0 + 0.5 * A1;
+    const double s4 = -15.0 * dy + 8.0 * D0 + 7.0 * D1 + 1.5 * A0 - A1;
+    const double s5 = 6.0 * dy - 3.0 * D0 - 3.0 * D1 - 0.5 * A0 + 0.5 * A1;
+    const double g = 1.0 / h, g3 = g * g * g;
+    return Polynomial(y0, d0, 0.5 * a0, s3 * g3, s4 * g3 * g, s5 * g3 * g * g);
+  }
 
   /// Cubic segment on [0, h] with values y0, y1 and second derivatives (moments) m0, m1.
-  static Polynomial cubicFromMoments(double h, double y0, double y1, double m0, double m1);
+  static Polynomial cubicFromMoments(double h, double y0, double y1, double m0, double m1) {
+    if (!(h > 0.0)) throwNonPositiveLength("cubicFromMoments");
+    const double slope0 = (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0;
+    return Polynomial(y0, slope0, 0.5 * m0, (m1 - m0) / (6.0 * h), 0.0, 0.0);
+  }
 
  private:
+  [[noreturn]] static void throwNonPositiveLength(const char* where);
+
   Coefficients c_;
 };
 
