@@ -13,7 +13,6 @@ class Polynomial {
 
   Polynomial() : c_{} {}
   explicit Polynomial(const Coefficients& coefficients) : c_(coefficients) {}
-  Polynomial(double c0, double c1, double c2, double c3, double c4, double c5) : c_{c0, c1, c2, c3, c4, c5} {}
 
   /// d^derivative p / d tau^derivative at tau; derivative in 0..5 (higher ones are 0).
   /// Throws InvalidArgumentError for a negative derivative order.
@@ -37,17 +36,22 @@ class Polynomial {
     const double s4 = -15.0 * dy + 8.0 * D0 + 7.0 * D1 + 1.5 * A0 - A1;
     const double s5 = 6.0 * dy - 3.0 * D0 - 3.0 * D1 - 0.5 * A0 + 0.5 * A1;
     const double g = 1.0 / h, g3 = g * g * g;
-    return Polynomial(y0, d0, 0.5 * a0, s3 * g3, s4 * g3 * g, s5 * g3 * g * g);
+    return Polynomial(FromScalars{}, y0, d0, 0.5 * a0, s3 * g3, s4 * g3 * g, s5 * g3 * g * g);
   }
 
   /// Cubic segment on [0, h] with values y0, y1 and second derivatives (moments) m0, m1.
   static Polynomial cubicFromMoments(double h, double y0, double y1, double m0, double m1) {
     if (!(h > 0.0)) throwNonPositiveLength("cubicFromMoments");
     const double slope0 = (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0;
-    return Polynomial(y0, slope0, 0.5 * m0, (m1 - m0) / (6.0 * h), 0.0, 0.0);
+    return Polynomial(FromScalars{}, y0, slope0, 0.5 * m0, (m1 - m0) / (6.0 * h), 0.0, 0.0);
   }
 
  private:
+  // Six scalars instead of an array: the segment builders' results then stay in registers. The tag
+  // keeps a braced list of six numbers meaning Coefficients.
+  struct FromScalars {};
+  Polynomial(FromScalars, double c0, double c1, double c2, double c3, double c4, double c5)
+      : c_{c0, c1, c2, c3, c4, c5} {}
   [[noreturn]] static void throwNonPositiveLength(const char* where);
 
   Coefficients c_;
