@@ -6,7 +6,10 @@
 // function, is measured.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "wpg/planner/collocation.h"
@@ -106,4 +109,25 @@ BENCHMARK(BM_SampleMonotone)->ArgName("binary_search")->Arg(0)->Arg(1)->Unit(ben
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// --realtime-malloc: configure glibc's allocator the way a real-time process does (no returning
+// of freed heap memory to the system, no mmap for large blocks), so that repeated plans do not
+// page-fault on memory the previous plan freed. Without it, plans above ~1000 segments pay a
+// few hundred page faults per call.
+int main(int argc, char** argv) {
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--realtime-malloc") {
+      mallopt(M_TRIM_THRESHOLD, 1 << 30);
+      mallopt(M_MMAP_THRESHOLD, 1 << 30);
+      benchmark::AddCustomContext("malloc", "realtime (M_TRIM_THRESHOLD = M_MMAP_THRESHOLD = 1 GiB)");
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
