@@ -39,9 +39,9 @@ inline QuinticKnotJumps quinticKnotJumps(double inverseLeft, double inverseRight
   return j;
 }
 
-/// 1 / (t_{i+1} - t_i) for every segment, and the reference length s_i = (h_{i-1} + h_i) / 2 of
-/// every knot with its inverse (s_0 = h_0, s_n = h_{n-1}): the scales that make the blocks of
-/// the spline systems of similar magnitude.
+/// 1 / (t_{i+1} - t_i) for every segment, and the reference length s_i of every knot with its
+/// inverse: the scales that make the blocks of the spline systems of similar magnitude. s_i is the
+/// length of the segment left of knot i (s_0 = h_0), so that its inverse costs no division.
 struct KnotScales {
   std::vector<double> inverseLength, scale, inverseScale;
 };
@@ -49,11 +49,14 @@ struct KnotScales {
 inline KnotScales knotScales(const std::vector<double>& t) {
   const std::size_t n = t.size() - 1;
   KnotScales k{std::vector<double>(n), std::vector<double>(n + 1), std::vector<double>(n + 1)};
-  for (std::size_t i = 0; i < n; ++i) k.inverseLength[i] = 1.0 / (t[i + 1] - t[i]);
-  k.scale[0] = t[1] - t[0];
-  k.scale[n] = t[n] - t[n - 1];
-  for (std::size_t i = 1; i < n; ++i) k.scale[i] = 0.5 * (t[i + 1] - t[i - 1]);
-  for (std::size_t i = 0; i <= n; ++i) k.inverseScale[i] = 1.0 / k.scale[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = t[i + 1] - t[i];
+    k.inverseLength[i] = 1.0 / h;
+    k.scale[i + 1] = h;
+    k.inverseScale[i + 1] = k.inverseLength[i];
+  }
+  k.scale[0] = k.scale[1];
+  k.inverseScale[0] = k.inverseScale[1];
   return k;
 }
 

@@ -47,8 +47,8 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
 
   if (n >= 2) {
     // Unknowns per interior knot i: (D_i, A_i) = (s_i F'_i, s_i^2 F''_i) with the reference length
-    // s_i = (h_{i-1} + h_i) / 2; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every
-    // block has entries of similar magnitude.
+    // s_i = h_{i-1}; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every block has
+    // entries of similar magnitude.
     const detail::KnotScales scales = detail::knotScales(knots);
     const std::vector<double>& inverseScale = scales.inverseScale;
 
