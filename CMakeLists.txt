@@ -25,6 +25,7 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(planner)
+add_subdirectory(config)
 
 if(WPG_BUILD_TESTS OR WPG_BUILD_BENCHMARKS)
   enable_testing()

@@ -1,0 +1,33 @@
+#pragma once
+// The one place where configuration files become the planner's structs. Every file is strict:
+// unknown or missing fields, wrong types, NaN or out-of-range values are errors naming the file,
+// the line and the field, e.g.
+//   scenarios/flat.yaml:14:5: steps[2].duration: expected a number > 0 [s], got -0.8
+
+#include <string>
+
+#include "wpg/planner/error.h"
+#include "wpg/planner/robot_parameters.h"
+#include "wpg/planner/scenario.h"
+
+namespace wpg::config {
+
+/// A configuration file that cannot be used.
+class ConfigError : public wpg::Error {
+ public:
+  explicit ConfigError(const std::string& what) : wpg::Error(what) {}
+};
+
+/// Reads models/<robot>/robot.yaml (format "wpg-robot 1"). Throws ConfigError.
+planner::RobotParameters loadRobotParameters(const std::string& path);
+/// The same from text; `source` names it in messages.
+planner::RobotParameters parseRobotParameters(const std::string& text, const std::string& source);
+
+/// Reads a scenario (format "wpg-scenario 1") and checks it against the robot: feet that overlap
+/// or cross, footholds beyond the reach in robot.yaml. Throws ConfigError.
+planner::Scenario loadScenario(const std::string& path, const planner::RobotParameters& robot);
+/// The same from text; `source` names it in messages.
+planner::Scenario parseScenario(const std::string& text, const std::string& source,
+                                const planner::RobotParameters& robot);
+
+}  // namespace wpg::config

@@ -1,0 +1,214 @@
+#include "wpg/config/yaml_config.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "yaml_reader.h"
+
+namespace wpg::config {
+namespace detail {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the file for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": error while reading the file");
+  return s.str();
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Field;
+using planner::FootPose;
+using planner::Range;
+using planner::Side;
+
+Range range(const Field& f, const std::string& unit) {
+  const auto v = f.numbers(2, unit);
+  if (!(v[0] < v[1])) f.fail("expected [min, max] with min < max");
+  return {v[0], v[1]};
+}
+
+FootPose footPose(const Field& f) {
+  f.onlyKeys({"x", "y", "z", "yaw", "side", "duration"});
+  FootPose pose;
+  pose.position = {f["x"].number("m"), f["y"].number("m"), f.has("z") ? f["z"].number("m") : 0.0};
+  pose.yaw = f.has("yaw") ? f["yaw"].number("rad", -M_PI, M_PI) : 0.0;
+  return pose;
+}
+
+// ------------------------------------------------------------------------------------------
+// Geometric checks of a foothold sequence
+
+/// The four corners of a foot's sole rectangle on the ground (x, y).
+std::array<Eigen::Vector2d, 4> soleCorners(const FootPose& pose, const planner::FootGeometry& foot) {
+  const Eigen::Rotation2Dd R(pose.yaw);
+  const Eigen::Vector2d c = pose.position.head<2>();
+  const double a = 0.5 * foot.length, b = 0.5 * foot.width;
+  return {c + R * Eigen::Vector2d(a, b), c + R * Eigen::Vector2d(-a, b), c + R * Eigen::Vector2d(-a, -b),
+          c + R * Eigen::Vector2d(a, -b)};
+}
+
+/// Whether two convex quadrilaterals overlap (separating axis test on their edge normals).
+bool overlap(const std::array<Eigen::Vector2d, 4>& p, const std::array<Eigen::Vector2d, 4>& q) {
+  for (const auto* shape : {&p, &q}) {
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d edge = (*shape)[(e + 1) % 4] - (*shape)[e];
+      const Eigen::Vector2d normal(-edge.y(), edge.x());
+      double pMin = INFINITY, pMax = -INFINITY, qMin = INFINITY, qMax = -INFINITY;
+      for (const auto& v : p) pMin = std::min(pMin, normal.dot(v)), pMax = std::max(pMax, normal.dot(v));
+      for (const auto& v : q) qMin = std::min(qMin, normal.dot(v)), qMax = std::max(qMax, normal.dot(v));
+      if (pMax <= qMin || qMax <= pMin) return false;
+    }
+  }
+  return true;
+}
+
+/// Checks one stance: `moved` just landed (or starts), `stance` is the other foot.
+void checkStance(const Field& where, Side movedSide, const FootPose& moved, const FootPose& stance,
+                 const planner::RobotParameters& robot) {
+  if (overlap(soleCorners(moved, robot.foot), soleCorners(stance, robot.foot))) {
+    where.fail("the feet overlap (soles of " + std::to_string(robot.foot.length) + " m x " +
+               std::to_string(robot.foot.width) + " m)");
+  }
+  // Lateral position of the moved foot in the stance foot's frame: left feet on the left.
+  const Eigen::Vector2d d = moved.position.head<2>() - stance.position.head<2>();
+  const double lateral = -std::sin(stance.yaw) * d.x() + std::cos(stance.yaw) * d.y();
+  const double outward = movedSide == Side::kLeft ? lateral : -lateral;
+  if (outward < robot.reach.minWidth) {
+    std::ostringstream s;
+    s << "the " << (movedSide == Side::kLeft ? "left" : "right") << " foot would cross the stance foot or come too "
+      << "close to it: " << outward << " m beside it, at least " << robot.reach.minWidth << " m needed";
+    where.fail(s.str());
+  }
+  if (outward > robot.reach.maxWidth) {
+    std::ostringstream s;
+    s << "the feet are " << outward << " m apart sideways, beyond the reach of " << robot.reach.maxWidth << " m";
+    where.fail(s.str());
+  }
+}
+
+}  // namespace
+
+planner::RobotParameters parseRobotParameters(const std::string& text, const std::string& source) {
+  const Field top = detail::parseDocument(text, source, "wpg-robot 1");
+  top.onlyKeys({"format", "name", "m_t", "m_F", "g", "Theta_t", "foot", "leg", "reach", "z_t_safety", "zmp_safety"});
+  planner::RobotParameters r;
+  r.torsoMass = top["m_t"].positive("kg");
+  r.footMass = top["m_F"].positive("kg");
+  r.gravity = top["g"].positive("m/s^2");
+  const auto inertia = top["Theta_t"].numbers(3, "kg m^2");
+  for (int i = 0; i < 3; ++i) {
+    if (!(inertia[i] > 0.0)) top["Theta_t"].fail("expected three positive principal moments [kg m^2]");
+  }
+  r.torsoInertia = Eigen::Vector3d(inertia[0], inertia[1], inertia[2]).asDiagonal();
+
+  const Field foot = top["foot"];
+  foot.onlyKeys({"L_foot", "width", "heel_length", "ankle_forward"});
+  r.foot.length = foot["L_foot"].positive("m");
+  r.foot.width = foot["width"].positive("m");
+  r.foot.heelLength = foot["heel_length"].number("m", 0.0, r.foot.length);
+  r.foot.ankleForward = foot["ankle_forward"].number("m", 0.0, r.foot.length);
+
+  const Field leg = top["leg"];
+  leg.onlyKeys({"l", "ankle", "knee", "hip"});
+  const auto l = leg["l"].numbers(7, "m");
+  for (int i = 0; i < 7; ++i) {
+    if (l[i] < 0.0) leg["l"].fail("l" + std::to_string(i + 1) + " must not be negative");
+    r.leg.l[i] = l[i];
+  }
+  r.leg.ankle = range(leg["ankle"], "rad");
+  r.leg.knee = range(leg["knee"], "rad");
+  r.leg.hip = range(leg["hip"], "rad");
+
+  const Field reach = top["reach"];
+  reach.onlyKeys({"step_length", "step_height", "min_width", "max_width"});
+  r.reach.stepLength = reach["step_length"].positive("m");
+  r.reach.stepHeight = reach["step_height"].positive("m");
+  r.reach.minWidth = reach["min_width"].number("m", 0.0);
+  r.reach.maxWidth = reach["max_width"].positive("m");
+  if (!(r.reach.maxWidth > r.reach.minWidth)) reach["max_width"].fail("must exceed min_width");
+
+  r.torsoHeightSafety = top["z_t_safety"].number("m", 0.0, 0.2);
+  r.zmpSafety = top["zmp_safety"].number("m", 0.0, 0.5 * r.foot.width);
+  return r;
+}
+
+planner::RobotParameters loadRobotParameters(const std::string& path) {
+  return parseRobotParameters(detail::readFile(path), path);
+}
+
+planner::Scenario parseScenario(const std::string& text, const std::string& source,
+                                const planner::RobotParameters& robot) {
+  const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
+  top.onlyKeys({"format", "name", "description", "collocation", "step_height", "final_double_support", "start", "steps",
+                "terrain"});
+  planner::Scenario s;
+  s.name = top["name"].text();
+  s.description = top.has("description") ? top["description"].text() : "";
+  s.collocation = !top.has("collocation") || top["collocation"].choice({"quintic", "cubic"}) == "quintic"
+                      ? planner::CollocationMode::kQuintic
+                      : planner::CollocationMode::kCubic;
+  s.stepHeight = top["step_height"].number("m", 0.0, 0.5);
+  s.finalDoubleSupport = top["final_double_support"].positive("s");
+
+  const Field start = top["start"];
+  start.onlyKeys({"left", "right"});
+  s.startLeft = footPose(start["left"]);
+  s.startRight = footPose(start["right"]);
+  checkStance(start, Side::kLeft, s.startLeft, s.startRight, robot);
+
+  FootPose left = s.startLeft, right = s.startRight;
+  const auto steps = top["steps"].items();
+  if (steps.empty()) top["steps"].fail("expected at least one step");
+  for (const Field& f : steps) {
+    planner::Step step;
+    step.side = f["side"].choice({"left", "right"}) == "left" ? Side::kLeft : Side::kRight;
+    step.target = footPose(f);
+    step.duration = f["duration"].number("s", 0.3, 10.0);
+    FootPose& moving = step.side == Side::kLeft ? left : right;
+    const FootPose& stance = step.side == Side::kLeft ? right : left;
+    const double length = (step.target.position.head<2>() - moving.position.head<2>()).norm();
+    if (length > robot.reach.stepLength) {
+      f.fail("the foothold is out of leg reach: the foot would travel " + std::to_string(length) + " m, at most " +
+             std::to_string(robot.reach.stepLength) + " m");
+    }
+    const double rise = std::abs(step.target.position.z() - moving.position.z());
+    if (rise > robot.reach.stepHeight) {
+      f.fail("the foothold is out of leg reach: a height change of " + std::to_string(rise) + " m, at most " +
+             std::to_string(robot.reach.stepHeight) + " m");
+    }
+    checkStance(f, step.side, step.target, stance, robot);
+    moving = step.target;
+    s.steps.push_back(step);
+  }
+
+  if (top.has("terrain")) {
+    for (const Field& f : top["terrain"].items()) {
+      f.onlyKeys({"name", "center", "size"});
+      planner::TerrainBox box;
+      box.name = f["name"].text();
+      const auto c = f["center"].numbers(3, "m");
+      const auto z = f["size"].numbers(3, "m");
+      for (int i = 0; i < 3; ++i) {
+        if (!(z[i] > 0.0)) f["size"].fail("expected three positive extents [m]");
+      }
+      box.center = {c[0], c[1], c[2]};
+      box.size = {z[0], z[1], z[2]};
+      s.terrain.push_back(box);
+    }
+  }
+  return s;
+}
+
+planner::Scenario loadScenario(const std::string& path, const planner::RobotParameters& robot) {
+  return parseScenario(detail::readFile(path), path, robot);
+}
+
+}  // namespace wpg::config

@@ -1,0 +1,50 @@
+#pragma once
+// A walking scenario: where the feet start, the foothold sequence, and the world around it;
+// loaded from scenarios/*.yaml by wpg::config.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace wpg::planner {
+
+enum class Side { kLeft, kRight };
+
+/// Which collocation Stage 4 uses; everything else is shared.
+enum class CollocationMode { kQuintic, kCubic };
+
+/// Position of a foot's reference point on the sole [m] and its yaw about z [rad]; the foot is flat.
+struct FootPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+/// One physical step: the `side` foot moves to `target` during [t_i, t_i + duration]; the first
+/// 20 % are double support, the rest single support (Sec. IV, Stage 1).
+struct Step {
+  Side side = Side::kLeft;
+  FootPose target;
+  double duration = 0.0;  ///< T_step [s]
+};
+
+/// An axis-aligned box of terrain (a platform, a stair) [m].
+struct TerrainBox {
+  std::string name;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full extents along x, y, z
+
+  double top() const { return center.z() + 0.5 * size.z(); }
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  FootPose startLeft, startRight;
+  std::vector<Step> steps;
+  double stepHeight = 0.0;          ///< Delta z_step [m]
+  double finalDoubleSupport = 0.0;  ///< standing after the last step [s]
+  CollocationMode collocation = CollocationMode::kQuintic;
+  std::vector<TerrainBox> terrain;
+};
+
+}  // namespace wpg::planner

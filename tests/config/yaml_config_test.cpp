@@ -1,0 +1,110 @@
+#include "wpg/config/yaml_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace wpg::config {
+namespace {
+
+const std::string kRoot = WPG_SOURCE_DIR;
+
+planner::RobotParameters lola() { return loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
+
+TEST(RobotYaml, ShippedLolaParameters) {
+  const auto r = lola();
+  EXPECT_EQ(r.torsoMass, 54.0);
+  EXPECT_EQ(r.footMass, 3.0);
+  EXPECT_EQ(r.gravity, 9.81);
+  EXPECT_EQ(r.totalMass(), 60.0);
+  EXPECT_EQ(r.foot.length, 0.276);
+  EXPECT_NEAR(r.foot.toeLength(), 0.080, 1e-12);
+  EXPECT_EQ(r.leg.l[4], 0.44);
+  EXPECT_LT(r.leg.knee.min, r.leg.knee.max);
+  EXPECT_EQ(r.torsoInertia(1, 1), 3.6);
+  EXPECT_EQ(r.torsoInertia(0, 1), 0.0);
+}
+
+TEST(ScenarioYaml, ShippedFlatScenario) {
+  const auto s = loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", lola());
+  EXPECT_EQ(s.name, "flat_10_steps");
+  ASSERT_EQ(s.steps.size(), 10u);
+  EXPECT_EQ(s.steps[0].side, planner::Side::kRight);
+  EXPECT_EQ(s.steps[1].target.position.x(), 0.45);
+  EXPECT_EQ(s.steps[1].target.position.z(), 0.0);  // z omitted: on the ground
+  EXPECT_EQ(s.steps[9].duration, 0.8);
+  EXPECT_EQ(s.stepHeight, 0.03);
+  EXPECT_EQ(s.collocation, planner::CollocationMode::kQuintic);
+  EXPECT_TRUE(s.terrain.empty());
+}
+
+const char* kGood = R"(format: wpg-scenario 1
+name: test
+step_height: 0.03
+final_double_support: 1.0
+start:
+  left: {x: 0.0, y: 0.1}
+  right: {x: 0.0, y: -0.1}
+steps:
+  - {side: right, x: 0.3, y: -0.1, duration: 0.8}
+  - {side: left, x: 0.6, y: 0.1, duration: 0.8}
+terrain:
+  - {name: platform, center: [1.0, 0.0, 0.0625], size: [0.6, 1.0, 0.125]}
+)";
+
+/// Replaces the first occurrence of `from` in the good scenario and expects a ConfigError
+/// whose message contains every fragment.
+void expectError(const std::string& from, const std::string& to, const std::vector<std::string>& fragments) {
+  std::string text = kGood;
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    parseScenario(text, "bad.yaml", lola());
+    FAIL() << "no error for " << to;
+  } catch (const ConfigError& e) {
+    for (const auto& fragment : fragments) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what() << "\n  lacks: " << fragment;
+    }
+  }
+}
+
+TEST(ScenarioYaml, TheGoodTextParses) {
+  const auto s = parseScenario(kGood, "good.yaml", lola());
+  ASSERT_EQ(s.terrain.size(), 1u);
+  EXPECT_EQ(s.terrain[0].top(), 0.125);
+}
+
+TEST(ScenarioYaml, BadInputNamesFileLineAndField) {
+  expectError("duration: 0.8}\n  - {side: left", "duration: -0.8}\n  - {side: left",
+              {"bad.yaml:9:", "steps[0].duration", "expected a number in [0.3, 10]"});
+  expectError("duration: 0.8}\n  - {side: left", "duration: .nan}\n  - {side: left",
+              {"bad.yaml:9:", "steps[0].duration", "finite"});
+  expectError("x: 0.6", "x: far", {"bad.yaml:10:", "steps[1].x", "expected a number [m], got 'far'"});
+  expectError("side: left", "side: middle", {"steps[1].side", "expected one of left, right"});
+  expectError("step_height: 0.03", "step_hieght: 0.03", {"bad.yaml:3:", "unknown field 'step_hieght'"});
+  expectError("name: test\n", "", {"missing field 'name'"});
+  expectError("wpg-scenario 1", "wpg-scenario 2", {"bad.yaml:1:", "format", "expected 'wpg-scenario 1'"});
+  expectError("x: 0.6", "x: 1.5", {"steps[1]", "out of leg reach"});
+  expectError("{side: left, x: 0.6, y: 0.1", "{side: left, x: 0.6, y: -0.3",
+              {"steps[1]", "would cross the stance foot"});
+  expectError("{side: left, x: 0.6, y: 0.1", "{side: left, x: 0.4, y: -0.05", {"steps[1]", "the feet overlap"});
+  expectError("size: [0.6, 1.0, 0.125]", "size: [0.6, 0.0, 0.125]", {"terrain[0].size", "positive"});
+  expectError(
+      "steps:\n  - {side: right, x: 0.3, y: -0.1, duration: 0.8}\n  - {side: left, x: 0.6, y: 0.1, duration: 0.8}\n",
+      "steps: 3\n", {"bad.yaml:8:", "steps", "expected a list"});
+  expectError("left: {x: 0.0, y: 0.1}", "left: {x: 0.0, y: 0.1", {"bad.yaml:", "YAML syntax error"});
+}
+
+TEST(ConfigFiles, MissingFileAndBadRobotFile) {
+  EXPECT_THROW(loadRobotParameters(kRoot + "/no/such/robot.yaml"), ConfigError);
+  try {
+    parseRobotParameters("format: wpg-robot 1\nm_t: 54\n", "robot.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing field 'm_F'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wpg::config
