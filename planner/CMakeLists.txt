@@ -4,6 +4,7 @@ add_library(wpg_planner
   src/piecewise_polynomial.cpp
   src/spline_interpolation.cpp
   src/collocation.cpp
+  src/foot_motion.cpp
 )
 add_library(wpg::planner ALIAS wpg_planner)
 set_target_properties(wpg_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME wpg_planner)

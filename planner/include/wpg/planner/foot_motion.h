@@ -1,0 +1,97 @@
+#pragma once
+// Stage 1 of the paper: foot motion between the footholds of a scenario.
+//
+// Time line: step i occupies [t_i, t_{i+1}], T_step,i = t_{i+1} - t_i, with double support (DS)
+// in its first 20 % and single support (SS) in the rest; the scenario's final double support
+// follows the last step. Every trajectory is piecewise quintic with stationary control points
+// (zero velocity and acceleration), hence C2 (Fig. 4).
+//
+// Conventions. A foot's reference point is the centre of its sole rectangle; x forward, y left,
+// z up in the foot frame. Pitch angles are right-handed about the foot's y axis: positive
+// lowers the toes (raises the heel). phi_F is the toe-segment inclination, phi_T the toe-joint
+// angle (heel segment relative to toe segment, positive raises the heel); the heel segment,
+// which carries the ankle and the reference point, is pitched by phi_F + phi_T.
+//
+// Per step the swing foot (paper's heuristics, Sec. IV Stage 1):
+//   DS:  toe-off, phi_T: 0 -> phi_T,max (heel segment turns about the toe joint, toe flat);
+//   SS:  phi_T: phi_T,max -> 0 by mid-SS; phi_F: 0 -> -phi_F,max (toes up: heel strike on an
+//        early contact) at 75 % of SS -> 0 at touchdown; x, y, yaw: lift-off -> foothold;
+//        z: lift-off -> z_F,max at mid-SS -> foothold height.
+// In DS the reference point moves on the chord of its toe-off arc about the toe joint (radius
+// r ~ 6 cm for LOLA), with the same quintic time scaling as phi_T: it deviates from the arc by at
+// most r (1 - cos(phi_T,max / 2)), 0.2 mm at 10 degrees of toe-off, 2 mm at 30 degrees.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "wpg/planner/piecewise_polynomial.h"
+#include "wpg/planner/robot_parameters.h"
+#include "wpg/planner/scenario.h"
+
+namespace wpg::planner {
+
+/// phi_F,max,i = asin(0.1 rad/m * L_step,i) [rad]; L_step [m] is the horizontal travel of the
+/// swing foot in single support. Requires |0.1 L_step| <= 1.
+double maxFootRotation(double stepLength);
+
+/// Delta phi_T,i,<-> = pi/18 (|L_step| - L_foot) / (0.8 m - L_foot) for |L_step| >= 2 L_foot, else 0.
+double toeAngleForStepLength(double stepLength, double footLength);
+
+/// Delta phi_T,i,^ = max(3 rad/m (z_F,i+1 - z_F,i), 0).
+double toeAngleForStepUp(double heightChange);
+
+/// phi_T,max,i = Delta phi_T,<-> + Delta phi_T,^, and 0 when stepping down (no toe use for
+/// stepping down, as in the paper).
+double maxToeAngle(double stepLength, double heightChange, double footLength);
+
+/// Delta z_F,comp,i = (L_foot / 2) sin(phi_F,max,i): how far the heel of a foot pitched by
+/// phi_F,max hangs below its reference point.
+double footRotationCompensation(double maxRotation, double footLength);
+
+/// z_F,max,i = max(z_F,i, z_F,i+1) + Delta z_step + Delta z_F,comp,i [m].
+double maxFootHeight(double zFrom, double zTo, double stepHeight, double compensation);
+
+/// The heuristic values of one step (for diagnostics and Fig. 4).
+struct StepHeuristics {
+  double stepLength = 0.0;       ///< L_step,i [m]
+  double maxFootRotation = 0.0;  ///< phi_F,max,i [rad]
+  double maxToeAngle = 0.0;      ///< phi_T,max,i [rad]
+  double maxFootHeight = 0.0;    ///< z_F,max,i [m]
+};
+
+/// One foot's planned motion; every member is C2 in time.
+struct FootTrajectory {
+  PiecewisePolynomial x, y, z;  ///< reference point [m]
+  PiecewisePolynomial yaw;      ///< about z [rad]
+  PiecewisePolynomial phi_F;    ///< toe-segment inclination [rad]
+  PiecewisePolynomial phi_T;    ///< toe-joint angle [rad]
+
+  Eigen::Vector3d position(double t, int derivative = 0) const;
+  /// Orientation of the heel segment: Rz(yaw) Ry(phi_F + phi_T). Because yaw turns about the
+  /// fixed z axis, this is SLERP between the footholds' orientations driven by the quintic yaw
+  /// time scaling.
+  Eigen::Quaterniond orientation(double t) const;
+};
+
+/// Which feet carry the robot in [start, end).
+struct SupportPhase {
+  double start = 0.0, end = 0.0;  ///< [s]
+  bool doubleSupport = true;
+  Side stance = Side::kLeft;  ///< SS: the foot on the ground; DS: the foot that stays (front)
+  int step = -1;              ///< index of the step, -1 for the final double support
+};
+
+struct FootMotion {
+  FootTrajectory left, right;
+  std::vector<double> stepTimes;           ///< t_0 .. t_n [s]
+  std::vector<SupportPhase> phases;        ///< DS, SS, DS, SS, ..., final DS
+  std::vector<StepHeuristics> heuristics;  ///< one per step
+  double endTime = 0.0;                    ///< [s]
+
+  const FootTrajectory& foot(Side side) const { return side == Side::kLeft ? left : right; }
+};
+
+/// Stage 1: both feet's trajectories for the scenario's foothold sequence.
+FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot);
+
+}  // namespace wpg::planner

@@ -1,0 +1,184 @@
+#include "wpg/planner/foot_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+
+double maxFootRotation(double stepLength) {
+  const double argument = 0.1 * stepLength;
+  if (!(std::abs(argument) <= 1.0)) {
+    throw InvalidArgumentError("maxFootRotation: step length " + std::to_string(stepLength) + " m is beyond 10 m");
+  }
+  return std::asin(argument);
+}
+
+double toeAngleForStepLength(double stepLength, double footLength) {
+  const double length = std::abs(stepLength);
+  if (length < 2.0 * footLength) return 0.0;
+  return M_PI / 18.0 * (length - footLength) / (0.8 - footLength);
+}
+
+double toeAngleForStepUp(double heightChange) { return std::max(3.0 * heightChange, 0.0); }
+
+double maxToeAngle(double stepLength, double heightChange, double footLength) {
+  if (heightChange < 0.0) return 0.0;
+  return toeAngleForStepLength(stepLength, footLength) + toeAngleForStepUp(heightChange);
+}
+
+double footRotationCompensation(double maxRotation, double footLength) {
+  return 0.5 * footLength * std::sin(std::abs(maxRotation));
+}
+
+double maxFootHeight(double zFrom, double zTo, double stepHeight, double compensation) {
+  return std::max(zFrom, zTo) + stepHeight + compensation;
+}
+
+Eigen::Vector3d FootTrajectory::position(double t, int derivative) const {
+  return {x.evaluate(t, derivative), y.evaluate(t, derivative), z.evaluate(t, derivative)};
+}
+
+Eigen::Quaterniond FootTrajectory::orientation(double t) const {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw.evaluate(t), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(phi_F.evaluate(t) + phi_T.evaluate(t), Eigen::Vector3d::UnitY()));
+}
+
+namespace {
+
+/// Control points (t_k, value_k) joined by stationary quintics: zero velocity and acceleration
+/// at every control point, so the spline is C2. Consecutive equal times are not allowed.
+class StationarySpline {
+ public:
+  void add(double t, double value) {
+    if (!times_.empty() && !(t > times_.back())) {
+      // Same instant: the later value must agree (the trajectory holds still).
+      if (t == times_.back() && value == values_.back()) return;
+      throw InvalidArgumentError("planFootMotion: control points out of order at t = " + std::to_string(t) + " s");
+    }
+    times_.push_back(t);
+    values_.push_back(value);
+  }
+  PiecewisePolynomial build() const {
+    std::vector<Polynomial> segments;
+    for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+      segments.push_back(
+          Polynomial::quinticHermite(times_[i + 1] - times_[i], values_[i], 0.0, 0.0, values_[i + 1], 0.0, 0.0));
+    }
+    return PiecewisePolynomial(times_, std::move(segments));
+  }
+  double lastTime() const { return times_.back(); }
+  double lastValue() const { return values_.back(); }
+
+ private:
+  std::vector<double> times_, values_;
+};
+
+struct FootSplines {
+  StationarySpline x, y, z, yaw, phi_F, phi_T;
+
+  /// Holds the current values at time t (a control point equal to the last one).
+  void hold(double t) {
+    for (StationarySpline* s : {&x, &y, &z, &yaw, &phi_F, &phi_T}) s->add(t, s->lastValue());
+  }
+  FootTrajectory build() const { return {x.build(), y.build(), z.build(), yaw.build(), phi_F.build(), phi_T.build()}; }
+};
+
+/// yaw_to expressed within pi of yaw_from, so the foot turns the short way.
+double unwrapNear(double yawFrom, double yawTo) { return yawFrom + std::remainder(yawTo - yawFrom, 2.0 * M_PI); }
+
+}  // namespace
+
+FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot) {
+  if (scenario.steps.empty()) throw InvalidArgumentError("planFootMotion: the scenario has no steps");
+  if (!(scenario.finalDoubleSupport > 0.0)) {
+    throw InvalidArgumentError("planFootMotion: the final double support must last > 0 s");
+  }
+  constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
+
+  FootMotion motion;
+  FootSplines splines[2];  // [left, right]
+  FootPose pose[2] = {scenario.startLeft, scenario.startRight};
+  for (int f = 0; f < 2; ++f) {
+    splines[f].x.add(0.0, pose[f].position.x());
+    splines[f].y.add(0.0, pose[f].position.y());
+    splines[f].z.add(0.0, pose[f].position.z());
+    splines[f].yaw.add(0.0, pose[f].yaw);
+    splines[f].phi_F.add(0.0, 0.0);
+    splines[f].phi_T.add(0.0, 0.0);
+  }
+
+  // The toe joint relative to the reference point (sole centre), in the foot frame.
+  const Eigen::Vector2d toeJoint(robot.foot.heelLength - 0.5 * robot.foot.length, robot.leg.l[0]);
+
+  double t = 0.0;
+  motion.stepTimes.push_back(t);
+  for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
+    const Step& step = scenario.steps[i];
+    if (!(step.duration > 0.0)) {
+      throw InvalidArgumentError("planFootMotion: step " + std::to_string(i) + " has a duration <= 0 s");
+    }
+    const int swing = step.side == Side::kLeft ? 0 : 1;
+    const Side stance = step.side == Side::kLeft ? Side::kRight : Side::kLeft;
+    const FootPose from = pose[swing];
+    FootPose to = step.target;
+    to.yaw = unwrapNear(from.yaw, to.yaw);
+
+    StepHeuristics h;
+    h.stepLength = (to.position.head<2>() - from.position.head<2>()).norm();
+    h.maxFootRotation = maxFootRotation(h.stepLength);
+    const double rise = to.position.z() - from.position.z();
+    h.maxToeAngle = maxToeAngle(h.stepLength, rise, robot.foot.length);
+    h.maxFootHeight = maxFootHeight(from.position.z(), to.position.z(), scenario.stepHeight,
+                                    footRotationCompensation(h.maxFootRotation, robot.foot.length));
+    motion.heuristics.push_back(h);
+
+    const double T = step.duration;
+    const double tLiftOff = t + kDoubleSupportShare * T;
+    const double ss = (1.0 - kDoubleSupportShare) * T;
+    const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + T;
+
+    // Toe-off: the heel segment turns by phi_T,max about the toe joint; the reference point
+    // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
+    const double c = std::cos(h.maxToeAngle), s = std::sin(h.maxToeAngle);
+    const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
+    const Eigen::Vector2d lifted = toeJoint + Eigen::Vector2d(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
+    const Eigen::Vector3d liftOff =
+        from.position + Eigen::Vector3d(std::cos(from.yaw) * lifted.x(), std::sin(from.yaw) * lifted.x(), lifted.y());
+
+    FootSplines& sw = splines[swing];
+    sw.hold(t);
+    sw.x.add(tLiftOff, liftOff.x());
+    sw.y.add(tLiftOff, liftOff.y());
+    sw.z.add(tLiftOff, liftOff.z());
+    sw.phi_T.add(tLiftOff, h.maxToeAngle);
+    sw.phi_T.add(tMid, 0.0);
+    sw.phi_F.add(tLiftOff, 0.0);
+    sw.phi_F.add(tHeelStrike, -h.maxFootRotation);
+    sw.phi_F.add(tEnd, 0.0);
+    sw.z.add(tMid, h.maxFootHeight);
+    sw.z.add(tEnd, to.position.z());
+    sw.x.add(tEnd, to.position.x());
+    sw.y.add(tEnd, to.position.y());
+    sw.yaw.add(tLiftOff, from.yaw);
+    sw.yaw.add(tEnd, to.yaw);
+    sw.phi_T.add(tEnd, 0.0);
+
+    motion.phases.push_back({t, tLiftOff, true, stance, static_cast<int>(i)});
+    motion.phases.push_back({tLiftOff, tEnd, false, stance, static_cast<int>(i)});
+    pose[swing] = to;
+    t = tEnd;
+    motion.stepTimes.push_back(t);
+  }
+  motion.endTime = t + scenario.finalDoubleSupport;
+  const Side lastMoved = scenario.steps.back().side;
+  motion.phases.push_back({t, motion.endTime, true, lastMoved, -1});
+  for (FootSplines& f : splines) f.hold(motion.endTime);
+  motion.left = splines[0].build();
+  motion.right = splines[1].build();
+  return motion;
+}
+
+}  // namespace wpg::planner

@@ -1,0 +1,115 @@
+#include "wpg/planner/foot_motion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/scenario_fixtures.h"
+#include "planner/spline_checks.h"
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+using testing::lolaParameters;
+using testing::maxAtBreakpoints;
+using testing::maxJump;
+
+// The paper's heuristics against values worked out by hand (L_foot = 0.276 m).
+TEST(FootHeuristics, MatchHandComputedValues) {
+  EXPECT_NEAR(maxFootRotation(0.7), std::asin(0.07), 1e-15);
+  EXPECT_NEAR(maxFootRotation(0.7), 0.0700573, 1e-7);
+  EXPECT_EQ(maxFootRotation(0.0), 0.0);
+  // pi/18 * (0.7 - 0.276) / (0.8 - 0.276) = 0.1745329 * 0.8091603 = 0.1412251
+  EXPECT_NEAR(toeAngleForStepLength(0.7, 0.276), 0.1412251, 1e-7);
+  EXPECT_EQ(toeAngleForStepLength(0.55, 0.276), 0.0) << "below 2 L_foot = 0.552 m";
+  EXPECT_NEAR(toeAngleForStepLength(0.552, 0.276), M_PI / 18.0 * 0.276 / 0.524, 1e-15) << "at 2 L_foot";
+  EXPECT_NEAR(toeAngleForStepUp(0.125), 0.375, 1e-15);
+  EXPECT_EQ(toeAngleForStepUp(-0.125), 0.0);
+  // Stepping up 0.125 m with 0.6 m: pi/18 * 0.324 / 0.524 + 0.375
+  EXPECT_NEAR(maxToeAngle(0.6, 0.125, 0.276), 0.1079173 + 0.375, 1e-7);
+  EXPECT_EQ(maxToeAngle(0.7, -0.125, 0.276), 0.0) << "no toe use for stepping down";
+  EXPECT_NEAR(maxToeAngle(0.7, 0.0, 0.276), 0.1412251, 1e-7);
+  EXPECT_NEAR(footRotationCompensation(std::asin(0.07), 0.276), 0.138 * 0.07, 1e-15);
+  EXPECT_NEAR(maxFootHeight(0.0, 0.125, 0.03, 0.00966), 0.16466, 1e-15);
+  EXPECT_THROW(maxFootRotation(11.0), InvalidArgumentError);
+}
+
+void expectC2(const PiecewisePolynomial& f, const char* what) {
+  for (int d = 0; d <= 2; ++d) {
+    EXPECT_LT(maxJump(f, d), 1e-9 * (1.0 + maxAtBreakpoints(f, d))) << what << ", derivative " << d;
+  }
+}
+
+TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
+  const RobotParameters robot = lolaParameters();
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Scenario s = testing::randomScenario(seed, 12);
+    const FootMotion m = planFootMotion(s, robot);
+    for (const FootTrajectory* f : {&m.left, &m.right}) {
+      expectC2(f->x, "x");
+      expectC2(f->y, "y");
+      expectC2(f->z, "z");
+      expectC2(f->yaw, "yaw");
+      expectC2(f->phi_F, "phi_F");
+      expectC2(f->phi_T, "phi_T");
+      EXPECT_EQ(f->x.startTime(), 0.0);
+      EXPECT_NEAR(f->x.endTime(), m.endTime, 1e-12);
+    }
+    ASSERT_EQ(m.stepTimes.size(), s.steps.size() + 1);
+    for (std::size_t i = 0; i < s.steps.size(); ++i) {
+      const Step& step = s.steps[i];
+      const FootTrajectory& swing = m.foot(step.side);
+      const FootTrajectory& stance = m.foot(step.side == Side::kLeft ? Side::kRight : Side::kLeft);
+      const double t0 = m.stepTimes[i], t1 = m.stepTimes[i + 1];
+      EXPECT_NEAR(t1 - t0, step.duration, 1e-12);
+      // Touchdown on the foothold, at rest, flat.
+      EXPECT_NEAR((swing.position(t1) - step.target.position).norm(), 0.0, 1e-12) << "seed " << seed;
+      EXPECT_NEAR(swing.position(t1, 1).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(swing.position(t1, 2).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(std::remainder(swing.yaw.evaluate(t1) - step.target.yaw, 2 * M_PI), 0.0, 1e-12);
+      EXPECT_NEAR(swing.phi_F.evaluate(t1), 0.0, 1e-15);
+      EXPECT_NEAR(swing.phi_T.evaluate(t1), 0.0, 1e-15);
+      // The stance foot does not move while the other foot swings.
+      const Eigen::Vector3d p0 = stance.position(t0);
+      for (double u : {0.1, 0.4, 0.7, 0.95}) {
+        EXPECT_EQ(stance.position(t0 + u * (t1 - t0)), p0);
+        EXPECT_EQ(stance.phi_T.evaluate(t0 + u * (t1 - t0)), 0.0);
+      }
+      // The swing foot reaches z_F,max at mid single support, the toe angle phi_T,max at lift-off.
+      const StepHeuristics& h = m.heuristics[i];
+      const double tLiftOff = t0 + 0.2 * step.duration, tMid = tLiftOff + 0.4 * step.duration;
+      EXPECT_NEAR(swing.z.evaluate(tMid), h.maxFootHeight, 1e-12);
+      EXPECT_NEAR(swing.phi_T.evaluate(tLiftOff), h.maxToeAngle, 1e-12);
+      EXPECT_NEAR(swing.phi_F.evaluate(tLiftOff + 0.6 * step.duration), -h.maxFootRotation, 1e-12);
+      EXPECT_GT(swing.z.evaluate(tMid), std::max(step.target.position.z(), p0.z()) + s.stepHeight - 1e-12);
+    }
+    // Phases tile [0, end] without gaps.
+    ASSERT_FALSE(m.phases.empty());
+    EXPECT_EQ(m.phases.front().start, 0.0);
+    for (std::size_t k = 1; k < m.phases.size(); ++k) EXPECT_EQ(m.phases[k].start, m.phases[k - 1].end);
+    EXPECT_EQ(m.phases.back().end, m.endTime);
+  }
+}
+
+TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {
+  // One 0.7 m step: phi_T,max = 0.141 rad; at lift-off the toe joint must be where it started.
+  const RobotParameters robot = lolaParameters();
+  Scenario s;
+  s.stepHeight = 0.03;
+  s.finalDoubleSupport = 1.0;
+  s.startLeft.position = {0.0, 0.1, 0.0};
+  s.startRight.position = {0.0, -0.1, 0.0};
+  s.steps.push_back({Side::kRight, {Eigen::Vector3d(0.7, -0.1, 0.0), 0.0}, 1.0});
+  const FootMotion m = planFootMotion(s, robot);
+  const double tLiftOff = 0.2, pitch = m.right.phi_F.evaluate(tLiftOff) + m.right.phi_T.evaluate(tLiftOff);
+  EXPECT_NEAR(pitch, toeAngleForStepLength(0.7, robot.foot.length), 1e-12);
+  // Toe joint in the foot frame: 0.058 m ahead of the reference point, 0.02 m above the sole.
+  const Eigen::Vector3d jointOffset(robot.foot.heelLength - 0.5 * robot.foot.length, 0.0, robot.leg.l[0]);
+  const Eigen::Vector3d joint = m.right.position(tLiftOff) + m.right.orientation(tLiftOff) * jointOffset;
+  EXPECT_NEAR((joint - (s.startRight.position + jointOffset)).norm(), 0.0, 1e-12);
+  EXPECT_GT(m.right.z.evaluate(tLiftOff), 0.005) << "the heel is up";
+}
+
+}  // namespace
+}  // namespace wpg::planner
