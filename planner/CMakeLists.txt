@@ -5,6 +5,7 @@ add_library(wpg_planner
   src/spline_interpolation.cpp
   src/collocation.cpp
   src/foot_motion.cpp
+  src/zmp.cpp
 )
 add_library(wpg::planner ALIAS wpg_planner)
 set_target_properties(wpg_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME wpg_planner)

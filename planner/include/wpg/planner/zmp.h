@@ -1,0 +1,75 @@
+#pragma once
+// Stage 2 of the paper: the ZMP reference path.
+//
+// Support polygons (SP) are convex hulls of the contact points (Graham's scan), shrunk by the
+// ZMP safety margin, in the horizontal plane (contact points are projected onto it, as in the
+// paper). Single support: the stance sole. Double support: the hull of both soles on their
+// footholds (during toe-off the rear foot touches with its toe segment only; the ZMP path of a
+// double support lies in the front part of the rear sole and the hull stays a valid bound).
+//
+// Control points at the phase boundaries (Fig. 5): the first and the last are the centroids of
+// the first and the last double-support SP; between two single-support phases the ZMP travels
+// along the shortest connection of their SPs (the mean of all shortest connections when the
+// closest edges are parallel). The first single support starts at the point of its SP closest to
+// the first control point, the last one ends at the point closest to the last control point.
+// Between control points the ZMP moves linearly in time, except in the first and the last
+// segment: cubic, with zero ZMP velocity and acceleration at the first and last control point.
+// z_ZMP is the height of the foothold(s) under the control point, linear in between.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "wpg/planner/foot_motion.h"
+#include "wpg/planner/piecewise_polynomial.h"
+#include "wpg/planner/robot_parameters.h"
+#include "wpg/planner/scenario.h"
+
+namespace wpg::planner {
+
+/// A convex polygon, vertices counter-clockwise, no three collinear.
+using Polygon = std::vector<Eigen::Vector2d>;
+
+/// The convex hull of `points` by Graham's scan (Cormen et al., paper [32]), counter-clockwise
+/// from the lowest (then leftmost) point; collinear and duplicate points are dropped. Requires
+/// at least three points not all on one line (InvalidArgumentError).
+Polygon grahamScan(std::vector<Eigen::Vector2d> points);
+
+/// Signed area [m^2] (positive for counter-clockwise) and area centroid [m].
+double polygonArea(const Polygon& polygon);
+Eigen::Vector2d polygonCentroid(const Polygon& polygon);
+
+/// The polygon with every edge moved inwards by `margin` [m] >= 0. InvalidArgumentError if
+/// nothing of it is left.
+Polygon shrinkPolygon(const Polygon& polygon, double margin);
+
+/// Whether `point` lies inside `polygon` or within `tolerance` [m] of it.
+bool polygonContains(const Polygon& polygon, const Eigen::Vector2d& point, double tolerance = 0.0);
+
+/// The point of `polygon` (boundary or inside) closest to `point`.
+Eigen::Vector2d closestPointInPolygon(const Polygon& polygon, const Eigen::Vector2d& point);
+
+/// The shortest connection between two disjoint convex polygons: onA in a, onB in b, at the
+/// least distance; when the closest edges are parallel, the mean of the set of shortest
+/// connections. InvalidArgumentError if the polygons overlap.
+struct Connection {
+  Eigen::Vector2d onA, onB;
+  double distance = 0.0;
+};
+Connection shortestConnection(const Polygon& a, const Polygon& b);
+
+/// The sole rectangle of a flat foot at `pose`.
+Polygon solePolygon(const FootPose& pose, const FootGeometry& foot);
+
+struct ZmpPlan {
+  PiecewisePolynomial x, y, z;                 ///< ZMP reference [m], C0
+  std::vector<double> controlTimes;            ///< [s], at the phase boundaries
+  std::vector<Eigen::Vector3d> controlPoints;  ///< [m]
+  std::vector<Polygon> supportPolygons;        ///< one per FootMotion phase, shrunk by the margin
+
+  Eigen::Vector3d position(double t) const { return {x.evaluate(t), y.evaluate(t), z.evaluate(t)}; }
+};
+
+/// Stage 2: the ZMP reference for the foot motion of Stage 1.
+ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot);
+
+}  // namespace wpg::planner
