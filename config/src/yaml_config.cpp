@@ -98,7 +98,8 @@ void checkStance(const Field& where, Side movedSide, const FootPose& moved, cons
 
 planner::RobotParameters parseRobotParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-robot 1");
-  top.onlyKeys({"format", "name", "m_t", "m_F", "g", "Theta_t", "foot", "leg", "reach", "z_t_safety", "zmp_safety"});
+  top.onlyKeys(
+      {"format", "name", "m_t", "m_F", "g", "Theta_t", "foot", "leg", "reach", "z_CoM", "z_t_safety", "zmp_safety"});
   planner::RobotParameters r;
   r.torsoMass = top["m_t"].positive("kg");
   r.footMass = top["m_F"].positive("kg");
@@ -135,6 +136,7 @@ planner::RobotParameters parseRobotParameters(const std::string& text, const std
   r.reach.maxWidth = reach["max_width"].positive("m");
   if (!(r.reach.maxWidth > r.reach.minWidth)) reach["max_width"].fail("must exceed min_width");
 
+  r.comHeight = top["z_CoM"].positive("m");
   r.torsoHeightSafety = top["z_t_safety"].number("m", 0.0, 0.2);
   r.zmpSafety = top["zmp_safety"].number("m", 0.0, 0.5 * r.foot.width);
   return r;

@@ -30,5 +30,6 @@ reach:                     # accepted foothold sequences
   min_width: 0.16          # feet at least this far apart sideways (stance-foot frame), m
   max_width: 0.45          # and at most this far, m
 
+z_CoM: 0.95                # CoM height above the stance sole for z_t,des (Stage 3.1), m (estimate)
 z_t_safety: 0.01           # margin to z_t,min and z_t,max, m (estimate)
 zmp_safety: 0.01           # support polygons shrink by this margin, m (estimate)

@@ -22,6 +22,7 @@ inline RobotParameters lolaParameters() {
   r.leg.knee = {0.0, 2.20};
   r.leg.hip = {-1.60, 0.50};
   r.reach = {0.80, 0.25, 0.16, 0.45};
+  r.comHeight = 0.95;
   r.torsoHeightSafety = 0.01;
   r.zmpSafety = 0.01;
   return r;

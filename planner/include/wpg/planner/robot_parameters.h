@@ -20,6 +20,7 @@
 // |               | reach.stepHeight             | m      | largest |dz| between consecutive footholds            |
 // |               | reach.minWidth               | m      | least lateral distance of the feet (stance frame)    |
 // |               | reach.maxWidth               | m      | largest lateral distance of the feet (stance frame)  |
+// |               | comHeight                    | m      | CoM height above the stance sole for z_t,des (3.1)   |
 // | z_t,safety    | torsoHeightSafety            | m      | margin kept to z_t,min and z_t,max (Stage 3.2)       |
 // |               | zmpSafety                    | m      | support polygon shrunk by this margin (Stage 2)      |
 
@@ -67,6 +68,7 @@ struct RobotParameters {
   FootGeometry foot;
   LegModel leg;
   StepReach reach;
+  double comHeight = 0.0;          ///< [m]
   double torsoHeightSafety = 0.0;  ///< z_t,safety [m]
   double zmpSafety = 0.0;          ///< [m]
 

@@ -1,0 +1,116 @@
+#include "wpg/planner/torso_motion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/scenario_fixtures.h"
+#include "planner/spline_checks.h"
+
+namespace wpg::planner {
+namespace {
+
+using testing::lolaParameters;
+using testing::maxAtBreakpoints;
+using testing::maxJump;
+
+struct Plan {
+  Scenario scenario;
+  FootMotion feet;
+  ZmpPlan zmp;
+  PiecewisePolynomial z_t;
+  HorizontalMotion horizontal;
+};
+
+Plan plan(unsigned seed, CollocationMode mode) {
+  const RobotParameters robot = lolaParameters();
+  Plan p;
+  p.scenario = testing::randomScenario(seed, 12);
+  p.feet = planFootMotion(p.scenario, robot);
+  p.zmp = planZmp(p.scenario, p.feet, robot);
+  p.z_t = planTorsoHeight(p.scenario, p.feet, robot);
+  p.horizontal = collocateHorizontal(p.feet, p.zmp, p.z_t, robot, mode, 0.1);
+  return p;
+}
+
+TEST(PlanTorsoHeight, KeepsTheComAboveTheStanceFootAtStepBoundaries) {
+  const RobotParameters robot = lolaParameters();
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Plan p = plan(seed, CollocationMode::kQuintic);
+    for (std::size_t i = 0; i < p.scenario.steps.size(); ++i) {
+      const double t = p.feet.stepTimes[i];
+      const Side stance = p.scenario.steps[i].side == Side::kLeft ? Side::kRight : Side::kLeft;
+      const double zCom = (robot.torsoMass * p.z_t.evaluate(t) +
+                           robot.footMass * (p.feet.left.z.evaluate(t) + p.feet.right.z.evaluate(t))) /
+                          robot.totalMass();
+      EXPECT_NEAR(zCom - p.feet.foot(stance).z.evaluate(t), robot.comHeight, 1e-12) << "seed " << seed;
+      EXPECT_NEAR(p.z_t.evaluate(t, 1), 0.0, 1e-12) << "stationary control point";
+    }
+    for (int d = 0; d <= 2; ++d) EXPECT_LT(maxJump(p.z_t, d), 1e-9 * (1.0 + maxAtBreakpoints(p.z_t, d)));
+  }
+}
+
+/// The ZMP of the three-mass model computed directly from its definition (zero horizontal
+/// moment of the contact force about the ZMP at height z_ZMP):
+///   F_ZMP = sum_i m_i [F_i (z''_i + g) - (z_i - z_ZMP) F''_i] / sum_i m_i (z''_i + g).
+double modelZmp(const Plan& p, const RobotParameters& robot, double t, int axis) {
+  const double g = robot.gravity, zZmp = p.zmp.z.evaluate(t);
+  const PiecewisePolynomial& torso = axis == 0 ? p.horizontal.x_t : p.horizontal.y_t;
+  double numerator = robot.torsoMass * (torso.evaluate(t) * (p.z_t.evaluate(t, 2) + g) -
+                                        (p.z_t.evaluate(t) - zZmp) * torso.evaluate(t, 2));
+  double denominator = robot.torsoMass * (p.z_t.evaluate(t, 2) + g);
+  for (const FootTrajectory* f : {&p.feet.left, &p.feet.right}) {
+    const PiecewisePolynomial& F = axis == 0 ? f->x : f->y;
+    numerator +=
+        robot.footMass * (F.evaluate(t) * (f->z.evaluate(t, 2) + g) - (f->z.evaluate(t) - zZmp) * F.evaluate(t, 2));
+    denominator += robot.footMass * (f->z.evaluate(t, 2) + g);
+  }
+  return numerator / denominator;
+}
+
+TEST(CollocateHorizontal, TheModelZmpEqualsThePlannedZmpAtTheCollocationSites) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      const Plan p = plan(seed, mode);
+      const auto& knots = p.horizontal.knots;
+      for (std::size_t k = 1; k + 1 < knots.size(); ++k) {
+        for (int axis = 0; axis < 2; ++axis) {
+          const double planned = axis == 0 ? p.zmp.x.evaluate(knots[k]) : p.zmp.y.evaluate(knots[k]);
+          ASSERT_NEAR(modelZmp(p, robot, knots[k], axis), planned, 1e-9)
+              << "seed " << seed << " axis " << axis << " t " << knots[k];
+        }
+      }
+      // Standing still at both ends, balanced over the ZMP.
+      for (double t : {0.0, p.feet.endTime}) {
+        for (int axis = 0; axis < 2; ++axis) {
+          const PiecewisePolynomial& F = axis == 0 ? p.horizontal.x_t : p.horizontal.y_t;
+          EXPECT_NEAR(F.evaluate(t, 1), 0.0, 1e-9);
+          EXPECT_NEAR(F.evaluate(t, 2), 0.0, 1e-9);
+          const double planned = axis == 0 ? p.zmp.x.evaluate(t) : p.zmp.y.evaluate(t);
+          EXPECT_NEAR(modelZmp(p, robot, t, axis), planned, 1e-9);
+        }
+      }
+      // Between the sites the model ZMP deviates, but stays near the plan (over-determined BVP).
+      EXPECT_LT(p.horizontal.residualRmsX, 50.0) << "N m";
+      EXPECT_LT(p.horizontal.residualRmsY, 50.0) << "N m";
+    }
+  }
+}
+
+TEST(ComFromThreeMassModel, IsTheMassWeightedMeanAndC2) {
+  const RobotParameters robot = lolaParameters();
+  const Plan p = plan(3, CollocationMode::kQuintic);
+  for (double t : {0.0, 1.3, 4.7}) {
+    const Eigen::Vector3d com = comFromThreeMassModel(t, 0, p.horizontal, p.z_t, p.feet, robot);
+    const Eigen::Vector3d torso(p.horizontal.x_t.evaluate(t), p.horizontal.y_t.evaluate(t), p.z_t.evaluate(t));
+    const Eigen::Vector3d expected = (54.0 * torso + 3.0 * (p.feet.left.position(t) + p.feet.right.position(t))) / 60.0;
+    EXPECT_TRUE(com.isApprox(expected, 1e-14));
+  }
+  for (int d = 0; d <= 4; ++d) {
+    EXPECT_LT(maxJump(p.horizontal.x_t, d), 1e-8 * (1.0 + maxAtBreakpoints(p.horizontal.x_t, d))) << d;
+  }
+}
+
+}  // namespace
+}  // namespace wpg::planner
