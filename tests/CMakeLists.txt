@@ -11,6 +11,7 @@ if(WPG_BUILD_TESTS)
     planner/foot_motion_test.cpp
     planner/zmp_test.cpp
     planner/torso_motion_test.cpp
+    planner/kinematic_limits_test.cpp
   )
   target_link_libraries(wpg_planner_tests PRIVATE wpg::planner GTest::gtest_main wpg_warnings)
   target_include_directories(wpg_planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

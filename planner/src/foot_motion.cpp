@@ -43,7 +43,7 @@ Eigen::Vector3d FootTrajectory::position(double t, int derivative) const {
 
 Eigen::Quaterniond FootTrajectory::orientation(double t) const {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw.evaluate(t), Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(phi_F.evaluate(t) + phi_T.evaluate(t), Eigen::Vector3d::UnitY()));
+                            Eigen::AngleAxisd(phi_F.evaluate(t) - phi_T.evaluate(t), Eigen::Vector3d::UnitY()));
 }
 
 namespace {
@@ -140,7 +140,7 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     const double ss = (1.0 - kDoubleSupportShare) * T;
     const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + T;
 
-    // Toe-off: the heel segment turns by phi_T,max about the toe joint; the reference point
+    // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
     // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
     const double c = std::cos(h.maxToeAngle), s = std::sin(h.maxToeAngle);
     const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
@@ -153,7 +153,7 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     sw.x.add(tLiftOff, liftOff.x());
     sw.y.add(tLiftOff, liftOff.y());
     sw.z.add(tLiftOff, liftOff.z());
-    sw.phi_T.add(tLiftOff, h.maxToeAngle);
+    sw.phi_T.add(tLiftOff, -h.maxToeAngle);
     sw.phi_T.add(tMid, 0.0);
     sw.phi_F.add(tLiftOff, 0.0);
     sw.phi_F.add(tHeelStrike, -h.maxFootRotation);

@@ -76,11 +76,11 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
         EXPECT_EQ(stance.position(t0 + u * (t1 - t0)), p0);
         EXPECT_EQ(stance.phi_T.evaluate(t0 + u * (t1 - t0)), 0.0);
       }
-      // The swing foot reaches z_F,max at mid single support, the toe angle phi_T,max at lift-off.
+      // The swing foot reaches z_F,max at mid single support, the toe angle -phi_T,max at lift-off.
       const StepHeuristics& h = m.heuristics[i];
       const double tLiftOff = t0 + 0.2 * step.duration, tMid = tLiftOff + 0.4 * step.duration;
       EXPECT_NEAR(swing.z.evaluate(tMid), h.maxFootHeight, 1e-12);
-      EXPECT_NEAR(swing.phi_T.evaluate(tLiftOff), h.maxToeAngle, 1e-12);
+      EXPECT_NEAR(swing.phi_T.evaluate(tLiftOff), -h.maxToeAngle, 1e-12);
       EXPECT_NEAR(swing.phi_F.evaluate(tLiftOff + 0.6 * step.duration), -h.maxFootRotation, 1e-12);
       EXPECT_GT(swing.z.evaluate(tMid), std::max(step.target.position.z(), p0.z()) + s.stepHeight - 1e-12);
     }
@@ -102,7 +102,7 @@ TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {
   s.startRight.position = {0.0, -0.1, 0.0};
   s.steps.push_back({Side::kRight, {Eigen::Vector3d(0.7, -0.1, 0.0), 0.0}, 1.0});
   const FootMotion m = planFootMotion(s, robot);
-  const double tLiftOff = 0.2, pitch = m.right.phi_F.evaluate(tLiftOff) + m.right.phi_T.evaluate(tLiftOff);
+  const double tLiftOff = 0.2, pitch = m.right.phi_F.evaluate(tLiftOff) - m.right.phi_T.evaluate(tLiftOff);
   EXPECT_NEAR(pitch, toeAngleForStepLength(0.7, robot.foot.length), 1e-12);
   // Toe joint in the foot frame: 0.058 m ahead of the reference point, 0.02 m above the sole.
   const Eigen::Vector3d jointOffset(robot.foot.heelLength - 0.5 * robot.foot.length, 0.0, robot.leg.l[0]);

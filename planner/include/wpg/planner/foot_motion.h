@@ -6,15 +6,16 @@
 // follows the last step. Every trajectory is piecewise quintic with stationary control points
 // (zero velocity and acceleration), hence C2 (Fig. 4).
 //
-// Conventions. A foot's reference point is the centre of its sole rectangle; x forward, y left,
-// z up in the foot frame. Pitch angles are right-handed about the foot's y axis: positive
-// lowers the toes (raises the heel). phi_F is the toe-segment inclination, phi_T the toe-joint
-// angle (heel segment relative to toe segment, positive raises the heel); the heel segment,
-// which carries the ankle and the reference point, is pitched by phi_F + phi_T.
+// Conventions (those of eqs. (1)-(3)). A foot's reference point is the centre of its sole
+// rectangle; x forward, y left, z up in the foot frame. Pitch angles are right-handed about the
+// foot's y axis: positive lowers the toes (raises the heel). phi_F is the toe-segment
+// inclination; the heel segment, which carries the ankle and the reference point, is pitched by
+// alpha = phi_F - phi_T, so phi_T, the toe-joint angle, is negative in toe-off (heel raised
+// above the flat toe); phi_T,max of the heuristic is its magnitude.
 //
 // Per step the swing foot (paper's heuristics, Sec. IV Stage 1):
-//   DS:  toe-off, phi_T: 0 -> phi_T,max (heel segment turns about the toe joint, toe flat);
-//   SS:  phi_T: phi_T,max -> 0 by mid-SS; phi_F: 0 -> -phi_F,max (toes up: heel strike on an
+//   DS:  toe-off, phi_T: 0 -> -phi_T,max (heel segment turns about the toe joint, toe flat);
+//   SS:  phi_T: -phi_T,max -> 0 by mid-SS; phi_F: 0 -> -phi_F,max (toes up: heel strike on an
 //        early contact) at 75 % of SS -> 0 at touchdown; x, y, yaw: lift-off -> foothold;
 //        z: lift-off -> z_F,max at mid-SS -> foothold height.
 // In DS the reference point moves on the chord of its toe-off arc about the toe joint (radius
@@ -64,10 +65,10 @@ struct FootTrajectory {
   PiecewisePolynomial x, y, z;  ///< reference point [m]
   PiecewisePolynomial yaw;      ///< about z [rad]
   PiecewisePolynomial phi_F;    ///< toe-segment inclination [rad]
-  PiecewisePolynomial phi_T;    ///< toe-joint angle [rad]
+  PiecewisePolynomial phi_T;    ///< toe-joint angle [rad], <= 0 (toe-off)
 
   Eigen::Vector3d position(double t, int derivative = 0) const;
-  /// Orientation of the heel segment: Rz(yaw) Ry(phi_F + phi_T). Because yaw turns about the
+  /// Orientation of the heel segment: Rz(yaw) Ry(phi_F - phi_T). Because yaw turns about the
   /// fixed z axis, this is SLERP between the footholds' orientations driven by the quintic yaw
   /// time scaling.
   Eigen::Quaterniond orientation(double t) const;

@@ -1,0 +1,133 @@
+#include "wpg/planner/kinematic_limits.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/scenario_fixtures.h"
+#include "planner/spline_checks.h"
+
+namespace wpg::planner {
+namespace {
+
+using testing::lolaParameters;
+
+// l = [0.02, 0.08, 0.126, 0.08, 0.44, 0.44, 0.20] m; flat foot, upright torso.
+TEST(LegPoseFromAnkle, MatchesHandComputedValues) {
+  const LegModel model = lolaParameters().leg;
+  SagittalLeg leg;
+  leg.x_F = 0.3;
+  leg.z_F = 0.1;
+  // Ankle at x_F - l2 - l3 = 0.094. Torso straight above it: stretched leg, z_t = z_F + l1 + l4 + l5 + l6 + l7.
+  leg.x_t = 0.3 - 0.08 - 0.126;
+  LegPose p = legPoseFromAnkle(leg, model, 0.0);
+  ASSERT_TRUE(p.reachable);
+  EXPECT_NEAR(p.phi_K, 0.0, 1e-15);
+  EXPECT_NEAR(p.phi_H, 0.0, 1e-15);
+  EXPECT_NEAR(p.z_t, 0.1 + 1.18, 1e-15);
+  // Shank leaning forward by 0.2 rad (phi_A = -0.2), torso 0.1 m ahead of the ankle:
+  // xi = -0.1 / 0.44 + sin(0.2), phi_K = 0.2 + asin(xi), z_t = z_F + 0.1 + 0.44 cos(0.2) + 0.44 cos(asin(xi)) + 0.2.
+  leg.x_t += 0.1;
+  p = legPoseFromAnkle(leg, model, -0.2);
+  ASSERT_TRUE(p.reachable);
+  EXPECT_NEAR(p.phi_K, 0.1713927018, 1e-10);
+  EXPECT_NEAR(p.phi_H, 0.0286072982, 1e-10);
+  EXPECT_NEAR(p.z_t, 0.1 + 1.1710492635, 1e-10);
+  // Out of reach: |xi| > 1.
+  leg.x_t += 1.0;
+  EXPECT_FALSE(legPoseFromAnkle(leg, model, 0.0).reachable);
+}
+
+TEST(LegPoseFromAnkle, SatisfiesEquationOne) {
+  // x_t from eq. (1) with the computed angles must give back the x_t put in.
+  const LegModel model = lolaParameters().leg;
+  const auto& l = model.l;
+  SagittalLeg leg{0.2, 0.05, -0.05, -0.2, 0.0, 0.15};
+  for (double phi_A : {-0.5, -0.2, 0.0, 0.3}) {
+    const LegPose p = legPoseFromAnkle(leg, model, phi_A);
+    ASSERT_TRUE(p.reachable);
+    const double alpha = leg.phi_F - leg.phi_T, beta = alpha - phi_A, gamma = p.phi_K - beta;
+    const double x_t = leg.x_F + l[0] * std::sin(leg.phi_F) - l[1] * std::cos(leg.phi_F) - l[2] * std::cos(alpha) +
+                       l[3] * std::sin(alpha) + l[4] * std::sin(beta) - l[5] * std::sin(gamma) +
+                       l[6] * std::sin(leg.phi_t);
+    EXPECT_NEAR(x_t, leg.x_t, 1e-14) << "phi_A " << phi_A;
+  }
+}
+
+/// Limits by brute force: 20001 ankle angles through legPoseFromAnkle and the joint limits.
+HeightLimits bruteForce(const SagittalLeg& leg, const LegModel& model) {
+  HeightLimits limits{INFINITY, -INFINITY, false};
+  for (int i = 0; i <= 20000; ++i) {
+    const double phi_A = model.ankle.min + (model.ankle.max - model.ankle.min) * i / 20000.0;
+    const LegPose p = legPoseFromAnkle(leg, model, phi_A);
+    if (!p.reachable || p.phi_K < model.knee.min || p.phi_K > model.knee.max || p.phi_H < model.hip.min ||
+        p.phi_H > model.hip.max) {
+      continue;
+    }
+    limits.feasible = true;
+    limits.zMin = std::min(limits.zMin, p.z_t);
+    limits.zMax = std::max(limits.zMax, p.z_t);
+  }
+  return limits;
+}
+
+TEST(TorsoHeightLimits, MultiLevelSamplingFindsTheBruteForceOptima) {
+  const LegModel model = lolaParameters().leg;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0);
+  int feasible = 0;
+  for (int draw = 0; draw < 200; ++draw) {
+    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), 0.0, dx(rng)};
+    const HeightLimits fast = torsoHeightLimits(leg, model), brute = bruteForce(leg, model);
+    ASSERT_EQ(fast.feasible, brute.feasible) << "draw " << draw;
+    if (!fast.feasible) continue;
+    ++feasible;
+    // At least as extreme as 20001 samples, and attained by a pose within every limit.
+    EXPECT_GE(fast.zMax, brute.zMax - 1e-9) << "draw " << draw;
+    EXPECT_LE(fast.zMin, brute.zMin + 1e-9) << "draw " << draw;
+    EXPECT_LT(fast.zMax - brute.zMax, 2e-3) << "draw " << draw << ": 20001 samples miss at most 2 mm";
+    EXPECT_LT(brute.zMin - fast.zMin, 2e-2) << "draw " << draw << " (steep at the reach limit)";
+    for (const auto& [z, phi_A] : {std::pair{fast.zMax, fast.phi_AAtMax}, std::pair{fast.zMin, fast.phi_AAtMin}}) {
+      const LegPose p = legPoseFromAnkle(leg, model, phi_A);
+      ASSERT_TRUE(p.reachable);
+      EXPECT_NEAR(p.z_t, z, 1e-12);
+      EXPECT_GE(p.phi_K, model.knee.min - 1e-9);
+      EXPECT_LE(p.phi_K, model.knee.max + 1e-9);
+      EXPECT_GE(p.phi_H, model.hip.min - 1e-9);
+      EXPECT_LE(p.phi_H, model.hip.max + 1e-9);
+      EXPECT_GE(phi_A, model.ankle.min);
+      EXPECT_LE(phi_A, model.ankle.max);
+    }
+  }
+  EXPECT_GT(feasible, 150);
+}
+
+TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4) {
+  const RobotParameters robot = lolaParameters();
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Scenario s = testing::randomScenario(seed, 12);
+    const FootMotion feet = planFootMotion(s, robot);
+    const ZmpPlan zmp = planZmp(s, feet, robot);
+    const PiecewisePolynomial z_des = planTorsoHeight(s, feet, robot);
+    const HorizontalMotion provisional = collocateHorizontal(feet, zmp, z_des, robot, CollocationMode::kQuintic, 0.2);
+    const TorsoHeight h = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1);
+    const double maxChange = 0.5 * robot.gravity * 0.01;
+    int inside = 0;
+    for (std::size_t k = 1; k + 1 < h.controlTimes.size(); ++k) {
+      EXPECT_NEAR(h.z_t.evaluate(h.controlTimes[k]), h.controlValues[k], 1e-12);
+      EXPECT_LE(std::abs(h.controlValues[k] - h.controlValues[k - 1]), maxChange + 1e-15);
+      const bool gradientLimited = std::abs(std::abs(h.controlValues[k] - h.controlValues[k - 1]) - maxChange) < 1e-12;
+      if (h.overlapping[k] || gradientLimited) continue;
+      ++inside;
+      EXPECT_GE(h.controlValues[k], h.zMin[k] + robot.torsoHeightSafety - 1e-12) << "seed " << seed << " k " << k;
+      EXPECT_LE(h.controlValues[k], h.zMax[k] - robot.torsoHeightSafety + 1e-12) << "seed " << seed << " k " << k;
+    }
+    EXPECT_GT(inside, static_cast<int>(h.controlTimes.size()) / 2);
+    for (int d = 0; d <= 4; ++d) {
+      EXPECT_LT(testing::maxJump(h.z_t, d), 1e-8 * (1.0 + testing::maxAtBreakpoints(h.z_t, d))) << "C" << d;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wpg::planner
