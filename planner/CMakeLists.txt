@@ -8,6 +8,7 @@ add_library(wpg_planner
   src/zmp.cpp
   src/torso_motion.cpp
   src/kinematic_limits.cpp
+  src/walking_pattern.cpp
 )
 add_library(wpg::planner ALIAS wpg_planner)
 set_target_properties(wpg_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME wpg_planner)

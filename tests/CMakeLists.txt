@@ -12,6 +12,7 @@ if(WPG_BUILD_TESTS)
     planner/zmp_test.cpp
     planner/torso_motion_test.cpp
     planner/kinematic_limits_test.cpp
+    planner/walking_pattern_test.cpp
   )
   target_link_libraries(wpg_planner_tests PRIVATE wpg::planner GTest::gtest_main wpg_warnings)
   target_include_directories(wpg_planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,8 +33,9 @@ if(WPG_BUILD_BENCHMARKS)
 endif()
 
 if(WPG_BUILD_TESTS)
-  add_executable(wpg_config_tests config/yaml_config_test.cpp)
+  add_executable(wpg_config_tests config/yaml_config_test.cpp scenarios/shipped_scenarios_test.cpp)
   target_link_libraries(wpg_config_tests PRIVATE wpg::config GTest::gtest_main wpg_warnings)
+  target_include_directories(wpg_config_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(wpg_config_tests PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(wpg_config_tests PROPERTIES LABELS config)
 endif()

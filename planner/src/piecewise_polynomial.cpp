@@ -61,6 +61,41 @@ std::vector<double> PiecewisePolynomial::sample(const std::vector<double>& times
   return values;
 }
 
+PiecewisePolynomial linearCombination(const std::vector<double>& weights,
+                                      const std::vector<const PiecewisePolynomial*>& functions) {
+  if (functions.empty() || weights.size() != functions.size()) {
+    throw InvalidArgumentError("linearCombination: need as many weights as functions, at least one");
+  }
+  const double t0 = functions.front()->startTime(), tn = functions.front()->endTime();
+  std::vector<double> breaks;
+  for (const auto* f : functions) {
+    if (std::abs(f->startTime() - t0) > PiecewisePolynomial::kDomainTolerance ||
+        std::abs(f->endTime() - tn) > PiecewisePolynomial::kDomainTolerance) {
+      throw InvalidArgumentError("linearCombination: the functions have different domains");
+    }
+    breaks.insert(breaks.end(), f->breakpoints().begin(), f->breakpoints().end());
+  }
+  std::sort(breaks.begin(), breaks.end());
+  // Merge breakpoints closer than the domain tolerance.
+  std::vector<double> merged{t0};
+  for (double b : breaks) {
+    if (b - merged.back() > PiecewisePolynomial::kDomainTolerance) merged.push_back(b);
+  }
+  merged.back() = tn;
+  std::vector<Polynomial> segments(merged.size() - 1);
+  for (std::size_t i = 0; i + 1 < merged.size(); ++i) {
+    const double middle = 0.5 * (merged[i] + merged[i + 1]);
+    Polynomial sum;
+    for (std::size_t j = 0; j < functions.size(); ++j) {
+      const PiecewisePolynomial& f = *functions[j];
+      const std::size_t k = f.segmentIndex(middle);
+      sum = Polynomial::combination(1.0, sum, weights[j], f.segment(k).shifted(merged[i] - f.breakpoints()[k]));
+    }
+    segments[i] = sum;
+  }
+  return PiecewisePolynomial(std::move(merged), std::move(segments));
+}
+
 MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
     : spline_(spline), lastTime_(-std::numeric_limits<double>::infinity()) {
   if (spline.empty()) throw InvalidArgumentError("MonotoneEvaluator: the spline has no segments");

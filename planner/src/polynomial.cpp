@@ -31,6 +31,23 @@ std::array<double, 3> Polynomial::evaluateUpToSecond(double tau) const {
   return {p, dp, ddp};
 }
 
+Polynomial Polynomial::shifted(double delta) const {
+  // c'_k = p^(k)(delta) / k!
+  Coefficients c{};
+  double factorial = 1.0;
+  for (int k = 0; k <= kMaxDegree; ++k) {
+    if (k > 0) factorial *= k;
+    c[k] = evaluate(delta, k) / factorial;
+  }
+  return Polynomial(c);
+}
+
+Polynomial Polynomial::combination(double a, const Polynomial& p, double b, const Polynomial& q) {
+  Coefficients c{};
+  for (int k = 0; k <= kMaxDegree; ++k) c[k] = a * p.c_[k] + b * q.c_[k];
+  return Polynomial(c);
+}
+
 void Polynomial::throwNonPositiveLength(const char* where) {
   throw InvalidArgumentError(std::string("Polynomial::") + where + ": segment length h must be > 0");
 }

@@ -56,6 +56,26 @@ PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector
   return PiecewisePolynomial(t, std::move(segments));
 }
 
+/// `polygon` clipped by the half-planes of the edges of the convex `clip`, each moved inwards by
+/// `margin` (Sutherland-Hodgman; robust when edges vanish). May return fewer than 3 points.
+Polygon clipByEdges(const Polygon& polygon, const Polygon& clip, double margin) {
+  Polygon result = polygon;
+  for (std::size_t e = 0; e < clip.size() && !result.empty(); ++e) {
+    const Eigen::Vector2d a = clip[e], edge = clip[(e + 1) % clip.size()] - a;
+    const Eigen::Vector2d inward = Eigen::Vector2d(-edge.y(), edge.x()).normalized();
+    auto inside = [&](const Eigen::Vector2d& p) { return inward.dot(p - a) - margin; };
+    Polygon clipped;
+    for (std::size_t i = 0; i < result.size(); ++i) {
+      const Eigen::Vector2d p = result[i], q = result[(i + 1) % result.size()];
+      const double dp = inside(p), dq = inside(q);
+      if (dp >= 0.0) clipped.push_back(p);
+      if ((dp >= 0.0) != (dq >= 0.0)) clipped.push_back(p + dp / (dp - dq) * (q - p));
+    }
+    result = clipped;
+  }
+  return result;
+}
+
 }  // namespace
 
 Polygon grahamScan(std::vector<Eigen::Vector2d> points) {
@@ -103,21 +123,7 @@ Eigen::Vector2d polygonCentroid(const Polygon& polygon) {
 
 Polygon shrinkPolygon(const Polygon& polygon, double margin) {
   if (!(margin >= 0.0)) throw InvalidArgumentError("shrinkPolygon: the margin must be >= 0 m");
-  Polygon result = polygon;
-  // Clip by each edge's half-plane moved inwards (Sutherland-Hodgman): robust when edges vanish.
-  for (std::size_t e = 0; e < polygon.size() && !result.empty(); ++e) {
-    const Eigen::Vector2d a = polygon[e], edge = polygon[(e + 1) % polygon.size()] - a;
-    const Eigen::Vector2d inward = Eigen::Vector2d(-edge.y(), edge.x()).normalized();
-    auto inside = [&](const Eigen::Vector2d& p) { return inward.dot(p - a) - margin; };
-    Polygon clipped;
-    for (std::size_t i = 0; i < result.size(); ++i) {
-      const Eigen::Vector2d p = result[i], q = result[(i + 1) % result.size()];
-      const double dp = inside(p), dq = inside(q);
-      if (dp >= 0.0) clipped.push_back(p);
-      if ((dp >= 0.0) != (dq >= 0.0)) clipped.push_back(p + dp / (dp - dq) * (q - p));
-    }
-    result = clipped;
-  }
+  const Polygon result = clipByEdges(polygon, polygon, margin);
   if (result.size() < 3 || !(polygonArea(result) > 1e-12)) {
     throw InvalidArgumentError("shrinkPolygon: nothing is left of the polygon with a margin of " +
                                std::to_string(margin) + " m");
@@ -144,7 +150,16 @@ Eigen::Vector2d closestPointInPolygon(const Polygon& polygon, const Eigen::Vecto
 }
 
 Connection shortestConnection(const Polygon& a, const Polygon& b) {
-  if (!separated(a, b)) throw InvalidArgumentError("shortestConnection: the polygons overlap");
+  if (!separated(a, b)) {
+    // Overlapping support polygons (the same stance foot twice, or feet close together): the
+    // connection degenerates to the centroid of their intersection.
+    const Polygon common = clipByEdges(a, b, 0.0);
+    if (common.size() < 3 || !(polygonArea(common) > 0.0)) {
+      throw InvalidArgumentError("shortestConnection: the polygons touch without a common area");
+    }
+    const Eigen::Vector2d c = polygonCentroid(grahamScan(common));
+    return {c, c, 0.0};
+  }
   // Candidates: every vertex against every edge of the other polygon.
   std::vector<Connection> candidates;
   auto consider = [&](const Polygon& from, const Polygon& to, bool fromIsA) {

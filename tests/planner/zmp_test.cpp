@@ -69,7 +69,11 @@ TEST(ShortestConnection, VertexToEdgeAndParallelEdges) {
   EXPECT_NEAR(c.distance, 0.2, 1e-15);
   EXPECT_TRUE(c.onA.isApprox(V(0.75, 1.0)));
   EXPECT_TRUE(c.onB.isApprox(V(0.75, 1.2)));
-  EXPECT_THROW(shortestConnection(unit, grahamScan({V(0.5, 0.5), V(2, 0.5), V(2, 2)})), InvalidArgumentError);
+  // Overlapping: the centroid of the intersection [0.5, 1] x [0.5, 1].
+  c = shortestConnection(unit, grahamScan({V(0.5, 0.5), V(2, 0.5), V(2, 2), V(0.5, 2)}));
+  EXPECT_EQ(c.distance, 0.0);
+  EXPECT_TRUE(c.onA.isApprox(V(0.75, 0.75)));
+  EXPECT_EQ(c.onA, c.onB);
 }
 
 TEST(PlanZmp, SeededRandomSequencesStayInsideTheSupportPolygon) {

@@ -44,6 +44,11 @@ class PiecewisePolynomial {
   std::vector<Polynomial> segments_;
 };
 
+/// sum_j weights[j] f_j on the common domain of the f_j (all must have the same start and end),
+/// exactly: piecewise on the union of their breakpoints.
+PiecewisePolynomial linearCombination(const std::vector<double>& weights,
+                                      const std::vector<const PiecewisePolynomial*>& functions);
+
 /// Evaluates a PiecewisePolynomial along nondecreasing times in amortised O(1): it remembers
 /// the last segment and walks forward. Holds a reference; the spline must outlive it.
 class MonotoneEvaluator {

@@ -18,6 +18,12 @@ class Polynomial {
   /// Throws InvalidArgumentError for a negative derivative order.
   double evaluate(double tau, int derivative = 0) const;
 
+  /// q(tau) = p(tau + delta) (Taylor shift): the same polynomial in a local time starting delta later.
+  Polynomial shifted(double delta) const;
+
+  /// a p + b q.
+  static Polynomial combination(double a, const Polynomial& p, double b, const Polynomial& q);
+
   /// p, p', p'' at tau in one Horner pass.
   std::array<double, 3> evaluateUpToSecond(double tau) const;
 

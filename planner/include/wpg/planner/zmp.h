@@ -50,7 +50,8 @@ Eigen::Vector2d closestPointInPolygon(const Polygon& polygon, const Eigen::Vecto
 
 /// The shortest connection between two disjoint convex polygons: onA in a, onB in b, at the
 /// least distance; when the closest edges are parallel, the mean of the set of shortest
-/// connections. InvalidArgumentError if the polygons overlap.
+/// connections. For overlapping polygons (the same stance foot in two single supports in a row)
+/// both ends are the centroid of the intersection and the distance is 0.
 struct Connection {
   Eigen::Vector2d onA, onB;
   double distance = 0.0;

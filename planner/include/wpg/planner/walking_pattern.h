@@ -1,0 +1,106 @@
+#pragma once
+// The walking-pattern generator: Stages 1-5 of the paper in the order of Fig. 3, and the ideal
+// task-space trajectories they produce, sampled at any time.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "wpg/planner/foot_motion.h"
+#include "wpg/planner/kinematic_limits.h"
+#include "wpg/planner/robot_parameters.h"
+#include "wpg/planner/scenario.h"
+#include "wpg/planner/torso_motion.h"
+#include "wpg/planner/zmp.h"
+
+namespace wpg::planner {
+
+/// | field                 | unit | meaning                                           |
+/// |-----------------------|------|---------------------------------------------------|
+/// | collocation           |      | Stage 4 method (the scenario's by default)        |
+/// | provisionalSpacing    | s    | knot spacing of Stage 4.1 (paper: 0.2 s)          |
+/// | collocationSpacing    | s    | knot spacing of Stage 4.2 (paper: 0.1 s)          |
+/// | controlPointSpacing   | s    | z_t control points of Stage 3.2 (paper: 0.1 s)    |
+struct PlannerOptions {
+  CollocationMode collocation = CollocationMode::kQuintic;
+  double provisionalSpacing = 0.2;
+  double collocationSpacing = 0.1;
+  double controlPointSpacing = 0.1;
+};
+
+/// Wall-clock time of each stage of one plan [s], in the paper's order.
+struct StageTimes {
+  double footMotion = 0.0;              ///< Stage 1
+  double zmp = 0.0;                     ///< Stage 2
+  double torsoHeightDesired = 0.0;      ///< Stage 3.1
+  double provisionalCollocation = 0.0;  ///< Stage 4.1
+  double torsoHeightLimits = 0.0;       ///< Stage 3.2
+  double collocation = 0.0;             ///< Stage 4.2
+  double com = 0.0;                     ///< Stage 5
+  double total() const {
+    return footMotion + zmp + torsoHeightDesired + provisionalCollocation + torsoHeightLimits + collocation + com;
+  }
+};
+
+/// Position, velocity and acceleration of a point [m, m/s, m/s^2].
+struct PointMotion {
+  Eigen::Vector3d position, velocity, acceleration;
+};
+
+struct FootSample {
+  PointMotion motion;              ///< reference point (sole centre)
+  Eigen::Quaterniond orientation;  ///< heel segment
+  double phi_F = 0.0;              ///< toe-segment inclination [rad]
+  double phi_T = 0.0;              ///< toe-joint angle [rad]
+  bool inContact = false;          ///< planned ground contact
+};
+
+/// The ideal task-space trajectories at one instant.
+struct PatternSample {
+  double t = 0.0;
+  FootSample left, right;
+  Eigen::Quaterniond torsoOrientation = Eigen::Quaterniond::Identity();  ///< upright
+  PointMotion rmt;                                                       ///< reduced model torso
+  PointMotion com;                                                       ///< centre of mass of the three-mass model
+  Eigen::Vector3d zmp;                                                   ///< reference ZMP [m]
+  bool doubleSupport = true;
+  Side stance = Side::kLeft;
+  const Polygon* supportPolygon = nullptr;  ///< of the current phase (owned by the pattern)
+};
+
+class WalkingPattern {
+ public:
+  WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHeight, HorizontalMotion horizontal,
+                 std::array<PiecewisePolynomial, 3> com, StageTimes times);
+
+  double endTime() const { return feet_.endTime; }
+  /// The trajectories at t in [0, endTime()].
+  PatternSample sample(double t) const;
+
+  const FootMotion& feet() const { return feet_; }
+  const ZmpPlan& zmp() const { return zmp_; }
+  const TorsoHeight& torsoHeight() const { return torsoHeight_; }
+  const HorizontalMotion& horizontal() const { return horizontal_; }
+  const PiecewisePolynomial& com(int axis) const { return com_[axis]; }
+  const StageTimes& stageTimes() const { return times_; }
+
+  /// Smallest distance of z_t to z_t,min or z_t,max over the control points where the limits
+  /// do not overlap [m] (negative: a limit is exceeded).
+  double minimumLimitDistance() const;
+
+ private:
+  std::size_t phaseAt(double t) const;
+
+  FootMotion feet_;
+  ZmpPlan zmp_;
+  TorsoHeight torsoHeight_;
+  HorizontalMotion horizontal_;
+  std::array<PiecewisePolynomial, 3> com_;
+  StageTimes times_;
+};
+
+/// Stages 1, 2, 3.1, 4.1, 3.2, 4.2, 5 (Fig. 3), each timed.
+WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,
+                                  const PlannerOptions& options);
+
+}  // namespace wpg::planner

@@ -1,0 +1,123 @@
+#include "wpg/planner/walking_pattern.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <string>
+
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+PointMotion pointMotion(const PiecewisePolynomial& x, const PiecewisePolynomial& y, const PiecewisePolynomial& z,
+                        double t) {
+  PointMotion m;
+  for (int d = 0; d < 3; ++d) {
+    const Eigen::Vector3d v(x.evaluate(t, d), y.evaluate(t, d), z.evaluate(t, d));
+    (d == 0 ? m.position : d == 1 ? m.velocity : m.acceleration) = v;
+  }
+  return m;
+}
+
+}  // namespace
+
+WalkingPattern::WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHeight, HorizontalMotion horizontal,
+                               std::array<PiecewisePolynomial, 3> com, StageTimes times)
+    : feet_(std::move(feet)),
+      zmp_(std::move(zmp)),
+      torsoHeight_(std::move(torsoHeight)),
+      horizontal_(std::move(horizontal)),
+      com_(std::move(com)),
+      times_(times) {}
+
+std::size_t WalkingPattern::phaseAt(double t) const {
+  const auto it = std::upper_bound(feet_.phases.begin(), feet_.phases.end(), t,
+                                   [](double time, const SupportPhase& p) { return time < p.end; });
+  return it == feet_.phases.end() ? feet_.phases.size() - 1 : static_cast<std::size_t>(it - feet_.phases.begin());
+}
+
+PatternSample WalkingPattern::sample(double t) const {
+  if (!(t >= 0.0 && t <= endTime() + PiecewisePolynomial::kDomainTolerance)) {
+    throw InvalidArgumentError("WalkingPattern::sample: t = " + std::to_string(t) + " s is outside [0, " +
+                               std::to_string(endTime()) + "] s");
+  }
+  PatternSample s;
+  s.t = t;
+  const std::size_t phase = phaseAt(t);
+  s.doubleSupport = feet_.phases[phase].doubleSupport;
+  s.stance = feet_.phases[phase].stance;
+  s.supportPolygon = &zmp_.supportPolygons[phase];
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const FootTrajectory& f = feet_.foot(side);
+    FootSample& out = side == Side::kLeft ? s.left : s.right;
+    out.motion = pointMotion(f.x, f.y, f.z, t);
+    out.orientation = f.orientation(t);
+    out.phi_F = f.phi_F.evaluate(t);
+    out.phi_T = f.phi_T.evaluate(t);
+    out.inContact = s.doubleSupport || side == s.stance;
+  }
+  s.rmt = pointMotion(horizontal_.x_t, horizontal_.y_t, torsoHeight_.z_t, t);
+  s.com = pointMotion(com_[0], com_[1], com_[2], t);
+  s.zmp = zmp_.position(t);
+  return s;
+}
+
+double WalkingPattern::minimumLimitDistance() const {
+  double least = std::numeric_limits<double>::infinity();
+  const TorsoHeight& h = torsoHeight_;
+  for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
+    if (h.overlapping[k]) continue;
+    const double z = h.z_t.evaluate(h.controlTimes[k]);
+    least = std::min({least, z - h.zMin[k], h.zMax[k] - z});
+  }
+  return least;
+}
+
+WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,
+                                  const PlannerOptions& options) {
+  StageTimes times;
+  auto start = Clock::now();
+  FootMotion feet = planFootMotion(scenario, robot);
+  times.footMotion = secondsSince(start);
+
+  start = Clock::now();
+  ZmpPlan zmp = planZmp(scenario, feet, robot);
+  times.zmp = secondsSince(start);
+
+  start = Clock::now();
+  const PiecewisePolynomial z_des = planTorsoHeight(scenario, feet, robot);
+  times.torsoHeightDesired = secondsSince(start);
+
+  start = Clock::now();
+  const HorizontalMotion provisional =
+      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing);
+  times.provisionalCollocation = secondsSince(start);
+
+  start = Clock::now();
+  TorsoHeight height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing);
+  times.torsoHeightLimits = secondsSince(start);
+
+  start = Clock::now();
+  HorizontalMotion horizontal =
+      collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation, options.collocationSpacing);
+  times.collocation = secondsSince(start);
+
+  // Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, exactly, as piecewise polynomials.
+  start = Clock::now();
+  const double m = robot.totalMass(), wt = robot.torsoMass / m, wf = robot.footMass / m;
+  std::array<PiecewisePolynomial, 3> com{
+      linearCombination({wt, wf, wf}, {&horizontal.x_t, &feet.left.x, &feet.right.x}),
+      linearCombination({wt, wf, wf}, {&horizontal.y_t, &feet.left.y, &feet.right.y}),
+      linearCombination({wt, wf, wf}, {&height.z_t, &feet.left.z, &feet.right.z})};
+  times.com = secondsSince(start);
+
+  return WalkingPattern(std::move(feet), std::move(zmp), std::move(height), std::move(horizontal), std::move(com),
+                        times);
+}
+
+}  // namespace wpg::planner

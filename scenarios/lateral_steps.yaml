@@ -1,0 +1,18 @@
+# Side steps to the left, 0.15 m each, then back.
+format: wpg-scenario 1
+name: lateral_steps
+description: four side steps of 0.15 m to the left and four back
+step_height: 0.03
+final_double_support: 1.0
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:
+  - {side: left,  x: 0.0, y: 0.25,  duration: 0.9}
+  - {side: right, x: 0.0, y: 0.05,  duration: 0.9}
+  - {side: left,  x: 0.0, y: 0.40,  duration: 0.9}
+  - {side: right, x: 0.0, y: 0.20,  duration: 0.9}
+  - {side: right, x: 0.0, y: 0.05,  duration: 0.9}
+  - {side: left,  x: 0.0, y: 0.25,  duration: 0.9}
+  - {side: right, x: 0.0, y: -0.10, duration: 0.9}
+  - {side: left,  x: 0.0, y: 0.10,  duration: 0.9}

@@ -1,0 +1,20 @@
+# Long steps: the swing foot travels 0.6 to 0.7 m per step on flat ground (toe-off grows with it).
+format: wpg-scenario 1
+name: long_steps
+description: swing-foot travel of 0.6 to 0.7 m per step on flat ground
+step_height: 0.03
+final_double_support: 1.0
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:                     # travel of the swing foot per step (L_step) in the comments
+  - {side: right, x: 0.25, y: -0.10, duration: 0.9}   # 0.25
+  - {side: left,  x: 0.60, y: 0.10,  duration: 0.9}   # 0.60
+  - {side: right, x: 0.85, y: -0.10, duration: 0.9}   # 0.60
+  - {side: left,  x: 1.25, y: 0.10,  duration: 1.0}   # 0.65
+  - {side: right, x: 1.55, y: -0.10, duration: 1.0}   # 0.70
+  - {side: left,  x: 1.90, y: 0.10,  duration: 1.0}   # 0.65
+  - {side: right, x: 2.25, y: -0.10, duration: 1.0}   # 0.70
+  - {side: left,  x: 2.60, y: 0.10,  duration: 1.0}   # 0.70
+  - {side: right, x: 2.85, y: -0.10, duration: 0.9}   # 0.60
+  - {side: left,  x: 2.85, y: 0.10,  duration: 0.9}   # 0.25

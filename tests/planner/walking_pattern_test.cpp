@@ -1,0 +1,75 @@
+#include "wpg/planner/walking_pattern.h"
+#include "wpg/planner/error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planner/scenario_fixtures.h"
+#include "planner/spline_checks.h"
+
+namespace wpg::planner {
+namespace {
+
+TEST(Polynomial, ShiftedAndCombinationAreExact) {
+  const Polynomial p({0.3, -1.0, 2.0, 0.5, -0.7, 0.2}), q({1.0, 2.0, 0.0, -1.0, 0.0, 0.1});
+  const Polynomial s = p.shifted(0.4);
+  for (double tau : {-0.3, 0.0, 0.25, 1.0}) {
+    for (int d = 0; d <= 5; ++d) EXPECT_NEAR(s.evaluate(tau, d), p.evaluate(tau + 0.4, d), 1e-12);
+    EXPECT_NEAR(Polynomial::combination(2.0, p, -3.0, q).evaluate(tau), 2.0 * p.evaluate(tau) - 3.0 * q.evaluate(tau),
+                1e-13);
+  }
+}
+
+TEST(LinearCombination, EqualsTheWeightedSumOnTheMergedBreakpoints) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> c(-1.0, 1.0);
+  auto randomSpline = [&](std::vector<double> breaks) {
+    std::vector<Polynomial> segments;
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+      Polynomial::Coefficients k;
+      for (double& v : k) v = c(rng);
+      segments.emplace_back(k);
+    }
+    return PiecewisePolynomial(std::move(breaks), std::move(segments));
+  };
+  const PiecewisePolynomial a = randomSpline({0.0, 0.5, 1.3, 2.0}), b = randomSpline({0.0, 0.7, 2.0}),
+                            e = randomSpline({0.0, 1.3, 2.0});
+  const PiecewisePolynomial sum = linearCombination({0.9, 0.05, 0.05}, {&a, &b, &e});
+  EXPECT_EQ(sum.segmentCount(), 4u);  // breakpoints 0, 0.5, 0.7, 1.3, 2
+  for (double t : testing::grid(0.0, 2.0, 201)) {
+    for (int d = 0; d <= 3; ++d) {
+      EXPECT_NEAR(sum.evaluate(t, d), 0.9 * a.evaluate(t, d) + 0.05 * b.evaluate(t, d) + 0.05 * e.evaluate(t, d),
+                  1e-12);
+    }
+  }
+}
+
+TEST(PlanWalkingPattern, SamplesAreConsistentWithTheStages) {
+  const RobotParameters robot = testing::lolaParameters();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Scenario s = testing::randomScenario(seed, 12);
+    const WalkingPattern p = planWalkingPattern(s, robot, {});
+    EXPECT_GT(p.stageTimes().total(), 0.0);
+    for (double t = 0.0; t <= p.endTime(); t += 0.05) {
+      const PatternSample x = p.sample(t);
+      const Eigen::Vector3d com =
+          (robot.torsoMass * x.rmt.position + robot.footMass * (x.left.motion.position + x.right.motion.position)) /
+          robot.totalMass();
+      ASSERT_TRUE(x.com.position.isApprox(com, 1e-12)) << "t " << t;
+      const Eigen::Vector3d comAcceleration =
+          (robot.torsoMass * x.rmt.acceleration +
+           robot.footMass * (x.left.motion.acceleration + x.right.motion.acceleration)) /
+          robot.totalMass();
+      ASSERT_LT((x.com.acceleration - comAcceleration).norm(), 1e-9);
+      ASSERT_TRUE(polygonContains(*x.supportPolygon, x.zmp.head<2>(), 1e-9));
+      ASSERT_TRUE(x.left.inContact || x.right.inContact);
+      ASSERT_EQ(x.doubleSupport, x.left.inContact && x.right.inContact);
+    }
+    EXPECT_THROW(p.sample(p.endTime() + 1.0), InvalidArgumentError);
+  }
+}
+
+}  // namespace
+}  // namespace wpg::planner

@@ -1,0 +1,82 @@
+// Every shipped scenario loads and plans in both collocation modes; the platform scenario
+// reproduces the paper's observations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "planner/spline_checks.h"
+#include "wpg/config/yaml_config.h"
+#include "wpg/planner/walking_pattern.h"
+
+namespace wpg {
+namespace {
+
+using planner::CollocationMode;
+
+const std::string kRoot = WPG_SOURCE_DIR;
+
+planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
+
+planner::WalkingPattern planScenario(const std::string& name, CollocationMode mode) {
+  const auto robot = lola();
+  const auto scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  planner::PlannerOptions options;
+  options.collocation = mode;
+  return planner::planWalkingPattern(scenario, robot, options);
+}
+
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, PlansInBothModesWithinTheSupportPolygons) {
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const planner::WalkingPattern p = planScenario(GetParam(), mode);
+    EXPECT_GT(p.endTime(), 5.0);
+    for (double t = 0.0; t <= p.endTime(); t += 0.01) {
+      const planner::PatternSample s = p.sample(t);
+      ASSERT_TRUE(planner::polygonContains(*s.supportPolygon, s.zmp.head<2>(), 1e-9)) << GetParam() << " t " << t;
+      ASSERT_TRUE(s.com.position.allFinite());
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int d = 0; d <= 2; ++d) {
+        EXPECT_LT(planner::testing::maxJump(p.com(axis), d),
+                  1e-8 * (1.0 + planner::testing::maxAtBreakpoints(p.com(axis), d)))
+            << GetParam() << " CoM axis " << axis << " derivative " << d;
+      }
+    }
+    EXPECT_LT(p.horizontal().residualRmsX, 100.0) << GetParam() << " [N m]";
+    EXPECT_LT(p.horizontal().residualRmsY, 100.0) << GetParam() << " [N m]";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
+                         ::testing::Values("flat_10_steps", "platform_12_5cm", "long_steps", "lateral_steps",
+                                           "turn_in_place", "stairs_up_down"));
+
+TEST(PlatformScenario, TheZmpIsOnThePlatformAndTheTimingIsThePapers) {
+  const planner::WalkingPattern p = planScenario("platform_12_5cm", CollocationMode::kQuintic);
+  EXPECT_NEAR(p.endTime(), 17.6, 1e-12);
+  EXPECT_EQ(p.feet().stepTimes.size(), 21u);
+  // Mid-platform, single support on the right foot at x = 1.85 m, z = 0.125 m.
+  EXPECT_NEAR(p.zmp().position(7.5).z(), 0.125, 1e-12);
+  EXPECT_NEAR(p.zmp().position(0.0).z(), 0.0, 1e-12);
+}
+
+// Fig. 8 (right): quintic collocation gives a lateral CoM acceleration with a continuous
+// derivative; cubic collocation does not. On straight walking the feet do not move sideways,
+// so the lateral CoM jerk is (m_t / m) y_t''' at every breakpoint.
+TEST(PlatformScenario, QuinticLateralComJerkIsContinuousWhereCubicIsNot) {
+  const planner::WalkingPattern quintic = planScenario("platform_12_5cm", CollocationMode::kQuintic);
+  const planner::WalkingPattern cubic = planScenario("platform_12_5cm", CollocationMode::kCubic);
+  const double jerkScale = planner::testing::maxAtBreakpoints(quintic.com(1), 3);
+  const double quinticJump = planner::testing::maxJump(quintic.com(1), 3);
+  const double cubicJump = planner::testing::maxJump(cubic.com(1), 3);
+  RecordProperty("lateral_com_jerk_scale_m_per_s3", std::to_string(jerkScale));
+  RecordProperty("quintic_max_jerk_jump_m_per_s3", std::to_string(quinticJump));
+  RecordProperty("cubic_max_jerk_jump_m_per_s3", std::to_string(cubicJump));
+  EXPECT_LT(quinticJump, 1e-8 * jerkScale) << "quintic jerk jump " << quinticJump << " m/s^3";
+  EXPECT_GT(cubicJump, 0.05 * jerkScale) << "cubic jerk jump " << cubicJump << " m/s^3 of " << jerkScale;
+}
+
+}  // namespace
+}  // namespace wpg
