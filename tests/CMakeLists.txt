@@ -39,3 +39,8 @@ if(WPG_BUILD_TESTS)
   target_compile_definitions(wpg_config_tests PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(wpg_config_tests PROPERTIES LABELS config)
 endif()
+
+if(WPG_BUILD_TESTS)
+  add_test(NAME cli.plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# `wpg plan` end to end: a good plan writes its CSV; every kind of bad input exits with 2, says
+# which file/line/field is wrong, and leaves no output file behind.
+set -u
+wpg="$1"
+root="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+failures=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+
+# A good plan.
+"$wpg" plan "$root/scenarios/flat_10_steps.yaml" --csv "$work/flat.csv" --dt 0.02 >"$work/out" 2>&1
+check "good plan exits 0" test $? -eq 0
+check "prints the runtime table" grep -q "paper (i7-4770S, platform)" "$work/out"
+check "prints the residual" grep -q "residual RMS" "$work/out"
+check "writes the csv header with units" grep -q "^t\[s\],phase,stance,left_x\[m\]" "$work/flat.csv"
+rows=$(($(wc -l <"$work/flat.csv") - 1))
+check "csv has one row per 0.02 s (9 s -> 451 rows, got $rows)" test "$rows" -eq 451
+check "no temporary file left" test ! -e "$work/flat.csv.tmp"
+"$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
+check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"
+
+# Bad input: expect exit 2, a message with the given text, and no csv.
+bad() {  # bad NAME TEXT SCENARIO-FILE [ARGS...]
+  local name="$1" text="$2" file="$3"; shift 3
+  rm -f "$work/bad.csv"
+  "$wpg" plan "$file" --csv "$work/bad.csv" "$@" >"$work/out" 2>&1
+  local rc=$?
+  check "$name: exit code 2 (got $rc)" test $rc -eq 2
+  check "$name: message names the problem" grep -qF -- "$text" "$work/out"
+  check "$name: no output written" test ! -e "$work/bad.csv" -a ! -e "$work/bad.csv.tmp"
+}
+scenario() { sed "$1" "$root/scenarios/flat_10_steps.yaml" >"$work/$2.yaml"; echo "$work/$2.yaml"; }
+
+bad "missing file" "cannot open the file" "$work/none.yaml"
+bad "unknown field" "bad_field.yaml:7:1: final_double_suport: unknown field" "$(scenario 's/final_double_support/final_double_suport/' bad_field)"
+bad "wrong type" "steps[2].x: expected a number [m], got 'far'" "$(scenario '0,/x: 0.75/s//x: far/' bad_type)"
+bad "NaN" "steps[0].duration: expected a finite number" "$(scenario '0,/duration: 0.8/s//duration: .nan/' bad_nan)"
+bad "non-increasing time" "steps[1].duration: expected a number in [0.3, 10]" "$(scenario '0,/x: 0.45, y: 0.10,  duration: 0.8/s//x: 0.45, y: 0.10,  duration: -0.8/' bad_time)"
+bad "out of reach" "out of leg reach" "$(scenario 's/x: 0.45, y: 0.10/x: 1.45, y: 0.10/' bad_reach)"
+bad "feet overlap" "the feet overlap" "$(scenario 's/x: 0.45, y: 0.10/x: 0.15, y: -0.02/' bad_overlap)"
+bad "crossing" "would cross the stance foot" "$(scenario 's/x: 0.45, y: 0.10/x: 0.45, y: -0.30/' bad_cross)"
+bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
+bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
+bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
+bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
+"$wpg" plan "$root/scenarios/flat_10_steps.yaml" --csv "$work/no/such/dir/out.csv" >"$work/out" 2>&1
+check "unwritable csv: exit code 2" test $? -eq 2
+check "unwritable csv: message" grep -q "cannot open for writing" "$work/out"
+
+[ "$failures" -eq 0 ]
