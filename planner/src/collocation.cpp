@@ -43,7 +43,10 @@ std::string timeText(double t) {
 
 void checkProblem(const char* where, const CollocationProblem& problem, const CollocationOptions& options) {
   detail::checkKnots(where, problem.knots, 3);
-  if (!problem.coefficients) throw InvalidArgumentError(std::string(where) + ": no coefficient function given");
+  if (!problem.coefficients == !problem.coefficientBatch) {
+    throw InvalidArgumentError(std::string(where) + (problem.coefficients ? ": both a coefficient function and a batch given"
+                                                                           : ": no coefficient function given"));
+  }
   const char* names[3] = {"value", "derivative", "second derivative"};
   for (int end = 0; end < 2; ++end) {
     const BoundaryTriple& b = end == 0 ? problem.start : problem.end;
@@ -59,10 +62,20 @@ void checkProblem(const char* where, const CollocationProblem& problem, const Co
   }
 }
 
-/// The coefficients at site t, checked: all finite and alpha not vanishing relative to the
-/// other terms on the length scale `s` of the neighbouring segments.
-OdeCoefficients siteCoefficients(const char* where, const OdeCoefficientFunction& f, double t, double s) {
-  const OdeCoefficients c = f(t);
+/// The coefficients at all `times`, from whichever form the problem gives.
+std::vector<OdeCoefficients> coefficientsAt(const CollocationProblem& problem, const std::vector<double>& times) {
+  std::vector<OdeCoefficients> c(times.size());
+  if (problem.coefficientBatch) {
+    problem.coefficientBatch(times, c);
+  } else {
+    for (std::size_t i = 0; i < times.size(); ++i) c[i] = problem.coefficients(times[i]);
+  }
+  return c;
+}
+
+/// Checks the coefficients c at site t: all finite and alpha not vanishing relative to the other
+/// terms on the length scale `s` of the neighbouring segments.
+const OdeCoefficients& checkedSite(const char* where, const OdeCoefficients& c, double t, double s) {
   auto at = [t] { return " at the collocation site t = " + timeText(t) + " s"; };
   detail::checkFinite(where, c.alpha, [&] { return "alpha" + at(); });
   detail::checkFinite(where, c.beta, [&] { return "beta" + at(); });
@@ -76,6 +89,19 @@ OdeCoefficients siteCoefficients(const char* where, const OdeCoefficientFunction
   return c;
 }
 
+/// RMS of the residual of `spline` at `times` with coefficients c.
+double residualRms(const PiecewisePolynomial& spline, const std::vector<double>& times,
+                   const std::vector<OdeCoefficients>& c) {
+  MonotoneEvaluator evaluator(spline);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const auto f = evaluator.evaluateUpToSecond(times[i]);
+    const double r = c[i].alpha * f[2] + c[i].beta * f[1] + c[i].gamma * f[0] - c[i].tau;
+    sum += r * r;
+  }
+  return std::sqrt(sum / static_cast<double>(times.size()));
+}
+
 CollocationResult finish(const char* where, PiecewisePolynomial spline, CollocationSolver used,
                          const CollocationProblem& problem, const CollocationOptions& options) {
   CollocationResult result;
@@ -85,9 +111,9 @@ CollocationResult finish(const char* where, PiecewisePolynomial spline, Collocat
     result.residualRms = std::numeric_limits<double>::quiet_NaN();
     result.residualSamples = 0;
   } else {
-    result.residualRms =
-        odeResidualRms(result.spline, problem.knots, problem.coefficients, options.residualSamplesPerSegment);
-    result.residualSamples = (problem.knots.size() - 1) * static_cast<std::size_t>(options.residualSamplesPerSegment);
+    const std::vector<double> times = residualSampleTimes(problem.knots, options.residualSamplesPerSegment);
+    result.residualRms = residualRms(result.spline, times, coefficientsAt(problem, times));
+    result.residualSamples = times.size();
     if (!std::isfinite(result.residualRms)) {
       throw InvalidArgumentError(std::string(where) +
                                  ": the ODE residual is not finite (coefficients between the sites "
@@ -283,28 +309,32 @@ DenseSystem denseFromBlockRows(std::size_t m, const AssembleRow& assembleRow) {
 
 }  // namespace
 
-double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<double>& knots,
-                      const OdeCoefficientFunction& coefficients, int samplesPerSegment) {
+std::vector<double> collocationSites(const std::vector<double>& knots) {
+  if (knots.size() < 3) return {};
+  return std::vector<double>(knots.begin() + 1, knots.end() - 1);
+}
+
+std::vector<double> residualSampleTimes(const std::vector<double>& knots, int samplesPerSegment) {
   if (samplesPerSegment < 1) {
-    throw InvalidArgumentError("odeResidualRms: samplesPerSegment must be >= 1, got " +
+    throw InvalidArgumentError("residualSampleTimes: samplesPerSegment must be >= 1, got " +
                                std::to_string(samplesPerSegment));
   }
-  detail::checkKnots("odeResidualRms", knots, 2);
-  MonotoneEvaluator evaluator(spline);
-  double sum = 0.0;
-  std::size_t count = 0;
+  detail::checkKnots("residualSampleTimes", knots, 2);
+  std::vector<double> times;
+  times.reserve((knots.size() - 1) * static_cast<std::size_t>(samplesPerSegment));
   for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
     const double h = (knots[i + 1] - knots[i]) / samplesPerSegment;
-    for (int j = 0; j < samplesPerSegment; ++j) {
-      const double t = knots[i] + (j + 0.5) * h;
-      const auto f = evaluator.evaluateUpToSecond(t);
-      const OdeCoefficients c = coefficients(t);
-      const double r = c.alpha * f[2] + c.beta * f[1] + c.gamma * f[0] - c.tau;
-      sum += r * r;
-      ++count;
-    }
+    for (int j = 0; j < samplesPerSegment; ++j) times.push_back(knots[i] + (j + 0.5) * h);
   }
-  return std::sqrt(sum / static_cast<double>(count));
+  return times;
+}
+
+double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<double>& knots,
+                      const OdeCoefficientFunction& coefficients, int samplesPerSegment) {
+  const std::vector<double> times = residualSampleTimes(knots, samplesPerSegment);
+  std::vector<OdeCoefficients> c(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) c[i] = coefficients(times[i]);
+  return residualRms(spline, times, c);
 }
 
 CollocationResult collocateQuintic(const CollocationProblem& problem, const CollocationOptions& options) {
@@ -314,8 +344,9 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
   const std::size_t n = t.size() - 1;
   const detail::KnotScales scales = detail::knotScales(t);
 
+  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
   std::vector<OdeCoefficients> site(n + 1);
-  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], scales.scale[i]);
+  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], scales.scale[i]);
 
   CollocationSolver used = options.solver;
   const std::vector<double> triples = used == CollocationSolver::kDenseQr
@@ -357,8 +388,9 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
   const std::size_t N = u.size() - 1;
   const std::vector<double> s = detail::knotScales(u).scale;
 
+  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
   std::vector<OdeCoefficients> site(n + 1);
-  for (std::size_t i = 1; i < n; ++i) site[i] = siteCoefficients(kWhere, problem.coefficients, t[i], s[i + 1]);
+  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], s[i + 1]);
 
   const CubicCollocationRows rows{u, s, site, problem.start, problem.end};
   std::vector<double> x;

@@ -124,7 +124,7 @@ Extremum refine(const AnkleSweep& sweep, const Range& ankle, bool maximum, const
     const int neighbour = best + side;
     if (neighbour < 0 || neighbour >= coarseCount || !std::isnan(coarse[neighbour])) continue;
     double inside = bestAngle, outside = ankle.min + neighbour * coarseStep;
-    for (int iteration = 0; iteration < 30; ++iteration) {
+    for (int iteration = 0; iteration < 20; ++iteration) {  // resolution: the coarse step / 10^6
       const double middle = 0.5 * (inside + outside);
       (std::isnan(heightAt(sweep, middle)) ? outside : inside) = middle;
     }

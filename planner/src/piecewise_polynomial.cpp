@@ -103,16 +103,11 @@ MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
 
 double MonotoneEvaluator::advanceTo(double t) {
   const auto& breaks = spline_.breakpoints();
-  if (!(t >= lastTime_)) {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "MonotoneEvaluator: times must not decrease, got " << t << " s after " << lastTime_ << " s";
-    throw InvalidArgumentError(msg.str());
-  }
   if (t > breaks.back() + PiecewisePolynomial::kDomainTolerance ||
-      t < breaks.front() - PiecewisePolynomial::kDomainTolerance) {
+      t < breaks.front() - PiecewisePolynomial::kDomainTolerance || std::isnan(t)) {
     throwOutOfDomain("MonotoneEvaluator", t, breaks.front(), breaks.back());
   }
+  if (t < lastTime_) index_ = spline_.segmentIndex(t);
   lastTime_ = t;
   const std::size_t last = spline_.segmentCount() - 1;
   while (index_ < last && t >= breaks[index_ + 1]) ++index_;

@@ -32,12 +32,10 @@ std::array<double, 3> Polynomial::evaluateUpToSecond(double tau) const {
 }
 
 Polynomial Polynomial::shifted(double delta) const {
-  // c'_k = p^(k)(delta) / k!
-  Coefficients c{};
-  double factorial = 1.0;
-  for (int k = 0; k <= kMaxDegree; ++k) {
-    if (k > 0) factorial *= k;
-    c[k] = evaluate(delta, k) / factorial;
+  // Repeated synthetic division by (tau - delta) (Horner's scheme for the Taylor shift).
+  Coefficients c = c_;
+  for (int k = 0; k < kMaxDegree; ++k) {
+    for (int j = kMaxDegree - 1; j >= k; --j) c[j] += delta * c[j + 1];
   }
   return Polynomial(c);
 }

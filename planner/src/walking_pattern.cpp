@@ -94,8 +94,9 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   times.torsoHeightDesired = secondsSince(start);
 
   start = Clock::now();
+  // The provisional run only feeds Stage 3.2: no residual.
   const HorizontalMotion provisional =
-      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing);
+      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0);
   times.provisionalCollocation = secondsSince(start);
 
   start = Clock::now();
@@ -103,8 +104,8 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   times.torsoHeightLimits = secondsSince(start);
 
   start = Clock::now();
-  HorizontalMotion horizontal =
-      collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation, options.collocationSpacing);
+  HorizontalMotion horizontal = collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation,
+                                                    options.collocationSpacing, options.residualSamples);
   times.collocation = secondsSince(start);
 
   // Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, exactly, as piecewise polynomials.

@@ -108,9 +108,12 @@ TEST(PiecewisePolynomial, MonotoneEvaluationEqualsBinarySearch) {
     const auto sampled = f.sample(times, d);
     for (std::size_t i = 0; i < times.size(); ++i) ASSERT_EQ(sampled[i], f.evaluate(times[i], d));
   }
+  // Going back in time is allowed (a binary search) and gives the same values.
   MonotoneEvaluator evaluator(f);
-  evaluator.evaluate(1.0);
-  EXPECT_THROW(evaluator.evaluate(0.5), InvalidArgumentError);
+  EXPECT_EQ(evaluator.evaluate(3.0), f.evaluate(3.0));
+  EXPECT_EQ(evaluator.evaluate(0.5, 1), f.evaluate(0.5, 1));
+  EXPECT_EQ(evaluator.evaluate(0.7), f.evaluate(0.7));
+  EXPECT_THROW(evaluator.evaluate(f.endTime() + 1.0), InvalidArgumentError);
 }
 
 }  // namespace

@@ -30,11 +30,16 @@ struct OdeCoefficients {
 /// t -> (alpha, beta, gamma, tau)(t). Called once per collocation site and residual sample.
 using OdeCoefficientFunction = std::function<OdeCoefficients(double t)>;
 
+/// The coefficients at all of `times` (nondecreasing) at once: out[i] for times[i], `out` sized
+/// by the caller. For providers that evaluate many splines, in one monotone sweep.
+using OdeCoefficientBatch = std::function<void(const std::vector<double>& times, std::vector<OdeCoefficients>& out)>;
+
 /// The boundary value problem: knots t_0 < ... < t_n (n >= 2 segments; the sites are
-/// t_1..t_{n-1}), the ODE coefficients and the end conditions.
+/// t_1..t_{n-1}), the ODE coefficients (exactly one of the two forms) and the end conditions.
 struct CollocationProblem {
   std::vector<double> knots;
   OdeCoefficientFunction coefficients;
+  OdeCoefficientBatch coefficientBatch;
   BoundaryTriple start;  ///< (F, F', F'')(t_0)
   BoundaryTriple end;    ///< (F, F', F'')(t_n)
 };
@@ -88,9 +93,15 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
 /// 2x2 block-tridiagonal, O(n). Same errors as collocateQuintic.
 CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options = {});
 
-/// RMS of alpha F'' + beta F' + gamma F - tau for F = spline, sampled at the midpoints of
-/// samplesPerSegment equal sub-intervals of every interval between consecutive `knots`
-/// (samplesPerSegment >= 1).
+/// The collocation sites t_1..t_{n-1} of `knots`.
+std::vector<double> collocationSites(const std::vector<double>& knots);
+
+/// The residual sample times: midpoints of samplesPerSegment (>= 1) equal sub-intervals of
+/// every interval between consecutive `knots`.
+std::vector<double> residualSampleTimes(const std::vector<double>& knots, int samplesPerSegment);
+
+/// RMS of alpha F'' + beta F' + gamma F - tau for F = spline at residualSampleTimes(knots,
+/// samplesPerSegment).
 double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<double>& knots,
                       const OdeCoefficientFunction& coefficients, int samplesPerSegment);
 

@@ -50,16 +50,16 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
                                       const std::vector<const PiecewisePolynomial*>& functions);
 
 /// Evaluates a PiecewisePolynomial along nondecreasing times in amortised O(1): it remembers
-/// the last segment and walks forward. Holds a reference; the spline must outlive it.
+/// the last segment and walks forward (a time before the last one costs a binary search).
+/// Holds a reference; the spline must outlive it.
 class MonotoneEvaluator {
  public:
   explicit MonotoneEvaluator(const PiecewisePolynomial& spline);
 
-  /// d^derivative f / dt^derivative at t. Requires t >= the previous t (InvalidArgumentError
-  /// otherwise) and t within the spline's domain.
+  /// d^derivative f / dt^derivative at t; requires t within the spline's domain.
   double evaluate(double t, int derivative = 0);
 
-  /// f, f', f'' at t; same requirements as evaluate().
+  /// f, f', f'' at t; same requirement as evaluate().
   std::array<double, 3> evaluateUpToSecond(double t);
 
  private:

@@ -41,9 +41,11 @@ OdeCoefficients threeMassModelCoefficients(double t, int axis, const FootMotion&
 /// Stage 4: x_t, y_t by collocation of eq. (5) on knots spaced dt_coll (rounded so they divide
 /// the horizon), with the boundary conditions (6) of standing still at both ends: zero velocity
 /// and acceleration, and the position that balances the three-mass model over the first and
-/// last ZMP (x_t = tau / gamma there).
+/// last ZMP (x_t = tau / gamma there). The residual RMS uses residualSamplesPerSegment samples
+/// per knot interval (0: not computed, NaN).
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
-                                     const RobotParameters& robot, CollocationMode mode, double dt_coll);
+                                     const RobotParameters& robot, CollocationMode mode, double dt_coll,
+                                     int residualSamplesPerSegment = 8);
 
 /// Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, and its derivatives.
 Eigen::Vector3d comFromThreeMassModel(double t, int derivative, const HorizontalMotion& horizontal,

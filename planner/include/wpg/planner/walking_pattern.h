@@ -21,11 +21,13 @@ namespace wpg::planner {
 /// | provisionalSpacing    | s    | knot spacing of Stage 4.1 (paper: 0.2 s)          |
 /// | collocationSpacing    | s    | knot spacing of Stage 4.2 (paper: 0.1 s)          |
 /// | controlPointSpacing   | s    | z_t control points of Stage 3.2 (paper: 0.1 s)    |
+/// | residualSamples       |      | residual samples per knot interval of Stage 4.2   |
 struct PlannerOptions {
   CollocationMode collocation = CollocationMode::kQuintic;
   double provisionalSpacing = 0.2;
   double collocationSpacing = 0.1;
   double controlPointSpacing = 0.1;
+  int residualSamples = 4;
 };
 
 /// Wall-clock time of each stage of one plan [s], in the paper's order.
