@@ -44,8 +44,9 @@ std::string timeText(double t) {
 void checkProblem(const char* where, const CollocationProblem& problem, const CollocationOptions& options) {
   detail::checkKnots(where, problem.knots, 3);
   if (!problem.coefficients == !problem.coefficientBatch) {
-    throw InvalidArgumentError(std::string(where) + (problem.coefficients ? ": both a coefficient function and a batch given"
-                                                                           : ": no coefficient function given"));
+    throw InvalidArgumentError(std::string(where) + (problem.coefficients
+                                                         ? ": both a coefficient function and a batch given"
+                                                         : ": no coefficient function given"));
   }
   const char* names[3] = {"value", "derivative", "second derivative"};
   for (int end = 0; end < 2; ++end) {

@@ -32,6 +32,7 @@ std::array<double, 3> Polynomial::evaluateUpToSecond(double tau) const {
 }
 
 Polynomial Polynomial::shifted(double delta) const {
+  if (delta == 0.0) return *this;
   // Repeated synthetic division by (tau - delta) (Horner's scheme for the Taylor shift).
   Coefficients c = c_;
   for (int k = 0; k < kMaxDegree; ++k) {

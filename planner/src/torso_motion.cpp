@@ -59,7 +59,10 @@ class ThreeMassModel {
   ThreeMassModel(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                  const RobotParameters& robot)
       : robot_(robot),
-        zmpX_(zmp.x), zmpY_(zmp.y), zmpZ_(zmp.z), z_t_(z_t),
+        zmpX_(zmp.x),
+        zmpY_(zmp.y),
+        zmpZ_(zmp.z),
+        z_t_(z_t),
         feet_{{{MonotoneEvaluator(feet.left.x), MonotoneEvaluator(feet.left.y), MonotoneEvaluator(feet.left.z)},
                {MonotoneEvaluator(feet.right.x), MonotoneEvaluator(feet.right.y), MonotoneEvaluator(feet.right.z)}}} {}
 
@@ -110,8 +113,9 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
   // Both axes' coefficients at the sites and the residual samples, in one sweep each.
   ThreeMassModel model(feet, zmp, z_t, robot);
   const std::vector<double> sites = collocationSites(result.knots);
-  const std::vector<double> samples =
-      residualSamplesPerSegment > 0 ? residualSampleTimes(result.knots, residualSamplesPerSegment) : std::vector<double>{};
+  const std::vector<double> samples = residualSamplesPerSegment > 0
+                                          ? residualSampleTimes(result.knots, residualSamplesPerSegment)
+                                          : std::vector<double>{};
   std::vector<OdeCoefficients> siteX, siteY, sampleX, sampleY, endX(2), endY(2);
   model.evaluate(sites, siteX, siteY);
   model.evaluate(samples, sampleX, sampleY);

@@ -68,7 +68,8 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
     };
     if (arg == "--collocation") {
       const std::string mode = value();
-      if (mode != "quintic" && mode != "cubic") throw UsageError{"--collocation: expected quintic or cubic, got '" + mode + "'"};
+      if (mode != "quintic" && mode != "cubic")
+        throw UsageError{"--collocation: expected quintic or cubic, got '" + mode + "'"};
       a.collocation = mode == "quintic" ? planner::CollocationMode::kQuintic : planner::CollocationMode::kCubic;
       a.collocationGiven = true;
     } else if (arg == "--csv") {
@@ -152,7 +153,8 @@ void writeCsv(const std::string& path, const planner::WalkingPattern& p, double 
       }
     }
     for (const char* name : {"rmt", "com"}) {
-      for (const char* q : {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]"}) {
+      for (const char* q :
+           {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]"}) {
         out << "," << name << "_" << q;
       }
     }
@@ -160,7 +162,8 @@ void writeCsv(const std::string& path, const planner::WalkingPattern& p, double 
     const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
     for (long k = 0; k <= steps; ++k) {
       const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
-      out << s.t << "," << (s.doubleSupport ? "DS" : "SS") << "," << (s.stance == planner::Side::kLeft ? "left" : "right");
+      out << s.t << "," << (s.doubleSupport ? "DS" : "SS") << ","
+          << (s.stance == planner::Side::kLeft ? "left" : "right");
       for (const planner::FootSample* f : {&s.left, &s.right}) {
         for (const Eigen::Vector3d* v : {&f->motion.position, &f->motion.velocity, &f->motion.acceleration}) {
           out << "," << v->x() << "," << v->y() << "," << v->z();

@@ -1,0 +1,106 @@
+// Benchmarks of the walking-pattern generator (issue 3) on the paper's platform scenario
+// (20 steps, 17.6 s): every stage separately on the inputs the previous stages produce, and the
+// whole plan, for quintic and cubic collocation. Run: tools/bench --benchmark_filter=Stage
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/planner/walking_pattern.h"
+
+namespace {
+
+using namespace wpg::planner;
+
+struct Platform {
+  RobotParameters robot;
+  Scenario scenario;
+  FootMotion feet;
+  ZmpPlan zmp;
+  PiecewisePolynomial z_des;
+  HorizontalMotion provisional;
+  TorsoHeight height;
+  HorizontalMotion horizontal;
+
+  explicit Platform(CollocationMode mode) {
+    const std::string root = WPG_SOURCE_DIR;
+    robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
+    scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+    feet = planFootMotion(scenario, robot);
+    zmp = planZmp(scenario, feet, robot);
+    z_des = planTorsoHeight(scenario, feet, robot);
+    provisional = collocateHorizontal(feet, zmp, z_des, robot, mode, 0.2, 0);
+    height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1);
+    horizontal = collocateHorizontal(feet, zmp, height.z_t, robot, mode, 0.1, PlannerOptions{}.residualSamples);
+  }
+};
+
+const Platform& platform(CollocationMode mode) {
+  static const Platform quintic(CollocationMode::kQuintic), cubic(CollocationMode::kCubic);
+  return mode == CollocationMode::kQuintic ? quintic : cubic;
+}
+
+CollocationMode modeOf(const benchmark::State& state) {
+  return state.range(0) == 0 ? CollocationMode::kQuintic : CollocationMode::kCubic;
+}
+
+void BM_Stage1_FootMotion(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  for (auto _ : state) benchmark::DoNotOptimize(planFootMotion(p.scenario, p.robot));
+}
+void BM_Stage2_Zmp(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  for (auto _ : state) benchmark::DoNotOptimize(planZmp(p.scenario, p.feet, p.robot));
+}
+void BM_Stage3_1_TorsoHeightDesired(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  for (auto _ : state) benchmark::DoNotOptimize(planTorsoHeight(p.scenario, p.feet, p.robot));
+}
+void BM_Stage4_1_ProvisionalCollocation(benchmark::State& state) {
+  const Platform& p = platform(modeOf(state));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(collocateHorizontal(p.feet, p.zmp, p.z_des, p.robot, modeOf(state), 0.2, 0));
+  }
+}
+void BM_Stage3_2_TorsoHeightLimits(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planTorsoHeightWithinLimits(p.feet, p.provisional, p.z_des, p.robot, 0.1));
+  }
+}
+void BM_Stage4_2_Collocation(benchmark::State& state) {
+  const Platform& p = platform(modeOf(state));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(collocateHorizontal(p.feet, p.zmp, p.height.z_t, p.robot, modeOf(state), 0.1,
+                                                 PlannerOptions{}.residualSamples));
+  }
+}
+void BM_Stage5_Com(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  const double m = p.robot.totalMass(), wt = p.robot.torsoMass / m, wf = p.robot.footMass / m;
+  for (auto _ : state) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const PiecewisePolynomial* torso[3] = {&p.horizontal.x_t, &p.horizontal.y_t, &p.height.z_t};
+      const PiecewisePolynomial* left[3] = {&p.feet.left.x, &p.feet.left.y, &p.feet.left.z};
+      const PiecewisePolynomial* right[3] = {&p.feet.right.x, &p.feet.right.y, &p.feet.right.z};
+      benchmark::DoNotOptimize(linearCombination({wt, wf, wf}, {torso[axis], left[axis], right[axis]}));
+    }
+  }
+}
+void BM_PlanWalkingPattern(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  PlannerOptions options;
+  options.collocation = modeOf(state);
+  for (auto _ : state) benchmark::DoNotOptimize(planWalkingPattern(p.scenario, p.robot, options));
+}
+
+BENCHMARK(BM_Stage1_FootMotion)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage2_Zmp)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage3_1_TorsoHeightDesired)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage4_1_ProvisionalCollocation)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage3_2_TorsoHeightLimits)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage4_2_Collocation)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stage5_Com)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanWalkingPattern)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
