@@ -206,6 +206,14 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
       s.terrain.push_back(box);
     }
   }
+  if (top.has("expect")) {
+    const Field expect = top["expect"];
+    for (const auto& entry : expect.node()) {
+      if (!entry.first.IsScalar()) expect.fail("expected names of expectations");
+      const std::string key = entry.first.Scalar();
+      s.expectations[key] = expect[key].number("as named");
+    }
+  }
   return s;
 }
 

@@ -50,6 +50,8 @@ steps:
   - {side: left, x: 0.6, y: 0.1, duration: 0.8}
 terrain:
   - {name: platform, center: [1.0, 0.0, 0.0625], size: [0.6, 1.0, 0.125]}
+expect:
+  max_torso_error_deg: 2.5
 )";
 
 /// Replaces the first occurrence of `from` in the good scenario and expects a ConfigError
@@ -73,6 +75,7 @@ TEST(ScenarioYaml, TheGoodTextParses) {
   const auto s = parseScenario(kGood, "good.yaml", lola());
   ASSERT_EQ(s.terrain.size(), 1u);
   EXPECT_EQ(s.terrain[0].top(), 0.125);
+  EXPECT_EQ(s.expectations.at("max_torso_error_deg"), 2.5);
 }
 
 TEST(ScenarioYaml, BadInputNamesFileLineAndField) {

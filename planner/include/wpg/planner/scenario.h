@@ -3,6 +3,7 @@
 // loaded from scenarios/*.yaml by wpg::config.
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ struct Scenario {
   double finalDoubleSupport = 0.0;  ///< standing after the last step [s]
   CollocationMode collocation = CollocationMode::kQuintic;
   std::vector<TerrainBox> terrain;
+  /// Optional bounds the closed-loop tests check, by name (e.g. max_torso_error_deg); the planner
+  /// ignores them.
+  std::map<std::string, double> expectations;
 };
 
 }  // namespace wpg::planner
