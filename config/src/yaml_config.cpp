@@ -150,7 +150,7 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
   top.onlyKeys({"format", "name", "description", "collocation", "step_height", "final_double_support", "start", "steps",
-                "terrain"});
+                "terrain", "expect"});
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
