@@ -136,13 +136,12 @@ std::vector<double> solveQuinticDense(const detail::KnotScales& k, const std::ve
   DenseSystem system(3 * (n - 1));
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
   for (std::size_t i = 1; i < n; ++i) {
-    const auto jumps = detail::quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
-    const double rowScale[2] = {std::pow(s[i], 3), std::pow(s[i], 4)};
+    const auto jumps = detail::scaledQuinticKnotJumps(k, i);
     for (int r = 0; r < 2; ++r) {
       const std::size_t row = 3 * (i - 1) + r;
       for (std::size_t j = i - 1; j <= i + 1; ++j) {
         for (int order = 0; order < 3; ++order) {
-          const double c = jumps.coefficient[r][3 * (j - (i - 1)) + order] * rowScale[r];
+          const double c = jumps.coefficient[r][3 * (j - (i - 1)) + order];
           if (j == 0 || j == n) {
             system.addRhs(row, -c * known[j == 0 ? 0 : 1][order]);
           } else {
@@ -175,15 +174,13 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
   auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
     const std::size_t i = row + 1;
-    const auto jumps = detail::quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
-    const double s = k.scale[i], s3 = s * s * s;
-    const double rowScale[2] = {s3, s3 * s};
+    const auto jumps = detail::scaledQuinticKnotJumps(k, i);
     Eigen::Vector2d& rhs = equations.b;
     for (int offset = -1; offset <= 1; ++offset) {
       const std::size_t j = i + offset;
       for (int r = 0; r < 2; ++r) {
         const double* c = &jumps.coefficient[r][3 * (offset + 1)];
-        const double cy = c[0] * rowScale[r], cd = c[1] * rowScale[r], ca = c[2] * rowScale[r];
+        const double cy = c[0], cd = c[1], ca = c[2];
         if (j == 0 || j == n) {
           const double* b = known[j == 0 ? 0 : 1];
           rhs(r) -= cy * b[0] + cd * b[1] + ca * b[2];

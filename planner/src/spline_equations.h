@@ -60,6 +60,18 @@ inline KnotScales knotScales(const std::vector<double>& t) {
   return k;
 }
 
+/// The jumps of F''' and F'''' at interior knot i (see quinticKnotJumps) with the rows scaled by
+/// s_i^3 and s_i^4, the scaling every quintic spline system of the planner uses.
+inline QuinticKnotJumps scaledQuinticKnotJumps(const KnotScales& k, std::size_t i) {
+  QuinticKnotJumps j = quinticKnotJumps(k.inverseLength[i - 1], k.inverseLength[i]);
+  const double s = k.scale[i], s3 = s * s * s;
+  const double rowScale[2] = {s3, s3 * s};
+  for (int r = 0; r < 2; ++r) {
+    for (double& c : j.coefficient[r]) c *= rowScale[r];
+  }
+  return j;
+}
+
 /// Throws InvalidArgumentError unless there are >= minKnots finite, strictly increasing knots.
 inline void checkKnots(const char* where, const std::vector<double>& knots, std::size_t minKnots) {
   if (knots.size() < minKnots) {

@@ -55,9 +55,7 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
     // Block row i - 1 holds the C3 and C4 rows of interior knot i.
     auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
       const std::size_t i = row + 1;
-      const auto jumps = detail::quinticKnotJumps(scales.inverseLength[i - 1], scales.inverseLength[i]);
-      const double s = scales.scale[i], s3 = s * s * s;
-      const double rowScale[2] = {s3, s3 * s};
+      const auto jumps = detail::scaledQuinticKnotJumps(scales, i);
       Eigen::Vector2d& rhs = equations.b;
       for (int offset = -1; offset <= 1; ++offset) {
         const std::size_t k = i + offset;
@@ -65,13 +63,13 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
         const double inv = inverseScale[k];
         for (int r = 0; r < 2; ++r) {
           const double* c = &jumps.coefficient[r][3 * (offset + 1)];
-          rhs(r) -= rowScale[r] * c[0] * values[k];
+          rhs(r) -= c[0] * values[k];
           if (known) {
-            rhs(r) -= rowScale[r] * (c[1] * d[k] + c[2] * a[k]);
+            rhs(r) -= c[1] * d[k] + c[2] * a[k];
           } else {
             Eigen::Matrix2d& block = equations.block(offset);
-            block(r, 0) += rowScale[r] * c[1] * inv;
-            block(r, 1) += rowScale[r] * c[2] * inv * inv;
+            block(r, 0) += c[1] * inv;
+            block(r, 1) += c[2] * inv * inv;
           }
         }
       }

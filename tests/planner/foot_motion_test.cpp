@@ -95,12 +95,7 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
 TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {
   // One 0.7 m step: phi_T,max = 0.141 rad; at lift-off the toe joint must be where it started.
   const RobotParameters robot = lolaParameters();
-  Scenario s;
-  s.stepHeight = 0.03;
-  s.finalDoubleSupport = 1.0;
-  s.startLeft.position = {0.0, 0.1, 0.0};
-  s.startRight.position = {0.0, -0.1, 0.0};
-  s.steps.push_back({Side::kRight, {Eigen::Vector3d(0.7, -0.1, 0.0), 0.0}, 1.0});
+  const Scenario s = testing::straightWalk({{Side::kRight, Eigen::Vector3d(0.7, -0.1, 0.0)}});
   const FootMotion m = planFootMotion(s, robot);
   const double tLiftOff = 0.2, pitch = m.right.phi_F.evaluate(tLiftOff) - m.right.phi_T.evaluate(tLiftOff);
   EXPECT_NEAR(pitch, toeAngleForStepLength(0.7, robot.foot.length), 1e-12);

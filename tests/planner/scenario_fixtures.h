@@ -28,6 +28,18 @@ inline RobotParameters lolaParameters() {
   return r;
 }
 
+/// Standing with the feet 0.2 m apart at x = 0, step height 0.03 m, 1 s of final double
+/// support, and the given steps (all 1 s long, flat, straight ahead).
+inline Scenario straightWalk(const std::vector<std::pair<Side, Eigen::Vector3d>>& footholds) {
+  Scenario s;
+  s.stepHeight = 0.03;
+  s.finalDoubleSupport = 1.0;
+  s.startLeft.position = {0.0, 0.1, 0.0};
+  s.startRight.position = {0.0, -0.1, 0.0};
+  for (const auto& [side, position] : footholds) s.steps.push_back({side, {position, 0.0}, 1.0});
+  return s;
+}
+
 /// A seeded random walk: alternating steps of 0..0.6 m forward, some sideways and turning,
 /// height changes of up to 0.1 m, durations 0.8..1 s. The feet stay 0.2 m apart sideways.
 inline Scenario randomScenario(unsigned seed, int steps) {

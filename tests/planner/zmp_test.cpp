@@ -113,14 +113,9 @@ TEST(PlanZmp, StraightWalkCrossesBetweenTheFeetAlongTheShortestConnection) {
   // Feet 0.2 m apart, 0.3 m steps: the SS polygons (shrunk by 1 cm) of neighbouring steps are
   // 0.06 m apart sideways with parallel inner edges overlapping over 0.256 - 0.15 = 0.106 m on x.
   const RobotParameters robot = testing::lolaParameters();
-  Scenario s;
-  s.stepHeight = 0.03;
-  s.finalDoubleSupport = 1.0;
-  s.startLeft.position = {0.0, 0.1, 0.0};
-  s.startRight.position = {0.0, -0.1, 0.0};
-  s.steps.push_back({Side::kRight, {Eigen::Vector3d(0.15, -0.1, 0.0), 0.0}, 1.0});
-  s.steps.push_back({Side::kLeft, {Eigen::Vector3d(0.45, 0.1, 0.0), 0.0}, 1.0});
-  s.steps.push_back({Side::kRight, {Eigen::Vector3d(0.45, -0.1, 0.0), 0.0}, 1.0});
+  const Scenario s = testing::straightWalk({{Side::kRight, Eigen::Vector3d(0.15, -0.1, 0.0)},
+                                            {Side::kLeft, Eigen::Vector3d(0.45, 0.1, 0.0)},
+                                            {Side::kRight, Eigen::Vector3d(0.45, -0.1, 0.0)}});
   const FootMotion feet = planFootMotion(s, robot);
   const ZmpPlan zmp = planZmp(s, feet, robot);
   // End of SS_0 (stance left at x = 0) and start of SS_1 (stance right at x = 0.15):
