@@ -22,7 +22,7 @@ leg:
   l: [0.02, 0.08, 0.126, 0.08, 0.44, 0.44, 0.20]
   ankle: [-0.70, 0.60]     # ankle flexion phi_A, rad (estimate)
   knee: [0.0, 2.20]        # knee flexion phi_K, rad; 0 is the stretched knee (estimate)
-  hip: [-1.60, 0.50]       # hip flexion phi_H, rad (estimate)
+  hip: [-1.50, 0.50]       # hip flexion phi_H, rad (estimate; eq. (3) needs |phi_H| < pi/2)
 
 reach:                     # accepted foothold sequences
   step_length: 0.80        # longest horizontal travel of a swing foot, m (paper uses up to 0.7)

@@ -20,7 +20,7 @@ inline RobotParameters lolaParameters() {
   r.leg.l = {0.02, 0.08, 0.126, 0.08, 0.44, 0.44, 0.20};
   r.leg.ankle = {-0.70, 0.60};
   r.leg.knee = {0.0, 2.20};
-  r.leg.hip = {-1.60, 0.50};
+  r.leg.hip = {-1.50, 0.50};
   r.reach = {0.80, 0.25, 0.16, 0.45};
   r.comHeight = 0.95;
   r.torsoHeightSafety = 0.01;

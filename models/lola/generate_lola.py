@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+# Writes models/lola/lola.xml from the numbers below (keep them equal to robot.yaml; the tests in
+# tests/sim compare the two). Run: python3 models/lola/generate_lola.py
+import math
+L = dict(l1=0.02, l2=0.08, l3=0.126, l4=0.08, l5=0.44, l6=0.44, l7=0.20)
+foot_len, foot_w, heel_len = 0.276, 0.16, 0.196
+ankle_fwd = heel_len - L['l3']       # 0.07 from the heel end
+hip_y = 0.10
+sole = 0.01                          # half thickness of the sole boxes
+ankle_h = L['l1'] + L['l4']          # 0.10 above the sole
+
+def leg(side, s):
+    # s = +1 left, -1 right; frames: hip centre at (0, s*hip_y, 0) below the pelvis origin
+    toe_x = heel_len - ankle_fwd     # toe joint ahead of the ankle (0.126)
+    return f'''
+      <body name="{side}_hip_yaw_link" pos="0 {s*hip_y:.3f} 0">
+        <joint name="{side}_hip_yaw" axis="0 0 1" range="-0.5 0.5" class="leg"/>
+        <inertial pos="0 0 0" mass="0.5" diaginertia="0.001 0.001 0.001"/>
+        <body name="{side}_hip_roll_link">
+          <joint name="{side}_hip_roll" axis="1 0 0" range="-0.4 0.4" class="leg"/>
+          <inertial pos="0 0 0" mass="0.5" diaginertia="0.001 0.001 0.001"/>
+          <body name="{side}_thigh">
+            <joint name="{side}_hip_pitch" axis="0 1 0" range="-1.50 0.50" class="leg"/>
+            <inertial pos="0 0 -0.18" mass="2.5" diaginertia="0.045 0.045 0.006"/>
+            <geom name="{side}_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body"/>
+            <body name="{side}_shank" pos="0 0 -{L['l6']:.3f}">
+              <joint name="{side}_knee" axis="0 1 0" range="0 2.2" class="leg"/>
+              <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
+              <geom name="{side}_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
+              <body name="{side}_ankle_link" pos="0 0 -{L['l5']:.3f}">
+                <joint name="{side}_ankle_pitch" axis="0 1 0" range="-0.70 0.60" class="leg"/>
+                <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
+                <body name="{side}_foot">
+                  <joint name="{side}_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
+                  <site name="{side}_ft_site" pos="0 0 0" size="0.01"/>
+                  <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
+                  <geom name="{side}_heel_geom" type="box" pos="{(heel_len/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{heel_len/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
+                  <site name="{side}_sole_site" pos="{(foot_len/2 - ankle_fwd):.3f} 0 {-ankle_h:.3f}" size="0.005"/>
+                  <body name="{side}_toe" pos="{toe_x:.3f} 0 {-L['l4']:.3f}">
+                    <joint name="{side}_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
+                    <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
+                    <geom name="{side}_toe_geom" type="box" pos="{(foot_len-heel_len)/2:.3f} 0 {-L['l1']+sole:.3f}" size="{(foot_len-heel_len)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
+                    <site name="{side}_toe_tip_site" pos="{foot_len-heel_len:.3f} 0 {-L['l1']:.3f}" size="0.005"/>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>'''
+
+def arm(side, s):
+    return f'''
+        <body name="{side}_upper_arm" pos="0 {s*0.22:.2f} 0.30">
+          <joint name="{side}_shoulder_pitch" axis="0 1 0" range="-2.0 2.0" class="arm"/>
+          <joint name="{side}_shoulder_roll" axis="1 0 0" range="{-1.5 if s>0 else -0.2} {0.2 if s>0 else 1.5}" class="arm"/>
+          <inertial pos="0 0 -0.13" mass="1.5" diaginertia="0.01 0.01 0.002"/>
+          <geom name="{side}_upper_arm_geom" type="capsule" fromto="0 0 -0.02 0 0 -0.26" size="0.04" class="body"/>
+          <body name="{side}_forearm" pos="0 0 -0.28">
+            <joint name="{side}_elbow" axis="0 1 0" range="-2.2 0" class="arm"/>
+            <inertial pos="0 0 -0.12" mass="1.0" diaginertia="0.006 0.006 0.001"/>
+            <geom name="{side}_forearm_geom" type="capsule" fromto="0 0 -0.02 0 0 -0.24" size="0.035" class="body"/>
+          </body>
+        </body>'''
+
+names = []
+for side in ("left", "right"):
+    names += [f"{side}_{j}" for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll", "toe")]
+names += ["pelvis_yaw", "pelvis_roll"]
+for side in ("left", "right"):
+    names += [f"{side}_{j}" for j in ("shoulder_pitch", "shoulder_roll", "elbow")]
+names += ["head_yaw", "head_pitch"]
+assert len(names) == 24
+
+hip_z = ankle_h + L['l5'] + L['l6']   # 0.98 with straight legs
+bend = 0.25
+pose = {n: 0.0 for n in names}
+for side in ("left", "right"):
+    pose[f"{side}_hip_pitch"] = -bend
+    pose[f"{side}_knee"] = 2 * bend
+    pose[f"{side}_ankle_pitch"] = -bend
+tree_order = ["pelvis_yaw", "pelvis_roll", "head_yaw", "head_pitch"] + \
+    [f"{s}_{j}" for s in ("left", "right") for j in ("shoulder_pitch", "shoulder_roll", "elbow")] + \
+    [f"{s}_{j}" for s in ("left", "right") for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll", "toe")]
+pelvis_z = ankle_h + (L['l5'] + L['l6']) * math.cos(bend)
+home_qpos = f"0 0 {pelvis_z:.6f} 1 0 0 0 " + " ".join(f"{pose[n]:g}" for n in tree_order)
+home_ctrl = " ".join(f"{pose[n]:g}" for n in names)
+
+xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg testbed.
+     Lengths of the sagittal leg chain, foot geometry and masses agree with
+     models/lola/robot.yaml (tested): toe tip -> toe joint (l1 = {L['l1']}, l2 = {L['l2']}),
+     toe joint -> ankle (l3 = {L['l3']}, l4 = {L['l4']}), shank l5 = {L['l5']}, thigh l6 = {L['l6']},
+     hip -> RMT l7 = {L['l7']} (site "rmt"). Masses: feet 3 kg each (heel body 2.2 + ankle link
+     0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
+<mujoco model="lola">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" integrator="Euler"/>
+  <visual>
+    <global offwidth="1920" offheight="1080"/>
+  </visual>
+  <default>
+    <joint damping="2" armature="0.05" limited="true"/>
+    <position kp="3000" forcelimited="true" forcerange="-300 300"/>
+    <default class="leg">
+      <joint damping="100" armature="0.2"/>
+      <position kp="10000" forcerange="-400 400"/>
+    </default>
+    <default class="arm">
+      <joint damping="1" armature="0.02"/>
+    </default>
+    <default class="body">
+      <geom contype="1" conaffinity="0" condim="3" rgba="0.7 0.7 0.75 1" group="1"/>
+    </default>
+    <default class="sole">
+      <geom contype="1" conaffinity="0" condim="3" friction="1.0 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
+    </default>
+  </default>
+  <worldbody>
+    <body name="pelvis" pos="0 0 {hip_z:.3f}">
+      <freejoint name="root"/>
+      <inertial pos="0 0 0.05" mass="12" diaginertia="0.12 0.08 0.12"/>
+      <geom name="pelvis_geom" type="box" pos="0 0 0.05" size="0.10 0.16 0.07" class="body"/>
+      <site name="rmt" pos="0 0 {L['l7']:.3f}" size="0.01"/>
+      <body name="torso" pos="0 0 0.12">
+        <joint name="pelvis_yaw" axis="0 0 1" range="-0.6 0.6"/>
+        <joint name="pelvis_roll" axis="1 0 0" range="-0.3 0.3"/>
+        <inertial pos="0 0 0.15" mass="24" diaginertia="0.9 0.75 0.35"/>
+        <geom name="torso_geom" type="box" pos="0 0 0.18" size="0.11 0.17 0.16" class="body"/>
+        <site name="imu" pos="0 0 0.10" size="0.01"/>
+        <body name="head" pos="0 0 0.42">
+          <joint name="head_yaw" axis="0 0 1" range="-1.2 1.2"/>
+          <joint name="head_pitch" axis="0 1 0" range="-0.5 0.5"/>
+          <inertial pos="0 0 0.12" mass="2" diaginertia="0.012 0.012 0.008"/>
+          <geom name="head_geom" type="box" pos="0 0 0.14" size="0.08 0.09 0.14" class="body"/>
+        </body>{arm("left", 1)}{arm("right", -1)}
+      </body>{leg("left", 1)}{leg("right", -1)}
+    </body>
+  </worldbody>
+  <keyframe>
+    <!-- Standing, feet flat, knees bent by 0.5 rad: hip pitch -0.25, ankle pitch -0.25. -->
+    <key name="home" qpos="''' + home_qpos + '''" ctrl="''' + home_ctrl + '''"/>
+  </keyframe>
+  <actuator>
+''' + "\n".join(f'    <position name="{n}" joint="{n}"' + (' class="leg"' if any(k in n for k in ("hip", "knee", "ankle", "toe")) else '') + '/>' for n in names) + '''
+  </actuator>
+  <sensor>
+    <force name="left_ankle_force" site="left_ft_site"/>
+    <torque name="left_ankle_torque" site="left_ft_site"/>
+    <force name="right_ankle_force" site="right_ft_site"/>
+    <torque name="right_ankle_torque" site="right_ft_site"/>
+    <framequat name="imu_orientation" objtype="site" objname="imu"/>
+    <gyro name="imu_gyro" site="imu"/>
+    <accelerometer name="imu_accelerometer" site="imu"/>
+''' + "\n".join(f'    <jointpos name="{n}_pos" joint="{n}"/>' for n in names) + "\n" + "\n".join(f'    <jointvel name="{n}_vel" joint="{n}"/>' for n in names) + '''
+  </sensor>
+</mujoco>
+'''
+import os
+open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "lola.xml"), "w").write(xml)
+print(len(xml))

@@ -1,0 +1,121 @@
+#pragma once
+// The MuJoCo simulation of the robot in a scenario's world: fixed time step, sensors, contact
+// states, measured ZMP, full-body CoM and fall detection. Deterministic for the same inputs.
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wpg/planner/error.h"
+#include "wpg/planner/scenario.h"
+
+namespace wpg::sim {
+
+/// A model or world that cannot be used (missing file, MJCF error, unknown names, terrain in the
+/// way of the start pose).
+class SimulationError : public wpg::Error {
+ public:
+  explicit SimulationError(const std::string& what) : wpg::Error(what) {}
+};
+
+/// The robot's MJCF with a floor and the terrain boxes (a world body "terrain_<name>" each)
+/// added to its worldbody. Throws SimulationError when the text has no <worldbody>.
+std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain);
+
+/// A wrench [N, N m] in world coordinates, the moment taken about `point` [m].
+struct Wrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+struct ImuReading {
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< torso in the world
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();                   ///< [rad/s], IMU frame
+  Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();          ///< [m/s^2], IMU frame
+};
+
+/// Ground contact of one foot's segments.
+struct FootContact {
+  bool heel = false;
+  bool toe = false;
+};
+
+enum class FallReason { kNone, kTorsoTooLow, kTorsoTilted, kBodyContact };
+
+struct FallStatus {
+  FallReason reason = FallReason::kNone;
+  std::string detail;  ///< e.g. the body that touched the ground
+  bool fallen() const { return reason != FallReason::kNone; }
+};
+
+/// | field           | unit | meaning                                         |
+/// |-----------------|------|-------------------------------------------------|
+/// | minPelvisHeight | m    | the pelvis below this counts as a fall          |
+/// | maxTilt         | rad  | the torso tilted more than this counts as a fall |
+struct FallCriteria {
+  double minPelvisHeight = 0.6;
+  double maxTilt = 0.6;
+};
+
+class Simulation {
+ public:
+  /// Loads the robot model at `modelPath` in a world with floor and `terrain`, in the model's
+  /// "home" keyframe. Throws SimulationError for a missing or malformed file, a model without the
+  /// keyframe, or terrain that intersects the robot at the start.
+  Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const mjModel& model() const { return *model_; }
+  const mjData& data() const { return *data_; }
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+
+  /// Advances by one time step.
+  void step();
+
+  /// Position targets of the actuators, in the model's actuator order [rad].
+  void setTargets(const Eigen::VectorXd& targets);
+  Eigen::VectorXd targets() const;
+  /// Index of the actuator, joint or sensor of that name; SimulationError if there is none.
+  int actuator(const std::string& name) const;
+  int joint(const std::string& name) const;
+  int sensor(const std::string& name) const;
+  /// Joint angle [rad] by name.
+  double jointPosition(const std::string& name) const;
+
+  /// The ankle force/torque sensor of a foot: the wrench the foot receives through the sensor
+  /// site from below it (ground contact, minus the weight and inertia of the part below the
+  /// site), in world coordinates about the site.
+  Wrench footWrench(planner::Side side) const;
+  ImuReading imu() const;
+  FootContact contact(planner::Side side) const;
+
+  /// Full-body centre of mass [m].
+  Eigen::Vector3d centerOfMass() const;
+  /// ZMP on the plane z = groundHeight from the two ankle F/T sensors, with the weight of each foot
+  /// below its sensor added at the foot's centre of mass (static compensation); empty without load.
+  std::optional<Eigen::Vector2d> measuredZmp(double groundHeight) const;
+  /// ZMP on the plane z = groundHeight from MuJoCo's contact forces on the feet.
+  std::optional<Eigen::Vector2d> contactZmp(double groundHeight) const;
+
+  FallStatus checkFall(const FallCriteria& criteria) const;
+
+  /// World position of a site [m].
+  Eigen::Vector3d sitePosition(const std::string& name) const;
+
+ private:
+  bool isFootGeom(int geom) const;
+
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
+  int rootBody_ = -1;
+};
+
+}  // namespace wpg::sim

@@ -1,0 +1,278 @@
+#include "wpg/sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace wpg::sim {
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SimulationError(path + ": cannot open the robot model");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Eigen::Matrix3d frame(const mjtNum* xmat) {
+  Eigen::Matrix3d R;
+  R << xmat[0], xmat[1], xmat[2], xmat[3], xmat[4], xmat[5], xmat[6], xmat[7], xmat[8];
+  return R;
+}
+
+const char* sideName(planner::Side side) { return side == planner::Side::kLeft ? "left" : "right"; }
+
+}  // namespace
+
+std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain) {
+  const std::string tag = "<worldbody>";
+  const auto at = robotXml.find(tag);
+  if (at == std::string::npos) throw SimulationError("composeWorld: the robot model has no <worldbody>");
+  std::ostringstream world;
+  world.precision(9);
+  world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>"
+        << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
+        << " friction=\"1 0.02 0.001\" rgba=\"0.8 0.8 0.8 1\"/>";
+  for (const auto& box : terrain) {
+    world << "\n    <body name=\"terrain_" << box.name << "\" pos=\"" << box.center.x() << " " << box.center.y() << " "
+          << box.center.z() << "\">"
+          << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
+          << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
+          << " friction=\"1 0.02 0.001\" rgba=\"0.55 0.6 0.7 1\"/></body>";
+  }
+  std::string xml = robotXml;
+  xml.insert(at + tag.size(), world.str());
+  return xml;
+}
+
+Simulation::Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain) {
+  const std::string xml = composeWorld(readText(modelPath), terrain);
+  // Load from memory through a virtual file system (large: on the heap).
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "wpg_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw SimulationError(modelPath + ": cannot stage the world model in memory");
+  }
+  const int file = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
+  char error[1024] = "";
+  model_ = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!model_) throw SimulationError(modelPath + ": " + error);
+  data_ = mj_makeData(model_);
+
+  const int home = mj_name2id(model_, mjOBJ_KEY, "home");
+  if (home < 0) {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw SimulationError(modelPath + ": the model has no keyframe named 'home'");
+  }
+  mj_resetDataKeyframe(model_, data_, home);
+  mj_forward(model_, data_);
+
+  for (int s = 0; s < 2; ++s) {
+    for (int segment = 0; segment < 2; ++segment) {
+      const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
+      const int id = mj_name2id(model_, mjOBJ_GEOM, geom.c_str());
+      if (id < 0) throw SimulationError(modelPath + ": the model has no foot geom '" + geom + "'");
+      footGeoms_[s][segment].push_back(id);
+    }
+  }
+  rootBody_ = mj_name2id(model_, mjOBJ_BODY, "pelvis");
+  if (rootBody_ < 0) throw SimulationError(modelPath + ": the model has no body 'pelvis'");
+
+  // Terrain must not intersect the robot in its start pose.
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.dist < -0.002) {
+      const int worldGeom = model_->body_rootid[model_->geom_bodyid[c.geom1]] == rootBody_ ? c.geom2 : c.geom1;
+      const char* geomName = mj_id2name(model_, mjOBJ_GEOM, worldGeom);
+      const std::string message = modelPath + ": '" + (geomName ? geomName : "?") +
+                                  "' intersects the robot in its start pose by " + std::to_string(-c.dist) + " m";
+      mj_deleteData(data_);
+      mj_deleteModel(model_);
+      throw SimulationError(message);
+    }
+  }
+}
+
+Simulation::~Simulation() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void Simulation::step() { mj_step(model_, data_); }
+
+void Simulation::setTargets(const Eigen::VectorXd& targets) {
+  if (targets.size() != model_->nu) {
+    throw SimulationError("setTargets: " + std::to_string(targets.size()) + " targets for " +
+                          std::to_string(model_->nu) + " actuators");
+  }
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets[i];
+}
+
+Eigen::VectorXd Simulation::targets() const { return Eigen::Map<const Eigen::VectorXd>(data_->ctrl, model_->nu); }
+
+int Simulation::actuator(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_ACTUATOR, name.c_str());
+  if (id < 0) throw SimulationError("unknown actuator '" + name + "'");
+  return id;
+}
+
+int Simulation::joint(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+  if (id < 0) throw SimulationError("unknown joint '" + name + "'");
+  return id;
+}
+
+int Simulation::sensor(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_SENSOR, name.c_str());
+  if (id < 0) throw SimulationError("unknown sensor '" + name + "'");
+  return id;
+}
+
+double Simulation::jointPosition(const std::string& name) const {
+  return data_->qpos[model_->jnt_qposadr[joint(name)]];
+}
+
+Eigen::Vector3d Simulation::sitePosition(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_SITE, name.c_str());
+  if (id < 0) throw SimulationError("unknown site '" + name + "'");
+  return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * id);
+}
+
+Wrench Simulation::footWrench(planner::Side side) const {
+  const std::string prefix = sideName(side);
+  const int force = sensor(prefix + "_ankle_force"), torque = sensor(prefix + "_ankle_torque");
+  const int site = model_->sensor_objid[force];
+  const Eigen::Matrix3d R = frame(data_->site_xmat + 9 * site);
+  // MuJoCo reports the interaction of the site's body with its parent in the site frame; the
+  // wrench from below (the ground side) is its negative.
+  Wrench w;
+  w.force = -(R * Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[force]));
+  w.torque = -(R * Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[torque]));
+  w.point = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
+  return w;
+}
+
+ImuReading Simulation::imu() const {
+  ImuReading r;
+  const mjtNum* q = data_->sensordata + model_->sensor_adr[sensor("imu_orientation")];
+  r.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  r.gyro = Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[sensor("imu_gyro")]);
+  r.accelerometer =
+      Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[sensor("imu_accelerometer")]);
+  return r;
+}
+
+bool Simulation::isFootGeom(int geom) const {
+  for (const auto& foot : footGeoms_) {
+    for (const auto& segment : foot) {
+      for (int id : segment) {
+        if (id == geom) return true;
+      }
+    }
+  }
+  return false;
+}
+
+FootContact Simulation::contact(planner::Side side) const {
+  const int s = side == planner::Side::kLeft ? 0 : 1;
+  FootContact c;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& k = data_->contact[i];
+    if (k.dist > 0.0) continue;  // within the margin, not touching
+    for (int segment = 0; segment < 2; ++segment) {
+      for (int id : footGeoms_[s][segment]) {
+        if (k.geom1 == id || k.geom2 == id) (segment == 0 ? c.heel : c.toe) = true;
+      }
+    }
+  }
+  return c;
+}
+
+Eigen::Vector3d Simulation::centerOfMass() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * rootBody_);
+}
+
+namespace {
+
+/// The point on z = height where the horizontal moment of (force, moment about the origin)
+/// vanishes; empty when the vertical force is below 1 N.
+std::optional<Eigen::Vector2d> zmpOnPlane(const Eigen::Vector3d& force, const Eigen::Vector3d& moment, double height) {
+  if (!(force.z() > 1.0)) return std::nullopt;
+  return Eigen::Vector2d((height * force.x() - moment.y()) / force.z(), (moment.x() + height * force.y()) / force.z());
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> Simulation::measuredZmp(double groundHeight) const {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    const Wrench w = footWrench(side);
+    // Static compensation of the foot below the sensor (as on the real robot): the ground also
+    // carries its weight, at its centre of mass.
+    const int foot = model_->site_bodyid[model_->sensor_objid[sensor(std::string(sideName(side)) + "_ankle_force")]];
+    const Eigen::Vector3d weight(0.0, 0.0, model_->body_subtreemass[foot] * -model_->opt.gravity[2]);
+    const Eigen::Vector3d footCom = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * foot);
+    force += w.force + weight;
+    moment += w.torque + w.point.cross(w.force) + footCom.cross(weight);
+  }
+  return zmpOnPlane(force, moment, groundHeight);
+}
+
+std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& k = data_->contact[i];
+    if (!isFootGeom(k.geom1) && !isFootGeom(k.geom2)) continue;
+    mjtNum local[6];
+    mj_contactForce(model_, data_, i, local);
+    // The contact frame's rows are its axes (normal first); the force acts on geom2 along +normal.
+    const Eigen::Matrix3d axes = frame(k.frame);
+    Eigen::Vector3d f = axes.transpose() * Eigen::Vector3d(local[0], local[1], local[2]);
+    if (isFootGeom(k.geom1)) f = -f;  // the force on the foot
+    const Eigen::Vector3d p(k.pos[0], k.pos[1], k.pos[2]);
+    force += f;
+    moment += p.cross(f);
+  }
+  return zmpOnPlane(force, moment, groundHeight);
+}
+
+FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
+  FallStatus status;
+  const double pelvisHeight = data_->xpos[3 * rootBody_ + 2];
+  if (pelvisHeight < criteria.minPelvisHeight) {
+    status.reason = FallReason::kTorsoTooLow;
+    status.detail = "pelvis at " + std::to_string(pelvisHeight) + " m";
+    return status;
+  }
+  const Eigen::Vector3d up = imu().orientation * Eigen::Vector3d::UnitZ();
+  const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+  if (tilt > criteria.maxTilt) {
+    status.reason = FallReason::kTorsoTilted;
+    status.detail = "torso tilted by " + std::to_string(tilt) + " rad";
+    return status;
+  }
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& k = data_->contact[i];
+    if (k.dist > 0.0) continue;
+    for (int geom : {k.geom1, k.geom2}) {
+      const bool robot = model_->body_rootid[model_->geom_bodyid[geom]] == rootBody_;
+      if (robot && !isFootGeom(geom)) {
+        const char* body = mj_id2name(model_, mjOBJ_BODY, model_->geom_bodyid[geom]);
+        status.reason = FallReason::kBodyContact;
+        status.detail = std::string(body ? body : "?") + " touches the ground";
+        return status;
+      }
+    }
+  }
+  return status;
+}
+
+}  // namespace wpg::sim

@@ -1,0 +1,187 @@
+#include "wpg/sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/planner/kinematic_limits.h"
+#include "wpg/planner/zmp.h"
+
+namespace wpg::sim {
+namespace {
+
+const std::string kRoot = WPG_SOURCE_DIR;
+const std::string kModel = kRoot + "/models/lola/lola.xml";
+
+planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
+
+TEST(LolaModel, JointsMassHeightAndFeet) {
+  Simulation s(kModel, {});
+  const mjModel& m = s.model();
+  const std::vector<std::string> expected = {
+      "left_hip_yaw",        "left_hip_roll",      "left_hip_pitch", "left_knee",
+      "left_ankle_pitch",    "left_ankle_roll",    "left_toe",       "right_hip_yaw",
+      "right_hip_roll",      "right_hip_pitch",    "right_knee",     "right_ankle_pitch",
+      "right_ankle_roll",    "right_toe",          "pelvis_yaw",     "pelvis_roll",
+      "left_shoulder_pitch", "left_shoulder_roll", "left_elbow",     "right_shoulder_pitch",
+      "right_shoulder_roll", "right_elbow",        "head_yaw",       "head_pitch"};
+  ASSERT_EQ(m.nu, 24);
+  for (const auto& name : expected) EXPECT_NO_THROW(s.actuator(name)) << name;
+  double mass = 0.0;
+  for (int b = 0; b < m.nbody; ++b) mass += m.body_mass[b];
+  EXPECT_NEAR(mass, 60.0, 1.0);
+  // Height in the home pose (knees bent by 0.5 rad) plus what the bend costs: straight legs are
+  // 2 l (1 - cos 0.25) higher.
+  double top = -INFINITY, bottom = INFINITY;
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_type[g] == mjGEOM_PLANE) continue;
+    const double z = s.data().geom_xpos[3 * g + 2];
+    const double half = m.geom_type[g] == mjGEOM_BOX ? m.geom_size[3 * g + 2] : m.geom_rbound[g];
+    top = std::max(top, z + half);
+    bottom = std::min(bottom, z - half);
+  }
+  const planner::RobotParameters robot = lola();
+  const double straight = (robot.leg.l[4] + robot.leg.l[5]) * (1.0 - std::cos(0.25));
+  EXPECT_NEAR(top - bottom + straight, 1.80, 0.02);
+  // Soles: heel + toe boxes = L_foot, width as in robot.yaml; feet 3 kg each (m_F).
+  for (const char* side : {"left", "right"}) {
+    const int heel = mj_name2id(&m, mjOBJ_GEOM, (std::string(side) + "_heel_geom").c_str());
+    const int toe = mj_name2id(&m, mjOBJ_GEOM, (std::string(side) + "_toe_geom").c_str());
+    EXPECT_NEAR(2.0 * (m.geom_size[3 * heel] + m.geom_size[3 * toe]), robot.foot.length, 1e-9);
+    EXPECT_NEAR(2.0 * m.geom_size[3 * heel], robot.foot.heelLength, 1e-9);
+    EXPECT_NEAR(2.0 * m.geom_size[3 * heel + 1], robot.foot.width, 1e-9);
+    const int ankle = mj_name2id(&m, mjOBJ_BODY, (std::string(side) + "_ankle_link").c_str());
+    EXPECT_NEAR(m.body_subtreemass[ankle], robot.footMass, 1e-9) << "m_F";
+  }
+  // Joint limits of the sagittal leg model.
+  for (const char* side : {"left", "right"}) {
+    const auto range = [&](const char* joint) {
+      const int j = s.joint(std::string(side) + "_" + joint);
+      return std::pair{m.jnt_range[2 * j], m.jnt_range[2 * j + 1]};
+    };
+    EXPECT_EQ(range("ankle_pitch"), std::pair(robot.leg.ankle.min, robot.leg.ankle.max));
+    EXPECT_EQ(range("knee"), std::pair(robot.leg.knee.min, robot.leg.knee.max));
+    EXPECT_EQ(range("hip_pitch"), std::pair(robot.leg.hip.min, robot.leg.hip.max));
+  }
+}
+
+// The planner's leg model (eqs. 1-2) against MuJoCo forward kinematics, over the joint ranges.
+// With the torso upright the joint angles are the paper's: hip_pitch = phi_H, knee = phi_K,
+// ankle_pitch = phi_A, toe = phi_T, and phi_F = phi_H + phi_K + phi_A + phi_T.
+TEST(LolaModel, LegKinematicsEqualsEquationsOneAndTwo) {
+  Simulation s(kModel, {});
+  const planner::RobotParameters robot = lola();
+  mjData* d = mj_makeData(&s.model());
+  const mjModel& m = s.model();
+  std::mt19937 rng(8);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  double worst = 0.0;
+  for (int draw = 0; draw < 200; ++draw) {
+    mj_resetData(&m, d);
+    const double phi_H = uniform(robot.leg.hip.min, robot.leg.hip.max);
+    const double phi_K = uniform(robot.leg.knee.min, robot.leg.knee.max);
+    const double phi_A = uniform(robot.leg.ankle.min, robot.leg.ankle.max);
+    const double phi_T = uniform(-0.6, 0.0);
+    for (const auto& [joint, value] : {std::pair{"left_hip_pitch", phi_H}, std::pair{"left_knee", phi_K},
+                                       std::pair{"left_ankle_pitch", phi_A}, std::pair{"left_toe", phi_T}}) {
+      d->qpos[m.jnt_qposadr[s.joint(joint)]] = value;
+    }
+    mj_kinematics(&m, d);
+    const int tip = mj_name2id(&m, mjOBJ_SITE, "left_toe_tip_site"), rmt = mj_name2id(&m, mjOBJ_SITE, "rmt");
+    const Eigen::Vector3d pTip(d->site_xpos[3 * tip], d->site_xpos[3 * tip + 1], d->site_xpos[3 * tip + 2]);
+    const Eigen::Vector3d pRmt(d->site_xpos[3 * rmt], d->site_xpos[3 * rmt + 1], d->site_xpos[3 * rmt + 2]);
+    planner::SagittalLeg leg;
+    leg.x_F = pTip.x();
+    leg.z_F = pTip.z();
+    leg.phi_F = phi_H + phi_K + phi_A + phi_T;
+    leg.phi_T = phi_T;
+    leg.x_t = pRmt.x();
+    const planner::LegPose pose = planner::legPoseFromAnkle(leg, robot.leg, phi_A);
+    ASSERT_TRUE(pose.reachable);
+    EXPECT_NEAR(pose.phi_K, phi_K, 1e-6) << "eq. (3) recovers the knee";
+    worst = std::max(worst, std::abs(pose.z_t - pRmt.z()));
+  }
+  mj_deleteData(d);
+  EXPECT_LT(worst, 1e-3) << "m";
+  RecordProperty("worst_height_error_m", std::to_string(worst));
+}
+
+TEST(World, PlatformScenarioContainsThePlatform) {
+  const auto robot = lola();
+  const auto scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  Simulation s(kModel, scenario.terrain);
+  const int box = mj_name2id(&s.model(), mjOBJ_GEOM, "terrain_platform");
+  ASSERT_GE(box, 0);
+  EXPECT_NEAR(s.data().geom_xpos[3 * box], 1.8, 1e-12);
+  EXPECT_NEAR(s.data().geom_xpos[3 * box + 2] + s.model().geom_size[3 * box + 2], 0.125, 1e-12) << "top";
+}
+
+TEST(World, ClearErrors) {
+  EXPECT_THROW(Simulation(kRoot + "/models/lola/missing.xml", {}), SimulationError);
+  const std::string broken = ::testing::TempDir() + "/broken.xml";
+  std::ofstream(broken) << "<mujoco><worldbody><body></worldbody></mujoco>";
+  try {
+    Simulation s(broken, {});
+    FAIL();
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.xml"), std::string::npos) << e.what();
+  }
+  planner::TerrainBox inTheWay{"block", Eigen::Vector3d(0.0, 0.1, 0.05), Eigen::Vector3d(0.5, 0.3, 0.1)};
+  try {
+    Simulation s(kModel, {inTheWay});
+    FAIL();
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain_block' intersects the robot"), std::string::npos) << e.what();
+  }
+  Simulation s(kModel, {});
+  EXPECT_THROW(s.joint("left_wrist"), SimulationError);
+  EXPECT_THROW(s.sensor("left_knee_torque"), SimulationError);
+  EXPECT_THROW(s.setTargets(Eigen::VectorXd::Zero(3)), SimulationError);
+}
+
+TEST(Standing, HoldsTheHomePoseForFiveSeconds) {
+  const planner::RobotParameters robot = lola();
+  Simulation s(kModel, {});
+  const planner::Polygon support = planner::grahamScan([&] {
+    std::vector<Eigen::Vector2d> corners;
+    for (const auto& side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const Eigen::Vector3d sole = s.sitePosition(side == planner::Side::kLeft ? "left_sole_site" : "right_sole_site");
+      for (const auto& c : planner::solePolygon({sole, 0.0}, robot.foot)) corners.push_back(c);
+    }
+    return corners;
+  }());
+  const Eigen::Vector3d start = s.sitePosition("rmt");
+  double worstZmpDifference = 0.0, worstDrift = 0.0;
+  const int steps = static_cast<int>(std::round(5.0 / s.timestep()));
+  for (int k = 1; k <= steps; ++k) {
+    s.step();
+    ASSERT_FALSE(s.checkFall({}).fallen()) << s.checkFall({}).detail << " at " << s.time() << " s";
+    worstDrift = std::max(worstDrift, (s.sitePosition("rmt") - start).norm());
+    if (k % 100 != 0) continue;
+    const auto measured = s.measuredZmp(0.0), fromContacts = s.contactZmp(0.0);
+    ASSERT_TRUE(measured && fromContacts);
+    EXPECT_TRUE(planner::polygonContains(support, *measured)) << "t " << s.time();
+    worstZmpDifference = std::max(worstZmpDifference, (*measured - *fromContacts).norm());
+  }
+  EXPECT_LT(worstDrift, 0.005) << "torso drift [m]";
+  EXPECT_LT(worstZmpDifference, 0.005) << "F/T ZMP vs contact ZMP [m]";
+  EXPECT_EQ(s.data().warning[mjWARN_BADQACC].number, 0);
+  RecordProperty("torso_drift_m", std::to_string(worstDrift));
+  RecordProperty("zmp_difference_m", std::to_string(worstZmpDifference));
+}
+
+TEST(Standing, IsDeterministic) {
+  Simulation a(kModel, {}), b(kModel, {});
+  for (int k = 0; k < 500; ++k) {
+    a.step();
+    b.step();
+  }
+  for (int i = 0; i < a.model().nq; ++i) ASSERT_EQ(a.data().qpos[i], b.data().qpos[i]);
+}
+
+}  // namespace
+}  // namespace wpg::sim
