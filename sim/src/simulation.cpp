@@ -244,8 +244,18 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
   return zmpOnPlane(force, moment, groundHeight);
 }
 
+void Simulation::setExternalForce(const std::string& body, const Eigen::Vector3d& force) {
+  const int id = mj_name2id(model_, mjOBJ_BODY, body.c_str());
+  if (id < 0) throw SimulationError("unknown body '" + body + "'");
+  for (int i = 0; i < 3; ++i) {
+    data_->xfrc_applied[6 * id + i] = force[i];
+    data_->xfrc_applied[6 * id + 3 + i] = 0.0;
+  }
+}
+
 FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
   FallStatus status;
+  status.time = data_->time;
   const double pelvisHeight = data_->xpos[3 * rootBody_ + 2];
   if (pelvisHeight < criteria.minPelvisHeight) {
     status.reason = FallReason::kTorsoTooLow;

@@ -169,9 +169,23 @@ TEST(Standing, HoldsTheHomePoseForFiveSeconds) {
   }
   EXPECT_LT(worstDrift, 0.005) << "torso drift [m]";
   EXPECT_LT(worstZmpDifference, 0.005) << "F/T ZMP vs contact ZMP [m]";
-  EXPECT_EQ(s.data().warning[mjWARN_BADQACC].number, 0);
+  for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(s.data().warning[w].number, 0) << "MuJoCo warning " << w;
+  for (int i = 0; i < s.data().ncon; ++i) EXPECT_GT(s.data().contact[i].dist, -0.001) << "penetration [m]";
   RecordProperty("torso_drift_m", std::to_string(worstDrift));
   RecordProperty("zmp_difference_m", std::to_string(worstZmpDifference));
+}
+
+TEST(Falls, APushIsDetectedWithItsReasonAndTime) {
+  Simulation s(kModel, {});
+  s.setExternalForce("torso", Eigen::Vector3d(400.0, 0.0, 0.0));
+  FallStatus fall;
+  while (s.time() < 3.0 && !(fall = s.checkFall({})).fallen()) s.step();
+  ASSERT_TRUE(fall.fallen()) << "a 400 N push must topple the robot";
+  EXPECT_NE(fall.reason, FallReason::kNone);
+  EXPECT_GT(fall.time, 0.0);
+  EXPECT_LT(fall.time, 3.0);
+  EXPECT_FALSE(fall.detail.empty());
+  EXPECT_THROW(s.setExternalForce("tail", Eigen::Vector3d::Zero()), SimulationError);
 }
 
 TEST(Standing, IsDeterministic) {

@@ -48,6 +48,7 @@ enum class FallReason { kNone, kTorsoTooLow, kTorsoTilted, kBodyContact };
 
 struct FallStatus {
   FallReason reason = FallReason::kNone;
+  double time = 0.0;   ///< simulation time of the check [s]
   std::string detail;  ///< e.g. the body that touched the ground
   bool fallen() const { return reason != FallReason::kNone; }
 };
@@ -105,6 +106,10 @@ class Simulation {
   std::optional<Eigen::Vector2d> contactZmp(double groundHeight) const;
 
   FallStatus checkFall(const FallCriteria& criteria) const;
+
+  /// An external force [N] on a body's centre of mass until changed (a push); SimulationError for
+  /// an unknown body.
+  void setExternalForce(const std::string& body, const Eigen::Vector3d& force);
 
   /// World position of a site [m].
   Eigen::Vector3d sitePosition(const std::string& name) const;
