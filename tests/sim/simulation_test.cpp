@@ -110,6 +110,15 @@ TEST(LolaModel, LegKinematicsEqualsEquationsOneAndTwo) {
   RecordProperty("worst_height_error_m", std::to_string(worst));
 }
 
+TEST(LolaModel, TheViewerSceneLoads) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML((kRoot + "/models/lola/scene.xml").c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->nu, 24);
+  EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "floor"), 0);
+  mj_deleteModel(m);
+}
+
 TEST(World, PlatformScenarioContainsThePlatform) {
   const auto robot = lola();
   const auto scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);

@@ -1,6 +1,13 @@
 #pragma once
 // The MuJoCo simulation of the robot in a scenario's world: fixed time step, sensors, contact
 // states, measured ZMP, full-body CoM and fall detection. Deterministic for the same inputs.
+//
+// Time step: the model's, 1 ms with MuJoCo's semi-implicit Euler. Stiff position servos
+// (kp = 10^4 N m/rad on the legs) stay stable because the joints carry armature (0.2 kg m^2,
+// the reflected rotor inertia) and damping (100 N m s/rad): the fastest joint time constant,
+// armature / damping = 2 ms, and the contact time constant (solref 4 ms) are both at least twice
+// the step. Standing runs at 25x real time on the development machine (0.5 ms would halve that);
+// the implicit integrator would allow less armature but costs 1.7x per step.
 
 #include <mujoco/mujoco.h>
 
