@@ -21,6 +21,7 @@ target_compile_options(wpg_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/WpgComponent.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
