@@ -28,6 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_subdirectory(planner)
 add_subdirectory(config)
 add_subdirectory(sim)
+add_subdirectory(controllers)
 add_subdirectory(tools/cli)
 
 if(WPG_BUILD_TESTS OR WPG_BUILD_BENCHMARKS)

@@ -36,7 +36,7 @@
       <body name="torso" pos="0 0 0.12">
         <joint name="pelvis_yaw" axis="0 0 1" range="-0.6 0.6"/>
         <joint name="pelvis_roll" axis="1 0 0" range="-0.3 0.3"/>
-        <inertial pos="0 0 0.15" mass="24" diaginertia="0.9 0.75 0.35"/>
+        <inertial pos="0 0 0.35" mass="24" diaginertia="0.9 0.75 0.35"/>
         <geom name="torso_geom" type="box" pos="0 0 0.18" size="0.11 0.17 0.16" class="body"/>
         <site name="imu" pos="0 0 0.10" size="0.01"/>
         <body name="head" pos="0 0 0.42">

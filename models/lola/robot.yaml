@@ -30,6 +30,7 @@ reach:                     # accepted foothold sequences
   min_width: 0.16          # feet at least this far apart sideways (stance-foot frame), m
   max_width: 0.45          # and at most this far, m
 
-z_CoM: 0.95                # CoM height above the stance sole for z_t,des (Stage 3.1), m (estimate)
+z_CoM: 1.03                # CoM height above the stance sole for z_t,des (Stage 3.1), m; with the home
+                           # pose of lola.xml (knees bent by 0.5 rad) the three-mass CoM is at 1.038 m
 z_t_safety: 0.01           # margin to z_t,min and z_t,max, m (estimate)
 zmp_safety: 0.01           # support polygons shrink by this margin, m (estimate)

@@ -244,6 +244,14 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
   return zmpOnPlane(force, moment, groundHeight);
 }
 
+void Simulation::translateRobot(const Eigen::Vector3d& offset) {
+  const int root = model_->body_jntadr[rootBody_];
+  if (root < 0 || model_->jnt_type[root] != mjJNT_FREE)
+    throw SimulationError("translateRobot: the root has no free joint");
+  for (int i = 0; i < 3; ++i) data_->qpos[model_->jnt_qposadr[root] + i] += offset[i];
+  mj_forward(model_, data_);
+}
+
 void Simulation::setExternalForce(const std::string& body, const Eigen::Vector3d& force) {
   const int id = mj_name2id(model_, mjOBJ_BODY, body.c_str());
   if (id < 0) throw SimulationError("unknown body '" + body + "'");

@@ -110,6 +110,26 @@ TEST(LolaModel, LegKinematicsEqualsEquationsOneAndTwo) {
   RecordProperty("worst_height_error_m", std::to_string(worst));
 }
 
+// The three-mass reduction is fair: in the home pose the 54 kg that are not feet have their
+// centre of mass where the planner puts m_t, l7 above the hips.
+TEST(LolaModel, TheTorsoMassSitsAtTheReducedModelTorso) {
+  Simulation s(kModel, {});
+  const mjModel& m = s.model();
+  const mjData& d = s.data();
+  const int root = mj_name2id(&m, mjOBJ_BODY, "pelvis");
+  double mass = m.body_subtreemass[root];
+  Eigen::Vector3d moment = mass * Eigen::Map<const Eigen::Vector3d>(d.subtree_com + 3 * root);
+  for (const char* foot : {"left_ankle_link", "right_ankle_link"}) {
+    const int b = mj_name2id(&m, mjOBJ_BODY, foot);
+    mass -= m.body_subtreemass[b];
+    moment -= m.body_subtreemass[b] * Eigen::Map<const Eigen::Vector3d>(d.subtree_com + 3 * b);
+  }
+  const planner::RobotParameters robot = lola();
+  EXPECT_NEAR(mass, robot.torsoMass, 1e-9);
+  const double aboveHips = moment.z() / mass - d.xpos[3 * root + 2];
+  EXPECT_NEAR(aboveHips, robot.leg.l[6], 0.005) << "m";
+}
+
 TEST(LolaModel, TheViewerSceneLoads) {
   char error[1000] = "";
   mjModel* m = mj_loadXML((kRoot + "/models/lola/scene.xml").c_str(), nullptr, error, sizeof(error));

@@ -114,6 +114,9 @@ class Simulation {
 
   FallStatus checkFall(const FallCriteria& criteria) const;
 
+  /// Moves the whole robot by `offset` [m] (its free joint), e.g. onto the scenario's start.
+  void translateRobot(const Eigen::Vector3d& offset);
+
   /// An external force [N] on a body's centre of mass until changed (a push); SimulationError for
   /// an unknown body.
   void setExternalForce(const std::string& body, const Eigen::Vector3d& force);

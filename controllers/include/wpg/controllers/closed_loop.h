@@ -1,0 +1,39 @@
+#pragma once
+// The closed loop of Fig. 2: the planned ideal task-space trajectories drive the simulated robot
+// through the inverse kinematics at the simulation's rate (1 kHz).
+
+#include <string>
+
+#include "wpg/controllers/inverse_kinematics.h"
+#include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/simulation.h"
+
+namespace wpg::controllers {
+
+/// | field       | unit | meaning                                                          |
+/// |-------------|------|------------------------------------------------------------------|
+/// | settleTime  | s    | blend from the start pose to the plan's first pose before walking |
+/// | holdTime    | s    | standing on after the plan's end                                 |
+struct ClosedLoopOptions {
+  double settleTime = 1.5;
+  double holdTime = 1.0;
+  IkParameters ik;
+  sim::FallCriteria fall;
+};
+
+struct ClosedLoopSummary {
+  sim::FallStatus fall;             ///< reason kNone: completed
+  double simulatedTime = 0.0;       ///< [s], from the start of the plan
+  double realTimeFactor = 0.0;      ///< simulated / wall-clock time
+  double maxTorsoRollError = 0.0;   ///< IMU vs planned (upright) [rad]
+  double maxTorsoPitchError = 0.0;  ///< [rad]
+  double zmpTrackingRms = 0.0;      ///< measured (F/T) vs planned ZMP [m]
+  double maxIkFootError = 0.0;      ///< [m]
+  double maxIkComError = 0.0;       ///< [m]
+};
+
+/// Runs `pattern` on `simulation` (placed so that its feet stand where the plan starts).
+ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, sim::Simulation& simulation,
+                                const ClosedLoopOptions& options);
+
+}  // namespace wpg::controllers

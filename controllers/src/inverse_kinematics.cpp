@@ -1,0 +1,134 @@
+#include "wpg/controllers/inverse_kinematics.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "wpg/planner/error.h"
+
+namespace wpg::controllers {
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+int id(const mjModel& m, mjtObj type, const std::string& name) {
+  const int i = mj_name2id(&m, type, name.c_str());
+  if (i < 0) throw wpg::InvalidArgumentError("ResolvedRateIk: the model has no '" + name + "'");
+  return i;
+}
+
+Eigen::Quaterniond quaternion(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+
+/// The rotation vector of desired * current^-1 (world frame) [rad].
+Eigen::Vector3d orientationError(const Eigen::Quaterniond& desired, const Eigen::Quaterniond& current) {
+  Eigen::Quaterniond e = desired * current.conjugate();
+  if (e.w() < 0.0) e.coeffs() = -e.coeffs();
+  const Eigen::AngleAxisd aa(e);
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+ResolvedRateIk::ResolvedRateIk(const mjModel& model, const mjData& start, const IkParameters& parameters)
+    : model_(model), data_(mj_makeData(&model)), parameters_(parameters) {
+  mj_copyData(data_, &model, &start);
+  leftSole_ = id(model, mjOBJ_SITE, "left_sole_site");
+  rightSole_ = id(model, mjOBJ_SITE, "right_sole_site");
+  leftFoot_ = id(model, mjOBJ_BODY, "left_foot");
+  rightFoot_ = id(model, mjOBJ_BODY, "right_foot");
+  torso_ = id(model, mjOBJ_BODY, "torso");
+  root_ = id(model, mjOBJ_BODY, "pelvis");
+  const int leftToe = id(model, mjOBJ_JOINT, "left_toe"), rightToe = id(model, mjOBJ_JOINT, "right_toe");
+  leftToeQ_ = model.jnt_qposadr[leftToe];
+  rightToeQ_ = model.jnt_qposadr[rightToe];
+  leftToeV_ = model.jnt_dofadr[leftToe];
+  rightToeV_ = model.jnt_dofadr[rightToe];
+  home_ = Eigen::Map<const Eigen::VectorXd>(start.qpos, model.nq);
+  mj_kinematics(&model_, data_);
+  mj_comPos(&model_, data_);
+}
+
+ResolvedRateIk::~ResolvedRateIk() { mj_deleteData(data_); }
+
+void ResolvedRateIk::step(const IkTargets& t, double dt) {
+  const int nv = model_.nv;
+  RowMatrix J = RowMatrix::Zero(18, nv);
+  Eigen::VectorXd xdot(18);
+  RowMatrix jp(3, nv), jr(3, nv);
+
+  // Feet: position of the sole centre and orientation of the heel body.
+  int row = 0;
+  for (const auto& [site, body, target] :
+       {std::tuple{leftSole_, leftFoot_, &t.leftFoot}, std::tuple{rightSole_, rightFoot_, &t.rightFoot}}) {
+    mj_jacSite(&model_, data_, jp.data(), jr.data(), site);
+    J.middleRows(row, 3) = jp;
+    J.middleRows(row + 3, 3) = jr;
+    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
+    xdot.segment<3>(row) = target->velocity + parameters_.footGain * (target->position - p);
+    xdot.segment<3>(row + 3) =
+        target->angularVelocity +
+        parameters_.footGain * orientationError(target->orientation, quaternion(data_->xquat + 4 * body));
+    row += 6;
+  }
+  // Full-body CoM.
+  mj_jacSubtreeCom(&model_, data_, jp.data(), root_);
+  J.middleRows(row, 3) = jp;
+  const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * root_);
+  xdot.segment<3>(row) = t.comVelocity + parameters_.comGain * (t.com - com);
+  row += 3;
+  // Torso orientation.
+  mj_jacBody(&model_, data_, nullptr, jr.data(), torso_);
+  J.middleRows(row, 3) = jr;
+  xdot.segment<3>(row) = parameters_.torsoGain * orientationError(t.torso, quaternion(data_->xquat + 4 * torso_));
+
+  // The toe joints are set directly, not solved for.
+  J.col(leftToeV_).setZero();
+  J.col(rightToeV_).setZero();
+
+  // Damped least squares and the posture gradient in the null space.
+  const double lambda2 = parameters_.damping * parameters_.damping;
+  const Eigen::MatrixXd JJt = J * J.transpose() + lambda2 * Eigen::MatrixXd::Identity(18, 18);
+  const Eigen::LDLT<Eigen::MatrixXd> solver(JJt);
+  Eigen::VectorXd dq = J.transpose() * solver.solve(xdot);
+  Eigen::VectorXd posture = Eigen::VectorXd::Zero(nv);
+  for (int j = 0; j < model_.njnt; ++j) {
+    if (model_.jnt_type[j] != mjJNT_HINGE) continue;
+    const int v = model_.jnt_dofadr[j], q = model_.jnt_qposadr[j];
+    if (v == leftToeV_ || v == rightToeV_) continue;
+    posture[v] = -parameters_.postureGain * (data_->qpos[q] - home_[q]);
+  }
+  dq += posture - J.transpose() * solver.solve(J * posture);
+
+  mj_integratePos(&model_, data_->qpos, dq.data(), dt);
+  data_->qpos[leftToeQ_] = t.leftToe;
+  data_->qpos[rightToeQ_] = t.rightToe;
+  // Keep the commanded joints inside their ranges.
+  for (int j = 0; j < model_.njnt; ++j) {
+    if (model_.jnt_type[j] != mjJNT_HINGE || !model_.jnt_limited[j]) continue;
+    mjtNum& q = data_->qpos[model_.jnt_qposadr[j]];
+    q = std::clamp(q, model_.jnt_range[2 * j], model_.jnt_range[2 * j + 1]);
+  }
+  mj_kinematics(&model_, data_);
+  mj_comPos(&model_, data_);
+}
+
+Eigen::VectorXd ResolvedRateIk::actuatorTargets() const {
+  Eigen::VectorXd q(model_.nu);
+  for (int i = 0; i < model_.nu; ++i) q[i] = data_->qpos[model_.jnt_qposadr[model_.actuator_trnid[2 * i]]];
+  return q;
+}
+
+ResolvedRateIk::Errors ResolvedRateIk::errors(const IkTargets& t) const {
+  Errors e;
+  const Eigen::Vector3d pl = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * leftSole_);
+  const Eigen::Vector3d pr = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * rightSole_);
+  e.foot = std::max((t.leftFoot.position - pl).norm(), (t.rightFoot.position - pr).norm());
+  e.com = (t.com - Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * root_)).norm();
+  e.orientation = std::max({orientationError(t.leftFoot.orientation, quaternion(data_->xquat + 4 * leftFoot_)).norm(),
+                            orientationError(t.rightFoot.orientation, quaternion(data_->xquat + 4 * rightFoot_)).norm(),
+                            orientationError(t.torso, quaternion(data_->xquat + 4 * torso_)).norm()});
+  return e;
+}
+
+}  // namespace wpg::controllers

@@ -1,0 +1,85 @@
+#include "wpg/controllers/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "wpg/config/yaml_config.h"
+
+namespace wpg::controllers {
+namespace {
+
+const std::string kRoot = WPG_SOURCE_DIR;
+
+struct Plan {
+  planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  planner::Scenario scenario;
+  explicit Plan(const std::string& yaml) { scenario = config::parseScenario(yaml, "test.yaml", robot); }
+};
+
+const char* kStepInPlace = R"(format: wpg-scenario 1
+name: step_in_place
+step_height: 0.03
+final_double_support: 1.0
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:
+  - {side: right, x: 0.0, y: -0.10, duration: 1.0}
+)";
+
+// The IK alone (its own configuration, no physics) follows the flat-walking plan.
+TEST(ResolvedRateIk, TracksThePlanKinematically) {
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
+  sim::Simulation sim(kRoot + "/models/lola/lola.xml", {});
+  // Put the robot's feet where the plan starts, then let the IK converge on the first sample.
+  const Eigen::Vector3d mid = 0.5 * (sim.sitePosition("left_sole_site") + sim.sitePosition("right_sole_site"));
+  sim.translateRobot(Eigen::Vector3d(-mid.x(), -mid.y(), 0.0));
+  ResolvedRateIk ik(sim.model(), sim.data(), {});
+  auto targetsAt = [&](double t, bool moving) {
+    const planner::PatternSample s = pattern.sample(t);
+    IkTargets x;
+    x.leftFoot = {s.left.motion.position, s.left.orientation,
+                  moving ? s.left.motion.velocity : Eigen::Vector3d::Zero()};
+    x.rightFoot = {s.right.motion.position, s.right.orientation,
+                   moving ? s.right.motion.velocity : Eigen::Vector3d::Zero()};
+    x.com = s.com.position;
+    x.comVelocity = moving ? s.com.velocity : Eigen::Vector3d::Zero();
+    x.leftToe = s.left.phi_T;
+    x.rightToe = s.right.phi_T;
+    return x;
+  };
+  for (int k = 0; k < 2000; ++k) ik.step(targetsAt(0.0, false), 0.001);
+  EXPECT_LT(ik.errors(targetsAt(0.0, false)).com, 1e-3) << "converged at the start";
+  double foot = 0.0, com = 0.0, orientation = 0.0;
+  for (double t = 0.0; t <= pattern.endTime(); t += 0.001) {
+    const IkTargets x = targetsAt(t, true);
+    ik.step(x, 0.001);
+    const auto e = ik.errors(x);
+    foot = std::max(foot, e.foot);
+    com = std::max(com, e.com);
+    orientation = std::max(orientation, e.orientation);
+  }
+  EXPECT_LT(foot, 0.01) << "m";
+  EXPECT_LT(com, 0.02) << "m";
+  EXPECT_LT(orientation, 0.05) << "rad";
+  RecordProperty("max_foot_error_m", std::to_string(foot));
+  RecordProperty("max_com_error_m", std::to_string(com));
+}
+
+// Closed loop, no stabiliser yet: one step in place completes without a fall.
+TEST(ClosedLoop, OneStepInPlaceDoesNotFall) {
+  const Plan s(kStepInPlace);
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(s.scenario, s.robot, {});
+  sim::Simulation sim(kRoot + "/models/lola/lola.xml", {});
+  const ClosedLoopSummary r = runClosedLoop(pattern, sim, {});
+  EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+  EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01);
+  EXPECT_LT(r.maxTorsoPitchError, 0.1);
+  EXPECT_LT(r.maxTorsoRollError, 0.1);
+}
+
+}  // namespace
+}  // namespace wpg::controllers
