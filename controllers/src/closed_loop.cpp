@@ -45,8 +45,8 @@ Eigen::Quaterniond bodyQuaternion(const mjData& d, int body) {
 
 }  // namespace
 
-ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, sim::Simulation& simulation,
-                                const ClosedLoopOptions& options) {
+ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
+                                sim::Simulation& simulation, const ClosedLoopOptions& options) {
   const mjModel& m = simulation.model();
   // Stand where the plan starts: mid-sole of the robot onto the plan's mid-foot.
   const planner::PatternSample first = pattern.sample(0.0);
@@ -66,6 +66,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, sim::Sim
   start.com = Eigen::Map<const Eigen::Vector3d>(simulation.data().subtree_com + 3 * root);
   start.torso = bodyQuaternion(simulation.data(), torso);
 
+  Stabilizer stabilizer(robot, options.stabilizer);
   ClosedLoopSummary summary;
   const double dt = simulation.timestep();
   const auto wallStart = std::chrono::steady_clock::now();
@@ -86,6 +87,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, sim::Sim
       const bool moving = t < pattern.endTime();
       sample = pattern.sample(std::min(t, pattern.endTime()));
       targets = targetsAt(sample, moving);
+      if (options.stabilize) stabilizer.update(sample, simulation, dt, targets);
     }
     ik.step(targets, dt);
     simulation.setTargets(ik.actuatorTargets());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 
 #include "wpg/config/yaml_config.h"
 
@@ -74,12 +75,42 @@ TEST(ClosedLoop, OneStepInPlaceDoesNotFall) {
   const Plan s(kStepInPlace);
   const planner::WalkingPattern pattern = planner::planWalkingPattern(s.scenario, s.robot, {});
   sim::Simulation sim(kRoot + "/models/lola/lola.xml", {});
-  const ClosedLoopSummary r = runClosedLoop(pattern, sim, {});
+  const ClosedLoopSummary r = runClosedLoop(pattern, s.robot, sim, {});
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01);
   EXPECT_LT(r.maxTorsoPitchError, 0.1);
   EXPECT_LT(r.maxTorsoRollError, 0.1);
 }
+
+}  // namespace
+}  // namespace wpg::controllers
+
+namespace wpg::controllers {
+namespace {
+
+// The scenarios the closed loop walks today (the others fall; see the closing note of issue 5's
+// first session): complete without a fall in both collocation modes.
+class WalkingScenario : public ::testing::TestWithParam<std::tuple<std::string, planner::CollocationMode>> {};
+
+TEST_P(WalkingScenario, CompletesWithoutAFall) {
+  const auto& [name, mode] = GetParam();
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  planner::PlannerOptions options;
+  options.collocation = mode;
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  sim::Simulation sim(kRoot + "/models/lola/lola.xml", scenario.terrain);
+  const ClosedLoopSummary r = runClosedLoop(pattern, robot, sim, {});
+  EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+  EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01);
+  EXPECT_LT(r.maxTorsoRollError, 0.2) << "rad";
+  EXPECT_LT(r.maxTorsoPitchError, 0.2) << "rad";
+}
+
+INSTANTIATE_TEST_SUITE_P(Today, WalkingScenario,
+                         ::testing::Combine(::testing::Values("flat_10_steps", "lateral_steps"),
+                                            ::testing::Values(planner::CollocationMode::kQuintic,
+                                                              planner::CollocationMode::kCubic)));
 
 }  // namespace
 }  // namespace wpg::controllers

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "wpg/controllers/inverse_kinematics.h"
+#include "wpg/controllers/stabilizer.h"
 #include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/simulation.h"
 
@@ -18,6 +19,8 @@ struct ClosedLoopOptions {
   double settleTime = 1.5;
   double holdTime = 1.0;
   IkParameters ik;
+  StabilizerParameters stabilizer;
+  bool stabilize = true;  ///< false: the plan is replayed through the IK without force feedback
   sim::FallCriteria fall;
 };
 
@@ -33,7 +36,7 @@ struct ClosedLoopSummary {
 };
 
 /// Runs `pattern` on `simulation` (placed so that its feet stand where the plan starts).
-ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, sim::Simulation& simulation,
-                                const ClosedLoopOptions& options);
+ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
+                                sim::Simulation& simulation, const ClosedLoopOptions& options);
 
 }  // namespace wpg::controllers

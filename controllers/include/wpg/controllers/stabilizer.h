@@ -1,0 +1,64 @@
+#pragma once
+// ZMP force feedback of the SIK layer (hybrid position/force control, simplified): from the
+// foot force/torque sensors and the planned ZMP it modifies the IK targets.
+//
+//  - Desired contact: the planned ZMP; in double support each foot's desired centre of pressure
+//    is the point of its sole closest to the planned ZMP, the normal force split by where the
+//    planned ZMP lies between the feet.
+//  - Foot admittance: each loaded foot turns about its roll and pitch axes at
+//    K_a (tau_measured - tau_desired), the rotation leaking back to the plan with T_a.
+//  - Force distribution (double support): the feet move apart vertically at
+//    K_f (df_measured - df_desired), leaking with T_f.
+//  - CoM-ZMP feedback: the CoM target moves at -K_zmp (p_planned - p_measured), leaking with T_c.
+//
+// | field            | unit        | meaning                                         |
+// |------------------|-------------|-------------------------------------------------|
+// | admittance       | rad/(N m s) | K_a, foot rotation rate per torque error         |
+// | admittanceLeak   | s           | T_a                                              |
+// | forceGain        | m/(N s)     | K_f, foot height rate per normal-force error     |
+// | forceLeak        | s           | T_f                                              |
+// | zmpGain          | 1/s         | K_zmp, CoM target rate per ZMP error             |
+// | zmpLeak          | s           | T_c                                              |
+// | maxRotation      | rad         | bound of the foot rotation modification          |
+// | maxComShift      | m           | bound of the CoM modification                    |
+// | minLoad          | N           | a foot with less normal force is not controlled |
+
+#include <Eigen/Geometry>
+
+#include "wpg/controllers/inverse_kinematics.h"
+#include "wpg/planner/robot_parameters.h"
+#include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/simulation.h"
+
+namespace wpg::controllers {
+
+struct StabilizerParameters {
+  double admittance = 0.001;
+  double admittanceLeak = 0.5;
+  double forceGain = 2e-5;
+  double forceLeak = 0.5;
+  double zmpGain = 3.0;
+  double zmpLeak = 1.0;
+  double maxRotation = 0.15;
+  double maxComShift = 0.05;
+  double minLoad = 50.0;
+};
+
+class Stabilizer {
+ public:
+  Stabilizer(const planner::RobotParameters& robot, const StabilizerParameters& parameters)
+      : robot_(robot), parameters_(parameters) {}
+
+  /// Modifies `targets` (planned for `sample`) from the sensors of `simulation`; call once per
+  /// control step of length dt [s].
+  void update(const planner::PatternSample& sample, const sim::Simulation& simulation, double dt, IkTargets& targets);
+
+ private:
+  const planner::RobotParameters& robot_;
+  StabilizerParameters parameters_;
+  Eigen::Vector2d footRotation_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // roll, pitch
+  double footHeight_ = 0.0;  // left minus right, split half each
+  Eigen::Vector2d comShift_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace wpg::controllers

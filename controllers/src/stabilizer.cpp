@@ -1,0 +1,82 @@
+#include "wpg/controllers/stabilizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wpg/planner/zmp.h"
+
+namespace wpg::controllers {
+namespace {
+
+Eigen::Vector2d clampNorm(const Eigen::Vector2d& v, double limit) {
+  const double n = v.norm();
+  return n > limit ? Eigen::Vector2d(v * (limit / n)) : v;
+}
+
+}  // namespace
+
+void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulation& simulation, double dt,
+                        IkTargets& targets) {
+  const StabilizerParameters& k = parameters_;
+  const Eigen::Vector2d zmp = sample.zmp.head<2>();
+  const sim::Wrench wrench[2] = {simulation.footWrench(planner::Side::kLeft),
+                                 simulation.footWrench(planner::Side::kRight)};
+  const planner::FootSample* planned[2] = {&sample.left, &sample.right};
+  PoseTarget* foot[2] = {&targets.leftFoot, &targets.rightFoot};
+  const double totalLoad = std::max(0.0, wrench[0].force.z()) + std::max(0.0, wrench[1].force.z());
+
+  // Share of the normal force for the left foot: where the planned ZMP lies between the feet.
+  double leftShare = sample.stance == planner::Side::kLeft ? 1.0 : 0.0;
+  if (sample.doubleSupport) {
+    const Eigen::Vector2d l = planned[0]->motion.position.head<2>(), r = planned[1]->motion.position.head<2>();
+    leftShare = std::clamp((zmp - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
+  }
+
+  for (int f = 0; f < 2; ++f) {
+    const double share = f == 0 ? leftShare : 1.0 - leftShare;
+    const bool loaded = wrench[f].force.z() > k.minLoad && share > 0.0;
+    Eigen::Vector2d rate = -footRotation_[f] / k.admittanceLeak;
+    if (loaded) {
+      // Desired centre of pressure: the point of this sole closest to the planned ZMP.
+      planner::FootPose pose;
+      pose.position = planned[f]->motion.position;
+      pose.yaw = std::atan2(2.0 * (planned[f]->orientation.w() * planned[f]->orientation.z() +
+                                   planned[f]->orientation.x() * planned[f]->orientation.y()),
+                            1.0 - 2.0 * (planned[f]->orientation.y() * planned[f]->orientation.y() +
+                                         planned[f]->orientation.z() * planned[f]->orientation.z()));
+      const Eigen::Vector2d cop = planner::closestPointInPolygon(planner::solePolygon(pose, robot_.foot), zmp);
+      // Torque about the sensor of the measured force acting at the desired centre of pressure.
+      const Eigen::Vector3d arm(cop.x() - wrench[f].point.x(), cop.y() - wrench[f].point.y(),
+                                pose.position.z() - wrench[f].point.z());
+      const Eigen::Vector3d desired = arm.cross(wrench[f].force);
+      rate += k.admittance * (wrench[f].torque - desired).head<2>();
+    }
+    footRotation_[f] = clampNorm(footRotation_[f] + dt * rate, k.maxRotation);
+    // Roll about world x, pitch about world y, applied on top of the planned orientation.
+    const Eigen::Quaterniond modification(Eigen::AngleAxisd(footRotation_[f].x(), Eigen::Vector3d::UnitX()) *
+                                          Eigen::AngleAxisd(footRotation_[f].y(), Eigen::Vector3d::UnitY()));
+    foot[f]->orientation = modification * foot[f]->orientation;
+  }
+
+  // Double support: the normal forces follow the planned split by raising one foot, lowering the other.
+  double heightRate = -footHeight_ / k.forceLeak;
+  if (sample.doubleSupport && totalLoad > k.minLoad) {
+    const double measured = wrench[0].force.z() - wrench[1].force.z();
+    const double desired = (2.0 * leftShare - 1.0) * totalLoad;
+    heightRate += k.forceGain * (measured - desired);
+  }
+  footHeight_ = std::clamp(footHeight_ + dt * heightRate, -0.02, 0.02);
+  // An overloaded left foot (measured > desired) is raised, the right one lowered.
+  targets.leftFoot.position.z() += 0.5 * footHeight_;
+  targets.rightFoot.position.z() -= 0.5 * footHeight_;
+
+  // CoM-ZMP feedback: a lagging ZMP moves the CoM target back, which brings the ZMP forward.
+  Eigen::Vector2d comRate = -comShift_ / k.zmpLeak;
+  if (const auto measured = simulation.measuredZmp(sample.zmp.z()); measured && totalLoad > k.minLoad) {
+    comRate += -k.zmpGain * (zmp - *measured);
+  }
+  comShift_ = clampNorm(comShift_ + dt * comRate, k.maxComShift);
+  targets.com.head<2>() += comShift_;
+}
+
+}  // namespace wpg::controllers
