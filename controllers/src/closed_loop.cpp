@@ -72,7 +72,15 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
   const auto wallStart = std::chrono::steady_clock::now();
   const IkTargets initial = targetsAt(first, false);
   const int settleSteps = static_cast<int>(std::round(options.settleTime / dt));
-  const int planSteps = static_cast<int>(std::round((pattern.endTime() + options.holdTime) / dt));
+  const double stopTime = options.until >= 0.0 ? options.until : pattern.endTime() + options.holdTime;
+  const int planSteps = static_cast<int>(std::round(stopTime / dt));
+  // Knee and ankle pitch joints for the kinematic reserves (Fig. 11).
+  std::vector<int> reserveJoints[2];
+  for (const char* side : {"left", "right"}) {
+    reserveJoints[0].push_back(simulation.joint(std::string(side) + "_knee"));
+    reserveJoints[1].push_back(simulation.joint(std::string(side) + "_ankle_pitch"));
+  }
+  summary.minKneeReserve = summary.minAnkleReserve = std::numeric_limits<double>::infinity();
   double zmpSquares = 0.0;
   int zmpSamples = 0;
   for (int k = -settleSteps; k <= planSteps; ++k) {
@@ -94,6 +102,15 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
     simulation.step();
 
     if (k < 0) continue;
+    if (options.onStep) options.onStep({t, &sample, &targets, &simulation});
+    for (int kind = 0; kind < 2; ++kind) {
+      for (int j : reserveJoints[kind]) {
+        const double q = simulation.data().qpos[m.jnt_qposadr[j]];
+        const double reserve = std::min(q - m.jnt_range[2 * j], m.jnt_range[2 * j + 1] - q);
+        double& least = kind == 0 ? summary.minKneeReserve : summary.minAnkleReserve;
+        least = std::min(least, reserve);
+      }
+    }
     const ResolvedRateIk::Errors e = ik.errors(targets);
     summary.maxIkFootError = std::max(summary.maxIkFootError, e.foot);
     summary.maxIkComError = std::max(summary.maxIkComError, e.com);

@@ -48,6 +48,17 @@ bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
 bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
 bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
+# wpg sim: closed loop with a log, and its bad input.
+"$wpg" sim "$root/scenarios/flat_10_steps.yaml" --until 1.5 --log "$work/sim.csv" >"$work/out" 2>&1
+check "sim exits 0 without a fall" test $? -eq 0
+check "sim prints the result" grep -q "result            no fall" "$work/out"
+check "sim prints the torso error" grep -q "torso error       max |roll|" "$work/out"
+check "sim log header names columns and units" grep -q "^t\[s\],com_plan_x\[m\]" "$work/sim.csv"
+rows=$(($(wc -l <"$work/sim.csv") - 1))
+check "sim log has one row per 1 ms step (1.5 s -> 1501 rows, got $rows)" test "$rows" -eq 1501
+"$wpg" sim "$root/scenarios/flat_10_steps.yaml" --until soon >"$work/out" 2>&1
+check "sim bad --until: exit code 2" test $? -eq 2
+
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --csv "$work/no/such/dir/out.csv" >"$work/out" 2>&1
 check "unwritable csv: exit code 2" test $? -eq 2
 check "unwritable csv: message" grep -q "cannot open for writing" "$work/out"

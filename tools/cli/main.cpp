@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
+#include "wpg/controllers/closed_loop.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace {
@@ -33,10 +34,15 @@ struct UsageError {
 const char* kUsage =
     "usage: wpg plan <scenario.yaml> [--collocation quintic|cubic] [--csv FILE] [--dt S] [--repeat N]\n"
     "                [--robot FILE]\n"
+    "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--log FILE] [--until S] [--robot FILE]\n"
+    "       wpg compare <scenario.yaml> [--robot FILE]\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
-    "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n";
+    "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n"
+    "  --log FILE     (sim) write every control step as CSV\n"
+    "  --until S      (sim) stop at plan time S seconds\n"
+    "sim exits with 1 when the robot falls.\n";
 
 struct PlanArguments {
   std::string scenario;
@@ -46,6 +52,8 @@ struct PlanArguments {
   planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
   double dt = 0.01;
   int repeat = 1;
+  std::string log;
+  double until = -1.0;
 };
 
 double parseNumber(const std::string& option, const std::string& text) {
@@ -81,6 +89,11 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       const double n = parseNumber(arg, value());
       if (!(n >= 1 && n <= 100000 && n == std::floor(n))) throw UsageError{"--repeat: expected a whole number >= 1"};
       a.repeat = static_cast<int>(n);
+    } else if (arg == "--log") {
+      a.log = value();
+    } else if (arg == "--until") {
+      a.until = parseNumber(arg, value());
+      if (!(a.until >= 0.0)) throw UsageError{"--until: expected a time >= 0 s"};
     } else if (arg == "--robot") {
       a.robot = value();
     } else if (!arg.empty() && arg[0] == '-') {
@@ -208,6 +221,181 @@ int plan(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
+template <class Write>
+void writeAtomically(const std::string& path, Write&& write) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw config::ConfigError(path + ": cannot open for writing");
+    write(out);
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw config::ConfigError(path + ": error while writing");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+}
+
+const char* fallText(wpg::sim::FallReason reason) {
+  switch (reason) {
+    case wpg::sim::FallReason::kTorsoTooLow:
+      return "torso too low";
+    case wpg::sim::FallReason::kTorsoTilted:
+      return "torso tilted";
+    case wpg::sim::FallReason::kBodyContact:
+      return "body contact";
+    default:
+      return "none";
+  }
+}
+
+constexpr double kDegrees = 180.0 / M_PI;
+
+/// Torso roll and pitch [rad] from the IMU quaternion.
+Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
+int simulate(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  const planner::RobotParameters robot = config::loadRobotParameters(a.robot);
+  const planner::Scenario scenario = config::loadScenario(a.scenario, robot);
+  planner::PlannerOptions options;
+  options.collocation = a.collocationGiven ? a.collocation : scenario.collocation;
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  const std::string model = std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml";
+  sim::Simulation simulation(model, scenario.terrain);
+  controllers::ClosedLoopOptions loop;
+  loop.until = a.until;
+  std::ostringstream log;
+  log << std::setprecision(7);
+  if (!a.log.empty()) {
+    const mjModel& m = simulation.model();
+    log << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
+           "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
+    for (int i = 0; i < m.nu; ++i) log << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
+    for (int i = 0; i < m.nu; ++i) log << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
+    for (const char* side : {"left", "right"}) {
+      for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
+        log << "," << side << "_" << q;
+      }
+    }
+    log << "\n";
+    loop.onStep = [&](const controllers::StepRecord& r) {
+      const sim::Simulation& s = *r.simulation;
+      const mjModel& mm = s.model();
+      const Eigen::Vector3d com = s.centerOfMass();
+      const auto zmp = s.measuredZmp(r.plan->zmp.z());
+      const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
+      log << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << ","
+          << r.plan->com.position.z() << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x()
+          << "," << r.plan->zmp.y() << "," << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x()
+          << "," << tilt.y();
+      for (int i = 0; i < mm.nu; ++i) log << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
+      for (int i = 0; i < mm.nu; ++i) log << "," << s.data().ctrl[i];
+      for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+        const sim::Wrench w = s.footWrench(side);
+        const sim::FootContact c = s.contact(side);
+        log << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
+            << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
+      }
+      log << "\n";
+    };
+  }
+  const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, robot, simulation, loop);
+  std::printf("scenario          %s, %s collocation, %.2f s planned + 1 s standing\n", scenario.name.c_str(),
+              options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime());
+  if (r.fall.fallen()) {
+    std::printf("result            FELL at %.3f s: %s (%s)\n", r.fall.time, fallText(r.fall.reason),
+                r.fall.detail.c_str());
+  } else {
+    std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
+  }
+  std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (IMU vs upright)\n",
+              r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
+  std::printf("ZMP tracking      RMS %.1f mm (F/T vs plan)\n", r.zmpTrackingRms * 1e3);
+  std::printf("reserves          knee %.3f rad, ankle %.3f rad (least distance to a limit)\n", r.minKneeReserve,
+              r.minAnkleReserve);
+  std::printf("real-time factor  %.1f\n", r.realTimeFactor);
+  if (!a.log.empty()) {
+    writeAtomically(a.log, [&](std::ostream& out) { out << log.str(); });
+    std::printf("log               %s\n", a.log.c_str());
+  }
+  return r.fall.fallen() ? 1 : 0;
+}
+
+/// Paper Figs. 10 and 11: both collocation modes on one scenario.
+int compare(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  const planner::RobotParameters robot = config::loadRobotParameters(a.robot);
+  const planner::Scenario scenario = config::loadScenario(a.scenario, robot);
+  struct Row {
+    controllers::ClosedLoopSummary summary;
+    double up = 0.0, down = 0.0, jerkJump = 0.0;
+  } rows[2];
+  const planner::CollocationMode modes[2] = {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic};
+  for (int i = 0; i < 2; ++i) {
+    planner::PlannerOptions options;
+    options.collocation = modes[i];
+    const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+    sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
+    controllers::ClosedLoopOptions loop;
+    // Height change of every step's swing foot: stepping up (> 1 cm) or down (< -1 cm).
+    std::vector<double> rise;
+    double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};
+    for (const planner::Step& step : scenario.steps) {
+      double& z = footZ[step.side == planner::Side::kLeft ? 0 : 1];
+      rise.push_back(step.target.position.z() - z);
+      z = step.target.position.z();
+    }
+    // Torso error (IMU roll or pitch) while stepping up and while stepping down.
+    loop.onStep = [&](const controllers::StepRecord& r) {
+      const auto& times = pattern.feet().stepTimes;
+      const auto it = std::upper_bound(times.begin(), times.end(), r.t);
+      if (it == times.begin() || it == times.end()) return;
+      const double dz = rise[static_cast<std::size_t>(it - times.begin()) - 1];
+      const double error = rollPitch(r.simulation->imu().orientation).cwiseAbs().maxCoeff();
+      if (dz > 0.01) rows[i].up = std::max(rows[i].up, error);
+      if (dz < -0.01) rows[i].down = std::max(rows[i].down, error);
+    };
+    rows[i].summary = controllers::runClosedLoop(pattern, robot, simulation, loop);
+    double jump = 0.0;
+    const planner::PiecewisePolynomial& y = pattern.com(1);
+    for (std::size_t k = 1; k < y.segmentCount(); ++k) {
+      const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
+      jump = std::max(jump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
+    }
+    rows[i].jerkJump = jump;
+  }
+  auto reduction = [](double previous, double proposed) {
+    return previous > 0.0 ? 100.0 * (proposed - previous) / previous : 0.0;
+  };
+  std::printf("scenario %s                        cubic (old)   quintic (new)   change\n", scenario.name.c_str());
+  for (int i = 0; i < 2; ++i) {
+    if (rows[i].summary.fall.fallen()) {
+      std::printf("  %s FELL at %.2f s (%s): the numbers below cover the run until then\n",
+                  i == 0 ? "cubic" : "quintic", rows[i].summary.fall.time, fallText(rows[i].summary.fall.reason));
+    }
+  }
+  std::printf("  max |torso error| stepping up    %8.2f deg  %8.2f deg    %+6.0f %%  (paper: -44 %%)\n",
+              rows[0].up * kDegrees, rows[1].up * kDegrees, reduction(rows[0].up, rows[1].up));
+  std::printf("  max |torso error| stepping down  %8.2f deg  %8.2f deg    %+6.0f %%  (paper: -42 %%)\n",
+              rows[0].down * kDegrees, rows[1].down * kDegrees, reduction(rows[0].down, rows[1].down));
+  std::printf("  lateral CoM jerk, largest jump   %8.2f m/s3 %8.2f m/s3\n", rows[0].jerkJump, rows[1].jerkJump);
+  std::printf("  knee reserve                     %8.3f rad  %8.3f rad    %+6.0f %%  (paper: +54 %%)\n",
+              rows[0].summary.minKneeReserve, rows[1].summary.minKneeReserve,
+              reduction(rows[0].summary.minKneeReserve, rows[1].summary.minKneeReserve));
+  std::printf("  ankle reserve                    %8.3f rad  %8.3f rad    %+6.0f %%  (paper: +222 %%)\n",
+              rows[0].summary.minAnkleReserve, rows[1].summary.minAnkleReserve,
+              reduction(rows[0].summary.minAnkleReserve, rows[1].summary.minAnkleReserve));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -218,6 +406,8 @@ int main(int argc, char** argv) {
       return args.empty() ? kBadInput : 0;
     }
     if (args[0] == "plan") return plan({args.begin() + 1, args.end()});
+    if (args[0] == "sim") return simulate({args.begin() + 1, args.end()});
+    if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const UsageError& e) {
     std::fprintf(stderr, "wpg: %s\n%s", e.message.c_str(), kUsage);

@@ -2,6 +2,7 @@
 // The closed loop of Fig. 2: the planned ideal task-space trajectories drive the simulated robot
 // through the inverse kinematics at the simulation's rate (1 kHz).
 
+#include <functional>
 #include <string>
 
 #include "wpg/controllers/inverse_kinematics.h"
@@ -15,6 +16,14 @@ namespace wpg::controllers {
 /// |-------------|------|------------------------------------------------------------------|
 /// | settleTime  | s    | blend from the start pose to the plan's first pose before walking |
 /// | holdTime    | s    | standing on after the plan's end                                 |
+/// What one control step saw and did, for logs (world frame, SI units).
+struct StepRecord {
+  double t = 0.0;  ///< plan time [s]
+  const planner::PatternSample* plan = nullptr;
+  const IkTargets* targets = nullptr;           ///< after the stabiliser
+  const sim::Simulation* simulation = nullptr;  ///< measured state after the step
+};
+
 struct ClosedLoopOptions {
   double settleTime = 1.5;
   double holdTime = 1.0;
@@ -22,6 +31,8 @@ struct ClosedLoopOptions {
   StabilizerParameters stabilizer;
   bool stabilize = true;  ///< false: the plan is replayed through the IK without force feedback
   sim::FallCriteria fall;
+  double until = -1.0;                            ///< stop at this plan time [s] (negative: the plan's end + holdTime)
+  std::function<void(const StepRecord&)> onStep;  ///< called after every step of the plan, if set
 };
 
 struct ClosedLoopSummary {
@@ -33,6 +44,8 @@ struct ClosedLoopSummary {
   double zmpTrackingRms = 0.0;      ///< measured (F/T) vs planned ZMP [m]
   double maxIkFootError = 0.0;      ///< [m]
   double maxIkComError = 0.0;       ///< [m]
+  double minKneeReserve = 0.0;      ///< least distance of a knee to its flexion limits [rad]
+  double minAnkleReserve = 0.0;     ///< least distance of an ankle pitch to its limits [rad]
 };
 
 /// Runs `pattern` on `simulation` (placed so that its feet stand where the plan starts).
