@@ -18,7 +18,6 @@ Eigen::Vector2d clampNorm(const Eigen::Vector2d& v, double limit) {
 void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulation& simulation, double dt,
                         IkTargets& targets) {
   const StabilizerParameters& k = parameters_;
-  const Eigen::Vector2d zmp = sample.zmp.head<2>();
   const sim::Wrench wrench[2] = {simulation.footWrench(planner::Side::kLeft),
                                  simulation.footWrench(planner::Side::kRight)};
   const planner::FootSample* planned[2] = {&sample.left, &sample.right};
@@ -29,8 +28,16 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   double leftShare = sample.stance == planner::Side::kLeft ? 1.0 : 0.0;
   if (sample.doubleSupport) {
     const Eigen::Vector2d l = planned[0]->motion.position.head<2>(), r = planned[1]->motion.position.head<2>();
-    leftShare = std::clamp((zmp - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
+    leftShare = std::clamp((sample.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
   }
+  // The contact references relative to the feet where they really are: the planned ZMP moved by
+  // the offset of the real (loaded) feet from the planned ones, so foot placement errors do not
+  // show up as ZMP errors.
+  const Eigen::Vector2d realSole[2] = {simulation.sitePosition("left_sole_site").head<2>(),
+                                       simulation.sitePosition("right_sole_site").head<2>()};
+  const Eigen::Vector2d footOffset[2] = {realSole[0] - planned[0]->motion.position.head<2>(),
+                                         realSole[1] - planned[1]->motion.position.head<2>()};
+  const Eigen::Vector2d zmp = sample.zmp.head<2>() + leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
 
   for (int f = 0; f < 2; ++f) {
     const double share = f == 0 ? leftShare : 1.0 - leftShare;
@@ -44,7 +51,8 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
                                    planned[f]->orientation.x() * planned[f]->orientation.y()),
                             1.0 - 2.0 * (planned[f]->orientation.y() * planned[f]->orientation.y() +
                                          planned[f]->orientation.z() * planned[f]->orientation.z()));
-      const Eigen::Vector2d cop = planner::closestPointInPolygon(planner::solePolygon(pose, robot_.foot), zmp);
+      const Eigen::Vector2d cop =
+          planner::closestPointInPolygon(planner::solePolygon(pose, robot_.foot), sample.zmp.head<2>()) + footOffset[f];
       // Torque about the sensor of the measured force acting at the desired centre of pressure.
       const Eigen::Vector3d arm(cop.x() - wrench[f].point.x(), cop.y() - wrench[f].point.y(),
                                 pose.position.z() - wrench[f].point.z());

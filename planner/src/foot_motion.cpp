@@ -97,6 +97,7 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     throw InvalidArgumentError("planFootMotion: the final double support must last > 0 s");
   }
   constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
+  constexpr double kEdgeRise = 0.01;           // m: smaller height changes count as flat
 
   FootMotion motion;
   FootSplines splines[2];  // [left, right]
@@ -139,6 +140,12 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     const double tLiftOff = t + kDoubleSupportShare * T;
     const double ss = (1.0 - kDoubleSupportShare) * T;
     const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + T;
+    // Onto a higher foothold the foot rises first (peak at 40 % of SS, horizontal motion from
+    // 25 %), onto a lower one it travels first (horizontal motion done at 75 %, peak at 60 %):
+    // the sole clears the edge between the two heights.
+    const double tPeak = rise > kEdgeRise ? tLiftOff + 0.4 * ss : rise < -kEdgeRise ? tLiftOff + 0.6 * ss : tMid;
+    const double tTravelStart = rise > kEdgeRise ? tLiftOff + 0.25 * ss : tLiftOff;
+    const double tTravelEnd = rise < -kEdgeRise ? tLiftOff + 0.75 * ss : tEnd;
 
     // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
     // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
@@ -153,13 +160,17 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     sw.x.add(tLiftOff, liftOff.x());
     sw.y.add(tLiftOff, liftOff.y());
     sw.z.add(tLiftOff, liftOff.z());
+    sw.x.add(tTravelStart, liftOff.x());
+    sw.y.add(tTravelStart, liftOff.y());
     sw.phi_T.add(tLiftOff, -h.maxToeAngle);
     sw.phi_T.add(tMid, 0.0);
     sw.phi_F.add(tLiftOff, 0.0);
     sw.phi_F.add(tHeelStrike, -h.maxFootRotation);
     sw.phi_F.add(tEnd, 0.0);
-    sw.z.add(tMid, h.maxFootHeight);
+    sw.z.add(tPeak, h.maxFootHeight);
     sw.z.add(tEnd, to.position.z());
+    sw.x.add(tTravelEnd, to.position.x());
+    sw.y.add(tTravelEnd, to.position.y());
     sw.x.add(tEnd, to.position.x());
     sw.y.add(tEnd, to.position.y());
     sw.yaw.add(tLiftOff, from.yaw);

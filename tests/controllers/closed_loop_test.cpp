@@ -108,7 +108,7 @@ TEST_P(WalkingScenario, CompletesWithoutAFall) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Today, WalkingScenario,
-                         ::testing::Combine(::testing::Values("flat_10_steps", "lateral_steps"),
+                         ::testing::Combine(::testing::Values("flat_10_steps", "lateral_steps", "long_steps"),
                                             ::testing::Values(planner::CollocationMode::kQuintic,
                                                               planner::CollocationMode::kCubic)));
 

@@ -57,6 +57,14 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
       EXPECT_NEAR(f->x.endTime(), m.endTime, 1e-12);
     }
     ASSERT_EQ(m.stepTimes.size(), s.steps.size() + 1);
+    // Height of each step's swing foot before the step.
+    std::vector<double> swingStart;
+    double footZ[2] = {s.startLeft.position.z(), s.startRight.position.z()};
+    for (const Step& step : s.steps) {
+      double& z = footZ[step.side == Side::kLeft ? 0 : 1];
+      swingStart.push_back(z);
+      z = step.target.position.z();
+    }
     for (std::size_t i = 0; i < s.steps.size(); ++i) {
       const Step& step = s.steps[i];
       const FootTrajectory& swing = m.foot(step.side);
@@ -78,8 +86,13 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
       }
       // The swing foot reaches z_F,max at mid single support, the toe angle -phi_T,max at lift-off.
       const StepHeuristics& h = m.heuristics[i];
-      const double tLiftOff = t0 + 0.2 * step.duration, tMid = tLiftOff + 0.4 * step.duration;
+      // Peak at mid-SS on flat ground, at 40 % of SS onto a higher foothold, 60 % onto a lower one.
+      const double tLiftOff = t0 + 0.2 * step.duration, ss = 0.8 * step.duration;
+      const double rise = step.target.position.z() - swingStart[i];
+      const double peakShare = rise > 0.01 ? 0.4 : rise < -0.01 ? 0.6 : 0.5;
+      const double tMid = tLiftOff + peakShare * ss;
       EXPECT_NEAR(swing.z.evaluate(tMid), h.maxFootHeight, 1e-12);
+      EXPECT_NEAR(swing.z.evaluate(tMid, 1), 0.0, 1e-12);
       EXPECT_NEAR(swing.phi_T.evaluate(tLiftOff), -h.maxToeAngle, 1e-12);
       EXPECT_NEAR(swing.phi_F.evaluate(tLiftOff + 0.6 * step.duration), -h.maxFootRotation, 1e-12);
       EXPECT_GT(swing.z.evaluate(tMid), std::max(step.target.position.z(), p0.z()) + s.stepHeight - 1e-12);

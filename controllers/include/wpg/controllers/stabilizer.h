@@ -4,7 +4,8 @@
 //
 //  - Desired contact: the planned ZMP; in double support each foot's desired centre of pressure
 //    is the point of its sole closest to the planned ZMP, the normal force split by where the
-//    planned ZMP lies between the feet.
+//    planned ZMP lies between the feet. References are taken relative to the feet where they
+//    really are (a foot that landed 2 cm short moves its desired centre of pressure with it).
 //  - Foot admittance: each loaded foot turns about its roll and pitch axes at
 //    K_a (tau_measured - tau_desired), the rotation leaking back to the plan with T_a.
 //  - Force distribution (double support): the feet move apart vertically at

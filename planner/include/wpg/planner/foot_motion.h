@@ -17,7 +17,9 @@
 //   DS:  toe-off, phi_T: 0 -> -phi_T,max (heel segment turns about the toe joint, toe flat);
 //   SS:  phi_T: -phi_T,max -> 0 by mid-SS; phi_F: 0 -> -phi_F,max (toes up: heel strike on an
 //        early contact) at 75 % of SS -> 0 at touchdown; x, y, yaw: lift-off -> foothold;
-//        z: lift-off -> z_F,max at mid-SS -> foothold height.
+//        z: lift-off -> z_F,max at mid-SS -> foothold height. Onto a higher foothold the foot
+//        rises first (z_F,max at 40 % of SS, x, y from 25 %), onto a lower one it travels first
+//        (x, y done at 75 %, z_F,max at 60 %), so the sole clears the edge in between.
 // In DS the reference point moves on the chord of its toe-off arc about the toe joint (radius
 // r ~ 6 cm for LOLA), with the same quintic time scaling as phi_T: it deviates from the arc by at
 // most r (1 - cos(phi_T,max / 2)), 0.2 mm at 10 degrees of toe-off, 2 mm at 30 degrees.
