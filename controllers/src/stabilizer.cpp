@@ -85,6 +85,15 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   }
   comShift_ = clampNorm(comShift_ + dt * comRate, k.maxComShift);
   targets.com.head<2>() += comShift_;
+
+  // Re-anchoring: the plan follows where the loaded feet really are (low-pass filtered), so a
+  // foot placed short does not leave the CoM behind its support.
+  if (k.anchorTime > 0.0 && totalLoad > k.minLoad) {
+    const Eigen::Vector2d offset = leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
+    anchor_ += std::min(1.0, dt / k.anchorTime) * (offset - anchor_);
+  }
+  for (PoseTarget* f : foot) f->position.head<2>() += anchor_;
+  targets.com.head<2>() += anchor_;
 }
 
 }  // namespace wpg::controllers

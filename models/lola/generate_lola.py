@@ -28,7 +28,7 @@ def leg(side, s):
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
               <geom name="{side}_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
               <body name="{side}_ankle_link" pos="0 0 -{L['l5']:.3f}">
-                <joint name="{side}_ankle_pitch" axis="0 1 0" range="-0.70 0.60" class="leg"/>
+                <joint name="{side}_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
                 <body name="{side}_foot">
                   <joint name="{side}_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>

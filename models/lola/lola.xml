@@ -83,7 +83,7 @@
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
               <geom name="left_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
               <body name="left_ankle_link" pos="0 0 -0.440">
-                <joint name="left_ankle_pitch" axis="0 1 0" range="-0.70 0.60" class="leg"/>
+                <joint name="left_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
                 <body name="left_foot">
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
@@ -118,7 +118,7 @@
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
               <geom name="right_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
               <body name="right_ankle_link" pos="0 0 -0.440">
-                <joint name="right_ankle_pitch" axis="0 1 0" range="-0.70 0.60" class="leg"/>
+                <joint name="right_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
                 <body name="right_foot">
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>

@@ -20,7 +20,7 @@ leg:
   # l1: sole to toe-joint height, l2: toe tip to toe joint, l3: toe joint to ankle (horizontal),
   # l4: ankle height above the toe joint, l5: shank, l6: thigh, l7: hip to RMT (estimates).
   l: [0.02, 0.08, 0.126, 0.08, 0.44, 0.44, 0.20]
-  ankle: [-0.70, 0.60]     # ankle flexion phi_A, rad (estimate)
+  ankle: [-0.90, 0.60]     # ankle flexion phi_A, rad (estimate)
   knee: [0.0, 2.20]        # knee flexion phi_K, rad; 0 is the stretched knee (estimate)
   hip: [-1.50, 0.50]       # hip flexion phi_H, rad (estimate; eq. (3) needs |phi_H| < pi/2)
 

@@ -18,7 +18,7 @@ inline RobotParameters lolaParameters() {
   r.torsoInertia = Eigen::Vector3d(4.0, 3.6, 1.6).asDiagonal();
   r.foot = {0.276, 0.16, 0.196, 0.07};
   r.leg.l = {0.02, 0.08, 0.126, 0.08, 0.44, 0.44, 0.20};
-  r.leg.ankle = {-0.70, 0.60};
+  r.leg.ankle = {-0.90, 0.60};
   r.leg.knee = {0.0, 2.20};
   r.leg.hip = {-1.50, 0.50};
   r.reach = {0.80, 0.25, 0.16, 0.45};

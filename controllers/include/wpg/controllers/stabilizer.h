@@ -11,6 +11,8 @@
 //  - Force distribution (double support): the feet move apart vertically at
 //    K_f (df_measured - df_desired), leaking with T_f.
 //  - CoM-ZMP feedback: the CoM target moves at -K_zmp (p_planned - p_measured), leaking with T_c.
+//  - Re-anchoring: all targets move with the offset of the real loaded feet from the planned ones
+//    (weighted by the planned load share, filtered with anchorTime).
 //
 // | field            | unit        | meaning                                         |
 // |------------------|-------------|-------------------------------------------------|
@@ -23,6 +25,7 @@
 // | maxRotation      | rad         | bound of the foot rotation modification          |
 // | maxComShift      | m           | bound of the CoM modification                    |
 // | minLoad          | N           | a foot with less normal force is not controlled |
+// | anchorTime       | s           | filter of the re-anchoring to the real feet (0: off) |
 
 #include <Eigen/Geometry>
 
@@ -43,6 +46,7 @@ struct StabilizerParameters {
   double maxRotation = 0.15;
   double maxComShift = 0.05;
   double minLoad = 50.0;
+  double anchorTime = 0.3;
 };
 
 class Stabilizer {
@@ -60,6 +64,7 @@ class Stabilizer {
   Eigen::Vector2d footRotation_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // roll, pitch
   double footHeight_ = 0.0;  // left minus right, split half each
   Eigen::Vector2d comShift_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace wpg::controllers
