@@ -101,27 +101,8 @@ MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
   if (spline.empty()) throw InvalidArgumentError("MonotoneEvaluator: the spline has no segments");
 }
 
-double MonotoneEvaluator::advanceTo(double t) {
-  const auto& breaks = spline_.breakpoints();
-  if (t > breaks.back() + PiecewisePolynomial::kDomainTolerance ||
-      t < breaks.front() - PiecewisePolynomial::kDomainTolerance || std::isnan(t)) {
-    throwOutOfDomain("MonotoneEvaluator", t, breaks.front(), breaks.back());
-  }
-  if (t < lastTime_) index_ = spline_.segmentIndex(t);
-  lastTime_ = t;
-  const std::size_t last = spline_.segmentCount() - 1;
-  while (index_ < last && t >= breaks[index_ + 1]) ++index_;
-  return t - breaks[index_];
-}
-
-double MonotoneEvaluator::evaluate(double t, int derivative) {
-  const double tau = advanceTo(t);
-  return spline_.segment(index_).evaluate(tau, derivative);
-}
-
-std::array<double, 3> MonotoneEvaluator::evaluateUpToSecond(double t) {
-  const double tau = advanceTo(t);
-  return spline_.segment(index_).evaluateUpToSecond(tau);
+void MonotoneEvaluator::throwOutOfDomain(double t) const {
+  wpg::planner::throwOutOfDomain("MonotoneEvaluator", t, spline_.startTime(), spline_.endTime());
 }
 
 }  // namespace wpg::planner

@@ -10,6 +10,7 @@ double Polynomial::evaluate(double tau, int derivative) const {
   if (derivative < 0) {
     throw InvalidArgumentError("Polynomial::evaluate: derivative order " + std::to_string(derivative) + " is negative");
   }
+  if (derivative == 0) return value(tau);
   if (derivative > kMaxDegree) return 0.0;
   // Horner on the coefficients of the derivative: c_k k!/(k-d)! tau^(k-d).
   double result = 0.0;
@@ -19,16 +20,6 @@ double Polynomial::evaluate(double tau, int derivative) const {
     result = result * tau + factor * c_[k];
   }
   return result;
-}
-
-std::array<double, 3> Polynomial::evaluateUpToSecond(double tau) const {
-  double p = c_[5], dp = 0.0, ddp = 0.0;
-  for (int k = 4; k >= 0; --k) {
-    ddp = ddp * tau + 2.0 * dp;
-    dp = dp * tau + p;
-    p = p * tau + c_[k];
-  }
-  return {p, dp, ddp};
 }
 
 Polynomial Polynomial::shifted(double delta) const {

@@ -57,14 +57,38 @@ class MonotoneEvaluator {
   explicit MonotoneEvaluator(const PiecewisePolynomial& spline);
 
   /// d^derivative f / dt^derivative at t; requires t within the spline's domain.
-  double evaluate(double t, int derivative = 0);
+  double evaluate(double t, int derivative = 0) {
+    const double tau = advanceTo(t);
+    return derivative == 0 ? spline_.segment(index_).value(tau) : spline_.segment(index_).evaluate(tau, derivative);
+  }
 
   /// f, f', f'' at t; same requirement as evaluate().
-  std::array<double, 3> evaluateUpToSecond(double t);
+  std::array<double, 3> evaluateUpToSecond(double t) {
+    const double tau = advanceTo(t);
+    return spline_.segment(index_).evaluateUpToSecond(tau);
+  }
 
  private:
-  /// Moves to the segment containing t and returns the local time t - t_i.
-  double advanceTo(double t);
+  /// Moves to the segment containing t and returns the local time t - t_i. (Inline: it is called
+  /// in the planner's inner loops; the rare cases are out of line.)
+  double advanceTo(double t) {
+    index_ = locate(t);
+    return t - spline_.breakpoints()[index_];
+  }
+  std::size_t locate(double t) {
+    const auto& breaks = spline_.breakpoints();
+    if (!(t >= breaks.front() - PiecewisePolynomial::kDomainTolerance &&
+          t <= breaks.back() + PiecewisePolynomial::kDomainTolerance)) {
+      throwOutOfDomain(t);
+    }
+    if (t < lastTime_) index_ = spline_.segmentIndex(t);
+    lastTime_ = t;
+    const std::size_t last = spline_.segmentCount() - 1;
+    std::size_t i = index_;
+    while (i < last && t >= breaks[i + 1]) ++i;
+    return i;
+  }
+  [[noreturn]] void throwOutOfDomain(double t) const;
 
   const PiecewisePolynomial& spline_;
   std::size_t index_ = 0;

@@ -24,8 +24,21 @@ class Polynomial {
   /// a p + b q.
   static Polynomial combination(double a, const Polynomial& p, double b, const Polynomial& q);
 
-  /// p, p', p'' at tau in one Horner pass.
-  std::array<double, 3> evaluateUpToSecond(double tau) const;
+  /// p, p', p'' at tau in one Horner pass. (Inline: the planner's inner loops call it.)
+  std::array<double, 3> evaluateUpToSecond(double tau) const {
+    double p = c_[5], dp = 0.0, ddp = 0.0;
+    for (int k = 4; k >= 0; --k) {
+      ddp = ddp * tau + 2.0 * dp;
+      dp = dp * tau + p;
+      p = p * tau + c_[k];
+    }
+    return {p, dp, ddp};
+  }
+
+  /// p(tau) by Horner's scheme.
+  double value(double tau) const {
+    return c_[0] + tau * (c_[1] + tau * (c_[2] + tau * (c_[3] + tau * (c_[4] + tau * c_[5]))));
+  }
 
   const Coefficients& coefficients() const { return c_; }
 
