@@ -150,13 +150,29 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
               p.minimumLimitDistance(), overlapping, p.torsoHeight().controlTimes.size());
 }
 
-/// Writes the sampled trajectories to `path` through a temporary file renamed at the end, so a
-/// failure leaves no half-written file.
-void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
+/// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
+template <class Write>
+void writeAtomically(const std::string& path, Write&& write) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary);
     if (!out) throw config::ConfigError(path + ": cannot open for writing");
+    write(out);
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw config::ConfigError(path + ": error while writing");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+}
+
+/// Writes the sampled trajectories to `path` through a temporary file renamed at the end, so a
+/// failure leaves no half-written file.
+void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
+  writeAtomically(path, [&](std::ostream& out) {
     out << std::setprecision(9);
     out << "t[s],phase,stance";
     for (const char* name : {"left", "right"}) {
@@ -191,15 +207,7 @@ void writeCsv(const std::string& path, const planner::WalkingPattern& p, double 
       }
       out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
     }
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw config::ConfigError(path + ": error while writing");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
-  }
+  });
 }
 
 int plan(const std::vector<std::string>& args) {
@@ -219,25 +227,6 @@ int plan(const std::vector<std::string>& args) {
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
   }
   return 0;
-}
-
-/// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
-template <class Write>
-void writeAtomically(const std::string& path, Write&& write) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw config::ConfigError(path + ": cannot open for writing");
-    write(out);
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw config::ConfigError(path + ": error while writing");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
-  }
 }
 
 const char* fallText(wpg::sim::FallReason reason) {
