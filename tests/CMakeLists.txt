@@ -1,8 +1,21 @@
 if(WPG_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+endif()
 
-  add_executable(wpg_planner_tests
+# wpg_gtest(<name> LABEL <label> SOURCES ... LIBS ...): a GoogleTest program that knows the
+# source tree (WPG_SOURCE_DIR), its tests discovered with the label.
+function(wpg_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main wpg_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+if(WPG_BUILD_TESTS)
+  wpg_gtest(wpg_planner_tests LABEL planner LIBS wpg::planner SOURCES
     planner/polynomial_test.cpp
     planner/banded_lu_test.cpp
     planner/block_tridiagonal_test.cpp
@@ -12,11 +25,7 @@ if(WPG_BUILD_TESTS)
     planner/zmp_test.cpp
     planner/torso_motion_test.cpp
     planner/kinematic_limits_test.cpp
-    planner/walking_pattern_test.cpp
-  )
-  target_link_libraries(wpg_planner_tests PRIVATE wpg::planner GTest::gtest_main wpg_warnings)
-  target_include_directories(wpg_planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(wpg_planner_tests PROPERTIES LABELS planner)
+    planner/walking_pattern_test.cpp)
 
   # Install the project to a scratch prefix and build a consumer with find_package(wpg).
   add_test(NAME package.find_package_consumer
@@ -33,11 +42,8 @@ if(WPG_BUILD_BENCHMARKS)
 endif()
 
 if(WPG_BUILD_TESTS)
-  add_executable(wpg_config_tests config/yaml_config_test.cpp scenarios/shipped_scenarios_test.cpp)
-  target_link_libraries(wpg_config_tests PRIVATE wpg::config GTest::gtest_main wpg_warnings)
-  target_include_directories(wpg_config_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(wpg_config_tests PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(wpg_config_tests PROPERTIES LABELS config)
+  wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp scenarios/shipped_scenarios_test.cpp
+            LIBS wpg::config)
 endif()
 
 if(WPG_BUILD_TESTS)
@@ -45,16 +51,6 @@ if(WPG_BUILD_TESTS)
   set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 
-# wpg_gtest(<name> LABEL <label> SOURCES ... LIBS ...): a GoogleTest program that knows the
-# source tree (WPG_SOURCE_DIR), its tests discovered with the label.
-function(wpg_gtest name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main wpg_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL})
-endfunction()
 
 if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp LIBS wpg::sim wpg::config)
