@@ -56,4 +56,6 @@ if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp LIBS wpg::sim wpg::config)
   wpg_gtest(wpg_controllers_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             LIBS wpg::controllers wpg::config)
+  wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp
+            LIBS wpg::controllers wpg::config)
 endif()

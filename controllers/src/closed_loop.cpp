@@ -51,7 +51,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
   // Stand where the plan starts: mid-sole of the robot onto the plan's mid-foot.
   const planner::PatternSample first = pattern.sample(0.0);
   const Eigen::Vector3d robotMid =
-      0.5 * (simulation.sitePosition("left_sole_site") + simulation.sitePosition("right_sole_site"));
+      0.5 * (simulation.soleCenter(planner::Side::kLeft) + simulation.soleCenter(planner::Side::kRight));
   const Eigen::Vector3d planMid = 0.5 * (first.left.motion.position + first.right.motion.position);
   simulation.translateRobot(Eigen::Vector3d(planMid.x() - robotMid.x(), planMid.y() - robotMid.y(), 0.0));
 
@@ -59,8 +59,8 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
   const int leftFoot = mj_name2id(&m, mjOBJ_BODY, "left_foot"), rightFoot = mj_name2id(&m, mjOBJ_BODY, "right_foot");
   const int torso = mj_name2id(&m, mjOBJ_BODY, "torso"), root = mj_name2id(&m, mjOBJ_BODY, "pelvis");
   IkTargets start;
-  start.leftFoot.position = simulation.sitePosition("left_sole_site");
-  start.rightFoot.position = simulation.sitePosition("right_sole_site");
+  start.leftFoot.position = simulation.soleCenter(planner::Side::kLeft);
+  start.rightFoot.position = simulation.soleCenter(planner::Side::kRight);
   start.leftFoot.orientation = bodyQuaternion(simulation.data(), leftFoot);
   start.rightFoot.orientation = bodyQuaternion(simulation.data(), rightFoot);
   start.com = Eigen::Map<const Eigen::Vector3d>(simulation.data().subtree_com + 3 * root);

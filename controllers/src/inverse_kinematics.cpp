@@ -10,8 +10,6 @@
 namespace wpg::controllers {
 namespace {
 
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 int id(const mjModel& m, mjtObj type, const std::string& name) {
   const int i = mj_name2id(&m, type, name.c_str());
   if (i < 0) throw wpg::InvalidArgumentError("ResolvedRateIk: the model has no '" + name + "'");
@@ -45,17 +43,23 @@ ResolvedRateIk::ResolvedRateIk(const mjModel& model, const mjData& start, const 
   leftToeV_ = model.jnt_dofadr[leftToe];
   rightToeV_ = model.jnt_dofadr[rightToe];
   home_ = Eigen::Map<const Eigen::VectorXd>(start.qpos, model.nq);
+  J_.resize(kTasks, model.nv);
+  jp_.resize(3, model.nv);
+  jr_.resize(3, model.nv);
+  dq_.resize(model.nv);
+  posture_.resize(model.nv);
+  targets_.resize(model.nu);
   mj_kinematics(&model_, data_);
   mj_comPos(&model_, data_);
+  updateActuatorTargets();
 }
 
 ResolvedRateIk::~ResolvedRateIk() { mj_deleteData(data_); }
 
 void ResolvedRateIk::step(const IkTargets& t, double dt) {
-  const int nv = model_.nv;
-  RowMatrix J = RowMatrix::Zero(18, nv);
-  Eigen::VectorXd xdot(18);
-  RowMatrix jp(3, nv), jr(3, nv);
+  RowMatrix& J = J_;
+  RowMatrix &jp = jp_, &jr = jr_;
+  auto& xdot = xdot_;
 
   // Feet: position of the sole centre and orientation of the heel body.
   int row = 0;
@@ -87,20 +91,26 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   J.col(rightToeV_).setZero();
 
   // Damped least squares and the posture gradient in the null space.
+  // (noalias products write straight into the workspace: no temporaries on the heap.)
   const double lambda2 = parameters_.damping * parameters_.damping;
-  const Eigen::MatrixXd JJt = J * J.transpose() + lambda2 * Eigen::MatrixXd::Identity(18, 18);
-  const Eigen::LDLT<Eigen::MatrixXd> solver(JJt);
-  Eigen::VectorXd dq = J.transpose() * solver.solve(xdot);
-  Eigen::VectorXd posture = Eigen::VectorXd::Zero(nv);
+  JJt_.noalias() = J * J.transpose();
+  JJt_.diagonal().array() += lambda2;
+  solver_.compute(JJt_);
+  projected_ = solver_.solve(xdot);
+  dq_.noalias() = J.transpose() * projected_;
+  posture_.setZero();
   for (int j = 0; j < model_.njnt; ++j) {
     if (model_.jnt_type[j] != mjJNT_HINGE) continue;
     const int v = model_.jnt_dofadr[j], q = model_.jnt_qposadr[j];
     if (v == leftToeV_ || v == rightToeV_) continue;
-    posture[v] = -parameters_.postureGain * (data_->qpos[q] - home_[q]);
+    posture_[v] = -parameters_.postureGain * (data_->qpos[q] - home_[q]);
   }
-  dq += posture - J.transpose() * solver.solve(J * posture);
+  dq_ += posture_;
+  xdot.noalias() = J * posture_;
+  projected_ = solver_.solve(xdot);
+  dq_.noalias() -= J.transpose() * projected_;
 
-  mj_integratePos(&model_, data_->qpos, dq.data(), dt);
+  mj_integratePos(&model_, data_->qpos, dq_.data(), dt);
   data_->qpos[leftToeQ_] = t.leftToe;
   data_->qpos[rightToeQ_] = t.rightToe;
   // Keep the commanded joints inside their ranges.
@@ -111,12 +121,11 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   }
   mj_kinematics(&model_, data_);
   mj_comPos(&model_, data_);
+  updateActuatorTargets();
 }
 
-Eigen::VectorXd ResolvedRateIk::actuatorTargets() const {
-  Eigen::VectorXd q(model_.nu);
-  for (int i = 0; i < model_.nu; ++i) q[i] = data_->qpos[model_.jnt_qposadr[model_.actuator_trnid[2 * i]]];
-  return q;
+void ResolvedRateIk::updateActuatorTargets() {
+  for (int i = 0; i < model_.nu; ++i) targets_[i] = data_->qpos[model_.jnt_qposadr[model_.actuator_trnid[2 * i]]];
 }
 
 ResolvedRateIk::Errors ResolvedRateIk::errors(const IkTargets& t) const {

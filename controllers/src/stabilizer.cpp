@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "wpg/planner/zmp.h"
-
 namespace wpg::controllers {
 namespace {
 
@@ -33,8 +31,8 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   // The contact references relative to the feet where they really are: the planned ZMP moved by
   // the offset of the real (loaded) feet from the planned ones, so foot placement errors do not
   // show up as ZMP errors.
-  const Eigen::Vector2d realSole[2] = {simulation.sitePosition("left_sole_site").head<2>(),
-                                       simulation.sitePosition("right_sole_site").head<2>()};
+  const Eigen::Vector2d realSole[2] = {simulation.soleCenter(planner::Side::kLeft).head<2>(),
+                                       simulation.soleCenter(planner::Side::kRight).head<2>()};
   const Eigen::Vector2d footOffset[2] = {realSole[0] - planned[0]->motion.position.head<2>(),
                                          realSole[1] - planned[1]->motion.position.head<2>()};
   const Eigen::Vector2d zmp = sample.zmp.head<2>() + leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
@@ -45,17 +43,20 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
     Eigen::Vector2d rate = -footRotation_[f] / k.admittanceLeak;
     if (loaded) {
       // Desired centre of pressure: the point of this sole closest to the planned ZMP.
-      planner::FootPose pose;
-      pose.position = planned[f]->motion.position;
-      pose.yaw = std::atan2(2.0 * (planned[f]->orientation.w() * planned[f]->orientation.z() +
-                                   planned[f]->orientation.x() * planned[f]->orientation.y()),
-                            1.0 - 2.0 * (planned[f]->orientation.y() * planned[f]->orientation.y() +
-                                         planned[f]->orientation.z() * planned[f]->orientation.z()));
-      const Eigen::Vector2d cop =
-          planner::closestPointInPolygon(planner::solePolygon(pose, robot_.foot), sample.zmp.head<2>()) + footOffset[f];
-      // Torque about the sensor of the measured force acting at the desired centre of pressure.
+      const Eigen::Vector3d& position = planned[f]->motion.position;
+      const double yaw = std::atan2(2.0 * (planned[f]->orientation.w() * planned[f]->orientation.z() +
+                                           planned[f]->orientation.x() * planned[f]->orientation.y()),
+                                    1.0 - 2.0 * (planned[f]->orientation.y() * planned[f]->orientation.y() +
+                                                 planned[f]->orientation.z() * planned[f]->orientation.z()));
+      // (the sole is a rectangle about the reference point: clamp in the foot frame)
+      const Eigen::Rotation2Dd R(yaw);
+      const Eigen::Vector2d local = R.inverse() * (sample.zmp.head<2>() - position.head<2>());
+      const double a = 0.5 * robot_.foot.length, b = 0.5 * robot_.foot.width;
+      const Eigen::Vector2d cop = position.head<2>() +
+                                  R * Eigen::Vector2d(std::clamp(local.x(), -a, a), std::clamp(local.y(), -b, b)) +
+                                  footOffset[f];
       const Eigen::Vector3d arm(cop.x() - wrench[f].point.x(), cop.y() - wrench[f].point.y(),
-                                pose.position.z() - wrench[f].point.z());
+                                position.z() - wrench[f].point.z());
       const Eigen::Vector3d desired = arm.cross(wrench[f].force);
       rate += k.admittance * (wrench[f].torque - desired).head<2>();
     }

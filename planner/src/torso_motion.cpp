@@ -33,23 +33,6 @@ PiecewisePolynomial planTorsoHeight(const Scenario& scenario, const FootMotion& 
   return PiecewisePolynomial(times, std::move(segments));
 }
 
-OdeCoefficients threeMassModelCoefficients(double t, int axis, const FootMotion& feet, const ZmpPlan& zmp,
-                                           const PiecewisePolynomial& z_t, const RobotParameters& robot) {
-  const double g = robot.gravity, m_t = robot.torsoMass, m_F = robot.footMass;
-  const double zZmp = zmp.z.evaluate(t);
-  const double zt = z_t.evaluate(t), ddzt = z_t.evaluate(t, 2);
-  double feetTerm = 0.0, ddzFeet = 0.0;
-  for (const FootTrajectory* f : {&feet.left, &feet.right}) {
-    const PiecewisePolynomial& F = axis == 0 ? f->x : f->y;
-    const double zF = f->z.evaluate(t), ddzF = f->z.evaluate(t, 2);
-    feetTerm += m_F * (F.evaluate(t) * (ddzF + g) - (zF - zZmp) * F.evaluate(t, 2));
-    ddzFeet += ddzF;
-  }
-  const double FZmp = axis == 0 ? zmp.x.evaluate(t) : zmp.y.evaluate(t);
-  const double contactForce = m_t * (ddzt + g) + m_F * (ddzFeet + 2.0 * g);  // m (z''_CoM + g)
-  return {m_t * (zt - zZmp), 0.0, -m_t * (ddzt + g), -FZmp * contactForce + feetTerm};
-}
-
 namespace {
 
 /// The coefficients of eq. (5) for both axes at once along mostly increasing times: the splines
@@ -148,16 +131,6 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
     (axis == 0 ? result.residualRmsX : result.residualRmsY) = r.residualRms;
   }
   return result;
-}
-
-Eigen::Vector3d comFromThreeMassModel(double t, int derivative, const HorizontalMotion& horizontal,
-                                      const PiecewisePolynomial& z_t, const FootMotion& feet,
-                                      const RobotParameters& robot) {
-  const Eigen::Vector3d torso(horizontal.x_t.evaluate(t, derivative), horizontal.y_t.evaluate(t, derivative),
-                              z_t.evaluate(t, derivative));
-  return (robot.torsoMass * torso +
-          robot.footMass * (feet.left.position(t, derivative) + feet.right.position(t, derivative))) /
-         robot.totalMass();
 }
 
 }  // namespace wpg::planner

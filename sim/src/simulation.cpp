@@ -85,6 +85,25 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   }
   rootBody_ = mj_name2id(model_, mjOBJ_BODY, "pelvis");
   if (rootBody_ < 0) throw SimulationError(modelPath + ": the model has no body 'pelvis'");
+  try {
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const std::string prefix = sideName(side);
+      FootIds& f = feet_[side == planner::Side::kLeft ? 0 : 1];
+      f.force = sensor(prefix + "_ankle_force");
+      f.torque = sensor(prefix + "_ankle_torque");
+      f.sensorSite = model_->sensor_objid[f.force];
+      f.body = model_->site_bodyid[f.sensorSite];
+      f.soleSite = mj_name2id(model_, mjOBJ_SITE, (prefix + "_sole_site").c_str());
+      if (f.soleSite < 0) throw SimulationError("unknown site '" + prefix + "_sole_site'");
+    }
+    imuOrientation_ = sensor("imu_orientation");
+    imuGyro_ = sensor("imu_gyro");
+    imuAccelerometer_ = sensor("imu_accelerometer");
+  } catch (const SimulationError& e) {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw SimulationError(modelPath + ": " + e.what());
+  }
 
   // Terrain must not intersect the robot in its start pose.
   for (int i = 0; i < data_->ncon; ++i) {
@@ -116,8 +135,6 @@ void Simulation::setTargets(const Eigen::VectorXd& targets) {
   for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets[i];
 }
 
-Eigen::VectorXd Simulation::targets() const { return Eigen::Map<const Eigen::VectorXd>(data_->ctrl, model_->nu); }
-
 int Simulation::actuator(const std::string& name) const {
   const int id = mj_name2id(model_, mjOBJ_ACTUATOR, name.c_str());
   if (id < 0) throw SimulationError("unknown actuator '" + name + "'");
@@ -136,20 +153,18 @@ int Simulation::sensor(const std::string& name) const {
   return id;
 }
 
-double Simulation::jointPosition(const std::string& name) const {
-  return data_->qpos[model_->jnt_qposadr[joint(name)]];
-}
-
 Eigen::Vector3d Simulation::sitePosition(const std::string& name) const {
   const int id = mj_name2id(model_, mjOBJ_SITE, name.c_str());
   if (id < 0) throw SimulationError("unknown site '" + name + "'");
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * id);
 }
 
+Eigen::Vector3d Simulation::soleCenter(planner::Side side) const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * foot(side).soleSite);
+}
+
 Wrench Simulation::footWrench(planner::Side side) const {
-  const std::string prefix = sideName(side);
-  const int force = sensor(prefix + "_ankle_force"), torque = sensor(prefix + "_ankle_torque");
-  const int site = model_->sensor_objid[force];
+  const int force = foot(side).force, torque = foot(side).torque, site = foot(side).sensorSite;
   const Eigen::Matrix3d R = frame(data_->site_xmat + 9 * site);
   // MuJoCo reports the interaction of the site's body with its parent in the site frame; the
   // wrench from below (the ground side) is its negative.
@@ -162,17 +177,16 @@ Wrench Simulation::footWrench(planner::Side side) const {
 
 ImuReading Simulation::imu() const {
   ImuReading r;
-  const mjtNum* q = data_->sensordata + model_->sensor_adr[sensor("imu_orientation")];
+  const mjtNum* q = data_->sensordata + model_->sensor_adr[imuOrientation_];
   r.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-  r.gyro = Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[sensor("imu_gyro")]);
-  r.accelerometer =
-      Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[sensor("imu_accelerometer")]);
+  r.gyro = Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[imuGyro_]);
+  r.accelerometer = Eigen::Map<const Eigen::Vector3d>(data_->sensordata + model_->sensor_adr[imuAccelerometer_]);
   return r;
 }
 
 bool Simulation::isFootGeom(int geom) const {
-  for (const auto& foot : footGeoms_) {
-    for (const auto& segment : foot) {
+  for (const auto& segments : footGeoms_) {
+    for (const auto& segment : segments) {
       for (int id : segment) {
         if (id == geom) return true;
       }
@@ -217,9 +231,9 @@ std::optional<Eigen::Vector2d> Simulation::measuredZmp(double groundHeight) cons
     const Wrench w = footWrench(side);
     // Static compensation of the foot below the sensor (as on the real robot): the ground also
     // carries its weight, at its centre of mass.
-    const int foot = model_->site_bodyid[model_->sensor_objid[sensor(std::string(sideName(side)) + "_ankle_force")]];
-    const Eigen::Vector3d weight(0.0, 0.0, model_->body_subtreemass[foot] * -model_->opt.gravity[2]);
-    const Eigen::Vector3d footCom = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * foot);
+    const int body = foot(side).body;
+    const Eigen::Vector3d weight(0.0, 0.0, model_->body_subtreemass[body] * -model_->opt.gravity[2]);
+    const Eigen::Vector3d footCom = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * body);
     force += w.force + weight;
     moment += w.torque + w.point.cross(w.force) + footCom.cross(weight);
   }

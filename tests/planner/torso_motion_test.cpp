@@ -98,15 +98,9 @@ TEST(CollocateHorizontal, TheModelZmpEqualsThePlannedZmpAtTheCollocationSites) {
   }
 }
 
-TEST(ComFromThreeMassModel, IsTheMassWeightedMeanAndC2) {
-  const RobotParameters robot = lolaParameters();
+// (The CoM as the mass-weighted mean is checked in walking_pattern_test.cpp.)
+TEST(CollocateHorizontal, QuinticTorsoMotionIsC4) {
   const Plan p = plan(3, CollocationMode::kQuintic);
-  for (double t : {0.0, 1.3, 4.7}) {
-    const Eigen::Vector3d com = comFromThreeMassModel(t, 0, p.horizontal, p.z_t, p.feet, robot);
-    const Eigen::Vector3d torso(p.horizontal.x_t.evaluate(t), p.horizontal.y_t.evaluate(t), p.z_t.evaluate(t));
-    const Eigen::Vector3d expected = (54.0 * torso + 3.0 * (p.feet.left.position(t) + p.feet.right.position(t))) / 60.0;
-    EXPECT_TRUE(com.isApprox(expected, 1e-14));
-  }
   for (int d = 0; d <= 4; ++d) {
     EXPECT_LT(maxJump(p.horizontal.x_t, d), 1e-8 * (1.0 + maxAtBreakpoints(p.horizontal.x_t, d))) << d;
   }

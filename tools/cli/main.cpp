@@ -108,6 +108,21 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
   return a;
 }
 
+/// The robot, the scenario and the planner options a command works on.
+struct Inputs {
+  planner::RobotParameters robot;
+  planner::Scenario scenario;
+  planner::PlannerOptions options;
+};
+
+Inputs loadInputs(const PlanArguments& a) {
+  Inputs in;
+  in.robot = config::loadRobotParameters(a.robot);
+  in.scenario = config::loadScenario(a.scenario, in.robot);
+  in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
+  return in;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -212,10 +227,10 @@ void writeCsv(const std::string& path, const planner::WalkingPattern& p, double 
 
 int plan(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  const planner::RobotParameters robot = config::loadRobotParameters(a.robot);
-  const planner::Scenario scenario = config::loadScenario(a.scenario, robot);
-  planner::PlannerOptions options;
-  options.collocation = a.collocationGiven ? a.collocation : scenario.collocation;
+  const Inputs in = loadInputs(a);
+  const planner::RobotParameters& robot = in.robot;
+  const planner::Scenario& scenario = in.scenario;
+  const planner::PlannerOptions& options = in.options;
   std::vector<planner::StageTimes> runs;
   planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
   runs.push_back(pattern.stageTimes());
@@ -252,10 +267,10 @@ Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
 
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  const planner::RobotParameters robot = config::loadRobotParameters(a.robot);
-  const planner::Scenario scenario = config::loadScenario(a.scenario, robot);
-  planner::PlannerOptions options;
-  options.collocation = a.collocationGiven ? a.collocation : scenario.collocation;
+  const Inputs in = loadInputs(a);
+  const planner::RobotParameters& robot = in.robot;
+  const planner::Scenario& scenario = in.scenario;
+  const planner::PlannerOptions& options = in.options;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
   const std::string model = std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml";
   sim::Simulation simulation(model, scenario.terrain);
@@ -321,8 +336,9 @@ int simulate(const std::vector<std::string>& args) {
 /// Paper Figs. 10 and 11: both collocation modes on one scenario.
 int compare(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  const planner::RobotParameters robot = config::loadRobotParameters(a.robot);
-  const planner::Scenario scenario = config::loadScenario(a.scenario, robot);
+  const Inputs in = loadInputs(a);
+  const planner::RobotParameters& robot = in.robot;
+  const planner::Scenario& scenario = in.scenario;
   struct Row {
     controllers::ClosedLoopSummary summary;
     double up = 0.0, down = 0.0, jerkJump = 0.0;

@@ -19,6 +19,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <string>
 
@@ -60,8 +61,8 @@ class ResolvedRateIk {
   /// One step of length dt [s]: moves the commanded configuration towards the targets.
   void step(const IkTargets& targets, double dt);
 
-  /// Joint position targets in the model's actuator order [rad].
-  Eigen::VectorXd actuatorTargets() const;
+  /// Joint position targets in the model's actuator order [rad], of the last step.
+  const Eigen::VectorXd& actuatorTargets() const { return targets_; }
 
   /// Current task errors of the commanded configuration: largest foot position error [m], CoM
   /// error [m], largest orientation error [rad].
@@ -70,8 +71,6 @@ class ResolvedRateIk {
   };
   Errors errors(const IkTargets& targets) const;
 
-  const mjData& state() const { return *data_; }
-
  private:
   const mjModel& model_;
   mjData* data_;
@@ -79,6 +78,17 @@ class ResolvedRateIk {
   int leftSole_, rightSole_, leftFoot_, rightFoot_, torso_, root_;
   int leftToeQ_, rightToeQ_, leftToeV_, rightToeV_;
   Eigen::VectorXd home_;  // qpos of the start
+
+  // Workspace of step(), sized once, so the control loop does not allocate.
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  static constexpr int kTasks = 18;
+  RowMatrix J_, jp_, jr_;
+  Eigen::Matrix<double, kTasks, 1> xdot_, projected_;
+  Eigen::Matrix<double, kTasks, kTasks> JJt_;
+  Eigen::LDLT<Eigen::Matrix<double, kTasks, kTasks>> solver_;
+  Eigen::VectorXd dq_, posture_, targets_;
+
+  void updateActuatorTargets();
 };
 
 }  // namespace wpg::controllers

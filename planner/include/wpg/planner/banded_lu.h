@@ -40,13 +40,6 @@ class BandedSystem {
   /// b(i) += value.
   void addRhs(std::size_t i, double value) { rhs_[i] += value; }
 
-  /// A(i, j) as assembled (before solve()); zero outside the band.
-  double coefficient(std::size_t i, std::size_t j) const {
-    if (i >= n_ || j >= n_ || j + KL < i || j > i + KU) return 0.0;
-    return band_[i * kWidth + (j + KL - i)];
-  }
-  double rhs(std::size_t i) const { return rhs_[i]; }
-
   /// Solves A x = b; the factorisation overwrites the system, so call once. A pivot below
   /// kSingularTolerance * max|A_ij| throws SingularSystemError naming its column; a NaN or inf
   /// entry throws InvalidArgumentError.

@@ -1,6 +1,6 @@
 #pragma once
-// Stages 3.1, 4 and 5 of the paper: desired torso height, horizontal torso (RMT) motion from the
-// three-mass model by spline collocation, and the CoM.
+// Stages 3.1 and 4 of the paper: desired torso height and horizontal torso (RMT) motion from the
+// three-mass model by spline collocation (Stage 5, the CoM, is linearCombination in walking_pattern.cpp).
 
 #include <vector>
 
@@ -27,18 +27,14 @@ struct HorizontalMotion {
   std::vector<double> knots;     ///< collocation knots [s]
 };
 
-/// The coefficients of eq. (5) for one axis at time t: alpha F'' + gamma F = tau with
+/// Stage 4: x_t, y_t by collocation of eq. (5), alpha F'' + gamma F = tau with
 ///   alpha = m_t (z_t - z_ZMP),  gamma = -m_t (z''_t + g),
 ///   tau   = -F_ZMP m (z''_CoM + g) + sum_feet m_F [F_F (z''_F + g) - (z_F - z_ZMP) F''_F],
-/// F = x or y. This is the moment balance of eq. (4) (upright torso, omega_t = 0) taken about the
-/// point (0, 0, z_ZMP): there the contact force through the ZMP contributes exactly the paper's
-/// T_cont,1 = y_ZMP m (z''_CoM + g), T_cont,2 = -x_ZMP m (z''_CoM + g), also when the ZMP is
-/// above z = 0 (on the platform); with z_ZMP = 0 it is eq. (5) as printed. Exact, no
-/// linearisation.
-OdeCoefficients threeMassModelCoefficients(double t, int axis, const FootMotion& feet, const ZmpPlan& zmp,
-                                           const PiecewisePolynomial& z_t, const RobotParameters& robot);
-
-/// Stage 4: x_t, y_t by collocation of eq. (5) on knots spaced dt_coll (rounded so they divide
+/// F = x or y: the moment balance of eq. (4) (upright torso, omega_t = 0) taken about the point
+/// (0, 0, z_ZMP), where the contact force through the ZMP contributes exactly the paper's
+/// T_cont,1 = y_ZMP m (z''_CoM + g), T_cont,2 = -x_ZMP m (z''_CoM + g), also when the ZMP is above
+/// z = 0 (on the platform); with z_ZMP = 0 it is eq. (5) as printed. Exact, no linearisation.
+/// Knots spaced dt_coll (rounded so they divide
 /// the horizon), with the boundary conditions (6) of standing still at both ends: zero velocity
 /// and acceleration, and the position that balances the three-mass model over the first and
 /// last ZMP (x_t = tau / gamma there). The residual RMS uses residualSamplesPerSegment samples
@@ -46,10 +42,5 @@ OdeCoefficients threeMassModelCoefficients(double t, int axis, const FootMotion&
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
                                      int residualSamplesPerSegment = 8);
-
-/// Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, and its derivatives.
-Eigen::Vector3d comFromThreeMassModel(double t, int derivative, const HorizontalMotion& horizontal,
-                                      const PiecewisePolynomial& z_t, const FootMotion& feet,
-                                      const RobotParameters& robot);
 
 }  // namespace wpg::planner

@@ -89,13 +89,10 @@ class Simulation {
 
   /// Position targets of the actuators, in the model's actuator order [rad].
   void setTargets(const Eigen::VectorXd& targets);
-  Eigen::VectorXd targets() const;
   /// Index of the actuator, joint or sensor of that name; SimulationError if there is none.
   int actuator(const std::string& name) const;
   int joint(const std::string& name) const;
   int sensor(const std::string& name) const;
-  /// Joint angle [rad] by name.
-  double jointPosition(const std::string& name) const;
 
   /// The ankle force/torque sensor of a foot: the wrench the foot receives through the sensor
   /// site from below it (ground contact, minus the weight and inertia of the part below the
@@ -123,12 +120,23 @@ class Simulation {
 
   /// World position of a site [m].
   Eigen::Vector3d sitePosition(const std::string& name) const;
+  /// World position of the centre of a foot's sole (site <side>_sole_site) [m].
+  Eigen::Vector3d soleCenter(planner::Side side) const;
 
  private:
   bool isFootGeom(int geom) const;
 
+  /// Ids of what the control loop reads every step, looked up once.
+  struct FootIds {
+    int force = -1, torque = -1;  // sensors
+    int sensorSite = -1, body = -1, soleSite = -1;
+  };
+  const FootIds& foot(planner::Side side) const { return feet_[side == planner::Side::kLeft ? 0 : 1]; }
+
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  FootIds feet_[2];
+  int imuOrientation_ = -1, imuGyro_ = -1, imuAccelerometer_ = -1;
   std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
   int rootBody_ = -1;
 };
