@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "spline_equations.h"
 #include "wpg/planner/error.h"
 
 namespace wpg::planner {
@@ -27,6 +28,7 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breakpoints, std::v
                                std::to_string(segments_.size()) + " segments and " +
                                std::to_string(breakpoints_.size()) + " breakpoints");
   }
+  if (detail::finiteAndStrictlyIncreasing(breakpoints_)) return;
   for (std::size_t i = 0; i < breakpoints_.size(); ++i) {
     if (!std::isfinite(breakpoints_[i])) {
       throw InvalidArgumentError("PiecewisePolynomial: breakpoint " + std::to_string(i) + " is not finite");

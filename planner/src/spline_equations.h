@@ -72,8 +72,25 @@ inline QuinticKnotJumps scaledQuinticKnotJumps(const KnotScales& k, std::size_t 
   return j;
 }
 
+/// True if t_0 < t_1 < ... < t_{n-1} and all are finite. One branch-free pass: a NaN fails its
+/// comparison, and an infinite value inside a strictly increasing sequence must be an end.
+inline bool finiteAndStrictlyIncreasing(const std::vector<double>& t) {
+  if (t.empty()) return true;
+  bool ok = std::isfinite(t.front()) & std::isfinite(t.back());
+  for (std::size_t i = 1; i < t.size(); ++i) ok &= t[i] > t[i - 1];
+  return ok;
+}
+
+/// True if every value is finite, in one branch-free pass (v - v is NaN exactly for NaN and inf).
+inline bool allFinite(const std::vector<double>& v) {
+  double zeroIfFinite = 0.0;
+  for (double x : v) zeroIfFinite += x - x;
+  return zeroIfFinite == 0.0;
+}
+
 /// Throws InvalidArgumentError unless there are >= minKnots finite, strictly increasing knots.
 inline void checkKnots(const char* where, const std::vector<double>& knots, std::size_t minKnots) {
+  if (knots.size() >= minKnots && finiteAndStrictlyIncreasing(knots)) return;
   if (knots.size() < minKnots) {
     throw InvalidArgumentError(std::string(where) + ": need at least " + std::to_string(minKnots) + " knots (" +
                                std::to_string(minKnots - 1) + " segments), got " + std::to_string(knots.size()));

@@ -15,6 +15,7 @@ void checkValues(const char* where, const std::vector<double>& knots, const std:
     throw InvalidArgumentError(std::string(where) + ": " + std::to_string(knots.size()) + " knots but " +
                                std::to_string(values.size()) + " values");
   }
+  if (detail::allFinite(values)) return;
   for (std::size_t i = 0; i < values.size(); ++i) {
     detail::checkFinite(where, values[i], [i] { return "value " + std::to_string(i); });
   }
@@ -39,53 +40,75 @@ PiecewisePolynomial interpolateQuintic(const std::vector<double>& knots, const s
   checkEnds(kWhere, start, end, true);
 
   const std::size_t n = knots.size() - 1;  // segments
-  std::vector<double> d(n + 1), a(n + 1);
-  d[0] = start.derivative;
-  a[0] = start.second;
-  d[n] = end.derivative;
-  a[n] = end.second;
-
+  std::vector<double> inverseLength(n);    // 1 / h_i
+  for (std::size_t i = 0; i < n; ++i) inverseLength[i] = 1.0 / (knots[i + 1] - knots[i]);
+  // Scaled first and second derivatives (D_i, A_i) of the interior knots, see below.
+  std::vector<double> x;
   if (n >= 2) {
-    // Unknowns per interior knot i: (D_i, A_i) = (s_i F'_i, s_i^2 F''_i) with the reference length
-    // s_i = h_{i-1}; rows: C3 and C4 continuity scaled by s_i^3 and s_i^4, so every block has
-    // entries of similar magnitude.
-    const detail::KnotScales scales = detail::knotScales(knots);
-    const std::vector<double>& inverseScale = scales.inverseScale;
+    // Unknowns per interior knot i: (D_i, A_i) = (h_{i-1} F'_i, h_{i-1}^2 F''_i); rows: the jumps
+    // of F''' and F'''' at t_i (quinticKnotJumps in spline_equations.h) scaled by h_{i-1}^3 and
+    // h_{i-1}^4. With the ratios rho = h_{i-1} / h_i and sigma = h_{i-1} / h_{i-2} the blocks are
+    //   L = [-24 sigma, -3 sigma^2; -168 sigma, -24 sigma^2],
+    //   D = [36 (rho^2 - 1), 9 (1 + rho); -192 (1 + rho^3), 36 (1 - rho^2)],
+    //   U = [24 rho^3, -3 rho^3; -168 rho^4, 24 rho^4],
+    //   b = [60 (y_{i-1} - (1 + rho^3) y_i + rho^3 y_{i+1}); 360 (y_{i-1} - (1 - rho^4) y_i - rho^4 y_{i+1})],
+    // with the known end derivatives moved to b. These rows are, up to sign, order and scale, the
+    // gradient of the energy integral of F''' in the unknowns (integrating by parts, the jumps of
+    // F''' and F'''' are what the variation leaves at a knot), and the C4 spline is its minimiser:
+    // the matrix is SPD up to row scaling and swaps, so kBlockLuSpd needs no pivoting and no check.
+    const double hFirst = knots[1] - knots[0], hLast = knots[n] - knots[n - 1];
 
-    // Block row i - 1 holds the C3 and C4 rows of interior knot i.
-    auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
+    auto assembleKnot = [&](std::size_t row, BlockRow& e) {
       const std::size_t i = row + 1;
-      const auto jumps = detail::scaledQuinticKnotJumps(scales, i);
-      Eigen::Vector2d& rhs = equations.b;
-      for (int offset = -1; offset <= 1; ++offset) {
-        const std::size_t k = i + offset;
-        const bool known = k == 0 || k == n;
-        const double inv = inverseScale[k];
-        for (int r = 0; r < 2; ++r) {
-          const double* c = &jumps.coefficient[r][3 * (offset + 1)];
-          rhs(r) -= c[0] * values[k];
-          if (known) {
-            rhs(r) -= c[1] * d[k] + c[2] * a[k];
-          } else {
-            Eigen::Matrix2d& block = equations.block(offset);
-            block(r, 0) += c[1] * inv;
-            block(r, 1) += c[2] * inv * inv;
-          }
-        }
+      const double hLeft = knots[i] - knots[i - 1];
+      const double rho = hLeft * inverseLength[i], rho2 = rho * rho, rho3 = rho2 * rho, rho4 = rho3 * rho;
+      e.D(0, 0) = 36.0 * (rho2 - 1.0);
+      e.D(0, 1) = 9.0 * (1.0 + rho);
+      e.D(1, 0) = -192.0 * (1.0 + rho3);
+      e.D(1, 1) = 36.0 * (1.0 - rho2);
+      e.b(0) = 60.0 * (values[i - 1] - (1.0 + rho3) * values[i] + rho3 * values[i + 1]);
+      e.b(1) = 360.0 * (values[i - 1] - (1.0 - rho4) * values[i] - rho4 * values[i + 1]);
+      if (i == 1) {
+        // Known F'_0, F''_0, scaled with h_0 like the unknowns of knot 1.
+        const double D0 = hFirst * start.derivative, A0 = hFirst * hFirst * start.second;
+        e.b(0) += 24.0 * D0 + 3.0 * A0;
+        e.b(1) += 168.0 * D0 + 24.0 * A0;
+      } else {
+        const double sigma = hLeft * inverseLength[i - 2], sigma2 = sigma * sigma;
+        e.L(0, 0) = -24.0 * sigma;
+        e.L(0, 1) = -3.0 * sigma2;
+        e.L(1, 0) = -168.0 * sigma;
+        e.L(1, 1) = -24.0 * sigma2;
+      }
+      if (i == n - 1) {
+        // Known F'_n, F''_n, scaled with h_{n-1} like the unknowns of knot n.
+        const double Dn = hLast * end.derivative, An = hLast * hLast * end.second;
+        e.b(0) -= rho3 * (24.0 * Dn - 3.0 * An);
+        e.b(1) -= rho4 * (-168.0 * Dn + 24.0 * An);
+      } else {
+        e.U(0, 0) = 24.0 * rho3;
+        e.U(0, 1) = -3.0 * rho3;
+        e.U(1, 0) = -168.0 * rho4;
+        e.U(1, 1) = 24.0 * rho4;
       }
     };
-    const std::vector<double> x = solveBlockTridiagonal(n - 1, assembleKnot).x;
-    for (std::size_t i = 1; i < n; ++i) {
-      d[i] = x[2 * (i - 1)] * inverseScale[i];
-      a[i] = x[2 * (i - 1) + 1] * inverseScale[i] * inverseScale[i];
-    }
+    x = solveBlockTridiagonal(n - 1, assembleKnot, BlockTridiagonalSolver::kBlockLuSpd).x;
   }
 
+  // Segment i from the triples of knots i and i + 1 (F'_i = D_i / h_{i-1}, F''_i = A_i / h_{i-1}^2).
   std::vector<Polynomial> segments;
   segments.reserve(n);
+  double d0 = start.derivative, a0 = start.second;
   for (std::size_t i = 0; i < n; ++i) {
-    segments.push_back(
-        Polynomial::quinticHermite(knots[i + 1] - knots[i], values[i], d[i], a[i], values[i + 1], d[i + 1], a[i + 1]));
+    double d1 = end.derivative, a1 = end.second;
+    if (i + 1 < n) {
+      d1 = x[2 * i] * inverseLength[i];
+      a1 = x[2 * i + 1] * inverseLength[i] * inverseLength[i];
+    }
+    segments.push_back(Polynomial::quinticHermite(knots[i + 1] - knots[i], inverseLength[i], values[i], d0, a0,
+                                                  values[i + 1], d1, a1));
+    d0 = d1;
+    a0 = a1;
   }
   return PiecewisePolynomial(knots, std::move(segments));
 }

@@ -63,15 +63,53 @@ TEST(BlockTridiagonal, BothSolversMatchDenseLuOnRandomSystems) {
   }
 }
 
+// kBlockLuSpd on matrices that are SPD up to row scaling and row swaps inside block rows, the
+// class it is meant for: it matches dense LU and keeps its answer (no fallback).
+TEST(BlockTridiagonal, SpdSolverMatchesDenseLuOnScaledSpdSystems) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> logScale(std::log(1e-4), std::log(1e4));
+  std::bernoulli_distribution swap(0.5);
+  for (std::size_t blocks : {1u, 2u, 3u, 7u, 200u}) {
+    for (int draw = 0; draw < 5; ++draw) {
+      // B^T B + I / 10 with B block upper bidiagonal is SPD and block tridiagonal.
+      const DenseBlockSystem band = randomSystem(rng, blocks, 0.0);
+      const std::size_t n = 2 * blocks;
+      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 2 * (i / 2); j < std::min(n, 2 * (i / 2) + 4); ++j) B(i, j) = band.A(i, j);
+      }
+      DenseBlockSystem s{B.transpose() * B + 0.1 * Eigen::MatrixXd::Identity(n, n), band.b};
+      for (std::size_t i = 0; i < n; ++i) {
+        const double scale = std::exp(logScale(rng));
+        s.A.row(i) *= scale;
+        s.b(i) *= scale;
+      }
+      for (std::size_t i = 0; i < blocks; ++i) {
+        if (swap(rng)) {
+          s.A.row(2 * i).swap(s.A.row(2 * i + 1));
+          std::swap(s.b(2 * i), s.b(2 * i + 1));
+        }
+      }
+      const Eigen::VectorXd expected = s.A.partialPivLu().solve(s.b);
+      const auto solution = solveBlockTridiagonal(blocks, s, BlockTridiagonalSolver::kBlockLuSpd);
+      EXPECT_EQ(solution.solvedBy, BlockTridiagonalSolver::kBlockLuSpd) << blocks << " blocks";
+      const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(solution.x.data(), solution.x.size());
+      EXPECT_LT((x - expected).norm(), 1e-9 * expected.norm()) << blocks << " blocks, draw " << draw;
+    }
+  }
+}
+
 TEST(BlockTridiagonal, FallsBackToPivotingWhenABlockPivotIsSingular) {
   // D_0 = [[1, 1], [1, 1]] is singular, the whole matrix is not: block LU gives up at once.
   DenseBlockSystem s{Eigen::MatrixXd(4, 4), Eigen::VectorXd(4)};
   s.A << 1, 1, 1, 0, 1, 1, 0, 1, 1, 0, 2, 0, 0, 1, 0, 3;
   s.b << 1, 2, 3, 4;
-  const auto solution = solveBlockTridiagonal(2, s);
-  EXPECT_EQ(solution.solvedBy, BlockTridiagonalSolver::kBandedLu);
   const Eigen::Vector4d expected = s.A.partialPivLu().solve(s.b);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(solution.x[i], expected(i), 1e-12);
+  for (auto solver : {BlockTridiagonalSolver::kBlockLu, BlockTridiagonalSolver::kBlockLuSpd}) {
+    const auto solution = solveBlockTridiagonal(2, s, solver);
+    EXPECT_EQ(solution.solvedBy, BlockTridiagonalSolver::kBandedLu);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(solution.x[i], expected(i), 1e-12);
+  }
 }
 
 TEST(BlockTridiagonal, DetectsSingularMatrices) {

@@ -12,6 +12,13 @@
 // its componentwise backward error (Oettli-Prager: max_i |b - A x|_i / (|A| |x| + |b|)_i) is at
 // most kBlockLuBackwardError; otherwise, or when a pivot block is near singular, the stored rows
 // are solved by banded LU with partial pivoting (also O(m)).
+//
+// Systems known to be symmetric positive definite up to a diagonal scaling and a reordering of
+// the two rows inside each block row (spline interpolation: its rows are the gradient of the
+// energy integral of F''', see spline_interpolation.h) skip the check: Gaussian elimination
+// without pivoting is backward stable for them (growth factor <= 1, Wilkinson), in any symmetric
+// ordering of the unknowns, and row scaling or a row swap inside a pivot block changes neither the
+// multipliers G_i nor the solution. They store no rows either.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -57,6 +64,10 @@ inline BlockRow& assemble(std::vector<BlockRow>& rows, std::size_t i, AssembleRo
 enum class BlockTridiagonalSolver {
   kBlockLu,   ///< twisted block LU, banded LU when a pivot block is near singular
   kBandedLu,  ///< banded LU with partial pivoting (kl = ku = 3)
+  /// Twisted block LU without the backward-error check, for matrices that are SPD up to diagonal
+  /// scaling and row swaps inside block rows (the caller vouches); banded LU only when a pivot
+  /// block is near singular, for which every row is assembled a second time.
+  kBlockLuSpd,
 };
 
 struct BlockTridiagonalSolution {
@@ -99,11 +110,32 @@ inline bool eliminateBlock(const Eigen::Matrix2d& C, const Eigen::Matrix2d& D, c
 /// Twisted block LU of the stored rows; an empty vector when a pivot block is near singular,
 /// x is not finite or its backward error exceeds kBlockLuBackwardError. rows[i] is assembled by
 /// assembleRow right before its elimination.
-template <class AssembleRow>
-std::vector<double> twistedBlockLu(std::vector<BlockRow>& rows, AssembleRow& assembleRow) {
+/// With checked false (kBlockLuSpd) rows is empty and the rows are assembled into scratch
+/// space: nothing is stored and no backward error is computed.
+template <bool checked, class AssembleRow>
+std::vector<double> twistedBlockLu(std::size_t m, std::vector<BlockRow>& rows, AssembleRow& assembleRow) {
   // Rows 0..p-1 eliminated downwards (x_i = g_i - G_i x_{i+1}), rows m-1..p+1 upwards
   // (x_i = g_i - G_i x_{i-1}), the middle row p last.
-  const std::size_t m = rows.size(), p = m / 2, bottomRows = m - 1 - p;
+  const std::size_t p = m / 2, bottomRows = m - 1 - p;
+  BlockRow scratchTop, scratchBottom;
+  auto assembleTop = [&](std::size_t i) -> BlockRow& {
+    if constexpr (checked) {
+      return assemble(rows, i, assembleRow);
+    } else {
+      scratchTop.setZero();
+      assembleRow(i, scratchTop);
+      return scratchTop;
+    }
+  };
+  auto assembleBottom = [&](std::size_t i) -> BlockRow& {
+    if constexpr (checked) {
+      return assemble(rows, i, assembleRow);
+    } else {
+      scratchBottom.setZero();
+      assembleRow(i, scratchBottom);
+      return scratchBottom;
+    }
+  };
   std::vector<Eigen::Matrix2d> G(m);
   std::vector<Eigen::Vector2d> g(m);
   const Eigen::Matrix2d zero = Eigen::Matrix2d::Zero();
@@ -111,17 +143,18 @@ std::vector<double> twistedBlockLu(std::vector<BlockRow>& rows, AssembleRow& ass
   bool stable = true;
   std::size_t j = 0;
   for (; j < p && stable; ++j) {
-    BlockRow& top = assemble(rows, j, assembleRow);
+    BlockRow& top = assembleTop(j);
     stable =
         eliminateBlock(top.L, top.D, top.U, top.b, j > 0 ? G[j - 1] : zero, j > 0 ? g[j - 1] : zeroVector, G[j], g[j]);
     if (j < bottomRows) {
       const std::size_t i = m - 1 - j;
-      BlockRow& bottom = assemble(rows, i, assembleRow);
+      BlockRow& bottom = assembleBottom(i);
       stable = stable && eliminateBlock(bottom.U, bottom.D, bottom.L, bottom.b, j > 0 ? G[i + 1] : zero,
                                         j > 0 ? g[i + 1] : zeroVector, G[i], g[i]);
     }
   }
   if (!stable) {
+    if constexpr (!checked) return {};
     // Assemble the rows not reached for the banded fallback.
     for (; j < p; ++j) {
       assemble(rows, j, assembleRow);
@@ -131,7 +164,7 @@ std::vector<double> twistedBlockLu(std::vector<BlockRow>& rows, AssembleRow& ass
     return {};
   }
   // Middle row: (D - L G_{p-1} - U G_{p+1}) x_p = b - L g_{p-1} - U g_{p+1}.
-  BlockRow& middle = assemble(rows, p, assembleRow);
+  BlockRow& middle = assembleTop(p);
   Eigen::Matrix2d M = middle.D;
   Eigen::Vector2d r = middle.b;
   if (p > 0) {
@@ -162,6 +195,12 @@ std::vector<double> twistedBlockLu(std::vector<BlockRow>& rows, AssembleRow& ass
     x[2 * i + 1] = next(1);
   }
 
+  if constexpr (!checked) {
+    double zeroIfFinite = 0.0;  // v - v is NaN exactly for NaN and inf; one branch-free pass
+    for (double v : x) zeroIfFinite += v - v;
+    if (zeroIfFinite != 0.0) return {};
+    return x;
+  }
   // Componentwise backward error: |b - A x|_k <= kBlockLuBackwardError (|A| |x| + |b|)_k for every
   // row k; the comparison also fails for non-finite x.
   bool accurate = true;
@@ -208,14 +247,20 @@ inline std::vector<double> blockRowsBandedLu(const std::vector<BlockRow>& rows) 
 }  // namespace detail
 
 /// Solves the m-block system whose block row i assembleRow(i, row) writes into a zeroed BlockRow,
-/// once per row. Throws SingularSystemError when the matrix is singular to working precision.
+/// once per row (twice with kBlockLuSpd when it falls back). Throws SingularSystemError when the matrix is singular to
+/// working precision.
 template <class AssembleRow>
 BlockTridiagonalSolution solveBlockTridiagonal(std::size_t m, AssembleRow&& assembleRow,
                                                BlockTridiagonalSolver solver = BlockTridiagonalSolver::kBlockLu) {
   if (m == 0) throw InvalidArgumentError("solveBlockTridiagonal: the system must have at least one block row");
-  std::vector<BlockRow> rows(m);
+  std::vector<BlockRow> rows;
+  if (solver == BlockTridiagonalSolver::kBlockLuSpd) {
+    std::vector<double> x = detail::twistedBlockLu<false>(m, rows, assembleRow);
+    if (!x.empty()) return {std::move(x), BlockTridiagonalSolver::kBlockLuSpd};
+  }
+  rows.resize(m);
   if (solver == BlockTridiagonalSolver::kBlockLu) {
-    std::vector<double> x = detail::twistedBlockLu(rows, assembleRow);
+    std::vector<double> x = detail::twistedBlockLu<true>(m, rows, assembleRow);
     if (!x.empty()) return {std::move(x), BlockTridiagonalSolver::kBlockLu};
   } else {
     for (std::size_t i = 0; i < m; ++i) detail::assemble(rows, i, assembleRow);

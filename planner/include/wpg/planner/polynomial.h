@@ -48,13 +48,19 @@ class Polynomial {
   /// avoids a store-forwarding stall per segment.
   static Polynomial quinticHermite(double h, double y0, double d0, double a0, double y1, double d1, double a1) {
     if (!(h > 0.0)) throwNonPositiveLength("quinticHermite");
+    return quinticHermite(h, 1.0 / h, y0, d0, a0, y1, d1, a1);
+  }
+
+  /// The same with 1 / h given (spline builders that already have it skip a division).
+  static Polynomial quinticHermite(double h, double inverseH, double y0, double d0, double a0, double y1, double d1,
+                                   double a1) {
     // Coefficients of s = tau/h with D = h d and A = h^2 a, then rescaled to tau.
     const double D0 = h * d0, D1 = h * d1, A0 = h * h * a0, A1 = h * h * a1;
     const double dy = y1 - y0;
     const double s3 = 10.0 * dy - 6.0 * D0 - 4.0 * D1 - 1.5 * A0 + 0.5 * A1;
     const double s4 = -15.0 * dy + 8.0 * D0 + 7.0 * D1 + 1.5 * A0 - A1;
     const double s5 = 6.0 * dy - 3.0 * D0 - 3.0 * D1 - 0.5 * A0 + 0.5 * A1;
-    const double g = 1.0 / h, g3 = g * g * g;
+    const double g = inverseH, g3 = g * g * g;
     return Polynomial(FromScalars{}, y0, d0, 0.5 * a0, s3 * g3, s4 * g3 * g, s5 * g3 * g * g);
   }
 
