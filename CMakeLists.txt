@@ -26,9 +26,9 @@ include(cmake/WpgComponent.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(planner)
-add_subdirectory(config)
 add_subdirectory(sim)
 add_subdirectory(controllers)
+add_subdirectory(config)
 add_subdirectory(tools/cli)
 
 if(WPG_BUILD_TESTS OR WPG_BUILD_BENCHMARKS)

@@ -146,6 +146,51 @@ planner::RobotParameters loadRobotParameters(const std::string& path) {
   return parseRobotParameters(detail::readFile(path), path);
 }
 
+controllers::ClosedLoopOptions parseControllerParameters(const std::string& text, const std::string& source) {
+  const Field top = detail::parseDocument(text, source, "wpg-controller 1");
+  top.onlyKeys({"format", "ik", "stabilizer", "closed_loop", "fall"});
+  controllers::ClosedLoopOptions o;
+
+  const Field ik = top["ik"];
+  ik.onlyKeys({"foot_gain", "com_gain", "torso_gain", "damping", "posture_gain"});
+  o.ik.footGain = ik["foot_gain"].positive("1/s");
+  o.ik.comGain = ik["com_gain"].positive("1/s");
+  o.ik.torsoGain = ik["torso_gain"].positive("1/s");
+  o.ik.damping = ik["damping"].number("1", 0.0, 1.0);
+  o.ik.postureGain = ik["posture_gain"].number("1/s", 0.0, 100.0);
+
+  const Field st = top["stabilizer"];
+  st.onlyKeys({"enabled", "admittance", "admittance_leak", "force_gain", "force_leak", "zmp_gain", "zmp_leak",
+               "max_rotation", "max_com_shift", "min_load", "anchor_time"});
+  controllers::StabilizerParameters& k = o.stabilizer;
+  o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
+  k.admittance = st["admittance"].number("rad/(N m s)", 0.0, 1.0);
+  k.admittanceLeak = st["admittance_leak"].positive("s");
+  k.forceGain = st["force_gain"].number("m/(N s)", 0.0, 1.0);
+  k.forceLeak = st["force_leak"].positive("s");
+  k.zmpGain = st["zmp_gain"].number("1/s", 0.0, 100.0);
+  k.zmpLeak = st["zmp_leak"].positive("s");
+  k.maxRotation = st["max_rotation"].number("rad", 0.0, 0.5);
+  k.maxComShift = st["max_com_shift"].number("m", 0.0, 0.2);
+  k.minLoad = st["min_load"].number("N", 0.0, 1000.0);
+  k.anchorTime = st["anchor_time"].number("s", 0.0, 10.0);
+
+  const Field loop = top["closed_loop"];
+  loop.onlyKeys({"settle_time", "hold_time"});
+  o.settleTime = loop["settle_time"].positive("s");
+  o.holdTime = loop["hold_time"].number("s", 0.0, 60.0);
+
+  const Field fall = top["fall"];
+  fall.onlyKeys({"min_pelvis_height", "max_tilt"});
+  o.fall.minPelvisHeight = fall["min_pelvis_height"].number("m", 0.0, 2.0);
+  o.fall.maxTilt = fall["max_tilt"].number("rad", 0.0, M_PI);
+  return o;
+}
+
+controllers::ClosedLoopOptions loadControllerParameters(const std::string& path) {
+  return parseControllerParameters(detail::readFile(path), path);
+}
+
 planner::Scenario parseScenario(const std::string& text, const std::string& source,
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");

@@ -33,4 +33,4 @@ reach:                     # accepted foothold sequences
 z_CoM: 1.03                # CoM height above the stance sole for z_t,des (Stage 3.1), m; with the home
                            # pose of lola.xml (knees bent by 0.5 rad) the three-mass CoM is at 1.038 m
 z_t_safety: 0.01           # margin to z_t,min and z_t,max, m (estimate)
-zmp_safety: 0.01           # support polygons shrink by this margin, m (estimate)
+zmp_safety: 0.045          # support polygons shrink by this margin, m: leaves the stabiliser room (0.01 falls, see README)

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 namespace wpg::config {
 namespace {
@@ -107,6 +110,37 @@ TEST(ConfigFiles, MissingFileAndBadRobotFile) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("missing field 'm_F'"), std::string::npos) << e.what();
   }
+}
+
+TEST(ControllerYaml, ShippedGainsAndBadInput) {
+  const std::string path = kRoot + "/models/lola/controller.yaml";
+  const controllers::ClosedLoopOptions o = loadControllerParameters(path);
+  EXPECT_TRUE(o.stabilize);
+  EXPECT_GT(o.ik.footGain, 0.0);
+  EXPECT_GT(o.stabilizer.admittance, 0.0);
+  EXPECT_GT(o.settleTime, 0.0);
+  EXPECT_GT(o.fall.maxTilt, 0.0);
+
+  std::ifstream in(path);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto expectControllerError = [&](const std::string& from, const std::string& to,
+                                   const std::vector<std::string>& parts) {
+    std::string text = good;
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    try {
+      parseControllerParameters(text, "ctl.yaml");
+      FAIL() << "no error for " << to;
+    } catch (const ConfigError& e) {
+      for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  };
+  expectControllerError("foot_gain: 50.0", "foot_gain: -5", {"ctl.yaml:", "ik.foot_gain", "> 0"});
+  expectControllerError("admittance: 0.001", "admitance: 0.001", {"unknown field 'admitance'"});
+  expectControllerError("enabled: true", "enabled: yes please", {"stabilizer.enabled", "expected one of"});
+  expectControllerError("max_tilt: 0.6", "max_tilt: .inf", {"fall.max_tilt", "finite"});
+  expectControllerError("  hold_time: 1.0", "", {"closed_loop", "missing field 'hold_time'"});
 }
 
 }  // namespace

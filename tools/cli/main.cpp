@@ -35,11 +35,14 @@ const char* kUsage =
     "usage: wpg plan <scenario.yaml> [--collocation quintic|cubic] [--csv FILE] [--dt S] [--repeat N]\n"
     "                [--robot FILE]\n"
     "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--log FILE] [--until S] [--robot FILE]\n"
-    "       wpg compare <scenario.yaml> [--robot FILE]\n"
+    "                [--controller FILE]\n"
+    "       wpg compare <scenario.yaml> [--robot FILE] [--controller FILE]\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
     "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n"
+    "  --controller FILE  (sim, compare) gains and limits of the SIK layer\n"
+    "                 (default: models/lola/controller.yaml of this project)\n"
     "  --log FILE     (sim) write every control step as CSV\n"
     "  --until S      (sim) stop at plan time S seconds\n"
     "sim exits with 1 when the robot falls.\n";
@@ -47,6 +50,7 @@ const char* kUsage =
 struct PlanArguments {
   std::string scenario;
   std::string robot = std::string(WPG_SOURCE_DIR) + "/models/lola/robot.yaml";
+  std::string controller = std::string(WPG_SOURCE_DIR) + "/models/lola/controller.yaml";
   std::string csv;
   bool collocationGiven = false;
   planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
@@ -96,6 +100,8 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       if (!(a.until >= 0.0)) throw UsageError{"--until: expected a time >= 0 s"};
     } else if (arg == "--robot") {
       a.robot = value();
+    } else if (arg == "--controller") {
+      a.controller = value();
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (a.scenario.empty()) {
@@ -113,6 +119,7 @@ struct Inputs {
   planner::RobotParameters robot;
   planner::Scenario scenario;
   planner::PlannerOptions options;
+  controllers::ClosedLoopOptions loop;  ///< from the controller file
 };
 
 Inputs loadInputs(const PlanArguments& a) {
@@ -120,6 +127,7 @@ Inputs loadInputs(const PlanArguments& a) {
   in.robot = config::loadRobotParameters(a.robot);
   in.scenario = config::loadScenario(a.scenario, in.robot);
   in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
+  in.loop = config::loadControllerParameters(a.controller);
   return in;
 }
 
@@ -274,7 +282,7 @@ int simulate(const std::vector<std::string>& args) {
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
   const std::string model = std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml";
   sim::Simulation simulation(model, scenario.terrain);
-  controllers::ClosedLoopOptions loop;
+  controllers::ClosedLoopOptions loop = in.loop;
   loop.until = a.until;
   std::ostringstream log;
   log << std::setprecision(7);
@@ -286,6 +294,12 @@ int simulate(const std::vector<std::string>& args) {
     for (int i = 0; i < m.nu; ++i) log << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
     for (const char* side : {"left", "right"}) {
       for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
+        log << "," << side << "_" << q;
+      }
+    }
+    for (const char* side : {"left", "right"}) {
+      for (const char* q :
+           {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
         log << "," << side << "_" << q;
       }
     }
@@ -307,6 +321,12 @@ int simulate(const std::vector<std::string>& args) {
         const sim::FootContact c = s.contact(side);
         log << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
             << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
+      }
+      for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+        const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
+        const Eigen::Vector3d real = s.soleCenter(side);
+        log << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y()
+            << "," << real.z();
       }
       log << "\n";
     };
@@ -349,7 +369,7 @@ int compare(const std::vector<std::string>& args) {
     options.collocation = modes[i];
     const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
     sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
-    controllers::ClosedLoopOptions loop;
+    controllers::ClosedLoopOptions loop = in.loop;
     // Height change of every step's swing foot: stepping up (> 1 cm) or down (< -1 cm).
     std::vector<double> rise;
     double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "wpg/controllers/closed_loop.h"
 #include "wpg/planner/error.h"
 #include "wpg/planner/robot_parameters.h"
 #include "wpg/planner/scenario.h"
@@ -29,5 +30,12 @@ planner::Scenario loadScenario(const std::string& path, const planner::RobotPara
 /// The same from text; `source` names it in messages.
 planner::Scenario parseScenario(const std::string& text, const std::string& source,
                                 const planner::RobotParameters& robot);
+
+/// Reads models/<robot>/controller.yaml (format "wpg-controller 1"): the gains and limits of the
+/// IK, the stabiliser, the closed loop's timing and the fall criteria, into the fields of
+/// ClosedLoopOptions they configure (the others keep their defaults). Throws ConfigError.
+controllers::ClosedLoopOptions loadControllerParameters(const std::string& path);
+/// The same from text; `source` names it in messages.
+controllers::ClosedLoopOptions parseControllerParameters(const std::string& text, const std::string& source);
 
 }  // namespace wpg::config

@@ -1,0 +1,31 @@
+# Gains and limits of the simulated SIK layer (controllers/), SI units: m, kg, s, rad, N.
+# Read by `wpg sim` / `wpg compare` (option --controller) and the closed-loop tests.
+format: wpg-controller 1
+
+ik:                          # resolved-rate inverse kinematics on the commanded configuration
+  foot_gain: 50.0            # feedback on the foot pose error, 1/s
+  com_gain: 30.0             # feedback on the CoM error, 1/s
+  torso_gain: 30.0           # feedback on the torso orientation error, 1/s
+  damping: 0.02              # damped least squares: lambda^2 added to J J^T (dimensionless, tasks scaled)
+  posture_gain: 2.0          # null space: pull towards the home posture and away from joint limits, 1/s
+
+stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
+  enabled: true              # false: the plan is replayed through the IK without any feedback
+  admittance: 0.001          # foot rotation rate per ankle torque error, rad/(N m s)
+  admittance_leak: 0.5       # time constant of the foot rotation's return to the plan, s
+  force_gain: 2.0e-5         # double support: foot height rate per normal-force error, m/(N s)
+  force_leak: 0.5            # time constant of the height difference's return to the plan, s
+  zmp_gain: 3.0              # CoM target rate per ZMP error, 1/s
+  zmp_leak: 1.0              # time constant of the CoM shift's return to the plan, s
+  max_rotation: 0.15         # bound of the foot rotation modification, rad
+  max_com_shift: 0.05        # bound of the CoM modification, m
+  min_load: 50.0             # a foot with less normal force is not force controlled, N
+  anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet, s (0: off)
+
+closed_loop:
+  settle_time: 1.5           # blend from the model's home pose to the plan's first pose, s
+  hold_time: 1.0             # standing on after the plan's end, s
+
+fall:                        # a run has fallen when
+  min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m
+  max_tilt: 0.6              # or the torso is tilted further than this from upright, rad
