@@ -160,8 +160,8 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   o.ik.postureGain = ik["posture_gain"].number("1/s", 0.0, 100.0);
 
   const Field st = top["stabilizer"];
-  st.onlyKeys({"enabled", "admittance", "admittance_leak", "force_gain", "force_leak", "zmp_gain", "zmp_leak",
-               "max_rotation", "max_com_shift", "min_load", "anchor_time"});
+  st.onlyKeys({"enabled", "admittance", "admittance_leak", "force_gain", "force_leak", "zmp_gain", "com_gain",
+               "zmp_leak", "max_rotation", "max_com_shift", "min_load", "anchor_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.admittance = st["admittance"].number("rad/(N m s)", 0.0, 1.0);
@@ -169,6 +169,9 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   k.forceGain = st["force_gain"].number("m/(N s)", 0.0, 1.0);
   k.forceLeak = st["force_leak"].positive("s");
   k.zmpGain = st["zmp_gain"].number("1/s", 0.0, 100.0);
+  k.comGain = st["com_gain"].number("1/s", 0.0, 100.0);
+  if (!(k.comGain > k.zmpGain))
+    st["com_gain"].fail("must exceed zmp_gain (the CoM-ZMP feedback is unstable otherwise)");
   k.zmpLeak = st["zmp_leak"].positive("s");
   k.maxRotation = st["max_rotation"].number("rad", 0.0, 0.5);
   k.maxComShift = st["max_com_shift"].number("m", 0.0, 0.2);

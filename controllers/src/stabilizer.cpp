@@ -79,14 +79,6 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   targets.leftFoot.position.z() += 0.5 * footHeight_;
   targets.rightFoot.position.z() -= 0.5 * footHeight_;
 
-  // CoM-ZMP feedback: a lagging ZMP moves the CoM target back, which brings the ZMP forward.
-  Eigen::Vector2d comRate = -comShift_ / k.zmpLeak;
-  if (const auto measured = simulation.measuredZmp(sample.zmp.z()); measured && totalLoad > k.minLoad) {
-    comRate += -k.zmpGain * (zmp - *measured);
-  }
-  comShift_ = clampNorm(comShift_ + dt * comRate, k.maxComShift);
-  targets.com.head<2>() += comShift_;
-
   // Re-anchoring: the plan follows where the loaded feet really are (low-pass filtered), so a
   // foot placed short does not leave the CoM behind its support.
   if (k.anchorTime > 0.0 && totalLoad > k.minLoad) {
@@ -95,6 +87,21 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   }
   for (PoseTarget* f : foot) f->position.head<2>() += anchor_;
   targets.com.head<2>() += anchor_;
+
+  // CoM-ZMP feedback (Kajita et al. 2010): the CoM target moves at
+  //   ds/dt = K_zmp (p_measured - p_desired) + K_com (c_desired - c_measured) - s / T_c.
+  // For an inverted pendulum of frequency omega the CoM error e then obeys
+  // (K_zmp / omega^2) e'' + e' + (K_com - K_zmp) e = 0: stable for K_com > K_zmp > 0. (The ZMP
+  // term alone, K_com = 0, is unstable: a CoM behind its plan puts the ZMP behind, which moves
+  // the target further back.)
+  Eigen::Vector2d comRate = -comShift_ / k.zmpLeak;
+  const Eigen::Vector2d comError = targets.com.head<2>() - simulation.centerOfMass().head<2>();
+  comRate += k.comGain * comError;
+  if (const auto measured = simulation.measuredZmp(sample.zmp.z()); measured && totalLoad > k.minLoad) {
+    comRate += k.zmpGain * (*measured - zmp);
+  }
+  comShift_ = clampNorm(comShift_ + dt * comRate, k.maxComShift);
+  targets.com.head<2>() += comShift_;
 }
 
 }  // namespace wpg::controllers

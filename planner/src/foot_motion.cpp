@@ -142,10 +142,12 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + T;
     // Onto a higher foothold the foot rises first (peak at 40 % of SS, horizontal motion from
     // 25 %), onto a lower one it travels first (horizontal motion done at 75 %, peak at 60 %):
-    // the sole clears the edge between the two heights.
+    // the sole clears the edge between the two heights. Otherwise the horizontal motion ends at
+    // 90 % and the foot comes down onto its foothold vertically: a real foot that touches down
+    // early (a sagging leg, the heel first) then still lands where planned instead of short.
     const double tPeak = rise > kEdgeRise ? tLiftOff + 0.4 * ss : rise < -kEdgeRise ? tLiftOff + 0.6 * ss : tMid;
     const double tTravelStart = rise > kEdgeRise ? tLiftOff + 0.25 * ss : tLiftOff;
-    const double tTravelEnd = rise < -kEdgeRise ? tLiftOff + 0.75 * ss : tEnd;
+    const double tTravelEnd = rise < -kEdgeRise ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
 
     // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
     // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.

@@ -10,7 +10,8 @@
 //    K_a (tau_measured - tau_desired), the rotation leaking back to the plan with T_a.
 //  - Force distribution (double support): the feet move apart vertically at
 //    K_f (df_measured - df_desired), leaking with T_f.
-//  - CoM-ZMP feedback: the CoM target moves at -K_zmp (p_planned - p_measured), leaking with T_c.
+//  - CoM-ZMP feedback (Kajita et al. 2010): the CoM target moves at
+//    K_zmp (p_measured - p_planned) + K_com (c_planned - c_measured), leaking with T_c.
 //  - Re-anchoring: all targets move with the offset of the real loaded feet from the planned ones
 //    (weighted by the planned load share, filtered with anchorTime).
 //
@@ -21,6 +22,7 @@
 // | forceGain        | m/(N s)     | K_f, foot height rate per normal-force error     |
 // | forceLeak        | s           | T_f                                              |
 // | zmpGain          | 1/s         | K_zmp, CoM target rate per ZMP error             |
+// | comGain          | 1/s         | K_com, CoM target rate per CoM error (> K_zmp)   |
 // | zmpLeak          | s           | T_c                                              |
 // | maxRotation      | rad         | bound of the foot rotation modification          |
 // | maxComShift      | m           | bound of the CoM modification                    |
@@ -41,7 +43,8 @@ struct StabilizerParameters {
   double admittanceLeak = 0.5;
   double forceGain = 2e-5;
   double forceLeak = 0.5;
-  double zmpGain = 3.0;
+  double zmpGain = 1.0;
+  double comGain = 4.0;
   double zmpLeak = 1.0;
   double maxRotation = 0.15;
   double maxComShift = 0.05;

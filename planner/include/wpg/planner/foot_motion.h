@@ -16,7 +16,9 @@
 // Per step the swing foot (paper's heuristics, Sec. IV Stage 1):
 //   DS:  toe-off, phi_T: 0 -> -phi_T,max (heel segment turns about the toe joint, toe flat);
 //   SS:  phi_T: -phi_T,max -> 0 by mid-SS; phi_F: 0 -> -phi_F,max (toes up: heel strike on an
-//        early contact) at 75 % of SS -> 0 at touchdown; x, y, yaw: lift-off -> foothold;
+//        early contact) at 75 % of SS -> 0 at touchdown; x, y: lift-off -> foothold by 90 % of
+//        SS, then the foot comes down vertically (a real foot touching down early still lands on
+//        its foothold: the closed loop needs this); yaw: lift-off -> foothold;
 //        z: lift-off -> z_F,max at mid-SS -> foothold height. Onto a higher foothold the foot
 //        rises first (z_F,max at 40 % of SS, x, y from 25 %), onto a lower one it travels first
 //        (x, y done at 75 %, z_F,max at 60 %), so the sole clears the edge in between.
