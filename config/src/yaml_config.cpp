@@ -152,18 +152,27 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   controllers::ClosedLoopOptions o;
 
   const Field ik = top["ik"];
-  ik.onlyKeys({"foot_gain", "com_gain", "torso_gain", "damping", "posture_gain"});
+  ik.onlyKeys({"foot_gain", "com_gain", "torso_gain", "damping", "posture_gain", "limit_gain", "limit_margin",
+               "arm_momentum_gain", "arm_regularisation"});
   o.ik.footGain = ik["foot_gain"].positive("1/s");
   o.ik.comGain = ik["com_gain"].positive("1/s");
   o.ik.torsoGain = ik["torso_gain"].positive("1/s");
   o.ik.damping = ik["damping"].number("1", 0.0, 1.0);
   o.ik.postureGain = ik["posture_gain"].number("1/s", 0.0, 100.0);
+  o.ik.limitGain = ik["limit_gain"].number("rad/s", 0.0, 100.0);
+  o.ik.limitMargin = ik["limit_margin"].number("rad", 0.0, 1.0);
+  o.ik.armMomentumGain = ik["arm_momentum_gain"].number("1", 0.0, 1.0);
+  o.ik.armRegularisation = ik["arm_regularisation"].positive("(N m s)^2");
 
   const Field st = top["stabilizer"];
-  st.onlyKeys({"enabled", "admittance", "admittance_leak", "force_gain", "force_leak", "zmp_gain", "com_gain",
-               "zmp_leak", "max_rotation", "max_com_shift", "min_load", "anchor_time"});
+  st.onlyKeys({"enabled", "torso_tilt_gain", "torso_rate_gain", "max_zmp_shift", "admittance", "admittance_leak",
+               "force_gain", "force_leak", "zmp_gain", "com_gain", "zmp_leak", "max_rotation", "max_com_shift",
+               "min_load", "anchor_time", "swing_anchor_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
+  k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
+  k.torsoRateGain = st["torso_rate_gain"].number("m s/rad", 0.0, 10.0);
+  k.maxZmpShift = st["max_zmp_shift"].number("m", 0.0, 0.2);
   k.admittance = st["admittance"].number("rad/(N m s)", 0.0, 1.0);
   k.admittanceLeak = st["admittance_leak"].positive("s");
   k.forceGain = st["force_gain"].number("m/(N s)", 0.0, 1.0);
@@ -177,6 +186,7 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   k.maxComShift = st["max_com_shift"].number("m", 0.0, 0.2);
   k.minLoad = st["min_load"].number("N", 0.0, 1000.0);
   k.anchorTime = st["anchor_time"].number("s", 0.0, 10.0);
+  k.swingAnchorTime = st["swing_anchor_time"].number("s", 0.0, 10.0);
 
   const Field loop = top["closed_loop"];
   loop.onlyKeys({"settle_time", "hold_time"});

@@ -83,6 +83,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
   summary.minKneeReserve = summary.minAnkleReserve = std::numeric_limits<double>::infinity();
   double zmpSquares = 0.0;
   int zmpSamples = 0;
+  bool plannedContact[2] = {true, true};
   for (int k = -settleSteps; k <= planSteps; ++k) {
     IkTargets targets;
     double t = k * dt;
@@ -111,6 +112,23 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
         least = std::min(least, reserve);
       }
     }
+    // Landing: the first step a foot is planned in contact again.
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const int f = side == planner::Side::kLeft ? 0 : 1;
+      const planner::FootSample& planned = f == 0 ? sample.left : sample.right;
+      if (planned.inContact && !plannedContact[f]) {
+        const double error = (simulation.soleCenter(side) - planned.motion.position).head<2>().norm();
+        summary.maxLandingError = std::max(summary.maxLandingError, error);
+      }
+      plannedContact[f] = planned.inContact;
+      const sim::Wrench w = simulation.footWrench(side);
+      if (w.force.z() > options.stabilizer.minLoad) {
+        summary.maxFootYawTorque = std::max(summary.maxFootYawTorque, std::abs(w.torque.z()));
+      }
+    }
+    summary.maxVerticalMomentum = std::max(summary.maxVerticalMomentum, std::abs(ik.verticalMomentum().withArms));
+    summary.maxVerticalMomentumWithoutArms =
+        std::max(summary.maxVerticalMomentumWithoutArms, std::abs(ik.verticalMomentum().withoutArms));
     const ResolvedRateIk::Errors e = ik.errors(targets);
     summary.maxIkFootError = std::max(summary.maxIkFootError, e.foot);
     summary.maxIkComError = std::max(summary.maxIkComError, e.com);

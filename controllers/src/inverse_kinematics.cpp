@@ -42,6 +42,12 @@ ResolvedRateIk::ResolvedRateIk(const mjModel& model, const mjData& start, const 
   rightToeQ_ = model.jnt_qposadr[rightToe];
   leftToeV_ = model.jnt_dofadr[leftToe];
   rightToeV_ = model.jnt_dofadr[rightToe];
+  for (const char* side : {"left", "right"}) {
+    for (const char* joint : {"_shoulder_pitch", "_shoulder_roll", "_elbow"}) {
+      armDofs_.push_back(model.jnt_dofadr[id(model, mjOBJ_JOINT, std::string(side) + joint)]);
+    }
+  }
+  armGradient_.resize(static_cast<Eigen::Index>(armDofs_.size()));
   home_ = Eigen::Map<const Eigen::VectorXd>(start.qpos, model.nq);
   J_.resize(kTasks, model.nv);
   jp_.resize(3, model.nv);
@@ -99,16 +105,44 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   projected_ = solver_.solve(xdot);
   dq_.noalias() = J.transpose() * projected_;
   posture_.setZero();
+  const double margin = parameters_.limitMargin;
   for (int j = 0; j < model_.njnt; ++j) {
     if (model_.jnt_type[j] != mjJNT_HINGE) continue;
     const int v = model_.jnt_dofadr[j], q = model_.jnt_qposadr[j];
     if (v == leftToeV_ || v == rightToeV_) continue;
     posture_[v] = -parameters_.postureGain * (data_->qpos[q] - home_[q]);
+    if (model_.jnt_limited[j] && margin > 0.0) {
+      const double toLower = data_->qpos[q] - model_.jnt_range[2 * j];
+      const double toUpper = model_.jnt_range[2 * j + 1] - data_->qpos[q];
+      if (toLower < margin) posture_[v] += parameters_.limitGain * (margin - toLower) / margin;
+      if (toUpper < margin) posture_[v] -= parameters_.limitGain * (margin - toUpper) / margin;
+    }
   }
   dq_ += posture_;
   xdot.noalias() = J * posture_;
   projected_ = solver_.solve(xdot);
   dq_.noalias() -= J.transpose() * projected_;
+
+  // Arms against the vertical angular momentum of the motion so far, in the null space.
+  momentum_.withoutArms = momentum_.withArms = verticalMomentumOf(dq_);
+  if (parameters_.armMomentumGain > 0.0) {
+    posture_.setZero();
+    for (std::size_t k = 0; k < armDofs_.size(); ++k) {
+      posture_[armDofs_[k]] = 1.0;
+      armGradient_[static_cast<Eigen::Index>(k)] = verticalMomentumOf(posture_);
+      posture_[armDofs_[k]] = 0.0;
+    }
+    const double scale = -parameters_.armMomentumGain * momentum_.withoutArms /
+                         (armGradient_.squaredNorm() + parameters_.armRegularisation);
+    for (std::size_t k = 0; k < armDofs_.size(); ++k) {
+      posture_[armDofs_[k]] = scale * armGradient_[static_cast<Eigen::Index>(k)];
+    }
+    xdot.noalias() = J * posture_;
+    projected_ = solver_.solve(xdot);
+    posture_.noalias() -= J.transpose() * projected_;
+    dq_ += posture_;
+    momentum_.withArms = verticalMomentumOf(dq_);
+  }
 
   mj_integratePos(&model_, data_->qpos, dq_.data(), dt);
   data_->qpos[leftToeQ_] = t.leftToe;
@@ -122,6 +156,15 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   mj_kinematics(&model_, data_);
   mj_comPos(&model_, data_);
   updateActuatorTargets();
+}
+
+double ResolvedRateIk::verticalMomentumOf(const Eigen::VectorXd& qdot) {
+  // MuJoCo's subtree momenta of the commanded configuration (positions as of the last
+  // mj_kinematics/mj_comPos) at velocity qdot; the root's subtree is the whole robot.
+  Eigen::Map<Eigen::VectorXd>(data_->qvel, model_.nv) = qdot;
+  mj_comVel(&model_, data_);
+  mj_subtreeVel(&model_, data_);
+  return data_->subtree_angmom[3 * root_ + 2];
 }
 
 void ResolvedRateIk::updateActuatorTargets() {

@@ -35,7 +35,19 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
                                        simulation.soleCenter(planner::Side::kRight).head<2>()};
   const Eigen::Vector2d footOffset[2] = {realSole[0] - planned[0]->motion.position.head<2>(),
                                          realSole[1] - planned[1]->motion.position.head<2>()};
-  const Eigen::Vector2d zmp = sample.zmp.head<2>() + leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
+  // Torso-inclination feedback: a torso leaning ahead of its planned orientation moves the desired
+  // ZMP the same way, whose contact moment rights it: dp = K_phi (e_y, -e_x) + K_omega (w_y, -w_x)
+  // with e the rotation vector of the tilt error and w the torso's angular velocity, both in the
+  // world frame (a positive rotation about y leans forward, about x leans to -y).
+  const sim::ImuReading imu = simulation.imu();
+  const Eigen::AngleAxisd tilt(imu.orientation * sample.torsoOrientation.conjugate());
+  const Eigen::Vector3d e = tilt.angle() * tilt.axis();
+  const Eigen::Vector3d w = imu.orientation * imu.gyro;
+  const Eigen::Vector2d tiltShift =
+      clampNorm(k.torsoTiltGain * Eigen::Vector2d(e.y(), -e.x()) + k.torsoRateGain * Eigen::Vector2d(w.y(), -w.x()),
+                k.maxZmpShift);
+  const Eigen::Vector2d zmp =
+      sample.zmp.head<2>() + leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] + tiltShift;
 
   for (int f = 0; f < 2; ++f) {
     const double share = f == 0 ? leftShare : 1.0 - leftShare;
@@ -50,7 +62,7 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
                                                  planned[f]->orientation.z() * planned[f]->orientation.z()));
       // (the sole is a rectangle about the reference point: clamp in the foot frame)
       const Eigen::Rotation2Dd R(yaw);
-      const Eigen::Vector2d local = R.inverse() * (sample.zmp.head<2>() - position.head<2>());
+      const Eigen::Vector2d local = R.inverse() * (sample.zmp.head<2>() + tiltShift - position.head<2>());
       const double a = 0.5 * robot_.foot.length, b = 0.5 * robot_.foot.width;
       const Eigen::Vector2d cop = position.head<2>() +
                                   R * Eigen::Vector2d(std::clamp(local.x(), -a, a), std::clamp(local.y(), -b, b)) +
@@ -85,7 +97,16 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
     const Eigen::Vector2d offset = leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
     anchor_ += std::min(1.0, dt / k.anchorTime) * (offset - anchor_);
   }
-  for (PoseTarget* f : foot) f->position.head<2>() += anchor_;
+  // A swing foot lets go of the anchor on its way (time constant swingAnchorTime), so that it
+  // lands on its foothold in the world (terrain edges are there), not where the anchor would put it.
+  for (int f = 0; f < 2; ++f) {
+    if (planned[f]->inContact || k.swingAnchorTime <= 0.0) {
+      footAnchor_[f] = anchor_;
+    } else {
+      footAnchor_[f] -= std::min(1.0, dt / k.swingAnchorTime) * footAnchor_[f];
+    }
+    foot[f]->position.head<2>() += footAnchor_[f];
+  }
   targets.com.head<2>() += anchor_;
 
   // CoM-ZMP feedback (Kajita et al. 2010): the CoM target moves at

@@ -7,10 +7,17 @@ ik:                          # resolved-rate inverse kinematics on the commanded
   com_gain: 30.0             # feedback on the CoM error, 1/s
   torso_gain: 30.0           # feedback on the torso orientation error, 1/s
   damping: 0.02              # damped least squares: lambda^2 added to J J^T (dimensionless, tasks scaled)
-  posture_gain: 2.0          # null space: pull towards the home posture and away from joint limits, 1/s
+  posture_gain: 2.0          # null space: pull towards the home posture, 1/s
+  limit_gain: 1.0            # null space: push away from a joint limit, rate at the limit, rad/s
+  limit_margin: 0.1          # distance to a limit where that push starts, rad
+  arm_momentum_gain: 0.5     # null space: share of the vertical angular momentum the arms cancel (0: off)
+  arm_regularisation: 0.01   # keeps the arm rates bounded when the arms have little leverage, (N m s)^2
 
 stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   enabled: true              # false: the plan is replayed through the IK without any feedback
+  torso_tilt_gain: 0.1       # desired ZMP shift per torso tilt error (IMU vs plan), m/rad
+  torso_rate_gain: 0.01      # desired ZMP shift per torso tilt rate (IMU gyro), m s/rad
+  max_zmp_shift: 0.05        # bound of that shift, m
   admittance: 0.001          # foot rotation rate per ankle torque error, rad/(N m s)
   admittance_leak: 0.5       # time constant of the foot rotation's return to the plan, s
   force_gain: 2.0e-5         # double support: foot height rate per normal-force error, m/(N s)
@@ -22,6 +29,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   max_com_shift: 0.05        # bound of the CoM modification, m
   min_load: 50.0             # a foot with less normal force is not force controlled, N
   anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet, s (0: off)
+  swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)
 
 closed_loop:
   settle_time: 1.5           # blend from the model's home pose to the plan's first pose, s

@@ -332,8 +332,9 @@ int simulate(const std::vector<std::string>& args) {
     };
   }
   const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, robot, simulation, loop);
-  std::printf("scenario          %s, %s collocation, %.2f s planned + 1 s standing\n", scenario.name.c_str(),
-              options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime());
+  std::printf("scenario          %s, %s collocation, %.2f s planned + %.1f s standing\n", scenario.name.c_str(),
+              options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime(),
+              loop.holdTime);
   if (r.fall.fallen()) {
     std::printf("result            FELL at %.3f s: %s (%s)\n", r.fall.time, fallText(r.fall.reason),
                 r.fall.detail.c_str());
@@ -345,6 +346,11 @@ int simulate(const std::vector<std::string>& args) {
   std::printf("ZMP tracking      RMS %.1f mm (F/T vs plan)\n", r.zmpTrackingRms * 1e3);
   std::printf("reserves          knee %.3f rad, ankle %.3f rad (least distance to a limit)\n", r.minKneeReserve,
               r.minAnkleReserve);
+  std::printf("landing           max %.1f mm from the planned foothold\n", r.maxLandingError * 1e3);
+  std::printf(
+      "arms              max |L_z| %.3f N m s commanded (%.3f without the arms' null-space motion), "
+      "max |foot yaw torque| %.1f N m\n",
+      r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
   std::printf("real-time factor  %.1f\n", r.realTimeFactor);
   if (!a.log.empty()) {
     writeAtomically(a.log, [&](std::ostream& out) { out << log.str(); });

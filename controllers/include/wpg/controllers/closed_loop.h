@@ -46,6 +46,11 @@ struct ClosedLoopSummary {
   double maxIkComError = 0.0;       ///< [m]
   double minKneeReserve = 0.0;      ///< least distance of a knee to its flexion limits [rad]
   double minAnkleReserve = 0.0;     ///< least distance of an ankle pitch to its limits [rad]
+  double maxLandingError = 0.0;     ///< largest horizontal distance of a landed foot from its foothold [m]
+  /// Largest vertical angular momentum about the CoM of the commanded motion, with the arms' null-
+  /// space motion and as it would be without [N m s].
+  double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;
+  double maxFootYawTorque = 0.0;  ///< largest |yaw torque| measured at a loaded foot [N m]
 };
 
 /// Runs `pattern` on `simulation` (placed so that its feet stand where the plan starts).

@@ -7,7 +7,14 @@
 // full-body CoM 3D, torso orientation 3D. The toe joints follow the planned toe angle directly.
 // Unknowns: the floating base (6) and the other 22 joints.
 //
-//   dq = J^T (J J^T + lambda^2 I)^-1 (xdot_d + K e) + (I - J^+ J) (-k_posture (q - q_home))
+//   dq_0 = J^T (J J^T + lambda^2 I)^-1 (xdot_d + K e) + N (-k_posture (q - q_home) + g_limits)
+//   dq   = dq_0 + N d_arms,   N = I - J^T (J J^T + lambda^2 I)^-1 J,
+//
+// g_limits pushes a joint closer than limitMargin to a limit away from it (rate up to limitGain
+// at the limit). d_arms moves the arm joints (shoulders, elbows) against the vertical angular
+// momentum L_z of dq_0 about the CoM (the paper's arms are not in the task space):
+//   d_arms = -k_arms a L_z / (a^T a + mu),   a_j = dL_z / d qdot_j (arm joints only),
+// with mu = armRegularisation; both terms act in the tasks' null space.
 //
 // | field          | unit  | meaning                                              |
 // |----------------|-------|------------------------------------------------------|
@@ -16,12 +23,17 @@
 // | torsoGain      | 1/s   | feedback gain on the torso orientation error          |
 // | damping        | 1     | lambda of the damped least squares                    |
 // | postureGain    | 1/s   | null-space pull towards the home posture              |
+// | limitGain      | rad/s | null-space push away from a joint limit, at the limit |
+// | limitMargin    | rad   | distance to a limit where that push starts            |
+// | armMomentumGain | 1    | k_arms, share of L_z the arms cancel per step (0: off) |
+// | armRegularisation | (N m s)^2 | mu, keeps the arm rates bounded for small a  |
 
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 namespace wpg::controllers {
 
@@ -31,6 +43,10 @@ struct IkParameters {
   double torsoGain = 30.0;
   double damping = 0.02;
   double postureGain = 2.0;
+  double limitGain = 1.0;
+  double limitMargin = 0.1;
+  double armMomentumGain = 0.5;
+  double armRegularisation = 0.01;
 };
 
 /// A pose and its velocity in the world frame.
@@ -71,6 +87,13 @@ class ResolvedRateIk {
   };
   Errors errors(const IkTargets& targets) const;
 
+  /// Vertical angular momentum about the CoM of the last step's commanded motion, with and
+  /// without the arms' null-space motion [N m s].
+  struct Momentum {
+    double withArms = 0.0, withoutArms = 0.0;
+  };
+  const Momentum& verticalMomentum() const { return momentum_; }
+
  private:
   const mjModel& model_;
   mjData* data_;
@@ -87,6 +110,12 @@ class ResolvedRateIk {
   Eigen::Matrix<double, kTasks, kTasks> JJt_;
   Eigen::LDLT<Eigen::Matrix<double, kTasks, kTasks>> solver_;
   Eigen::VectorXd dq_, posture_, targets_;
+  std::vector<int> armDofs_;
+  Eigen::VectorXd armGradient_;
+  Momentum momentum_;
+
+  /// L_z about the CoM of the commanded configuration moving at qdot [N m s].
+  double verticalMomentumOf(const Eigen::VectorXd& qdot);
 
   void updateActuatorTargets();
 };

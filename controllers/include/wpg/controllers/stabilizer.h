@@ -6,6 +6,8 @@
 //    is the point of its sole closest to the planned ZMP, the normal force split by where the
 //    planned ZMP lies between the feet. References are taken relative to the feet where they
 //    really are (a foot that landed 2 cm short moves its desired centre of pressure with it).
+//  - Torso-inclination feedback: the desired ZMP moves by K_phi e + K_omega w (tilt error and
+//    torso angular velocity from the IMU), towards where the torso leans.
 //  - Foot admittance: each loaded foot turns about its roll and pitch axes at
 //    K_a (tau_measured - tau_desired), the rotation leaking back to the plan with T_a.
 //  - Force distribution (double support): the feet move apart vertically at
@@ -17,6 +19,9 @@
 //
 // | field            | unit        | meaning                                         |
 // |------------------|-------------|-------------------------------------------------|
+// | torsoTiltGain    | m/rad       | K_phi, desired ZMP shift per torso tilt error    |
+// | torsoRateGain    | m s/rad     | K_omega, desired ZMP shift per torso tilt rate   |
+// | maxZmpShift      | m           | bound of the torso feedback's ZMP shift          |
 // | admittance       | rad/(N m s) | K_a, foot rotation rate per torque error         |
 // | admittanceLeak   | s           | T_a                                              |
 // | forceGain        | m/(N s)     | K_f, foot height rate per normal-force error     |
@@ -28,6 +33,7 @@
 // | maxComShift      | m           | bound of the CoM modification                    |
 // | minLoad          | N           | a foot with less normal force is not controlled |
 // | anchorTime       | s           | filter of the re-anchoring to the real feet (0: off) |
+// | swingAnchorTime  | s           | a swing foot's anchor decays with it (0: keeps it)   |
 
 #include <Eigen/Geometry>
 
@@ -39,6 +45,9 @@
 namespace wpg::controllers {
 
 struct StabilizerParameters {
+  double torsoTiltGain = 0.1;
+  double torsoRateGain = 0.01;
+  double maxZmpShift = 0.05;
   double admittance = 0.001;
   double admittanceLeak = 0.5;
   double forceGain = 2e-5;
@@ -50,6 +59,7 @@ struct StabilizerParameters {
   double maxComShift = 0.05;
   double minLoad = 50.0;
   double anchorTime = 0.3;
+  double swingAnchorTime = 0.2;
 };
 
 class Stabilizer {
@@ -68,6 +78,7 @@ class Stabilizer {
   double footHeight_ = 0.0;  // left minus right, split half each
   Eigen::Vector2d comShift_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d footAnchor_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 }  // namespace wpg::controllers
