@@ -25,3 +25,9 @@ terrain:
   - {name: tread_3, center: [1.35, 0.0, 0.150], size: [0.60, 1.0, 0.30]}
   - {name: tread_4, center: [1.80, 0.0, 0.100], size: [0.30, 1.0, 0.20]}
   - {name: tread_5, center: [2.10, 0.0, 0.050], size: [0.30, 1.0, 0.10]}
+expect:                        # closed loop, both collocation modes (tests label closed_loop)
+  max_torso_error_deg: 5       # |roll| and |pitch| of the IMU vs the plan
+  max_landing_error_mm: 30     # a landed foot from its planned foothold
+  max_zmp_tracking_rms_mm: 110 # measured (F/T) vs planned ZMP
+  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
+  min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits

@@ -20,3 +20,9 @@ steps:
   - {side: right, x:  0.0966, y: -0.0259, yaw: 1.3090, duration: 0.9}
   - {side: left,  x: -0.1000, y:  0.0000, yaw: 1.5708, duration: 0.9}
   - {side: right, x:  0.1000, y: -0.0000, yaw: 1.5708, duration: 0.9}
+expect:                        # closed loop, both collocation modes (tests label closed_loop)
+  max_torso_error_deg: 4       # |roll| and |pitch| of the IMU vs the plan
+  max_landing_error_mm: 50     # a landed foot from its planned foothold
+  max_zmp_tracking_rms_mm: 80  # measured (F/T) vs planned ZMP
+  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
+  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits

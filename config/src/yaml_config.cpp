@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "yaml_reader.h"
@@ -265,11 +267,18 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
     }
   }
   if (top.has("expect")) {
+    // Bounds on a closed-loop run (checked by the closed_loop tests, in both collocation modes).
     const Field expect = top["expect"];
-    for (const auto& entry : expect.node()) {
-      if (!entry.first.IsScalar()) expect.fail("expected names of expectations");
-      const std::string key = entry.first.Scalar();
-      s.expectations[key] = expect[key].number("as named");
+    const std::map<std::string, std::string> units = {{"max_torso_error_deg", "deg"},
+                                                      {"max_landing_error_mm", "mm"},
+                                                      {"max_zmp_tracking_rms_mm", "mm"},
+                                                      {"min_knee_reserve_rad", "rad"},
+                                                      {"min_ankle_reserve_rad", "rad"}};
+    std::set<std::string> known;
+    for (const auto& [key, unit] : units) known.insert(key);
+    expect.onlyKeys(known);
+    for (const auto& [key, unit] : units) {
+      if (expect.has(key)) s.expectations[key] = expect[key].number(unit, 0.0);
     }
   }
   return s;

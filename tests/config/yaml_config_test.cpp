@@ -90,6 +90,8 @@ TEST(ScenarioYaml, BadInputNamesFileLineAndField) {
   expectError("side: left", "side: middle", {"steps[1].side", "expected one of left, right"});
   expectError("step_height: 0.03", "step_hieght: 0.03", {"bad.yaml:3:", "unknown field 'step_hieght'"});
   expectError("name: test\n", "", {"missing field 'name'"});
+  expectError("max_torso_error_deg: 2.5", "max_torso_eror_deg: 2.5", {"unknown field 'max_torso_eror_deg'"});
+  expectError("max_torso_error_deg: 2.5", "max_torso_error_deg: -1", {"expect.max_torso_error_deg", "[deg]"});
   expectError("wpg-scenario 1", "wpg-scenario 2", {"bad.yaml:1:", "format", "expected 'wpg-scenario 1'"});
   expectError("x: 0.6", "x: 1.5", {"steps[1]", "out of leg reach"});
   expectError("{side: left, x: 0.6, y: 0.1", "{side: left, x: 0.6, y: -0.3",

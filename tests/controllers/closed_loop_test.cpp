@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <set>
 #include <string>
 #include <tuple>
 
@@ -88,29 +91,65 @@ TEST(ClosedLoop, OneStepInPlaceDoesNotFall) {
 namespace wpg::controllers {
 namespace {
 
-// The scenarios the closed loop walks today (the others fall; see the closing note of issue 5's
-// first session): complete without a fall in both collocation modes.
-class WalkingScenario : public ::testing::TestWithParam<std::tuple<std::string, planner::CollocationMode>> {};
+// Falls are regressions: every shipped scenario, both collocation modes, the shipped controller
+// file; the run completes without a fall and meets the bounds written in the scenario's `expect`.
+class ShippedScenarioClosedLoop : public ::testing::TestWithParam<std::tuple<std::string, planner::CollocationMode>> {};
 
-TEST_P(WalkingScenario, CompletesWithoutAFall) {
+TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   const auto& [name, mode] = GetParam();
   const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
-  planner::PlannerOptions options;
-  options.collocation = mode;
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  const ClosedLoopOptions options = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
+  planner::PlannerOptions plannerOptions;
+  plannerOptions.collocation = mode;
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
   sim::Simulation sim(kRoot + "/models/lola/lola.xml", scenario.terrain);
-  const ClosedLoopSummary r = runClosedLoop(pattern, robot, sim, {});
-  EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
-  EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01);
-  EXPECT_LT(r.maxTorsoRollError, 0.2) << "rad";
-  EXPECT_LT(r.maxTorsoPitchError, 0.2) << "rad";
+  const ClosedLoopSummary r = runClosedLoop(pattern, robot, sim, options);
+  ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+  EXPECT_NEAR(r.simulatedTime, pattern.endTime() + options.holdTime, 0.01) << "s";
+
+  // Every shipped scenario states all its bounds.
+  const auto& e = scenario.expectations;
+  for (const char* key : {"max_torso_error_deg", "max_landing_error_mm", "max_zmp_tracking_rms_mm",
+                          "min_knee_reserve_rad", "min_ankle_reserve_rad"}) {
+    ASSERT_TRUE(e.count(key)) << name << " has no expectation " << key;
+  }
+  constexpr double kDegrees = 180.0 / M_PI;
+  EXPECT_LE(r.maxTorsoRollError * kDegrees, e.at("max_torso_error_deg")) << "roll";
+  EXPECT_LE(r.maxTorsoPitchError * kDegrees, e.at("max_torso_error_deg")) << "pitch";
+  EXPECT_LE(r.maxLandingError * 1e3, e.at("max_landing_error_mm"));
+  EXPECT_LE(r.zmpTrackingRms * 1e3, e.at("max_zmp_tracking_rms_mm"));
+  EXPECT_GE(r.minKneeReserve, e.at("min_knee_reserve_rad"));
+  EXPECT_GE(r.minAnkleReserve, e.at("min_ankle_reserve_rad"));
+  // The arms' null-space motion lowers the commanded vertical angular momentum (turning in place
+  // asks for the body's yaw rotation itself, which the arms must not undo entirely).
+  EXPECT_LT(r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms) << "N m s";
+  RecordProperty("max_torso_error_deg", std::to_string(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * kDegrees));
+  RecordProperty("real_time_factor", std::to_string(r.realTimeFactor));
 }
 
-INSTANTIATE_TEST_SUITE_P(Today, WalkingScenario,
-                         ::testing::Combine(::testing::Values("flat_10_steps", "lateral_steps", "long_steps"),
+std::string scenarioTestName(const ::testing::TestParamInfo<std::tuple<std::string, planner::CollocationMode>>& info) {
+  return std::get<0>(info.param) +
+         (std::get<1>(info.param) == planner::CollocationMode::kQuintic ? "_quintic" : "_cubic");
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
+                         ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps",
+                                                              "platform_12_5cm", "turn_in_place", "stairs_up_down"),
                                             ::testing::Values(planner::CollocationMode::kQuintic,
-                                                              planner::CollocationMode::kCubic)));
+                                                              planner::CollocationMode::kCubic)),
+                         scenarioTestName);
+
+// Every scenario file in scenarios/ is in the list above.
+TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
+    if (entry.path().extension() == ".yaml") files.insert(entry.path().stem().string());
+  }
+  const std::set<std::string> tested = {"flat_10_steps",   "long_steps",    "lateral_steps",
+                                        "platform_12_5cm", "turn_in_place", "stairs_up_down"};
+  EXPECT_EQ(files, tested);
+}
 
 }  // namespace
 }  // namespace wpg::controllers

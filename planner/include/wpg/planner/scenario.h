@@ -46,8 +46,9 @@ struct Scenario {
   double finalDoubleSupport = 0.0;  ///< standing after the last step [s]
   CollocationMode collocation = CollocationMode::kQuintic;
   std::vector<TerrainBox> terrain;
-  /// Optional bounds the closed-loop tests check, by name (e.g. max_torso_error_deg); the planner
-  /// ignores them.
+  /// Optional bounds the closed-loop tests check, by name: max_torso_error_deg,
+  /// max_landing_error_mm, max_zmp_tracking_rms_mm, min_knee_reserve_rad, min_ankle_reserve_rad.
+  /// The planner ignores them.
   std::map<std::string, double> expectations;
 };
 
