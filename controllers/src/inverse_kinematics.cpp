@@ -127,10 +127,13 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   momentum_.withoutArms = momentum_.withArms = verticalMomentumOf(dq_);
   if (parameters_.armMomentumGain > 0.0) {
     posture_.setZero();
-    for (std::size_t k = 0; k < armDofs_.size(); ++k) {
-      posture_[armDofs_[k]] = 1.0;
-      armGradient_[static_cast<Eigen::Index>(k)] = verticalMomentumOf(posture_);
-      posture_[armDofs_[k]] = 0.0;
+    // a depends on the configuration only, which changes little in kArmGradientSteps steps.
+    if (stepsSinceArmGradient_++ % kArmGradientSteps == 0) {
+      for (std::size_t k = 0; k < armDofs_.size(); ++k) {
+        posture_[armDofs_[k]] = 1.0;
+        armGradient_[static_cast<Eigen::Index>(k)] = verticalMomentumOf(posture_);
+        posture_[armDofs_[k]] = 0.0;
+      }
     }
     const double scale = -parameters_.armMomentumGain * momentum_.withoutArms /
                          (armGradient_.squaredNorm() + parameters_.armRegularisation);

@@ -1,11 +1,15 @@
-// Real-time factor of the MuJoCo simulation (issue 4): LOLA standing under position control at
-// the model's time step (1 ms), no rendering. Reported as the counter "rtf" (simulated seconds
-// per wall-clock second).
+// Real-time factors (counter "rtf": simulated seconds per wall-clock second), no rendering:
+//  - LOLA standing under position control at the model's time step (1 ms): physics alone (issue 4);
+//  - the platform scenario closed loop (issue 5): plan + SIK (stabiliser, IK) + physics at 1 kHz
+//    with the shipped controller file, with and without the arms' angular-momentum term.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <string>
 
+#include "wpg/config/yaml_config.h"
+#include "wpg/controllers/closed_loop.h"
+#include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/simulation.h"
 
 namespace {
@@ -24,5 +28,25 @@ void BM_StandingRealTimeFactor(benchmark::State& state) {
   state.counters["rtf"] = simulated / wall;
 }
 BENCHMARK(BM_StandingRealTimeFactor)->Unit(benchmark::kMillisecond);
+
+void BM_ClosedLoopPlatform(benchmark::State& state) {
+  const std::string root = WPG_SOURCE_DIR;
+  const auto robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
+  const auto scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  auto options = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
+  if (state.range(0) == 0) options.ik.armMomentumGain = 0.0;
+  double simulated = 0.0, wall = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
+    wpg::sim::Simulation sim(root + "/models/lola/lola.xml", scenario.terrain);
+    const auto summary = wpg::controllers::runClosedLoop(pattern, robot, sim, options);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += sim.time();
+    if (summary.fall.fallen()) state.SkipWithError("the robot fell");
+  }
+  state.counters["rtf"] = simulated / wall;
+}
+BENCHMARK(BM_ClosedLoopPlatform)->ArgName("arms")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace

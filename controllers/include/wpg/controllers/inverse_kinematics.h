@@ -112,6 +112,8 @@ class ResolvedRateIk {
   Eigen::VectorXd dq_, posture_, targets_;
   std::vector<int> armDofs_;
   Eigen::VectorXd armGradient_;
+  static constexpr int kArmGradientSteps = 10;  // the arms' a is recomputed every 10 steps
+  int stepsSinceArmGradient_ = 0;
   Momentum momentum_;
 
   /// L_z about the CoM of the commanded configuration moving at qdot [N m s].
