@@ -169,7 +169,7 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   const Field st = top["stabilizer"];
   st.onlyKeys({"enabled", "torso_tilt_gain", "torso_rate_gain", "max_zmp_shift", "admittance", "admittance_leak",
                "force_gain", "force_leak", "zmp_gain", "com_gain", "zmp_leak", "max_rotation", "max_com_shift",
-               "min_load", "anchor_time", "swing_anchor_time"});
+               "max_height_shift", "min_load", "anchor_time", "swing_anchor_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
@@ -186,6 +186,7 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   k.zmpLeak = st["zmp_leak"].positive("s");
   k.maxRotation = st["max_rotation"].number("rad", 0.0, 0.5);
   k.maxComShift = st["max_com_shift"].number("m", 0.0, 0.2);
+  k.maxHeightShift = st["max_height_shift"].number("m", 0.0, 0.1);
   k.minLoad = st["min_load"].number("N", 0.0, 1000.0);
   k.anchorTime = st["anchor_time"].number("s", 0.0, 10.0);
   k.swingAnchorTime = st["swing_anchor_time"].number("s", 0.0, 10.0);

@@ -86,7 +86,7 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
     const double desired = (2.0 * leftShare - 1.0) * totalLoad;
     heightRate += k.forceGain * (measured - desired);
   }
-  footHeight_ = std::clamp(footHeight_ + dt * heightRate, -0.02, 0.02);
+  footHeight_ = std::clamp(footHeight_ + dt * heightRate, -k.maxHeightShift, k.maxHeightShift);
   // An overloaded left foot (measured > desired) is raised, the right one lowered.
   targets.leftFoot.position.z() += 0.5 * footHeight_;
   targets.rightFoot.position.z() -= 0.5 * footHeight_;

@@ -27,6 +27,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   zmp_leak: 1.0              # time constant of the CoM shift's return to the plan, s
   max_rotation: 0.15         # bound of the foot rotation modification, rad
   max_com_shift: 0.05        # bound of the CoM modification, m
+  max_height_shift: 0.02     # bound of the feet's height difference in double support, m
   min_load: 50.0             # a foot with less normal force is not force controlled, N
   anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet, s (0: off)
   swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)

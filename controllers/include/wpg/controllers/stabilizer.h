@@ -31,6 +31,7 @@
 // | zmpLeak          | s           | T_c                                              |
 // | maxRotation      | rad         | bound of the foot rotation modification          |
 // | maxComShift      | m           | bound of the CoM modification                    |
+// | maxHeightShift   | m           | bound of the feet's height difference (DS)       |
 // | minLoad          | N           | a foot with less normal force is not controlled |
 // | anchorTime       | s           | filter of the re-anchoring to the real feet (0: off) |
 // | swingAnchorTime  | s           | a swing foot's anchor decays with it (0: keeps it)   |
@@ -57,6 +58,7 @@ struct StabilizerParameters {
   double zmpLeak = 1.0;
   double maxRotation = 0.15;
   double maxComShift = 0.05;
+  double maxHeightShift = 0.02;
   double minLoad = 50.0;
   double anchorTime = 0.3;
   double swingAnchorTime = 0.2;
