@@ -36,7 +36,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
   world.precision(9);
   world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>"
         << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-        << " friction=\"1 0.02 0.001\" rgba=\"0.8 0.8 0.8 1\"/>";
+        << " friction=\"1 0.02 0.001\" material=\"wpg_floor\"/>";
   for (const auto& box : terrain) {
     world << "\n    <body name=\"terrain_" << box.name << "\" pos=\"" << box.center.x() << " " << box.center.y() << " "
           << box.center.z() << "\">"
@@ -44,8 +44,15 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
           << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
           << " friction=\"1 0.02 0.001\" rgba=\"0.55 0.6 0.7 1\"/></body>";
   }
+  // Looks only (rendering): a sky and a floor with a 0.5 m checker, so that motion shows in videos.
+  const std::string assets =
+      "<asset>\n    <texture name=\"wpg_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.85\""
+      " rgb2=\"0.95 0.95 0.97\" width=\"256\" height=\"256\"/>\n    <texture name=\"wpg_checker\" type=\"2d\""
+      " builtin=\"checker\" rgb1=\"0.82 0.82 0.8\" rgb2=\"0.7 0.7 0.68\" width=\"256\" height=\"256\"/>\n"
+      "    <material name=\"wpg_floor\" texture=\"wpg_checker\" texrepeat=\"2 2\" texuniform=\"true\"/>\n  </asset>\n  ";
   std::string xml = robotXml;
   xml.insert(at + tag.size(), world.str());
+  xml.insert(at, assets);
   return xml;
 }
 

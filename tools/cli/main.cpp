@@ -12,12 +12,15 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
 #include "wpg/controllers/closed_loop.h"
+#include "wpg/sim/renderer.h"
+#include "wpg/sim/video.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace {
@@ -36,6 +39,8 @@ const char* kUsage =
     "                [--robot FILE]\n"
     "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--log FILE] [--until S] [--robot FILE]\n"
     "                [--controller FILE]\n"
+    "                [--video FILE.mp4] [--frames DIR] [render options]\n"
+    "       wpg snapshot <scenario.yaml> --time S --out FILE.png [--collocation ...] [render options]\n"
     "       wpg compare <scenario.yaml> [--robot FILE] [--controller FILE]\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
@@ -45,6 +50,17 @@ const char* kUsage =
     "                 (default: models/lola/controller.yaml of this project)\n"
     "  --log FILE     (sim) write every control step as CSV\n"
     "  --until S      (sim) stop at plan time S seconds\n"
+    "  --video FILE   (sim) render the run headless (OSMesa) into an H.264 MP4 (needs ffmpeg)\n"
+    "  --frames DIR   (sim) render the run into DIR/frame_000000.png, ... (DIR new or empty)\n"
+    "  --time S, --out FILE.png  (snapshot) render the closed loop at plan time S into a PNG\n"
+    "render options:\n"
+    "  --fps F        frames per second of --video / --frames (default 30)\n"
+    "  --width W --height H  frame size in pixels (default 1280 x 720)\n"
+    "  --camera C     track (follows the robot, default), side, front or iso\n"
+    "  --quality Q    fast (no shadows, no multisampling; default) or good (shadows, 4x MSAA)\n"
+    "  --overlays L   comma list of footholds,zmp_path,zmp,measured_zmp,com,support,text\n"
+    "                 (default: all; none: no overlays)\n"
+    "  --offscreen WxH  off-screen buffer size when the frame exceeds the model's\n"
     "sim exits with 1 when the robot falls.\n";
 
 struct PlanArguments {
@@ -58,7 +74,44 @@ struct PlanArguments {
   int repeat = 1;
   std::string log;
   double until = -1.0;
+  // Rendering (sim, snapshot).
+  std::string video, frames, out;
+  double fps = 30.0;
+  double time = -1.0;  ///< snapshot time [s]
+  sim::RenderSettings render;
+  bool renderOptionGiven = false;
 };
+
+/// "footholds,zmp,..." -> the overlays switched on.
+sim::Overlays parseOverlays(const std::string& list) {
+  sim::Overlays o;
+  if (list == "all") return o;
+  o = {false, false, false, false, false, false, false};
+  if (list == "none") return o;
+  std::stringstream items(list);
+  for (std::string item; std::getline(items, item, ',');) {
+    if (item == "footholds") {
+      o.footholds = true;
+    } else if (item == "zmp_path") {
+      o.zmpPath = true;
+    } else if (item == "zmp") {
+      o.plannedZmp = true;
+    } else if (item == "measured_zmp") {
+      o.measuredZmp = true;
+    } else if (item == "com") {
+      o.comProjection = true;
+    } else if (item == "support") {
+      o.supportPolygon = true;
+    } else if (item == "text") {
+      o.text = true;
+    } else {
+      throw UsageError{"--overlays: unknown overlay '" + item +
+                       "' (expected all, none or a comma list of footholds, zmp_path, zmp, measured_zmp, com, "
+                       "support, text)"};
+    }
+  }
+  return o;
+}
 
 double parseNumber(const std::string& option, const std::string& text) {
   char* end = nullptr;
@@ -102,6 +155,57 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       a.robot = value();
     } else if (arg == "--controller") {
       a.controller = value();
+    } else if (arg == "--video") {
+      a.video = value();
+    } else if (arg == "--frames") {
+      a.frames = value();
+    } else if (arg == "--out") {
+      a.out = value();
+    } else if (arg == "--time") {
+      a.time = parseNumber(arg, value());
+      if (!(a.time >= 0.0)) throw UsageError{"--time: expected a plan time >= 0 s"};
+    } else if (arg == "--fps") {
+      a.fps = parseNumber(arg, value());
+      if (!(a.fps > 0.0 && a.fps <= 240.0)) throw UsageError{"--fps: expected a frame rate in (0, 240]"};
+      a.renderOptionGiven = true;
+    } else if (arg == "--width" || arg == "--height") {
+      const double n = parseNumber(arg, value());
+      if (!(n >= 16 && n <= 8192 && n == std::floor(n))) throw UsageError{arg + ": expected whole pixels in [16, 8192]"};
+      (arg == "--width" ? a.render.width : a.render.height) = static_cast<int>(n);
+      a.renderOptionGiven = true;
+    } else if (arg == "--offscreen") {
+      const std::string v = value();
+      int w = 0, h = 0;
+      char x = 0, rest = 0;
+      if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
+          h > 8192) {
+        throw UsageError{"--offscreen: expected WIDTHxHEIGHT in pixels (16..8192), got '" + v + "'"};
+      }
+      a.render.offscreenWidth = w;
+      a.render.offscreenHeight = h;
+      a.renderOptionGiven = true;
+    } else if (arg == "--camera") {
+      const std::string c = value();
+      if (c == "track") {
+        a.render.camera = sim::CameraView::kTrack;
+      } else if (c == "side") {
+        a.render.camera = sim::CameraView::kSide;
+      } else if (c == "front") {
+        a.render.camera = sim::CameraView::kFront;
+      } else if (c == "iso") {
+        a.render.camera = sim::CameraView::kIso;
+      } else {
+        throw UsageError{"--camera: expected track, side, front or iso, got '" + c + "'"};
+      }
+      a.renderOptionGiven = true;
+    } else if (arg == "--quality") {
+      const std::string q = value();
+      if (q != "fast" && q != "good") throw UsageError{"--quality: expected fast or good, got '" + q + "'"};
+      a.render.quality = q == "fast" ? sim::RenderQuality::kFast : sim::RenderQuality::kGood;
+      a.renderOptionGiven = true;
+    } else if (arg == "--overlays") {
+      a.render.overlays = parseOverlays(value());
+      a.renderOptionGiven = true;
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (a.scenario.empty()) {
@@ -284,9 +388,37 @@ int simulate(const std::vector<std::string>& args) {
   sim::Simulation simulation(model, scenario.terrain);
   controllers::ClosedLoopOptions loop = in.loop;
   loop.until = a.until;
+  if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
+    throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
+  }
+  if (!a.log.empty()) sim::checkWritable(a.log);
+
+  // Rendering: only with --video or --frames (otherwise no GL context exists). Outputs are
+  // checked (ffmpeg, writable paths, buffer size) before the run starts.
+  const std::string mode = options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+  std::unique_ptr<sim::VideoEncoder> video;
+  std::unique_ptr<sim::FrameDirectory> frames;
+  std::unique_ptr<sim::OffscreenRenderer> renderer;
+  if (!a.video.empty() || !a.frames.empty()) {
+    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, a.render.width, a.render.height, a.fps);
+    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
+    renderer = std::make_unique<sim::OffscreenRenderer>(simulation, a.render,
+                                                        sim::overlayPlan(scenario, robot, pattern, mode));
+  }
+  int nextFrame = 0;
+  auto renderStep = [&](const controllers::StepRecord& r) {
+    if (!renderer || r.t + 1e-9 < nextFrame / a.fps) return;
+    const std::vector<unsigned char>& rgb = renderer->render(*r.simulation, r.plan, r.t);
+    if (video) video->write(rgb);
+    if (frames) frames->write(rgb);
+    ++nextFrame;
+  };
+
   std::ostringstream log;
   log << std::setprecision(7);
-  if (!a.log.empty()) {
+  if (a.log.empty()) {
+    loop.onStep = renderStep;
+  } else {
     const mjModel& m = simulation.model();
     log << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
            "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
@@ -305,6 +437,7 @@ int simulate(const std::vector<std::string>& args) {
     }
     log << "\n";
     loop.onStep = [&](const controllers::StepRecord& r) {
+      renderStep(r);
       const sim::Simulation& s = *r.simulation;
       const mjModel& mm = s.model();
       const Eigen::Vector3d com = s.centerOfMass();
@@ -356,7 +489,56 @@ int simulate(const std::vector<std::string>& args) {
     writeAtomically(a.log, [&](std::ostream& out) { out << log.str(); });
     std::printf("log               %s\n", a.log.c_str());
   }
+  if (video) {
+    video->finish();
+    std::printf("video             %s (%d frames, %d x %d px, %g frames/s)\n", a.video.c_str(), video->frames(),
+                a.render.width, a.render.height, a.fps);
+  }
+  if (frames) {
+    frames->finish();
+    std::printf("frames            %s/frame_*.png (%d frames, %d x %d px)\n", a.frames.c_str(), frames->frames(),
+                a.render.width, a.render.height);
+  }
   return r.fall.fallen() ? 1 : 0;
+}
+
+/// One rendered frame of the closed loop at a chosen plan time.
+int snapshot(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
+  if (a.time < 0.0) throw UsageError{"snapshot: --time S is required"};
+  if (!a.video.empty() || !a.frames.empty() || !a.log.empty()) {
+    throw UsageError{"snapshot: --video, --frames and --log belong to wpg sim"};
+  }
+  const Inputs in = loadInputs(a);
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(in.scenario, in.robot, in.options);
+  controllers::ClosedLoopOptions loop = in.loop;
+  if (a.time > pattern.endTime() + loop.holdTime) {
+    std::ostringstream s;
+    s << "snapshot: --time " << a.time << " s is after the run's end (" << pattern.endTime() + loop.holdTime << " s)";
+    throw UsageError{s.str()};
+  }
+  sim::checkWritable(a.out);
+  sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", in.scenario.terrain);
+  const std::string mode = in.options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+  sim::OffscreenRenderer renderer(simulation, a.render, sim::overlayPlan(in.scenario, in.robot, pattern, mode));
+  loop.until = a.time;
+  planner::PatternSample last;
+  double lastTime = 0.0;
+  loop.onStep = [&](const controllers::StepRecord& r) {
+    last = *r.plan;
+    lastTime = r.t;
+  };
+  const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, in.robot, simulation, loop);
+  sim::writePng(a.out, renderer.render(simulation, &last, lastTime), renderer.width(), renderer.height());
+  if (r.fall.fallen()) {
+    std::printf("snapshot          %s at %.3f s: the robot FELL at %.3f s (%s)\n", a.out.c_str(), lastTime, r.fall.time,
+                fallText(r.fall.reason));
+    return 1;
+  }
+  std::printf("snapshot          %s (%d x %d px, %s at %.3f s)\n", a.out.c_str(), renderer.width(), renderer.height(),
+              in.scenario.name.c_str(), lastTime);
+  return 0;
 }
 
 /// Paper Figs. 10 and 11: both collocation modes on one scenario.
@@ -439,6 +621,7 @@ int main(int argc, char** argv) {
     if (args[0] == "plan") return plan({args.begin() + 1, args.end()});
     if (args[0] == "sim") return simulate({args.begin() + 1, args.end()});
     if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
+    if (args[0] == "snapshot") return snapshot({args.begin() + 1, args.end()});
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const UsageError& e) {
     std::fprintf(stderr, "wpg: %s\n%s", e.message.c_str(), kUsage);
