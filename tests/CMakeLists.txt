@@ -49,11 +49,14 @@ endif()
 if(WPG_BUILD_TESTS)
   add_test(NAME cli.plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
+  add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.render PROPERTIES LABELS "cli;render" TIMEOUT 300)
 endif()
 
 
 if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp LIBS wpg::sim wpg::config)
+  wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
   wpg_gtest(wpg_controllers_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             LIBS wpg::controllers wpg::config)
   wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp

@@ -76,8 +76,8 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
     if (raised) {
       s << " asked for (--offscreen)";
     } else {
-      s << " of the model (<visual><global offwidth offheight>); raise it from the command line with --offscreen "
-        << w << "x" << h;
+      s << " of the model (<visual><global offwidth offheight>); raise it from the command line with --offscreen " << w
+        << "x" << h;
     }
     throw RenderError(s.str());
   }
@@ -121,7 +121,8 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   gl.scene.flags[mjRND_SKYBOX] = 1;
 
   // The feet's geoms, drawn translucent so that the ZMP and support overlays below them show.
-  const char* footBodies[] = {"left_foot", "left_toe", "right_foot", "right_toe", "left_ankle_link", "right_ankle_link"};
+  const char* footBodies[] = {"left_foot", "left_toe",        "right_foot",
+                              "right_toe", "left_ankle_link", "right_ankle_link"};
   for (const char* name : footBodies) {
     const int body = mj_name2id(&m, mjOBJ_BODY, name);
     if (body < 0) continue;
@@ -142,6 +143,9 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   lineWidth_ = std::max(1.0, h / 360.0);  // 2 px at 720 lines
   upsideDown_.resize(static_cast<std::size_t>(w) * h * 3);
   pixels_.resize(upsideDown_.size());
+  // The first frame of a fresh context differs from all later ones in a few floor pixels (GL
+  // state set up lazily); one frame thrown away makes every frame a function of the state alone.
+  render(simulation, nullptr, 0.0);
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
@@ -246,7 +250,8 @@ void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner:
   }
   if (o.plannedZmp) addSphere(scene, {sample->zmp.x(), sample->zmp.y(), ground}, 0.018, plannedColour);
   if (o.measuredZmp) {
-    if (const auto z = simulation.measuredZmp(sample->zmp.z())) addSphere(scene, {z->x(), z->y(), ground}, 0.018, measuredColour);
+    if (const auto z = simulation.measuredZmp(sample->zmp.z()))
+      addSphere(scene, {z->x(), z->y(), ground}, 0.018, measuredColour);
   }
   if (o.comProjection) {
     const Eigen::Vector3d c = simulation.centerOfMass();
@@ -284,8 +289,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& si
   mjr_render(viewport, &gl.scene, &gl.context2d);
   if (settings_.overlays.text) {
     char values[256];
-    std::snprintf(values, sizeof values, "%s\n%s\n%.2f s", plan_.scenario.c_str(), plan_.collocation.c_str(),
-                  planTime);
+    std::snprintf(values, sizeof values, "%s\n%s\n%.2f s", plan_.scenario.c_str(), plan_.collocation.c_str(), planTime);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "scenario\ncollocation\ntime", values, &gl.context2d);
   }
   mjr_readPixels(upsideDown_.data(), nullptr, viewport, &gl.context2d);
@@ -299,8 +303,8 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& si
 
 void writePng(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height) {
   if (rgb.size() != static_cast<std::size_t>(width) * height * 3) {
-    throw RenderError(path + ": pixel buffer does not match " + std::to_string(width) + " x " +
-                      std::to_string(height) + " RGB");
+    throw RenderError(path + ": pixel buffer does not match " + std::to_string(width) + " x " + std::to_string(height) +
+                      " RGB");
   }
   const std::string temporary = path + ".partial";
   if (!stbi_write_png(temporary.c_str(), width, height, 3, rgb.data(), width * 3)) {

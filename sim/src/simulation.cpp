@@ -49,7 +49,8 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
       "<asset>\n    <texture name=\"wpg_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.85\""
       " rgb2=\"0.95 0.95 0.97\" width=\"256\" height=\"256\"/>\n    <texture name=\"wpg_checker\" type=\"2d\""
       " builtin=\"checker\" rgb1=\"0.82 0.82 0.8\" rgb2=\"0.7 0.7 0.68\" width=\"256\" height=\"256\"/>\n"
-      "    <material name=\"wpg_floor\" texture=\"wpg_checker\" texrepeat=\"2 2\" texuniform=\"true\"/>\n  </asset>\n  ";
+      "    <material name=\"wpg_floor\" texture=\"wpg_checker\" texrepeat=\"2 2\" texuniform=\"true\"/>\n  </asset>\n "
+      " ";
   std::string xml = robotXml;
   xml.insert(at + tag.size(), world.str());
   xml.insert(at, assets);

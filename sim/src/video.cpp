@@ -55,7 +55,8 @@ std::string lastLines(const std::string& file, int count) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   std::string tail;
-  for (std::size_t i = lines.size() > static_cast<std::size_t>(count) ? lines.size() - count : 0; i < lines.size(); ++i) {
+  for (std::size_t i = lines.size() > static_cast<std::size_t>(count) ? lines.size() - count : 0; i < lines.size();
+       ++i) {
     tail += "\n  " + lines[i];
   }
   return tail;

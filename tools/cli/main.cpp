@@ -19,9 +19,9 @@
 
 #include "wpg/config/yaml_config.h"
 #include "wpg/controllers/closed_loop.h"
+#include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/renderer.h"
 #include "wpg/sim/video.h"
-#include "wpg/planner/walking_pattern.h"
 
 namespace {
 
@@ -170,7 +170,8 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       a.renderOptionGiven = true;
     } else if (arg == "--width" || arg == "--height") {
       const double n = parseNumber(arg, value());
-      if (!(n >= 16 && n <= 8192 && n == std::floor(n))) throw UsageError{arg + ": expected whole pixels in [16, 8192]"};
+      if (!(n >= 16 && n <= 8192 && n == std::floor(n)))
+        throw UsageError{arg + ": expected whole pixels in [16, 8192]"};
       (arg == "--width" ? a.render.width : a.render.height) = static_cast<int>(n);
       a.renderOptionGiven = true;
     } else if (arg == "--offscreen") {
@@ -400,14 +401,16 @@ int simulate(const std::vector<std::string>& args) {
   std::unique_ptr<sim::FrameDirectory> frames;
   std::unique_ptr<sim::OffscreenRenderer> renderer;
   if (!a.video.empty() || !a.frames.empty()) {
-    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, a.render.width, a.render.height, a.fps);
-    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
     renderer = std::make_unique<sim::OffscreenRenderer>(simulation, a.render,
                                                         sim::overlayPlan(scenario, robot, pattern, mode));
+    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, a.render.width, a.render.height, a.fps);
+    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
   }
+  // Frame k shows plan time k / fps; the frames cover [0, end of the run): ceil(T fps) of them.
+  const double runEnd = a.until >= 0.0 ? a.until : pattern.endTime() + loop.holdTime;
   int nextFrame = 0;
   auto renderStep = [&](const controllers::StepRecord& r) {
-    if (!renderer || r.t + 1e-9 < nextFrame / a.fps) return;
+    if (!renderer || r.t + 1e-9 < nextFrame / a.fps || nextFrame / a.fps > runEnd - 1e-9) return;
     const std::vector<unsigned char>& rgb = renderer->render(*r.simulation, r.plan, r.t);
     if (video) video->write(rgb);
     if (frames) frames->write(rgb);
