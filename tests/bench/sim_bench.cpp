@@ -1,7 +1,9 @@
 // Real-time factors (counter "rtf": simulated seconds per wall-clock second), no rendering:
 //  - LOLA standing under position control at the model's time step (1 ms): physics alone (issue 4);
 //  - the platform scenario closed loop (issue 5): plan + SIK (stabiliser, IK) + physics at 1 kHz
-//    with the shipped controller file, with and without the arms' angular-momentum term.
+//    with the shipped controller file, with and without the arms' angular-momentum term;
+//  - the same run rendered headless into an MP4 (issue 6) at 30 frames/s, 640 x 480, in both
+//    quality settings (counter "frames"; the time is the whole run's wall-clock time).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -10,7 +12,9 @@
 #include "wpg/config/yaml_config.h"
 #include "wpg/controllers/closed_loop.h"
 #include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/renderer.h"
 #include "wpg/sim/simulation.h"
+#include "wpg/sim/video.h"
 
 namespace {
 
@@ -47,6 +51,50 @@ void BM_ClosedLoopPlatform(benchmark::State& state) {
   }
   state.counters["rtf"] = simulated / wall;
 }
-BENCHMARK(BM_ClosedLoopPlatform)->ArgName("arms")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2);
+void BM_RenderPlatformVideo(benchmark::State& state) {
+  const std::string root = WPG_SOURCE_DIR;
+  const auto robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
+  const auto scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  auto options = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
+  wpg::sim::RenderSettings settings;
+  settings.width = 640;
+  settings.height = 480;
+  settings.quality = state.range(0) == 0 ? wpg::sim::RenderQuality::kFast : wpg::sim::RenderQuality::kGood;
+  const double fps = 30.0;
+  const std::string path = "/tmp/wpg_bench_platform.mp4";
+  int frames = 0;
+  for (auto _ : state) {
+    const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
+    wpg::sim::Simulation sim(root + "/models/lola/lola.xml", scenario.terrain);
+    wpg::sim::OffscreenRenderer renderer(sim, settings, wpg::sim::overlayPlan(scenario, robot, pattern, "quintic"));
+    wpg::sim::VideoEncoder video(path, settings.width, settings.height, fps);
+    const double end = pattern.endTime() + options.holdTime;
+    options.onStep = [&](const wpg::controllers::StepRecord& r) {
+      if (r.t + 1e-9 >= video.frames() / fps && video.frames() / fps < end - 1e-9) {
+        video.write(renderer.render(*r.simulation, r.plan, r.t));
+      }
+    };
+    wpg::controllers::runClosedLoop(pattern, robot, sim, options);
+    video.finish();
+    frames = video.frames();
+  }
+  std::remove(path.c_str());
+  state.counters["frames"] = frames;
+}
+BENCHMARK(BM_RenderPlatformVideo)
+    ->ArgName("good")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(1);
+
+BENCHMARK(BM_ClosedLoopPlatform)
+    ->ArgName("arms")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->Repetitions(3);
 
 }  // namespace
