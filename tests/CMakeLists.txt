@@ -51,6 +51,8 @@ if(WPG_BUILD_TESTS)
   set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.render PROPERTIES LABELS "cli;render" TIMEOUT 300)
+  add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.report PROPERTIES LABELS "cli;report" TIMEOUT 300)
 endif()
 
 

@@ -5,10 +5,16 @@
 //
 // Exit codes: 0 success, 2 bad input (the message names file, line and field).
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -42,6 +48,7 @@ const char* kUsage =
     "                [--video FILE.mp4] [--frames DIR] [render options]\n"
     "       wpg snapshot <scenario.yaml> --time S --out FILE.png [--collocation ...] [render options]\n"
     "       wpg compare <scenario.yaml> [--robot FILE] [--controller FILE]\n"
+    "       wpg report <scenario.yaml> --out DIR [--robot FILE] [--controller FILE]\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
@@ -53,6 +60,7 @@ const char* kUsage =
     "  --video FILE   (sim) render the run headless (OSMesa) into an H.264 MP4 (needs ffmpeg)\n"
     "  --frames DIR   (sim) render the run into DIR/frame_000000.png, ... (DIR new or empty)\n"
     "  --time S, --out FILE.png  (snapshot) render the closed loop at plan time S into a PNG\n"
+    "  --out DIR      (report) HTML report with the paper's figures (needs python3-matplotlib)\n"
     "render options:\n"
     "  --fps F        frames per second of --video / --frames (default 30)\n"
     "  --width W --height H  frame size in pixels (default 1280 x 720)\n"
@@ -299,8 +307,15 @@ void writeAtomically(const std::string& path, Write&& write) {
 
 /// Writes the sampled trajectories to `path` through a temporary file renamed at the end, so a
 /// failure leaves no half-written file.
+void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt);
+
 void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
-  writeAtomically(path, [&](std::ostream& out) {
+  writeAtomically(path, [&](std::ostream& out) { writePlanCsv(out, p, dt); });
+}
+
+/// The trajectories every dt seconds, a header row of names and units first.
+void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt) {
+  {
     out << std::setprecision(9);
     out << "t[s],phase,stance";
     for (const char* name : {"left", "right"}) {
@@ -335,7 +350,7 @@ void writeCsv(const std::string& path, const planner::WalkingPattern& p, double 
       }
       out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
     }
-  });
+  }
 }
 
 int plan(const std::vector<std::string>& args) {
@@ -378,6 +393,63 @@ Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
 }
 
+/// The closed loop's per-step CSV log (planned and measured CoM and ZMP, torso roll and pitch,
+/// joint angles and targets, foot wrenches and contacts, planned and real sole positions), every
+/// `every`-th control step, with a header row of names and units.
+class SimLog {
+ public:
+  SimLog(const mjModel& m, int every) : every_(every) {
+    out_ << std::setprecision(7);
+    out_ << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
+            "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
+    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
+    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
+    for (const char* side : {"left", "right"}) {
+      for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
+        out_ << "," << side << "_" << q;
+      }
+    }
+    for (const char* side : {"left", "right"}) {
+      for (const char* q :
+           {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
+        out_ << "," << side << "_" << q;
+      }
+    }
+    out_ << "\n";
+  }
+  void record(const controllers::StepRecord& r) {
+    if (steps_++ % every_ != 0) return;
+    const sim::Simulation& s = *r.simulation;
+    const mjModel& mm = s.model();
+    const Eigen::Vector3d com = s.centerOfMass();
+    const auto zmp = s.measuredZmp(r.plan->zmp.z());
+    const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
+    out_ << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << "," << r.plan->com.position.z()
+         << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x() << "," << r.plan->zmp.y()
+         << "," << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x() << "," << tilt.y();
+    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
+    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const sim::Wrench w = s.footWrench(side);
+      const sim::FootContact c = s.contact(side);
+      out_ << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
+           << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
+    }
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
+      const Eigen::Vector3d real = s.soleCenter(side);
+      out_ << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y()
+           << "," << real.z();
+    }
+    out_ << "\n";
+  }
+  std::string text() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+  int every_, steps_ = 0;
+};
+
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   const Inputs in = loadInputs(a);
@@ -417,56 +489,12 @@ int simulate(const std::vector<std::string>& args) {
     ++nextFrame;
   };
 
-  std::ostringstream log;
-  log << std::setprecision(7);
-  if (a.log.empty()) {
-    loop.onStep = renderStep;
-  } else {
-    const mjModel& m = simulation.model();
-    log << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
-           "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
-    for (int i = 0; i < m.nu; ++i) log << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
-    for (int i = 0; i < m.nu; ++i) log << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
-    for (const char* side : {"left", "right"}) {
-      for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
-        log << "," << side << "_" << q;
-      }
-    }
-    for (const char* side : {"left", "right"}) {
-      for (const char* q :
-           {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
-        log << "," << side << "_" << q;
-      }
-    }
-    log << "\n";
-    loop.onStep = [&](const controllers::StepRecord& r) {
-      renderStep(r);
-      const sim::Simulation& s = *r.simulation;
-      const mjModel& mm = s.model();
-      const Eigen::Vector3d com = s.centerOfMass();
-      const auto zmp = s.measuredZmp(r.plan->zmp.z());
-      const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
-      log << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << ","
-          << r.plan->com.position.z() << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x()
-          << "," << r.plan->zmp.y() << "," << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x()
-          << "," << tilt.y();
-      for (int i = 0; i < mm.nu; ++i) log << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
-      for (int i = 0; i < mm.nu; ++i) log << "," << s.data().ctrl[i];
-      for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-        const sim::Wrench w = s.footWrench(side);
-        const sim::FootContact c = s.contact(side);
-        log << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
-            << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
-      }
-      for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-        const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
-        const Eigen::Vector3d real = s.soleCenter(side);
-        log << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y()
-            << "," << real.z();
-      }
-      log << "\n";
-    };
-  }
+  std::unique_ptr<SimLog> log;
+  if (!a.log.empty()) log = std::make_unique<SimLog>(simulation.model(), 1);
+  loop.onStep = [&](const controllers::StepRecord& r) {
+    renderStep(r);
+    if (log) log->record(r);
+  };
   const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, robot, simulation, loop);
   std::printf("scenario          %s, %s collocation, %.2f s planned + %.1f s standing\n", scenario.name.c_str(),
               options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime(),
@@ -489,7 +517,7 @@ int simulate(const std::vector<std::string>& args) {
       r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
   std::printf("real-time factor  %.1f\n", r.realTimeFactor);
   if (!a.log.empty()) {
-    writeAtomically(a.log, [&](std::ostream& out) { out << log.str(); });
+    writeAtomically(a.log, [&](std::ostream& out) { out << log->text(); });
     std::printf("log               %s\n", a.log.c_str());
   }
   if (video) {
@@ -541,6 +569,193 @@ int snapshot(const std::vector<std::string>& args) {
   }
   std::printf("snapshot          %s (%d x %d px, %s at %.3f s)\n", a.out.c_str(), renderer.width(), renderer.height(),
               in.scenario.name.c_str(), lastTime);
+  return 0;
+}
+
+/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
+/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
+std::string reportPython() {
+  if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
+  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  const std::string onPath = sim::findOnPath("python3");
+  if (onPath.empty()) throw wpg::Error("report: no python3 found (tools/setup installs python3-matplotlib)");
+  return onPath;
+}
+
+/// Runs a shell command, returns its exit status and its combined output.
+int runCommand(const std::string& command, std::string& output) {
+  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string shellQuoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// A report of one scenario: the plan and the closed-loop runs of both collocation modes as CSV
+/// (DIR/data), the paper's figures made from them by tools/report/make_report.py (matplotlib) and
+/// DIR/index.html. Everything is made in DIR.partial and renamed to DIR at the end.
+int report(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  const PlanArguments a = parsePlanArguments(args);
+  if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
+  std::error_code error;
+  if (fs::exists(a.out, error) && !(fs::is_directory(a.out, error) && fs::is_empty(a.out, error))) {
+    throw wpg::Error("report: " + a.out + " exists and is not an empty directory");
+  }
+  std::string trimmed = a.out;
+  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+  const std::string temporary = trimmed + ".partial";
+  sim::checkWritable(temporary);
+  const std::string python = reportPython();
+  const std::string script = std::string(WPG_SOURCE_DIR) + "/tools/report/make_report.py";
+  std::string output;
+  if (runCommand(shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
+    throw wpg::Error("report: " + python +
+                     " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup "
+                     "does)");
+  }
+  const Inputs in = loadInputs(a);
+  const planner::Scenario& scenario = in.scenario;
+  const planner::RobotParameters& robot = in.robot;
+
+  // Plan and run both modes first: a scenario that fails to plan leaves nothing behind.
+  struct Run {
+    const char* name;
+    planner::CollocationMode mode;
+    std::unique_ptr<planner::WalkingPattern> pattern;
+    std::string log;
+    controllers::ClosedLoopSummary summary;
+    std::array<double, 8> stageMedians{};  ///< [s], stages 1 ... 5 and the total, of 11 plans
+  } runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, "", {}, {}},
+               {"quintic", planner::CollocationMode::kQuintic, nullptr, "", {}, {}}};
+  for (Run& run : runs) {
+    planner::PlannerOptions options;
+    options.collocation = run.mode;
+    run.pattern = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, options));
+    std::array<std::vector<double>, 8> stages;
+    for (int k = 0; k < 11; ++k) {
+      const planner::StageTimes t = planner::planWalkingPattern(scenario, robot, options).stageTimes();
+      const double v[8] = {
+          t.footMotion, t.zmp,    t.torsoHeightDesired, t.torsoHeightLimits, t.provisionalCollocation, t.collocation,
+          t.com,        t.total()};
+      for (int i = 0; i < 8; ++i) stages[i].push_back(v[i]);
+    }
+    for (int i = 0; i < 8; ++i) run.stageMedians[i] = median(stages[i]);
+    sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
+    SimLog log(simulation.model(), 10);  // every 10 ms
+    controllers::ClosedLoopOptions loop = in.loop;
+    loop.onStep = [&](const controllers::StepRecord& r) { log.record(r); };
+    run.summary = controllers::runClosedLoop(*run.pattern, robot, simulation, loop);
+    run.log = log.text();
+    std::printf(
+        "%-8s closed loop: %s\n", run.name,
+        run.summary.fall.fallen() ? ("FELL at " + std::to_string(run.summary.fall.time) + " s").c_str() : "no fall");
+  }
+
+  fs::remove_all(temporary, error);
+  fs::create_directories(temporary + "/data", error);
+  if (error) throw wpg::Error("report: cannot create " + temporary + "/data (" + error.message() + ")");
+  auto cleanUp = [&] { fs::remove_all(temporary, error); };
+  try {
+    const std::string data = temporary + "/data/";
+    for (const Run& run : runs) {
+      writeCsv(data + "plan_" + run.name + ".csv", *run.pattern, 0.01);
+      writeAtomically(data + "sim_" + run.name + ".csv", [&](std::ostream& out) { out << run.log; });
+      // Stage 3.2: the control points with their limits.
+      writeAtomically(data + "torso_limits_" + run.name + ".csv", [&](std::ostream& out) {
+        const planner::TorsoHeight& h = run.pattern->torsoHeight();
+        out << std::setprecision(9) << "t[s],z_min[m],z_max[m],z_t[m],overlapping\n";
+        for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
+          out << h.controlTimes[k] << "," << h.zMin[k] << "," << h.zMax[k] << "," << h.controlValues[k] << ","
+              << (h.overlapping[k] ? 1 : 0) << "\n";
+        }
+      });
+    }
+    // Stage 1's control points (the breakpoints of the swing-foot splines).
+    writeAtomically(data + "foot_control_points.csv", [&](std::ostream& out) {
+      out << std::setprecision(9) << "foot,quantity,t[s],value\n";
+      const planner::FootMotion& feet = runs[1].pattern->feet();
+      for (const auto& [name, foot] : {std::pair{"left", &feet.left}, std::pair{"right", &feet.right}}) {
+        for (const auto& [quantity, spline] :
+             {std::pair{"x", &foot->x}, std::pair{"y", &foot->y}, std::pair{"z", &foot->z},
+              std::pair{"phi_F", &foot->phi_F}, std::pair{"phi_T", &foot->phi_T}}) {
+          for (double t : spline->breakpoints())
+            out << name << "," << quantity << "," << t << "," << spline->evaluate(t) << "\n";
+        }
+      }
+    });
+    writeAtomically(data + "steps.csv", [&](std::ostream& out) {
+      out << std::setprecision(9) << "step,side,t_start[s],t_end[s],x[m],y[m],z[m],yaw[rad],rise[m]\n";
+      const auto& times = runs[1].pattern->feet().stepTimes;
+      double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};
+      out << "-1,left,0,0," << scenario.startLeft.position.x() << "," << scenario.startLeft.position.y() << ","
+          << scenario.startLeft.position.z() << "," << scenario.startLeft.yaw << ",0\n";
+      out << "-1,right,0,0," << scenario.startRight.position.x() << "," << scenario.startRight.position.y() << ","
+          << scenario.startRight.position.z() << "," << scenario.startRight.yaw << ",0\n";
+      for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
+        const planner::Step& step = scenario.steps[i];
+        double& z = footZ[step.side == planner::Side::kLeft ? 0 : 1];
+        out << i << "," << (step.side == planner::Side::kLeft ? "left" : "right") << "," << times[i] << ","
+            << times[i + 1] << "," << step.target.position.x() << "," << step.target.position.y() << ","
+            << step.target.position.z() << "," << step.target.yaw << "," << step.target.position.z() - z << "\n";
+        z = step.target.position.z();
+      }
+    });
+    writeAtomically(data + "robot.csv", [&](std::ostream& out) {
+      out << std::setprecision(9) << "quantity,value\n"
+          << "foot_length[m]," << robot.foot.length << "\nfoot_width[m]," << robot.foot.width << "\nknee_min[rad],"
+          << robot.leg.knee.min << "\nknee_max[rad]," << robot.leg.knee.max << "\nankle_min[rad],"
+          << robot.leg.ankle.min << "\nankle_max[rad]," << robot.leg.ankle.max << "\n";
+    });
+    writeAtomically(data + "summary.csv", [&](std::ostream& out) {
+      out << std::setprecision(6)
+          << "mode,fell,fall_time[s],fall_reason,max_roll[deg],max_pitch[deg],zmp_rms[mm],knee_reserve[rad],"
+             "ankle_reserve[rad],landing[mm],real_time_factor\n";
+      for (const Run& run : runs) {
+        const auto& r = run.summary;
+        out << run.name << "," << (r.fall.fallen() ? "yes" : "no") << ","
+            << (r.fall.fallen() ? std::to_string(r.fall.time) : std::string("-")) << ","
+            << (r.fall.fallen() ? fallText(r.fall.reason) : "none") << "," << r.maxTorsoRollError * kDegrees << ","
+            << r.maxTorsoPitchError * kDegrees << "," << r.zmpTrackingRms * 1e3 << "," << r.minKneeReserve << ","
+            << r.minAnkleReserve << "," << r.maxLandingError * 1e3 << "," << r.realTimeFactor << "\n";
+      }
+    });
+    writeAtomically(data + "runtime.csv", [&](std::ostream& out) {
+      // Paper, Sec. V: i7-4770S, platform scenario; ours: this machine, this scenario, median of 11.
+      const double paper[8] = {0.251, 0.203, 0.027, 1.309, 1.245, 5.221, 0.214, 8.470};
+      const char* names[8] = {"1", "2", "3.1", "3.2", "4.1", "4.2", "5", "total"};
+      out << std::setprecision(6) << "stage,paper[ms],cubic[ms],quintic[ms]\n";
+      for (int k = 0; k < 8; ++k) {
+        out << names[k] << "," << paper[k];
+        for (const Run& run : runs) out << "," << run.stageMedians[k] * 1e3;
+        out << "\n";
+      }
+    });
+    writeAtomically(data + "scenario.txt", [&](std::ostream& out) {
+      out << scenario.name << "\n" << scenario.description << "\n";
+    });
+
+    output.clear();
+    if (runCommand(shellQuoted(python) + " " + shellQuoted(script) + " " + shellQuoted(temporary), output) != 0) {
+      throw wpg::Error("report: making the figures failed:\n" + output);
+    }
+    fs::remove_all(a.out, error);  // empty, checked above
+    fs::rename(temporary, a.out, error);
+    if (error) throw wpg::Error("report: cannot rename " + temporary + " to " + a.out + " (" + error.message() + ")");
+  } catch (...) {
+    cleanUp();
+    throw;
+  }
+  std::printf("report            %s/index.html (figures: %s/*.png, data: %s/data/*.csv)\n", a.out.c_str(),
+              a.out.c_str(), a.out.c_str());
   return 0;
 }
 
@@ -625,6 +840,7 @@ int main(int argc, char** argv) {
     if (args[0] == "sim") return simulate({args.begin() + 1, args.end()});
     if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
     if (args[0] == "snapshot") return snapshot({args.begin() + 1, args.end()});
+    if (args[0] == "report") return report({args.begin() + 1, args.end()});
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const UsageError& e) {
     std::fprintf(stderr, "wpg: %s\n%s", e.message.c_str(), kUsage);
