@@ -2,15 +2,7 @@
 # `wpg plan` end to end: a good plan writes its CSV; every kind of bad input exits with 2, says
 # which file/line/field is wrong, and leaves no output file behind.
 set -u
-wpg="$1"
-root="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 
 # A good plan.
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --csv "$work/flat.csv" --dt 0.02 >"$work/out" 2>&1
@@ -48,6 +40,7 @@ bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
 bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
 bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
+bad "option of another command" "plan: option --video does not apply here" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
 # wpg sim: closed loop with a log, and its bad input.
 "$wpg" sim "$root/scenarios/flat_10_steps.yaml" --until 1.5 --log "$work/sim.csv" >"$work/out" 2>&1
 check "sim exits 0 without a fall" test $? -eq 0

@@ -4,15 +4,7 @@
 # input (no ffmpeg on PATH, an unwritable path, a frame larger than the off-screen buffer, bad
 # options) exits with 2, says what is wrong and leaves nothing behind.
 set -u
-wpg="$1"
-root="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 flat="$root/scenarios/flat_10_steps.yaml"
 
 # 1 s at 30 frames/s, 320 x 240: 30 frames.

@@ -3,16 +3,8 @@
 # the HTML references only files that exist; bad input (a scenario that fails to plan, a missing
 # log, a non-empty output directory) gives a clear error, exit code 2 and no half-written report.
 set -u
-wpg="$1"
-root="$2"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 python=/usr/bin/python3
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 
 "$wpg" report "$root/scenarios/flat_10_steps.yaml" --out "$work/report" >"$work/out" 2>&1
 check "report exits 0" test $? -eq 0

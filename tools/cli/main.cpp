@@ -19,6 +19,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,7 +54,7 @@ const char* kUsage =
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
     "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n"
-    "  --controller FILE  (sim, compare) gains and limits of the SIK layer\n"
+    "  --controller FILE  (sim, snapshot, compare, report) gains and limits of the SIK layer\n"
     "                 (default: models/lola/controller.yaml of this project)\n"
     "  --log FILE     (sim) write every control step as CSV\n"
     "  --until S      (sim) stop at plan time S seconds\n"
@@ -88,7 +89,23 @@ struct PlanArguments {
   double time = -1.0;  ///< snapshot time [s]
   sim::RenderSettings render;
   bool renderOptionGiven = false;
+  std::set<std::string> given;  ///< the options on the command line
+
+  /// UsageError unless every given option is one `command` takes.
+  void allowOnly(const char* command, const std::set<std::string>& allowed) const {
+    for (const std::string& option : given) {
+      if (!allowed.count(option))
+        throw UsageError{std::string(command) + ": option " + option + " does not apply here"};
+    }
+  }
 };
+
+const std::set<std::string> kRenderOptions = {"--fps",     "--width",    "--height",   "--camera",
+                                              "--quality", "--overlays", "--offscreen"};
+std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
 
 /// "footholds,zmp,..." -> the overlays switched on.
 sim::Overlays parseOverlays(const std::string& list) {
@@ -139,6 +156,7 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw UsageError{arg + ": missing value"};
       return args[++i];
     };
+    if (!arg.empty() && arg[0] == '-') a.given.insert(arg);
     if (arg == "--collocation") {
       const std::string mode = value();
       if (mode != "quintic" && mode != "cubic")
@@ -235,12 +253,13 @@ struct Inputs {
   controllers::ClosedLoopOptions loop;  ///< from the controller file
 };
 
-Inputs loadInputs(const PlanArguments& a) {
+/// The robot and the scenario; the controller file too when the command runs the closed loop.
+Inputs loadInputs(const PlanArguments& a, bool closedLoop = true) {
   Inputs in;
   in.robot = config::loadRobotParameters(a.robot);
   in.scenario = config::loadScenario(a.scenario, in.robot);
   in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
-  in.loop = config::loadControllerParameters(a.controller);
+  if (closedLoop) in.loop = config::loadControllerParameters(a.controller);
   return in;
 }
 
@@ -355,7 +374,8 @@ void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt
 
 int plan(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  const Inputs in = loadInputs(a);
+  a.allowOnly("plan", {"--collocation", "--csv", "--dt", "--repeat", "--robot"});
+  const Inputs in = loadInputs(a, false);
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;
   const planner::PlannerOptions& options = in.options;
@@ -452,6 +472,8 @@ class SimLog {
 
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("sim", with(kRenderOptions,
+                          {"--collocation", "--log", "--until", "--robot", "--controller", "--video", "--frames"}));
   const Inputs in = loadInputs(a);
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;
@@ -536,11 +558,9 @@ int simulate(const std::vector<std::string>& args) {
 /// One rendered frame of the closed loop at a chosen plan time.
 int snapshot(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("snapshot", with(kRenderOptions, {"--collocation", "--time", "--out", "--robot", "--controller"}));
   if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
   if (a.time < 0.0) throw UsageError{"snapshot: --time S is required"};
-  if (!a.video.empty() || !a.frames.empty() || !a.log.empty()) {
-    throw UsageError{"snapshot: --video, --frames and --log belong to wpg sim"};
-  }
   const Inputs in = loadInputs(a);
   const planner::WalkingPattern pattern = planner::planWalkingPattern(in.scenario, in.robot, in.options);
   controllers::ClosedLoopOptions loop = in.loop;
@@ -605,6 +625,7 @@ std::string shellQuoted(const std::string& s) {
 int report(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("report", {"--out", "--robot", "--controller"});
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   std::error_code error;
   if (fs::exists(a.out, error) && !(fs::is_directory(a.out, error) && fs::is_empty(a.out, error))) {
@@ -762,6 +783,7 @@ int report(const std::vector<std::string>& args) {
 /// Paper Figs. 10 and 11: both collocation modes on one scenario.
 int compare(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("compare", {"--robot", "--controller"});
   const Inputs in = loadInputs(a);
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;

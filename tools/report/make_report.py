@@ -118,6 +118,13 @@ def window(table, t0, t1):
     return [i for i, t in enumerate(table["t[s]"]) if t0 - 1e-9 <= t <= t1 + 1e-9]
 
 
+def save(fig, path):
+    """Writes the figure as PNG (whatever the file name's extension) and frees it."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, format="png")
+    plt.close(fig)
+
+
 def fig4_foot_motion(d, path):
     step = chosen_step(d)
     side, t0, t1 = step["side"], step["t_start[s]"], step["t_end[s]"]
@@ -167,9 +174,7 @@ def fig4_foot_motion(d, path):
     for a in (left, right):
         a.grid(alpha=0.3)
         a.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save(fig, path)
 
 
 def fig7_torso_height(d, path):
@@ -192,9 +197,7 @@ def fig7_torso_height(d, path):
                  f"{len(t)} control points)")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save(fig, path)
 
 
 def fig8_paths(d, path):
@@ -243,9 +246,7 @@ def fig8_paths(d, path):
     for axis in (lateral, jerk):
         axis.grid(alpha=0.3)
         axis.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save(fig, path)
 
 
 def torso_error(sim):
@@ -301,9 +302,7 @@ def fig10_torso_error(d, path):
     ax.title.set_fontsize(10)
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save(fig, path)
     return maxima
 
 
@@ -330,9 +329,7 @@ def fig11_reserves(d, path):
                        f"[{math.degrees(lo):.0f}°, {math.degrees(hi):.0f}°]")
         axis.grid(alpha=0.3)
         axis.legend(loc="best", fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save(fig, path)
 
 
 def table(rows, header):

@@ -117,23 +117,16 @@ std::vector<double> twistedBlockLu(std::size_t m, std::vector<BlockRow>& rows, A
   // Rows 0..p-1 eliminated downwards (x_i = g_i - G_i x_{i+1}), rows m-1..p+1 upwards
   // (x_i = g_i - G_i x_{i-1}), the middle row p last.
   const std::size_t p = m / 2, bottomRows = m - 1 - p;
-  BlockRow scratchTop, scratchBottom;
-  auto assembleTop = [&](std::size_t i) -> BlockRow& {
+  // Checked: the rows are kept for the backward error; unchecked: two scratch rows suffice (the
+  // top and the bottom chain each use theirs while the other's is live).
+  BlockRow scratch[2];
+  auto assembleInto = [&](std::size_t i, int chain) -> BlockRow& {
     if constexpr (checked) {
       return assemble(rows, i, assembleRow);
     } else {
-      scratchTop.setZero();
-      assembleRow(i, scratchTop);
-      return scratchTop;
-    }
-  };
-  auto assembleBottom = [&](std::size_t i) -> BlockRow& {
-    if constexpr (checked) {
-      return assemble(rows, i, assembleRow);
-    } else {
-      scratchBottom.setZero();
-      assembleRow(i, scratchBottom);
-      return scratchBottom;
+      scratch[chain].setZero();
+      assembleRow(i, scratch[chain]);
+      return scratch[chain];
     }
   };
   std::vector<Eigen::Matrix2d> G(m);
@@ -143,12 +136,12 @@ std::vector<double> twistedBlockLu(std::size_t m, std::vector<BlockRow>& rows, A
   bool stable = true;
   std::size_t j = 0;
   for (; j < p && stable; ++j) {
-    BlockRow& top = assembleTop(j);
+    BlockRow& top = assembleInto(j, 0);
     stable =
         eliminateBlock(top.L, top.D, top.U, top.b, j > 0 ? G[j - 1] : zero, j > 0 ? g[j - 1] : zeroVector, G[j], g[j]);
     if (j < bottomRows) {
       const std::size_t i = m - 1 - j;
-      BlockRow& bottom = assembleBottom(i);
+      BlockRow& bottom = assembleInto(i, 1);
       stable = stable && eliminateBlock(bottom.U, bottom.D, bottom.L, bottom.b, j > 0 ? G[i + 1] : zero,
                                         j > 0 ? g[i + 1] : zeroVector, G[i], g[i]);
     }
@@ -164,7 +157,7 @@ std::vector<double> twistedBlockLu(std::size_t m, std::vector<BlockRow>& rows, A
     return {};
   }
   // Middle row: (D - L G_{p-1} - U G_{p+1}) x_p = b - L g_{p-1} - U g_{p+1}.
-  BlockRow& middle = assembleTop(p);
+  BlockRow& middle = assembleInto(p, 0);
   Eigen::Matrix2d M = middle.D;
   Eigen::Vector2d r = middle.b;
   if (p > 0) {
