@@ -1,0 +1,132 @@
+#pragma once
+// Shared by the commands of the wpg command line (tools/cli/): arguments, the inputs they name,
+// and the outputs several commands write. Exit codes: 0 success, 1 the robot fell (sim,
+// snapshot), 2 bad input (the message names the file, line and field or the option).
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/controllers/closed_loop.h"
+#include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/renderer.h"
+
+namespace wpg::cli {
+
+constexpr int kBadInput = 2;
+constexpr double kDegrees = 180.0 / M_PI;
+
+/// Bad command-line input: printed with the usage, exit code 2.
+struct UsageError {
+  std::string message;
+};
+
+extern const char* const kUsage;
+
+/// Every option of every command, parsed once; each command accepts only its own (allowOnly).
+struct PlanArguments {
+  std::string scenario;
+  std::string robot = std::string(WPG_SOURCE_DIR) + "/models/lola/robot.yaml";
+  std::string controller = std::string(WPG_SOURCE_DIR) + "/models/lola/controller.yaml";
+  std::string csv;
+  bool collocationGiven = false;
+  planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
+  double dt = 0.01;
+  int repeat = 1;
+  std::string log;
+  double until = -1.0;
+  // Rendering (sim, snapshot).
+  std::string video, frames, out;
+  double fps = 30.0;
+  double time = -1.0;  ///< snapshot time [s]
+  sim::RenderSettings render;
+  bool renderOptionGiven = false;
+  std::set<std::string> given;  ///< the options on the command line
+
+  /// UsageError unless every given option is one `command` takes.
+  void allowOnly(const char* command, const std::set<std::string>& allowed) const {
+    for (const std::string& option : given) {
+      if (!allowed.count(option))
+        throw UsageError{std::string(command) + ": option " + option + " does not apply here"};
+    }
+  }
+};
+
+/// The render options (--fps, --width, ...), and a union of option sets.
+extern const std::set<std::string> kRenderOptions;
+std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b);
+
+/// The options and the scenario of any command; UsageError for a bad one.
+PlanArguments parsePlanArguments(const std::vector<std::string>& args);
+
+/// The robot, the scenario and the planner options a command works on.
+struct Inputs {
+  planner::RobotParameters robot;
+  planner::Scenario scenario;
+  planner::PlannerOptions options;
+  controllers::ClosedLoopOptions loop;  ///< from the controller file
+};
+
+/// The robot and the scenario; the controller file too when the command runs the closed loop.
+Inputs loadInputs(const PlanArguments& a, bool closedLoop = true);
+
+double median(std::vector<double> v);
+const char* fallText(wpg::sim::FallReason reason);
+/// Torso roll and pitch [rad] from the IMU quaternion.
+inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
+/// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
+template <class Write>
+void writeAtomically(const std::string& path, Write&& write) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw config::ConfigError(path + ": cannot open for writing");
+    write(out);
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw config::ConfigError(path + ": error while writing");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+}
+
+/// Writes the sampled trajectories to `path` through a temporary file renamed at the end, so a
+/// failure leaves no half-written file.
+
+/// Writes the sampled trajectories to `path` (every dt seconds) through a temporary file renamed
+/// at the end; writePlanCsv writes the same to a stream.
+void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt);
+void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt);
+
+/// The closed loop's per-step CSV log (planned and measured CoM and ZMP, torso roll and pitch,
+/// joint angles and targets, foot wrenches and contacts, planned and real sole positions), every
+/// `every`-th control step, with a header row of names and units.
+class SimLog {
+ public:
+  SimLog(const mjModel& m, int every);
+  void record(const controllers::StepRecord& r);
+  std::string text() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+  int every_, steps_ = 0;
+};
+
+int plan(const std::vector<std::string>& args);
+int simulate(const std::vector<std::string>& args);
+int snapshot(const std::vector<std::string>& args);
+int compare(const std::vector<std::string>& args);
+int report(const std::vector<std::string>& args);
+
+}  // namespace wpg::cli

@@ -1,0 +1,118 @@
+// Outputs several commands write: the plan and the closed loop's log as CSV.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "wpg/sim/video.h"
+
+namespace wpg::cli {
+
+void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
+  writeAtomically(path, [&](std::ostream& out) { writePlanCsv(out, p, dt); });
+}
+
+/// The trajectories every dt seconds, a header row of names and units first.
+void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt) {
+  {
+    out << std::setprecision(9);
+    out << "t[s],phase,stance";
+    for (const char* name : {"left", "right"}) {
+      for (const char* q : {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]",
+                            "qw", "qx", "qy", "qz", "phi_F[rad]", "phi_T[rad]", "contact"}) {
+        out << "," << name << "_" << q;
+      }
+    }
+    for (const char* name : {"rmt", "com"}) {
+      for (const char* q :
+           {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]"}) {
+        out << "," << name << "_" << q;
+      }
+    }
+    out << ",zmp_x[m],zmp_y[m],zmp_z[m]\n";
+    const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
+    for (long k = 0; k <= steps; ++k) {
+      const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
+      out << s.t << "," << (s.doubleSupport ? "DS" : "SS") << ","
+          << (s.stance == planner::Side::kLeft ? "left" : "right");
+      for (const planner::FootSample* f : {&s.left, &s.right}) {
+        for (const Eigen::Vector3d* v : {&f->motion.position, &f->motion.velocity, &f->motion.acceleration}) {
+          out << "," << v->x() << "," << v->y() << "," << v->z();
+        }
+        out << "," << f->orientation.w() << "," << f->orientation.x() << "," << f->orientation.y() << ","
+            << f->orientation.z() << "," << f->phi_F << "," << f->phi_T << "," << f->inContact;
+      }
+      for (const planner::PointMotion* m : {&s.rmt, &s.com}) {
+        for (const Eigen::Vector3d* v : {&m->position, &m->velocity, &m->acceleration}) {
+          out << "," << v->x() << "," << v->y() << "," << v->z();
+        }
+      }
+      out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
+    }
+  }
+}
+
+SimLog::SimLog(const mjModel& m, int every) : every_(every) {
+    out_ << std::setprecision(7);
+    out_ << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
+            "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
+    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
+    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
+    for (const char* side : {"left", "right"}) {
+      for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
+        out_ << "," << side << "_" << q;
+      }
+    }
+    for (const char* side : {"left", "right"}) {
+      for (const char* q :
+           {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
+        out_ << "," << side << "_" << q;
+      }
+    }
+    out_ << "\n";
+  }
+
+void SimLog::record(const controllers::StepRecord& r) {
+    if (steps_++ % every_ != 0) return;
+    const sim::Simulation& s = *r.simulation;
+    const mjModel& mm = s.model();
+    const Eigen::Vector3d com = s.centerOfMass();
+    const auto zmp = s.measuredZmp(r.plan->zmp.z());
+    const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
+    out_ << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << "," << r.plan->com.position.z()
+         << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x() << "," << r.plan->zmp.y()
+         << "," << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x() << "," << tilt.y();
+    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
+    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const sim::Wrench w = s.footWrench(side);
+      const sim::FootContact c = s.contact(side);
+      out_ << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
+           << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
+    }
+    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+      const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
+      const Eigen::Vector3d real = s.soleCenter(side);
+      out_ << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y()
+           << "," << real.z();
+    }
+    out_ << "\n";
+  }
+
+}  // namespace wpg::cli

@@ -1,0 +1,86 @@
+// wpg plan: Stages 1-5 of the paper, the runtime table, a summary, the CSV.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "wpg/sim/video.h"
+
+namespace wpg::cli {
+namespace {
+
+void printRuntimeTable(const std::vector<planner::StageTimes>& runs) {
+  // Paper, Sec. V: i7-4770S, platform scenario, 20 steps, 17.6 s.
+  const double paper[8] = {0.251, 0.203, 0.027, 1.309, 1.245, 5.221, 0.214, 8.470};
+  auto stage = [&](auto member) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(member(r) * 1e3);
+    return median(v);
+  };
+  const double ours[8] = {stage([](const auto& r) { return r.footMotion; }),
+                          stage([](const auto& r) { return r.zmp; }),
+                          stage([](const auto& r) { return r.torsoHeightDesired; }),
+                          stage([](const auto& r) { return r.torsoHeightLimits; }),
+                          stage([](const auto& r) { return r.provisionalCollocation; }),
+                          stage([](const auto& r) { return r.collocation; }),
+                          stage([](const auto& r) { return r.com; }),
+                          stage([](const auto& r) { return r.total(); })};
+  std::printf("runtime [ms], median of %zu  stage 1    2      3.1    3.2    4.1    4.2    5      total\n", runs.size());
+  std::printf("  paper (i7-4770S, platform)    ");
+  for (double v : paper) std::printf(" %6.3f", v);
+  std::printf("\n  wpg                           ");
+  for (double v : ours) std::printf(" %6.3f", v);
+  std::printf("\n");
+}
+
+void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, planner::CollocationMode mode) {
+  int overlapping = 0;
+  for (bool o : p.torsoHeight().overlapping) overlapping += o;
+  std::printf("scenario          %s (%zu steps, %.2f s)\n", s.name.c_str(), s.steps.size(), p.endTime());
+  std::printf("collocation       %s, %zu knots\n", mode == planner::CollocationMode::kQuintic ? "quintic" : "cubic",
+              p.horizontal().knots.size());
+  std::printf("residual RMS      x %.3f N m, y %.3f N m (eq. 5, between the knots)\n", p.horizontal().residualRmsX,
+              p.horizontal().residualRmsY);
+  std::printf("z_t limits        min distance %.4f m; limits overlap at %d of %zu control points\n",
+              p.minimumLimitDistance(), overlapping, p.torsoHeight().controlTimes.size());
+}
+
+}  // namespace
+
+int plan(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("plan", {"--collocation", "--csv", "--dt", "--repeat", "--robot"});
+  const Inputs in = loadInputs(a, false);
+  const planner::RobotParameters& robot = in.robot;
+  const planner::Scenario& scenario = in.scenario;
+  const planner::PlannerOptions& options = in.options;
+  std::vector<planner::StageTimes> runs;
+  planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  runs.push_back(pattern.stageTimes());
+  for (int i = 1; i < a.repeat; ++i) runs.push_back(planner::planWalkingPattern(scenario, robot, options).stageTimes());
+  printRuntimeTable(runs);
+  printSummary(scenario, pattern, options.collocation);
+  if (!a.csv.empty()) {
+    writeCsv(a.csv, pattern, a.dt);
+    std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
+  }
+  return 0;
+}
+
+}  // namespace wpg::cli

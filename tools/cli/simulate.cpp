@@ -1,0 +1,149 @@
+// wpg sim and wpg snapshot: the closed loop in MuJoCo, headless, with its log and renderings.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "wpg/sim/video.h"
+
+namespace wpg::cli {
+
+int simulate(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("sim", with(kRenderOptions,
+                          {"--collocation", "--log", "--until", "--robot", "--controller", "--video", "--frames"}));
+  const Inputs in = loadInputs(a);
+  const planner::RobotParameters& robot = in.robot;
+  const planner::Scenario& scenario = in.scenario;
+  const planner::PlannerOptions& options = in.options;
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  const std::string model = std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml";
+  sim::Simulation simulation(model, scenario.terrain);
+  controllers::ClosedLoopOptions loop = in.loop;
+  loop.until = a.until;
+  if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
+    throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
+  }
+  if (!a.log.empty()) sim::checkWritable(a.log);
+
+  // Rendering: only with --video or --frames (otherwise no GL context exists). Outputs are
+  // checked (ffmpeg, writable paths, buffer size) before the run starts.
+  const std::string mode = options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+  std::unique_ptr<sim::VideoEncoder> video;
+  std::unique_ptr<sim::FrameDirectory> frames;
+  std::unique_ptr<sim::OffscreenRenderer> renderer;
+  if (!a.video.empty() || !a.frames.empty()) {
+    renderer = std::make_unique<sim::OffscreenRenderer>(simulation, a.render,
+                                                        sim::overlayPlan(scenario, robot, pattern, mode));
+    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, a.render.width, a.render.height, a.fps);
+    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
+  }
+  // Frame k shows plan time k / fps; the frames cover [0, end of the run): ceil(T fps) of them.
+  const double runEnd = a.until >= 0.0 ? a.until : pattern.endTime() + loop.holdTime;
+  int nextFrame = 0;
+  auto renderStep = [&](const controllers::StepRecord& r) {
+    if (!renderer || r.t + 1e-9 < nextFrame / a.fps || nextFrame / a.fps > runEnd - 1e-9) return;
+    const std::vector<unsigned char>& rgb = renderer->render(*r.simulation, r.plan, r.t);
+    if (video) video->write(rgb);
+    if (frames) frames->write(rgb);
+    ++nextFrame;
+  };
+
+  std::unique_ptr<SimLog> log;
+  if (!a.log.empty()) log = std::make_unique<SimLog>(simulation.model(), 1);
+  loop.onStep = [&](const controllers::StepRecord& r) {
+    renderStep(r);
+    if (log) log->record(r);
+  };
+  const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, robot, simulation, loop);
+  std::printf("scenario          %s, %s collocation, %.2f s planned + %.1f s standing\n", scenario.name.c_str(),
+              options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime(),
+              loop.holdTime);
+  if (r.fall.fallen()) {
+    std::printf("result            FELL at %.3f s: %s (%s)\n", r.fall.time, fallText(r.fall.reason),
+                r.fall.detail.c_str());
+  } else {
+    std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
+  }
+  std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (IMU vs upright)\n",
+              r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
+  std::printf("ZMP tracking      RMS %.1f mm (F/T vs plan)\n", r.zmpTrackingRms * 1e3);
+  std::printf("reserves          knee %.3f rad, ankle %.3f rad (least distance to a limit)\n", r.minKneeReserve,
+              r.minAnkleReserve);
+  std::printf("landing           max %.1f mm from the planned foothold\n", r.maxLandingError * 1e3);
+  std::printf(
+      "arms              max |L_z| %.3f N m s commanded (%.3f without the arms' null-space motion), "
+      "max |foot yaw torque| %.1f N m\n",
+      r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
+  std::printf("real-time factor  %.1f\n", r.realTimeFactor);
+  if (!a.log.empty()) {
+    writeAtomically(a.log, [&](std::ostream& out) { out << log->text(); });
+    std::printf("log               %s\n", a.log.c_str());
+  }
+  if (video) {
+    video->finish();
+    std::printf("video             %s (%d frames, %d x %d px, %g frames/s)\n", a.video.c_str(), video->frames(),
+                a.render.width, a.render.height, a.fps);
+  }
+  if (frames) {
+    frames->finish();
+    std::printf("frames            %s/frame_*.png (%d frames, %d x %d px)\n", a.frames.c_str(), frames->frames(),
+                a.render.width, a.render.height);
+  }
+  return r.fall.fallen() ? 1 : 0;
+}
+
+/// One rendered frame of the closed loop at a chosen plan time.
+int snapshot(const std::vector<std::string>& args) {
+  const PlanArguments a = parsePlanArguments(args);
+  a.allowOnly("snapshot", with(kRenderOptions, {"--collocation", "--time", "--out", "--robot", "--controller"}));
+  if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
+  if (a.time < 0.0) throw UsageError{"snapshot: --time S is required"};
+  const Inputs in = loadInputs(a);
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(in.scenario, in.robot, in.options);
+  controllers::ClosedLoopOptions loop = in.loop;
+  if (a.time > pattern.endTime() + loop.holdTime) {
+    std::ostringstream s;
+    s << "snapshot: --time " << a.time << " s is after the run's end (" << pattern.endTime() + loop.holdTime << " s)";
+    throw UsageError{s.str()};
+  }
+  sim::checkWritable(a.out);
+  sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", in.scenario.terrain);
+  const std::string mode = in.options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+  sim::OffscreenRenderer renderer(simulation, a.render, sim::overlayPlan(in.scenario, in.robot, pattern, mode));
+  loop.until = a.time;
+  planner::PatternSample last;
+  double lastTime = 0.0;
+  loop.onStep = [&](const controllers::StepRecord& r) {
+    last = *r.plan;
+    lastTime = r.t;
+  };
+  const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, in.robot, simulation, loop);
+  sim::writePng(a.out, renderer.render(simulation, &last, lastTime), renderer.width(), renderer.height());
+  if (r.fall.fallen()) {
+    std::printf("snapshot          %s at %.3f s: the robot FELL at %.3f s (%s)\n", a.out.c_str(), lastTime, r.fall.time,
+                fallText(r.fall.reason));
+    return 1;
+  }
+  std::printf("snapshot          %s (%d x %d px, %s at %.3f s)\n", a.out.c_str(), renderer.width(), renderer.height(),
+              in.scenario.name.c_str(), lastTime);
+  return 0;
+}
+
+}  // namespace wpg::cli
