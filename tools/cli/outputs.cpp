@@ -69,50 +69,50 @@ void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt
 }
 
 SimLog::SimLog(const mjModel& m, int every) : every_(every) {
-    out_ << std::setprecision(7);
-    out_ << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
-            "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
-    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
-    for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
-    for (const char* side : {"left", "right"}) {
-      for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
-        out_ << "," << side << "_" << q;
-      }
+  out_ << std::setprecision(7);
+  out_ << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],zmp_plan_x[m],zmp_plan_y[m],"
+          "zmp_x[m],zmp_y[m],torso_roll[rad],torso_pitch[rad]";
+  for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
+  for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
+  for (const char* side : {"left", "right"}) {
+    for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact"}) {
+      out_ << "," << side << "_" << q;
     }
-    for (const char* side : {"left", "right"}) {
-      for (const char* q :
-           {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
-        out_ << "," << side << "_" << q;
-      }
-    }
-    out_ << "\n";
   }
+  for (const char* side : {"left", "right"}) {
+    for (const char* q :
+         {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
+      out_ << "," << side << "_" << q;
+    }
+  }
+  out_ << "\n";
+}
 
 void SimLog::record(const controllers::StepRecord& r) {
-    if (steps_++ % every_ != 0) return;
-    const sim::Simulation& s = *r.simulation;
-    const mjModel& mm = s.model();
-    const Eigen::Vector3d com = s.centerOfMass();
-    const auto zmp = s.measuredZmp(r.plan->zmp.z());
-    const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
-    out_ << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << "," << r.plan->com.position.z()
-         << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x() << "," << r.plan->zmp.y()
-         << "," << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x() << "," << tilt.y();
-    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
-    for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
-    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-      const sim::Wrench w = s.footWrench(side);
-      const sim::FootContact c = s.contact(side);
-      out_ << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << ","
-           << w.torque.y() << "," << w.torque.z() << "," << c.heel << "," << c.toe;
-    }
-    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-      const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
-      const Eigen::Vector3d real = s.soleCenter(side);
-      out_ << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y()
-           << "," << real.z();
-    }
-    out_ << "\n";
+  if (steps_++ % every_ != 0) return;
+  const sim::Simulation& s = *r.simulation;
+  const mjModel& mm = s.model();
+  const Eigen::Vector3d com = s.centerOfMass();
+  const auto zmp = s.measuredZmp(r.plan->zmp.z());
+  const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
+  out_ << r.t << "," << r.plan->com.position.x() << "," << r.plan->com.position.y() << "," << r.plan->com.position.z()
+       << "," << com.x() << "," << com.y() << "," << com.z() << "," << r.plan->zmp.x() << "," << r.plan->zmp.y() << ","
+       << (zmp ? zmp->x() : NAN) << "," << (zmp ? zmp->y() : NAN) << "," << tilt.x() << "," << tilt.y();
+  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
+  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    const sim::Wrench w = s.footWrench(side);
+    const sim::FootContact c = s.contact(side);
+    out_ << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << "," << w.torque.y()
+         << "," << w.torque.z() << "," << c.heel << "," << c.toe;
   }
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
+    const Eigen::Vector3d real = s.soleCenter(side);
+    out_ << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y() << ","
+         << real.z();
+  }
+  out_ << "\n";
+}
 
 }  // namespace wpg::cli
