@@ -131,6 +131,8 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
     }
   }
 
+  pelvis_ = std::max(0, mj_name2id(&m, mjOBJ_BODY, "pelvis"));  // the tracking camera's target (else the world)
+
   // The fixed cameras frame the footholds.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (const planner::FootPose& f : plan_.footholds) {
@@ -152,12 +154,10 @@ OffscreenRenderer::~OffscreenRenderer() = default;
 
 void OffscreenRenderer::placeCamera(const Simulation& simulation) {
   mjvCamera& cam = gl_->camera;
-  const mjModel& m = simulation.model();
   if (settings_.camera == CameraView::kTrack) {
     // Follows the pelvis from the side and a little ahead, at walking height.
-    const int pelvis = mj_name2id(&m, mjOBJ_BODY, "pelvis");
     cam.type = mjCAMERA_FREE;
-    const Eigen::Map<const Eigen::Vector3d> p(simulation.data().xpos + 3 * std::max(0, pelvis));
+    const Eigen::Map<const Eigen::Vector3d> p(simulation.data().xpos + 3 * pelvis_);
     cam.lookat[0] = p.x();
     cam.lookat[1] = p.y();
     cam.lookat[2] = p.z() - 0.25;

@@ -95,6 +95,7 @@ class OffscreenRenderer {
   std::unique_ptr<Gl> gl_;
   std::vector<unsigned char> upsideDown_, pixels_;
   std::vector<int> footGeoms_;  // drawn translucent under ZMP overlays
+  int pelvis_ = 0;              // body the tracking camera follows
   Eigen::Vector3d pathCenter_ = Eigen::Vector3d::Zero();
   double pathExtent_ = 1.0;
   double lineWidth_ = 2.0;  // px
