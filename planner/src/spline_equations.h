@@ -81,11 +81,12 @@ inline bool finiteAndStrictlyIncreasing(const std::vector<double>& t) {
   return ok;
 }
 
-/// True if every value is finite, in one branch-free pass (v - v is NaN exactly for NaN and inf).
+/// True if every value is finite, in one branch-free pass of independent comparisons (x - x is
+/// NaN exactly for NaN and inf, and NaN == 0 is false).
 inline bool allFinite(const std::vector<double>& v) {
-  double zeroIfFinite = 0.0;
-  for (double x : v) zeroIfFinite += x - x;
-  return zeroIfFinite == 0.0;
+  bool finite = true;
+  for (double x : v) finite &= x - x == 0.0;
+  return finite;
 }
 
 /// Throws InvalidArgumentError unless there are >= minKnots finite, strictly increasing knots.

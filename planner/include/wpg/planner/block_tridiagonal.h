@@ -189,9 +189,9 @@ std::vector<double> twistedBlockLu(std::size_t m, std::vector<BlockRow>& rows, A
   }
 
   if constexpr (!checked) {
-    double zeroIfFinite = 0.0;  // v - v is NaN exactly for NaN and inf; one branch-free pass
-    for (double v : x) zeroIfFinite += v - v;
-    if (zeroIfFinite != 0.0) return {};
+    bool finite = true;  // v - v is NaN exactly for NaN and inf; independent comparisons, no branch
+    for (double v : x) finite &= v - v == 0.0;
+    if (!finite) return {};
     return x;
   }
   // Componentwise backward error: |b - A x|_k <= kBlockLuBackwardError (|A| |x| + |b|)_k for every
