@@ -58,6 +58,18 @@ bad "snapshot after the end" "is after the run's end" "$work/late.png" \
 bad "snapshot unwritable" "does not exist" "$work/no/such/snap.png" \
   "$wpg" snapshot "$flat" --time 0.1 --out "$work/no/such/snap.png"
 
+# Interrupted (SIGTERM) in the middle of a video: exit 130, nothing half-written left.
+"$wpg" sim "$root/scenarios/platform_12_5cm.yaml" --video "$work/stopped.mp4" --width 320 --height 240 \
+  >"$work/out" 2>&1 &
+pid=$!
+sleep 1.5
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+check "interrupted video: exit code 130 (got $rc)" test "$rc" -eq 130
+check "interrupted video: says so" grep -q "interrupted" "$work/out"
+check "interrupted video: nothing written" sh -c "! ls '$work/stopped.mp4'* >/dev/null 2>&1"
+
 # A larger off-screen buffer asked for on the command line lets a large frame through.
 "$wpg" snapshot "$flat" --time 0.1 --out "$work/wide.png" --width 2400 --height 200 --offscreen 2400x1080 >"$work/out" 2>&1
 check "--offscreen raises the buffer" test $? -eq 0 -a -s "$work/wide.png"

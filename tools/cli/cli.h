@@ -27,6 +27,15 @@ struct UsageError {
 
 extern const char* const kUsage;
 
+/// SIGINT or SIGTERM arrived: thrown from the closed loop's step callbacks (stopIfInterrupted),
+/// so that the outputs' destructors remove what is half written; exit code 130.
+struct Interrupted {};
+/// Catches SIGINT and SIGTERM (they only set a flag) and ignores SIGPIPE (a dead ffmpeg is then a
+/// write error with a message, not a silent death).
+void installStopHandlers();
+/// Throws Interrupted once a stop was requested.
+void stopIfInterrupted();
+
 /// Every option of every command, parsed once; each command accepts only its own (allowOnly).
 struct PlanArguments {
   std::string scenario;

@@ -1,6 +1,7 @@
 // wpg: the command line of the walking-pattern testbed: plan, sim, snapshot, compare, report.
 // Each command is in its own file of tools/cli/; `wpg --help` prints the usage.
 
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -40,11 +41,27 @@ const char* const kUsage =
     "  --offscreen WxH  off-screen buffer size when the frame exceeds the model's\n"
     "sim exits with 1 when the robot falls.\n";
 
+namespace {
+volatile std::sig_atomic_t stopRequested = 0;
+extern "C" void requestStop(int) { stopRequested = 1; }
+}  // namespace
+
+void installStopHandlers() {
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+void stopIfInterrupted() {
+  if (stopRequested) throw Interrupted{};
+}
+
 }  // namespace wpg::cli
 
 int main(int argc, char** argv) {
   using namespace wpg::cli;
   const std::vector<std::string> args(argv + 1, argv + argc);
+  installStopHandlers();
   try {
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::fputs(kUsage, args.empty() ? stderr : stdout);
@@ -56,6 +73,9 @@ int main(int argc, char** argv) {
     if (args[0] == "snapshot") return snapshot({args.begin() + 1, args.end()});
     if (args[0] == "report") return report({args.begin() + 1, args.end()});
     throw UsageError{"unknown command '" + args[0] + "'"};
+  } catch (const Interrupted&) {
+    std::fprintf(stderr, "wpg: interrupted; nothing half-written is left behind\n");
+    return 130;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "wpg: %s\n%s", e.message.c_str(), kUsage);
     return kBadInput;

@@ -108,7 +108,10 @@ int report(const std::vector<std::string>& args) {
     sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
     SimLog log(simulation.model(), 10);  // every 10 ms
     controllers::ClosedLoopOptions loop = in.loop;
-    loop.onStep = [&](const controllers::StepRecord& r) { log.record(r); };
+    loop.onStep = [&](const controllers::StepRecord& r) {
+      stopIfInterrupted();
+      log.record(r);
+    };
     run.summary = controllers::runClosedLoop(*run.pattern, robot, simulation, loop);
     run.log = log.text();
     std::printf(
@@ -243,6 +246,7 @@ int compare(const std::vector<std::string>& args) {
     }
     // Torso error (IMU roll or pitch) while stepping up and while stepping down.
     loop.onStep = [&](const controllers::StepRecord& r) {
+      stopIfInterrupted();
       const auto& times = pattern.feet().stepTimes;
       const auto it = std::upper_bound(times.begin(), times.end(), r.t);
       if (it == times.begin() || it == times.end()) return;

@@ -68,6 +68,7 @@ int simulate(const std::vector<std::string>& args) {
   std::unique_ptr<SimLog> log;
   if (!a.log.empty()) log = std::make_unique<SimLog>(simulation.model(), 1);
   loop.onStep = [&](const controllers::StepRecord& r) {
+    stopIfInterrupted();
     renderStep(r);
     if (log) log->record(r);
   };
@@ -131,6 +132,7 @@ int snapshot(const std::vector<std::string>& args) {
   planner::PatternSample last;
   double lastTime = 0.0;
   loop.onStep = [&](const controllers::StepRecord& r) {
+    stopIfInterrupted();
     last = *r.plan;
     lastTime = r.t;
   };
