@@ -81,7 +81,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
     reserveJoints[1].push_back(simulation.joint(std::string(side) + "_ankle_pitch"));
   }
   summary.minKneeReserve = summary.minAnkleReserve = std::numeric_limits<double>::infinity();
-  double zmpSquares = 0.0;
+  double zmpSquares = 0.0, desiredSquares = 0.0;
   int zmpSamples = 0;
   bool plannedContact[2] = {true, true};
   for (int k = -settleSteps; k <= planSteps; ++k) {
@@ -138,6 +138,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
         std::max(summary.maxTorsoPitchError, std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0))));
     if (const auto measured = simulation.measuredZmp(sample.zmp.z())) {
       zmpSquares += (*measured - sample.zmp.head<2>()).squaredNorm();
+      if (options.stabilize) desiredSquares += (*measured - stabilizer.desiredZmp()).squaredNorm();
       ++zmpSamples;
     }
     summary.simulatedTime = simulation.time();
@@ -149,6 +150,7 @@ ClosedLoopSummary runClosedLoop(const planner::WalkingPattern& pattern, const pl
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   summary.realTimeFactor = simulation.time() / wall;
   summary.zmpTrackingRms = zmpSamples > 0 ? std::sqrt(zmpSquares / zmpSamples) : 0.0;
+  summary.zmpTrackingRmsDesired = zmpSamples > 0 ? std::sqrt(desiredSquares / zmpSamples) : 0.0;
   return summary;
 }
 

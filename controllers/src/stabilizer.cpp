@@ -48,6 +48,7 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
                 k.maxZmpShift);
   const Eigen::Vector2d zmp =
       sample.zmp.head<2>() + leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] + tiltShift;
+  desiredZmp_ = zmp;
 
   for (int f = 0; f < 2; ++f) {
     const double share = f == 0 ? leftShare : 1.0 - leftShare;

@@ -84,7 +84,8 @@ int simulate(const std::vector<std::string>& args) {
   }
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (IMU vs upright)\n",
               r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
-  std::printf("ZMP tracking      RMS %.1f mm (F/T vs plan)\n", r.zmpTrackingRms * 1e3);
+  std::printf("ZMP tracking      RMS %.1f mm (F/T vs plan, world frame), %.1f mm (vs the stabiliser's desired ZMP)\n",
+              r.zmpTrackingRms * 1e3, r.zmpTrackingRmsDesired * 1e3);
   std::printf("reserves          knee %.3f rad, ankle %.3f rad (least distance to a limit)\n", r.minKneeReserve,
               r.minAnkleReserve);
   std::printf("landing           max %.1f mm from the planned foothold\n", r.maxLandingError * 1e3);

@@ -36,17 +36,18 @@ struct ClosedLoopOptions {
 };
 
 struct ClosedLoopSummary {
-  sim::FallStatus fall;             ///< reason kNone: completed
-  double simulatedTime = 0.0;       ///< [s], from the start of the plan
-  double realTimeFactor = 0.0;      ///< simulated / wall-clock time
-  double maxTorsoRollError = 0.0;   ///< IMU vs planned (upright) [rad]
-  double maxTorsoPitchError = 0.0;  ///< [rad]
-  double zmpTrackingRms = 0.0;      ///< measured (F/T) vs planned ZMP [m]
-  double maxIkFootError = 0.0;      ///< [m]
-  double maxIkComError = 0.0;       ///< [m]
-  double minKneeReserve = 0.0;      ///< least distance of a knee to its flexion limits [rad]
-  double minAnkleReserve = 0.0;     ///< least distance of an ankle pitch to its limits [rad]
-  double maxLandingError = 0.0;     ///< largest horizontal distance of a landed foot from its foothold [m]
+  sim::FallStatus fall;                ///< reason kNone: completed
+  double simulatedTime = 0.0;          ///< [s], from the start of the plan
+  double realTimeFactor = 0.0;         ///< simulated / wall-clock time
+  double maxTorsoRollError = 0.0;      ///< IMU vs planned (upright) [rad]
+  double maxTorsoPitchError = 0.0;     ///< [rad]
+  double zmpTrackingRms = 0.0;         ///< measured (F/T) vs planned ZMP, world frame [m]
+  double zmpTrackingRmsDesired = 0.0;  ///< measured vs the stabiliser's desired ZMP [m] (stabilised runs)
+  double maxIkFootError = 0.0;         ///< [m]
+  double maxIkComError = 0.0;          ///< [m]
+  double minKneeReserve = 0.0;         ///< least distance of a knee to its flexion limits [rad]
+  double minAnkleReserve = 0.0;        ///< least distance of an ankle pitch to its limits [rad]
+  double maxLandingError = 0.0;        ///< largest horizontal distance of a landed foot from its foothold [m]
   /// Largest vertical angular momentum about the CoM of the commanded motion, with the arms' null-
   /// space motion and as it would be without [N m s].
   double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;

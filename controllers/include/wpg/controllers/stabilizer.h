@@ -73,6 +73,10 @@ class Stabilizer {
   /// control step of length dt [s].
   void update(const planner::PatternSample& sample, const sim::Simulation& simulation, double dt, IkTargets& targets);
 
+  /// The desired ZMP of the last update (x, y) [m]: the planned ZMP moved with the real loaded
+  /// feet and by the torso-inclination feedback — what the force feedback makes the ZMP follow.
+  const Eigen::Vector2d& desiredZmp() const { return desiredZmp_; }
+
  private:
   const planner::RobotParameters& robot_;
   StabilizerParameters parameters_;
@@ -80,6 +84,7 @@ class Stabilizer {
   double footHeight_ = 0.0;  // left minus right, split half each
   Eigen::Vector2d comShift_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d desiredZmp_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d footAnchor_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
