@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <set>
 #include <string>
 #include <tuple>
@@ -139,6 +140,30 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
                                             ::testing::Values(planner::CollocationMode::kQuintic,
                                                               planner::CollocationMode::kCubic)),
                          scenarioTestName);
+
+// The walking does not hang on the exact gains: seeded random draws scale six gains of the
+// shipped controller file by up to +-5 % each; the platform and the stairs (the scenarios with the
+// least margin) still complete without a fall.
+TEST(ShippedScenarioClosedLoop, SurvivesPerturbedGains) {
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> scale(0.95, 1.05);
+  for (int draw = 0; draw < 2; ++draw) {
+    ClosedLoopOptions options = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
+    for (double* gain : {&options.ik.footGain, &options.ik.comGain, &options.stabilizer.zmpGain,
+                         &options.stabilizer.comGain, &options.stabilizer.admittance, &options.ik.armMomentumGain}) {
+      *gain *= scale(rng);
+    }
+    for (const char* name : {"platform_12_5cm", "stairs_up_down"}) {
+      const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+      const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
+      sim::Simulation sim(kRoot + "/models/lola/lola.xml", scenario.terrain);
+      const ClosedLoopSummary r = runClosedLoop(pattern, robot, sim, options);
+      EXPECT_FALSE(r.fall.fallen()) << name << ", draw " << draw << ": " << r.fall.detail << " at " << r.fall.time
+                                    << " s";
+    }
+  }
+}
 
 // Every scenario file in scenarios/ is in the list above.
 TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
