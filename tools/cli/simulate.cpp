@@ -93,7 +93,7 @@ int simulate(const std::vector<std::string>& args) {
       "arms              max |L_z| %.3f N m s commanded (%.3f without the arms' null-space motion), "
       "max |foot yaw torque| %.1f N m\n",
       r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
-  std::printf("real-time factor  %.1f\n", r.realTimeFactor);
+  std::printf("real-time factor  %.1f%s\n", r.realTimeFactor, renderer ? " (rendering included)" : "");
   if (!a.log.empty()) {
     writeAtomically(a.log, [&](std::ostream& out) { out << log->text(); });
     std::printf("log               %s\n", a.log.c_str());
