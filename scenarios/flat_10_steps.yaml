@@ -22,6 +22,6 @@ steps:
 expect:                        # closed loop, both collocation modes (tests label closed_loop)
   max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
   max_landing_error_mm: 20     # a landed foot from its planned foothold
-  max_zmp_tracking_rms_mm: 100 # measured (F/T) vs planned ZMP
+  max_zmp_tracking_rms_mm: 60  # measured (F/T) vs planned ZMP
   min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
   min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits

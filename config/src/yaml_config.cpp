@@ -168,8 +168,8 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
 
   const Field st = top["stabilizer"];
   st.onlyKeys({"enabled", "torso_tilt_gain", "torso_rate_gain", "max_zmp_shift", "admittance", "admittance_leak",
-               "force_gain", "force_leak", "zmp_gain", "com_gain", "zmp_leak", "max_rotation", "max_com_shift",
-               "max_height_shift", "min_load", "anchor_time", "swing_anchor_time"});
+               "force_gain", "force_leak", "landing_gain", "zmp_gain", "com_gain", "zmp_leak", "max_rotation",
+               "max_com_shift", "max_height_shift", "min_load", "anchor_time", "swing_anchor_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
@@ -179,6 +179,7 @@ controllers::ClosedLoopOptions parseControllerParameters(const std::string& text
   k.admittanceLeak = st["admittance_leak"].positive("s");
   k.forceGain = st["force_gain"].number("m/(N s)", 0.0, 1.0);
   k.forceLeak = st["force_leak"].positive("s");
+  k.landingGain = st["landing_gain"].number("m/(N s)", 0.0, 1.0);
   k.zmpGain = st["zmp_gain"].number("1/s", 0.0, 100.0);
   k.comGain = st["com_gain"].number("1/s", 0.0, 100.0);
   if (!(k.comGain > k.zmpGain))

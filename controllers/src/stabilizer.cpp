@@ -92,6 +92,16 @@ void Stabilizer::update(const planner::PatternSample& sample, const sim::Simulat
   targets.leftFoot.position.z() += 0.5 * footHeight_;
   targets.rightFoot.position.z() -= 0.5 * footHeight_;
 
+  // Landing: a swing foot that takes load before its planned touchdown (heel first, a sagging
+  // stance leg) gives way upwards at K_land F_z, leaking back with T_f, instead of pushing the
+  // robot over onto the other foot.
+  for (int f = 0; f < 2; ++f) {
+    double rate = -landingLift_[f] / k.forceLeak;
+    if (!planned[f]->inContact && wrench[f].force.z() > k.minLoad) rate += k.landingGain * wrench[f].force.z();
+    landingLift_[f] = std::clamp(landingLift_[f] + dt * rate, 0.0, k.maxHeightShift);
+    foot[f]->position.z() += landingLift_[f];
+  }
+
   // Re-anchoring: the plan follows where the loaded feet really are (low-pass filtered), so a
   // foot placed short does not leave the CoM behind its support.
   if (k.anchorTime > 0.0 && totalLoad > k.minLoad) {

@@ -26,6 +26,7 @@
 // | admittanceLeak   | s           | T_a                                              |
 // | forceGain        | m/(N s)     | K_f, foot height rate per normal-force error     |
 // | forceLeak        | s           | T_f                                              |
+// | landingGain      | m/(N s)     | K_land, rise rate of a swing foot loaded early   |
 // | zmpGain          | 1/s         | K_zmp, CoM target rate per ZMP error             |
 // | comGain          | 1/s         | K_com, CoM target rate per CoM error (> K_zmp)   |
 // | zmpLeak          | s           | T_c                                              |
@@ -53,6 +54,7 @@ struct StabilizerParameters {
   double admittanceLeak = 0.5;
   double forceGain = 2e-5;
   double forceLeak = 0.5;
+  double landingGain = 1e-3;
   double zmpGain = 1.0;
   double comGain = 4.0;
   double zmpLeak = 1.0;
@@ -81,7 +83,8 @@ class Stabilizer {
   const planner::RobotParameters& robot_;
   StabilizerParameters parameters_;
   Eigen::Vector2d footRotation_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // roll, pitch
-  double footHeight_ = 0.0;  // left minus right, split half each
+  double footHeight_ = 0.0;             // left minus right, split half each
+  double landingLift_[2] = {0.0, 0.0};  // early-landing give of each foot [m]
   Eigen::Vector2d comShift_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d desiredZmp_ = Eigen::Vector2d::Zero();
