@@ -41,14 +41,42 @@ void checkWritable(const std::string& path) {
   std::remove(probe.c_str());
 }
 
-namespace {
-
-/// The shell-quoted form of `s` (single quotes).
-std::string quoted(const std::string& s) {
+std::string shellQuoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
+
+std::string stagingDirectoryFor(const std::string& directory) {
+  std::error_code error;
+  if (fs::exists(directory, error) && !(fs::is_directory(directory, error) && fs::is_empty(directory, error))) {
+    throw RenderError(directory + ": exists and is not an empty directory");
+  }
+  std::string trimmed = directory;
+  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+  const std::string staging = trimmed + ".partial";
+  checkWritable(staging);
+  return staging;
+}
+
+void createStagingDirectory(const std::string& staging) {
+  std::error_code error;
+  fs::remove_all(staging, error);
+  if (!fs::create_directory(staging, error)) {
+    throw RenderError(staging + ": cannot create the directory (" + error.message() + ")");
+  }
+}
+
+void commitStagingDirectory(const std::string& staging, const std::string& directory) {
+  std::error_code error;
+  if (fs::is_directory(directory, error)) fs::remove(directory, error);  // empty: stagingDirectoryFor checked
+  fs::rename(staging, directory, error);
+  if (error) {
+    throw RenderError(directory + ": cannot rename " + staging + " into place (" + error.message() + ")");
+  }
+}
+
+namespace {
 
 std::string lastLines(const std::string& file, int count) {
   std::ifstream in(file);
@@ -77,9 +105,10 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   }
   checkWritable(path);
   std::ostringstream command;
-  command << quoted(ffmpeg) << " -nostdin -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height
-          << " -r " << fps << " -i - -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p -movflags +faststart"
-          << " -f mp4 " << quoted(temporary_) << " 2> " << quoted(log_);
+  command << shellQuoted(ffmpeg) << " -nostdin -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width << "x"
+          << height << " -r " << fps
+          << " -i - -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p -movflags +faststart"
+          << " -f mp4 " << shellQuoted(temporary_) << " 2> " << shellQuoted(log_);
   pipe_ = ::popen(command.str().c_str(), "w");
   if (!pipe_) throw RenderError(path + ": cannot start ffmpeg (" + std::strerror(errno) + ")");
 }
@@ -121,19 +150,8 @@ void VideoEncoder::finish() {
 }
 
 FrameDirectory::FrameDirectory(const std::string& directory, int width, int height)
-    : directory_(directory), width_(width), height_(height) {
-  std::error_code error;
-  if (fs::exists(directory, error) && !(fs::is_directory(directory, error) && fs::is_empty(directory, error))) {
-    throw RenderError(directory + ": exists and is not an empty directory");
-  }
-  std::string trimmed = directory;
-  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-  temporary_ = trimmed + ".partial";
-  checkWritable(temporary_);
-  fs::remove_all(temporary_, error);
-  if (!fs::create_directory(temporary_, error)) {
-    throw RenderError(directory + ": cannot create the frame directory (" + error.message() + ")");
-  }
+    : directory_(directory), temporary_(stagingDirectoryFor(directory)), width_(width), height_(height) {
+  createStagingDirectory(temporary_);
 }
 
 FrameDirectory::~FrameDirectory() {
@@ -151,10 +169,7 @@ void FrameDirectory::write(const std::vector<unsigned char>& rgb) {
 }
 
 void FrameDirectory::finish() {
-  std::error_code error;
-  if (fs::is_directory(directory_, error)) fs::remove(directory_, error);  // empty, checked above
-  fs::rename(temporary_, directory_, error);
-  if (error) throw RenderError(directory_ + ": cannot rename the frames into place (" + error.message() + ")");
+  commitStagingDirectory(temporary_, directory_);
   finished_ = true;
 }
 

@@ -188,6 +188,30 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+std::array<double, 8> medianStageTimesMs(const std::vector<planner::StageTimes>& runs) {
+  std::array<std::vector<double>, 8> stages;
+  for (const planner::StageTimes& t : runs) {
+    const double v[8] = {
+        t.footMotion, t.zmp,    t.torsoHeightDesired, t.torsoHeightLimits, t.provisionalCollocation, t.collocation,
+        t.com,        t.total()};
+    for (int i = 0; i < 8; ++i) stages[i].push_back(v[i] * 1e3);
+  }
+  std::array<double, 8> medians{};
+  for (int i = 0; i < 8; ++i) medians[i] = median(stages[i]);
+  return medians;
+}
+
+std::vector<double> stepRises(const planner::Scenario& scenario) {
+  std::vector<double> rise;
+  double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};
+  for (const planner::Step& step : scenario.steps) {
+    double& z = footZ[step.side == planner::Side::kLeft ? 0 : 1];
+    rise.push_back(step.target.position.z() - z);
+    z = step.target.position.z();
+  }
+  return rise;
+}
+
 const char* fallText(wpg::sim::FallReason reason) {
   switch (reason) {
     case wpg::sim::FallReason::kTorsoTooLow:

@@ -3,6 +3,7 @@
 // and the outputs several commands write. Exit codes: 0 success, 1 the robot fell (sim,
 // snapshot), 2 bad input (the message names the file, line and field or the option).
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -83,7 +84,24 @@ struct Inputs {
 /// The robot and the scenario; the controller file too when the command runs the closed loop.
 Inputs loadInputs(const PlanArguments& a, bool closedLoop = true);
 
+/// The MJCF model every command simulates (LOLA, this project's models/lola/lola.xml).
+inline std::string modelPath() { return std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml"; }
+/// "quintic" or "cubic".
+inline const char* modeName(planner::CollocationMode mode) {
+  return mode == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+}
+
 double median(std::vector<double> v);
+
+/// Runtime per stage as the paper's Sec. V lists it: 1, 2, 3.1, 3.2, 4.1, 4.2, 5 and the total.
+inline constexpr const char* kStageNames[8] = {"1", "2", "3.1", "3.2", "4.1", "4.2", "5", "total"};
+/// The paper's measurements [ms]: LOLA's i7-4770S, platform scenario, 20 steps, 17.6 s.
+inline constexpr double kPaperStageTimesMs[8] = {0.251, 0.203, 0.027, 1.309, 1.245, 5.221, 0.214, 8.470};
+/// The median over `runs` of each stage's time, in that order [ms].
+std::array<double, 8> medianStageTimesMs(const std::vector<planner::StageTimes>& runs);
+
+/// The height change of every step's swing foot, from its previous foothold [m] (> 0: up).
+std::vector<double> stepRises(const planner::Scenario& scenario);
 const char* fallText(wpg::sim::FallReason reason);
 /// Torso roll and pitch [rad] from the IMU quaternion.
 inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {

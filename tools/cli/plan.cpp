@@ -26,24 +26,10 @@ namespace wpg::cli {
 namespace {
 
 void printRuntimeTable(const std::vector<planner::StageTimes>& runs) {
-  // Paper, Sec. V: i7-4770S, platform scenario, 20 steps, 17.6 s.
-  const double paper[8] = {0.251, 0.203, 0.027, 1.309, 1.245, 5.221, 0.214, 8.470};
-  auto stage = [&](auto member) {
-    std::vector<double> v;
-    for (const auto& r : runs) v.push_back(member(r) * 1e3);
-    return median(v);
-  };
-  const double ours[8] = {stage([](const auto& r) { return r.footMotion; }),
-                          stage([](const auto& r) { return r.zmp; }),
-                          stage([](const auto& r) { return r.torsoHeightDesired; }),
-                          stage([](const auto& r) { return r.torsoHeightLimits; }),
-                          stage([](const auto& r) { return r.provisionalCollocation; }),
-                          stage([](const auto& r) { return r.collocation; }),
-                          stage([](const auto& r) { return r.com; }),
-                          stage([](const auto& r) { return r.total(); })};
+  const std::array<double, 8> ours = medianStageTimesMs(runs);
   std::printf("runtime [ms], median of %zu  stage 1    2      3.1    3.2    4.1    4.2    5      total\n", runs.size());
   std::printf("  paper (i7-4770S, platform)    ");
-  for (double v : paper) std::printf(" %6.3f", v);
+  for (double v : kPaperStageTimesMs) std::printf(" %6.3f", v);
   std::printf("\n  wpg                           ");
   for (double v : ours) std::printf(" %6.3f", v);
   std::printf("\n");
@@ -53,8 +39,7 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
   int overlapping = 0;
   for (bool o : p.torsoHeight().overlapping) overlapping += o;
   std::printf("scenario          %s (%zu steps, %.2f s)\n", s.name.c_str(), s.steps.size(), p.endTime());
-  std::printf("collocation       %s, %zu knots\n", mode == planner::CollocationMode::kQuintic ? "quintic" : "cubic",
-              p.horizontal().knots.size());
+  std::printf("collocation       %s, %zu knots\n", modeName(mode), p.horizontal().knots.size());
   std::printf("residual RMS      x %.3f N m, y %.3f N m (eq. 5, between the knots)\n", p.horizontal().residualRmsX,
               p.horizontal().residualRmsY);
   std::printf("z_t limits        min distance %.4f m; limits overlap at %d of %zu control points\n",

@@ -46,12 +46,6 @@ int runCommand(const std::string& command, std::string& output) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string shellQuoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 }  // namespace
 
 /// A report of one scenario: the plan and the closed-loop runs of both collocation modes as CSV
@@ -62,18 +56,11 @@ int report(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   a.allowOnly("report", {"--out", "--robot", "--controller"});
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
-  std::error_code error;
-  if (fs::exists(a.out, error) && !(fs::is_directory(a.out, error) && fs::is_empty(a.out, error))) {
-    throw wpg::Error("report: " + a.out + " exists and is not an empty directory");
-  }
-  std::string trimmed = a.out;
-  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-  const std::string temporary = trimmed + ".partial";
-  sim::checkWritable(temporary);
+  const std::string temporary = sim::stagingDirectoryFor(a.out);
   const std::string python = reportPython();
   const std::string script = std::string(WPG_SOURCE_DIR) + "/tools/report/make_report.py";
   std::string output;
-  if (runCommand(shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
+  if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
     throw wpg::Error("report: " + python +
                      " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup "
                      "does)");
@@ -89,23 +76,19 @@ int report(const std::vector<std::string>& args) {
     std::unique_ptr<planner::WalkingPattern> pattern;
     std::string log;
     controllers::ClosedLoopSummary summary;
-    std::array<double, 8> stageMedians{};  ///< [s], stages 1 ... 5 and the total, of 11 plans
+    std::array<double, 8> stageMedians{};  ///< [ms], stages 1 ... 5 and the total, of 11 plans
   } runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, "", {}, {}},
                {"quintic", planner::CollocationMode::kQuintic, nullptr, "", {}, {}}};
   for (Run& run : runs) {
     planner::PlannerOptions options;
     options.collocation = run.mode;
-    run.pattern = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, options));
-    std::array<std::vector<double>, 8> stages;
+    std::vector<planner::StageTimes> times;
     for (int k = 0; k < 11; ++k) {
-      const planner::StageTimes t = planner::planWalkingPattern(scenario, robot, options).stageTimes();
-      const double v[8] = {
-          t.footMotion, t.zmp,    t.torsoHeightDesired, t.torsoHeightLimits, t.provisionalCollocation, t.collocation,
-          t.com,        t.total()};
-      for (int i = 0; i < 8; ++i) stages[i].push_back(v[i]);
+      run.pattern = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, options));
+      times.push_back(run.pattern->stageTimes());
     }
-    for (int i = 0; i < 8; ++i) run.stageMedians[i] = median(stages[i]);
-    sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
+    run.stageMedians = medianStageTimesMs(times);
+    sim::Simulation simulation(modelPath(), scenario.terrain);
     SimLog log(simulation.model(), 10);  // every 10 ms
     controllers::ClosedLoopOptions loop = in.loop;
     loop.onStep = [&](const controllers::StepRecord& r) {
@@ -119,11 +102,11 @@ int report(const std::vector<std::string>& args) {
         run.summary.fall.fallen() ? ("FELL at " + std::to_string(run.summary.fall.time) + " s").c_str() : "no fall");
   }
 
-  fs::remove_all(temporary, error);
-  fs::create_directories(temporary + "/data", error);
-  if (error) throw wpg::Error("report: cannot create " + temporary + "/data (" + error.message() + ")");
+  sim::createStagingDirectory(temporary);
+  std::error_code error;
   auto cleanUp = [&] { fs::remove_all(temporary, error); };
   try {
+    sim::createStagingDirectory(temporary + "/data");
     const std::string data = temporary + "/data/";
     for (const Run& run : runs) {
       writeCsv(data + "plan_" + run.name + ".csv", *run.pattern, 0.01);
@@ -154,18 +137,16 @@ int report(const std::vector<std::string>& args) {
     writeAtomically(data + "steps.csv", [&](std::ostream& out) {
       out << std::setprecision(9) << "step,side,t_start[s],t_end[s],x[m],y[m],z[m],yaw[rad],rise[m]\n";
       const auto& times = runs[1].pattern->feet().stepTimes;
-      double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};
+      const std::vector<double> rise = stepRises(scenario);
       out << "-1,left,0,0," << scenario.startLeft.position.x() << "," << scenario.startLeft.position.y() << ","
           << scenario.startLeft.position.z() << "," << scenario.startLeft.yaw << ",0\n";
       out << "-1,right,0,0," << scenario.startRight.position.x() << "," << scenario.startRight.position.y() << ","
           << scenario.startRight.position.z() << "," << scenario.startRight.yaw << ",0\n";
       for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
         const planner::Step& step = scenario.steps[i];
-        double& z = footZ[step.side == planner::Side::kLeft ? 0 : 1];
         out << i << "," << (step.side == planner::Side::kLeft ? "left" : "right") << "," << times[i] << ","
             << times[i + 1] << "," << step.target.position.x() << "," << step.target.position.y() << ","
-            << step.target.position.z() << "," << step.target.yaw << "," << step.target.position.z() - z << "\n";
-        z = step.target.position.z();
+            << step.target.position.z() << "," << step.target.yaw << "," << rise[i] << "\n";
       }
     });
     writeAtomically(data + "robot.csv", [&](std::ostream& out) {
@@ -188,13 +169,11 @@ int report(const std::vector<std::string>& args) {
       }
     });
     writeAtomically(data + "runtime.csv", [&](std::ostream& out) {
-      // Paper, Sec. V: i7-4770S, platform scenario; ours: this machine, this scenario, median of 11.
-      const double paper[8] = {0.251, 0.203, 0.027, 1.309, 1.245, 5.221, 0.214, 8.470};
-      const char* names[8] = {"1", "2", "3.1", "3.2", "4.1", "4.2", "5", "total"};
+      // The paper's Sec. V next to ours: this machine, this scenario, median of 11 plans.
       out << std::setprecision(6) << "stage,paper[ms],cubic[ms],quintic[ms]\n";
       for (int k = 0; k < 8; ++k) {
-        out << names[k] << "," << paper[k];
-        for (const Run& run : runs) out << "," << run.stageMedians[k] * 1e3;
+        out << kStageNames[k] << "," << kPaperStageTimesMs[k];
+        for (const Run& run : runs) out << "," << run.stageMedians[k];
         out << "\n";
       }
     });
@@ -203,12 +182,11 @@ int report(const std::vector<std::string>& args) {
     });
 
     output.clear();
-    if (runCommand(shellQuoted(python) + " " + shellQuoted(script) + " " + shellQuoted(temporary), output) != 0) {
+    if (runCommand(sim::shellQuoted(python) + " " + sim::shellQuoted(script) + " " + sim::shellQuoted(temporary),
+                   output) != 0) {
       throw wpg::Error("report: making the figures failed:\n" + output);
     }
-    fs::remove_all(a.out, error);  // empty, checked above
-    fs::rename(temporary, a.out, error);
-    if (error) throw wpg::Error("report: cannot rename " + temporary + " to " + a.out + " (" + error.message() + ")");
+    sim::commitStagingDirectory(temporary, a.out);
   } catch (...) {
     cleanUp();
     throw;
@@ -234,16 +212,10 @@ int compare(const std::vector<std::string>& args) {
     planner::PlannerOptions options;
     options.collocation = modes[i];
     const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
-    sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", scenario.terrain);
+    sim::Simulation simulation(modelPath(), scenario.terrain);
     controllers::ClosedLoopOptions loop = in.loop;
-    // Height change of every step's swing foot: stepping up (> 1 cm) or down (< -1 cm).
-    std::vector<double> rise;
-    double footZ[2] = {scenario.startLeft.position.z(), scenario.startRight.position.z()};
-    for (const planner::Step& step : scenario.steps) {
-      double& z = footZ[step.side == planner::Side::kLeft ? 0 : 1];
-      rise.push_back(step.target.position.z() - z);
-      z = step.target.position.z();
-    }
+    // Stepping up: a rise > 1 cm, stepping down: < -1 cm.
+    const std::vector<double> rise = stepRises(scenario);
     // Torso error (IMU roll or pitch) while stepping up and while stepping down.
     loop.onStep = [&](const controllers::StepRecord& r) {
       stopIfInterrupted();

@@ -28,23 +28,22 @@ int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   a.allowOnly("sim", with(kRenderOptions,
                           {"--collocation", "--log", "--until", "--robot", "--controller", "--video", "--frames"}));
+  if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
+    throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
+  }
   const Inputs in = loadInputs(a);
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;
   const planner::PlannerOptions& options = in.options;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
-  const std::string model = std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml";
-  sim::Simulation simulation(model, scenario.terrain);
+  sim::Simulation simulation(modelPath(), scenario.terrain);
   controllers::ClosedLoopOptions loop = in.loop;
   loop.until = a.until;
-  if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
-    throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
-  }
   if (!a.log.empty()) sim::checkWritable(a.log);
 
   // Rendering: only with --video or --frames (otherwise no GL context exists). Outputs are
   // checked (ffmpeg, writable paths, buffer size) before the run starts.
-  const std::string mode = options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
+  const std::string mode = modeName(options.collocation);
   std::unique_ptr<sim::VideoEncoder> video;
   std::unique_ptr<sim::FrameDirectory> frames;
   std::unique_ptr<sim::OffscreenRenderer> renderer;
@@ -74,8 +73,7 @@ int simulate(const std::vector<std::string>& args) {
   };
   const controllers::ClosedLoopSummary r = controllers::runClosedLoop(pattern, robot, simulation, loop);
   std::printf("scenario          %s, %s collocation, %.2f s planned + %.1f s standing\n", scenario.name.c_str(),
-              options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic", pattern.endTime(),
-              loop.holdTime);
+              mode.c_str(), pattern.endTime(), loop.holdTime);
   if (r.fall.fallen()) {
     std::printf("result            FELL at %.3f s: %s (%s)\n", r.fall.time, fallText(r.fall.reason),
                 r.fall.detail.c_str());
@@ -126,9 +124,9 @@ int snapshot(const std::vector<std::string>& args) {
     throw UsageError{s.str()};
   }
   sim::checkWritable(a.out);
-  sim::Simulation simulation(std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml", in.scenario.terrain);
-  const std::string mode = in.options.collocation == planner::CollocationMode::kQuintic ? "quintic" : "cubic";
-  sim::OffscreenRenderer renderer(simulation, a.render, sim::overlayPlan(in.scenario, in.robot, pattern, mode));
+  sim::Simulation simulation(modelPath(), in.scenario.terrain);
+  sim::OffscreenRenderer renderer(simulation, a.render,
+                                  sim::overlayPlan(in.scenario, in.robot, pattern, modeName(in.options.collocation)));
   loop.until = a.time;
   planner::PatternSample last;
   double lastTime = 0.0;

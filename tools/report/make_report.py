@@ -150,7 +150,7 @@ def fig4_foot_motion(d, path):
     # The control points of the splines (their breakpoints) inside the step.
     p = d["points"]
     marks = {"x": [], "z": [], "phi_F": [], "phi_T": []}
-    xs = {t: v for f, q, t, v in zip(p["foot"], p["quantity"], p["t[s]"], p["value"]) if f == side and q == "x"}
+    # x and y share their control times; a point's travel needs both.
     ys = {t: v for f, q, t, v in zip(p["foot"], p["quantity"], p["t[s]"], p["value"]) if f == side and q == "y"}
     for f, q, t, v in zip(p["foot"], p["quantity"], p["t[s]"], p["value"]):
         if f != side or not (t0 - 1e-9 <= t <= t1 + 1e-9) or q not in marks:
@@ -162,7 +162,6 @@ def fig4_foot_motion(d, path):
             marks[q].append((s, (v - base) / height))
         else:
             marks[q].append((s, math.degrees(v)))
-    del xs
     for q, axis, colour in (("x", left, "#1f77b4"), ("z", left, "#2ca02c"), ("phi_F", right, "#9467bd"),
                             ("phi_T", right, "#ff7f0e")):
         if marks[q]:

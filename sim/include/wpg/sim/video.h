@@ -19,6 +19,18 @@ std::string findOnPath(const std::string& program);
 /// writable) — checked before a long run, not after it.
 void checkWritable(const std::string& path);
 
+/// `s` in single quotes for /bin/sh (a ' inside becomes '\'').
+std::string shellQuoted(const std::string& s);
+
+/// Output directories made whole or not at all: `directory` must not exist or be empty; the
+/// contents go to the sibling staging directory DIR.partial, which is renamed to DIR at the end.
+/// stagingDirectoryFor checks (RenderError naming the problem) and returns the staging path
+/// without creating it; createStagingDirectory makes it empty (replacing a leftover);
+/// commitStagingDirectory moves it into place.
+std::string stagingDirectoryFor(const std::string& directory);
+void createStagingDirectory(const std::string& staging);
+void commitStagingDirectory(const std::string& staging, const std::string& directory);
+
 /// H.264 MP4 (yuv420p, playable everywhere) at `fps` frames per second. Throws RenderError when
 /// ffmpeg is not on PATH, the output cannot be written, or ffmpeg fails.
 class VideoEncoder {
