@@ -47,7 +47,7 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
   const mjModel& m = simulation.model();
   for (int kind = 0; kind < 2; ++kind) {
     for (int j : kind == 0 ? knees_ : ankles_) {
-      const double q = simulation.data().qpos[m.jnt_qposadr[j]];
+      const double q = simulation.linkAngle(j);
       const double reserve = std::min(q - m.jnt_range[2 * j], m.jnt_range[2 * j + 1] - q);
       double& least = kind == 0 ? s_.minKneeReserve : s_.minAnkleReserve;
       least = std::min(least, reserve);
@@ -84,7 +84,12 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
     if (w.rise < -0.01) s_.maxTorsoErrorDown = std::max(s_.maxTorsoErrorDown, std::max(roll, pitch));
   }
 
-  if (const auto measured = simulation.measuredZmp(plan.zmp.z())) {
+  // The ZMP is defined only while the ground carries the robot: not below minLoad in total
+  // (a bounce at an impact leaves a few newtons, and the ZMP of those is anywhere).
+  const double load =
+      simulation.footWrench(planner::Side::kLeft).force.z() + simulation.footWrench(planner::Side::kRight).force.z();
+  const auto measured = load > minLoad_ ? simulation.measuredZmp(plan.zmp.z()) : std::nullopt;
+  if (measured) {
     zmpSquares_ += (*measured - plan.zmp.head<2>()).squaredNorm();
     desiredSquares_ += (*measured - controller.stabilizer().desiredZmp()).squaredNorm();
     ++zmpSamples_;

@@ -62,7 +62,8 @@ struct RunSummary {
 /// Accumulates the metrics of one run, a control tick at a time (plan time >= 0).
 class RunMetrics {
  public:
-  /// minLoad [N]: a foot counts as loaded above it (yaw torque).
+  /// minLoad [N]: a foot counts as loaded above it (yaw torque); the ZMP is tracked while both
+  /// feet together carry more.
   RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad);
   void record(double t, const planner::PatternSample& plan, const controllers::WalkingController& controller,
               const Simulation& simulation);
