@@ -91,6 +91,28 @@ double LandingControl::update(double normalForce, bool plannedContact, double dt
   return lift_.value();
 }
 
+double TouchdownControl::update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact,
+                                double dt) {
+  if (!plannedContact) {
+    if (wasPlanned_ || z >= apexZ_) apexZ_ = z, apexT_ = t;  // lift-off, then the highest point so far
+    if (zdot < 0.0 && touching) {
+      dz_ -= zdot * dt;  // early: stop descending
+    } else if (zdot < 0.0 && release_ > 0.0) {
+      dz_ -= std::min(1.0, dt / release_) * dz_;
+    }
+    found_ = false;
+  } else {
+    if (!wasPlanned_) {  // planned touchdown
+      descentSpeed_ = t > apexT_ ? std::max(0.0, (apexZ_ - z) / (t - apexT_)) : 0.0;
+      found_ = contact;
+    }
+    found_ = found_ || contact;
+    if (!found_) dz_ = std::max(-depth_, dz_ - descentSpeed_ * dt);  // late: go on down
+  }
+  wasPlanned_ = plannedContact;
+  return dz_;
+}
+
 void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, double leftShare, bool loaded,
                         const std::array<bool, 2>& plannedContact, double dt) {
   if (time_ > 0.0 && loaded) {

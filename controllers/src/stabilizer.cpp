@@ -12,6 +12,7 @@ Stabilizer::Stabilizer(const planner::RobotParameters& robot, const StabilizerPa
       admittance_{FootAdmittance(parameters), FootAdmittance(parameters)},
       forceDifference_(parameters),
       landing_{LandingControl(parameters), LandingControl(parameters)},
+      touchdown_{TouchdownControl(parameters), TouchdownControl(parameters)},
       anchor_(parameters),
       comZmp_(parameters) {}
 
@@ -39,6 +40,7 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
   targets.leftFoot.position.z() += 0.5 * dz;
   targets.rightFoot.position.z() -= 0.5 * dz;
   for (int f = 0; f < 2; ++f) foot[f]->position.z() += landing_[f].update(force[f], planned[f]->inContact, dt);
+  updateTouchdown(sample, state, dt, targets);
 
   anchor_.update(footOffset, distribution_.leftShare, loaded, {sample.left.inContact, sample.right.inContact}, dt);
   for (int f = 0; f < 2; ++f) foot[f]->position.head<2>() += anchor_.foot(f);
@@ -48,6 +50,26 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
   if (!loaded) measuredZmp_.reset();
   targets.com.head<2>() +=
       comZmp_.update(targets.com.head<2>(), state.com.head<2>(), measuredZmp_, distribution_.zmp, dt);
+}
+
+void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const EstimatedState& state, double dt,
+                                 IkTargets& targets) {
+  const planner::FootSample* planned[2] = {&sample.left, &sample.right};
+  PoseTarget* foot[2] = {&targets.leftFoot, &targets.rightFoot};
+  double dz[2];
+  for (int f = 0; f < 2; ++f) {
+    const planner::PointMotion& m = planned[f]->motion;
+    // Touching: a switch closed and the F/T loaded (the F/T alone also reads the swing foot's
+    // inertia when it brakes, up to 100 N on the way down a stair).
+    const FootState& s = state.feet[f];
+    const bool touching =
+        std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; }) && s.wrench.force.z() > k_.minLoad;
+    dz[f] = touchdown_[f].update(sample.t, m.position.z(), m.velocity.z(), planned[f]->inContact, touching,
+                                 touching || s.contact, dt);
+    foot[f]->position.z() += dz[f];
+  }
+  // The body follows the ground its feet stand on.
+  targets.com.z() += distribution_.leftShare * dz[0] + (1.0 - distribution_.leftShare) * dz[1];
 }
 
 }  // namespace wpg::controllers

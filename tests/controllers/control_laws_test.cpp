@@ -139,6 +139,87 @@ TEST(Landing, AnEarlyLoadedSwingFootGivesWayUpwards) {
   EXPECT_GE(l.update(0.0, true, 0.001), 0.0) << "never below the plan";
 }
 
+// A planned swing: lift-off at t = 0, apex 5 cm at 0.4 s, touchdown at 0.8 s (z = 0), the height a
+// smooth bump z = 0.05 sin^2(pi t / 0.8); then stance. Returns z and its rate at t.
+std::pair<double, double> plannedSwing(double t) {
+  if (t <= 0.0 || t >= 0.8) return {0.0, 0.0};
+  const double s = std::sin(M_PI * t / 0.8);
+  return {0.05 * s * s, 0.05 * 2.0 * s * std::cos(M_PI * t / 0.8) * M_PI / 0.8};
+}
+
+// Runs TouchdownControl along the planned swing from t0 to t1 [s] with the contact given by
+// `contact(t, targetZ)`; returns the foot's target height z_plan + dz at t1.
+template <class Contact>
+double runTouchdown(TouchdownControl& c, double t0, double t1, Contact contact) {
+  constexpr double dt = 0.001;
+  double target = 0.0;
+  for (double t = t0; t < t1 - 1e-12; t += dt) {
+    const auto [z, zdot] = plannedSwing(t);
+    const bool planned = t <= 0.0 || t >= 0.8;
+    const bool touching = contact(t, target);
+    target = z + c.update(t, z, zdot, planned, touching, touching, dt);
+  }
+  return target;
+}
+
+TEST(TouchdownControl, AnEarlyFootStopsWhereItTouchesAndTakesTheLoadThere) {
+  StabilizerParameters k;
+  TouchdownControl c(k);
+  // The ground is 2 cm higher than planned: the foot touches when its target reaches 2 cm.
+  auto ground = [](double t, double target) { return t > 0.05 && target <= 0.02 + 1e-12; };
+  const double atTouch = runTouchdown(c, -0.1, 0.8, ground);
+  EXPECT_NEAR(atTouch, 0.02, 2e-4) << "m: stopped at the ground (one tick of descent)";
+  EXPECT_NEAR(c.offset(), 0.02, 2e-4) << "m: dz at the planned touchdown";
+  const double stance = runTouchdown(c, 0.8, 1.5, ground);
+  EXPECT_NEAR(stance, 0.02, 2e-4) << "m: the stance keeps the ground's height";
+}
+
+TEST(TouchdownControl, ALateFootGoesOnDownAtThePlannedSpeedToItsBound) {
+  StabilizerParameters k;
+  TouchdownControl c(k);
+  auto none = [](double, double) { return false; };
+  runTouchdown(c, -0.1, 0.8, [](double t, double) { return t <= 0.0; });  // leaves the ground, lands late
+  EXPECT_NEAR(c.offset(), 0.0, 1e-12) << "m: nothing while the plan is in the air";
+  const double v = 0.05 / 0.4;  // apex 5 cm at 0.4 s, touchdown 0.8 s: mean descent 0.125 m/s
+  runTouchdown(c, 0.8, 0.9, none);
+  EXPECT_NEAR(c.offset(), -v * 0.1, 2e-4) << "m after 0.1 s late";
+  runTouchdown(c, 0.9, 2.0, none);
+  EXPECT_NEAR(c.offset(), -k.lateContactDepth, 1e-12) << "m: the bound";
+
+  TouchdownControl d(k);
+  runTouchdown(d, -0.1, 0.8, [](double t, double) { return t <= 0.0; });
+  // The ground 1 cm lower than planned: found on the way down, and kept.
+  runTouchdown(d, 0.8, 1.5, [](double, double target) { return target <= -0.01; });
+  EXPECT_NEAR(d.offset(), -0.01, v * 0.001 + 1e-9) << "m";
+}
+
+TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
+  StabilizerParameters k;
+  k.touchdownRelease = 0.1;
+  TouchdownControl c(k);
+  runTouchdown(c, -0.1, 1.0, [](double t, double target) { return t > 0.05 && target <= 0.02 + 1e-12; });
+  ASSERT_NEAR(c.offset(), 0.02, 2e-4);
+  // The next swing, lift-off at t = 1.0 (the same shape shifted by 1 s), no ground in the way.
+  constexpr double dt = 0.001;
+  double atApex = 0.0;
+  for (double t = 1.0 + dt; t < 1.8; t += dt) {
+    const auto [z, zdot] = plannedSwing(t - 1.0);
+    c.update(t, z, zdot, false, false, false, dt);
+    if (std::abs(t - 1.4) < 0.5 * dt) atApex = c.offset();
+  }
+  EXPECT_NEAR(atApex, 0.02, 2e-4) << "m: kept while the foot rises";
+  EXPECT_LT(std::abs(c.offset()), 0.02 * std::exp(-0.3 / k.touchdownRelease)) << "m: released on the way down";
+
+  k.touchdownRelease = 0.0;  // shipped: kept until the next contact
+  TouchdownControl kept(k);
+  runTouchdown(kept, -0.1, 1.0, [](double t, double target) { return t > 0.05 && target <= 0.02 + 1e-12; });
+  for (double t = 1.0 + dt; t < 1.8; t += dt) {
+    const auto [z, zdot] = plannedSwing(t - 1.0);
+    kept.update(t, z, zdot, false, false, false, dt);
+  }
+  EXPECT_NEAR(kept.offset(), 0.02, 2e-4) << "m";
+}
+
 TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   StabilizerParameters k;
   PlanAnchor a(k);

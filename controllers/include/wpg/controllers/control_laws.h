@@ -114,6 +114,34 @@ class LandingControl {
   LeakyIntegrator<double> lift_;
 };
 
+/// Early and late contact: the foot's height target is the plan's plus dz [m] (the ground the
+/// foot found instead of the planned one).
+/// - Early: the plan has the foot in the air and descending (z'_plan < 0) but it touches
+///   (switches and F/T): dz' = -z'_plan, the target stops where the foot touched, and the foot
+///   takes the load there.
+/// - Late: the plan has the foot in contact and it has found no ground (no contact) since its
+///   planned touchdown: dz' = -v_d down to dz = -lateContactDepth, where v_d = (z_apex - z_td) / (t_td -
+///   t_apex) is the plan's mean descent speed from its swing apex to touchdown.
+/// - dz is kept through the stance and the rise of the next swing; while that swing descends
+///   without contact it returns to 0 with touchdownRelease (0: it stays, the ground the foot last
+///   found, until the next contact measures it again).
+class TouchdownControl {
+ public:
+  explicit TouchdownControl(const StabilizerParameters& k) : depth_(k.lateContactDepth), release_(k.touchdownRelease) {}
+  /// dz [m] from the planned foot height z [m] and rate zdot [m/s] at time t [s]; `touching`:
+  /// the foot touches something (early contact), `contact`: it stands on the ground (ends a late
+  /// search).
+  double update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact, double dt);
+  double offset() const { return dz_; }
+
+ private:
+  double depth_, release_;
+  double dz_ = 0.0;
+  bool found_ = true;       // ground found since the planned touchdown
+  bool wasPlanned_ = true;  // the plan's contact flag last tick
+  double apexZ_ = 0.0, apexT_ = 0.0, descentSpeed_ = 0.0;
+};
+
 /// Re-anchoring of the plan to the feet where they are: all targets move with the load-weighted
 /// offset o = s_l o_l + (1 - s_l) o_r of the estimated feet from the planned ones, low-pass
 /// filtered with anchorTime while the feet carry load. A swing foot lets go of it with

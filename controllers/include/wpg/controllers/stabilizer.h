@@ -6,8 +6,10 @@
 //   3. foot admittance on the loaded feet (FootAdmittance);
 //   4. force difference control in double support (ForceDifferenceControl);
 //   5. landing: an early-loaded swing foot gives way (LandingControl);
-//   6. re-anchoring of the plan to the estimated feet (PlanAnchor);
-//   7. CoM-ZMP feedback on the CoM target (ComZmpFeedback).
+//   6. early and late contact: a foot stops where it touches early, goes on down when late, and
+//      the CoM follows the ground its feet found (TouchdownControl, updateTouchdown);
+//   7. re-anchoring of the plan to the estimated feet (PlanAnchor);
+//   8. CoM-ZMP feedback on the CoM target (ComZmpFeedback).
 // Gains and bounds: StabilizerParameters (parameters.h).
 
 #include <Eigen/Geometry>
@@ -36,14 +38,22 @@ class Stabilizer {
   const Eigen::Vector2d& desiredZmp() const { return distribution_.zmp; }
   /// The ZMP measured by the F/T sensors in the estimated world frame (empty without load).
   const std::optional<Eigen::Vector2d>& measuredZmp() const { return measuredZmp_; }
+  /// A foot's early/late contact height offset dz [m] (0 left, 1 right).
+  double touchdownOffset(int foot) const { return touchdown_[foot].offset(); }
 
  private:
+  /// Step 6: the feet's heights by their early/late contact offsets, the CoM by the
+  /// load-weighted mean of them.
+  void updateTouchdown(const planner::PatternSample& sample, const EstimatedState& state, double dt,
+                       IkTargets& targets);
+
   const planner::RobotParameters& robot_;
   StabilizerParameters k_;
   double gravity_;
   std::array<FootAdmittance, 2> admittance_;
   ForceDifferenceControl forceDifference_;
   std::array<LandingControl, 2> landing_;
+  std::array<TouchdownControl, 2> touchdown_;
   PlanAnchor anchor_;
   ComZmpFeedback comZmp_;
   ZmpDistribution distribution_;
