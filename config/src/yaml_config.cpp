@@ -275,9 +275,14 @@ sim::SensorModelParameters parseSensorParameters(const std::string& text, const 
 
 sim::ModelError parseModelError(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-model-error 1");
-  top.onlyKeys({"format", "bodies"});
+  top.onlyKeys({"format", "bodies", "joint_stiffness_scale"});
   sim::ModelError error;
   error.source = source;
+  if (top.has("joint_stiffness_scale")) {
+    error.jointStiffnessScale = top["joint_stiffness_scale"].number("1", 0.0, 100.0);
+    if (!(error.jointStiffnessScale > 0.0)) top["joint_stiffness_scale"].fail("expected a scale > 0");
+    if (!top.has("bodies")) return error;
+  }
   const Field bodies = top["bodies"];
   if (!bodies.node().IsMap()) bodies.fail("expected the bodies by name, e.g. torso: {mass_scale: 1.05}");
   for (const auto& entry : bodies.node()) {

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-# Writes models/lola/lola.xml from the numbers below (keep them equal to robot.yaml; the tests in
-# tests/sim compare the two). Run: python3 models/lola/generate_lola.py
+# Writes models/lola/lola.xml (the nominal, rigid robot: what the planner and the controller
+# believe) and models/lola/lola_elastic.xml (the simulated compliant robot: series-elastic leg
+# joints) from the numbers below (keep them equal to robot.yaml; the tests in tests/sim compare
+# the two). Run: python3 models/lola/generate_lola.py
 import math
 L = dict(l1=0.02, l2=0.08, l3=0.126, l4=0.08, l5=0.44, l6=0.44, l7=0.20)
 foot_len, foot_w, heel_len = 0.276, 0.16, 0.196
@@ -12,29 +14,59 @@ ankle_h = L['l1'] + L['l4']          # 0.10 above the sole
 # corners, heel corners on the heel segment, toe corners on the toe. The sim thresholds them.
 switch_r = 0.02
 
+# Series-elastic leg joints (lola_elastic.xml): per joint, two hinges on the same axis in the same
+# body. The first, "<name>", is the motor side: the position servo drives it, it carries the
+# rotor inertia reflected through the gear (armature) and the servo's velocity feedback (damping).
+# The second, "<name>_spring", is the elastic deflection between motor and link: stiffness K and
+# damping D (MuJoCo's joint damping, integrated implicitly by its Euler integrator). The link
+# angle is their sum; the joint encoders read it (see sim/sensor_model.h).
+#   K [N m/rad]: the gear's catalogue stiffness (harmonic drive, K2 = 1.1e5 N m/rad in the
+#     29-108 N m band) in series with bearings, structure and, for knee and ankle, LOLA's roller
+#     screw and slider crank: 3e4 at the hips and knee, 2e4 at the ankle (estimates, within the
+#     1e4-1e5 N m/rad of whole joints).
+#   D [N m s/rad]: structural damping, 40 (damping ratio 0.1-0.2 of the modes in which a leg
+#     swings on the spring; the lightest link modes, 150-200 Hz, it overdamps; see the README).
+#   armature of the spring hinge: the gear's output side (flexspline, bearing), 0.002 kg m^2.
+# The toe stays rigid (a small, lightly loaded joint).
+SPRING = {"hip_yaw": 3e4, "hip_roll": 3e4, "hip_pitch": 3e4, "knee": 3e4, "ankle_pitch": 2e4, "ankle_roll": 2e4}
+SPRING_DAMPING = 40.0
+# The motor-side position servo of an elastic joint: LOLA's cascaded servos (current, speed and
+# position loops above 2 kHz) hold the motor side stiffly; kp 3e4 N m/rad against the reflected
+# rotor inertia 0.2 kg m^2 is a 62 Hz servo, damping ratio 0.65 with the velocity feedback
+# 100 N m s/rad. The rigid model's kp 1e4 stands for servo and gear together.
+SERVO_KP = 3e4
+SPRING_ARMATURE = 0.002
+ELASTIC = False   # set by write()
+
+def leg_joint(side, j, axis, rng):
+    if not ELASTIC:
+        return f'<joint name="{side}_{j}" axis="{axis}" range="{rng}" class="leg"/>'
+    motor = f'<joint name="{side}_{j}" axis="{axis}" range="{rng}" class="elastic_leg"/>'
+    return motor + f'<joint name="{side}_{j}_spring" axis="{axis}" class="spring" stiffness="{SPRING[j]:g}"/>'
+
 def leg(side, s):
     # s = +1 left, -1 right; frames: hip centre at (0, s*hip_y, 0) below the pelvis origin
     toe_x = heel_len - ankle_fwd     # toe joint ahead of the ankle (0.126)
     return f'''
       <body name="{side}_hip_yaw_link" pos="0 {s*hip_y:.3f} 0">
-        <joint name="{side}_hip_yaw" axis="0 0 1" range="-0.5 0.5" class="leg"/>
+        {leg_joint(side, "hip_yaw", "0 0 1", "-0.5 0.5")}
         <inertial pos="0 0 0" mass="0.5" diaginertia="0.001 0.001 0.001"/>
         <body name="{side}_hip_roll_link">
-          <joint name="{side}_hip_roll" axis="1 0 0" range="-0.4 0.4" class="leg"/>
+          {leg_joint(side, "hip_roll", "1 0 0", "-0.4 0.4")}
           <inertial pos="0 0 0" mass="0.5" diaginertia="0.001 0.001 0.001"/>
           <body name="{side}_thigh">
-            <joint name="{side}_hip_pitch" axis="0 1 0" range="-1.50 0.50" class="leg"/>
+            {leg_joint(side, "hip_pitch", "0 1 0", "-1.50 0.50")}
             <inertial pos="0 0 -0.18" mass="2.5" diaginertia="0.045 0.045 0.006"/>
             <geom name="{side}_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body"/>
             <body name="{side}_shank" pos="0 0 -{L['l6']:.3f}">
-              <joint name="{side}_knee" axis="0 1 0" range="0 2.2" class="leg"/>
+              {leg_joint(side, "knee", "0 1 0", "0 2.2")}
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
               <geom name="{side}_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
               <body name="{side}_ankle_link" pos="0 0 -{L['l5']:.3f}">
-                <joint name="{side}_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
+                {leg_joint(side, "ankle_pitch", "0 1 0", "-0.90 0.60")}
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
                 <body name="{side}_foot">
-                  <joint name="{side}_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
+                  {leg_joint(side, "ankle_roll", "1 0 0", "-0.35 0.35")}
                   <site name="{side}_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
                   <geom name="{side}_heel_geom" type="box" pos="{(heel_len/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{heel_len/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
@@ -79,21 +111,40 @@ for side in ("left", "right"):
 names += ["head_yaw", "head_pitch"]
 assert len(names) == 24
 
-hip_z = ankle_h + L['l5'] + L['l6']   # 0.98 with straight legs
-bend = 0.25
-pose = {n: 0.0 for n in names}
-for side in ("left", "right"):
-    pose[f"{side}_hip_pitch"] = -bend
-    pose[f"{side}_knee"] = 2 * bend
-    pose[f"{side}_ankle_pitch"] = -bend
-tree_order = ["pelvis_yaw", "pelvis_roll", "head_yaw", "head_pitch"] + \
-    [f"{s}_{j}" for s in ("left", "right") for j in ("shoulder_pitch", "shoulder_roll", "elbow")] + \
-    [f"{s}_{j}" for s in ("left", "right") for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll", "toe")]
-pelvis_z = ankle_h + (L['l5'] + L['l6']) * math.cos(bend)
-home_qpos = f"0 0 {pelvis_z:.6f} 1 0 0 0 " + " ".join(f"{pose[n]:g}" for n in tree_order)
-home_ctrl = " ".join(f"{pose[n]:g}" for n in names)
+def actuator_class(n):
+    if ELASTIC and any(n.endswith("_" + j) for j in SPRING):
+        return ' class="elastic_leg"'
+    return ' class="leg"' if any(k in n for k in ("hip", "knee", "ankle", "toe")) else ''
 
-xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg testbed.
+def write(elastic, filename):
+    global ELASTIC
+    ELASTIC = elastic
+    springs = [f"{side}_{j}_spring" for side in ("left", "right") for j in SPRING] if elastic else []
+    sensed = names + springs
+    elastic_defaults = f'''    <default class="elastic_leg">
+      <joint damping="100" armature="0.2"/>
+      <position kp="{SERVO_KP:g}" forcerange="-400 400"/>
+    </default>
+    <default class="spring">
+      <joint damping="{SPRING_DAMPING:g}" armature="{SPRING_ARMATURE:g}" limited="false"/>
+    </default>
+''' if elastic else ""
+    hip_z = ankle_h + L['l5'] + L['l6']   # 0.98 with straight legs
+    bend = 0.25
+    pose = {n: 0.0 for n in names}
+    for side in ("left", "right"):
+        pose[f"{side}_hip_pitch"] = -bend
+        pose[f"{side}_knee"] = 2 * bend
+        pose[f"{side}_ankle_pitch"] = -bend
+    tree_order = ["pelvis_yaw", "pelvis_roll", "head_yaw", "head_pitch"] + \
+        [f"{s}_{j}" for s in ("left", "right") for j in ("shoulder_pitch", "shoulder_roll", "elbow")] + \
+        [f"{s}_{j}" for s in ("left", "right") for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll", "toe")]
+    pelvis_z = ankle_h + (L['l5'] + L['l6']) * math.cos(bend)
+    home_qpos = f"0 0 {pelvis_z:.6f} 1 0 0 0 " + " ".join(
+        f"{pose[n]:g}" + (" 0" if f"{n}_spring" in springs else "") for n in tree_order)
+    home_ctrl = " ".join(f"{pose[n]:g}" for n in names)
+
+    xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg testbed.
      Lengths of the sagittal leg chain, foot geometry and masses agree with
      models/lola/robot.yaml (tested): toe tip -> toe joint (l1 = {L['l1']}, l2 = {L['l2']}),
      toe joint -> ankle (l3 = {L['l3']}, l4 = {L['l4']}), shank l5 = {L['l5']}, thigh l6 = {L['l6']},
@@ -112,7 +163,7 @@ xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg t
       <joint damping="100" armature="0.2"/>
       <position kp="10000" forcerange="-400 400"/>
     </default>
-    <default class="arm">
+{elastic_defaults}    <default class="arm">
       <joint damping="1" armature="0.02"/>
     </default>
     <default class="body">
@@ -148,7 +199,7 @@ xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg t
     <key name="home" qpos="''' + home_qpos + '''" ctrl="''' + home_ctrl + '''"/>
   </keyframe>
   <actuator>
-''' + "\n".join(f'    <position name="{n}" joint="{n}"' + (' class="leg"' if any(k in n for k in ("hip", "knee", "ankle", "toe")) else '') + '/>' for n in names) + '''
+''' + "\n".join(f'    <position name="{n}" joint="{n}"{actuator_class(n)}/>' for n in names) + '''
   </actuator>
   <sensor>
     <force name="left_ankle_force" site="left_ft_site"/>
@@ -159,10 +210,12 @@ xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg t
     <gyro name="imu_gyro" site="imu"/>
     <accelerometer name="imu_accelerometer" site="imu"/>
     <touch name="left_switch_heel_left" site="left_switch_heel_left"/>\n    <touch name="left_switch_heel_right" site="left_switch_heel_right"/>\n    <touch name="left_switch_toe_left" site="left_switch_toe_left"/>\n    <touch name="left_switch_toe_right" site="left_switch_toe_right"/>\n    <touch name="right_switch_heel_left" site="right_switch_heel_left"/>\n    <touch name="right_switch_heel_right" site="right_switch_heel_right"/>\n    <touch name="right_switch_toe_left" site="right_switch_toe_left"/>\n    <touch name="right_switch_toe_right" site="right_switch_toe_right"/>
-''' + "\n".join(f'    <jointpos name="{n}_pos" joint="{n}"/>' for n in names) + "\n" + "\n".join(f'    <jointvel name="{n}_vel" joint="{n}"/>' for n in names) + '''
+''' + "\n".join(f'    <jointpos name="{n}_pos" joint="{n}"/>' for n in sensed) + "\n" + "\n".join(f'    <jointvel name="{n}_vel" joint="{n}"/>' for n in sensed) + '''
   </sensor>
 </mujoco>
 '''
+    open(os.path.join(os.path.dirname(os.path.abspath(__file__)), filename), "w").write(xml)
+
 import os
-open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "lola.xml"), "w").write(xml)
-print(len(xml))
+write(False, "lola.xml")
+write(True, "lola_elastic.xml")

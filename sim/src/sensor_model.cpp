@@ -42,6 +42,10 @@ SensorModel::SensorModel(const Simulation& s, const SensorModelParameters& param
       if (!name) throw SimulationError("actuator " + std::to_string(a) + " has no name");
       jointPos_.push_back(s.sensor(std::string(name) + "_pos"));
       jointVel_.push_back(s.sensor(std::string(name) + "_vel"));
+      // A series-elastic joint: the encoder is on the link side, past the spring.
+      const bool elastic = s.springOf(m.actuator_trnid[2 * a]) >= 0;
+      springPos_.push_back(elastic ? s.sensor(std::string(name) + "_spring_pos") : -1);
+      springVel_.push_back(elastic ? s.sensor(std::string(name) + "_spring_vel") : -1);
     }
     imuOrientation_ = s.sensor("imu_orientation");
     imuGyro_ = s.sensor("imu_gyro");
@@ -67,8 +71,8 @@ void SensorModel::readIdeal(const Simulation& s, controllers::SensorReadings& r)
   auto value = [&](int sensor) { return d.sensordata + m.sensor_adr[sensor]; };
   r.t = s.sensorTime();
   for (int a = 0; a < m.nu; ++a) {
-    r.q[a] = *value(jointPos_[a]);
-    r.qdot[a] = *value(jointVel_[a]);
+    r.q[a] = *value(jointPos_[a]) + (springPos_[a] < 0 ? 0.0 : *value(springPos_[a]));
+    r.qdot[a] = *value(jointVel_[a]) + (springVel_[a] < 0 ? 0.0 : *value(springVel_[a]));
   }
   const mjtNum* q = value(imuOrientation_);
   r.imu.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

@@ -112,6 +112,14 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     mj_forward(model_, data_);
   }
 
+  springs_.assign(model_->njnt, -1);
+  for (int j = 0; j < model_->njnt; ++j) {
+    const char* jointName = mj_id2name(model_, mjOBJ_JOINT, j);
+    if (!jointName) continue;
+    springs_[j] = mj_name2id(model_, mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
+    elastic_ = elastic_ || springs_[j] >= 0;
+  }
+
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
       const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
@@ -221,12 +229,30 @@ void Simulation::applyModelError(const ModelError& error) {
       model_->body_ipos[3 * b + i] += e.comOffset[i];
     }
   }
+  if (error.jointStiffnessScale != 1.0) {
+    if (!elastic_) {
+      throw SimulationError(error.source + ": joint_stiffness_scale: the model " + modelPath_ +
+                            " has no series-elastic joints (rigid joints simulated)");
+    }
+    for (int j = 0; j < model_->njnt; ++j) model_->jnt_stiffness[j] *= error.jointStiffnessScale;
+  }
   // Subtree masses, dof_M0, ... follow the new masses; the state stays where it is.
   std::vector<mjtNum> qpos(data_->qpos, data_->qpos + model_->nq);
   mj_setConst(model_, data_);
   std::copy(qpos.begin(), qpos.end(), data_->qpos);
   mj_forward(model_, data_);
   sensorTime_ = data_->time;
+}
+
+void Simulation::setTimestep(double dt) {
+  if (!(dt > 0.0)) throw SimulationError(modelPath_ + ": time step " + std::to_string(dt) + " s, expected > 0");
+  model_->opt.timestep = dt;
+}
+
+double Simulation::linkAngle(int joint) const {
+  const double motor = data_->qpos[model_->jnt_qposadr[joint]];
+  const int spring = springs_[joint];
+  return spring < 0 ? motor : motor + data_->qpos[model_->jnt_qposadr[spring]];
 }
 
 Eigen::Vector3d Simulation::basePosition() const { return toScenario(data_->xpos + 3 * rootBody_); }

@@ -18,13 +18,16 @@ namespace wpg::sim {
 namespace {
 
 const std::string kRoot = WPG_SOURCE_DIR;
-const std::string kModel = kRoot + "/models/lola/lola.xml";
+const std::string kModel = kRoot + "/models/lola/lola.xml";  // nominal: rigid joints
+// What `wpg` simulates by default (--joints elastic): series-elastic leg joints.
+const std::string kElasticModel = kRoot + "/models/lola/lola_elastic.xml";
 
 planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
 ClosedLoopOptions shippedOptions(bool lolaSensors) {
   ClosedLoopOptions o;
   o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
   if (lolaSensors) o.sensors = config::loadSensorParameters(kRoot + "/models/lola/sensors.yaml");
+  o.controllerModel = kModel;  // the controller's nominal model, whatever is simulated
   return o;
 }
 
@@ -202,7 +205,8 @@ TEST(ModelError, TheControllerSeesItsNominalModelNotTheSimulatedOne) {
 }
 
 // The terrain is not where the plan thinks: the platform 2 cm higher and 2 cm lower than planned
-// (the feet meet it early or late), both modes, LOLA's sensors: the robot walks to the end.
+// (the feet meet it early or late), both modes, LOLA's sensors, elastic joints: the robot walks
+// to the end.
 class TerrainErrorClosedLoop : public ::testing::TestWithParam<std::tuple<double, planner::CollocationMode>> {};
 
 TEST_P(TerrainErrorClosedLoop, ThePlatformTwoCentimetresOffStillWalks) {
@@ -214,7 +218,7 @@ TEST_P(TerrainErrorClosedLoop, ThePlatformTwoCentimetresOffStillWalks) {
   planner::PlannerOptions plannerOptions;
   plannerOptions.collocation = mode;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kModel, scenario.terrain);
+  Simulation sim(kElasticModel, scenario.terrain);
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01) << "s";
@@ -238,7 +242,7 @@ TEST_P(ModelErrorClosedLoop, AHeavierForwardTorsoStillWalks) {
   planner::PlannerOptions plannerOptions;
   plannerOptions.collocation = mode;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kModel, scenario.terrain);
+  Simulation sim(kElasticModel, scenario.terrain);
   sim.applyModelError(config::loadModelError(kRoot + "/models/lola/model_errors/heavy_torso.yaml"));
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -252,7 +256,8 @@ INSTANTIATE_TEST_SUITE_P(HeavyTorso, ModelErrorClosedLoop,
                                                               planner::CollocationMode::kCubic)));
 
 // Falls are regressions: every shipped scenario, both collocation modes, the shipped controller
-// file and LOLA's sensor model; the run completes without a fall and meets the bounds written in
+// file, LOLA's sensor model and the compliant robot (elastic joints, as `wpg` simulates by
+// default); the run completes without a fall and meets the bounds written in
 // the scenario's `expect`.
 class ShippedScenarioClosedLoop : public ::testing::TestWithParam<std::tuple<std::string, planner::CollocationMode>> {};
 
@@ -264,7 +269,7 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   planner::PlannerOptions plannerOptions;
   plannerOptions.collocation = mode;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kModel, scenario.terrain);
+  Simulation sim(kElasticModel, scenario.terrain);
   const RunSummary r = runClosedLoop(pattern, robot, sim, options);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + options.parameters.holdTime, 0.01) << "s";
@@ -321,7 +326,7 @@ TEST(ShippedScenarioClosedLoop, SurvivesPerturbedGains) {
     for (const char* name : {"platform_12_5cm", "stairs_up_down"}) {
       const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
       const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
-      Simulation sim(kModel, scenario.terrain);
+      Simulation sim(kElasticModel, scenario.terrain);
       const RunSummary r = runClosedLoop(pattern, robot, sim, options);
       EXPECT_FALSE(r.fall.fallen()) << name << ", draw " << draw << ": " << r.fall.detail << " at " << r.fall.time
                                     << " s";

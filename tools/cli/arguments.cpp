@@ -110,6 +110,11 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       a.controller = value();
     } else if (arg == "--model-error") {
       a.modelError = value();
+    } else if (arg == "--joints") {
+      const std::string joints = value();
+      if (joints != "elastic" && joints != "rigid")
+        throw UsageError{"--joints: expected elastic or rigid, got '" + joints + "'"};
+      a.elasticJoints = joints == "elastic";
     } else if (arg == "--sensors") {
       a.sensors = value();
       if (a.sensors.empty()) throw UsageError{"--sensors: expected ideal, lola or a file"};
@@ -190,13 +195,15 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
                           ? config::loadSensorParameters(std::string(WPG_SOURCE_DIR) + "/models/lola/sensors.yaml")
                           : config::loadSensorParameters(a.sensors);
     if (!a.modelError.empty()) in.modelError = config::loadModelError(a.modelError);
+    in.loop.controllerModel = nominalModelPath();
+    in.elasticJoints = a.elasticJoints;
   }
   return in;
 }
 
 std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in) {
-  auto simulation = std::make_unique<sim::Simulation>(modelPath(), in.scenario.terrain);
-  if (!in.modelError.bodies.empty()) simulation->applyModelError(in.modelError);
+  auto simulation = std::make_unique<sim::Simulation>(simulatedModelPath(in.elasticJoints), in.scenario.terrain);
+  if (!in.modelError.empty()) simulation->applyModelError(in.modelError);
   return simulation;
 }
 

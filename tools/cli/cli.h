@@ -45,6 +45,7 @@ struct PlanArguments {
   std::string controller = std::string(WPG_SOURCE_DIR) + "/models/lola/controller.yaml";
   std::string sensors = "lola";  ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
   std::string modelError;        ///< a wpg-model-error file (empty: the simulated robot is the nominal one)
+  bool elasticJoints = true;     ///< --joints elastic (default) or rigid: which robot is simulated
   std::string csv;
   bool collocationGiven = false;
   planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
@@ -83,6 +84,7 @@ struct Inputs {
   planner::PlannerOptions options;
   sim::ClosedLoopOptions loop;  ///< from the controller and the sensor files
   sim::ModelError modelError;   ///< from --model-error (no bodies: none)
+  bool elasticJoints = true;    ///< from --joints
 };
 
 /// The simulated robot in the scenario's world, with the model error applied.
@@ -91,8 +93,13 @@ std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in);
 /// The robot and the scenario; the controller file too when the command runs the closed loop.
 Inputs loadInputs(const PlanArguments& a, bool closedLoop = true);
 
-/// The MJCF model every command simulates (LOLA, this project's models/lola/lola.xml).
-inline std::string modelPath() { return std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml"; }
+/// LOLA's nominal MJCF model, rigid joints (models/lola/lola.xml): what the controller believes.
+inline std::string nominalModelPath() { return std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml"; }
+/// The robot that is simulated: the nominal one, or with series-elastic leg joints
+/// (models/lola/lola_elastic.xml).
+inline std::string simulatedModelPath(bool elasticJoints) {
+  return elasticJoints ? std::string(WPG_SOURCE_DIR) + "/models/lola/lola_elastic.xml" : nominalModelPath();
+}
 /// "quintic" or "cubic".
 inline const char* modeName(planner::CollocationMode mode) {
   return mode == planner::CollocationMode::kQuintic ? "quintic" : "cubic";

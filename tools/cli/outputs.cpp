@@ -104,7 +104,7 @@ void SimLog::record(const sim::StepRecord& r) {
   const Eigen::Vector2d& desired = r.controller->stabilizer().desiredZmp();
   out_ << "," << r.plan->zmp.x() << "," << r.plan->zmp.y() << "," << (zmp ? zmp->x() : NAN) << ","
        << (zmp ? zmp->y() : NAN) << "," << desired.x() << "," << desired.y() << "," << tilt.x() << "," << tilt.y();
-  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().qpos[mm.jnt_qposadr[mm.actuator_trnid[2 * i]]];
+  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.linkAngle(mm.actuator_trnid[2 * i]);
   for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
   for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
     const sim::Wrench w = s.footWrench(side);

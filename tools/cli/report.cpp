@@ -177,7 +177,7 @@ void writeReportData(const std::string& data, const Inputs& in, const ReportRun 
 int report(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("report", {"--out", "--robot", "--controller", "--sensors", "--model-error"});
+  a.allowOnly("report", {"--out", "--robot", "--controller", "--sensors", "--model-error", "--joints"});
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   const std::string temporary = sim::stagingDirectoryFor(a.out);
   const std::string python = reportPython();
@@ -216,7 +216,7 @@ int report(const std::vector<std::string>& args) {
 /// Paper Figs. 10 and 11: both collocation modes on one scenario, from the runs' metrics.
 int compare(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error"});
+  a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error", "--joints"});
   const Inputs in = loadInputs(a);
   struct Row {
     sim::RunSummary summary;

@@ -27,7 +27,7 @@ namespace wpg::cli {
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   a.allowOnly("sim", with(kRenderOptions, {"--collocation", "--log", "--until", "--robot", "--controller", "--sensors",
-                                           "--model-error", "--video", "--frames"}));
+                                           "--model-error", "--joints", "--video", "--frames"}));
   if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
     throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
   }
@@ -118,7 +118,7 @@ int simulate(const std::vector<std::string>& args) {
 int snapshot(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   a.allowOnly("snapshot", with(kRenderOptions, {"--collocation", "--time", "--out", "--robot", "--controller",
-                                                "--sensors", "--model-error"}));
+                                                "--sensors", "--model-error", "--joints"}));
   if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
   if (a.time < 0.0) throw UsageError{"snapshot: --time S is required"};
   const Inputs in = loadInputs(a);

@@ -74,7 +74,9 @@ struct BodyError {
 };
 struct ModelError {
   std::vector<BodyError> bodies;
-  std::string source;  ///< the file, for messages
+  double jointStiffnessScale = 1.0;  ///< [1] scales the stiffness of every series-elastic joint
+  std::string source;                ///< the file, for messages
+  bool empty() const { return bodies.empty() && jointStiffnessScale == 1.0; }
 };
 
 /// What models/lola/controller.yaml configures: the controller's parameters and the host's.

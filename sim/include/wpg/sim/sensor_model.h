@@ -3,7 +3,9 @@
 // IMU, ankle F/T, contact switches) read every tick and made into what LOLA's would deliver:
 // white noise per channel, the gyro's bias random walk (its vertical part drifts the IMU's yaw;
 // roll and pitch are gravity-aided and stay bounded), encoder quantisation, the F/T's first-order
-// low-pass, switches closing above a force, and a transport delay in ticks. Seeded: the same
+// low-pass, switches closing above a force, and a transport delay in ticks. The encoders read the
+// link side: on a series-elastic joint, the motor angle plus the spring's deflection (LOLA's
+// joints carry absolute angle sensors at the output besides the motor encoders). Seeded: the same
 // seed gives the same readings. Parameters: SensorModelParameters (parameters.h).
 
 #include <random>
@@ -47,7 +49,8 @@ class SensorModel {
 
   SensorModelParameters p_;
   GaussianNoise noise_;
-  std::vector<int> jointPos_, jointVel_;
+  std::vector<int> jointPos_, jointVel_;    // per actuator: its joint's encoder
+  std::vector<int> springPos_, springVel_;  // and its spring's deflection (-1: rigid joint)
   int imuOrientation_, imuGyro_, imuAccelerometer_;
   int force_[2], torque_[2];
   int switches_[2][4];

@@ -86,6 +86,8 @@ class Simulation {
 
   /// Advances by one time step.
   void step();
+  /// Changes the time step to dt [s] (> 0, else SimulationError), e.g. to check convergence.
+  void setTimestep(double dt);
   /// The time the MJCF sensors' values describe [s]: MuJoCo computes them at the start of a step,
   /// so after a step they show the state one time step ago (after mj_forward: now).
   double sensorTime() const { return sensorTime_; }
@@ -108,6 +110,14 @@ class Simulation {
   /// The torso IMU, noise-free, orientation in the scenario's frame.
   ImuReading imu() const;
   FootContact contact(planner::Side side) const;
+
+  /// Link-side angle of a joint [rad]: its qpos, plus the deflection of its spring hinge
+  /// "<name>_spring" when the joint is series-elastic (models/lola/lola_elastic.xml).
+  double linkAngle(int joint) const;
+  /// The spring hinge of a joint (-1: rigid).
+  int springOf(int joint) const { return springs_[joint]; }
+  /// True when the model has series-elastic joints.
+  bool elastic() const { return elastic_; }
 
   /// Full-body centre of mass [m].
   Eigen::Vector3d centerOfMass() const;
@@ -160,6 +170,8 @@ class Simulation {
   int imuOrientation_ = -1, imuGyro_ = -1, imuAccelerometer_ = -1;
   std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
   int rootBody_ = -1;
+  std::vector<int> springs_;  // per joint: its spring hinge, or -1
+  bool elastic_ = false;
   double sensorTime_ = 0.0;
 };
 
