@@ -35,6 +35,21 @@ SPRING_DAMPING = 40.0
 # rotor inertia 0.2 kg m^2 is a 62 Hz servo, damping ratio 0.65 with the velocity feedback
 # 100 N m s/rad. The rigid model's kp 1e4 stands for servo and gear together.
 SERVO_KP = 3e4
+
+# Sole pads (both models). The contact is the pad's: the floor and the terrain carry solmix 0
+# (sim/src/simulation.cpp), so MuJoCo uses the pad's solref/solimp alone (before: pad 4 ms mixed
+# half and half with the floor's default 20 ms, 12 ms in effect).
+#   time constant 12 ms, damping ratio 1 (a lossy elastomer pad, critically damped): how fast
+#     the contact answers an impact or a load change, about 13 Hz with the robot on it; the value
+#     in effect before, kept because stiffer pads (5 ms) made the F/T force control ring (flat
+#     ZMP RMS 27.5 -> 38.6 mm, measured). Standing, the robot sinks 0.1 mm into its pads (solimp
+#     0.95-0.99 within 1 mm sets that depth).
+#   condim 4: torsional friction, torque <= 0.02 m x normal force per contact point, for turning
+#     on one foot (the corner contacts' sliding friction carries most of a foot's yaw torque), in
+#     elliptic friction cones (MuJoCo's pyramids approximate the torsional part poorly: with them
+#     the stairs fell).
+SOLE_TIMECONST = 0.012
+SOLE_TORSION = 0.02
 SPRING_ARMATURE = 0.002
 ELASTIC = False   # set by write()
 
@@ -152,7 +167,7 @@ def write(elastic, filename):
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler"/>
+  <option timestep="0.001" integrator="Euler" cone="elliptic"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>
@@ -170,7 +185,7 @@ def write(elastic, filename):
       <geom contype="1" conaffinity="0" condim="3" rgba="0.7 0.7 0.75 1" group="1"/>
     </default>
     <default class="sole">
-      <geom contype="1" conaffinity="0" condim="3" friction="1.0 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
+      <geom contype="1" conaffinity="0" condim="4" friction="1.0 {SOLE_TORSION:g} 0.001" solref="{SOLE_TIMECONST:g} 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
     </default>
   </default>
   <worldbody>

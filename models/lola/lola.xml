@@ -6,7 +6,7 @@
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler"/>
+  <option timestep="0.001" integrator="Euler" cone="elliptic"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>
@@ -24,7 +24,7 @@
       <geom contype="1" conaffinity="0" condim="3" rgba="0.7 0.7 0.75 1" group="1"/>
     </default>
     <default class="sole">
-      <geom contype="1" conaffinity="0" condim="3" friction="1.0 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
+      <geom contype="1" conaffinity="0" condim="4" friction="1.0 0.02 0.001" solref="0.012 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
     </default>
   </default>
   <worldbody>

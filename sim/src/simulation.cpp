@@ -38,7 +38,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
   world.precision(9);
   world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>"
         << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-        << " friction=\"1 0.02 0.001\" material=\"wpg_floor\"/>";
+        << " friction=\"1 0.02 0.001\" solmix=\"0\" material=\"wpg_floor\"/>";
   const Eigen::Rotation2Dd yaw(placement.yaw);
   for (const auto& box : terrain) {
     // Where the box really is: center + error (the plan knows only center).
@@ -48,7 +48,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
           << "\" euler=\"0 0 " << placement.yaw << "\">"
           << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
           << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-          << " friction=\"1 0.02 0.001\" rgba=\"0.55 0.6 0.7 1\"/></body>";
+          << " friction=\"1 0.02 0.001\" solmix=\"0\" rgba=\"0.55 0.6 0.7 1\"/></body>";
   }
   // Looks only (rendering): a sky and a floor with a 0.5 m checker, so that motion shows in videos.
   const std::string assets =

@@ -247,6 +247,37 @@ TEST(Standing, HoldsTheHomePoseForFiveSeconds) {
   RecordProperty("zmp_difference_m", std::to_string(worstZmpDifference));
 }
 
+// The soles' contact is the pads' own (the floor and the terrain defer to it: solmix 0): time
+// constant and damping ratio of the sole geoms, torsional friction (condim 4) in elliptic cones, and
+// standing, the robot sinks into its pads by less than 1 mm.
+TEST(Standing, TheSolePadsSetTheContact) {
+  planner::TerrainBox box;
+  box.name = "block";
+  box.center = {1.0, 0.0, 0.05};
+  box.size = {0.2, 0.2, 0.1};
+  Simulation s(kModel, {box});
+  for (int k = 0; k < 500; ++k) s.step();
+  const mjModel& m = s.model();
+  const int sole = mj_name2id(&m, mjOBJ_GEOM, "left_heel_geom");
+  ASSERT_GE(sole, 0);
+  EXPECT_EQ(m.geom_condim[sole], 4);
+  EXPECT_EQ(m.opt.cone, mjCONE_ELLIPTIC);
+  EXPECT_EQ(m.geom_solmix[mj_name2id(&m, mjOBJ_GEOM, "floor")], 0.0);
+  EXPECT_EQ(m.geom_solmix[mj_name2id(&m, mjOBJ_GEOM, "terrain_block")], 0.0);
+  ASSERT_GT(s.data().ncon, 0);
+  double deepest = 0.0;
+  for (int i = 0; i < s.data().ncon; ++i) {
+    const mjContact& c = s.data().contact[i];
+    EXPECT_EQ(c.dim, 4);
+    EXPECT_DOUBLE_EQ(c.solref[0], m.geom_solref[mjNREF * sole]) << "s";
+    EXPECT_DOUBLE_EQ(c.solref[1], m.geom_solref[mjNREF * sole + 1]);
+    deepest = std::max(deepest, -c.dist);
+  }
+  EXPECT_GT(deepest, 0.0) << "m";
+  EXPECT_LT(deepest, 0.001) << "m";
+  RecordProperty("sole_penetration_mm", std::to_string(deepest * 1e3));
+}
+
 TEST(Falls, APushIsDetectedWithItsReasonAndTime) {
   Simulation s(kModel, {});
   s.setExternalForce("torso", Eigen::Vector3d(400.0, 0.0, 0.0));
