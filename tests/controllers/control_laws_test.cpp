@@ -210,7 +210,7 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
   EXPECT_NEAR(atApex, 0.02, 2e-4) << "m: kept while the foot rises";
   EXPECT_LT(std::abs(c.offset()), 0.02 * std::exp(-0.3 / k.touchdownRelease)) << "m: released on the way down";
 
-  k.touchdownRelease = 0.0;  // shipped: kept until the next contact
+  k.touchdownRelease = 0.0;  // 0: kept until the next contact
   TouchdownControl kept(k);
   runTouchdown(kept, -0.1, 1.0, [](double t, double target) { return t > 0.05 && target <= 0.02 + 1e-12; });
   for (double t = 1.0 + dt; t < 1.8; t += dt) {

@@ -61,7 +61,7 @@ struct StabilizerParameters {
   double forceLeak = 0.5;
   double landingGain = 2e-3;
   double lateContactDepth = 0.04;
-  double touchdownRelease = 0.0;
+  double touchdownRelease = 0.1;
   double zmpGain = 1.0;
   double comGain = 4.0;
   double zmpLeak = 1.0;
