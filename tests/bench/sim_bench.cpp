@@ -2,7 +2,9 @@
 //  - LOLA standing under position control at the model's time step (1 ms): physics alone (issue 4);
 //  - the platform scenario closed loop: plan + sensor model + SIK (estimation, stabiliser, IK) +
 //    physics at 1 kHz with the shipped controller file, with LOLA's sensor model (sensors=1) or
-//    ideal sensors (0), with and without the arms' angular-momentum term;
+//    ideal sensors (0), with and without the arms' angular-momentum term, on the compliant robot
+//    (elastic=1, models/lola/lola_elastic.xml, what `wpg` simulates by default) or the rigid one;
+//    the time includes loading the model;
 //  - the same run rendered headless into an MP4 (issue 6) at 30 frames/s, 640 x 480, in both
 //    quality settings (counter "frames"; the time is the whole run's wall-clock time).
 #include <benchmark/benchmark.h>
@@ -42,11 +44,14 @@ void BM_ClosedLoopPlatform(benchmark::State& state) {
   options.parameters = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
   if (state.range(0) == 0) options.parameters.controller.ik.armMomentumGain = 0.0;
   if (state.range(1) == 1) options.sensors = wpg::config::loadSensorParameters(root + "/models/lola/sensors.yaml");
+  options.controllerModel = root + "/models/lola/lola.xml";  // the controller's nominal model
+  const std::string simulatedModel =
+      root + (state.range(2) == 1 ? "/models/lola/lola_elastic.xml" : "/models/lola/lola.xml");
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
-    wpg::sim::Simulation sim(root + "/models/lola/lola.xml", scenario.terrain);
+    wpg::sim::Simulation sim(simulatedModel, scenario.terrain);
     const auto summary = wpg::sim::runClosedLoop(pattern, robot, sim, options);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     simulated += sim.time();
@@ -95,10 +100,11 @@ BENCHMARK(BM_RenderPlatformVideo)
     ->Repetitions(1);
 
 BENCHMARK(BM_ClosedLoopPlatform)
-    ->ArgNames({"arms", "sensors"})
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Args({0, 1})
+    ->ArgNames({"arms", "sensors", "elastic"})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 1})
+    ->Args({0, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->Repetitions(3);
