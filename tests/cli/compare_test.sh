@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `wpg compare` end to end on the platform: both modes walk, the stepping-up and stepping-down
 # rows are there and non-zero, and its numbers are those `wpg sim` prints for the same mode (one
-# metrics module, deterministic runs); --sensors ideal works; bad input exits 2 with a message.
+# metrics module, deterministic runs); --sensors ideal works; --joints rigid simulates the rigid
+# robot (other numbers than the default elastic one); bad input exits 2 with a message.
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 platform="$root/scenarios/platform_12_5cm.yaml"
@@ -31,7 +32,25 @@ check "ZMP tracking: compare = sim (quintic)" test "$(row 'ZMP tracking' 6)" = "
 check "ideal sensors: exit 0" test $? -eq 0
 check "ideal sensors: says so" grep -q "sensors ideal" "$work/ideal"
 
+"$wpg" compare "$platform" --joints rigid >"$work/rigid" 2>&1
+check "rigid joints: exit 0" test $? -eq 0
+check "rigid joints: other torso errors than the elastic robot" \
+  test "$(grep 'stepping up' "$work/rigid")" != "$(grep 'stepping up' "$work/compare")"
+printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0.5\n' >"$work/soft.yaml"
+"$wpg" sim "$platform" --model-error "$work/soft.yaml" --until 3 >"$work/out" 2>&1
+check "softer joints: sim runs" test $? -eq 0
+
 # Bad input: exit 2 and a message naming the problem.
+"$wpg" compare "$platform" --joints soft >"$work/out" 2>&1
+check "unknown --joints: exit 2" test $? -eq 2
+check "unknown --joints: named" grep -q "joints: expected elastic or rigid, got 'soft'" "$work/out"
+"$wpg" compare "$platform" --joints rigid --model-error "$work/soft.yaml" >"$work/out" 2>&1
+check "stiffness scale on the rigid robot: exit 2" test $? -eq 2
+check "stiffness scale on the rigid robot: named" grep -q "soft.yaml: joint_stiffness_scale.*no series-elastic" "$work/out"
+printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0\n' >"$work/zero.yaml"
+"$wpg" compare "$platform" --model-error "$work/zero.yaml" >"$work/out" 2>&1
+check "stiffness scale 0: exit 2" test $? -eq 2
+check "stiffness scale 0: names the field" grep -q "zero.yaml.*joint_stiffness_scale" "$work/out"
 "$wpg" compare "$platform" --sensors "$work/none.yaml" >"$work/out" 2>&1
 check "missing sensor file: exit 2" test $? -eq 2
 check "missing sensor file: named" grep -q "none.yaml" "$work/out"
