@@ -24,8 +24,10 @@ switch_r = 0.02
 #     29-108 N m band) in series with bearings, structure and, for knee and ankle, LOLA's roller
 #     screw and slider crank: 3e4 at the hips and knee, 2e4 at the ankle (estimates, within the
 #     1e4-1e5 N m/rad of whole joints).
-#   D [N m s/rad]: structural damping, 40 (damping ratio 0.1-0.2 of the modes in which a leg
-#     swings on the spring; the lightest link modes, 150-200 Hz, it overdamps; see the README).
+#   D [N m s/rad]: 40, damping ratio 0.4 (hip pitch) to 1.3 (ankle roll) of the modes of the
+#     link against its spring (96-211 Hz). A gear alone is damped less (0.05-0.1); this stands for
+#     gear, bearings and structure together, and it keeps the fast modes, 5-10 samples per
+#     period at 1 ms, decaying (tests/sim/elastic_joints_test.cpp).
 #   armature of the spring hinge: the gear's output side (flexspline, bearing), 0.002 kg m^2.
 # The toe stays rigid (a small, lightly loaded joint).
 SPRING = {"hip_yaw": 3e4, "hip_roll": 3e4, "hip_pitch": 3e4, "knee": 3e4, "ankle_pitch": 2e4, "ankle_roll": 2e4}
