@@ -55,6 +55,8 @@ if(WPG_BUILD_TESTS)
   set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.report PROPERTIES LABELS "cli;report" TIMEOUT 300)
+  add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.study PROPERTIES LABELS "cli;report" TIMEOUT 300)
 endif()
 
 

@@ -308,6 +308,25 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
                                                               planner::CollocationMode::kCubic)),
                          scenarioTestName);
 
+// `--joints rigid` stays a robot that walks: the platform on the rigid model, both modes, within
+// the scenario's bounds on torso error and ZMP tracking.
+TEST(RigidJointsClosedLoop, ThePlatformWalks) {
+  const planner::RobotParameters robot = lola();
+  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
+    planner::PlannerOptions plannerOptions;
+    plannerOptions.collocation = mode;
+    const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
+    Simulation sim(kModel, scenario.terrain);
+    ASSERT_FALSE(sim.elastic());
+    const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
+    EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+    EXPECT_LE(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI,
+              scenario.expectations.at("max_torso_error_deg"));
+    EXPECT_LE(r.zmpTrackingRms * 1e3, scenario.expectations.at("max_zmp_tracking_rms_mm"));
+  }
+}
+
 // The walking does not hang on the exact gains: seeded random draws scale six gains of the
 // shipped controller file by up to +-5 % each; the platform and the stairs (the scenarios with the
 // least margin) still complete without a fall, with LOLA's sensors.

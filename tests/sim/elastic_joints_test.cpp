@@ -141,61 +141,34 @@ TEST(ElasticJoints, EveryJointModeIsStableAtTheModelsTimeStep) {
   RecordProperty("fastest_mode_hz", std::to_string(fastest));
 }
 
-// Halving the time step: the robot standing on its elastic legs squats by 0.1 rad at the knees
-// over 0.3 s and holds; knee link angle and spring deflection, pelvis height at 1 ms, 0.5 ms and
-// the reference 0.25 ms. The 1 ms run is within 1 mrad and 1 mm of the reference (the torso
-// errors compared are tenths of a degree, 1.7 mrad), and the 0.5 ms run is closer still.
-TEST(ElasticJoints, HalvingTheTimeStepConverges) {
-  struct Trace {
-    std::vector<double> knee, deflection, pelvis;
-  };
-  auto run = [](double dt) {
+// The analysis predicts MuJoCo: with ten times the stiffness it finds a growing mode at 1 ms. The
+// robot in the air (1 m up, falling freely for 0.2 s: the free-floating modes the analysis looks
+// at), each spring deflected by 1e-4 rad: with the shipped stiffness the deflections die out
+// (below 1e-4 rad), with ten times they grow past 0.01 rad or MuJoCo gives up (a warning).
+TEST(ElasticJoints, TheModeAnalysisPredictsTheSimulation) {
+  for (const double scale : {1.0, 10.0}) {
     Simulation s(kElastic, {});
-    s.setTimestep(dt);
+    ModelError stiffer;
+    stiffer.source = "test";
+    stiffer.jointStiffnessScale = scale;
+    if (scale != 1.0) s.applyModelError(stiffer);
+    double radius = 0.0;
+    for (const JointModes& jm : jointModes(s)) radius = std::max(radius, jm.stepRadius(s.timestep()));
+    s.translateRobot({0.0, 0.0, 1.0});
     const mjModel& m = s.model();
-    Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(s.data().ctrl, m.nu);
-    const int knee = s.joint("left_knee"), spring = s.springOf(knee);
-    Trace trace;
-    const int perMs = static_cast<int>(std::lround(0.001 / dt));
-    for (int k = 0; k < 800 * perMs; ++k) {
-      const double t = s.time(), ramp = std::clamp((t - 0.1) / 0.3, 0.0, 1.0);
-      Eigen::VectorXd target = home;
-      for (const char* side : {"left", "right"}) {
-        target[s.actuator(std::string(side) + "_knee")] += 0.1 * ramp;
-        target[s.actuator(std::string(side) + "_hip_pitch")] -= 0.05 * ramp;
-        target[s.actuator(std::string(side) + "_ankle_pitch")] -= 0.05 * ramp;
-      }
-      s.setTargets(target);
-      s.step();
-      if ((k + 1) % perMs == 0) {
-        trace.knee.push_back(s.linkAngle(knee));
-        trace.deflection.push_back(s.data().qpos[m.jnt_qposadr[spring]]);
-        trace.pelvis.push_back(s.basePosition().z());
-      }
+    mjData& d = const_cast<mjData&>(s.data());
+    std::vector<int> springs;
+    for (const std::string& name : legJoints(true)) springs.push_back(m.jnt_qposadr[s.springOf(s.joint(name))]);
+    for (int q : springs) d.qpos[q] += 1e-4;
+    for (int k = 0; k < 200; ++k) s.step();
+    double largest = 0.0;
+    for (int q : springs) largest = std::max(largest, std::isfinite(d.qpos[q]) ? std::abs(d.qpos[q]) : 1e9);
+    const bool grew = largest > 0.01 || d.warning[mjWARN_BADQACC].number > 0;
+    EXPECT_EQ(radius > 1.0, grew) << "stiffness x" << scale << ": step radius " << radius << ", deflection " << largest;
+    if (radius <= 1.0) {
+      EXPECT_LT(largest, 1e-4) << "rad";
     }
-    return trace;
-  };
-  const Trace coarse = run(0.001), half = run(0.0005), reference = run(0.00025);
-  auto maxDifference = [](const std::vector<double>& a, const std::vector<double>& b) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
-    return worst;
-  };
-  const double knee1 = maxDifference(coarse.knee, reference.knee), knee2 = maxDifference(half.knee, reference.knee);
-  const double spring1 = maxDifference(coarse.deflection, reference.deflection),
-               spring2 = maxDifference(half.deflection, reference.deflection);
-  const double pelvis1 = maxDifference(coarse.pelvis, reference.pelvis),
-               pelvis2 = maxDifference(half.pelvis, reference.pelvis);
-  EXPECT_LT(knee1, 1e-3) << "rad";
-  EXPECT_LT(spring1, 1e-3) << "rad";
-  EXPECT_LT(pelvis1, 1e-3) << "m";
-  EXPECT_LT(knee2, knee1);
-  EXPECT_LT(spring2, spring1);
-  EXPECT_LT(pelvis2, pelvis1);
-  RecordProperty("knee_error_1ms_rad", std::to_string(knee1));
-  RecordProperty("knee_error_05ms_rad", std::to_string(knee2));
-  RecordProperty("deflection_error_1ms_rad", std::to_string(spring1));
-  RecordProperty("pelvis_error_1ms_m", std::to_string(pelvis1));
+  }
 }
 
 }  // namespace

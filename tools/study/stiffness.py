@@ -4,8 +4,9 @@
 Runs `wpg compare` on a scenario (default: the platform) with the compliant robot (--joints
 elastic, LOLA's sensors) for each scale of the elastic joints' stiffness (a wpg-model-error file
 with joint_stiffness_scale; 1 is models/lola/lola_elastic.xml: 3e4 N m/rad at hips and knees,
-2e4 at the ankles), and once with the rigid robot. Writes OUT_DIR/stiffness.csv and
-OUT_DIR/stiffness.png (max torso error stepping up and down against the hip/knee stiffness).
+2e4 at the ankles), and once with the rigid robot. Writes OUT_DIR/<scenario>_stiffness.csv and
+OUT_DIR/<scenario>_stiffness.png (max torso error stepping up and down against the hip/knee
+stiffness).
 
 usage: stiffness.py WPG OUT_DIR [SCENARIO] [--scales 0.33,0.5,...]
 
@@ -90,7 +91,9 @@ def main(argv):
     rows.append({"joints": "rigid", "scale": float("inf"), "stiffness": float("inf"), **rigid})
     print(f"rigid: up {rigid['up']}, down {rigid['down']}")
 
-    csv_path, png_path = os.path.join(out, "stiffness.csv"), os.path.join(out, "stiffness.png")
+    stem = os.path.splitext(os.path.basename(scenario))[0]
+    csv_path = os.path.join(out, stem + "_stiffness.csv")
+    png_path = os.path.join(out, stem + "_stiffness.png")
     with open(csv_path + ".tmp", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["joints", "stiffness_scale", "hip_knee_stiffness[N m/rad]", "up_cubic[deg]", "up_quintic[deg]",
