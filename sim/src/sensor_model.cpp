@@ -1,5 +1,6 @@
 #include "wpg/sim/sensor_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -98,7 +99,11 @@ controllers::SensorReadings SensorModel::ideal(const Simulation& s) const {
 // The ideal readings, then what the sensors add to them.
 void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
   readIdeal(s, r);
-  const double dt = s.timestep();
+  // The time since the last reading: one control period, which may span several physics steps
+  // (a whole number of them, so that one step per reading gives exactly the time step).
+  const long steps = reads_ > 0 ? std::max(1L, std::lround((r.t - lastTime_) / s.timestep())) : 1L;
+  const double dt = static_cast<double>(steps) * s.timestep();
+  lastTime_ = r.t;
   auto noisy = [&](double std) { return std > 0.0 ? std * noise_.next() : 0.0; };
   auto noisy3 = [&](double std) { return Eigen::Vector3d(noisy(std), noisy(std), noisy(std)); };
   for (int a = 0; a < r.q.size(); ++a) {

@@ -308,6 +308,35 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
                                                               planner::CollocationMode::kCubic)),
                          scenarioTestName);
 
+// The torso verdicts do not hang on the physics time step: the compliant robot on flat ground and
+// on the platform (quintic, LOLA's sensors, the controller at 1 kHz either way) with the physics
+// at 1 ms and at 0.5 ms. The largest torso error moves by less than 0.1 deg (cubic and quintic
+// differ by 0.3 deg there, and the stiffness study resolves 0.1 deg). The ZMP tracking RMS is
+// not converged at 1 ms: it is 1.6 mm (flat) and 4.6 mm (platform) above the 0.5 ms value
+// (0.25 ms: within 0.4 mm of 0.5 ms); recorded here, reported in the README.
+TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
+  const planner::RobotParameters robot = lola();
+  for (const char* name : {"flat_10_steps", "platform_12_5cm"}) {
+    const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+    const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
+    RunSummary r[2];
+    for (int k = 0; k < 2; ++k) {
+      Simulation sim(kElasticModel, scenario.terrain);
+      if (k == 1) sim.setTimestep(0.0005);
+      r[k] = runClosedLoop(pattern, robot, sim, shippedOptions(true));
+      ASSERT_FALSE(r[k].fall.fallen()) << name << (k ? " at 0.5 ms" : " at 1 ms");
+    }
+    constexpr double kDegrees = 180.0 / M_PI;
+    const double torso[2] = {std::max(r[0].maxTorsoRollError, r[0].maxTorsoPitchError) * kDegrees,
+                             std::max(r[1].maxTorsoRollError, r[1].maxTorsoPitchError) * kDegrees};
+    EXPECT_LT(std::abs(torso[1] - torso[0]), 0.1) << name << ": " << torso[0] << " vs " << torso[1] << " deg";
+    RecordProperty(std::string(name) + "_torso_deg_1ms_05ms",
+                   std::to_string(torso[0]) + " " + std::to_string(torso[1]));
+    RecordProperty(std::string(name) + "_zmp_mm_1ms_05ms",
+                   std::to_string(r[0].zmpTrackingRms * 1e3) + " " + std::to_string(r[1].zmpTrackingRms * 1e3));
+  }
+}
+
 // `--joints rigid` stays a robot that walks: the platform on the rigid model, both modes, within
 // the scenario's bounds on torso error and ZMP tracking.
 TEST(RigidJointsClosedLoop, ThePlatformWalks) {

@@ -60,6 +60,7 @@ class SensorModel {
   std::array<Eigen::Vector3d, 2> forceFilter_, torqueFilter_;
   std::vector<controllers::SensorReadings> delayLine_;  // ring of sensorDelay + 1
   long reads_ = 0;
+  double lastTime_ = 0.0;  // time stamp of the last reading [s]
 };
 
 /// Commands reach the servos actuatorDelay ticks late (the position targets the servos hold
