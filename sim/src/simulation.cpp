@@ -63,8 +63,20 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
   return xml;
 }
 
+namespace {
+constexpr double kStartClearance = 0.0005;  // [m]
+}  // namespace
+
+RobotStart robotStart(const planner::Scenario& scenario) {
+  RobotStart start;
+  start.midSole = 0.5 * (scenario.startLeft.position + scenario.startRight.position);
+  start.yaw = std::atan2(std::sin(scenario.startLeft.yaw) + std::sin(scenario.startRight.yaw),
+                         std::cos(scenario.startLeft.yaw) + std::cos(scenario.startRight.yaw));
+  return start;
+}
+
 Simulation::Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-                       const WorldPlacement& placement)
+                       const WorldPlacement& placement, const std::optional<RobotStart>& start)
     : modelPath_(modelPath),
       placement_(placement),
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
@@ -119,6 +131,16 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     springs_[j] = mj_name2id(model_, mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
     elastic_ = elastic_ || springs_[j] >= 0;
   }
+
+  try {
+    feet_[0].soleSite = site("left_sole_site");
+    feet_[1].soleSite = site("right_sole_site");
+  } catch (const SimulationError& e) {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw SimulationError(modelPath + ": " + e.what());
+  }
+  if (start) placeRobot(*start);
 
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
@@ -336,6 +358,24 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
     moment += p.cross(f);
   }
   return controllers::zmpOnPlane(force, moment, groundHeight);
+}
+
+void Simulation::placeRobot(const RobotStart& start) {
+  // Turn the free joint about the vertical through the mid-sole point, then move that point onto
+  // the start (world frame: the placement's yaw and offset applied to the scenario's start).
+  mjtNum* q = data_->qpos + model_->jnt_qposadr[model_->body_jntadr[rootBody_]];
+  const Eigen::Vector3d mid = 0.5 * (Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * feet_[0].soleSite) +
+                                     Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * feet_[1].soleSite));
+  // 0.5 mm above the start: soles exactly on a box's face can make MuJoCo's box-box test report a
+  // deep false intersection (0.72 m for touching faces, MuJoCo 2.2.2); the robot settles onto it.
+  const Eigen::Vector3d target =
+      yaw_ * start.midSole + Eigen::Vector3d(placement_.offset.x(), placement_.offset.y(), kStartClearance);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(start.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d p = target + R * (Eigen::Vector3d(q[0], q[1], q[2]) - mid);
+  const Eigen::Quaterniond r = Eigen::Quaterniond(R) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
+  q[0] = p.x(), q[1] = p.y(), q[2] = p.z();
+  q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
+  mj_forward(model_, data_);
 }
 
 void Simulation::translateRobot(const Eigen::Vector3d& offset) {

@@ -269,7 +269,7 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   planner::PlannerOptions plannerOptions;
   plannerOptions.collocation = mode;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kElasticModel, scenario.terrain);
+  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
   const RunSummary r = runClosedLoop(pattern, robot, sim, options);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + options.parameters.holdTime, 0.01) << "s";
@@ -301,12 +301,12 @@ std::string scenarioTestName(const ::testing::TestParamInfo<std::tuple<std::stri
          (std::get<1>(info.param) == planner::CollocationMode::kQuintic ? "_quintic" : "_cubic");
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
-                         ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps",
-                                                              "platform_12_5cm", "turn_in_place", "stairs_up_down"),
-                                            ::testing::Values(planner::CollocationMode::kQuintic,
-                                                              planner::CollocationMode::kCubic)),
-                         scenarioTestName);
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, ShippedScenarioClosedLoop,
+    ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps", "platform_12_5cm",
+                                         "turn_in_place", "stairs_up_down", "start_on_box"),
+                       ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
+    scenarioTestName);
 
 // The torso verdicts do not hang on the physics time step: the compliant robot on flat ground and
 // on the platform (quintic, LOLA's sensors, the controller at 1 kHz either way) with the physics
@@ -388,8 +388,8 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
   for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
     if (entry.path().extension() == ".yaml") files.insert(entry.path().stem().string());
   }
-  const std::set<std::string> tested = {"flat_10_steps",   "long_steps",    "lateral_steps",
-                                        "platform_12_5cm", "turn_in_place", "stairs_up_down"};
+  const std::set<std::string> tested = {"flat_10_steps", "long_steps",     "lateral_steps", "platform_12_5cm",
+                                        "turn_in_place", "stairs_up_down", "start_on_box"};
   EXPECT_EQ(files, tested);
 }
 

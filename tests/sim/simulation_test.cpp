@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -276,6 +277,42 @@ TEST(Standing, TheSolePadsSetTheContact) {
   EXPECT_GT(deepest, 0.0) << "m";
   EXPECT_LT(deepest, 0.001) << "m";
   RecordProperty("sole_penetration_mm", std::to_string(deepest * 1e3));
+}
+
+// The robot stands where the scenario starts: on a box, turned, in a world that is itself moved
+// and turned. Its sole centres land on the start footholds (within 1 mm: the home pose's feet
+// are 0.2 m apart, as the footholds here, and the robot is put 0.5 mm above them), its heading is
+// the start's, nothing intersects (also on a box just larger than the feet, where soles exactly
+// on the face made MuJoCo's box-box test report a 0.72 m intersection).
+TEST(World, TheRobotStartsOnTerrainWithAnyYaw) {
+  planner::Scenario scenario;
+  scenario.startLeft.position = {1.0 - 0.1 * std::sin(0.7), 2.0 + 0.1 * std::cos(0.7), 0.125};
+  scenario.startRight.position = {1.0 + 0.1 * std::sin(0.7), 2.0 - 0.1 * std::cos(0.7), 0.125};
+  scenario.startLeft.yaw = scenario.startRight.yaw = 0.7;
+  planner::TerrainBox box;
+  box.name = "box";
+  box.center = {0.5, 1.0, 0.0625};  // under the start and under the home pose's place
+  box.size = {3.0, 3.0, 0.125};
+  WorldPlacement placement;
+  placement.offset = {-3.0, 1.0};
+  placement.yaw = 0.4;
+  EXPECT_THROW(Simulation(kModel, {box}, placement), SimulationError) << "the home pose is inside the box";
+  std::unique_ptr<Simulation> placed;
+  try {
+    placed =
+        std::make_unique<Simulation>(kModel, std::vector<planner::TerrainBox>{box}, placement, robotStart(scenario));
+  } catch (const SimulationError& e) {
+    FAIL() << e.what();
+  }
+  const Simulation& s = *placed;
+  EXPECT_LT((s.soleCenter(planner::Side::kLeft) - scenario.startLeft.position).norm(), 0.001) << "m";
+  EXPECT_LT((s.soleCenter(planner::Side::kRight) - scenario.startRight.position).norm(), 0.001) << "m";
+  const Eigen::Vector3d forward = s.imu().orientation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::atan2(forward.y(), forward.x()), 0.7, 1e-6) << "rad, in the scenario's frame";
+  planner::TerrainBox small = box;
+  small.center = {1.0, 2.0, 0.0625};
+  small.size = {1.0, 1.0, 0.125};
+  EXPECT_NO_THROW(Simulation(kModel, {small}, placement, robotStart(scenario)));
 }
 
 TEST(Falls, APushIsDetectedWithItsReasonAndTime) {

@@ -202,7 +202,8 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
 }
 
 std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in) {
-  auto simulation = std::make_unique<sim::Simulation>(simulatedModelPath(in.elasticJoints), in.scenario.terrain);
+  auto simulation = std::make_unique<sim::Simulation>(simulatedModelPath(in.elasticJoints), in.scenario.terrain,
+                                                      sim::WorldPlacement{}, sim::robotStart(in.scenario));
   if (!in.modelError.empty()) simulation->applyModelError(in.modelError);
   return simulation;
 }

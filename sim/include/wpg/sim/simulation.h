@@ -51,6 +51,15 @@ struct WorldPlacement {
   double yaw = 0.0;
 };
 
+/// Where the robot stands at the start, in the scenario's frame: the midpoint of its two sole
+/// centres [m] and its heading [rad] (the home pose faces +x at yaw 0).
+struct RobotStart {
+  Eigen::Vector3d midSole = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+/// A scenario's start: the midpoint of the start footholds, and the mean of their yaws.
+RobotStart robotStart(const planner::Scenario& scenario);
+
 /// The robot's MJCF with a floor and the terrain boxes (a world body "terrain_<name>" each, placed
 /// by `placement`) added to its worldbody. Throws SimulationError when the text has no <worldbody>.
 std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
@@ -74,10 +83,11 @@ struct FallStatus {
 class Simulation {
  public:
   /// Loads the robot model at `modelPath` in a world with floor and `terrain`, in the model's
-  /// "home" keyframe. Throws SimulationError for a missing or malformed file, a model without the
-  /// keyframe, or terrain that intersects the robot at the start.
+  /// "home" keyframe, standing at `start` if given (on terrain too; else where the model puts it).
+  /// Throws SimulationError for a missing or malformed file, a model without the keyframe, or
+  /// terrain that intersects the robot at the start.
   Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-             const WorldPlacement& placement = {});
+             const WorldPlacement& placement = {}, const std::optional<RobotStart>& start = std::nullopt);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -155,6 +165,7 @@ class Simulation {
 
  private:
   bool isFootGeom(int geom) const;
+  void placeRobot(const RobotStart& start);
   Eigen::Vector3d toScenario(const mjtNum* world) const;  // a point
   Eigen::Vector3d rotateToScenario(const Eigen::Vector3d& v) const;
   Eigen::Vector3d rotateToWorld(const Eigen::Vector3d& v) const;

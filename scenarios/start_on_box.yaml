@@ -1,0 +1,27 @@
+# Starting on a box: both feet stand on a 12.5 cm box, the robot takes two steps on it and steps
+# down to the floor at its edge (x = 0.5), then walks on. The robot is placed on the box.
+format: wpg-scenario 1
+name: start_on_box
+description: starts on a 12.5 cm box and steps down to the floor
+collocation: quintic
+step_height: 0.03           # Delta z_step, m
+final_double_support: 0.65  # s
+start:
+  left:  {x: 0.0, y: 0.10, z: 0.125}
+  right: {x: 0.0, y: -0.10, z: 0.125}
+steps:
+  - {side: right, x: 0.30, y: -0.10, z: 0.125, duration: 0.85}
+  - {side: left,  x: 0.30, y: 0.10,  z: 0.125, duration: 0.85}   # at the edge (x = 0.5)
+  - {side: right, x: 0.75, y: -0.10, duration: 1.0}              # step down
+  - {side: left,  x: 0.75, y: 0.10,  duration: 1.0}
+  - {side: right, x: 1.10, y: -0.10, duration: 0.8}
+  - {side: left,  x: 1.45, y: 0.10,  duration: 0.8}
+  - {side: right, x: 1.45, y: -0.10, duration: 0.8}
+terrain:
+  - {name: box, center: [0.0, 0.0, 0.0625], size: [1.0, 1.2, 0.125]}
+expect:                        # closed loop, both collocation modes (tests label closed_loop)
+  max_torso_error_deg: 3.5     # |roll| and |pitch| of the IMU vs the plan
+  max_landing_error_mm: 30     # a landed foot from its planned foothold
+  max_zmp_tracking_rms_mm: 80  # measured (F/T) vs planned ZMP
+  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
+  min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits
