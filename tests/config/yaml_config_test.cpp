@@ -166,6 +166,15 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("  hold_time: 1.0", "", {"closed_loop", "missing field 'hold_time'"});
   expectControllerError("switch_force: 20.0", "switch_force: 200.0", {"estimator.switch_force", "contact_force"});
   expectControllerError("yaw_time: 0.0", "yaw_time: fast", {"estimator.yaw_time", "expected a number [s]"});
+  expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
+                        {"stabilizer.late_contact_depth", "[m]"});
+  expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});
+
+  // The defaults in controllers/parameters.h are the shipped values (early and late contact).
+  const controllers::StabilizerParameters defaults;
+  EXPECT_EQ(o.controller.stabilizer.lateContactDepth, defaults.lateContactDepth);
+  EXPECT_EQ(o.controller.stabilizer.touchdownRelease, defaults.touchdownRelease);
+  EXPECT_EQ(o.controller.stabilizer.landingGain, defaults.landingGain);
 }
 
 // Model-error files: the shipped example and bad input.
@@ -185,6 +194,26 @@ TEST(ModelErrorYaml, ShippedExampleAndBadInput) {
   expectError("mass_scale: 1.05", "mass_scal: 1.05", {"unknown field 'mass_scal'"});
   expectError("  torso: {mass_scale: 1.05, com_offset: [0.02, 0.0, 0.0]}", "  - torso", {"bodies", "by name"});
   expectError("format: wpg-model-error 1", "format: wpg-model-error 2", {"format"});
+
+  // The elastic joints' stiffness scale, alone or with bodies; > 0 and at most 100.
+  const sim::ModelError soft = parseModelError("format: wpg-model-error 1\njoint_stiffness_scale: 0.5\n", "s.yaml");
+  EXPECT_EQ(soft.jointStiffnessScale, 0.5);
+  EXPECT_TRUE(soft.bodies.empty());
+  EXPECT_FALSE(soft.empty());
+  const sim::ModelError both = parseModelError(
+      "format: wpg-model-error 1\njoint_stiffness_scale: 2\nbodies:\n  torso: {mass_scale: 1.1}\n", "b.yaml");
+  EXPECT_EQ(both.jointStiffnessScale, 2.0);
+  ASSERT_EQ(both.bodies.size(), 1u);
+  EXPECT_EQ(e.jointStiffnessScale, 1.0) << "not given: the model's";
+  for (const char* bad : {"0", "-1", "101", "soft"}) {
+    try {
+      parseModelError(std::string("format: wpg-model-error 1\njoint_stiffness_scale: ") + bad + "\n", "k.yaml");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find("k.yaml:2"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("joint_stiffness_scale"), std::string::npos) << error.what();
+    }
+  }
 }
 
 // The sensor model file: the shipped one loads with its documented values, every field is
