@@ -95,7 +95,8 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   // Torso orientation.
   mj_jacBody(&model_, data_, nullptr, jr.data(), torso_);
   J.middleRows(row, 3) = jr;
-  xdot.segment<3>(row) = parameters_.torsoGain * orientationError(t.torso, quaternion(data_->xquat + 4 * torso_));
+  xdot.segment<3>(row) =
+      t.torsoRate + parameters_.torsoGain * orientationError(t.torso, quaternion(data_->xquat + 4 * torso_));
 
   // The toe joints are set directly, not solved for.
   J.col(leftToeV_).setZero();

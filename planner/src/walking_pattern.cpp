@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -41,6 +42,13 @@ std::size_t WalkingPattern::phaseAt(double t) const {
   return it == feet_.phases.end() ? feet_.phases.size() - 1 : static_cast<std::size_t>(it - feet_.phases.begin());
 }
 
+std::array<double, 3> torsoYaw(const FootMotion& feet, double t) {
+  const PiecewisePolynomial &l = feet.left.yaw, &r = feet.right.yaw;
+  const double k = std::round((l.evaluate(0.0) - r.evaluate(0.0)) / (2.0 * M_PI));
+  return {0.5 * (l.evaluate(t) - 2.0 * M_PI * k + r.evaluate(t)), 0.5 * (l.evaluate(t, 1) + r.evaluate(t, 1)),
+          0.5 * (l.evaluate(t, 2) + r.evaluate(t, 2))};
+}
+
 PatternSample WalkingPattern::sample(double t) const {
   if (!(t >= 0.0 && t <= endTime() + PiecewisePolynomial::kDomainTolerance)) {
     throw InvalidArgumentError("WalkingPattern::sample: t = " + std::to_string(t) + " s is outside [0, " +
@@ -61,6 +69,9 @@ PatternSample WalkingPattern::sample(double t) const {
     out.phi_T = f.phi_T.evaluate(t);
     out.inContact = s.doubleSupport || side == s.stance;
   }
+  const std::array<double, 3> psi = torsoYaw(feet_, t);
+  s.torsoOrientation = Eigen::Quaterniond(Eigen::AngleAxisd(psi[0], Eigen::Vector3d::UnitZ()));
+  s.torsoYawRate = psi[1];
   s.rmt = pointMotion(horizontal_.x_t, horizontal_.y_t, torsoHeight_.z_t, t);
   s.com = pointMotion(com_[0], com_[1], com_[2], t);
   s.zmp = zmp_.position(t);

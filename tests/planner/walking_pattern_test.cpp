@@ -71,5 +71,57 @@ TEST(PlanWalkingPattern, SamplesAreConsistentWithTheStages) {
   }
 }
 
+// The planned torso is upright and turned by the mean of both feet's yaw; that yaw is C2 in time
+// (no jump of value, rate or acceleration, checked on a 1 ms grid against central differences)
+// and its rate is the derivative of its value (1e-6 rad/s). Seeded random foothold sequences with
+// turns, and a 180 degree turn whose feet pass yaw pi (the wrap must not show).
+TEST(TorsoYaw, IsTheFeetsMeanYawAndC2) {
+  const RobotParameters robot = testing::lolaParameters();
+  auto yawOf = [](const Eigen::Quaterniond& q) {
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    return std::atan2(R(1, 0), R(0, 0));
+  };
+  auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
+  std::vector<Scenario> scenarios;
+  for (unsigned seed = 1; seed <= 4; ++seed) scenarios.push_back(testing::randomScenario(seed, 10));
+  Scenario turn;
+  turn.stepHeight = 0.03;
+  turn.finalDoubleSupport = 1.0;
+  turn.startLeft.position = {0.0, 0.1, 0.0};
+  turn.startRight.position = {0.0, -0.1, 0.0};
+  for (int k = 1; k <= 12; ++k) {
+    const double yaw = std::remainder(k * M_PI / 12.0 + 0.0, 2.0 * M_PI);
+    for (const Side side : {Side::kLeft, Side::kRight}) {
+      Step step;
+      step.side = side;
+      const double s = side == Side::kLeft ? 1.0 : -1.0;
+      step.target.position = {-s * 0.1 * std::sin(yaw), s * 0.1 * std::cos(yaw), 0.0};
+      step.target.yaw = yaw;
+      step.duration = 0.9;
+      turn.steps.push_back(step);
+    }
+  }
+  scenarios.push_back(turn);
+  for (const Scenario& s : scenarios) {
+    const WalkingPattern p = planWalkingPattern(s, robot, {});
+    constexpr double h = 1e-3;
+    double previousRate = 0.0;
+    for (double t = h; t <= p.endTime() - h; t += h) {
+      const PatternSample x = p.sample(t);
+      const double mean =
+          yawOf(x.right.orientation) + 0.5 * wrap(yawOf(x.left.orientation) - yawOf(x.right.orientation));
+      ASSERT_NEAR(wrap(yawOf(x.torsoOrientation) - mean), 0.0, 1e-9) << "t " << t;
+      const Eigen::Vector3d up = x.torsoOrientation * Eigen::Vector3d::UnitZ();
+      ASSERT_NEAR(up.z(), 1.0, 1e-12) << "upright";
+      const auto before = torsoYaw(p.feet(), t - h), now = torsoYaw(p.feet(), t), after = torsoYaw(p.feet(), t + h);
+      ASSERT_NEAR(now[1], (after[0] - before[0]) / (2.0 * h), 1e-3) << "rate, t " << t;
+      ASSERT_NEAR(now[2], (after[1] - before[1]) / (2.0 * h), 2e-2) << "acceleration, t " << t;
+      ASSERT_NEAR(x.torsoYawRate, now[1], 1e-15);
+      ASSERT_LT(std::abs(now[1] - previousRate), 0.01) << "rad/s in 1 ms: no jump of the rate, t " << t;
+      previousRate = now[1];
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wpg::planner

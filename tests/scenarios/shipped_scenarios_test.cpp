@@ -51,7 +51,8 @@ TEST_P(ShippedScenario, PlansInBothModesWithinTheSupportPolygons) {
 
 INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                          ::testing::Values("flat_10_steps", "platform_12_5cm", "long_steps", "lateral_steps",
-                                           "turn_in_place", "stairs_up_down", "start_on_box"));
+                                           "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
+                                           "s_curve"));
 
 TEST(PlatformScenario, TheZmpIsOnThePlatformAndTheTimingIsThePapers) {
   const planner::WalkingPattern p = planScenario("platform_12_5cm", CollocationMode::kQuintic);

@@ -42,7 +42,8 @@ struct IkTargets {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Vector3d comVelocity = Eigen::Vector3d::Zero();
   Eigen::Quaterniond torso = Eigen::Quaterniond::Identity();
-  double leftToe = 0.0, rightToe = 0.0;  ///< toe-joint angles [rad]
+  Eigen::Vector3d torsoRate = Eigen::Vector3d::Zero();  ///< its angular velocity (feed-forward) [rad/s]
+  double leftToe = 0.0, rightToe = 0.0;                 ///< toe-joint angles [rad]
 };
 
 /// The IK on its own copy of the model state (the commanded configuration, not the measured one).

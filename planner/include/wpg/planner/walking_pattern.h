@@ -61,14 +61,24 @@ struct FootSample {
 struct PatternSample {
   double t = 0.0;
   FootSample left, right;
-  Eigen::Quaterniond torsoOrientation = Eigen::Quaterniond::Identity();  ///< upright
-  PointMotion rmt;                                                       ///< reduced model torso
-  PointMotion com;                                                       ///< centre of mass of the three-mass model
-  Eigen::Vector3d zmp;                                                   ///< reference ZMP [m]
+  /// Upright, turned about z by the torso yaw psi_t (torsoYaw): the mean of both feet's yaw.
+  Eigen::Quaterniond torsoOrientation = Eigen::Quaterniond::Identity();
+  double torsoYawRate = 0.0;  ///< d psi_t / dt [rad/s]
+  PointMotion rmt;            ///< reduced model torso
+  PointMotion com;            ///< centre of mass of the three-mass model
+  Eigen::Vector3d zmp;        ///< reference ZMP [m]
   bool doubleSupport = true;
   Side stance = Side::kLeft;
   const Polygon* supportPolygon = nullptr;  ///< of the current phase (owned by the pattern)
 };
+
+/// The torso yaw psi_t(t) [rad] and its first two derivatives: the mean of both feet's yaw,
+///   psi_t = (psi_l - 2 pi k + psi_r) / 2, k = round((psi_l(0) - psi_r(0)) / 2 pi),
+/// as smooth as the feet's yaw (C2: quintic time scalings with zero rate and acceleration at the
+/// step boundaries; constant while both feet stand). It enters eq. (4) only through
+/// Theta_t omega' + omega x Theta_t omega, which for a rotation about z, a principal axis of the
+/// torso, has no horizontal component: the ZMP of Stage 4 is unchanged.
+std::array<double, 3> torsoYaw(const FootMotion& feet, double t);
 
 class WalkingPattern {
  public:

@@ -1,0 +1,40 @@
+# Turning on the spot by 180 degrees to the left, 15 degrees per step; the torso turns with the feet.
+format: wpg-scenario 1
+name: turn_180
+description: a 180 degree turn on the spot in steps of 15 degrees
+step_height: 0.03
+final_double_support: 1.0
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:
+  - {side: left,  x: -0.0259, y: 0.0966, yaw: 0.26180, duration: 0.9}
+  - {side: right, x: 0.0259, y: -0.0966, yaw: 0.26180, duration: 0.9}
+  - {side: left,  x: -0.0500, y: 0.0866, yaw: 0.52360, duration: 0.9}
+  - {side: right, x: 0.0500, y: -0.0866, yaw: 0.52360, duration: 0.9}
+  - {side: left,  x: -0.0707, y: 0.0707, yaw: 0.78540, duration: 0.9}
+  - {side: right, x: 0.0707, y: -0.0707, yaw: 0.78540, duration: 0.9}
+  - {side: left,  x: -0.0866, y: 0.0500, yaw: 1.04720, duration: 0.9}
+  - {side: right, x: 0.0866, y: -0.0500, yaw: 1.04720, duration: 0.9}
+  - {side: left,  x: -0.0966, y: 0.0259, yaw: 1.30900, duration: 0.9}
+  - {side: right, x: 0.0966, y: -0.0259, yaw: 1.30900, duration: 0.9}
+  - {side: left,  x: -0.1000, y: 0.0000, yaw: 1.57080, duration: 0.9}
+  - {side: right, x: 0.1000, y: -0.0000, yaw: 1.57080, duration: 0.9}
+  - {side: left,  x: -0.0966, y: -0.0259, yaw: 1.83260, duration: 0.9}
+  - {side: right, x: 0.0966, y: 0.0259, yaw: 1.83260, duration: 0.9}
+  - {side: left,  x: -0.0866, y: -0.0500, yaw: 2.09440, duration: 0.9}
+  - {side: right, x: 0.0866, y: 0.0500, yaw: 2.09440, duration: 0.9}
+  - {side: left,  x: -0.0707, y: -0.0707, yaw: 2.35619, duration: 0.9}
+  - {side: right, x: 0.0707, y: 0.0707, yaw: 2.35619, duration: 0.9}
+  - {side: left,  x: -0.0500, y: -0.0866, yaw: 2.61799, duration: 0.9}
+  - {side: right, x: 0.0500, y: 0.0866, yaw: 2.61799, duration: 0.9}
+  - {side: left,  x: -0.0259, y: -0.0966, yaw: 2.87979, duration: 0.9}
+  - {side: right, x: 0.0259, y: 0.0966, yaw: 2.87979, duration: 0.9}
+  - {side: left,  x: -0.0000, y: -0.1000, yaw: 3.14159, duration: 0.9}
+  - {side: right, x: 0.0000, y: 0.1000, yaw: 3.14159, duration: 0.9}
+expect:                        # closed loop, both collocation modes (tests label closed_loop)
+  max_torso_error_deg: 3.5     # |roll| and |pitch| of the IMU vs the plan
+  max_landing_error_mm: 30     # a landed foot from its planned foothold
+  max_zmp_tracking_rms_mm: 80  # measured (F/T) vs planned ZMP
+  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
+  min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits
