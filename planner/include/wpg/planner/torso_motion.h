@@ -30,7 +30,8 @@ struct HorizontalMotion {
 /// Stage 4: x_t, y_t by collocation of eq. (5), alpha F'' + gamma F = tau with
 ///   alpha = m_t (z_t - z_ZMP),  gamma = -m_t (z''_t + g),
 ///   tau   = -F_ZMP m (z''_CoM + g) + sum_feet m_F [F_F (z''_F + g) - (z_F - z_ZMP) F''_F],
-/// F = x or y: the moment balance of eq. (4) (upright torso, omega_t = 0) taken about the point
+/// F = x or y: the moment balance of eq. (4) (upright torso, turning at most about z, whose
+/// rotational terms Theta_t omega' + omega x Theta_t omega then have no x, y part) taken about the point
 /// (0, 0, z_ZMP), where the contact force through the ZMP contributes exactly the paper's
 /// T_cont,1 = y_ZMP m (z''_CoM + g), T_cont,2 = -x_ZMP m (z''_CoM + g), also when the ZMP is above
 /// z = 0 (on the platform); with z_ZMP = 0 it is eq. (5) as printed. Exact, no linearisation.

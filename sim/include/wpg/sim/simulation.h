@@ -15,7 +15,7 @@
 // 96-211 Hz (the link against the spring, the foot's ankle joints the fastest); the slow ones
 // get 17-29 samples per period, the fast ones 5-10 and are held by the spring's implicit damping:
 // one step shrinks every mode (spectral radius <= 0.94, tests/sim/elastic_joints_test.cpp), at
-// 4 ms one grows. Halving the step moves the knee by 0.08 mrad (1 ms vs 0.25 ms: 0.24 mrad).
+// 4 ms one grows. Against 0.25 ms, the knee is off by 0.24 mrad at 1 ms and 0.08 mrad at 0.5 ms.
 // The implicit integrator would also make the stiffness implicit but costs 1.7x per step.
 
 #include <mujoco/mujoco.h>
