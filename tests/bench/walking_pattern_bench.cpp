@@ -2,8 +2,12 @@
 // (20 steps, 17.6 s): every stage separately on the inputs the previous stages produce, and the
 // whole plan, for quintic and cubic collocation. Run: tools/bench --benchmark_filter=Stage
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
+#include <algorithm>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "wpg/config/yaml_config.h"
 #include "wpg/planner/walking_pattern.h"
@@ -11,6 +15,10 @@
 namespace {
 
 using namespace wpg::planner;
+
+// Freed memory stays in the process, as in `wpg` (tools/cli/main.cpp, keepFreedMemory): the
+// stage times then agree with what `wpg plan --repeat` prints.
+const int kKeepFreedMemory = mallopt(M_TRIM_THRESHOLD, 256 << 20);
 
 struct Platform {
   RobotParameters robot;
@@ -87,11 +95,30 @@ void BM_Stage5_Com(benchmark::State& state) {
     }
   }
 }
+// The whole plan; its counters are the stage times measured inside the pipeline (the planner's
+// StageTimes, medians over the iterations, us), what `wpg plan --repeat` prints. A stage timed in
+// the pipeline runs on caches the previous stage filled with its own data; the Stage benchmarks
+// above repeat one stage on the same inputs, warm.
 void BM_PlanWalkingPattern(benchmark::State& state) {
   const Platform& p = platform(CollocationMode::kQuintic);
   PlannerOptions options;
   options.collocation = modeOf(state);
-  for (auto _ : state) benchmark::DoNotOptimize(planWalkingPattern(p.scenario, p.robot, options));
+  std::array<std::vector<double>, 8> stages;
+  for (auto _ : state) {
+    const WalkingPattern w = planWalkingPattern(p.scenario, p.robot, options);
+    const StageTimes& t = w.stageTimes();
+    const double v[8] = {
+        t.footMotion, t.zmp,    t.torsoHeightDesired, t.torsoHeightLimits, t.provisionalCollocation, t.collocation,
+        t.com,        t.total()};
+    for (int i = 0; i < 8; ++i) stages[i].push_back(v[i] * 1e6);
+    benchmark::DoNotOptimize(w);
+  }
+  const char* names[8] = {"s1_us", "s2_us", "s3_1_us", "s3_2_us", "s4_1_us", "s4_2_us", "s5_us", "sum_us"};
+  for (int i = 0; i < 8; ++i) {
+    std::vector<double>& v = stages[i];
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    state.counters[names[i]] = v[v.size() / 2];
+  }
 }
 
 BENCHMARK(BM_Stage1_FootMotion)->Unit(benchmark::kMicrosecond);

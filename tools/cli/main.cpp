@@ -1,6 +1,8 @@
 // wpg: the command line of the walking-pattern testbed: plan, sim, snapshot, compare, report.
 // Each command is in its own file of tools/cli/; `wpg --help` prints the usage.
 
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -57,6 +59,14 @@ volatile std::sig_atomic_t stopRequested = 0;
 extern "C" void requestStop(int) { stopRequested = 1; }
 }  // namespace
 
+void keepFreedMemory() {
+  // A real-time process keeps its heap: what one plan frees, the next one reuses. With glibc's
+  // default (trim the heap top above 128 KB), every plan gave its memory back to the kernel and
+  // faulted it in again, which cost Stage 4.2 about 90 us of its 100 us (wpg plan --repeat showed
+  // 0.19 ms against the benchmark's 0.10 ms).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 void installStopHandlers() {
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -73,6 +83,7 @@ int main(int argc, char** argv) {
   using namespace wpg::cli;
   const std::vector<std::string> args(argv + 1, argv + argc);
   installStopHandlers();
+  keepFreedMemory();
   try {
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::fputs(kUsage, args.empty() ? stderr : stdout);
