@@ -49,6 +49,48 @@ std::array<double, 3> torsoYaw(const FootMotion& feet, double t) {
           0.5 * (l.evaluate(t, 2) + r.evaluate(t, 2))};
 }
 
+Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
+  const PointMotion* bodies[3] = {&sample.rmt, &sample.left.motion, &sample.right.motion};
+  const double masses[3] = {robot.torsoMass, robot.footMass, robot.footMass};
+  const double g = robot.gravity, z0 = sample.zmp.z();
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  double force = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const PointMotion& b = *bodies[i];
+    const double w = masses[i] * (b.acceleration.z() + g);
+    moment += w * b.position.head<2>() - masses[i] * (b.position.z() - z0) * b.acceleration.head<2>();
+    force += w;
+  }
+  return moment / force;
+}
+
+ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt) {
+  if (!(dt > 0.0)) throw InvalidArgumentError("checkModelZmp: dt = " + std::to_string(dt) + " s, expected > 0");
+  ModelZmpCheck c;
+  double squares = 0.0, squaresInside = 0.0;
+  long n = 0, nInside = 0;
+  const double end = pattern.endTime();
+  for (long k = 0; k * dt <= end + 1e-12; ++k) {
+    const double t = std::min(k * dt, end);
+    const PatternSample s = pattern.sample(t);
+    const Eigen::Vector2d model = modelZmp(s, robot);
+    const double e = (model - s.zmp.head<2>()).norm();
+    squares += e * e;
+    ++n;
+    if (e > c.maxDeviation) c.maxDeviation = e, c.timeOfMax = t;
+    if (t >= 0.1 && t <= end - 0.1) {
+      squaresInside += e * e;
+      ++nInside;
+      c.maxInside = std::max(c.maxInside, e);
+    }
+    if (!c.leavesSupport && !polygonContains(*s.supportPolygon, model, 1e-9))
+      c.leavesSupport = true, c.firstOutside = t;
+  }
+  c.rms = std::sqrt(squares / static_cast<double>(n));
+  c.rmsInside = nInside > 0 ? std::sqrt(squaresInside / static_cast<double>(nInside)) : 0.0;
+  return c;
+}
+
 PatternSample WalkingPattern::sample(double t) const {
   if (!(t >= 0.0 && t <= endTime() + PiecewisePolynomial::kDomainTolerance)) {
     throw InvalidArgumentError("WalkingPattern::sample: t = " + std::to_string(t) + " s is outside [0, " +

@@ -9,6 +9,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 check "good plan exits 0" test $? -eq 0
 check "prints the runtime table" grep -q "paper (i7-4770S, platform)" "$work/out"
 check "prints the residual" grep -q "residual RMS" "$work/out"
+check "prints the model ZMP check" grep -q "^model ZMP         max [0-9.]* mm from the planned ZMP at [0-9.]* s" "$work/out"
+check "says where the model ZMP is against the support polygon" grep -qE "model ZMP (leaves|stays inside) the support polygon" "$work/out"
 check "writes the csv header with units" grep -q "^t\[s\],phase,stance,left_x\[m\]" "$work/flat.csv"
 rows=$(($(wc -l <"$work/flat.csv") - 1))
 check "csv has one row per 0.02 s (9 s -> 451 rows, got $rows)" test "$rows" -eq 451

@@ -123,5 +123,46 @@ TEST(TorsoYaw, IsTheFeetsMeanYawAndC2) {
   }
 }
 
+// The model ZMP is eq. (4)'s: at rest, the mass-weighted mean of the three masses' positions; a
+// torso accelerating at constant height over resting feet gives the cart-table ZMP
+// x_t - (z_t - z_ZMP) x''_t m_t / m (the feet carry no horizontal acceleration).
+TEST(ModelZmp, IsTheThreeMassModelsZmp) {
+  const RobotParameters robot = testing::lolaParameters();
+  PatternSample s;
+  s.zmp = {0.0, 0.0, 0.02};
+  s.rmt.position = {0.1, -0.03, 1.0};
+  s.left.motion.position = {0.2, 0.1, 0.02};
+  s.right.motion.position = {-0.1, -0.1, 0.02};
+  for (PointMotion* b : {&s.rmt, &s.left.motion, &s.right.motion})
+    b->velocity = b->acceleration = Eigen::Vector3d::Zero();
+  const double m = robot.totalMass();
+  const Eigen::Vector2d atRest = (robot.torsoMass * s.rmt.position.head<2>() +
+                                  robot.footMass * (s.left.motion.position + s.right.motion.position).head<2>()) /
+                                 m;
+  EXPECT_LT((modelZmp(s, robot) - atRest).norm(), 1e-12);
+  s.rmt.acceleration = {0.8, -0.3, 0.0};
+  const Eigen::Vector2d cartTable =
+      atRest - robot.torsoMass / m * (s.rmt.position.z() - s.zmp.z()) / robot.gravity * s.rmt.acceleration.head<2>();
+  EXPECT_LT((modelZmp(s, robot) - cartTable).norm(), 1e-12);
+}
+
+// checkModelZmp on the platform: its numbers are consistent (RMS <= max, the max without the ends
+// <= the max), and at the plan's last instant, everything at rest, the model ZMP is the planned
+// one (1 mm). Bad dt is refused. (The requirement of issue 13, within 25 mm everywhere and inside
+// the support polygon, is not met yet: `wpg plan` prints the numbers.)
+TEST(ModelZmp, TheCheckOfAPlan) {
+  const RobotParameters robot = testing::lolaParameters();
+  const WalkingPattern p = planWalkingPattern(testing::randomScenario(3, 8), robot, {});
+  const ModelZmpCheck c = checkModelZmp(p, robot, 0.001);
+  EXPECT_LE(c.rms, c.maxDeviation);
+  EXPECT_LE(c.rmsInside, c.maxInside);
+  EXPECT_LE(c.maxInside, c.maxDeviation);
+  EXPECT_GE(c.timeOfMax, 0.0);
+  EXPECT_LE(c.timeOfMax, p.endTime());
+  const PatternSample end = p.sample(p.endTime());
+  EXPECT_LT((modelZmp(end, robot) - end.zmp.head<2>()).norm(), 0.001) << "m";
+  EXPECT_THROW(checkModelZmp(p, robot, 0.0), InvalidArgumentError);
+}
+
 }  // namespace
 }  // namespace wpg::planner

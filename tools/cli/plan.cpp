@@ -35,7 +35,8 @@ void printRuntimeTable(const std::vector<planner::StageTimes>& runs) {
   std::printf("\n");
 }
 
-void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, planner::CollocationMode mode) {
+void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, const planner::RobotParameters& robot,
+                  planner::CollocationMode mode) {
   int overlapping = 0;
   for (bool o : p.torsoHeight().overlapping) overlapping += o;
   std::printf("scenario          %s (%zu steps, %.2f s)\n", s.name.c_str(), s.steps.size(), p.endTime());
@@ -44,6 +45,16 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
               p.horizontal().residualRmsY);
   std::printf("z_t limits        min distance %.4f m; limits overlap at %d of %zu control points\n",
               p.minimumLimitDistance(), overlapping, p.torsoHeight().controlTimes.size());
+  const planner::ModelZmpCheck z = planner::checkModelZmp(p, robot, 0.001);
+  std::printf(
+      "model ZMP         max %.1f mm from the planned ZMP at %.3f s, RMS %.1f mm; without the first and "
+      "last 0.1 s max %.1f mm, RMS %.1f mm (eq. 4, three masses, every 1 ms)\n",
+      z.maxDeviation * 1e3, z.timeOfMax, z.rms * 1e3, z.maxInside * 1e3, z.rmsInside * 1e3);
+  if (z.leavesSupport) {
+    std::printf("                  the model ZMP leaves the support polygon, first at %.3f s\n", z.firstOutside);
+  } else {
+    std::printf("                  the model ZMP stays inside the support polygon\n");
+  }
 }
 
 }  // namespace
@@ -60,7 +71,7 @@ int plan(const std::vector<std::string>& args) {
   runs.push_back(pattern.stageTimes());
   for (int i = 1; i < a.repeat; ++i) runs.push_back(planner::planWalkingPattern(scenario, robot, options).stageTimes());
   printRuntimeTable(runs);
-  printSummary(scenario, pattern, options.collocation);
+  printSummary(scenario, pattern, robot, options.collocation);
   if (!a.csv.empty()) {
     writeCsv(a.csv, pattern, a.dt);
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);

@@ -80,6 +80,27 @@ struct PatternSample {
 /// torso, has no horizontal component: the ZMP of Stage 4 is unchanged.
 std::array<double, 3> torsoYaw(const FootMotion& feet, double t);
 
+/// The three-mass model's ZMP of a planned sample: eq. (4) with an upright torso (turning about
+/// z only, which adds no horizontal moment), point masses m_t at the RMT and m_F at each foot's
+/// reference point, on the plane z = z_ZMP of the planned ZMP:
+///   p = sum_i m_i [r_i (z''_i + g) - (z_i - z_ZMP) r''_i] / sum_i m_i (z''_i + g)   (x and y).
+Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot);
+
+/// How far the plan's ZMP is from the ZMP its own motion produces (modelZmp), sampled every dt.
+struct ModelZmpCheck {
+  double maxDeviation = 0.0;   ///< largest |model - planned| [m]
+  double timeOfMax = 0.0;      ///< where [s]
+  double rms = 0.0;            ///< RMS of the deviation [m]
+  bool leavesSupport = false;  ///< the model ZMP leaves the phase's support polygon somewhere
+  double firstOutside = 0.0;   ///< the first such time [s]
+  double rmsInside = 0.0;      ///< RMS without the first and the last 0.1 s [m]
+  double maxInside = 0.0;      ///< largest deviation without them [m]
+};
+
+class WalkingPattern;
+/// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
+ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
+
 class WalkingPattern {
  public:
   WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHeight, HorizontalMotion horizontal,
