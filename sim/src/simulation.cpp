@@ -91,25 +91,21 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   const int file = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
-  model_ = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  model_.reset(mj_loadXML(name, vfs.get(), error, sizeof(error)));
   mj_deleteVFS(vfs.get());
-  if (!model_) throw SimulationError(modelPath + ": " + error);
-  data_ = mj_makeData(model_);
+  if (!model_.get()) throw SimulationError(modelPath + ": " + error);
+  data_.reset(mj_makeData(model_.get()));
 
-  const int home = mj_name2id(model_, mjOBJ_KEY, "home");
+  const int home = mj_name2id(model_.get(), mjOBJ_KEY, "home");
   if (home < 0) {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
     throw SimulationError(modelPath + ": the model has no keyframe named 'home'");
   }
-  mj_resetDataKeyframe(model_, data_, home);
-  mj_forward(model_, data_);
+  mj_resetDataKeyframe(model_.get(), data_.get(), home);
+  mj_forward(model_.get(), data_.get());
 
-  rootBody_ = mj_name2id(model_, mjOBJ_BODY, "pelvis");
+  rootBody_ = mj_name2id(model_.get(), mjOBJ_BODY, "pelvis");
   if (rootBody_ < 0 || model_->body_jntadr[rootBody_] < 0 ||
       model_->jnt_type[model_->body_jntadr[rootBody_]] != mjJNT_FREE) {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
     throw SimulationError(modelPath + ": the model has no body 'pelvis' with a free joint");
   }
   // The robot placed with the world.
@@ -121,14 +117,14 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     q[1] = p.y() + placement.offset.y();
     q[2] = p.z();
     q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
-    mj_forward(model_, data_);
+    mj_forward(model_.get(), data_.get());
   }
 
   springs_.assign(model_->njnt, -1);
   for (int j = 0; j < model_->njnt; ++j) {
-    const char* jointName = mj_id2name(model_, mjOBJ_JOINT, j);
+    const char* jointName = mj_id2name(model_.get(), mjOBJ_JOINT, j);
     if (!jointName) continue;
-    springs_[j] = mj_name2id(model_, mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
+    springs_[j] = mj_name2id(model_.get(), mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
     elastic_ = elastic_ || springs_[j] >= 0;
   }
 
@@ -136,8 +132,6 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     feet_[0].soleSite = site("left_sole_site");
     feet_[1].soleSite = site("right_sole_site");
   } catch (const SimulationError& e) {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
     throw SimulationError(modelPath + ": " + e.what());
   }
   if (start) placeRobot(*start);
@@ -145,7 +139,7 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
       const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
-      const int id = mj_name2id(model_, mjOBJ_GEOM, geom.c_str());
+      const int id = mj_name2id(model_.get(), mjOBJ_GEOM, geom.c_str());
       if (id < 0) throw SimulationError(modelPath + ": the model has no foot geom '" + geom + "'");
       footGeoms_[s][segment].push_back(id);
     }
@@ -164,8 +158,6 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     imuGyro_ = sensor("imu_gyro");
     imuAccelerometer_ = sensor("imu_accelerometer");
   } catch (const SimulationError& e) {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
     throw SimulationError(modelPath + ": " + e.what());
   }
 
@@ -174,24 +166,19 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     const mjContact& c = data_->contact[i];
     if (c.dist < -0.002) {
       const int worldGeom = model_->body_rootid[model_->geom_bodyid[c.geom1]] == rootBody_ ? c.geom2 : c.geom1;
-      const char* geomName = mj_id2name(model_, mjOBJ_GEOM, worldGeom);
+      const char* geomName = mj_id2name(model_.get(), mjOBJ_GEOM, worldGeom);
       const std::string message = modelPath + ": '" + (geomName ? geomName : "?") +
                                   "' intersects the robot in its start pose by " + std::to_string(-c.dist) + " m";
-      mj_deleteData(data_);
-      mj_deleteModel(model_);
       throw SimulationError(message);
     }
   }
 }
 
-Simulation::~Simulation() {
-  mj_deleteData(data_);
-  mj_deleteModel(model_);
-}
+Simulation::~Simulation() = default;
 
 void Simulation::step() {
   sensorTime_ = data_->time;
-  mj_step(model_, data_);
+  mj_step(model_.get(), data_.get());
 }
 
 void Simulation::setTargets(const Eigen::VectorXd& targets) {
@@ -203,25 +190,25 @@ void Simulation::setTargets(const Eigen::VectorXd& targets) {
 }
 
 int Simulation::actuator(const std::string& name) const {
-  const int id = mj_name2id(model_, mjOBJ_ACTUATOR, name.c_str());
+  const int id = mj_name2id(model_.get(), mjOBJ_ACTUATOR, name.c_str());
   if (id < 0) throw SimulationError("unknown actuator '" + name + "'");
   return id;
 }
 
 int Simulation::joint(const std::string& name) const {
-  const int id = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+  const int id = mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str());
   if (id < 0) throw SimulationError("unknown joint '" + name + "'");
   return id;
 }
 
 int Simulation::sensor(const std::string& name) const {
-  const int id = mj_name2id(model_, mjOBJ_SENSOR, name.c_str());
+  const int id = mj_name2id(model_.get(), mjOBJ_SENSOR, name.c_str());
   if (id < 0) throw SimulationError("unknown sensor '" + name + "'");
   return id;
 }
 
 int Simulation::site(const std::string& name) const {
-  const int id = mj_name2id(model_, mjOBJ_SITE, name.c_str());
+  const int id = mj_name2id(model_.get(), mjOBJ_SITE, name.c_str());
   if (id < 0) throw SimulationError("unknown site '" + name + "'");
   return id;
 }
@@ -243,7 +230,7 @@ Eigen::Vector3d Simulation::soleCenter(planner::Side side) const {
 
 void Simulation::applyModelError(const ModelError& error) {
   for (const BodyError& e : error.bodies) {
-    const int b = mj_name2id(model_, mjOBJ_BODY, e.body.c_str());
+    const int b = mj_name2id(model_.get(), mjOBJ_BODY, e.body.c_str());
     if (b < 0) throw SimulationError(error.source + ": the model " + modelPath_ + " has no body '" + e.body + "'");
     model_->body_mass[b] *= e.massScale;
     for (int i = 0; i < 3; ++i) {
@@ -260,9 +247,9 @@ void Simulation::applyModelError(const ModelError& error) {
   }
   // Subtree masses, dof_M0, ... follow the new masses; the state stays where it is.
   std::vector<mjtNum> qpos(data_->qpos, data_->qpos + model_->nq);
-  mj_setConst(model_, data_);
+  mj_setConst(model_.get(), data_.get());
   std::copy(qpos.begin(), qpos.end(), data_->qpos);
-  mj_forward(model_, data_);
+  mj_forward(model_.get(), data_.get());
   sensorTime_ = data_->time;
 }
 
@@ -348,7 +335,7 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
     const mjContact& k = data_->contact[i];
     if (!isFootGeom(k.geom1) && !isFootGeom(k.geom2)) continue;
     mjtNum local[6];
-    mj_contactForce(model_, data_, i, local);
+    mj_contactForce(model_.get(), data_.get(), i, local);
     // The contact frame's rows are its axes (normal first); the force acts on geom2 along +normal.
     const Eigen::Matrix3d axes = frame(k.frame);
     Eigen::Vector3d f = rotateToScenario(axes.transpose() * Eigen::Vector3d(local[0], local[1], local[2]));
@@ -375,7 +362,7 @@ void Simulation::placeRobot(const RobotStart& start) {
   const Eigen::Quaterniond r = Eigen::Quaterniond(R) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
   q[0] = p.x(), q[1] = p.y(), q[2] = p.z();
   q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
-  mj_forward(model_, data_);
+  mj_forward(model_.get(), data_.get());
 }
 
 void Simulation::translateRobot(const Eigen::Vector3d& offset) {
@@ -384,12 +371,12 @@ void Simulation::translateRobot(const Eigen::Vector3d& offset) {
     throw SimulationError("translateRobot: the root has no free joint");
   const Eigen::Vector3d world = rotateToWorld(offset);
   for (int i = 0; i < 3; ++i) data_->qpos[model_->jnt_qposadr[root] + i] += world[i];
-  mj_forward(model_, data_);
+  mj_forward(model_.get(), data_.get());
   sensorTime_ = data_->time;
 }
 
 void Simulation::setExternalForce(const std::string& body, const Eigen::Vector3d& force) {
-  const int id = mj_name2id(model_, mjOBJ_BODY, body.c_str());
+  const int id = mj_name2id(model_.get(), mjOBJ_BODY, body.c_str());
   if (id < 0) throw SimulationError("unknown body '" + body + "'");
   const Eigen::Vector3d world = rotateToWorld(force);
   for (int i = 0; i < 3; ++i) {
@@ -420,7 +407,7 @@ FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
     for (int geom : {k.geom1, k.geom2}) {
       const bool robot = model_->body_rootid[model_->geom_bodyid[geom]] == rootBody_;
       if (robot && !isFootGeom(geom)) {
-        const char* body = mj_id2name(model_, mjOBJ_BODY, model_->geom_bodyid[geom]);
+        const char* body = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[geom]);
         status.reason = FallReason::kBodyContact;
         status.detail = std::string(body ? body : "?") + " touches the ground";
         return status;

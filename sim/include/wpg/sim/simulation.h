@@ -21,6 +21,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -180,8 +181,14 @@ class Simulation {
   std::string modelPath_;
   WorldPlacement placement_;
   Eigen::Matrix3d yaw_ = Eigen::Matrix3d::Identity();  // rotation of the placement
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model_;  // owned (RAII), also on the constructor's errors
+  std::unique_ptr<mjData, DataDeleter> data_;
   FootIds feet_[2];
   int imuOrientation_ = -1, imuGyro_ = -1, imuAccelerometer_ = -1;
   std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
