@@ -59,8 +59,7 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
   double dz[2];
   for (int f = 0; f < 2; ++f) {
     const planner::PointMotion& m = planned[f]->motion;
-    // Touching: a switch closed and the F/T loaded (the F/T alone also reads the swing foot's
-    // inertia when it brakes, up to 100 N on the way down a stair).
+    // Touching: both sensors agree, a contact switch closed and the F/T loaded above minLoad.
     const FootState& s = state.feet[f];
     const bool touching =
         std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; }) && s.wrench.force.z() > k_.minLoad;

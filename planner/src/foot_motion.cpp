@@ -102,6 +102,8 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
   FootMotion motion;
   FootSplines splines[2];  // [left, right]
   FootPose pose[2] = {scenario.startLeft, scenario.startRight};
+  // Both feet's yaw in one branch (within pi of each other), so that their mean is the torso's.
+  pose[0].yaw = unwrapNear(pose[1].yaw, pose[0].yaw);
   for (int f = 0; f < 2; ++f) {
     splines[f].x.add(0.0, pose[f].position.x());
     splines[f].y.add(0.0, pose[f].position.y());

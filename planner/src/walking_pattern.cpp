@@ -44,8 +44,7 @@ std::size_t WalkingPattern::phaseAt(double t) const {
 
 std::array<double, 3> torsoYaw(const FootMotion& feet, double t) {
   const PiecewisePolynomial &l = feet.left.yaw, &r = feet.right.yaw;
-  const double k = std::round((l.evaluate(0.0) - r.evaluate(0.0)) / (2.0 * M_PI));
-  return {0.5 * (l.evaluate(t) - 2.0 * M_PI * k + r.evaluate(t)), 0.5 * (l.evaluate(t, 1) + r.evaluate(t, 1)),
+  return {0.5 * (l.evaluate(t) + r.evaluate(t)), 0.5 * (l.evaluate(t, 1) + r.evaluate(t, 1)),
           0.5 * (l.evaluate(t, 2) + r.evaluate(t, 2))};
 }
 

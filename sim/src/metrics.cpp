@@ -84,12 +84,8 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
     if (w.rise < -0.01) s_.maxTorsoErrorDown = std::max(s_.maxTorsoErrorDown, std::max(roll, pitch));
   }
 
-  // The ZMP is defined only while the ground carries the robot: not below minLoad in total
-  // (a bounce at an impact leaves a few newtons, and the ZMP of those is anywhere).
-  const double load =
-      simulation.footWrench(planner::Side::kLeft).force.z() + simulation.footWrench(planner::Side::kRight).force.z();
-  const auto measured = load > minLoad_ ? simulation.measuredZmp(plan.zmp.z()) : std::nullopt;
-  if (measured) {
+  // Tracked while the ground carries the robot (the ZMP of a bounce's few newtons is anywhere).
+  if (const auto measured = simulation.measuredZmp(plan.zmp.z(), minLoad_)) {
     zmpSquares_ += (*measured - plan.zmp.head<2>()).squaredNorm();
     desiredSquares_ += (*measured - controller.stabilizer().desiredZmp()).squaredNorm();
     ++zmpSamples_;

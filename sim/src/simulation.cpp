@@ -93,7 +93,7 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   char error[1024] = "";
   model_.reset(mj_loadXML(name, vfs.get(), error, sizeof(error)));
   mj_deleteVFS(vfs.get());
-  if (!model_.get()) throw SimulationError(modelPath + ": " + error);
+  if (!model_) throw SimulationError(modelPath + ": " + error);
   data_.reset(mj_makeData(model_.get()));
 
   const int home = mj_name2id(model_.get(), mjOBJ_KEY, "home");
@@ -125,7 +125,6 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     const char* jointName = mj_id2name(model_.get(), mjOBJ_JOINT, j);
     if (!jointName) continue;
     springs_[j] = mj_name2id(model_.get(), mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
-    elastic_ = elastic_ || springs_[j] >= 0;
   }
 
   try {
@@ -239,7 +238,7 @@ void Simulation::applyModelError(const ModelError& error) {
     }
   }
   if (error.jointStiffnessScale != 1.0) {
-    if (!elastic_) {
+    if (!elastic()) {
       throw SimulationError(error.source + ": joint_stiffness_scale: the model " + modelPath_ +
                             " has no series-elastic joints (rigid joints simulated)");
     }
@@ -315,7 +314,7 @@ FootContact Simulation::contact(planner::Side side) const {
 
 Eigen::Vector3d Simulation::centerOfMass() const { return toScenario(data_->subtree_com + 3 * rootBody_); }
 
-std::optional<Eigen::Vector2d> Simulation::measuredZmp(double groundHeight) const {
+std::optional<Eigen::Vector2d> Simulation::measuredZmp(double groundHeight, double minLoad) const {
   // Static compensation of the foot below the sensor (as on the real robot): the ground also
   // carries its weight, at its centre of mass.
   std::array<Wrench, 2> wrenches;
@@ -326,6 +325,7 @@ std::optional<Eigen::Vector2d> Simulation::measuredZmp(double groundHeight) cons
     com[f] = toScenario(data_->subtree_com + 3 * feet_[f].body);
     mass[f] = model_->body_subtreemass[feet_[f].body];
   }
+  if (minLoad > 0.0 && !(wrenches[0].force.z() + wrenches[1].force.z() > minLoad)) return std::nullopt;
   return controllers::zmpFromFootWrenches(wrenches, com, mass, -model_->opt.gravity[2], groundHeight);
 }
 

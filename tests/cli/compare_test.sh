@@ -40,28 +40,25 @@ printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0.5\n' >"$work/soft.ya
 "$wpg" sim "$platform" --model-error "$work/soft.yaml" --until 3 >"$work/out" 2>&1
 check "softer joints: sim runs" test $? -eq 0
 
-# Bad input: exit 2 and a message naming the problem.
-"$wpg" compare "$platform" --joints soft >"$work/out" 2>&1
-check "unknown --joints: exit 2" test $? -eq 2
-check "unknown --joints: named" grep -q "joints: expected elastic or rigid, got 'soft'" "$work/out"
-"$wpg" compare "$platform" --joints rigid --model-error "$work/soft.yaml" >"$work/out" 2>&1
-check "stiffness scale on the rigid robot: exit 2" test $? -eq 2
-check "stiffness scale on the rigid robot: named" grep -q "soft.yaml: joint_stiffness_scale.*no series-elastic" "$work/out"
+# Bad input: exit 2 and a message naming the problem. bad_input NAME PATTERN ARGS...: `wpg compare
+# <platform> ARGS...` exits with 2 and its output matches the grep pattern.
+bad_input() {
+  local name="$1" pattern="$2"
+  shift 2
+  "$wpg" compare "$platform" "$@" >"$work/out" 2>&1
+  check "$name: exit 2" test $? -eq 2
+  check "$name: named" grep -q "$pattern" "$work/out"
+}
+bad_input "unknown --joints" "joints: expected elastic or rigid, got 'soft'" --joints soft
+bad_input "stiffness scale on the rigid robot" "soft.yaml: joint_stiffness_scale.*no series-elastic" \
+  --joints rigid --model-error "$work/soft.yaml"
 printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0\n' >"$work/zero.yaml"
-"$wpg" compare "$platform" --model-error "$work/zero.yaml" >"$work/out" 2>&1
-check "stiffness scale 0: exit 2" test $? -eq 2
-check "stiffness scale 0: names the field" grep -q "zero.yaml.*joint_stiffness_scale" "$work/out"
-"$wpg" compare "$platform" --sensors "$work/none.yaml" >"$work/out" 2>&1
-check "missing sensor file: exit 2" test $? -eq 2
-check "missing sensor file: named" grep -q "none.yaml" "$work/out"
+bad_input "stiffness scale 0" "zero.yaml.*joint_stiffness_scale" --model-error "$work/zero.yaml"
+bad_input "missing sensor file" "none.yaml" --sensors "$work/none.yaml"
 printf 'format: wpg-sensors 1\nseed: 1\n' >"$work/short.yaml"
-"$wpg" compare "$platform" --sensors "$work/short.yaml" >"$work/out" 2>&1
-check "incomplete sensor file: exit 2" test $? -eq 2
-check "incomplete sensor file: names the field" grep -q "short.yaml.*missing field 'encoders'" "$work/out"
+bad_input "incomplete sensor file" "short.yaml.*missing field 'encoders'" --sensors "$work/short.yaml"
 printf 'format: wpg-model-error 1\nbodies:\n  tors: {mass_scale: 1.05}\n' >"$work/me.yaml"
-"$wpg" compare "$platform" --model-error "$work/me.yaml" >"$work/out" 2>&1
-check "model error on an unknown body: exit 2" test $? -eq 2
-check "model error on an unknown body: named" grep -q "me.yaml.*no body 'tors'" "$work/out"
+bad_input "model error on an unknown body" "me.yaml.*no body 'tors'" --model-error "$work/me.yaml"
 "$wpg" compare "$platform" --log "$work/x.csv" >"$work/out" 2>&1
 check "option of another command: exit 2" test $? -eq 2
 

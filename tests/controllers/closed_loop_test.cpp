@@ -23,6 +23,12 @@ const std::string kModel = kRoot + "/models/lola/lola.xml";  // nominal: rigid j
 const std::string kElasticModel = kRoot + "/models/lola/lola_elastic.xml";
 
 planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
+planner::WalkingPattern plan(const planner::Scenario& scenario, const planner::RobotParameters& robot,
+                             planner::CollocationMode mode) {
+  planner::PlannerOptions options;
+  options.collocation = mode;
+  return planner::planWalkingPattern(scenario, robot, options);
+}
 ClosedLoopOptions shippedOptions(bool lolaSensors) {
   ClosedLoopOptions o;
   o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
@@ -215,10 +221,8 @@ TEST_P(TerrainErrorClosedLoop, ThePlatformTwoCentimetresOffStillWalks) {
   planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
   ASSERT_EQ(scenario.terrain.size(), 1u);
   scenario.terrain[0].error = {0.0, 0.0, dz};
-  planner::PlannerOptions plannerOptions;
-  plannerOptions.collocation = mode;
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kElasticModel, scenario.terrain);
+  const planner::WalkingPattern pattern = plan(scenario, robot, mode);
+  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01) << "s";
@@ -239,10 +243,8 @@ TEST_P(ModelErrorClosedLoop, AHeavierForwardTorsoStillWalks) {
   const auto& [name, mode] = GetParam();
   const planner::RobotParameters robot = lola();
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
-  planner::PlannerOptions plannerOptions;
-  plannerOptions.collocation = mode;
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-  Simulation sim(kElasticModel, scenario.terrain);
+  const planner::WalkingPattern pattern = plan(scenario, robot, mode);
+  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
   sim.applyModelError(config::loadModelError(kRoot + "/models/lola/model_errors/heavy_torso.yaml"));
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -266,9 +268,7 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   const planner::RobotParameters robot = lola();
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
   const ClosedLoopOptions options = shippedOptions(true);
-  planner::PlannerOptions plannerOptions;
-  plannerOptions.collocation = mode;
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
+  const planner::WalkingPattern pattern = plan(scenario, robot, mode);
   Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
   const RunSummary r = runClosedLoop(pattern, robot, sim, options);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -313,8 +313,8 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
 // on the platform (quintic, LOLA's sensors, the controller at 1 kHz either way) with the physics
 // at 1 ms and at 0.5 ms. The largest torso error moves by less than 0.1 deg (cubic and quintic
 // differ by 0.3 deg there, and the stiffness study resolves 0.1 deg). The ZMP tracking RMS is
-// not converged at 1 ms: it is 1.6 mm (flat) and 4.6 mm (platform) above the 0.5 ms value
-// (0.25 ms: within 0.4 mm of 0.5 ms); recorded here, reported in the README.
+// not converged at 1 ms: flat 27.7 / 26.1 / 26.0 mm, platform 33.0 / 31.6 / 30.4 mm at 1 / 0.5 /
+// 0.25 ms; recorded here, reported in the README.
 TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
   const planner::RobotParameters robot = lola();
   for (const char* name : {"flat_10_steps", "platform_12_5cm"}) {
@@ -322,7 +322,7 @@ TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
     const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
     RunSummary r[2];
     for (int k = 0; k < 2; ++k) {
-      Simulation sim(kElasticModel, scenario.terrain);
+      Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
       if (k == 1) sim.setTimestep(0.0005);
       r[k] = runClosedLoop(pattern, robot, sim, shippedOptions(true));
       ASSERT_FALSE(r[k].fall.fallen()) << name << (k ? " at 0.5 ms" : " at 1 ms");
@@ -344,10 +344,8 @@ TEST(RigidJointsClosedLoop, ThePlatformWalks) {
   const planner::RobotParameters robot = lola();
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
   for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
-    planner::PlannerOptions plannerOptions;
-    plannerOptions.collocation = mode;
-    const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, plannerOptions);
-    Simulation sim(kModel, scenario.terrain);
+    const planner::WalkingPattern pattern = plan(scenario, robot, mode);
+    Simulation sim(kModel, scenario.terrain, {}, robotStart(scenario));
     ASSERT_FALSE(sim.elastic());
     const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
     EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -375,7 +373,7 @@ TEST(ShippedScenarioClosedLoop, SurvivesPerturbedGains) {
     for (const char* name : {"platform_12_5cm", "stairs_up_down"}) {
       const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
       const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
-      Simulation sim(kElasticModel, scenario.terrain);
+      Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
       const RunSummary r = runClosedLoop(pattern, robot, sim, options);
       EXPECT_FALSE(r.fall.fallen()) << name << ", draw " << draw << ": " << r.fall.detail << " at " << r.fall.time
                                     << " s";

@@ -74,7 +74,8 @@ TEST(PlanWalkingPattern, SamplesAreConsistentWithTheStages) {
 // The planned torso is upright and turned by the mean of both feet's yaw; that yaw is C2 in time
 // (no jump of value, rate or acceleration, checked on a 1 ms grid against central differences)
 // and its rate is the derivative of its value (1e-6 rad/s). Seeded random foothold sequences with
-// turns, and a 180 degree turn whose feet pass yaw pi (the wrap must not show).
+// turns, a 180 degree turn whose feet pass yaw pi (the wrap must not show), and a start whose
+// feet's yaws are written on both sides of pi.
 TEST(TorsoYaw, IsTheFeetsMeanYawAndC2) {
   const RobotParameters robot = testing::lolaParameters();
   auto yawOf = [](const Eigen::Quaterniond& q) {
@@ -102,6 +103,18 @@ TEST(TorsoYaw, IsTheFeetsMeanYawAndC2) {
     }
   }
   scenarios.push_back(turn);
+  // Facing -x, the start yaws written on both sides of pi (3.1 and -3.1): the torso faces -x too.
+  Scenario back;
+  back.stepHeight = 0.03;
+  back.finalDoubleSupport = 1.0;
+  back.startLeft = {{0.0, -0.1, 0.0}, 3.1};
+  back.startRight = {{0.0, 0.1, 0.0}, -3.1};
+  Step again;
+  again.side = Side::kRight;
+  again.target = {{-0.1, 0.1, 0.0}, -3.1};
+  again.duration = 0.9;
+  back.steps.push_back(again);
+  scenarios.push_back(back);
   for (const Scenario& s : scenarios) {
     const WalkingPattern p = planWalkingPattern(s, robot, {});
     constexpr double h = 1e-3;

@@ -35,9 +35,6 @@ struct Interrupted {};
 /// Catches SIGINT and SIGTERM (they only set a flag) and ignores SIGPIPE (a dead ffmpeg is then a
 /// write error with a message, not a silent death).
 void installStopHandlers();
-/// Freed memory stays in the process (glibc: no trimming of the heap top), so that repeated plans
-/// and runs do not fault their pages in again.
-void keepFreedMemory();
 /// Throws Interrupted once a stop was requested.
 void stopIfInterrupted();
 

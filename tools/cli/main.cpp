@@ -59,14 +59,6 @@ volatile std::sig_atomic_t stopRequested = 0;
 extern "C" void requestStop(int) { stopRequested = 1; }
 }  // namespace
 
-void keepFreedMemory() {
-  // A real-time process keeps its heap: what one plan frees, the next one reuses. With glibc's
-  // default (trim the heap top above 128 KB), every plan gave its memory back to the kernel and
-  // faulted it in again, which cost Stage 4.2 about 90 us of its 100 us (wpg plan --repeat showed
-  // 0.19 ms against the benchmark's 0.10 ms).
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-}
-
 void installStopHandlers() {
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -78,6 +70,19 @@ void stopIfInterrupted() {
 }
 
 }  // namespace wpg::cli
+
+namespace {
+
+/// Freed memory stays in the process (glibc: no trimming of the heap top).
+void keepFreedMemory() {
+  // A real-time process keeps its heap: what one plan frees, the next one reuses. With glibc's
+  // default (trim the heap top above 128 KB), every plan gave its memory back to the kernel and
+  // faulted it in again, which cost Stage 4.2 about 90 us (wpg plan --repeat showed 0.19 ms
+  // against the benchmark's 0.10 ms).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace wpg::cli;

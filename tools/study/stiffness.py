@@ -3,10 +3,9 @@
 
 Runs `wpg compare` on a scenario (default: the platform) with the compliant robot (--joints
 elastic, LOLA's sensors) for each scale of the elastic joints' stiffness (a wpg-model-error file
-with joint_stiffness_scale; 1 is models/lola/lola_elastic.xml: 3e4 N m/rad at hips and knees,
-2e4 at the ankles), and once with the rigid robot. Writes OUT_DIR/<scenario>_stiffness.csv and
-OUT_DIR/<scenario>_stiffness.png (max torso error stepping up and down against the hip/knee
-stiffness).
+with joint_stiffness_scale; 1 is models/lola/lola_elastic.xml as generated), and once with the
+rigid robot. Writes OUT_DIR/<scenario>_stiffness.csv and OUT_DIR/<scenario>_stiffness.png (max
+torso error stepping up and down against the knee stiffness, read from the model).
 
 usage: stiffness.py WPG OUT_DIR [SCENARIO] [--scales 0.33,0.5,...]
 
@@ -25,7 +24,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HIP_KNEE_STIFFNESS = 3e4  # N m/rad at scale 1 (models/lola/generate_lola.py)
+
+def knee_stiffness(root):
+    """The knee spring's stiffness at scale 1 [N m/rad], read from the compliant model."""
+    path = os.path.join(root, "models", "lola", "lola_elastic.xml")
+    try:
+        text = open(path).read()
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    m = re.search(r'name="left_knee_spring"[^>]*stiffness="([0-9.eE+-]+)"', text)
+    if not m:
+        fail(f"{path}: no stiffness on the hinge left_knee_spring")
+    return float(m.group(1))
+
 DEFAULT_SCALES = (0.33, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
 ROWS = {"up": "max |torso error| stepping up", "down": "max |torso error| stepping down"}
 
@@ -76,6 +87,7 @@ def main(argv):
     scenario = args[2] if len(args) == 3 else os.path.join(root, "scenarios", "platform_12_5cm.yaml")
     if not os.path.isdir(out):
         fail(f"{out}: not a directory")
+    stiffness = knee_stiffness(root)
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -84,7 +96,7 @@ def main(argv):
             with open(error, "w") as f:
                 f.write(f"format: wpg-model-error 1\njoint_stiffness_scale: {scale:g}\n")
             v = compare(wpg, scenario, ["--model-error", error])
-            rows.append({"joints": "elastic", "scale": scale, "stiffness": scale * HIP_KNEE_STIFFNESS, **v})
+            rows.append({"joints": "elastic", "scale": scale, "stiffness": scale * stiffness, **v})
             fell = [m for m, f in v["fell"].items() if f]
             print(f"scale {scale:g}: up {v['up']}, down {v['down']}" + (f" ({', '.join(fell)} fell)" if fell else ""))
     rigid = compare(wpg, scenario, ["--joints", "rigid"])
@@ -96,7 +108,7 @@ def main(argv):
     png_path = os.path.join(out, stem + "_stiffness.png")
     with open(csv_path + ".tmp", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["joints", "stiffness_scale", "hip_knee_stiffness[N m/rad]", "up_cubic[deg]", "up_quintic[deg]",
+        w.writerow(["joints", "stiffness_scale", "knee_stiffness[N m/rad]", "up_cubic[deg]", "up_quintic[deg]",
                     "down_cubic[deg]", "down_quintic[deg]", "fell_cubic", "fell_quintic"])
         for r in rows:
             w.writerow([r["joints"], r["scale"], r["stiffness"], r["up"][0], r["up"][1], r["down"][0], r["down"][1],
@@ -115,7 +127,7 @@ def main(argv):
                         label=f"{mode}: fell (error until then)")
             ax.axhline(rigid[key][index], color=colour, linestyle=":", label=f"{mode}, rigid joints (servo 1e4)")
         ax.set_xscale("log")
-        ax.set_xlabel("hip and knee stiffness [N m/rad] (ankles 2/3 of it)")
+        ax.set_xlabel("knee stiffness [N m/rad] (every spring scaled alike)")
         ax.set_title(f"max torso error {title}")
         ax.grid(True, alpha=0.3)
     axes[0].set_ylabel("max |roll|, |pitch| error [deg]")

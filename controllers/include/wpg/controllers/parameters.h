@@ -43,14 +43,16 @@ struct IkParameters {
 /// | forceLeak       | s           | T_f                                                     |
 /// | landingGain     | m/(N s)     | K_land, rise rate of a swing foot loaded early          |
 /// | lateContactDepth | m          | a late foot goes on down at most this far below the plan |
-/// | touchdownRelease | s          | a swing foot's early/late offset returns to 0 with it (0: kept until its next
-/// contact) | | zmpGain         | 1/s         | K_zmp, CoM target rate per ZMP error                    | | comGain |
-/// 1/s         | K_com, CoM target rate per CoM error (> K_zmp)          | | zmpLeak         | s           | T_c | |
-/// maxRotation     | rad         | bound of the foot rotation modification                 | | maxComShift     | m |
-/// bound of the CoM modification                           | | maxHeightShift  | m           | bound of the feet's
-/// height difference (DS)              | | minLoad         | N           | a foot with less normal force is not force
-/// controlled   | | anchorTime      | s           | filter of the re-anchoring to the estimated feet (0: off) | |
-/// swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
+/// | touchdownRelease | s          | an early/late offset's return to 0 in the next descent (0: kept) |
+/// | zmpGain         | 1/s         | K_zmp, CoM target rate per ZMP error                    |
+/// | comGain         | 1/s         | K_com, CoM target rate per CoM error (> K_zmp)          |
+/// | zmpLeak         | s           | T_c                                                     |
+/// | maxRotation     | rad         | bound of the foot rotation modification                 |
+/// | maxComShift     | m           | bound of the CoM modification                           |
+/// | maxHeightShift  | m           | bound of the feet's height difference (DS)              |
+/// | minLoad         | N           | a foot with less normal force is not force controlled   |
+/// | anchorTime      | s           | filter of the re-anchoring to the estimated feet (0: off) |
+/// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;
   double torsoRateGain = 0.02;

@@ -73,7 +73,7 @@ struct PatternSample {
 };
 
 /// The torso yaw psi_t(t) [rad] and its first two derivatives: the mean of both feet's yaw,
-///   psi_t = (psi_l - 2 pi k + psi_r) / 2, k = round((psi_l(0) - psi_r(0)) / 2 pi),
+///   psi_t = (psi_l + psi_r) / 2 (Stage 1 keeps both feet's yaw within pi of each other),
 /// as smooth as the feet's yaw (C2: quintic time scalings with zero rate and acceleration at the
 /// step boundaries; constant while both feet stand). It enters eq. (4) only through
 /// Theta_t omega' + omega x Theta_t omega, which for a rotation about z, a principal axis of the
@@ -96,10 +96,6 @@ struct ModelZmpCheck {
   double rmsInside = 0.0;      ///< RMS without the first and the last 0.1 s [m]
   double maxInside = 0.0;      ///< largest deviation without them [m]
 };
-
-class WalkingPattern;
-/// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
-ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
 
 class WalkingPattern {
  public:
@@ -131,6 +127,9 @@ class WalkingPattern {
   std::array<PiecewisePolynomial, 3> com_;
   StageTimes times_;
 };
+
+/// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
+ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
 
 /// Stages 1, 2, 3.1, 4.1, 3.2, 4.2, 5 (Fig. 3), each timed.
 WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,

@@ -21,6 +21,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -133,13 +134,17 @@ class Simulation {
   /// The spring hinge of a joint (-1: rigid).
   int springOf(int joint) const { return springs_[joint]; }
   /// True when the model has series-elastic joints.
-  bool elastic() const { return elastic_; }
+  bool elastic() const {
+    return std::any_of(springs_.begin(), springs_.end(), [](int s) { return s >= 0; });
+  }
 
   /// Full-body centre of mass [m].
   Eigen::Vector3d centerOfMass() const;
   /// ZMP on the plane z = groundHeight from the two ankle F/T sensors, with the weight of each foot
   /// below its sensor added at the foot's centre of mass (static compensation); empty without load.
-  std::optional<Eigen::Vector2d> measuredZmp(double groundHeight) const;
+  /// With minLoad > 0 [N], empty too while the feet's F/T sensors carry no more in total: the ZMP of a few
+  /// newtons (a bounce at an impact) lies anywhere.
+  std::optional<Eigen::Vector2d> measuredZmp(double groundHeight, double minLoad = 0.0) const;
   /// ZMP on the plane z = groundHeight from MuJoCo's contact forces on the feet.
   std::optional<Eigen::Vector2d> contactZmp(double groundHeight) const;
 
@@ -194,7 +199,6 @@ class Simulation {
   std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
   int rootBody_ = -1;
   std::vector<int> springs_;  // per joint: its spring hinge, or -1
-  bool elastic_ = false;
   double sensorTime_ = 0.0;
 };
 
