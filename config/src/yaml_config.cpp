@@ -313,8 +313,8 @@ sim::SensorModelParameters loadSensorParameters(const std::string& path) {
 planner::Scenario parseScenario(const std::string& text, const std::string& source,
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
-  top.onlyKeys({"format", "name", "description", "collocation", "step_height", "final_double_support", "start", "steps",
-                "terrain", "expect"});
+  top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
+                "final_double_support", "start", "steps", "terrain", "expect"});
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
@@ -323,6 +323,7 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
                       : planner::CollocationMode::kCubic;
   s.stepHeight = top["step_height"].number("m", 0.0, 0.5);
   s.finalDoubleSupport = top["final_double_support"].positive("s");
+  if (top.has("initial_double_support")) s.initialDoubleSupport = top["initial_double_support"].number("s", 0.0, 10.0);
 
   const Field start = top["start"];
   start.onlyKeys({"left", "right"});

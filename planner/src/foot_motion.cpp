@@ -96,6 +96,9 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
   if (!(scenario.finalDoubleSupport > 0.0)) {
     throw InvalidArgumentError("planFootMotion: the final double support must last > 0 s");
   }
+  if (!(scenario.initialDoubleSupport >= 0.0 && std::isfinite(scenario.initialDoubleSupport))) {
+    throw InvalidArgumentError("planFootMotion: the initial double support must last >= 0 s");
+  }
   constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
   constexpr double kEdgeRise = 0.01;           // m: smaller height changes count as flat
 
@@ -138,10 +141,11 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
                                     footRotationCompensation(h.maxFootRotation, robot.foot.length));
     motion.heuristics.push_back(h);
 
-    const double T = step.duration;
-    const double tLiftOff = t + kDoubleSupportShare * T;
+    // The first step's double support begins with the initial weight shift.
+    const double T = step.duration, shift = i == 0 ? scenario.initialDoubleSupport : 0.0;
+    const double tLiftOff = t + shift + kDoubleSupportShare * T;
     const double ss = (1.0 - kDoubleSupportShare) * T;
-    const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + T;
+    const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + shift + T;
     // Onto a higher foothold the foot rises first (peak at 40 % of SS, horizontal motion from
     // 25 %), onto a lower one it travels first (horizontal motion done at 75 %, peak at 60 %):
     // the sole clears the edge between the two heights. Otherwise the horizontal motion ends at

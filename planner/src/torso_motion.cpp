@@ -1,7 +1,9 @@
 #include "wpg/planner/torso_motion.h"
 
+#include <Eigen/Cholesky>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "wpg/planner/error.h"
@@ -49,7 +51,8 @@ class ThreeMassModel {
         feet_{{{MonotoneEvaluator(feet.left.x), MonotoneEvaluator(feet.left.y), MonotoneEvaluator(feet.left.z)},
                {MonotoneEvaluator(feet.right.x), MonotoneEvaluator(feet.right.y), MonotoneEvaluator(feet.right.z)}}} {}
 
-  void evaluate(double t, OdeCoefficients& x, OdeCoefficients& y) {
+  /// Both axes' coefficients at t; `force` (if given) gets the contact force m (z''_CoM + g) [N].
+  void evaluate(double t, OdeCoefficients& x, OdeCoefficients& y, double* force = nullptr) {
     const double g = robot_.gravity, m_t = robot_.torsoMass, m_F = robot_.footMass;
     const double zZmp = zmpZ_.evaluate(t);
     const auto z = z_t_.evaluateUpToSecond(t);
@@ -66,13 +69,16 @@ class ThreeMassModel {
     const double alpha = m_t * (z[0] - zZmp), gamma = -m_t * (z[2] + g);
     x = {alpha, 0.0, gamma, -zmpX_.evaluate(t) * contactForce + feetX};
     y = {alpha, 0.0, gamma, -zmpY_.evaluate(t) * contactForce + feetY};
+    if (force) *force = contactForce;
   }
 
-  /// Both axes at all `times`.
-  void evaluate(const std::vector<double>& times, std::vector<OdeCoefficients>& x, std::vector<OdeCoefficients>& y) {
+  /// Both axes at all `times` (and the contact force, if `force` is given).
+  void evaluate(const std::vector<double>& times, std::vector<OdeCoefficients>& x, std::vector<OdeCoefficients>& y,
+                std::vector<double>* force = nullptr) {
     x.resize(times.size());
     y.resize(times.size());
-    for (std::size_t i = 0; i < times.size(); ++i) evaluate(times[i], x[i], y[i]);
+    if (force) force->resize(times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) evaluate(times[i], x[i], y[i], force ? &(*force)[i] : nullptr);
   }
 
  private:
@@ -83,52 +89,196 @@ class ThreeMassModel {
 
 }  // namespace
 
+namespace {
+
+/// Knot intervals within this time of either end carry the samples that fix the ZMP's boundary
+/// corrections [s]: the corrections act over the first and last double support, and the motion
+/// they cause decays like exp(-sqrt(g / z) |t - t_end|), to a few per cent within 1 s.
+constexpr double kBoundaryWindow = 1.0;
+constexpr int kBoundarySamplesPerInterval = 8;
+/// Rounds of halving the knot intervals whose model-ZMP deviation exceeds refineAbove.
+constexpr int kMaxRefinements = 3;
+
+/// One collocation of alpha F'' + gamma F = tau with the coefficients `atSites` at the sites.
+PiecewisePolynomial collocate(const std::vector<double>& knots, const std::vector<OdeCoefficients>& atSites,
+                              const BoundaryTriple& start, const BoundaryTriple& end, CollocationMode mode) {
+  CollocationProblem problem;
+  problem.knots = knots;
+  problem.coefficientBatch = [&](const std::vector<double>& times, std::vector<OdeCoefficients>& out) {
+    if (times.size() != atSites.size()) throw InvalidArgumentError("collocateHorizontal: unexpected sample times");
+    out = atSites;
+  };
+  problem.start = start;
+  problem.end = end;
+  const CollocationOptions options{0, CollocationSolver::kBlockLu};
+  return (mode == CollocationMode::kQuintic ? collocateQuintic(problem, options) : collocateCubic(problem, options))
+      .spline;
+}
+
+/// The residual alpha F'' + gamma F - tau of eq. (5) at t.
+double residualAt(MonotoneEvaluator& f, double t, const OdeCoefficients& c) {
+  const auto v = f.evaluateUpToSecond(t);
+  return c.alpha * v[2] + c.beta * v[1] + c.gamma * v[0] - c.tau;
+}
+
+/// The sample times of the knot intervals within kBoundaryWindow of either end.
+std::vector<double> boundarySampleTimes(const std::vector<double>& knots) {
+  const double t0 = knots.front(), tn = knots.back();
+  std::vector<double> times;
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    if (knots[i] >= t0 + kBoundaryWindow && knots[i + 1] <= tn - kBoundaryWindow) continue;
+    const double h = (knots[i + 1] - knots[i]) / kBoundarySamplesPerInterval;
+    for (int j = 0; j < kBoundarySamplesPerInterval; ++j) times.push_back(knots[i] + (j + 0.5) * h);
+  }
+  return times;
+}
+
+/// The collocation of one set of knots: x_t, y_t and the ZMP's boundary corrections.
+HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std::vector<double> knots,
+                                  CollocationMode mode, ZmpEnds ends) {
+  HorizontalMotion result;
+  result.knots = std::move(knots);
+  const std::vector<double>& t = result.knots;
+  const std::vector<double> sites = collocationSites(t);
+  std::vector<OdeCoefficients> siteX, siteY, endX(2), endY(2);
+  std::vector<double> siteForce;
+  model.evaluate(sites, siteX, siteY, &siteForce);
+  model.evaluate(t.front(), endX[0], endY[0]);
+  model.evaluate(t.back(), endX[1], endY[1]);
+
+  // Standing still at both ends (6): the position that balances the model, F = tau / gamma.
+  std::array<PiecewisePolynomial, 2> F0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const auto& e = axis == 0 ? endX : endY;
+    F0[axis] = collocate(t, axis == 0 ? siteX : siteY, {e[0].tau / e[0].gamma, 0.0, 0.0},
+                         {e[1].tau / e[1].gamma, 0.0, 0.0}, mode);
+  }
+  if (ends == ZmpEnds::kAsPlanned) {
+    result.x_t = std::move(F0[0]);
+    result.y_t = std::move(F0[1]);
+    return result;
+  }
+
+  // The ZMP's boundary corrections: tau is linear in the ZMP, so the motion for the ZMP
+  // p + c_0 b_0 + c_n b_n is F0 + c_0 F_0 + c_n F_n, with F_j the response to
+  // tau = -b_j m (z''_CoM + g) under zero boundary values (the same for x and y). c_0, c_n per
+  // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
+  // least-squares sense.
+  const std::array<PiecewisePolynomial, 2> shapes = zmpBoundaryShapes(zmp);
+  std::array<PiecewisePolynomial, 2> response;
+  for (int j = 0; j < 2; ++j) {
+    MonotoneEvaluator b(shapes[j]);
+    std::vector<OdeCoefficients> atSites(siteX);
+    for (std::size_t i = 0; i < sites.size(); ++i) atSites[i].tau = -b.evaluate(sites[i]) * siteForce[i];
+    response[j] = collocate(t, atSites, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, mode);
+  }
+  const std::vector<double> times = boundarySampleTimes(t);
+  std::vector<OdeCoefficients> wx, wy;
+  std::vector<double> force;
+  model.evaluate(times, wx, wy, &force);
+  MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
+  MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
+  MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    Eigen::Vector2d a;
+    for (int j = 0; j < 2; ++j) {
+      OdeCoefficients o = wx[i];
+      o.tau = -b[j].evaluate(times[i]) * force[i];
+      a(j) = residualAt(fr[j], times[i], o) / force[i];
+    }
+    normal += a * a.transpose();
+    for (int axis = 0; axis < 2; ++axis) {
+      rhs[axis] -= a * residualAt(f0[axis], times[i], axis == 0 ? wx[i] : wy[i]) / force[i];
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * normal.trace())) {
+    throw SingularSystemError("collocateHorizontal: the ZMP's boundary corrections are not determined");
+  }
+  const Eigen::Vector2d c[2] = {ldlt.solve(rhs[0]), ldlt.solve(rhs[1])};  // [axis] = (c_0, c_n)
+  result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
+  result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
+  result.zmpStartShift = {c[0](0), c[1](0)};
+  result.zmpEndShift = {c[0](1), c[1](1)};
+  return result;
+}
+
+/// The model-ZMP deviation |residual| / contact force [m] of `motion` at `samplesPerSegment`
+/// samples per knot interval, the largest per interval; the residual RMS per axis goes to `motion`.
+std::vector<double> deviationPerInterval(ThreeMassModel& model, const ZmpPlan& zmp, HorizontalMotion& motion,
+                                         int samplesPerSegment, ZmpEnds ends) {
+  const std::vector<double>& knots = motion.knots;
+  const std::vector<double> samples = residualSampleTimes(knots, samplesPerSegment);
+  std::vector<OdeCoefficients> sx, sy;
+  std::vector<double> force;
+  model.evaluate(samples, sx, sy, &force);
+  const std::array<PiecewisePolynomial, 2> shapes =
+      ends == ZmpEnds::kCorrected ? zmpBoundaryShapes(zmp) : std::array<PiecewisePolynomial, 2>{motion.x_t, motion.x_t};
+  MonotoneEvaluator fx(motion.x_t), fy(motion.y_t), b0(shapes[0]), bn(shapes[1]);
+  std::vector<double> worst(knots.size() - 1, 0.0);
+  double sumX = 0.0, sumY = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (ends == ZmpEnds::kCorrected) {
+      const double s0 = b0.evaluate(samples[i]), sn = bn.evaluate(samples[i]);
+      sx[i].tau -= (motion.zmpStartShift.x() * s0 + motion.zmpEndShift.x() * sn) * force[i];
+      sy[i].tau -= (motion.zmpStartShift.y() * s0 + motion.zmpEndShift.y() * sn) * force[i];
+    }
+    const double rx = residualAt(fx, samples[i], sx[i]), ry = residualAt(fy, samples[i], sy[i]);
+    sumX += rx * rx;
+    sumY += ry * ry;
+    double& w = worst[i / static_cast<std::size_t>(samplesPerSegment)];
+    w = std::max(w, std::hypot(rx, ry) / force[i]);
+  }
+  motion.residualRmsX = std::sqrt(sumX / static_cast<double>(samples.size()));
+  motion.residualRmsY = std::sqrt(sumY / static_cast<double>(samples.size()));
+  if (!std::isfinite(motion.residualRmsX) || !std::isfinite(motion.residualRmsY)) {
+    throw InvalidArgumentError("collocateHorizontal: the residual of eq. (5) is not finite");
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::vector<double> collocationKnots(const FootMotion& feet, double dt_coll) {
+  if (!(dt_coll > 0.0)) throw InvalidArgumentError("collocationKnots: dt_coll must be > 0 s");
+  std::vector<double> knots{feet.phases.front().start};
+  for (const SupportPhase& phase : feet.phases) {
+    const double length = phase.end - phase.start;
+    const auto m = static_cast<std::size_t>(std::max(1.0, std::ceil(length / dt_coll - 1e-9)));
+    for (std::size_t k = 1; k <= m; ++k) knots.push_back(phase.start + length * static_cast<double>(k) / m);
+    knots.back() = phase.end;
+  }
+  if (knots.size() < 3) knots.insert(knots.begin() + 1, 0.5 * (knots.front() + knots.back()));
+  return knots;
+}
+
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
-                                     int residualSamplesPerSegment) {
-  if (!(dt_coll > 0.0)) throw InvalidArgumentError("collocateHorizontal: dt_coll must be > 0 s");
-  const double t0 = 0.0, tn = feet.endTime;
-  const auto segments = static_cast<std::size_t>(std::max(2.0, std::ceil((tn - t0) / dt_coll - 1e-9)));
-  HorizontalMotion result;
-  for (std::size_t k = 0; k <= segments; ++k) result.knots.push_back(t0 + (tn - t0) * k / segments);
-  result.knots.back() = tn;
-
-  // Both axes' coefficients at the sites and the residual samples, in one sweep each.
+                                     int residualSamplesPerSegment, ZmpEnds ends, double refineAbove) {
+  if (residualSamplesPerSegment < 0) {
+    throw InvalidArgumentError("collocateHorizontal: residualSamplesPerSegment must be >= 0, got " +
+                               std::to_string(residualSamplesPerSegment));
+  }
+  if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
   ThreeMassModel model(feet, zmp, z_t, robot);
-  const std::vector<double> sites = collocationSites(result.knots);
-  const std::vector<double> samples = residualSamplesPerSegment > 0
-                                          ? residualSampleTimes(result.knots, residualSamplesPerSegment)
-                                          : std::vector<double>{};
-  std::vector<OdeCoefficients> siteX, siteY, sampleX, sampleY, endX(2), endY(2);
-  model.evaluate(sites, siteX, siteY);
-  model.evaluate(samples, sampleX, sampleY);
-  model.evaluate(t0, endX[0], endY[0]);
-  model.evaluate(tn, endX[1], endY[1]);
-
-  for (int axis = 0; axis < 2; ++axis) {
-    CollocationProblem problem;
-    problem.knots = result.knots;
-    const auto& atSites = axis == 0 ? siteX : siteY;
-    const auto& atSamples = axis == 0 ? sampleX : sampleY;
-    problem.coefficientBatch = [&, axis](const std::vector<double>& times, std::vector<OdeCoefficients>& out) {
-      if (times == sites) {
-        out = atSites;
-      } else if (times == samples) {
-        out = atSamples;
-      } else {
-        std::vector<OdeCoefficients> other;
-        model.evaluate(times, axis == 0 ? out : other, axis == 0 ? other : out);
-      }
-    };
-    // Standing still at both ends: the position that balances the model, F = tau / gamma.
-    const auto& ends = axis == 0 ? endX : endY;
-    problem.start = {ends[0].tau / ends[0].gamma, 0.0, 0.0};
-    problem.end = {ends[1].tau / ends[1].gamma, 0.0, 0.0};
-    const CollocationOptions options{residualSamplesPerSegment, CollocationSolver::kBlockLu};
-    const CollocationResult r =
-        mode == CollocationMode::kQuintic ? collocateQuintic(problem, options) : collocateCubic(problem, options);
-    (axis == 0 ? result.x_t : result.y_t) = r.spline;
-    (axis == 0 ? result.residualRmsX : result.residualRmsY) = r.residualRms;
+  HorizontalMotion result = collocateOnKnots(model, zmp, collocationKnots(feet, dt_coll), mode, ends);
+  if (residualSamplesPerSegment == 0) {
+    result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  for (int round = 0;; ++round) {
+    const std::vector<double> worst = deviationPerInterval(model, zmp, result, residualSamplesPerSegment, ends);
+    if (round == kMaxRefinements || std::isinf(refineAbove)) break;
+    std::vector<double> knots;
+    for (std::size_t i = 0; i < worst.size(); ++i) {
+      knots.push_back(result.knots[i]);
+      if (worst[i] > refineAbove) knots.push_back(0.5 * (result.knots[i] + result.knots[i + 1]));
+    }
+    knots.push_back(result.knots.back());
+    if (knots.size() == result.knots.size()) break;
+    result = collocateOnKnots(model, zmp, std::move(knots), mode, ends);
   }
   return result;
 }

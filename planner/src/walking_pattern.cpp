@@ -82,7 +82,8 @@ ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters
       ++nInside;
       c.maxInside = std::max(c.maxInside, e);
     }
-    if (!c.leavesSupport && !polygonContains(*s.supportPolygon, model, 1e-9))
+    // The support polygons are shrunk by the ZMP margin: within the margin of them is inside the soles.
+    if (!c.leavesSupport && !polygonContains(*s.supportPolygon, model, robot.zmpSafety + 1e-9))
       c.leavesSupport = true, c.firstOutside = t;
   }
   c.rms = std::sqrt(squares / static_cast<double>(n));
@@ -148,7 +149,7 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   start = Clock::now();
   // The provisional run only feeds Stage 3.2: no residual.
   const HorizontalMotion provisional =
-      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0);
+      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0, options.zmpEnds);
   times.provisionalCollocation = secondsSince(start);
 
   start = Clock::now();
@@ -156,8 +157,10 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   times.torsoHeightLimits = secondsSince(start);
 
   start = Clock::now();
-  HorizontalMotion horizontal = collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation,
-                                                    options.collocationSpacing, options.residualSamples);
+  HorizontalMotion horizontal =
+      collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation, options.collocationSpacing,
+                          options.residualSamples, options.zmpEnds, options.refineAbove);
+  shiftZmpAtBoundaries(zmp, horizontal.zmpStartShift, horizontal.zmpEndShift);
   times.collocation = secondsSince(start);
 
   // Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, exactly, as piecewise polynomials.

@@ -270,4 +270,25 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
   return plan;
 }
 
+std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan) {
+  const std::vector<double>& c = plan.controlTimes;
+  const std::size_t n = c.size() - 1;
+  if (n < 3) throw InvalidArgumentError("zmpBoundaryShapes: the ZMP plan needs at least three segments");
+  constexpr double k = 3125.0 / 108.0;
+  std::array<std::vector<Polynomial>, 2> segments{std::vector<Polynomial>(n), std::vector<Polynomial>(n)};
+  // k s^3 (1 - s)^2 = k (s^3 - 2 s^4 + s^5) and k s^2 (1 - s)^3 = k (s^2 - 3 s^3 + 3 s^4 - s^5), s = tau / h.
+  const double h0 = c[1] - c[0], hn = c[n] - c[n - 1];
+  segments[0][0] = Polynomial(
+      Polynomial::Coefficients{0.0, 0.0, 0.0, k / std::pow(h0, 3), -2.0 * k / std::pow(h0, 4), k / std::pow(h0, 5)});
+  segments[1][n - 1] = Polynomial(Polynomial::Coefficients{0.0, 0.0, k / (hn * hn), -3.0 * k / std::pow(hn, 3),
+                                                           3.0 * k / std::pow(hn, 4), -k / std::pow(hn, 5)});
+  return {PiecewisePolynomial(c, std::move(segments[0])), PiecewisePolynomial(c, std::move(segments[1]))};
+}
+
+void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end) {
+  const std::array<PiecewisePolynomial, 2> b = zmpBoundaryShapes(plan);
+  plan.x = linearCombination({1.0, start.x(), end.x()}, {&plan.x, &b[0], &b[1]});
+  plan.y = linearCombination({1.0, start.y(), end.y()}, {&plan.y, &b[0], &b[1]});
+}
+
 }  // namespace wpg::planner

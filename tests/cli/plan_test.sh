@@ -13,7 +13,7 @@ check "prints the model ZMP check" grep -q "^model ZMP         max [0-9.]* mm fr
 check "says where the model ZMP is against the support polygon" grep -qE "model ZMP (leaves|stays inside) the support polygon" "$work/out"
 check "writes the csv header with units" grep -q "^t\[s\],phase,stance,left_x\[m\]" "$work/flat.csv"
 rows=$(($(wc -l <"$work/flat.csv") - 1))
-check "csv has one row per 0.02 s (9 s -> 451 rows, got $rows)" test "$rows" -eq 451
+check "csv has one row per 0.02 s (0.3 s weight shift + 9 s -> 466 rows, got $rows)" test "$rows" -eq 466
 check "no temporary file left" test ! -e "$work/flat.csv.tmp"
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
 check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"

@@ -69,8 +69,11 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
       const Step& step = s.steps[i];
       const FootTrajectory& swing = m.foot(step.side);
       const FootTrajectory& stance = m.foot(step.side == Side::kLeft ? Side::kRight : Side::kLeft);
-      const double t0 = m.stepTimes[i], t1 = m.stepTimes[i + 1];
+      // The first step begins after the initial weight shift (both feet down).
+      const double shift = i == 0 ? s.initialDoubleSupport : 0.0;
+      const double t0 = m.stepTimes[i] + shift, t1 = m.stepTimes[i + 1];
       EXPECT_NEAR(t1 - t0, step.duration, 1e-12);
+      EXPECT_NEAR(m.phases[2 * i].end - m.phases[2 * i].start, shift + 0.2 * step.duration, 1e-12);
       // Touchdown on the foothold, at rest, flat.
       EXPECT_NEAR((swing.position(t1) - step.target.position).norm(), 0.0, 1e-12) << "seed " << seed;
       EXPECT_NEAR(swing.position(t1, 1).norm(), 0.0, 1e-12);
@@ -123,7 +126,8 @@ TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {
   const RobotParameters robot = lolaParameters();
   const Scenario s = testing::straightWalk({{Side::kRight, Eigen::Vector3d(0.7, -0.1, 0.0)}});
   const FootMotion m = planFootMotion(s, robot);
-  const double tLiftOff = 0.2, pitch = m.right.phi_F.evaluate(tLiftOff) - m.right.phi_T.evaluate(tLiftOff);
+  const double tLiftOff = 0.2 + Scenario{}.initialDoubleSupport,
+               pitch = m.right.phi_F.evaluate(tLiftOff) - m.right.phi_T.evaluate(tLiftOff);
   EXPECT_NEAR(pitch, toeAngleForStepLength(0.7, robot.foot.length), 1e-12);
   // Toe joint in the foot frame: 0.058 m ahead of the reference point, 0.02 m above the sole.
   const Eigen::Vector3d jointOffset(robot.foot.heelLength - 0.5 * robot.foot.length, 0.0, robot.leg.l[0]);

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
+#include "wpg/planner/error.h"
 
 namespace wpg::planner {
 namespace {
@@ -30,6 +32,7 @@ Plan plan(unsigned seed, CollocationMode mode) {
   p.zmp = planZmp(p.scenario, p.feet, robot);
   p.z_t = planTorsoHeight(p.scenario, p.feet, robot);
   p.horizontal = collocateHorizontal(p.feet, p.zmp, p.z_t, robot, mode, 0.1);
+  shiftZmpAtBoundaries(p.zmp, p.horizontal.zmpStartShift, p.horizontal.zmpEndShift);
   return p;
 }
 
@@ -104,6 +107,94 @@ TEST(CollocateHorizontal, QuinticTorsoMotionIsC4) {
   for (int d = 0; d <= 4; ++d) {
     EXPECT_LT(maxJump(p.horizontal.x_t, d), 1e-8 * (1.0 + maxAtBreakpoints(p.horizontal.x_t, d))) << d;
   }
+}
+
+// Superposition is exact: the motion Stage 4 returns for the corrected ZMP is the collocation of
+// that ZMP itself, without corrections (1e-9 m, 1e-9 m/s^2).
+TEST(CollocateHorizontal, TheCorrectedMotionIsTheCollocationOfTheCorrectedZmp) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const Plan p = plan(5, mode);  // p.zmp is corrected
+    EXPECT_GT(p.horizontal.zmpStartShift.norm(), 0.005) << "m: a correction to check";
+    const HorizontalMotion direct = collocateHorizontal(p.feet, p.zmp, p.z_t, robot, mode, 0.1, 8, ZmpEnds::kAsPlanned);
+    for (double t = 0.0; t <= p.feet.endTime; t += 0.005) {
+      for (int d = 0; d <= 2; ++d) {
+        ASSERT_NEAR(direct.x_t.evaluate(t, d), p.horizontal.x_t.evaluate(t, d), 1e-9) << "t " << t << " d " << d;
+        ASSERT_NEAR(direct.y_t.evaluate(t, d), p.horizontal.y_t.evaluate(t, d), 1e-9) << "t " << t << " d " << d;
+      }
+    }
+  }
+}
+
+// Without the corrections the standing boundary conditions (6) contradict eq. (5) near the ends
+// (the model ZMP runs away from the plan there); with them, the model ZMP stays within the
+// 25 mm of issue 13 over the first and last second, every 1 ms, on seeded random walks.
+TEST(CollocateHorizontal, BoundaryCorrectionsMakeTheEndsConsistent) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      Plan p = plan(seed, mode);
+      const Plan corrected = p;
+      p.zmp = planZmp(p.scenario, p.feet, robot);
+      p.horizontal = collocateHorizontal(p.feet, p.zmp, p.z_t, robot, mode, 0.1, 8, ZmpEnds::kAsPlanned);
+      double worst[2] = {0.0, 0.0};  // as planned, corrected
+      for (double t = 0.0; t <= p.feet.endTime; t += 0.001) {
+        if (t > 1.0 && t < p.feet.endTime - 1.0) continue;
+        int k = 0;
+        for (const Plan* q : {static_cast<const Plan*>(&p), &corrected}) {
+          const Eigen::Vector2d model(modelZmp(*q, robot, t, 0), modelZmp(*q, robot, t, 1));
+          worst[k] = std::max(worst[k], (model - Eigen::Vector2d(q->zmp.x.evaluate(t), q->zmp.y.evaluate(t))).norm());
+          ++k;
+        }
+      }
+      EXPECT_LE(worst[1], 0.025) << "m, seed " << seed;
+      EXPECT_GT(worst[0], 2.0 * worst[1]) << "m, seed " << seed << ": the corrections do something";
+    }
+  }
+}
+
+TEST(CollocationKnots, ThePhaseBoundariesAreKnotsAtMostDtApart) {
+  const Plan p = plan(2, CollocationMode::kQuintic);
+  const std::vector<double> knots = collocationKnots(p.feet, 0.1);
+  for (const SupportPhase& phase : p.feet.phases) {
+    EXPECT_TRUE(std::binary_search(knots.begin(), knots.end(), phase.end)) << phase.end;
+  }
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    EXPECT_GT(knots[i + 1] - knots[i], 0.0);
+    EXPECT_LE(knots[i + 1] - knots[i], 0.1 + 1e-12);
+  }
+  EXPECT_EQ(knots.front(), 0.0);
+  EXPECT_EQ(knots.back(), p.feet.endTime);
+  EXPECT_THROW(collocationKnots(p.feet, 0.0), InvalidArgumentError);
+}
+
+// Refinement halves the knot intervals whose model-ZMP deviation exceeds the bound: the first
+// knots stay, intervals are added, and the largest deviation (1 ms) goes down.
+TEST(CollocateHorizontal, RefinementHalvesTheIntervalsAboveTheBound) {
+  const RobotParameters robot = lolaParameters();
+  Plan coarse = plan(7, CollocationMode::kQuintic);
+  Plan fine = coarse;
+  fine.zmp = planZmp(fine.scenario, fine.feet, robot);
+  fine.horizontal = collocateHorizontal(fine.feet, fine.zmp, fine.z_t, robot, CollocationMode::kQuintic, 0.1, 8,
+                                        ZmpEnds::kCorrected, 0.003);
+  shiftZmpAtBoundaries(fine.zmp, fine.horizontal.zmpStartShift, fine.horizontal.zmpEndShift);
+  EXPECT_GT(fine.horizontal.knots.size(), coarse.horizontal.knots.size());
+  for (double k : coarse.horizontal.knots) {
+    EXPECT_TRUE(std::binary_search(fine.horizontal.knots.begin(), fine.horizontal.knots.end(), k)) << k;
+  }
+  double worst[2] = {0.0, 0.0};
+  for (double t = 0.0; t <= coarse.feet.endTime; t += 0.001) {
+    int k = 0;
+    for (const Plan* q : {&coarse, &fine}) {
+      const Eigen::Vector2d model(modelZmp(*q, robot, t, 0), modelZmp(*q, robot, t, 1));
+      worst[k] = std::max(worst[k], (model - Eigen::Vector2d(q->zmp.x.evaluate(t), q->zmp.y.evaluate(t))).norm());
+      ++k;
+    }
+  }
+  EXPECT_LT(worst[1], worst[0]) << "m";
+  EXPECT_THROW(collocateHorizontal(coarse.feet, coarse.zmp, coarse.z_t, robot, CollocationMode::kQuintic, 0.1, 8,
+                                   ZmpEnds::kCorrected, 0.0),
+               InvalidArgumentError);
 }
 
 }  // namespace

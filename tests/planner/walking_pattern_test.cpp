@@ -159,10 +159,9 @@ TEST(ModelZmp, IsTheThreeMassModelsZmp) {
   EXPECT_LT((modelZmp(s, robot) - cartTable).norm(), 1e-12);
 }
 
-// checkModelZmp on the platform: its numbers are consistent (RMS <= max, the max without the ends
-// <= the max), and at the plan's last instant, everything at rest, the model ZMP is the planned
-// one (1 mm). Bad dt is refused. (The requirement of issue 13, within 25 mm everywhere and inside
-// the support polygon, is not met yet: `wpg plan` prints the numbers.)
+// checkModelZmp: its numbers are consistent (RMS <= max, the max without the ends <= the max), and
+// at the plan's last instant, everything at rest, the model ZMP is the planned one (1 mm). Bad dt
+// is refused. (Every shipped scenario is checked against 25 mm in shipped_scenarios_test.cpp.)
 TEST(ModelZmp, TheCheckOfAPlan) {
   const RobotParameters robot = testing::lolaParameters();
   const WalkingPattern p = planWalkingPattern(testing::randomScenario(3, 8), robot, {});
@@ -175,6 +174,26 @@ TEST(ModelZmp, TheCheckOfAPlan) {
   const PatternSample end = p.sample(p.endTime());
   EXPECT_LT((modelZmp(end, robot) - end.zmp.head<2>()).norm(), 0.001) << "m";
   EXPECT_THROW(checkModelZmp(p, robot, 0.0), InvalidArgumentError);
+}
+
+// Why the weight shift: with the paper's timing (the first step's 0.2 T_step of double support
+// right after standing) a consistent start of flat_10_steps' walk (0.3 m steps of 0.8 s) needs a
+// ZMP excursion beyond the soles, which the check reports; with the default weight shift it stays
+// inside and within 25 mm.
+TEST(ModelZmp, AStartWithoutWeightShiftLeavesTheSupportPolygon) {
+  const RobotParameters robot = testing::lolaParameters();
+  std::vector<std::pair<Side, Eigen::Vector3d>> footholds;
+  for (int i = 1; i <= 6; ++i) {
+    footholds.push_back({i % 2 ? Side::kRight : Side::kLeft, Eigen::Vector3d(0.3 * i, i % 2 ? -0.1 : 0.1, 0.0)});
+  }
+  Scenario s = testing::straightWalk(footholds);
+  for (Step& step : s.steps) step.duration = 0.8;
+  s.initialDoubleSupport = 0.0;
+  EXPECT_TRUE(checkModelZmp(planWalkingPattern(s, robot, {}), robot, 0.001).leavesSupport);
+  s.initialDoubleSupport = Scenario{}.initialDoubleSupport;
+  const ModelZmpCheck c = checkModelZmp(planWalkingPattern(s, robot, {}), robot, 0.001);
+  EXPECT_FALSE(c.leavesSupport) << "at " << c.firstOutside << " s";
+  EXPECT_LE(c.maxDeviation, 0.025) << "m";
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
 #include "wpg/planner/error.h"
+#include "wpg/planner/foot_motion.h"
 
 namespace wpg::planner {
 namespace {
@@ -127,6 +129,37 @@ TEST(PlanZmp, StraightWalkCrossesBetweenTheFeetAlongTheShortestConnection) {
   EXPECT_NEAR(s1.y(), -0.1 + 0.07, 1e-12);
   EXPECT_NEAR(zmp.position(0.0).x(), 0.0, 1e-12);
   EXPECT_NEAR(zmp.position(0.0).y(), 0.0, 1e-12);
+}
+
+// The boundary shapes: peak 1 at 60 % of the first segment (40 % of the last), b, b', b'' zero at
+// the standing ends, b and b' at the inner ends of their segments, zero elsewhere; the shift moves
+// x and y by amplitude * shape and leaves z alone.
+TEST(ZmpBoundaryShapes, VanishWhereTheyMustAndPeakAtOne) {
+  const RobotParameters robot = testing::lolaParameters();
+  const Scenario scenario = testing::randomScenario(4, 6);
+  const FootMotion feet = planFootMotion(scenario, robot);
+  const ZmpPlan plan = planZmp(scenario, feet, robot);
+  const std::array<PiecewisePolynomial, 2> b = zmpBoundaryShapes(plan);
+  const std::vector<double>& c = plan.controlTimes;
+  const std::size_t n = c.size() - 1;
+  EXPECT_NEAR(b[0].evaluate(c[0] + 0.6 * (c[1] - c[0])), 1.0, 1e-12);
+  EXPECT_NEAR(b[1].evaluate(c[n - 1] + 0.4 * (c[n] - c[n - 1])), 1.0, 1e-12);
+  for (int d = 0; d <= 2; ++d) {
+    EXPECT_NEAR(b[0].evaluate(c[0], d), 0.0, 1e-9) << d;
+    EXPECT_NEAR(b[1].evaluate(c[n], d), 0.0, 1e-9) << d;
+  }
+  for (int d = 0; d <= 1; ++d) {
+    EXPECT_NEAR(b[0].evaluate(c[1], d), 0.0, 1e-9) << d;
+    EXPECT_NEAR(b[1].evaluate(c[n - 1], d), 0.0, 1e-9) << d;
+  }
+  for (double t = c[1]; t <= c[n - 1]; t += 0.01) EXPECT_EQ(b[0].evaluate(t) + b[1].evaluate(t), 0.0) << t;
+  ZmpPlan shifted = plan;
+  shiftZmpAtBoundaries(shifted, {0.01, -0.02}, {0.03, 0.04});
+  for (double t = 0.0; t <= feet.endTime; t += 0.01) {
+    EXPECT_NEAR(shifted.x.evaluate(t), plan.x.evaluate(t) + 0.01 * b[0].evaluate(t) + 0.03 * b[1].evaluate(t), 1e-12);
+    EXPECT_NEAR(shifted.y.evaluate(t), plan.y.evaluate(t) - 0.02 * b[0].evaluate(t) + 0.04 * b[1].evaluate(t), 1e-12);
+    EXPECT_EQ(shifted.z.evaluate(t), plan.z.evaluate(t));
+  }
 }
 
 }  // namespace

@@ -49,17 +49,34 @@ TEST_P(ShippedScenario, PlansInBothModesWithinTheSupportPolygons) {
   }
 }
 
+// Issue 13, item 2: the plan is consistent with its own model from the first to the last
+// millisecond. Every 1 ms the three-mass model's ZMP from the planned motion (eq. 4) stays within
+// 25 mm of the planned ZMP and inside the support polygon (the soles), in both modes.
+TEST_P(ShippedScenario, TheModelZmpFollowsThePlannedZmpEveryMillisecond) {
+  const auto robot = lola();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const planner::WalkingPattern p = planScenario(GetParam(), mode);
+    const planner::ModelZmpCheck c = planner::checkModelZmp(p, robot, 0.001);
+    EXPECT_LE(c.maxDeviation, 0.025) << GetParam() << (mode == CollocationMode::kQuintic ? " quintic" : " cubic")
+                                     << ": " << c.maxDeviation * 1e3 << " mm at " << c.timeOfMax << " s";
+    EXPECT_FALSE(c.leavesSupport) << GetParam() << " first outside at " << c.firstOutside << " s";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                          ::testing::Values("flat_10_steps", "platform_12_5cm", "long_steps", "lateral_steps",
                                            "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                            "s_curve"));
 
+// The paper's 17.6 s of walking after the initial weight shift.
 TEST(PlatformScenario, TheZmpIsOnThePlatformAndTheTimingIsThePapers) {
   const planner::WalkingPattern p = planScenario("platform_12_5cm", CollocationMode::kQuintic);
-  EXPECT_NEAR(p.endTime(), 17.6, 1e-12);
+  const double shift = planner::Scenario{}.initialDoubleSupport;
+  EXPECT_NEAR(p.endTime(), 17.6 + shift, 1e-12);
+  EXPECT_NEAR(p.feet().stepTimes[1], 0.8 + shift, 1e-12);
   EXPECT_EQ(p.feet().stepTimes.size(), 21u);
   // Mid-platform, single support on the right foot at x = 1.85 m, z = 0.125 m.
-  EXPECT_NEAR(p.zmp().position(7.5).z(), 0.125, 1e-12);
+  EXPECT_NEAR(p.zmp().position(7.5 + shift).z(), 0.125, 1e-12);
   EXPECT_NEAR(p.zmp().position(0.0).z(), 0.0, 1e-12);
 }
 

@@ -45,6 +45,9 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
               p.horizontal().residualRmsY);
   std::printf("z_t limits        min distance %.4f m; limits overlap at %d of %zu control points\n",
               p.minimumLimitDistance(), overlapping, p.torsoHeight().controlTimes.size());
+  const Eigen::Vector2d c0 = p.horizontal().zmpStartShift * 1e3, cn = p.horizontal().zmpEndShift * 1e3;
+  std::printf("ZMP at the ends   moved by up to (%.1f, %.1f) mm at the start, (%.1f, %.1f) mm at the end (Stage 4)\n",
+              c0.x(), c0.y(), cn.x(), cn.y());
   const planner::ModelZmpCheck z = planner::checkModelZmp(p, robot, 0.001);
   std::printf(
       "model ZMP         max %.1f mm from the planned ZMP at %.3f s, RMS %.1f mm; without the first and "

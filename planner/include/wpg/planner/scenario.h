@@ -47,6 +47,10 @@ struct Scenario {
   std::vector<Step> steps;
   double stepHeight = 0.0;          ///< Delta z_step [m]
   double finalDoubleSupport = 0.0;  ///< standing after the last step [s]
+  /// Standing in double support before the first step's own (0.2 T_step) [s]: the weight shift
+  /// that lets the ZMP start the CoM moving from rest within the support polygon (Stage 4's
+  /// boundary corrections); 0 is the paper's timing.
+  double initialDoubleSupport = 0.3;
   CollocationMode collocation = CollocationMode::kQuintic;
   std::vector<TerrainBox> terrain;
   /// Optional bounds the closed-loop tests check, by name: max_torso_error_deg,

@@ -2,6 +2,7 @@
 // Stages 3.1 and 4 of the paper: desired torso height and horizontal torso (RMT) motion from the
 // three-mass model by spline collocation (Stage 5, the CoM, is linearCombination in walking_pattern.cpp).
 
+#include <limits>
 #include <vector>
 
 #include "wpg/planner/collocation.h"
@@ -25,7 +26,15 @@ struct HorizontalMotion {
   double residualRmsX = 0.0;     ///< RMS of the residual of eq. (5), x axis [N m]
   double residualRmsY = 0.0;     ///< y axis [N m]
   std::vector<double> knots;     ///< collocation knots [s]
+  /// Amplitudes (x, y) [m] of the ZMP's boundary corrections b_0 and b_n (zmpBoundaryShapes)
+  /// that x_t, y_t were planned for; zero with ZmpEnds::kAsPlanned.
+  Eigen::Vector2d zmpStartShift = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmpEndShift = Eigen::Vector2d::Zero();
 };
+
+/// Whether Stage 4 may move the ZMP near the ends to make the boundary conditions (6)
+/// consistent with eq. (5) (the default), or collocates the ZMP of Stage 2 as it is (the paper).
+enum class ZmpEnds { kCorrected, kAsPlanned };
 
 /// Stage 4: x_t, y_t by collocation of eq. (5), alpha F'' + gamma F = tau with
 ///   alpha = m_t (z_t - z_ZMP),  gamma = -m_t (z''_t + g),
@@ -42,6 +51,12 @@ struct HorizontalMotion {
 /// per knot interval (0: not computed, NaN).
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
-                                     int residualSamplesPerSegment = 8);
+                                     int residualSamplesPerSegment = 8, ZmpEnds ends = ZmpEnds::kCorrected,
+                                     double refineAbove = std::numeric_limits<double>::infinity());
+
+/// The collocation knots: every support phase of `feet` split into the fewest equal intervals
+/// of at most dt_coll [s], so that the phase boundaries (the ZMP's control points, where tau has
+/// kinks) are knots.
+std::vector<double> collocationKnots(const FootMotion& feet, double dt_coll);
 
 }  // namespace wpg::planner

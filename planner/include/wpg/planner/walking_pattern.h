@@ -22,12 +22,17 @@ namespace wpg::planner {
 /// | collocationSpacing    | s    | knot spacing of Stage 4.2 (paper: 0.1 s)          |
 /// | controlPointSpacing   | s    | z_t control points of Stage 3.2 (paper: 0.1 s)    |
 /// | residualSamples       |      | residual samples per knot interval of Stage 4.2   |
+/// | zmpEnds               |      | Stage 4 may correct the ZMP at the ends (default) |
+/// | refineAbove           | m    | Stage 4.2 halves knot intervals whose model-ZMP   |
+/// |                       |      | deviation exceeds this (at the residual samples)  |
 struct PlannerOptions {
   CollocationMode collocation = CollocationMode::kQuintic;
   double provisionalSpacing = 0.2;
   double collocationSpacing = 0.1;
   double controlPointSpacing = 0.1;
   int residualSamples = 4;
+  ZmpEnds zmpEnds = ZmpEnds::kCorrected;
+  double refineAbove = 0.01;
 };
 
 /// Wall-clock time of each stage of one plan [s], in the paper's order.
@@ -91,7 +96,8 @@ struct ModelZmpCheck {
   double maxDeviation = 0.0;   ///< largest |model - planned| [m]
   double timeOfMax = 0.0;      ///< where [s]
   double rms = 0.0;            ///< RMS of the deviation [m]
-  bool leavesSupport = false;  ///< the model ZMP leaves the phase's support polygon somewhere
+  bool leavesSupport = false;  ///< the model ZMP leaves the phase's support polygon (the soles,
+                               ///< not shrunk by the ZMP margin) somewhere
   double firstOutside = 0.0;   ///< the first such time [s]
   double rmsInside = 0.0;      ///< RMS without the first and the last 0.1 s [m]
   double maxInside = 0.0;      ///< largest deviation without them [m]

@@ -17,6 +17,7 @@
 // z_ZMP is the height of the foothold(s) under the control point, linear in between.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "wpg/planner/foot_motion.h"
@@ -72,5 +73,16 @@ struct ZmpPlan {
 
 /// Stage 2: the ZMP reference for the foot motion of Stage 1.
 ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot);
+
+/// The shapes of the two boundary corrections of the ZMP, on the plan's control times. b_0 over
+/// the first segment [c_0, c_1] (the first double support): b_0 = k s^3 (1 - s)^2,
+/// s = (t - c_0) / (c_1 - c_0), k = 3125 / 108 (peak 1 at s = 0.6); b_n over the last segment,
+/// mirrored; both zero elsewhere. b, b', b'' vanish at the standing ends (t_0, t_n), b and b' at
+/// c_1 and c_{n-1}. Stage 4 chooses their amplitudes (collocateHorizontal).
+std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan);
+
+/// Moves the ZMP by start * b_0(t) + end * b_n(t) [m] in x and y (zmpBoundaryShapes); z, the
+/// control points and the support polygons are unchanged.
+void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end);
 
 }  // namespace wpg::planner
