@@ -44,11 +44,28 @@ enum class ZmpEnds { kCorrected, kAsPlanned };
 /// (0, 0, z_ZMP), where the contact force through the ZMP contributes exactly the paper's
 /// T_cont,1 = y_ZMP m (z''_CoM + g), T_cont,2 = -x_ZMP m (z''_CoM + g), also when the ZMP is above
 /// z = 0 (on the platform); with z_ZMP = 0 it is eq. (5) as printed. Exact, no linearisation.
-/// Knots spaced dt_coll (rounded so they divide
-/// the horizon), with the boundary conditions (6) of standing still at both ends: zero velocity
-/// and acceleration, and the position that balances the three-mass model over the first and
-/// last ZMP (x_t = tau / gamma there). The residual RMS uses residualSamplesPerSegment samples
-/// per knot interval (0: not computed, NaN).
+/// Knots: collocationKnots(feet, dt_coll). Boundary conditions (6): standing still at both ends,
+/// zero velocity and acceleration, and the position that balances the three-mass model over the
+/// first and last ZMP (x_t = tau / gamma there).
+///
+/// These six conditions over-determine the BVP by two per axis: from rest, the unstable mode of
+/// eq. (5) (time constant sqrt(z_t / g)) must be started by the ZMP itself, and at the end the
+/// stable one must be stopped. A ZMP that simply starts towards the first stance foot cannot do
+/// that, so collocation puts a large residual into the first and last interval (the model ZMP
+/// 0.39 m off the plan on the platform). With ZmpEnds::kCorrected the ZMP gets two free amplitudes
+/// per axis, c_0 b_0(t) + c_n b_n(t) (zmpBoundaryShapes, over the first and last double support):
+/// tau is linear in the ZMP, so the motion is F_p + c_0 F_0 + c_n F_n from four collocations with
+/// one set of coefficients, and (c_0, c_n) minimise the model-ZMP deviation within 1 s of the ends
+/// (least squares). The result carries the amplitudes (zmpStartShift, zmpEndShift); the caller
+/// moves the ZMP by them (shiftZmpAtBoundaries). The correction is what a robot at rest must do
+/// anyway: move its ZMP away from where its CoM is to go, first.
+///
+/// With residualSamplesPerSegment > 0 the residual RMS is computed at that many samples per knot
+/// interval, and every interval whose model-ZMP deviation |residual| / m (z''_CoM + g) exceeds
+/// refineAbove [m] at its samples is halved and the whole collocated again, at most three times
+/// (0 samples: no residual (NaN), no refinement). The deviation concentrates where tau is not
+/// smooth (the ZMP's kinks, fast z_t): eq. (5) then asks for a jump of F''' that a C4 quintic
+/// spline cannot make.
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
                                      int residualSamplesPerSegment = 8, ZmpEnds ends = ZmpEnds::kCorrected,
