@@ -52,6 +52,27 @@ class AnkleSweep {
     cosKneeMax_ = std::cos(model.knee.max);
   }
 
+  /// z_t at the ankle angle phi_A; NaN where a limit is violated.
+  double at(double phi_A) const {
+    const double beta = alpha_ - phi_A;
+    return heightAt(beta, std::sin(beta), std::cos(beta), model_.l);
+  }
+
+  /// How far phi_A is inside all limits: the least of the margins of eq. (3)'s reach (1 - |xi|),
+  /// of the knee and the hip (in xi = sin(gamma)) and of the branch conditions (in rad); >= 0
+  /// exactly where at(phi_A) is a number. Continuous in phi_A, for root finding.
+  double margin(double phi_A) const {
+    if (!hipPossible_) return -1.0;
+    const auto& l = model_.l;
+    const double beta = alpha_ - phi_A, s = std::sin(beta), c = std::cos(beta);
+    const double xi = xiOffset_ + l[4] / l[5] * s;
+    const double lower = model_.knee.min - beta, upper = model_.knee.max - beta;
+    double m = std::min({1.0 - std::abs(xi), M_PI_2 - lower, upper + M_PI_2, xi - xiHipMin_, xiHipMax_ - xi});
+    if (lower > -M_PI_2) m = std::min(m, xi - (sinKneeMin_ * c - cosKneeMin_ * s));
+    if (upper < M_PI_2) m = std::min(m, (sinKneeMax_ * c - cosKneeMax_ * s) - xi);
+    return m;
+  }
+
   /// z_t at `count` ankle angles from `first` in steps of `step`; NaN where a limit is violated.
   void sweep(double first, double step, int count, double* z) const {
     const auto& l = model_.l;
@@ -93,10 +114,30 @@ class AnkleSweep {
 };
 
 /// z at one ankle angle (NaN where a limit is violated).
-double heightAt(const AnkleSweep& sweep, double phi_A) {
-  double z;
-  sweep.sweep(phi_A, 0.0, 1, &z);
-  return z;
+double heightAt(const AnkleSweep& sweep, double phi_A) { return sweep.at(phi_A); }
+
+/// The feasible point nearest to the boundary between `inside` (feasible) and `outside` (not):
+/// the root of AnkleSweep::margin by the Illinois variant of regula falsi, which keeps a bracket
+/// and converges superlinearly; stops at a margin below 1e-13 (where eq. (3)'s reach limit puts
+/// z_t within l6 sqrt(2e-13) < 1 um of the boundary's) or a bracket of 1e-12 rad.
+double boundaryOfFeasibleSet(const AnkleSweep& sweep, double inside, double outside) {
+  double marginInside = sweep.margin(inside);
+  double gIn = marginInside, gOut = sweep.margin(outside);  // gIn, gOut: halved by Illinois
+  int side = 0;
+  for (int iteration = 0; iteration < 60 && marginInside > 1e-13 && std::abs(outside - inside) > 1e-12; ++iteration) {
+    const double x = inside + (outside - inside) * gIn / (gIn - gOut);
+    const double g = sweep.margin(x);
+    if (g >= 0.0) {
+      inside = x, gIn = marginInside = g;
+      if (side == 1) gOut *= 0.5;  // the same end kept twice: its value is halved
+      side = 1;
+    } else {
+      outside = x, gOut = g;
+      if (side == -1) gIn *= 0.5;
+      side = -1;
+    }
+  }
+  return inside;
 }
 
 struct Extremum {
@@ -123,11 +164,7 @@ Extremum refine(const AnkleSweep& sweep, const Range& ankle, bool maximum, const
   for (int side : {-1, 1}) {
     const int neighbour = best + side;
     if (neighbour < 0 || neighbour >= coarseCount || !std::isnan(coarse[neighbour])) continue;
-    double inside = bestAngle, outside = ankle.min + neighbour * coarseStep;
-    for (int iteration = 0; iteration < 20; ++iteration) {  // resolution: the coarse step / 10^6
-      const double middle = 0.5 * (inside + outside);
-      (std::isnan(heightAt(sweep, middle)) ? outside : inside) = middle;
-    }
+    const double inside = boundaryOfFeasibleSet(sweep, bestAngle, ankle.min + neighbour * coarseStep);
     const double z = heightAt(sweep, inside);
     if (better(z, result.z)) result = {z, inside};
   }

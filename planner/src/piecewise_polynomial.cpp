@@ -69,29 +69,35 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
     throw InvalidArgumentError("linearCombination: need as many weights as functions, at least one");
   }
   const double t0 = functions.front()->startTime(), tn = functions.front()->endTime();
-  std::vector<double> breaks;
+  std::vector<double> breaks, scratch;
   for (const auto* f : functions) {
     if (std::abs(f->startTime() - t0) > PiecewisePolynomial::kDomainTolerance ||
         std::abs(f->endTime() - tn) > PiecewisePolynomial::kDomainTolerance) {
       throw InvalidArgumentError("linearCombination: the functions have different domains");
     }
-    breaks.insert(breaks.end(), f->breakpoints().begin(), f->breakpoints().end());
+    // Each function's breakpoints are sorted: merge them in.
+    scratch.resize(breaks.size() + f->breakpoints().size());
+    std::merge(breaks.begin(), breaks.end(), f->breakpoints().begin(), f->breakpoints().end(), scratch.begin());
+    breaks.swap(scratch);
   }
-  std::sort(breaks.begin(), breaks.end());
   // Merge breakpoints closer than the domain tolerance.
   std::vector<double> merged{t0};
+  merged.reserve(breaks.size());
   for (double b : breaks) {
     if (b - merged.back() > PiecewisePolynomial::kDomainTolerance) merged.push_back(b);
   }
   merged.back() = tn;
   std::vector<Polynomial> segments(merged.size() - 1);
+  std::vector<std::size_t> index(functions.size(), 0);  // each function's segment, walked forward
   for (std::size_t i = 0; i + 1 < merged.size(); ++i) {
     const double middle = 0.5 * (merged[i] + merged[i + 1]);
     Polynomial sum;
     for (std::size_t j = 0; j < functions.size(); ++j) {
       const PiecewisePolynomial& f = *functions[j];
-      const std::size_t k = f.segmentIndex(middle);
-      sum = Polynomial::combination(1.0, sum, weights[j], f.segment(k).shifted(merged[i] - f.breakpoints()[k]));
+      std::size_t& k = index[j];
+      while (k + 1 < f.segmentCount() && f.breakpoints()[k + 1] <= middle) ++k;
+      const double offset = merged[i] - f.breakpoints()[k];
+      sum = Polynomial::combination(1.0, sum, weights[j], offset == 0.0 ? f.segment(k) : f.segment(k).shifted(offset));
     }
     segments[i] = sum;
   }

@@ -1,8 +1,10 @@
 #include "wpg/planner/torso_motion.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -72,16 +74,48 @@ class ThreeMassModel {
     if (force) *force = contactForce;
   }
 
-  /// Both axes at all `times` (and the contact force, if `force` is given).
+  /// Both axes at all `times` (increasing; and the contact force, if `force` is given). Times
+  /// met before are answered from a memo: refining knots keeps most sites and samples.
   void evaluate(const std::vector<double>& times, std::vector<OdeCoefficients>& x, std::vector<OdeCoefficients>& y,
                 std::vector<double>* force = nullptr) {
+    if (!std::is_sorted(times.begin(), times.end())) {
+      throw InvalidArgumentError("ThreeMassModel::evaluate: the times must increase");
+    }
     x.resize(times.size());
     y.resize(times.size());
     if (force) force->resize(times.size());
-    for (std::size_t i = 0; i < times.size(); ++i) evaluate(times[i], x[i], y[i], force ? &(*force)[i] : nullptr);
+    std::vector<Entry> fresh;
+    fresh.reserve(times.size());
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      while (m < memo_.size() && memo_[m].t < times[i]) ++m;
+      const Entry* e = nullptr;
+      if (m < memo_.size() && memo_[m].t == times[i]) {
+        e = &memo_[m];
+      } else {
+        fresh.push_back({times[i], {}, {}, 0.0});
+        evaluate(times[i], fresh.back().x, fresh.back().y, &fresh.back().force);
+        e = &fresh.back();
+      }
+      x[i] = e->x;
+      y[i] = e->y;
+      if (force) (*force)[i] = e->force;
+    }
+    if (fresh.empty()) return;
+    std::vector<Entry> merged;
+    merged.reserve(memo_.size() + fresh.size());
+    std::merge(memo_.begin(), memo_.end(), fresh.begin(), fresh.end(), std::back_inserter(merged),
+               [](const Entry& a, const Entry& b) { return a.t < b.t; });
+    memo_.swap(merged);
   }
 
  private:
+  struct Entry {
+    double t;
+    OdeCoefficients x, y;
+    double force;
+  };
+  std::vector<Entry> memo_;  ///< by increasing t
   const RobotParameters& robot_;
   MonotoneEvaluator zmpX_, zmpY_, zmpZ_, z_t_;
   std::array<std::array<MonotoneEvaluator, 3>, 2> feet_;
@@ -96,7 +130,7 @@ namespace {
 /// they cause decays like exp(-sqrt(g / z) |t - t_end|), to a few per cent within 1 s.
 constexpr double kBoundaryWindow = 1.0;
 constexpr int kBoundarySamplesPerInterval = 8;
-/// Rounds of halving the knot intervals whose model-ZMP deviation exceeds refineAbove.
+/// Rounds of splitting the knot intervals whose model-ZMP deviation exceeds refineAbove.
 constexpr int kMaxRefinements = 3;
 
 /// One collocation of alpha F'' + gamma F = tau with the coefficients `atSites` at the sites.
@@ -121,21 +155,34 @@ double residualAt(MonotoneEvaluator& f, double t, const OdeCoefficients& c) {
   return c.alpha * v[2] + c.beta * v[1] + c.gamma * v[0] - c.tau;
 }
 
-/// The sample times of the knot intervals within kBoundaryWindow of either end.
-std::vector<double> boundarySampleTimes(const std::vector<double>& knots) {
-  const double t0 = knots.front(), tn = knots.back();
+/// The three-mass model at sample times between the knots: `perInterval` midpoints of equal
+/// sub-intervals of every knot interval (all of them, or only those within kBoundaryWindow of
+/// either end), with the interval each belongs to.
+struct ModelSamples {
   std::vector<double> times;
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    if (knots[i] >= t0 + kBoundaryWindow && knots[i + 1] <= tn - kBoundaryWindow) continue;
-    const double h = (knots[i + 1] - knots[i]) / kBoundarySamplesPerInterval;
-    for (int j = 0; j < kBoundarySamplesPerInterval; ++j) times.push_back(knots[i] + (j + 0.5) * h);
-  }
-  return times;
-}
+  std::vector<std::size_t> interval;
+  std::vector<OdeCoefficients> x, y;
+  std::vector<double> force;  ///< m (z''_CoM + g) [N]
 
-/// The collocation of one set of knots: x_t, y_t and the ZMP's boundary corrections.
+  ModelSamples(ThreeMassModel& model, const std::vector<double>& knots, int perInterval, bool onlyNearTheEnds) {
+    const double t0 = knots.front(), tn = knots.back();
+    for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+      if (onlyNearTheEnds && knots[i] >= t0 + kBoundaryWindow && knots[i + 1] <= tn - kBoundaryWindow) continue;
+      const double h = (knots[i + 1] - knots[i]) / perInterval;
+      for (int k = 0; k < perInterval; ++k) {
+        times.push_back(knots[i] + (k + 0.5) * h);
+        interval.push_back(i);
+      }
+    }
+    model.evaluate(times, x, y, &force);
+  }
+};
+
+/// The collocation of one set of knots: x_t, y_t and the ZMP's boundary corrections, whose
+/// amplitudes are fitted at the samples within kBoundaryWindow of the ends, or taken from `fixed`.
 HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std::vector<double> knots,
-                                  CollocationMode mode, ZmpEnds ends) {
+                                  const ModelSamples& samples, CollocationMode mode, ZmpEnds ends,
+                                  const HorizontalMotion* fixed = nullptr) {
   HorizontalMotion result;
   result.knots = std::move(knots);
   const std::vector<double>& t = result.knots;
@@ -145,6 +192,20 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   model.evaluate(sites, siteX, siteY, &siteForce);
   model.evaluate(t.front(), endX[0], endY[0]);
   model.evaluate(t.back(), endX[1], endY[1]);
+  if (ends == ZmpEnds::kCorrected && fixed) {
+    // The amplitudes are given: collocate the corrected ZMP itself (b_0, b_n vanish at the ends,
+    // so the boundary values are unchanged).
+    const std::array<PiecewisePolynomial, 2> shapes = zmpBoundaryShapes(zmp);
+    MonotoneEvaluator b0(shapes[0]), bn(shapes[1]);
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const double s0 = b0.evaluate(sites[i]), sn = bn.evaluate(sites[i]);
+      siteX[i].tau -= (fixed->zmpStartShift.x() * s0 + fixed->zmpEndShift.x() * sn) * siteForce[i];
+      siteY[i].tau -= (fixed->zmpStartShift.y() * s0 + fixed->zmpEndShift.y() * sn) * siteForce[i];
+    }
+    result.zmpStartShift = fixed->zmpStartShift;
+    result.zmpEndShift = fixed->zmpEndShift;
+    ends = ZmpEnds::kAsPlanned;  // nothing more to fit
+  }
 
   // Standing still at both ends (6): the position that balances the model, F = tau / gamma.
   std::array<PiecewisePolynomial, 2> F0;
@@ -172,25 +233,24 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
     for (std::size_t i = 0; i < sites.size(); ++i) atSites[i].tau = -b.evaluate(sites[i]) * siteForce[i];
     response[j] = collocate(t, atSites, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, mode);
   }
-  const std::vector<double> times = boundarySampleTimes(t);
-  std::vector<OdeCoefficients> wx, wy;
-  std::vector<double> force;
-  model.evaluate(times, wx, wy, &force);
   MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
   MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
   MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  for (std::size_t i = 0; i < times.size(); ++i) {
+  const double t0 = t.front(), tn = t.back();
+  for (std::size_t i = 0; i < samples.times.size(); ++i) {
+    const double s = samples.times[i];
+    if (s > t0 + kBoundaryWindow && s < tn - kBoundaryWindow) continue;
     Eigen::Vector2d a;
     for (int j = 0; j < 2; ++j) {
-      OdeCoefficients o = wx[i];
-      o.tau = -b[j].evaluate(times[i]) * force[i];
-      a(j) = residualAt(fr[j], times[i], o) / force[i];
+      OdeCoefficients o = samples.x[i];
+      o.tau = -b[j].evaluate(s) * samples.force[i];
+      a(j) = residualAt(fr[j], s, o) / samples.force[i];
     }
     normal += a * a.transpose();
     for (int axis = 0; axis < 2; ++axis) {
-      rhs[axis] -= a * residualAt(f0[axis], times[i], axis == 0 ? wx[i] : wy[i]) / force[i];
+      rhs[axis] -= a * residualAt(f0[axis], s, axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
     }
   }
   const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
@@ -205,34 +265,31 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   return result;
 }
 
-/// The model-ZMP deviation |residual| / contact force [m] of `motion` at `samplesPerSegment`
-/// samples per knot interval, the largest per interval; the residual RMS per axis goes to `motion`.
-std::vector<double> deviationPerInterval(ThreeMassModel& model, const ZmpPlan& zmp, HorizontalMotion& motion,
-                                         int samplesPerSegment, ZmpEnds ends) {
-  const std::vector<double>& knots = motion.knots;
-  const std::vector<double> samples = residualSampleTimes(knots, samplesPerSegment);
-  std::vector<OdeCoefficients> sx, sy;
-  std::vector<double> force;
-  model.evaluate(samples, sx, sy, &force);
+/// The model-ZMP deviation |residual| / contact force [m] of `motion` at the samples, the largest
+/// per knot interval; the residual RMS per axis goes to `motion`.
+std::vector<double> deviationPerInterval(const ZmpPlan& zmp, const ModelSamples& samples, HorizontalMotion& motion,
+                                         ZmpEnds ends) {
   const std::array<PiecewisePolynomial, 2> shapes =
       ends == ZmpEnds::kCorrected ? zmpBoundaryShapes(zmp) : std::array<PiecewisePolynomial, 2>{motion.x_t, motion.x_t};
   MonotoneEvaluator fx(motion.x_t), fy(motion.y_t), b0(shapes[0]), bn(shapes[1]);
-  std::vector<double> worst(knots.size() - 1, 0.0);
+  std::vector<double> worst(motion.knots.size() - 1, 0.0);
   double sumX = 0.0, sumY = 0.0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
+  for (std::size_t i = 0; i < samples.times.size(); ++i) {
+    const double s = samples.times[i];
+    OdeCoefficients ox = samples.x[i], oy = samples.y[i];
     if (ends == ZmpEnds::kCorrected) {
-      const double s0 = b0.evaluate(samples[i]), sn = bn.evaluate(samples[i]);
-      sx[i].tau -= (motion.zmpStartShift.x() * s0 + motion.zmpEndShift.x() * sn) * force[i];
-      sy[i].tau -= (motion.zmpStartShift.y() * s0 + motion.zmpEndShift.y() * sn) * force[i];
+      const double s0 = b0.evaluate(s), sn = bn.evaluate(s);
+      ox.tau -= (motion.zmpStartShift.x() * s0 + motion.zmpEndShift.x() * sn) * samples.force[i];
+      oy.tau -= (motion.zmpStartShift.y() * s0 + motion.zmpEndShift.y() * sn) * samples.force[i];
     }
-    const double rx = residualAt(fx, samples[i], sx[i]), ry = residualAt(fy, samples[i], sy[i]);
+    const double rx = residualAt(fx, s, ox), ry = residualAt(fy, s, oy);
     sumX += rx * rx;
     sumY += ry * ry;
-    double& w = worst[i / static_cast<std::size_t>(samplesPerSegment)];
-    w = std::max(w, std::hypot(rx, ry) / force[i]);
+    double& w = worst[samples.interval[i]];
+    w = std::max(w, std::sqrt(rx * rx + ry * ry) / samples.force[i]);
   }
-  motion.residualRmsX = std::sqrt(sumX / static_cast<double>(samples.size()));
-  motion.residualRmsY = std::sqrt(sumY / static_cast<double>(samples.size()));
+  motion.residualRmsX = std::sqrt(sumX / static_cast<double>(samples.times.size()));
+  motion.residualRmsY = std::sqrt(sumY / static_cast<double>(samples.times.size()));
   if (!std::isfinite(motion.residualRmsX) || !std::isfinite(motion.residualRmsY)) {
     throw InvalidArgumentError("collocateHorizontal: the residual of eq. (5) is not finite");
   }
@@ -263,24 +320,33 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
   }
   if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
   ThreeMassModel model(feet, zmp, z_t, robot);
-  HorizontalMotion result = collocateOnKnots(model, zmp, collocationKnots(feet, dt_coll), mode, ends);
+  std::vector<double> knots = collocationKnots(feet, dt_coll);
   if (residualSamplesPerSegment == 0) {
+    // No residual: the corrections are fitted at samples near the ends only.
+    HorizontalMotion result =
+        collocateOnKnots(model, zmp, knots, ModelSamples(model, knots, kBoundarySamplesPerInterval, true), mode, ends);
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
+  HorizontalMotion first;  // the amplitudes are fitted once, on the first knots
   for (int round = 0;; ++round) {
-    const std::vector<double> worst = deviationPerInterval(model, zmp, result, residualSamplesPerSegment, ends);
-    if (round == kMaxRefinements || std::isinf(refineAbove)) break;
-    std::vector<double> knots;
+    const ModelSamples samples(model, knots, residualSamplesPerSegment, false);
+    HorizontalMotion result =
+        collocateOnKnots(model, zmp, std::move(knots), samples, mode, ends, round == 0 ? nullptr : &first);
+    if (round == 0) first = result;
+    const std::vector<double> worst = deviationPerInterval(zmp, samples, result, ends);
+    if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
+    // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
+    knots.clear();
     for (std::size_t i = 0; i < worst.size(); ++i) {
-      knots.push_back(result.knots[i]);
-      if (worst[i] > refineAbove) knots.push_back(0.5 * (result.knots[i] + result.knots[i + 1]));
+      const double a = result.knots[i], h = result.knots[i + 1] - a;
+      const int parts =
+          worst[i] > refineAbove ? static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0)) : 1;
+      for (int k = 0; k < parts; ++k) knots.push_back(a + h * k / parts);
     }
     knots.push_back(result.knots.back());
-    if (knots.size() == result.knots.size()) break;
-    result = collocateOnKnots(model, zmp, std::move(knots), mode, ends);
+    if (knots.size() == result.knots.size()) return result;
   }
-  return result;
 }
 
 }  // namespace wpg::planner

@@ -37,9 +37,11 @@ struct Platform {
     feet = planFootMotion(scenario, robot);
     zmp = planZmp(scenario, feet, robot);
     z_des = planTorsoHeight(scenario, feet, robot);
-    provisional = collocateHorizontal(feet, zmp, z_des, robot, mode, 0.2, 0);
-    height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1);
-    horizontal = collocateHorizontal(feet, zmp, height.z_t, robot, mode, 0.1, PlannerOptions{}.residualSamples);
+    const PlannerOptions o;  // as planWalkingPattern runs the stages
+    provisional = collocateHorizontal(feet, zmp, z_des, robot, mode, o.provisionalSpacing, 0, o.zmpEnds);
+    height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, o.controlPointSpacing);
+    horizontal = collocateHorizontal(feet, zmp, height.z_t, robot, mode, o.collocationSpacing, o.residualSamples,
+                                     o.zmpEnds, o.refineAbove);
   }
 };
 
@@ -67,7 +69,9 @@ void BM_Stage3_1_TorsoHeightDesired(benchmark::State& state) {
 void BM_Stage4_1_ProvisionalCollocation(benchmark::State& state) {
   const Platform& p = platform(modeOf(state));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(collocateHorizontal(p.feet, p.zmp, p.z_des, p.robot, modeOf(state), 0.2, 0));
+    const PlannerOptions o;
+    benchmark::DoNotOptimize(
+        collocateHorizontal(p.feet, p.zmp, p.z_des, p.robot, modeOf(state), o.provisionalSpacing, 0, o.zmpEnds));
   }
 }
 void BM_Stage3_2_TorsoHeightLimits(benchmark::State& state) {
@@ -79,8 +83,9 @@ void BM_Stage3_2_TorsoHeightLimits(benchmark::State& state) {
 void BM_Stage4_2_Collocation(benchmark::State& state) {
   const Platform& p = platform(modeOf(state));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(collocateHorizontal(p.feet, p.zmp, p.height.z_t, p.robot, modeOf(state), 0.1,
-                                                 PlannerOptions{}.residualSamples));
+    const PlannerOptions o;
+    benchmark::DoNotOptimize(collocateHorizontal(p.feet, p.zmp, p.height.z_t, p.robot, modeOf(state),
+                                                 o.collocationSpacing, o.residualSamples, o.zmpEnds, o.refineAbove));
   }
 }
 void BM_Stage5_Com(benchmark::State& state) {
