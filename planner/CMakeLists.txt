@@ -8,6 +8,7 @@ wpg_component(planner
     src/foot_motion.cpp
     src/zmp.cpp
     src/torso_motion.cpp
+    src/torso_orientation.cpp
     src/kinematic_limits.cpp
     src/walking_pattern.cpp
   PUBLIC Eigen3::Eigen)

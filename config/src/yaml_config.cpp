@@ -314,7 +314,7 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
   top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
-                "final_double_support", "start", "steps", "terrain", "expect"});
+                "final_double_support", "torso", "start", "steps", "terrain", "expect"});
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
@@ -324,6 +324,12 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
   s.stepHeight = top["step_height"].number("m", 0.0, 0.5);
   s.finalDoubleSupport = top["final_double_support"].positive("s");
   if (top.has("initial_double_support")) s.initialDoubleSupport = top["initial_double_support"].number("s", 0.0, 10.0);
+  if (top.has("torso")) {
+    const Field torso = top["torso"];
+    torso.onlyKeys({"pitch", "roll"});
+    if (torso.has("pitch")) s.torsoLean.pitch = torso["pitch"].number("rad", -0.3, 0.3);
+    if (torso.has("roll")) s.torsoLean.roll = torso["roll"].number("rad", -0.2, 0.2);
+  }
 
   const Field start = top["start"];
   start.onlyKeys({"left", "right"});

@@ -37,7 +37,7 @@ IkTargets plannedTargets(const planner::PatternSample& s, bool moving) {
   t.com = s.com.position;
   if (moving) t.comVelocity = s.com.velocity;
   t.torso = s.torsoOrientation;
-  if (moving) t.torsoRate = Eigen::Vector3d(0.0, 0.0, s.torsoYawRate);
+  if (moving) t.torsoRate = s.torsoAngularVelocity;
   t.leftToe = s.left.phi_T;
   t.rightToe = s.right.phi_T;
   return t;

@@ -6,6 +6,7 @@
 
 #include "wpg/planner/error.h"
 #include "wpg/planner/spline_interpolation.h"
+#include "wpg/planner/torso_orientation.h"
 
 namespace wpg::planner {
 
@@ -205,7 +206,8 @@ HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
   return limits;
 }
 
-SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot) {
+SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,
+                        const Eigen::Vector3d& torsoAxis) {
   const double yaw = foot.yaw.evaluate(t), ux = std::cos(yaw), uy = std::sin(yaw);
   const double phi_F = foot.phi_F.evaluate(t), phi_T = foot.phi_T.evaluate(t), alpha = phi_F - phi_T;
   // Pitch about the foot's y axis of a sagittal vector (x, z).
@@ -221,13 +223,14 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
   leg.z_F = foot.z.evaluate(t) + tip.y();
   leg.phi_F = phi_F;
   leg.phi_T = phi_T;
-  leg.phi_t = 0.0;  // upright torso
+  leg.phi_t = std::atan2(torsoAxis.x() * ux + torsoAxis.y() * uy, torsoAxis.z());
   leg.x_t = x_t * ux + y_t * uy;
   return leg;
 }
 
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
-                                        const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt) {
+                                        const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
+                                        const TorsoLean& lean) {
   if (!(dt > 0.0)) throw InvalidArgumentError("planTorsoHeightWithinLimits: dt must be > 0 s");
   const double T = feet.endTime;
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(T / dt)));
@@ -238,8 +241,10 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     result.controlTimes.push_back(t);
     const double x_t = provisional.x_t.evaluate(t), y_t = provisional.y_t.evaluate(t);
     double zMin = -inf, zMax = inf;
+    const Eigen::Vector3d axis =
+        lean.upright() ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(torsoRotation(feet, lean, t).R.col(2));
     for (const FootTrajectory* foot : {&feet.left, &feet.right}) {
-      const HeightLimits limits = torsoHeightLimits(sagittalLeg(*foot, t, x_t, y_t, robot), robot.leg);
+      const HeightLimits limits = torsoHeightLimits(sagittalLeg(*foot, t, x_t, y_t, robot, axis), robot.leg);
       zMin = std::max(zMin, limits.feasible ? limits.zMin : inf);
       zMax = std::min(zMax, limits.feasible ? limits.zMax : -inf);
     }

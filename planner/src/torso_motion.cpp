@@ -9,6 +9,7 @@
 #include <string>
 
 #include "wpg/planner/error.h"
+#include "wpg/planner/torso_orientation.h"
 
 namespace wpg::planner {
 
@@ -44,8 +45,10 @@ namespace {
 class ThreeMassModel {
  public:
   ThreeMassModel(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
-                 const RobotParameters& robot)
+                 const RobotParameters& robot, const TorsoLean& lean)
       : robot_(robot),
+        motion_(feet),
+        lean_(lean),
         zmpX_(zmp.x),
         zmpY_(zmp.y),
         zmpZ_(zmp.z),
@@ -71,6 +74,13 @@ class ThreeMassModel {
     const double alpha = m_t * (z[0] - zZmp), gamma = -m_t * (z[2] + g);
     x = {alpha, 0.0, gamma, -zmpX_.evaluate(t) * contactForce + feetX};
     y = {alpha, 0.0, gamma, -zmpY_.evaluate(t) * contactForce + feetY};
+    if (!lean_.upright()) {
+      // The torso's rotation: x_ZMP F = ... - L'_y, y_ZMP F = ... + L'_x (an upright torso turning
+      // about z has L' vertical, and this is skipped).
+      const Eigen::Vector3d L = torsoMomentRate(torsoRotation(motion_, lean_, t), robot_.torsoInertia);
+      x.tau -= L.y();
+      y.tau += L.x();
+    }
     if (force) *force = contactForce;
   }
 
@@ -117,6 +127,8 @@ class ThreeMassModel {
   };
   std::vector<Entry> memo_;  ///< by increasing t
   const RobotParameters& robot_;
+  const FootMotion& motion_;
+  TorsoLean lean_;
   MonotoneEvaluator zmpX_, zmpY_, zmpZ_, z_t_;
   std::array<std::array<MonotoneEvaluator, 3>, 2> feet_;
 };
@@ -313,13 +325,14 @@ std::vector<double> collocationKnots(const FootMotion& feet, double dt_coll) {
 
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
-                                     int residualSamplesPerSegment, ZmpEnds ends, double refineAbove) {
+                                     int residualSamplesPerSegment, ZmpEnds ends, double refineAbove,
+                                     const TorsoLean& lean) {
   if (residualSamplesPerSegment < 0) {
     throw InvalidArgumentError("collocateHorizontal: residualSamplesPerSegment must be >= 0, got " +
                                std::to_string(residualSamplesPerSegment));
   }
   if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
-  ThreeMassModel model(feet, zmp, z_t, robot);
+  ThreeMassModel model(feet, zmp, z_t, robot, lean);
   std::vector<double> knots = collocationKnots(feet, dt_coll);
   if (residualSamplesPerSegment == 0) {
     // No residual: the corrections are fitted at samples near the ends only.

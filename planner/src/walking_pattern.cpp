@@ -28,24 +28,19 @@ PointMotion pointMotion(const PiecewisePolynomial& x, const PiecewisePolynomial&
 }  // namespace
 
 WalkingPattern::WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHeight, HorizontalMotion horizontal,
-                               std::array<PiecewisePolynomial, 3> com, StageTimes times)
+                               std::array<PiecewisePolynomial, 3> com, StageTimes times, TorsoLean lean)
     : feet_(std::move(feet)),
       zmp_(std::move(zmp)),
       torsoHeight_(std::move(torsoHeight)),
       horizontal_(std::move(horizontal)),
       com_(std::move(com)),
-      times_(times) {}
+      times_(times),
+      lean_(lean) {}
 
 std::size_t WalkingPattern::phaseAt(double t) const {
   const auto it = std::upper_bound(feet_.phases.begin(), feet_.phases.end(), t,
                                    [](double time, const SupportPhase& p) { return time < p.end; });
   return it == feet_.phases.end() ? feet_.phases.size() - 1 : static_cast<std::size_t>(it - feet_.phases.begin());
-}
-
-std::array<double, 3> torsoYaw(const FootMotion& feet, double t) {
-  const PiecewisePolynomial &l = feet.left.yaw, &r = feet.right.yaw;
-  return {0.5 * (l.evaluate(t) + r.evaluate(t)), 0.5 * (l.evaluate(t, 1) + r.evaluate(t, 1)),
-          0.5 * (l.evaluate(t, 2) + r.evaluate(t, 2))};
 }
 
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
@@ -60,6 +55,12 @@ Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& rob
     moment += w * b.position.head<2>() - masses[i] * (b.position.z() - z0) * b.acceleration.head<2>();
     force += w;
   }
+  TorsoRotation rotation;
+  rotation.R = sample.torsoOrientation.toRotationMatrix();
+  rotation.omega = sample.torsoAngularVelocity;
+  rotation.omegaDot = sample.torsoAngularAcceleration;
+  const Eigen::Vector3d L = torsoMomentRate(rotation, robot.torsoInertia);
+  moment += Eigen::Vector2d(-L.y(), L.x());
   return moment / force;
 }
 
@@ -111,9 +112,10 @@ PatternSample WalkingPattern::sample(double t) const {
     out.phi_T = f.phi_T.evaluate(t);
     out.inContact = s.doubleSupport || side == s.stance;
   }
-  const std::array<double, 3> psi = torsoYaw(feet_, t);
-  s.torsoOrientation = Eigen::Quaterniond(Eigen::AngleAxisd(psi[0], Eigen::Vector3d::UnitZ()));
-  s.torsoYawRate = psi[1];
+  const TorsoRotation rotation = torsoRotation(feet_, lean_, t);
+  s.torsoOrientation = Eigen::Quaterniond(rotation.R);
+  s.torsoAngularVelocity = rotation.omega;
+  s.torsoAngularAcceleration = rotation.omegaDot;
   s.rmt = pointMotion(horizontal_.x_t, horizontal_.y_t, torsoHeight_.z_t, t);
   s.com = pointMotion(com_[0], com_[1], com_[2], t);
   s.zmp = zmp_.position(t);
@@ -149,17 +151,19 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   start = Clock::now();
   // The provisional run only feeds Stage 3.2: no residual.
   const HorizontalMotion provisional =
-      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0, options.zmpEnds);
+      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0, options.zmpEnds,
+                          std::numeric_limits<double>::infinity(), scenario.torsoLean);
   times.provisionalCollocation = secondsSince(start);
 
   start = Clock::now();
-  TorsoHeight height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing);
+  TorsoHeight height =
+      planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing, scenario.torsoLean);
   times.torsoHeightLimits = secondsSince(start);
 
   start = Clock::now();
   HorizontalMotion horizontal =
       collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation, options.collocationSpacing,
-                          options.residualSamples, options.zmpEnds, options.refineAbove);
+                          options.residualSamples, options.zmpEnds, options.refineAbove, scenario.torsoLean);
   shiftZmpAtBoundaries(zmp, horizontal.zmpStartShift, horizontal.zmpEndShift);
   times.collocation = secondsSince(start);
 
@@ -173,7 +177,7 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   times.com = secondsSince(start);
 
   return WalkingPattern(std::move(feet), std::move(zmp), std::move(height), std::move(horizontal), std::move(com),
-                        times);
+                        times, scenario.torsoLean);
 }
 
 }  // namespace wpg::planner

@@ -93,6 +93,22 @@ TEST(ScenarioYaml, ATerrainBoxMayBeElsewhereThanPlanned) {
   expectError(box, "size: [0.6, 1.0, 0.125], error: [0.0, 0.0, 0.9]}", {"terrain[0].error", "0.5 m"});
 }
 
+TEST(ScenarioYaml, TheTorsoLeanAndTheWeightShift) {
+  EXPECT_TRUE(parseScenario(kGood, "good.yaml", lola()).torsoLean.upright()) << "upright unless asked";
+  EXPECT_EQ(parseScenario(kGood, "good.yaml", lola()).initialDoubleSupport, planner::Scenario{}.initialDoubleSupport);
+  std::string text = kGood;
+  const std::string at = "step_height: 0.03";
+  text.replace(text.find(at), at.size(),
+               "step_height: 0.03\ntorso: {pitch: 0.1, roll: -0.05}\ninitial_double_support: 0.5");
+  const auto s = parseScenario(text, "good.yaml", lola());
+  EXPECT_EQ(s.torsoLean.pitch, 0.1);
+  EXPECT_EQ(s.torsoLean.roll, -0.05);
+  EXPECT_EQ(s.initialDoubleSupport, 0.5);
+  expectError(at, "step_height: 0.03\ntorso: {pitch: 0.5}", {"torso.pitch", "[-0.3, 0.3]"});
+  expectError(at, "step_height: 0.03\ntorso: {yaw: 0.1}", {"torso", "unknown field 'yaw'"});
+  expectError(at, "step_height: 0.03\ninitial_double_support: -1", {"initial_double_support", "[0, 10]"});
+}
+
 TEST(ScenarioYaml, BadInputNamesFileLineAndField) {
   expectError("duration: 0.8}\n  - {side: left", "duration: -0.8}\n  - {side: left",
               {"bad.yaml:9:", "steps[0].duration", "expected a number in [0.3, 10]"});

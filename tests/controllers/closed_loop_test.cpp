@@ -301,13 +301,13 @@ std::string scenarioTestName(const ::testing::TestParamInfo<std::tuple<std::stri
          (std::get<1>(info.param) == planner::CollocationMode::kQuintic ? "_quintic" : "_cubic");
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioClosedLoop,
-                         ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps",
-                                                              "platform_12_5cm", "turn_in_place", "stairs_up_down",
-                                                              "start_on_box", "curve_r1_2", "turn_180", "s_curve"),
-                                            ::testing::Values(planner::CollocationMode::kQuintic,
-                                                              planner::CollocationMode::kCubic)),
-                         scenarioTestName);
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, ShippedScenarioClosedLoop,
+    ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps", "platform_12_5cm",
+                                         "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
+                                         "s_curve", "leaning_curve"),
+                       ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
+    scenarioTestName);
 
 // The torso verdicts do not hang on the physics time step: the compliant robot on flat ground and
 // on the platform (quintic, LOLA's sensors, the controller at 1 kHz either way) with the physics
@@ -389,7 +389,7 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
   }
   const std::set<std::string> tested = {"flat_10_steps", "long_steps",     "lateral_steps", "platform_12_5cm",
                                         "turn_in_place", "stairs_up_down", "start_on_box",  "curve_r1_2",
-                                        "turn_180",      "s_curve"};
+                                        "turn_180",      "s_curve",        "leaning_curve"};
   EXPECT_EQ(files, tested);
 }
 

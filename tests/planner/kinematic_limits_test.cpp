@@ -129,5 +129,19 @@ TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4)
   }
 }
 
+// The torso's inclination in a leg's plane: its pitch for a foot facing the torso's way, its roll
+// (with the sign of a pitch about the foot's y axis) for a foot turned by 90 degrees.
+TEST(SagittalLeg, TheTorsoInclinationIsTheTorsoAxisInTheLegsPlane) {
+  const RobotParameters robot = lolaParameters();
+  const Scenario s = testing::straightWalk({{Side::kRight, Eigen::Vector3d(0.3, -0.1, 0.0)}});
+  FootMotion m = planFootMotion(s, robot);
+  const Eigen::Vector3d axis = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(sagittalLeg(m.left, 0.0, 0.0, 0.1, robot, axis).phi_t, 0.1, 1e-12);
+  EXPECT_EQ(sagittalLeg(m.left, 0.0, 0.0, 0.1, robot).phi_t, 0.0) << "upright by default";
+  const Eigen::Vector3d rolled = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
+  m.left.yaw = PiecewisePolynomial({0.0, m.endTime}, {Polynomial(Polynomial::Coefficients{-M_PI_2, 0, 0, 0, 0, 0})});
+  EXPECT_NEAR(sagittalLeg(m.left, 0.0, 0.0, 0.1, robot, rolled).phi_t, 0.05, 1e-12);
+}
+
 }  // namespace
 }  // namespace wpg::planner

@@ -129,7 +129,8 @@ TEST(TorsoYaw, IsTheFeetsMeanYawAndC2) {
       const auto before = torsoYaw(p.feet(), t - h), now = torsoYaw(p.feet(), t), after = torsoYaw(p.feet(), t + h);
       ASSERT_NEAR(now[1], (after[0] - before[0]) / (2.0 * h), 1e-3) << "rate, t " << t;
       ASSERT_NEAR(now[2], (after[1] - before[1]) / (2.0 * h), 2e-2) << "acceleration, t " << t;
-      ASSERT_NEAR(x.torsoYawRate, now[1], 1e-15);
+      ASSERT_NEAR(x.torsoAngularVelocity.z(), now[1], 1e-12);
+      ASSERT_EQ(x.torsoAngularVelocity.head<2>().norm(), 0.0);
       ASSERT_LT(std::abs(now[1] - previousRate), 0.01) << "rad/s in 1 ms: no jump of the rate, t " << t;
       previousRate = now[1];
     }
@@ -194,6 +195,87 @@ TEST(ModelZmp, AStartWithoutWeightShiftLeavesTheSupportPolygon) {
   const ModelZmpCheck c = checkModelZmp(planWalkingPattern(s, robot, {}), robot, 0.001);
   EXPECT_FALSE(c.leavesSupport) << "at " << c.firstOutside << " s";
   EXPECT_LE(c.maxDeviation, 0.025) << "m";
+}
+
+// The lean: upright at t = 0, the scenario's pitch and roll after the first double support (in the
+// torso's yawed frame), and omega, omega' the derivatives of R (central differences of R over
+// 1 ms, every 10 ms of a seeded random turning walk; tolerances 1e-5 rad/s and 1e-3 rad/s^2,
+// the differences' truncation error).
+TEST(TorsoRotation, RampsToTheLeanAndItsRatesAreTheDerivativesOfR) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Scenario s = testing::randomScenario(seed, 8);
+    const FootMotion feet = planFootMotion(s, testing::lolaParameters());
+    const TorsoLean lean{0.12 * seed - 0.2, 0.05 * seed - 0.1};
+    const TorsoRotation start = torsoRotation(feet, lean, 0.0);
+    EXPECT_NEAR((start.R - Eigen::Matrix3d(Eigen::AngleAxisd(torsoYaw(feet, 0.0)[0], Eigen::Vector3d::UnitZ()))).norm(),
+                0.0, 1e-12);
+    const double held = feet.phases.front().end + 0.01;
+    const Eigen::Matrix3d expected = (Eigen::AngleAxisd(torsoYaw(feet, held)[0], Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(lean.pitch, Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(lean.roll, Eigen::Vector3d::UnitX()))
+                                         .toRotationMatrix();
+    EXPECT_NEAR((torsoRotation(feet, lean, held).R - expected).norm(), 0.0, 1e-12);
+    constexpr double h = 5e-4;
+    for (double t = h; t < feet.endTime - h; t += 0.01) {
+      const TorsoRotation a = torsoRotation(feet, lean, t - h), b = torsoRotation(feet, lean, t),
+                          c = torsoRotation(feet, lean, t + h);
+      const Eigen::Matrix3d W = (c.R - a.R) / (2.0 * h) * b.R.transpose();  // skew(omega)
+      const Eigen::Vector3d omega(W(2, 1), W(0, 2), W(1, 0));
+      ASSERT_NEAR((omega - b.omega).norm(), 0.0, 1e-5) << "seed " << seed << " t " << t;
+      ASSERT_NEAR(((c.omega - a.omega) / (2.0 * h) - b.omegaDot).norm(), 0.0, 1e-3) << "seed " << seed << " t " << t;
+    }
+  }
+}
+
+// L' = Theta_w omega' + omega x Theta_w omega: zero horizontal part for an upright torso turning
+// about z; for a torso pitched by 0.3 rad spinning at 1 rad/s about z, the gyroscopic
+// omega x Theta_w omega by hand.
+TEST(TorsoRotation, TheMomentRateIsEulersEquation) {
+  const Eigen::Matrix3d Theta = Eigen::Vector3d(4.0, 3.6, 1.6).asDiagonal();
+  TorsoRotation upright;
+  upright.R = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  upright.omega = {0.0, 0.0, 0.8};
+  upright.omegaDot = {0.0, 0.0, -2.0};
+  EXPECT_NEAR(torsoMomentRate(upright, Theta).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(torsoMomentRate(upright, Theta).z(), -2.0 * 1.6, 1e-12);
+  TorsoRotation pitched;
+  const double th = 0.3;
+  pitched.R = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  pitched.omega = {0.0, 0.0, 1.0};
+  // Theta_w z = R Theta R^T z with R^T z = (-sin th, 0, cos th).
+  const Eigen::Vector3d body(-std::sin(th) * 4.0, 0.0, std::cos(th) * 1.6);
+  const Eigen::Vector3d Lw = pitched.R * body;
+  EXPECT_NEAR((torsoMomentRate(pitched, Theta) - Eigen::Vector3d::UnitZ().cross(Lw)).norm(), 0.0, 1e-12);
+  EXPECT_GT(std::abs(torsoMomentRate(pitched, Theta).y()), 0.5) << "N m: a horizontal moment";
+}
+
+// With a lean the model ZMP includes the torso's rotation: a torso at rest but for an angular
+// acceleration omega'_y moves the ZMP by -Theta_yy omega'_y / (m g) in x; and a leaning plan (the
+// shipped leaning_curve's lean on a seeded walk) meets eq. (4) with the rotation exactly at its
+// collocation sites (1e-9 m).
+TEST(ModelZmp, IncludesTheTorsosRotation) {
+  const RobotParameters robot = testing::lolaParameters();
+  PatternSample s;
+  s.zmp = {0.0, 0.0, 0.0};
+  for (PointMotion* b : {&s.rmt, &s.left.motion, &s.right.motion}) {
+    b->position = b->velocity = b->acceleration = Eigen::Vector3d::Zero();
+  }
+  s.rmt.position.z() = 1.0;
+  s.torsoAngularAcceleration = {0.0, 2.0, 0.0};
+  const double F = robot.totalMass() * robot.gravity;
+  EXPECT_NEAR(modelZmp(s, robot).x(), -robot.torsoInertia(1, 1) * 2.0 / F, 1e-12);
+  EXPECT_NEAR(modelZmp(s, robot).y(), 0.0, 1e-12);
+
+  Scenario leaning = testing::randomScenario(6, 8);
+  leaning.torsoLean = {0.1, 0.05};
+  const WalkingPattern p = planWalkingPattern(leaning, robot, {});
+  double largestRate = 0.0;
+  for (std::size_t k = 1; k + 1 < p.horizontal().knots.size(); ++k) {
+    const PatternSample x = p.sample(p.horizontal().knots[k]);
+    largestRate = std::max(largestRate, x.torsoAngularAcceleration.head<2>().norm());
+    ASSERT_NEAR((modelZmp(x, robot) - x.zmp.head<2>()).norm(), 0.0, 1e-9) << "t " << x.t;
+  }
+  EXPECT_GT(largestRate, 1.0) << "rad/s^2: the ramp turns the torso";
 }
 
 }  // namespace

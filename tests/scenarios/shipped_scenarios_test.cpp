@@ -66,7 +66,7 @@ TEST_P(ShippedScenario, TheModelZmpFollowsThePlannedZmpEveryMillisecond) {
 INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                          ::testing::Values("flat_10_steps", "platform_12_5cm", "long_steps", "lateral_steps",
                                            "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
-                                           "s_curve"));
+                                           "s_curve", "leaning_curve"));
 
 // The paper's 17.6 s of walking after the initial weight shift.
 TEST(PlatformScenario, TheZmpIsOnThePlatformAndTheTimingIsThePapers) {

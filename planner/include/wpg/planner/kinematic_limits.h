@@ -55,16 +55,20 @@ struct TorsoHeight {
   std::vector<bool> overlapping;      ///< the limits (with safety) overlap at t_k
 };
 
-/// The sagittal data of `foot` at time t for the torso at horizontal position (x_t, y_t),
-/// expressed in the foot's vertical plane along its yaw.
-SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot);
+/// The sagittal data of `foot` at time t for the torso at horizontal position (x_t, y_t) with its
+/// z axis along `torsoAxis` (world; upright by default), expressed in the foot's vertical plane
+/// along its yaw: phi_t is the torso axis's inclination projected onto that plane.
+SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,
+                        const Eigen::Vector3d& torsoAxis = Eigen::Vector3d::UnitZ());
 
-/// Stage 3.2: control points every dt (0.1 s in the paper) from z_t,des, projected into
+/// Stage 3.2: control points every dt (0.1 s in the paper) from z_t,des (for each leg with the
+/// torso's inclination of torsoRotation(feet, lean, t_k) in its plane), projected into
 /// [z_t,min + z_t,safety, z_t,max - z_t,safety] (the mean of the limits where they overlap),
 /// the change between neighbours limited to g dt^2 / 2 (so z_t never has to fall faster than
 /// gravity allows), interpolated by a C4 quintic spline with z_t,des's end values and zero end
 /// velocity and acceleration.
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
-                                        const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt);
+                                        const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
+                                        const TorsoLean& lean = {});
 
 }  // namespace wpg::planner

@@ -40,6 +40,14 @@ struct TerrainBox {
   double top() const { return center.z() + 0.5 * size.z(); }
 };
 
+/// The torso's lean relative to upright [rad] (torsoRotation): pitch about its y axis (positive
+/// forward), roll about its x axis.
+struct TorsoLean {
+  double pitch = 0.0;
+  double roll = 0.0;
+  bool upright() const { return pitch == 0.0 && roll == 0.0; }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -52,6 +60,7 @@ struct Scenario {
   /// boundary corrections); 0 is the paper's timing.
   double initialDoubleSupport = 0.3;
   CollocationMode collocation = CollocationMode::kQuintic;
+  TorsoLean torsoLean;  ///< reached over the first double support, held after
   std::vector<TerrainBox> terrain;
   /// Optional bounds the closed-loop tests check, by name: max_torso_error_deg,
   /// max_landing_error_mm, max_zmp_tracking_rms_mm, min_knee_reserve_rad, min_ankle_reserve_rad.

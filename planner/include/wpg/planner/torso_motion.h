@@ -69,7 +69,8 @@ enum class ZmpEnds { kCorrected, kAsPlanned };
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
                                      int residualSamplesPerSegment = 8, ZmpEnds ends = ZmpEnds::kCorrected,
-                                     double refineAbove = std::numeric_limits<double>::infinity());
+                                     double refineAbove = std::numeric_limits<double>::infinity(),
+                                     const TorsoLean& lean = {});
 
 /// The collocation knots: every support phase of `feet` split into the fewest equal intervals
 /// of at most dt_coll [s], so that the phase boundaries (the ZMP's control points, where tau has

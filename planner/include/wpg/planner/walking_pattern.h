@@ -11,6 +11,7 @@
 #include "wpg/planner/robot_parameters.h"
 #include "wpg/planner/scenario.h"
 #include "wpg/planner/torso_motion.h"
+#include "wpg/planner/torso_orientation.h"
 #include "wpg/planner/zmp.h"
 
 namespace wpg::planner {
@@ -66,29 +67,24 @@ struct FootSample {
 struct PatternSample {
   double t = 0.0;
   FootSample left, right;
-  /// Upright, turned about z by the torso yaw psi_t (torsoYaw): the mean of both feet's yaw.
+  /// torsoRotation: turned about z by the torso yaw psi_t (the mean of both feet's yaw), leaning
+  /// by the scenario's pitch and roll.
   Eigen::Quaterniond torsoOrientation = Eigen::Quaterniond::Identity();
-  double torsoYawRate = 0.0;  ///< d psi_t / dt [rad/s]
-  PointMotion rmt;            ///< reduced model torso
-  PointMotion com;            ///< centre of mass of the three-mass model
-  Eigen::Vector3d zmp;        ///< reference ZMP [m]
+  Eigen::Vector3d torsoAngularVelocity = Eigen::Vector3d::Zero();      ///< world frame [rad/s]
+  Eigen::Vector3d torsoAngularAcceleration = Eigen::Vector3d::Zero();  ///< world frame [rad/s^2]
+  PointMotion rmt;                                                     ///< reduced model torso
+  PointMotion com;                                                     ///< centre of mass of the three-mass model
+  Eigen::Vector3d zmp;                                                 ///< reference ZMP [m]
   bool doubleSupport = true;
   Side stance = Side::kLeft;
   const Polygon* supportPolygon = nullptr;  ///< of the current phase (owned by the pattern)
 };
 
-/// The torso yaw psi_t(t) [rad] and its first two derivatives: the mean of both feet's yaw,
-///   psi_t = (psi_l + psi_r) / 2 (Stage 1 keeps both feet's yaw within pi of each other),
-/// as smooth as the feet's yaw (C2: quintic time scalings with zero rate and acceleration at the
-/// step boundaries; constant while both feet stand). It enters eq. (4) only through
-/// Theta_t omega' + omega x Theta_t omega, which for a rotation about z, a principal axis of the
-/// torso, has no horizontal component: the ZMP of Stage 4 is unchanged.
-std::array<double, 3> torsoYaw(const FootMotion& feet, double t);
-
-/// The three-mass model's ZMP of a planned sample: eq. (4) with an upright torso (turning about
-/// z only, which adds no horizontal moment), point masses m_t at the RMT and m_F at each foot's
-/// reference point, on the plane z = z_ZMP of the planned ZMP:
-///   p = sum_i m_i [r_i (z''_i + g) - (z_i - z_ZMP) r''_i] / sum_i m_i (z''_i + g)   (x and y).
+/// The three-mass model's ZMP of a planned sample: eq. (4), point masses m_t at the RMT and m_F
+/// at each foot's reference point, and the torso's rotation (torsoMomentRate, L' =
+/// Theta_w omega' + omega x Theta_w omega), on the plane z = z_ZMP of the planned ZMP:
+///   x = [sum_i m_i (x_i (z''_i + g) - (z_i - z_ZMP) x''_i) - L'_y] / sum_i m_i (z''_i + g),
+///   y = [sum_i m_i (y_i (z''_i + g) - (z_i - z_ZMP) y''_i) + L'_x] / sum_i m_i (z''_i + g).
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot);
 
 /// How far the plan's ZMP is from the ZMP its own motion produces (modelZmp), sampled every dt.
@@ -106,7 +102,7 @@ struct ModelZmpCheck {
 class WalkingPattern {
  public:
   WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHeight, HorizontalMotion horizontal,
-                 std::array<PiecewisePolynomial, 3> com, StageTimes times);
+                 std::array<PiecewisePolynomial, 3> com, StageTimes times, TorsoLean lean = {});
 
   double endTime() const { return feet_.endTime; }
   /// The trajectories at t in [0, endTime()].
@@ -118,6 +114,7 @@ class WalkingPattern {
   const HorizontalMotion& horizontal() const { return horizontal_; }
   const PiecewisePolynomial& com(int axis) const { return com_[axis]; }
   const StageTimes& stageTimes() const { return times_; }
+  const TorsoLean& torsoLean() const { return lean_; }
 
   /// Smallest distance of z_t to z_t,min or z_t,max over the control points where the limits
   /// do not overlap [m] (negative: a limit is exceeded).
@@ -132,6 +129,7 @@ class WalkingPattern {
   HorizontalMotion horizontal_;
   std::array<PiecewisePolynomial, 3> com_;
   StageTimes times_;
+  TorsoLean lean_;
 };
 
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
