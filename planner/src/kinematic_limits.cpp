@@ -30,180 +30,169 @@ LegPose legPoseFromAnkle(const SagittalLeg& leg, const LegModel& model, double p
 
 namespace {
 
-/// Eqs. (1)-(3) evaluated along a uniform grid of ankle angles, cheaply: sin and cos of beta by
-/// rotation steps, the knee and hip limits as bounds on xi = sin(gamma) instead of asin.
-class AnkleSweep {
+/// One leg's eqs. (1)-(3) as functions of beta = alpha - phi_A given by (beta, sin beta, cos beta),
+/// with the limits as bounds on xi = sin(gamma) (no asin):
+///   xi(beta) = c0 + a sin(beta), a = l5 / l6,   z_t(beta) = z_A + l5 cos(beta) + l6 sqrt(1 - xi^2) + l7 cos(phi_t).
+class LegEquations {
  public:
-  AnkleSweep(const SagittalLeg& leg, const LegModel& model) : leg_(leg), model_(model) {
+  LegEquations(const SagittalLeg& leg, const LegModel& model) : model_(model) {
     const auto& l = model.l;
     alpha_ = leg.phi_F - leg.phi_T;
-    const double x_A = leg.x_F + l[0] * std::sin(leg.phi_F) - l[1] * std::cos(leg.phi_F) - l[2] * std::cos(alpha_) +
-                       l[3] * std::sin(alpha_);
-    z_A_ = leg.z_F + l[0] * std::cos(leg.phi_F) + l[1] * std::sin(leg.phi_F) + l[2] * std::sin(alpha_) +
-           l[3] * std::cos(alpha_);
-    xiOffset_ = (x_A - leg.x_t) / l[5] + l[6] / l[5] * std::sin(leg.phi_t);
+    sinAlpha_ = std::sin(alpha_);
+    cosAlpha_ = std::cos(alpha_);
+    const double sinF = std::sin(leg.phi_F), cosF = std::cos(leg.phi_F);
+    const double x_A = leg.x_F + l[0] * sinF - l[1] * cosF - l[2] * cosAlpha_ + l[3] * sinAlpha_;
+    z_A_ = leg.z_F + l[0] * cosF + l[1] * sinF + l[2] * sinAlpha_ + l[3] * cosAlpha_;
+    a_ = l[4] / l[5];
+    c0_ = (x_A - leg.x_t) / l[5] + l[6] / l[5] * std::sin(leg.phi_t);
     torsoTop_ = l[6] * std::cos(leg.phi_t);
     // Hip: phi_H = -gamma - phi_t in [hip.min, hip.max]  <=>  gamma in [-phi_t - max, -phi_t - min].
-    xiHipMin_ = clampedSine(-leg.phi_t - model.hip.max);
-    xiHipMax_ = clampedSine(-leg.phi_t - model.hip.min);
     hipPossible_ = -leg.phi_t - model.hip.max <= M_PI_2 && -leg.phi_t - model.hip.min >= -M_PI_2;
-    sinKneeMin_ = std::sin(model.knee.min);
-    cosKneeMin_ = std::cos(model.knee.min);
-    sinKneeMax_ = std::sin(model.knee.max);
-    cosKneeMax_ = std::cos(model.knee.max);
+    xiHipMin_ = std::sin(std::clamp(-leg.phi_t - model.hip.max, -M_PI_2, M_PI_2));
+    xiHipMax_ = std::sin(std::clamp(-leg.phi_t - model.hip.min, -M_PI_2, M_PI_2));
   }
 
-  /// z_t at the ankle angle phi_A; NaN where a limit is violated.
-  double at(double phi_A) const {
-    const double beta = alpha_ - phi_A;
-    return heightAt(beta, std::sin(beta), std::cos(beta), model_.l);
-  }
-
-  /// How far phi_A is inside all limits: the least of the margins of eq. (3)'s reach (1 - |xi|),
-  /// of the knee and the hip (in xi = sin(gamma)) and of the branch conditions (in rad); >= 0
-  /// exactly where at(phi_A) is a number. Continuous in phi_A, for root finding.
-  double margin(double phi_A) const {
+  /// How far beta is inside all limits: the least of the margins of the reach (1 - |xi|), of the
+  /// knee and the hip (in xi) and of the knee's branch conditions (in rad); >= 0 exactly where the
+  /// pose is within every limit.
+  double margin(double beta, double s, double c) const {
     if (!hipPossible_) return -1.0;
-    const auto& l = model_.l;
-    const double beta = alpha_ - phi_A, s = std::sin(beta), c = std::cos(beta);
-    const double xi = xiOffset_ + l[4] / l[5] * s;
+    const double xi = c0_ + a_ * s;
     const double lower = model_.knee.min - beta, upper = model_.knee.max - beta;
     double m = std::min({1.0 - std::abs(xi), M_PI_2 - lower, upper + M_PI_2, xi - xiHipMin_, xiHipMax_ - xi});
-    if (lower > -M_PI_2) m = std::min(m, xi - (sinKneeMin_ * c - cosKneeMin_ * s));
-    if (upper < M_PI_2) m = std::min(m, (sinKneeMax_ * c - cosKneeMax_ * s) - xi);
+    // Knee: phi_K = beta + gamma in [min, max]  <=>  xi = sin(gamma) in [sin(min - beta), sin(max - beta)].
+    if (lower > -M_PI_2) m = std::min(m, xi - (std::sin(model_.knee.min) * c - std::cos(model_.knee.min) * s));
+    if (upper < M_PI_2) m = std::min(m, (std::sin(model_.knee.max) * c - std::cos(model_.knee.max) * s) - xi);
     return m;
   }
 
-  /// z_t at `count` ankle angles from `first` in steps of `step`; NaN where a limit is violated.
-  void sweep(double first, double step, int count, double* z) const {
-    const auto& l = model_.l;
-    double beta = alpha_ - first;
-    double s = std::sin(beta), c = std::cos(beta);
-    const double sd = std::sin(step), cd = std::cos(step);  // beta decreases by `step`
-    for (int i = 0; i < count; ++i, beta -= step) {
-      z[i] = heightAt(beta, s, c, l);
-      const double sNext = s * cd - c * sd, cNext = c * cd + s * sd;
-      s = sNext;
-      c = cNext;
-    }
+  /// The part of margin() that needs sin(beta) only: reach and hip.
+  double reachAndHipMargin(double s) const {
+    if (!hipPossible_) return -1.0;
+    const double xi = c0_ + a_ * s;
+    return std::min({1.0 - std::abs(xi), xi - xiHipMin_, xiHipMax_ - xi});
   }
+
+  double height(double s, double c) const {
+    const double xi = c0_ + a_ * s;
+    return z_A_ + model_.l[4] * c + model_.l[5] * std::sqrt(std::max(0.0, 1.0 - xi * xi)) + torsoTop_;
+  }
+
+  double alpha() const { return alpha_; }
+  double sinAlpha() const { return sinAlpha_; }
+  double cosAlpha() const { return cosAlpha_; }
+  double a() const { return a_; }
+  double c0() const { return c0_; }
+  double xiHipMin() const { return xiHipMin_; }
+  double xiHipMax() const { return xiHipMax_; }
 
  private:
-  /// sin of an angle clamped to [-pi/2, pi/2], the range of gamma = asin(xi).
-  static double clampedSine(double angle) { return std::sin(std::clamp(angle, -M_PI_2, M_PI_2)); }
-
-  double heightAt(double beta, double s, double c, const std::array<double, 7>& l) const {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    if (!hipPossible_) return kNaN;
-    const double xi = xiOffset_ + l[4] / l[5] * s;
-    if (!(std::abs(xi) <= 1.0)) return kNaN;
-    // Knee: phi_K = beta + gamma in [min, max]  <=>  gamma in [min - beta, max - beta].
-    const double lower = model_.knee.min - beta, upper = model_.knee.max - beta;
-    if (lower > M_PI_2 || upper < -M_PI_2) return kNaN;
-    const double xiKneeMin = lower <= -M_PI_2 ? -1.0 : sinKneeMin_ * c - cosKneeMin_ * s;
-    const double xiKneeMax = upper >= M_PI_2 ? 1.0 : sinKneeMax_ * c - cosKneeMax_ * s;
-    if (xi < std::max(xiKneeMin, xiHipMin_) || xi > std::min(xiKneeMax, xiHipMax_)) return kNaN;
-    return z_A_ + l[4] * c + l[5] * std::sqrt(1.0 - xi * xi) + torsoTop_;
-  }
-
-  const SagittalLeg& leg_;
   const LegModel& model_;
-  double alpha_, z_A_, xiOffset_, torsoTop_;
+  double alpha_, sinAlpha_, cosAlpha_, z_A_, a_, c0_, torsoTop_;
   double xiHipMin_, xiHipMax_;
   bool hipPossible_;
-  double sinKneeMin_, cosKneeMin_, sinKneeMax_, cosKneeMax_;
 };
 
-/// z at one ankle angle (NaN where a limit is violated).
-double heightAt(const AnkleSweep& sweep, double phi_A) { return sweep.at(phi_A); }
+/// The extrema of z_t over the feasible ankle angles, from their candidates.
+class Extrema {
+ public:
+  Extrema(const LegEquations& leg, const LegModel& model) : leg_(leg), model_(model) {}
 
-/// The feasible point nearest to the boundary between `inside` (feasible) and `outside` (not):
-/// the root of AnkleSweep::margin by the Illinois variant of regula falsi, which keeps a bracket
-/// and converges superlinearly; stops at a margin below 1e-13 (where eq. (3)'s reach limit puts
-/// z_t within l6 sqrt(2e-13) < 1 um of the boundary's) or a bracket of 1e-12 rad.
-double boundaryOfFeasibleSet(const AnkleSweep& sweep, double inside, double outside) {
-  double marginInside = sweep.margin(inside);
-  double gIn = marginInside, gOut = sweep.margin(outside);  // gIn, gOut: halved by Illinois
-  int side = 0;
-  for (int iteration = 0; iteration < 60 && marginInside > 1e-13 && std::abs(outside - inside) > 1e-12; ++iteration) {
-    const double x = inside + (outside - inside) * gIn / (gIn - gOut);
-    const double g = sweep.margin(x);
-    if (g >= 0.0) {
-      inside = x, gIn = marginInside = g;
-      if (side == 1) gOut *= 0.5;  // the same end kept twice: its value is halved
-      side = 1;
-    } else {
-      outside = x, gOut = g;
-      if (side == -1) gIn *= 0.5;
-      side = -1;
-    }
+  /// Candidate beta with sin s and cos c (any branch): kept if its phi_A = alpha - beta, moved by
+  /// whole turns, lies in the ankle range and the pose is within every limit (to 1e-12: the
+  /// boundary points are roots of a limit).
+  void offer(double s, double c) {
+    if (!(leg_.reachAndHipMargin(s) >= -1e-12)) return;  // before the angle, which costs an atan2
+    const double beta0 = std::atan2(s, c);
+    double phi_A = leg_.alpha() - beta0;
+    phi_A += 2.0 * M_PI * std::ceil((model_.ankle.min - phi_A) / (2.0 * M_PI) - 1e-12);
+    if (phi_A > model_.ankle.max + 1e-12) return;
+    phi_A = std::clamp(phi_A, model_.ankle.min, model_.ankle.max);
+    const double beta = leg_.alpha() - phi_A;
+    if (!(leg_.margin(beta, s, c) >= -1e-12)) return;
+    const double z = leg_.height(s, c);
+    if (!limits.feasible || z > limits.zMax) limits.zMax = z, limits.phi_AAtMax = phi_A;
+    if (!limits.feasible || z < limits.zMin) limits.zMin = z, limits.phi_AAtMin = phi_A;
+    limits.feasible = true;
   }
-  return inside;
-}
 
-struct Extremum {
-  double z = std::numeric_limits<double>::quiet_NaN();
-  double phi_A = 0.0;
+  /// Both beta with sin(beta) = v, if |v| <= 1.
+  void offerSine(double v) {
+    if (!(std::abs(v) <= 1.0)) return;
+    const double c = std::sqrt(1.0 - v * v);
+    offer(v, c);
+    offer(v, -c);
+  }
+
+  /// Both beta = delta + theta with R sin(theta) = w, (sin, cos)(delta) = (sd, cd).
+  void offerShiftedSine(double w, double R, double sd, double cd) {
+    const double v = w / R;
+    if (!(std::abs(v) <= 1.0)) return;
+    const double ct = std::sqrt(1.0 - v * v);
+    for (double c : {ct, -ct}) offer(sd * c + cd * v, cd * c - sd * v);
+  }
+
+  /// The extrema's z_t from their phi_A by legPoseFromAnkle: at a root of the reach limit z_t has
+  /// an infinite slope, and two roundings of xi = 1 - delta give z_t 1e-8 m apart. A winner whose
+  /// pose lies just outside a limit moves inwards by the least of 1e-13, 1e-11, 1e-9 rad that puts it
+  /// inside.
+  HeightLimits finish(const SagittalLeg& sagittal) {
+    if (!limits.feasible) return limits;
+    auto within = [&](const LegPose& p) {
+      return p.reachable && p.phi_K >= model_.knee.min && p.phi_K <= model_.knee.max && p.phi_H >= model_.hip.min &&
+             p.phi_H <= model_.hip.max;
+    };
+    for (auto [phi_A, z] : {std::pair{&limits.phi_AAtMax, &limits.zMax}, std::pair{&limits.phi_AAtMin, &limits.zMin}}) {
+      for (double step = 0.0; step <= 1e-9; step = step == 0.0 ? 1e-13 : 100.0 * step) {
+        bool placed = false;
+        for (double sign : {1.0, -1.0}) {
+          const double phi = std::clamp(*phi_A + sign * step, model_.ankle.min, model_.ankle.max);
+          const LegPose p = legPoseFromAnkle(sagittal, model_, phi);
+          if (within(p)) {
+            *phi_A = phi, *z = p.z_t, placed = true;
+            break;
+          }
+        }
+        if (placed) break;
+      }
+    }
+    return limits;
+  }
+
+  HeightLimits limits;
+
+ private:
+  const LegEquations& leg_;
+  const LegModel& model_;
 };
-
-/// Best z (largest when `maximum`, else smallest) by multi-level sampling and boundary bisection.
-Extremum refine(const AnkleSweep& sweep, const Range& ankle, bool maximum, const double* coarse, int coarseCount,
-                double coarseStep) {
-  auto better = [maximum](double a, double b) {
-    return !std::isnan(a) && (std::isnan(b) || (maximum ? a > b : a < b));
-  };
-  int best = -1;
-  for (int i = 0; i < coarseCount; ++i) {
-    if (better(coarse[i], best < 0 ? std::numeric_limits<double>::quiet_NaN() : coarse[best])) best = i;
-  }
-  Extremum result;
-  if (best < 0) return result;
-  const double bestAngle = ankle.min + best * coarseStep;
-  result = {coarse[best], bestAngle};
-
-  // The boundary of the feasible set next to the best sample, by bisection.
-  for (int side : {-1, 1}) {
-    const int neighbour = best + side;
-    if (neighbour < 0 || neighbour >= coarseCount || !std::isnan(coarse[neighbour])) continue;
-    const double inside = boundaryOfFeasibleSet(sweep, bestAngle, ankle.min + neighbour * coarseStep);
-    const double z = heightAt(sweep, inside);
-    if (better(z, result.z)) result = {z, inside};
-  }
-
-  // Refinement around the best sample for optima inside the feasible set.
-  double center = bestAngle, step = coarseStep;
-  constexpr int kFine = 8;
-  for (int level = 0; level < 3; ++level) {
-    const double lo = std::max(ankle.min, center - step), hi = std::min(ankle.max, center + step);
-    const double fineStep = (hi - lo) / (kFine - 1);
-    double z[kFine];
-    sweep.sweep(lo, fineStep, kFine, z);
-    for (int i = 0; i < kFine; ++i) {
-      if (better(z[i], result.z)) result = {z[i], lo + i * fineStep};
-    }
-    center = result.phi_A;
-    step = fineStep;
-  }
-  return result;
-}
 
 }  // namespace
 
 HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
-  constexpr int kCoarse = 16;
-  const AnkleSweep sweep(leg, model);
-  const double step = (model.ankle.max - model.ankle.min) / (kCoarse - 1);
-  double z[kCoarse];
-  sweep.sweep(model.ankle.min, step, kCoarse, z);
-  const Extremum high = refine(sweep, model.ankle, true, z, kCoarse, step);
-  const Extremum low = refine(sweep, model.ankle, false, z, kCoarse, step);
-  HeightLimits limits;
-  limits.feasible = !std::isnan(high.z);
-  limits.zMax = high.z;
-  limits.zMin = low.z;
-  limits.phi_AAtMax = high.phi_A;
-  limits.phi_AAtMin = low.phi_A;
-  return limits;
+  const LegEquations e(leg, model);
+  Extrema x(e, model);
+  // z_t is smooth inside the feasible set; dz/dbeta = 0 where sin(beta + gamma) = 0: the stretched
+  // knee, xi = -sin(beta) (phi_K = 0), or xi = sin(beta) (phi_K = +-pi). Every other extremum is at
+  // the boundary of the feasible set: an end of the ankle range, or a root of one limit.
+  const double a = e.a(), c0 = e.c0();
+  x.offerSine(-c0 / (1.0 + a));
+  if (std::abs(1.0 - a) > 1e-12) x.offerSine(c0 / (1.0 - a));
+  for (double phi_A : {model.ankle.min, model.ankle.max}) {  // beta = alpha - phi_A
+    const double sp = std::sin(phi_A), cp = std::cos(phi_A);
+    x.offer(e.sinAlpha() * cp - e.cosAlpha() * sp, e.cosAlpha() * cp + e.sinAlpha() * sp);
+  }
+  // Reach |xi| = 1 and the hip's bounds on xi: c0 + a sin(beta) = xi.
+  for (double xi : {-1.0, 1.0, e.xiHipMin(), e.xiHipMax()}) x.offerSine((xi - c0) / a);
+  for (double k : {model.knee.min, model.knee.max}) {
+    // The knee's bound xi = sin(k - beta): (a + cos k) sin(beta) - sin(k) cos(beta) = -c0,
+    // i.e. R sin(beta - delta) = -c0 with R cos(delta) = a + cos k, R sin(delta) = sin k.
+    const double sk = std::sin(k), ck = std::cos(k), R = std::hypot(a + ck, sk);
+    if (R > 1e-12) x.offerShiftedSine(-c0, R, sk / R, (a + ck) / R);
+    // Its branch conditions, k - beta = +-pi/2.
+    x.offer(-ck, sk);  // beta = k - pi/2
+    x.offer(ck, -sk);  // beta = k + pi/2
+  }
+  return x.finish(leg);
 }
 
 SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,

@@ -71,13 +71,14 @@ HeightLimits bruteForce(const SagittalLeg& leg, const LegModel& model) {
   return limits;
 }
 
-TEST(TorsoHeightLimits, MultiLevelSamplingFindsTheBruteForceOptima) {
+TEST(TorsoHeightLimits, TheClosedFormFindsTheBruteForceOptima) {
   const LegModel model = lolaParameters().leg;
   std::mt19937 rng(4);
-  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0);
+  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0), lean(-0.3, 0.3);
   int feasible = 0;
-  for (int draw = 0; draw < 200; ++draw) {
-    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), 0.0, dx(rng)};
+  for (int draw = 0; draw < 400; ++draw) {
+    // Every other draw with a leaning torso (phi_t).
+    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), draw % 2 ? lean(rng) : 0.0, dx(rng)};
     const HeightLimits fast = torsoHeightLimits(leg, model), brute = bruteForce(leg, model);
     ASSERT_EQ(fast.feasible, brute.feasible) << "draw " << draw;
     if (!fast.feasible) continue;
@@ -99,7 +100,7 @@ TEST(TorsoHeightLimits, MultiLevelSamplingFindsTheBruteForceOptima) {
       EXPECT_LE(phi_A, model.ankle.max);
     }
   }
-  EXPECT_GT(feasible, 150);
+  EXPECT_GT(feasible, 300);
 }
 
 TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4) {

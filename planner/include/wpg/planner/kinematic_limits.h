@@ -34,11 +34,11 @@ struct LegPose {
 LegPose legPoseFromAnkle(const SagittalLeg& leg, const LegModel& model, double phi_A);
 
 /// z_t,min and z_t,max over the ankle angles whose knee and hip angles are within their limits,
-/// by multi-level sampling of phi_A: 16 samples over the ankle range, then 3 refinements of 8
-/// samples around the best; where the best sample borders an infeasible one, the boundary of
-/// the feasible set in between is found by bisection (optima often lie on a joint limit or at
-/// the reach limit |xi| = 1, where z_t has an infinite slope). `feasible` is false when no
-/// sampled phi_A is within all limits.
+/// exactly (the paper samples phi_A): z_t(phi_A) is smooth where the leg reaches, and its only
+/// stationary points are the stretched knee (phi_K = 0; dz_t / dbeta = 0 <=> sin(phi_K) = 0), so
+/// the extrema are there or on the boundary of the feasible set: an end of the ankle range, or
+/// a root of a limit (reach |xi| = 1, the hip's and the knee's bounds on xi, the knee's branch),
+/// each in closed form. `feasible` is false when no ankle angle is within all limits.
 struct HeightLimits {
   double zMin = 0.0, zMax = 0.0;              ///< [m]
   double phi_AAtMin = 0.0, phi_AAtMax = 0.0;  ///< the ankle angles where they are attained [rad]
