@@ -98,18 +98,16 @@ class Extrema {
  public:
   Extrema(const LegEquations& leg, const LegModel& model) : leg_(leg), model_(model) {}
 
-  /// Candidate beta with sin s and cos c (any branch): kept if its phi_A = alpha - beta, moved by
-  /// whole turns, lies in the ankle range and the pose is within every limit (to 1e-12: the
-  /// boundary points are roots of a limit).
-  void offer(double s, double c) {
-    if (!(leg_.reachAndHipMargin(s) >= -1e-12)) return;  // before the angle, which costs an atan2
-    const double beta0 = std::atan2(s, c);
-    double phi_A = leg_.alpha() - beta0;
+  /// Candidate beta (sin s, cos c): kept if its phi_A = alpha - beta, moved by whole turns, lies
+  /// in the ankle range and the pose is within every limit (to 1e-12: the boundary points are
+  /// roots of a limit).
+  void offer(double beta, double s, double c) {
+    if (!(leg_.reachAndHipMargin(s) >= -1e-12)) return;
+    double phi_A = leg_.alpha() - beta;
     phi_A += 2.0 * M_PI * std::ceil((model_.ankle.min - phi_A) / (2.0 * M_PI) - 1e-12);
     if (phi_A > model_.ankle.max + 1e-12) return;
     phi_A = std::clamp(phi_A, model_.ankle.min, model_.ankle.max);
-    const double beta = leg_.alpha() - phi_A;
-    if (!(leg_.margin(beta, s, c) >= -1e-12)) return;
+    if (!(leg_.margin(leg_.alpha() - phi_A, s, c) >= -1e-12)) return;
     const double z = leg_.height(s, c);
     if (!limits.feasible || z > limits.zMax) limits.zMax = z, limits.phi_AAtMax = phi_A;
     if (!limits.feasible || z < limits.zMin) limits.zMin = z, limits.phi_AAtMin = phi_A;
@@ -119,17 +117,18 @@ class Extrema {
   /// Both beta with sin(beta) = v, if |v| <= 1.
   void offerSine(double v) {
     if (!(std::abs(v) <= 1.0)) return;
-    const double c = std::sqrt(1.0 - v * v);
-    offer(v, c);
-    offer(v, -c);
+    const double beta = std::asin(v), c = std::sqrt(1.0 - v * v);
+    offer(beta, v, c);
+    offer(M_PI - beta, v, -c);
   }
 
   /// Both beta = delta + theta with R sin(theta) = w, (sin, cos)(delta) = (sd, cd).
-  void offerShiftedSine(double w, double R, double sd, double cd) {
+  void offerShiftedSine(double w, double R, double delta, double sd, double cd) {
     const double v = w / R;
     if (!(std::abs(v) <= 1.0)) return;
-    const double ct = std::sqrt(1.0 - v * v);
-    for (double c : {ct, -ct}) offer(sd * c + cd * v, cd * c - sd * v);
+    const double theta = std::asin(v), ct = std::sqrt(1.0 - v * v);
+    offer(delta + theta, sd * ct + cd * v, cd * ct - sd * v);
+    offer(delta + M_PI - theta, -sd * ct + cd * v, -cd * ct - sd * v);
   }
 
   /// The extrema's z_t from their phi_A by legPoseFromAnkle: at a root of the reach limit z_t has
@@ -179,7 +178,7 @@ HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
   if (std::abs(1.0 - a) > 1e-12) x.offerSine(c0 / (1.0 - a));
   for (double phi_A : {model.ankle.min, model.ankle.max}) {  // beta = alpha - phi_A
     const double sp = std::sin(phi_A), cp = std::cos(phi_A);
-    x.offer(e.sinAlpha() * cp - e.cosAlpha() * sp, e.cosAlpha() * cp + e.sinAlpha() * sp);
+    x.offer(e.alpha() - phi_A, e.sinAlpha() * cp - e.cosAlpha() * sp, e.cosAlpha() * cp + e.sinAlpha() * sp);
   }
   // Reach |xi| = 1 and the hip's bounds on xi: c0 + a sin(beta) = xi.
   for (double xi : {-1.0, 1.0, e.xiHipMin(), e.xiHipMax()}) x.offerSine((xi - c0) / a);
@@ -187,34 +186,61 @@ HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
     // The knee's bound xi = sin(k - beta): (a + cos k) sin(beta) - sin(k) cos(beta) = -c0,
     // i.e. R sin(beta - delta) = -c0 with R cos(delta) = a + cos k, R sin(delta) = sin k.
     const double sk = std::sin(k), ck = std::cos(k), R = std::hypot(a + ck, sk);
-    if (R > 1e-12) x.offerShiftedSine(-c0, R, sk / R, (a + ck) / R);
+    if (R > 1e-12) x.offerShiftedSine(-c0, R, std::atan2(sk, a + ck), sk / R, (a + ck) / R);
     // Its branch conditions, k - beta = +-pi/2.
-    x.offer(-ck, sk);  // beta = k - pi/2
-    x.offer(ck, -sk);  // beta = k + pi/2
+    x.offer(k - M_PI_2, -ck, sk);
+    x.offer(k + M_PI_2, ck, -sk);
   }
   return x.finish(leg);
 }
 
-SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,
-                        const Eigen::Vector3d& torsoAxis) {
-  const double yaw = foot.yaw.evaluate(t), ux = std::cos(yaw), uy = std::sin(yaw);
-  const double phi_F = foot.phi_F.evaluate(t), phi_T = foot.phi_T.evaluate(t), alpha = phi_F - phi_T;
-  // Pitch about the foot's y axis of a sagittal vector (x, z).
-  auto pitch = [](double angle, double x, double z) {
-    return Eigen::Vector2d(x * std::cos(angle) + z * std::sin(angle), -x * std::sin(angle) + z * std::cos(angle));
-  };
+namespace {
+
+/// A foot's state at one instant.
+struct FootState {
+  double x, y, z, yaw, phi_F, phi_T;
+};
+
+SagittalLeg sagittalLegOf(const FootState& foot, double x_t, double y_t, const RobotParameters& robot,
+                          const Eigen::Vector3d& torsoAxis) {
+  const double ux = std::cos(foot.yaw), uy = std::sin(foot.yaw), alpha = foot.phi_F - foot.phi_T;
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cf = std::cos(foot.phi_F), sf = std::sin(foot.phi_F);
   const FootGeometry& f = robot.foot;
-  // Toe tip = reference + heel segment to the toe joint + toe segment to its tip (on the sole).
-  const Eigen::Vector2d tip =
-      pitch(alpha, f.heelLength - 0.5 * f.length, robot.leg.l[0]) + pitch(phi_F, f.toeLength(), -robot.leg.l[0]);
+  // Toe tip = reference + heel segment to the toe joint + toe segment to its tip (on the sole),
+  // each a sagittal vector (x, z) pitched about the foot's y axis: (x cos + z sin, -x sin + z cos).
+  const double hx = f.heelLength - 0.5 * f.length, hz = robot.leg.l[0], tx = f.toeLength(), tz = -robot.leg.l[0];
+  const double tipX = hx * ca + hz * sa + tx * cf + tz * sf, tipZ = -hx * sa + hz * ca - tx * sf + tz * cf;
   SagittalLeg leg;
-  leg.x_F = foot.x.evaluate(t) * ux + foot.y.evaluate(t) * uy + tip.x();
-  leg.z_F = foot.z.evaluate(t) + tip.y();
-  leg.phi_F = phi_F;
-  leg.phi_T = phi_T;
-  leg.phi_t = std::atan2(torsoAxis.x() * ux + torsoAxis.y() * uy, torsoAxis.z());
+  leg.x_F = foot.x * ux + foot.y * uy + tipX;
+  leg.z_F = foot.z + tipZ;
+  leg.phi_F = foot.phi_F;
+  leg.phi_T = foot.phi_T;
+  const double inPlane = torsoAxis.x() * ux + torsoAxis.y() * uy;
+  leg.phi_t = inPlane == 0.0 && torsoAxis.z() > 0.0 ? 0.0 : std::atan2(inPlane, torsoAxis.z());
   leg.x_t = x_t * ux + y_t * uy;
   return leg;
+}
+
+/// A foot's splines read along increasing times.
+class FootReader {
+ public:
+  explicit FootReader(const FootTrajectory& f)
+      : x_(f.x), y_(f.y), z_(f.z), yaw_(f.yaw), phi_F_(f.phi_F), phi_T_(f.phi_T) {}
+  FootState at(double t) {
+    return {x_.evaluate(t), y_.evaluate(t), z_.evaluate(t), yaw_.evaluate(t), phi_F_.evaluate(t), phi_T_.evaluate(t)};
+  }
+
+ private:
+  MonotoneEvaluator x_, y_, z_, yaw_, phi_F_, phi_T_;
+};
+
+}  // namespace
+
+SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,
+                        const Eigen::Vector3d& torsoAxis) {
+  const FootState state{foot.x.evaluate(t),   foot.y.evaluate(t),     foot.z.evaluate(t),
+                        foot.yaw.evaluate(t), foot.phi_F.evaluate(t), foot.phi_T.evaluate(t)};
+  return sagittalLegOf(state, x_t, y_t, robot, torsoAxis);
 }
 
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
@@ -225,27 +251,29 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(T / dt)));
   TorsoHeight result;
   const double inf = std::numeric_limits<double>::infinity();
+  MonotoneEvaluator xt(provisional.x_t), yt(provisional.y_t), desired(z_t_des);
+  FootReader left(feet.left), right(feet.right);
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = k == count ? T : T * k / count;
     result.controlTimes.push_back(t);
-    const double x_t = provisional.x_t.evaluate(t), y_t = provisional.y_t.evaluate(t);
+    const double x_t = xt.evaluate(t), y_t = yt.evaluate(t);
     double zMin = -inf, zMax = inf;
     const Eigen::Vector3d axis =
         lean.upright() ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(torsoRotation(feet, lean, t).R.col(2));
-    for (const FootTrajectory* foot : {&feet.left, &feet.right}) {
-      const HeightLimits limits = torsoHeightLimits(sagittalLeg(*foot, t, x_t, y_t, robot, axis), robot.leg);
+    for (FootReader* foot : {&left, &right}) {
+      const HeightLimits limits = torsoHeightLimits(sagittalLegOf(foot->at(t), x_t, y_t, robot, axis), robot.leg);
       zMin = std::max(zMin, limits.feasible ? limits.zMin : inf);
       zMax = std::min(zMax, limits.feasible ? limits.zMax : -inf);
     }
     result.zMin.push_back(zMin);
     result.zMax.push_back(zMax);
-    const double desired = z_t_des.evaluate(t);
+    const double zDesired = desired.evaluate(t);
     const double lo = zMin + robot.torsoHeightSafety, hi = zMax - robot.torsoHeightSafety;
     const bool overlap = !(lo <= hi);
     result.overlapping.push_back(overlap);
-    double value = desired;
+    double value = zDesired;
     if (!overlap) {
-      value = std::clamp(desired, lo, hi);
+      value = std::clamp(zDesired, lo, hi);
     } else if (std::isfinite(zMin) && std::isfinite(zMax)) {
       value = 0.5 * (zMin + zMax);  // closest to both limits
     }
