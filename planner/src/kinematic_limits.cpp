@@ -30,12 +30,27 @@ LegPose legPoseFromAnkle(const SagittalLeg& leg, const LegModel& model, double p
 
 namespace {
 
+/// sin and cos of the knee's and the ankle's limits, once per leg model.
+struct LimitTrig {
+  explicit LimitTrig(const LegModel& model)
+      : sinKneeMin(std::sin(model.knee.min)),
+        cosKneeMin(std::cos(model.knee.min)),
+        sinKneeMax(std::sin(model.knee.max)),
+        cosKneeMax(std::cos(model.knee.max)),
+        sinAnkleMin(std::sin(model.ankle.min)),
+        cosAnkleMin(std::cos(model.ankle.min)),
+        sinAnkleMax(std::sin(model.ankle.max)),
+        cosAnkleMax(std::cos(model.ankle.max)) {}
+  double sinKneeMin, cosKneeMin, sinKneeMax, cosKneeMax;
+  double sinAnkleMin, cosAnkleMin, sinAnkleMax, cosAnkleMax;
+};
+
 /// One leg's eqs. (1)-(3) as functions of beta = alpha - phi_A given by (beta, sin beta, cos beta),
 /// with the limits as bounds on xi = sin(gamma) (no asin):
 ///   xi(beta) = c0 + a sin(beta), a = l5 / l6,   z_t(beta) = z_A + l5 cos(beta) + l6 sqrt(1 - xi^2) + l7 cos(phi_t).
 class LegEquations {
  public:
-  LegEquations(const SagittalLeg& leg, const LegModel& model) : model_(model) {
+  LegEquations(const SagittalLeg& leg, const LegModel& model, const LimitTrig& trig) : model_(model), trig_(trig) {
     const auto& l = model.l;
     alpha_ = leg.phi_F - leg.phi_T;
     sinAlpha_ = std::sin(alpha_);
@@ -61,8 +76,8 @@ class LegEquations {
     const double lower = model_.knee.min - beta, upper = model_.knee.max - beta;
     double m = std::min({1.0 - std::abs(xi), M_PI_2 - lower, upper + M_PI_2, xi - xiHipMin_, xiHipMax_ - xi});
     // Knee: phi_K = beta + gamma in [min, max]  <=>  xi = sin(gamma) in [sin(min - beta), sin(max - beta)].
-    if (lower > -M_PI_2) m = std::min(m, xi - (std::sin(model_.knee.min) * c - std::cos(model_.knee.min) * s));
-    if (upper < M_PI_2) m = std::min(m, (std::sin(model_.knee.max) * c - std::cos(model_.knee.max) * s) - xi);
+    if (lower > -M_PI_2) m = std::min(m, xi - (trig_.sinKneeMin * c - trig_.cosKneeMin * s));
+    if (upper < M_PI_2) m = std::min(m, (trig_.sinKneeMax * c - trig_.cosKneeMax * s) - xi);
     return m;
   }
 
@@ -91,6 +106,7 @@ class LegEquations {
   double alpha_, sinAlpha_, cosAlpha_, z_A_, a_, c0_, torsoTop_;
   double xiHipMin_, xiHipMax_;
   bool hipPossible_;
+  const LimitTrig& trig_;
 };
 
 /// The extrema of z_t over the feasible ankle angles, from their candidates.
@@ -109,8 +125,8 @@ class Extrema {
     phi_A = std::clamp(phi_A, model_.ankle.min, model_.ankle.max);
     if (!(leg_.margin(leg_.alpha() - phi_A, s, c) >= -1e-12)) return;
     const double z = leg_.height(s, c);
-    if (!limits.feasible || z > limits.zMax) limits.zMax = z, limits.phi_AAtMax = phi_A;
-    if (!limits.feasible || z < limits.zMin) limits.zMin = z, limits.phi_AAtMin = phi_A;
+    if (!limits.feasible || z > limits.zMax) limits.zMax = z, limits.phi_AAtMax = phi_A, sineAtMax_ = s;
+    if (!limits.feasible || z < limits.zMin) limits.zMin = z, limits.phi_AAtMin = phi_A, sineAtMin_ = s;
     limits.feasible = true;
   }
 
@@ -131,17 +147,21 @@ class Extrema {
     offer(delta + M_PI - theta, -sd * ct + cd * v, -cd * ct - sd * v);
   }
 
-  /// The extrema's z_t from their phi_A by legPoseFromAnkle: at a root of the reach limit z_t has
-  /// an infinite slope, and two roundings of xi = 1 - delta give z_t 1e-8 m apart. A winner whose
-  /// pose lies just outside a limit moves inwards by the least of 1e-13, 1e-11, 1e-9 rad that puts it
-  /// inside.
+  /// The extrema's z_t from their phi_A by legPoseFromAnkle where the leg is within 1e-6 of its
+  /// reach (|xi| = 1): there z_t has an infinite slope, and two roundings of xi = 1 - delta give z_t
+  /// 1e-8 m apart. A winner whose pose lies just outside a limit moves inwards by the least of
+  /// 1e-13, 1e-11, 1e-9 rad that puts it inside.
   HeightLimits finish(const SagittalLeg& sagittal) {
     if (!limits.feasible) return limits;
+    const auto nearReach = [&](double s) { return 1.0 - std::abs(leg_.c0() + leg_.a() * s) < 1e-6; };
+    const bool check[2] = {nearReach(sineAtMax_), nearReach(sineAtMin_)};
+    int which = -1;
     auto within = [&](const LegPose& p) {
       return p.reachable && p.phi_K >= model_.knee.min && p.phi_K <= model_.knee.max && p.phi_H >= model_.hip.min &&
              p.phi_H <= model_.hip.max;
     };
     for (auto [phi_A, z] : {std::pair{&limits.phi_AAtMax, &limits.zMax}, std::pair{&limits.phi_AAtMin, &limits.zMin}}) {
+      if (!check[++which]) continue;
       for (double step = 0.0; step <= 1e-9; step = step == 0.0 ? 1e-13 : 100.0 * step) {
         bool placed = false;
         for (double sign : {1.0, -1.0}) {
@@ -163,12 +183,15 @@ class Extrema {
  private:
   const LegEquations& leg_;
   const LegModel& model_;
+  double sineAtMax_ = 0.0, sineAtMin_ = 0.0;  ///< sin(beta) of the extrema
 };
 
 }  // namespace
 
-HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
-  const LegEquations e(leg, model);
+namespace {
+
+HeightLimits heightLimits(const SagittalLeg& leg, const LegModel& model, const LimitTrig& trig) {
+  const LegEquations e(leg, model, trig);
   Extrema x(e, model);
   // z_t is smooth inside the feasible set; dz/dbeta = 0 where sin(beta + gamma) = 0: the stretched
   // knee, xi = -sin(beta) (phi_K = 0), or xi = sin(beta) (phi_K = +-pi). Every other extremum is at
@@ -176,22 +199,33 @@ HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
   const double a = e.a(), c0 = e.c0();
   x.offerSine(-c0 / (1.0 + a));
   if (std::abs(1.0 - a) > 1e-12) x.offerSine(c0 / (1.0 - a));
-  for (double phi_A : {model.ankle.min, model.ankle.max}) {  // beta = alpha - phi_A
-    const double sp = std::sin(phi_A), cp = std::cos(phi_A);
+  for (int end = 0; end < 2; ++end) {  // beta = alpha - phi_A
+    const double phi_A = end == 0 ? model.ankle.min : model.ankle.max;
+    const double sp = end == 0 ? trig.sinAnkleMin : trig.sinAnkleMax,
+                 cp = end == 0 ? trig.cosAnkleMin : trig.cosAnkleMax;
     x.offer(e.alpha() - phi_A, e.sinAlpha() * cp - e.cosAlpha() * sp, e.cosAlpha() * cp + e.sinAlpha() * sp);
   }
   // Reach |xi| = 1 and the hip's bounds on xi: c0 + a sin(beta) = xi.
   for (double xi : {-1.0, 1.0, e.xiHipMin(), e.xiHipMax()}) x.offerSine((xi - c0) / a);
-  for (double k : {model.knee.min, model.knee.max}) {
+  for (int limit = 0; limit < 2; ++limit) {
+    const double k = limit == 0 ? model.knee.min : model.knee.max;
     // The knee's bound xi = sin(k - beta): (a + cos k) sin(beta) - sin(k) cos(beta) = -c0,
     // i.e. R sin(beta - delta) = -c0 with R cos(delta) = a + cos k, R sin(delta) = sin k.
-    const double sk = std::sin(k), ck = std::cos(k), R = std::hypot(a + ck, sk);
+    const double sk = limit == 0 ? trig.sinKneeMin : trig.sinKneeMax,
+                 ck = limit == 0 ? trig.cosKneeMin : trig.cosKneeMax;
+    const double R = std::hypot(a + ck, sk);
     if (R > 1e-12) x.offerShiftedSine(-c0, R, std::atan2(sk, a + ck), sk / R, (a + ck) / R);
     // Its branch conditions, k - beta = +-pi/2.
     x.offer(k - M_PI_2, -ck, sk);
     x.offer(k + M_PI_2, ck, -sk);
   }
   return x.finish(leg);
+}
+
+}  // namespace
+
+HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
+  return heightLimits(leg, model, LimitTrig(model));
 }
 
 namespace {
@@ -253,6 +287,7 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
   const double inf = std::numeric_limits<double>::infinity();
   MonotoneEvaluator xt(provisional.x_t), yt(provisional.y_t), desired(z_t_des);
   FootReader left(feet.left), right(feet.right);
+  const LimitTrig trig(robot.leg);
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = k == count ? T : T * k / count;
     result.controlTimes.push_back(t);
@@ -261,7 +296,7 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     const Eigen::Vector3d axis =
         lean.upright() ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(torsoRotation(feet, lean, t).R.col(2));
     for (FootReader* foot : {&left, &right}) {
-      const HeightLimits limits = torsoHeightLimits(sagittalLegOf(foot->at(t), x_t, y_t, robot, axis), robot.leg);
+      const HeightLimits limits = heightLimits(sagittalLegOf(foot->at(t), x_t, y_t, robot, axis), robot.leg, trig);
       zMin = std::max(zMin, limits.feasible ? limits.zMin : inf);
       zMax = std::min(zMax, limits.feasible ? limits.zMax : -inf);
     }
