@@ -305,6 +305,107 @@ DenseSystem denseFromBlockRows(std::size_t m, const AssembleRow& assembleRow) {
   return dense;
 }
 
+/// The C2 quintic spline of the knot triples: `start`, the interior ones (3 per knot), `end`.
+PiecewisePolynomial quinticSpline(const std::vector<double>& t, const std::vector<double>& triples,
+                                  const BoundaryTriple& start, const BoundaryTriple& end) {
+  const std::size_t n = t.size() - 1;
+  auto triple = [&](std::size_t k) -> BoundaryTriple {
+    if (k == 0) return start;
+    if (k == n) return end;
+    return {triples[3 * (k - 1)], triples[3 * (k - 1) + 1], triples[3 * (k - 1) + 2]};
+  };
+  std::vector<Polynomial> segments;
+  segments.reserve(n);
+  BoundaryTriple left = triple(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BoundaryTriple right = triple(i + 1);
+    segments.push_back(Polynomial::quinticHermite(t[i + 1] - t[i], left.value, left.derivative, left.second,
+                                                  right.value, right.derivative, right.second));
+    left = right;
+  }
+  return PiecewisePolynomial(t, std::move(segments));
+}
+
+/// solveQuinticBlock for K right-hand sides that share alpha, beta, gamma (`site`; tau from
+/// rhs[j]): one block Thomas elimination from the top, K substitutions. Empty when a pivot block
+/// is near singular or a solution's componentwise backward error exceeds kBlockLuBackwardError
+/// (the caller then solves each on its own).
+std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
+                                                    const std::vector<OdeCoefficients>& site,
+                                                    const std::vector<CollocationRhs>& rhs) {
+  const std::size_t n = k.inverseLength.size(), m = n - 1, K = rhs.size();
+  std::vector<Eigen::Matrix2d> L(m), D(m), U(m);
+  std::vector<Eigen::Vector2d> b(m * K);  // b[i * K + j]
+  for (std::size_t row = 0; row < m; ++row) {
+    const std::size_t i = row + 1;
+    const auto jumps = detail::scaledQuinticKnotJumps(k, i);
+    L[row].setZero(), D[row].setZero(), U[row].setZero();
+    for (std::size_t j = 0; j < K; ++j) b[row * K + j].setZero();
+    for (int offset = -1; offset <= 1; ++offset) {
+      const std::size_t q = i + offset;
+      for (int r = 0; r < 2; ++r) {
+        const double* c = &jumps.coefficient[r][3 * (offset + 1)];
+        const double cy = c[0], cd = c[1], ca = c[2];
+        if (q == 0 || q == n) {
+          for (std::size_t j = 0; j < K; ++j) {
+            const BoundaryTriple& e = q == 0 ? rhs[j].start : rhs[j].end;
+            b[row * K + j](r) -= cy * e.value + cd * e.derivative + ca * e.second;
+          }
+        } else {
+          const OdeCoefficients& o = site[q];
+          const double inverseAlpha = 1.0 / o.alpha;
+          Eigen::Matrix2d& block = offset < 0 ? L[row] : offset == 0 ? D[row] : U[row];
+          block(r, 0) += cy - ca * o.gamma * inverseAlpha;
+          block(r, 1) += (cd - ca * o.beta * inverseAlpha) * k.inverseScale[q];
+          for (std::size_t j = 0; j < K; ++j) b[row * K + j](r) -= ca * rhs[j].tauAtSites[q - 1] * inverseAlpha;
+        }
+      }
+    }
+  }
+  // Forward: S_i = D_i - L_i G_{i-1}, G_i = S_i^-1 U_i, g_i = S_i^-1 (b_i - L_i g_{i-1}).
+  std::vector<Eigen::Matrix2d> G(m);
+  std::vector<Eigen::Vector2d> g(m * K);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Matrix2d S = i == 0 ? D[i] : Eigen::Matrix2d(D[i] - L[i] * G[i - 1]);
+    const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+    if (!(std::abs(det) > kBlockPivotTolerance * (std::abs(S(0, 0) * S(1, 1)) + std::abs(S(0, 1) * S(1, 0))))) {
+      return {};
+    }
+    Eigen::Matrix2d inverse;
+    inverse << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
+    inverse /= det;
+    G[i] = inverse * U[i];
+    for (std::size_t j = 0; j < K; ++j) {
+      g[i * K + j] = inverse * (i == 0 ? b[j] : Eigen::Vector2d(b[i * K + j] - L[i] * g[(i - 1) * K + j]));
+    }
+  }
+  std::vector<std::vector<double>> triples(K, std::vector<double>(3 * m));
+  for (std::size_t j = 0; j < K; ++j) {
+    std::vector<Eigen::Vector2d> x(m);
+    x[m - 1] = g[(m - 1) * K + j];
+    for (std::size_t i = m - 1; i-- > 0;) x[i] = g[i * K + j] - G[i] * x[i + 1];
+    // Componentwise backward error, as the block LU checks it.
+    for (std::size_t i = 0; i < m; ++i) {
+      Eigen::Vector2d residual = b[i * K + j] - D[i] * x[i];
+      Eigen::Vector2d magnitude = b[i * K + j].cwiseAbs() + D[i].cwiseAbs() * x[i].cwiseAbs();
+      if (i > 0) residual -= L[i] * x[i - 1], magnitude += L[i].cwiseAbs() * x[i - 1].cwiseAbs();
+      if (i + 1 < m) residual -= U[i] * x[i + 1], magnitude += U[i].cwiseAbs() * x[i + 1].cwiseAbs();
+      if (!(std::abs(residual(0)) <= kBlockLuBackwardError * magnitude(0) &&
+            std::abs(residual(1)) <= kBlockLuBackwardError * magnitude(1))) {
+        return {};
+      }
+    }
+    for (std::size_t i = 1; i < n; ++i) {
+      const double y = x[i - 1](0), d = x[i - 1](1) * k.inverseScale[i];
+      const OdeCoefficients& o = site[i];
+      triples[j][3 * (i - 1)] = y;
+      triples[j][3 * (i - 1) + 1] = d;
+      triples[j][3 * (i - 1) + 2] = (rhs[j].tauAtSites[i - 1] - o.beta * d - o.gamma * y) / o.alpha;
+    }
+  }
+  return triples;
+}
+
 }  // namespace
 
 std::vector<double> collocationSites(const std::vector<double>& knots) {
@@ -351,22 +452,7 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
                                           ? solveQuinticDense(scales, site, problem.start, problem.end)
                                           : solveQuinticBlock(scales, site, problem.start, problem.end, used);
 
-  // Knot triple (F, F', F'') for knot k: the boundary conditions at the ends, the solution inside.
-  auto triple = [&](std::size_t k) -> BoundaryTriple {
-    if (k == 0) return problem.start;
-    if (k == n) return problem.end;
-    return {triples[3 * (k - 1)], triples[3 * (k - 1) + 1], triples[3 * (k - 1) + 2]};
-  };
-  std::vector<Polynomial> segments;
-  segments.reserve(n);
-  BoundaryTriple left = triple(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const BoundaryTriple right = triple(i + 1);
-    segments.push_back(Polynomial::quinticHermite(t[i + 1] - t[i], left.value, left.derivative, left.second,
-                                                  right.value, right.derivative, right.second));
-    left = right;
-  }
-  return finish(kWhere, PiecewisePolynomial(t, std::move(segments)), used, problem, options);
+  return finish(kWhere, quinticSpline(t, triples, problem.start, problem.end), used, problem, options);
 }
 
 CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options) {
@@ -419,6 +505,51 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
         Polynomial::cubicFromMoments(u[k + 1] - u[k], values[k], values[k + 1], moments[k], moments[k + 1]));
   }
   return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), used, problem, options);
+}
+
+std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
+                                                        const std::vector<CollocationRhs>& rhs) {
+  constexpr const char* kWhere = "collocateQuinticShared";
+  checkProblem(kWhere, problem, {0, CollocationSolver::kBlockLu});
+  const std::vector<double>& t = problem.knots;
+  const std::size_t n = t.size() - 1;
+  const detail::KnotScales scales = detail::knotScales(t);
+  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
+  std::vector<OdeCoefficients> site(n + 1);
+  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], scales.scale[i]);
+  for (std::size_t j = 0; j < rhs.size(); ++j) {
+    if (rhs[j].tauAtSites.size() != n - 1) {
+      throw InvalidArgumentError(std::string(kWhere) + ": right-hand side " + std::to_string(j) + " has " +
+                                 std::to_string(rhs[j].tauAtSites.size()) + " tau values for " + std::to_string(n - 1) +
+                                 " sites");
+    }
+    for (double tau : rhs[j].tauAtSites) {
+      detail::checkFinite(kWhere, tau, [&] { return "tau of right-hand side " + std::to_string(j); });
+    }
+    for (const BoundaryTriple& e : {rhs[j].start, rhs[j].end}) {
+      for (double v : {e.value, e.derivative, e.second}) {
+        detail::checkFinite(kWhere, v, [&] { return "boundary value of right-hand side " + std::to_string(j); });
+      }
+    }
+  }
+  std::vector<PiecewisePolynomial> splines;
+  const std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, rhs);
+  for (std::size_t j = 0; j < rhs.size(); ++j) {
+    if (!triples.empty()) {
+      splines.push_back(quinticSpline(t, triples[j], rhs[j].start, rhs[j].end));
+      continue;
+    }
+    // A near-singular pivot or an inaccurate solution: each on its own, with the checked solvers.
+    std::vector<OdeCoefficients> own(site.begin() + 1, site.end() - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) own[i].tau = rhs[j].tauAtSites[i];
+    CollocationProblem single;
+    single.knots = t;
+    single.coefficientBatch = [&own](const std::vector<double>&, std::vector<OdeCoefficients>& out) { out = own; };
+    single.start = rhs[j].start;
+    single.end = rhs[j].end;
+    splines.push_back(collocateQuintic(single, {0, CollocationSolver::kBlockLu}).spline);
+  }
+  return splines;
 }
 
 }  // namespace wpg::planner

@@ -161,6 +161,26 @@ PiecewisePolynomial collocate(const std::vector<double>& knots, const std::vecto
       .spline;
 }
 
+/// The collocations of alpha F'' + gamma F = tau for several right-hand sides that share alpha
+/// and gamma (`atSites`): one elimination for all in quintic mode, one collocation each in cubic.
+std::vector<PiecewisePolynomial> collocateAll(const std::vector<double>& knots,
+                                              const std::vector<OdeCoefficients>& atSites,
+                                              const std::vector<CollocationRhs>& rhs, CollocationMode mode) {
+  if (mode == CollocationMode::kQuintic) {
+    CollocationProblem problem;
+    problem.knots = knots;
+    problem.coefficientBatch = [&](const std::vector<double>&, std::vector<OdeCoefficients>& out) { out = atSites; };
+    return collocateQuinticShared(problem, rhs);
+  }
+  std::vector<PiecewisePolynomial> splines;
+  for (const CollocationRhs& r : rhs) {
+    std::vector<OdeCoefficients> own(atSites);
+    for (std::size_t i = 0; i < own.size(); ++i) own[i].tau = r.tauAtSites[i];
+    splines.push_back(collocate(knots, own, r.start, r.end, mode));
+  }
+  return splines;
+}
+
 /// The residual alpha F'' + gamma F - tau of eq. (5) at t.
 double residualAt(MonotoneEvaluator& f, double t, const OdeCoefficients& c) {
   const auto v = f.evaluateUpToSecond(t);
@@ -220,13 +240,25 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   }
 
   // Standing still at both ends (6): the position that balances the model, F = tau / gamma.
-  std::array<PiecewisePolynomial, 2> F0;
+  // Right-hand sides: x, y, and (with corrections to fit) the responses to b_0 and b_n.
+  const bool fit = ends == ZmpEnds::kCorrected;
+  const std::array<PiecewisePolynomial, 2> shapes = fit ? zmpBoundaryShapes(zmp) : std::array<PiecewisePolynomial, 2>{};
+  std::vector<CollocationRhs> rhsList(fit ? 4 : 2);
   for (int axis = 0; axis < 2; ++axis) {
     const auto& e = axis == 0 ? endX : endY;
-    F0[axis] = collocate(t, axis == 0 ? siteX : siteY, {e[0].tau / e[0].gamma, 0.0, 0.0},
-                         {e[1].tau / e[1].gamma, 0.0, 0.0}, mode);
+    CollocationRhs& r = rhsList[axis];
+    r.start = {e[0].tau / e[0].gamma, 0.0, 0.0};
+    r.end = {e[1].tau / e[1].gamma, 0.0, 0.0};
+    for (const OdeCoefficients& o : axis == 0 ? siteX : siteY) r.tauAtSites.push_back(o.tau);
   }
-  if (ends == ZmpEnds::kAsPlanned) {
+  for (int j = 0; fit && j < 2; ++j) {
+    MonotoneEvaluator b(shapes[j]);
+    for (std::size_t i = 0; i < sites.size(); ++i)
+      rhsList[2 + j].tauAtSites.push_back(-b.evaluate(sites[i]) * siteForce[i]);
+  }
+  std::vector<PiecewisePolynomial> solved = collocateAll(t, siteX, rhsList, mode);
+  std::array<PiecewisePolynomial, 2> F0{std::move(solved[0]), std::move(solved[1])};
+  if (!fit) {
     result.x_t = std::move(F0[0]);
     result.y_t = std::move(F0[1]);
     return result;
@@ -237,14 +269,7 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   // tau = -b_j m (z''_CoM + g) under zero boundary values (the same for x and y). c_0, c_n per
   // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
   // least-squares sense.
-  const std::array<PiecewisePolynomial, 2> shapes = zmpBoundaryShapes(zmp);
-  std::array<PiecewisePolynomial, 2> response;
-  for (int j = 0; j < 2; ++j) {
-    MonotoneEvaluator b(shapes[j]);
-    std::vector<OdeCoefficients> atSites(siteX);
-    for (std::size_t i = 0; i < sites.size(); ++i) atSites[i].tau = -b.evaluate(sites[i]) * siteForce[i];
-    response[j] = collocate(t, atSites, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, mode);
-  }
+  std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
   MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
   MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
   MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};

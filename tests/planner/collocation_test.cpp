@@ -185,6 +185,45 @@ TEST(Collocation, LinearTimeSolversEqualDenseReferenceUpTo200Segments) {
   }
 }
 
+// Several right-hand sides at once equal one collocateQuintic each (1e-10 relative), on uniform and
+// non-uniform knots; a right-hand side with the wrong number of tau values is refused.
+TEST(Collocation, SharedQuinticEqualsOneCollocationPerRightHandSide) {
+  for (std::size_t n : {2u, 5u, 64u, 200u}) {
+    for (bool uniform : {true, false}) {
+      CollocationProblem p = inconsistentProblem(n);
+      p.knots = testing::knots(0.0, 0.1 * n, n, uniform);
+      const std::vector<double> sites = collocationSites(p.knots);
+      std::vector<CollocationRhs> rhs(3);
+      std::vector<CollocationProblem> singles(3, p);
+      for (std::size_t j = 0; j < 3; ++j) {
+        for (double t : sites) rhs[j].tauAtSites.push_back(p.coefficients(t).tau * (1.0 + j) + 10.0 * j * std::sin(t));
+        rhs[j].start = {0.1 * j, -0.2 * j, 0.3};
+        rhs[j].end = {-0.1, 0.05 * j, 0.0};
+        const std::vector<double> tau = rhs[j].tauAtSites;
+        const auto base = p.coefficients;
+        singles[j].coefficients = nullptr;
+        singles[j].coefficientBatch = [tau, base](const std::vector<double>& times, std::vector<OdeCoefficients>& out) {
+          out.resize(times.size());
+          for (std::size_t i = 0; i < times.size(); ++i) out[i] = base(times[i]), out[i].tau = tau[i];
+        };
+        singles[j].start = rhs[j].start;
+        singles[j].end = rhs[j].end;
+      }
+      const std::vector<PiecewisePolynomial> shared = collocateQuinticShared(p, rhs);
+      ASSERT_EQ(shared.size(), 3u);
+      for (std::size_t j = 0; j < 3; ++j) {
+        const auto one = collocateQuintic(singles[j], {0, CollocationSolver::kBlockLu});
+        const auto [diff, scale] = difference(shared[j], one.spline, 20 * n + 1);
+        EXPECT_LE(diff, 1e-10 * scale) << n << " segments, uniform " << uniform << ", rhs " << j;
+      }
+    }
+  }
+  CollocationProblem p = inconsistentProblem(5);
+  std::vector<CollocationRhs> wrong(1);
+  wrong[0].tauAtSites = {1.0, 2.0};
+  EXPECT_THROW(collocateQuinticShared(p, wrong), InvalidArgumentError);
+}
+
 // Beyond the reach of the dense oracle: block LU (no pivoting) against banded LU with partial
 // pivoting on long horizons of eq. (5)-like problems (m_t z_t ~ 50 kg m, 0.1 s knots).
 TEST(Collocation, BlockLuEqualsPivotingLuOnLongHorizons) {

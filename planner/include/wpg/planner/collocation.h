@@ -84,6 +84,21 @@ struct CollocationResult {
 /// SingularSystemError when the collocation matrix is singular.
 CollocationResult collocateQuintic(const CollocationProblem& problem, const CollocationOptions& options = {});
 
+/// One right-hand side of collocateQuinticShared: tau at the sites t_1..t_{n-1} and the end triples.
+struct CollocationRhs {
+  std::vector<double> tauAtSites;
+  BoundaryTriple start, end;
+};
+
+/// collocateQuintic of several problems that differ only in tau and the boundary conditions:
+/// alpha, beta, gamma from `problem` (its own tau and end triples are not used), one block
+/// elimination for all right-hand sides, one spline per rhs[j]. Falls back to collocateQuintic per
+/// right-hand side when a pivot block is near singular or a solution's componentwise backward
+/// error exceeds kBlockLuBackwardError. No residual. Throws as collocateQuintic does, and when a
+/// right-hand side has the wrong number of tau values or non-finite ones.
+std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
+                                                        const std::vector<CollocationRhs>& rhs);
+
 /// Cubic spline collocation (the earlier method, Buschmann et al. [4]). F is a C2 cubic spline
 /// stored by knot values and moments F''. F(t_0), F''(t_0), F(t_n), F''(t_n) hold by
 /// construction. F'(t_0) and F'(t_n) are met through two virtual knots at the midpoints of the
