@@ -62,10 +62,14 @@ enum class ZmpEnds { kCorrected, kAsPlanned };
 ///
 /// With residualSamplesPerSegment > 0 the residual RMS is computed at that many samples per knot
 /// interval, and every interval whose model-ZMP deviation |residual| / m (z''_CoM + g) exceeds
-/// refineAbove [m] at its samples is halved and the whole collocated again, at most three times
+/// refineAbove [m] at its samples is split into ceil(deviation / refineAbove) parts (2 to 4) and the
+/// whole collocated again with the amplitudes of the first knots, at most three times
 /// (0 samples: no residual (NaN), no refinement). The deviation concentrates where tau is not
 /// smooth (the ZMP's kinks, fast z_t): eq. (5) then asks for a jump of F''' that a C4 quintic
 /// spline cannot make.
+///
+/// With a `lean`, tau also carries the torso's rotation (torsoMomentRate of torsoRotation):
+/// tau_x -= L'_y, tau_y += L'_x.
 HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                      const RobotParameters& robot, CollocationMode mode, double dt_coll,
                                      int residualSamplesPerSegment = 8, ZmpEnds ends = ZmpEnds::kCorrected,

@@ -24,7 +24,7 @@ namespace wpg::planner {
 /// | controlPointSpacing   | s    | z_t control points of Stage 3.2 (paper: 0.1 s)    |
 /// | residualSamples       |      | residual samples per knot interval of Stage 4.2   |
 /// | zmpEnds               |      | Stage 4 may correct the ZMP at the ends (default) |
-/// | refineAbove           | m    | Stage 4.2 halves knot intervals whose model-ZMP   |
+/// | refineAbove           | m    | Stage 4.2 splits knot intervals whose model-ZMP   |
 /// |                       |      | deviation exceeds this (at the residual samples)  |
 struct PlannerOptions {
   CollocationMode collocation = CollocationMode::kQuintic;
