@@ -17,6 +17,14 @@ check "csv has one row per 0.02 s (0.3 s weight shift + 9 s -> 466 rows, got $ro
 check "no temporary file left" test ! -e "$work/flat.csv.tmp"
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
 check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"
+# The paper's Stage 4 (no boundary corrections) is inconsistent at the ends, the default is not.
+maxDeviation() { sed -n 's/^model ZMP         max \([0-9.]*\) mm.*/\1/p' "$work/out"; }
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" >"$work/out" 2>&1
+corrected=$(maxDeviation)
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --zmp-ends as-planned >"$work/out" 2>&1
+asPlanned=$(maxDeviation)
+check "--zmp-ends: corrected within 25 mm ($corrected), as-planned beyond 100 mm ($asPlanned)" \
+  awk -v c="$corrected" -v a="$asPlanned" 'BEGIN { exit !(c != "" && a != "" && c <= 25 && a > 100) }'
 
 # Bad input: expect exit 2, a message with the given text, and no csv.
 bad() {  # bad NAME TEXT SCENARIO-FILE [ARGS...]
@@ -41,6 +49,7 @@ bad "crossing" "would cross the stance foot" "$(scenario 's/x: 0.45, y: 0.10/x: 
 bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
 bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
 bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
+bad "bad zmp ends" "--zmp-ends: expected corrected or as-planned, got 'sideways'" "$root/scenarios/flat_10_steps.yaml" --zmp-ends sideways
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
 bad "option of another command" "plan: option --video does not apply here" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
 # wpg sim: closed loop with a log, and its bad input.

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -90,6 +91,11 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
         throw UsageError{"--collocation: expected quintic or cubic, got '" + mode + "'"};
       a.collocation = mode == "quintic" ? planner::CollocationMode::kQuintic : planner::CollocationMode::kCubic;
       a.collocationGiven = true;
+    } else if (arg == "--zmp-ends") {
+      const std::string ends = value();
+      if (ends != "corrected" && ends != "as-planned")
+        throw UsageError{"--zmp-ends: expected corrected or as-planned, got '" + ends + "'"};
+      a.zmpEndsAsPlanned = ends == "as-planned";
     } else if (arg == "--csv") {
       a.csv = value();
     } else if (arg == "--dt") {
@@ -188,6 +194,10 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
   in.robot = config::loadRobotParameters(a.robot);
   in.scenario = config::loadScenario(a.scenario, in.robot);
   in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
+  if (a.zmpEndsAsPlanned) {  // the paper's Stage 4: Stage 2's ZMP as it is, no refinement
+    in.options.zmpEnds = planner::ZmpEnds::kAsPlanned;
+    in.options.refineAbove = std::numeric_limits<double>::infinity();
+  }
   if (closedLoop) {
     in.loop.parameters = config::loadControllerParameters(a.controller);
     in.loop.sensors = a.sensors == "ideal" ? sim::SensorModelParameters::ideal()

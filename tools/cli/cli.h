@@ -49,6 +49,7 @@ struct PlanArguments {
   std::string csv;
   bool collocationGiven = false;
   planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
+  bool zmpEndsAsPlanned = false;  ///< --zmp-ends as-planned: Stage 4 without the boundary corrections
   double dt = 0.01;
   int repeat = 1;
   std::string log;

@@ -13,9 +13,10 @@
 namespace wpg::cli {
 
 const char* const kUsage =
-    "usage: wpg plan <scenario.yaml> [--collocation quintic|cubic] [--csv FILE] [--dt S] [--repeat N]\n"
+    "usage: wpg plan <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends corrected|as-planned]\n"
+    "                [--csv FILE] [--dt S] [--repeat N] [--robot FILE]\n"
+    "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends ...] [--log FILE] [--until S]\n"
     "                [--robot FILE]\n"
-    "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--log FILE] [--until S] [--robot FILE]\n"
     "                [--controller FILE] [--sensors ideal|lola|FILE] [--model-error FILE]\n"
     "                [--joints elastic|rigid]\n"
     "                [--video FILE.mp4] [--frames DIR] [render options]\n"
@@ -23,6 +24,9 @@ const char* const kUsage =
     "       wpg compare <scenario.yaml> [--robot FILE] [--controller FILE] [--sensors ...]\n"
     "       wpg report <scenario.yaml> --out DIR [--robot FILE] [--controller FILE] [--sensors ...]\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
+    "  --zmp-ends E   (plan, sim) corrected (default: Stage 4 moves the ZMP near the ends so that the\n"
+    "                 plan is consistent with its model, and refines its knots) or as-planned (the\n"
+    "                 paper: Stage 2's ZMP as it is)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
     "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n"
