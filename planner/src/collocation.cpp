@@ -326,6 +326,25 @@ PiecewisePolynomial quinticSpline(const std::vector<double>& t, const std::vecto
   return PiecewisePolynomial(t, std::move(segments));
 }
 
+/// Whether x solves the block rows (L, D, U, b[i * K + j]) to a componentwise backward error of
+/// kBlockLuBackwardError, as the block LU checks it.
+bool accurate(const std::vector<Eigen::Matrix2d>& L, const std::vector<Eigen::Matrix2d>& D,
+              const std::vector<Eigen::Matrix2d>& U, const std::vector<Eigen::Vector2d>& b, std::size_t K,
+              std::size_t j, const std::vector<Eigen::Vector2d>& x) {
+  const std::size_t m = D.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    Eigen::Vector2d residual = b[i * K + j] - D[i] * x[i];
+    Eigen::Vector2d magnitude = b[i * K + j].cwiseAbs() + D[i].cwiseAbs() * x[i].cwiseAbs();
+    if (i > 0) residual -= L[i] * x[i - 1], magnitude += L[i].cwiseAbs() * x[i - 1].cwiseAbs();
+    if (i + 1 < m) residual -= U[i] * x[i + 1], magnitude += U[i].cwiseAbs() * x[i + 1].cwiseAbs();
+    if (!(std::abs(residual(0)) <= kBlockLuBackwardError * magnitude(0) &&
+          std::abs(residual(1)) <= kBlockLuBackwardError * magnitude(1))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// solveQuinticBlock for K right-hand sides that share alpha, beta, gamma (`site`; tau from
 /// rhs[j]): one block Thomas elimination from the top, K substitutions. Empty when a pivot block
 /// is near singular or a solution's componentwise backward error exceeds kBlockLuBackwardError
@@ -384,17 +403,7 @@ std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
     std::vector<Eigen::Vector2d> x(m);
     x[m - 1] = g[(m - 1) * K + j];
     for (std::size_t i = m - 1; i-- > 0;) x[i] = g[i * K + j] - G[i] * x[i + 1];
-    // Componentwise backward error, as the block LU checks it.
-    for (std::size_t i = 0; i < m; ++i) {
-      Eigen::Vector2d residual = b[i * K + j] - D[i] * x[i];
-      Eigen::Vector2d magnitude = b[i * K + j].cwiseAbs() + D[i].cwiseAbs() * x[i].cwiseAbs();
-      if (i > 0) residual -= L[i] * x[i - 1], magnitude += L[i].cwiseAbs() * x[i - 1].cwiseAbs();
-      if (i + 1 < m) residual -= U[i] * x[i + 1], magnitude += U[i].cwiseAbs() * x[i + 1].cwiseAbs();
-      if (!(std::abs(residual(0)) <= kBlockLuBackwardError * magnitude(0) &&
-            std::abs(residual(1)) <= kBlockLuBackwardError * magnitude(1))) {
-        return {};
-      }
-    }
+    if (!accurate(L, D, U, b, K, j, x)) return {};
     for (std::size_t i = 1; i < n; ++i) {
       const double y = x[i - 1](0), d = x[i - 1](1) * k.inverseScale[i];
       const OdeCoefficients& o = site[i];

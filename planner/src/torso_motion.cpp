@@ -210,6 +210,40 @@ struct ModelSamples {
   }
 };
 
+/// The amplitudes (c_0, c_n) per axis of the ZMP's boundary corrections: least squares of the
+/// model-ZMP deviation (residual / contact force) of F0 + c_0 F_0 + c_n F_n at the samples within
+/// kBoundaryWindow of the ends.
+std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelSamples& samples,
+                                                     const std::array<PiecewisePolynomial, 2>& F0,
+                                                     const std::array<PiecewisePolynomial, 2>& response,
+                                                     const std::array<PiecewisePolynomial, 2>& shapes) {
+  MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
+  MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
+  MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  const double t0 = F0[0].startTime(), tn = F0[0].endTime();
+  for (std::size_t i = 0; i < samples.times.size(); ++i) {
+    const double s = samples.times[i];
+    if (s > t0 + kBoundaryWindow && s < tn - kBoundaryWindow) continue;
+    Eigen::Vector2d a;
+    for (int j = 0; j < 2; ++j) {
+      OdeCoefficients o = samples.x[i];
+      o.tau = -b[j].evaluate(s) * samples.force[i];
+      a(j) = residualAt(fr[j], s, o) / samples.force[i];
+    }
+    normal += a * a.transpose();
+    for (int axis = 0; axis < 2; ++axis) {
+      rhs[axis] -= a * residualAt(f0[axis], s, axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * normal.trace())) {
+    throw SingularSystemError("collocateHorizontal: the ZMP's boundary corrections are not determined");
+  }
+  return {ldlt.solve(rhs[0]), ldlt.solve(rhs[1])};
+}
+
 /// The collocation of one set of knots: x_t, y_t and the ZMP's boundary corrections, whose
 /// amplitudes are fitted at the samples within kBoundaryWindow of the ends, or taken from `fixed`.
 HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std::vector<double> knots,
@@ -270,31 +304,7 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
   // least-squares sense.
   std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
-  MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
-  MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
-  MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};
-  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  const double t0 = t.front(), tn = t.back();
-  for (std::size_t i = 0; i < samples.times.size(); ++i) {
-    const double s = samples.times[i];
-    if (s > t0 + kBoundaryWindow && s < tn - kBoundaryWindow) continue;
-    Eigen::Vector2d a;
-    for (int j = 0; j < 2; ++j) {
-      OdeCoefficients o = samples.x[i];
-      o.tau = -b[j].evaluate(s) * samples.force[i];
-      a(j) = residualAt(fr[j], s, o) / samples.force[i];
-    }
-    normal += a * a.transpose();
-    for (int axis = 0; axis < 2; ++axis) {
-      rhs[axis] -= a * residualAt(f0[axis], s, axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
-    }
-  }
-  const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * normal.trace())) {
-    throw SingularSystemError("collocateHorizontal: the ZMP's boundary corrections are not determined");
-  }
-  const Eigen::Vector2d c[2] = {ldlt.solve(rhs[0]), ldlt.solve(rhs[1])};  // [axis] = (c_0, c_n)
+  const std::array<Eigen::Vector2d, 2> c = fitBoundaryAmplitudes(samples, F0, response, shapes);  // [axis] = (c_0, c_n)
   result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
   result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
   result.zmpStartShift = {c[0](0), c[1](0)};
