@@ -165,50 +165,94 @@ std::vector<double> solveQuinticDense(const detail::KnotScales& k, const std::ve
   return x;
 }
 
-/// The same equations with F''_i = (tau_i - beta_i F'_i - gamma_i F_i) / alpha_i substituted:
-/// unknowns (F_i, s_i F'_i), block row i - 1 = the C3 * s_i^3 and C4 * s_i^4 rows of knot i.
-std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
-                                      const BoundaryTriple& start, const BoundaryTriple& end,
-                                      CollocationSolver& solver) {
-  const std::size_t n = k.inverseLength.size();
-  const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
-  auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
-    const std::size_t i = row + 1;
-    const auto jumps = detail::scaledQuinticKnotJumps(k, i);
-    Eigen::Vector2d& rhs = equations.b;
+/// Block row i - 1 of the reduced quintic system (unknowns (F_q, s_q F'_q) of the interior knots,
+/// F''_q substituted from the ODE row): its blocks from alpha, beta, gamma at the sites, and its
+/// right-hand side as weights on the end triples and on tau at the neighbouring sites, so that
+/// one assembly serves any number of right-hand sides.
+struct QuinticRow {
+  Eigen::Matrix2d block[3];   ///< L, D, U
+  double endWeight[2][3][3];  ///< [row r][offset + 1] on (F, F', F'') of an end (offsets at 0 or n)
+  double tauWeight[2][3];     ///< [row r][offset + 1] on tau at an interior site
+
+  /// b = -(end weights . end triples) - (tau weights . tau), tau[o] at site i - 1 + o (ends unused).
+  Eigen::Vector2d rhs(const BoundaryTriple& start, const BoundaryTriple& end, const double tau[3], std::size_t i,
+                      std::size_t n) const {
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
     for (int offset = -1; offset <= 1; ++offset) {
-      const std::size_t j = i + offset;
+      const std::size_t q = i + offset;
       for (int r = 0; r < 2; ++r) {
-        const double* c = &jumps.coefficient[r][3 * (offset + 1)];
-        const double cy = c[0], cd = c[1], ca = c[2];
-        if (j == 0 || j == n) {
-          const double* b = known[j == 0 ? 0 : 1];
-          rhs(r) -= cy * b[0] + cd * b[1] + ca * b[2];
+        if (q == 0 || q == n) {
+          const BoundaryTriple& e = q == 0 ? start : end;
+          const double* w = endWeight[r][offset + 1];
+          b(r) -= w[0] * e.value + w[1] * e.derivative + w[2] * e.second;
         } else {
-          const OdeCoefficients& o = site[j];
-          const double inverseAlpha = 1.0 / o.alpha;
-          Eigen::Matrix2d& block = equations.block(offset);
-          block(r, 0) += cy - ca * o.gamma * inverseAlpha;
-          block(r, 1) += (cd - ca * o.beta * inverseAlpha) * k.inverseScale[j];
-          rhs(r) -= ca * o.tau * inverseAlpha;
+          b(r) -= tauWeight[r][offset + 1] * tau[offset + 1];
         }
       }
     }
-  };
-  const BlockTridiagonalSolution solution = solveBlockTridiagonal(
-      n - 1, assembleKnot,
-      solver == CollocationSolver::kBlockLu ? BlockTridiagonalSolver::kBlockLu : BlockTridiagonalSolver::kBandedLu);
-  if (solution.solvedBy == BlockTridiagonalSolver::kBandedLu) solver = CollocationSolver::kBandedLu;
-  const std::vector<double>& x = solution.x;
+    return b;
+  }
+};
+
+QuinticRow quinticRow(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site, std::size_t i) {
+  const std::size_t n = k.inverseLength.size();
+  const auto jumps = detail::scaledQuinticKnotJumps(k, i);
+  QuinticRow row;
+  for (int offset = -1; offset <= 1; ++offset) {
+    const std::size_t q = i + offset;
+    Eigen::Matrix2d& block = row.block[offset + 1];
+    block.setZero();
+    for (int r = 0; r < 2; ++r) {
+      const double* c = &jumps.coefficient[r][3 * (offset + 1)];
+      const double cy = c[0], cd = c[1], ca = c[2];
+      row.tauWeight[r][offset + 1] = 0.0;
+      for (int d = 0; d < 3; ++d) row.endWeight[r][offset + 1][d] = c[d];
+      if (q == 0 || q == n) continue;
+      const OdeCoefficients& o = site[q];
+      const double inverseAlpha = 1.0 / o.alpha;
+      block(r, 0) = cy - ca * o.gamma * inverseAlpha;
+      block(r, 1) = (cd - ca * o.beta * inverseAlpha) * k.inverseScale[q];
+      row.tauWeight[r][offset + 1] = ca * inverseAlpha;
+    }
+  }
+  return row;
+}
+
+/// The knot triples (F, F', F'') of the interior knots from the reduced unknowns (F_i, s_i F'_i)
+/// (x[2 (i - 1)], x[2 (i - 1) + 1]), F''_i from the ODE row with tau(i) at site i.
+template <class Tau>
+std::vector<double> quinticTriples(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
+                                   const std::vector<double>& x, Tau&& tau) {
+  const std::size_t n = k.inverseLength.size();
   std::vector<double> triples(3 * (n - 1));
   for (std::size_t i = 1; i < n; ++i) {
     const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] * k.inverseScale[i];
     const OdeCoefficients& o = site[i];
     triples[3 * (i - 1)] = y;
     triples[3 * (i - 1) + 1] = d;
-    triples[3 * (i - 1) + 2] = (o.tau - o.beta * d - o.gamma * y) / o.alpha;
+    triples[3 * (i - 1) + 2] = (tau(i) - o.beta * d - o.gamma * y) / o.alpha;
   }
   return triples;
+}
+
+/// The same equations with F''_i = (tau_i - beta_i F'_i - gamma_i F_i) / alpha_i substituted:
+/// unknowns (F_i, s_i F'_i), block row i - 1 = the C3 * s_i^3 and C4 * s_i^4 rows of knot i.
+std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
+                                      const BoundaryTriple& start, const BoundaryTriple& end,
+                                      CollocationSolver& solver) {
+  const std::size_t n = k.inverseLength.size();
+  auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
+    const std::size_t i = row + 1;
+    const QuinticRow q = quinticRow(k, site, i);
+    for (int offset = -1; offset <= 1; ++offset) equations.block(offset) += q.block[offset + 1];
+    const double tau[3] = {site[i - 1].tau, site[i].tau, site[i + 1].tau};
+    equations.b += q.rhs(start, end, tau, i, n);
+  };
+  const BlockTridiagonalSolution solution = solveBlockTridiagonal(
+      n - 1, assembleKnot,
+      solver == CollocationSolver::kBlockLu ? BlockTridiagonalSolver::kBlockLu : BlockTridiagonalSolver::kBandedLu);
+  if (solution.solvedBy == BlockTridiagonalSolver::kBandedLu) solver = CollocationSolver::kBandedLu;
+  return quinticTriples(k, site, solution.x, [&](std::size_t i) { return site[i].tau; });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -357,28 +401,12 @@ std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
   std::vector<Eigen::Vector2d> b(m * K);  // b[i * K + j]
   for (std::size_t row = 0; row < m; ++row) {
     const std::size_t i = row + 1;
-    const auto jumps = detail::scaledQuinticKnotJumps(k, i);
-    L[row].setZero(), D[row].setZero(), U[row].setZero();
-    for (std::size_t j = 0; j < K; ++j) b[row * K + j].setZero();
-    for (int offset = -1; offset <= 1; ++offset) {
-      const std::size_t q = i + offset;
-      for (int r = 0; r < 2; ++r) {
-        const double* c = &jumps.coefficient[r][3 * (offset + 1)];
-        const double cy = c[0], cd = c[1], ca = c[2];
-        if (q == 0 || q == n) {
-          for (std::size_t j = 0; j < K; ++j) {
-            const BoundaryTriple& e = q == 0 ? rhs[j].start : rhs[j].end;
-            b[row * K + j](r) -= cy * e.value + cd * e.derivative + ca * e.second;
-          }
-        } else {
-          const OdeCoefficients& o = site[q];
-          const double inverseAlpha = 1.0 / o.alpha;
-          Eigen::Matrix2d& block = offset < 0 ? L[row] : offset == 0 ? D[row] : U[row];
-          block(r, 0) += cy - ca * o.gamma * inverseAlpha;
-          block(r, 1) += (cd - ca * o.beta * inverseAlpha) * k.inverseScale[q];
-          for (std::size_t j = 0; j < K; ++j) b[row * K + j](r) -= ca * rhs[j].tauAtSites[q - 1] * inverseAlpha;
-        }
-      }
+    const QuinticRow q = quinticRow(k, site, i);
+    L[row] = q.block[0], D[row] = q.block[1], U[row] = q.block[2];
+    for (std::size_t j = 0; j < K; ++j) {
+      const std::vector<double>& tau = rhs[j].tauAtSites;  // site q at tau[q - 1]
+      const double near[3] = {i > 1 ? tau[i - 2] : 0.0, tau[i - 1], i + 1 < n ? tau[i] : 0.0};
+      b[row * K + j] = q.rhs(rhs[j].start, rhs[j].end, near, i, n);
     }
   }
   // Forward: S_i = D_i - L_i G_{i-1}, G_i = S_i^-1 U_i, g_i = S_i^-1 (b_i - L_i g_{i-1}).
@@ -398,19 +426,15 @@ std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
       g[i * K + j] = inverse * (i == 0 ? b[j] : Eigen::Vector2d(b[i * K + j] - L[i] * g[(i - 1) * K + j]));
     }
   }
-  std::vector<std::vector<double>> triples(K, std::vector<double>(3 * m));
+  std::vector<std::vector<double>> triples;
   for (std::size_t j = 0; j < K; ++j) {
     std::vector<Eigen::Vector2d> x(m);
     x[m - 1] = g[(m - 1) * K + j];
     for (std::size_t i = m - 1; i-- > 0;) x[i] = g[i * K + j] - G[i] * x[i + 1];
     if (!accurate(L, D, U, b, K, j, x)) return {};
-    for (std::size_t i = 1; i < n; ++i) {
-      const double y = x[i - 1](0), d = x[i - 1](1) * k.inverseScale[i];
-      const OdeCoefficients& o = site[i];
-      triples[j][3 * (i - 1)] = y;
-      triples[j][3 * (i - 1) + 1] = d;
-      triples[j][3 * (i - 1) + 2] = (rhs[j].tauAtSites[i - 1] - o.beta * d - o.gamma * y) / o.alpha;
-    }
+    std::vector<double> flat(2 * m);
+    for (std::size_t i = 0; i < m; ++i) flat[2 * i] = x[i](0), flat[2 * i + 1] = x[i](1);
+    triples.push_back(quinticTriples(k, site, flat, [&](std::size_t i) { return rhs[j].tauAtSites[i - 1]; }));
   }
   return triples;
 }

@@ -81,13 +81,6 @@ class LegEquations {
     return m;
   }
 
-  /// The part of margin() that needs sin(beta) only: reach and hip.
-  double reachAndHipMargin(double s) const {
-    if (!hipPossible_) return -1.0;
-    const double xi = c0_ + a_ * s;
-    return std::min({1.0 - std::abs(xi), xi - xiHipMin_, xiHipMax_ - xi});
-  }
-
   double height(double s, double c) const {
     const double xi = c0_ + a_ * s;
     return z_A_ + model_.l[4] * c + model_.l[5] * std::sqrt(std::max(0.0, 1.0 - xi * xi)) + torsoTop_;
@@ -118,7 +111,6 @@ class Extrema {
   /// in the ankle range and the pose is within every limit (to 1e-12: the boundary points are
   /// roots of a limit).
   void offer(double beta, double s, double c) {
-    if (!(leg_.reachAndHipMargin(s) >= -1e-12)) return;
     double phi_A = leg_.alpha() - beta;
     phi_A += 2.0 * M_PI * std::ceil((model_.ankle.min - phi_A) / (2.0 * M_PI) - 1e-12);
     if (phi_A > model_.ankle.max + 1e-12) return;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "wpg/planner/error.h"
@@ -244,11 +245,20 @@ std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelSamples& samples
   return {ldlt.solve(rhs[0]), ldlt.solve(rhs[1])};
 }
 
-/// The collocation of one set of knots: x_t, y_t and the ZMP's boundary corrections, whose
-/// amplitudes are fitted at the samples within kBoundaryWindow of the ends, or taken from `fixed`.
-HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std::vector<double> knots,
-                                  const ModelSamples& samples, CollocationMode mode, ZmpEnds ends,
-                                  const HorizontalMotion* fixed = nullptr) {
+/// The shapes b_0, b_n of the ZMP's boundary corrections (zmpBoundaryShapes).
+using CorrectionShapes = std::array<PiecewisePolynomial, 2>;
+
+/// Amplitudes (x, y) [m] of b_0 and b_n.
+struct CorrectionAmplitudes {
+  Eigen::Vector2d start, end;
+};
+
+/// The collocation of one set of knots: x_t, y_t, and with `shapes` the ZMP's boundary corrections,
+/// whose amplitudes are fitted at the samples within kBoundaryWindow of the ends, or taken from
+/// `fixed`. Without `shapes`, Stage 2's ZMP as it is.
+HorizontalMotion collocateOnKnots(ThreeMassModel& model, std::vector<double> knots, const ModelSamples& samples,
+                                  CollocationMode mode, const CorrectionShapes* shapes,
+                                  const CorrectionAmplitudes* fixed = nullptr) {
   HorizontalMotion result;
   result.knots = std::move(knots);
   const std::vector<double>& t = result.knots;
@@ -258,25 +268,22 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   model.evaluate(sites, siteX, siteY, &siteForce);
   model.evaluate(t.front(), endX[0], endY[0]);
   model.evaluate(t.back(), endX[1], endY[1]);
-  if (ends == ZmpEnds::kCorrected && fixed) {
+  if (shapes && fixed) {
     // The amplitudes are given: collocate the corrected ZMP itself (b_0, b_n vanish at the ends,
     // so the boundary values are unchanged).
-    const std::array<PiecewisePolynomial, 2> shapes = zmpBoundaryShapes(zmp);
-    MonotoneEvaluator b0(shapes[0]), bn(shapes[1]);
+    MonotoneEvaluator b0((*shapes)[0]), bn((*shapes)[1]);
     for (std::size_t i = 0; i < sites.size(); ++i) {
       const double s0 = b0.evaluate(sites[i]), sn = bn.evaluate(sites[i]);
-      siteX[i].tau -= (fixed->zmpStartShift.x() * s0 + fixed->zmpEndShift.x() * sn) * siteForce[i];
-      siteY[i].tau -= (fixed->zmpStartShift.y() * s0 + fixed->zmpEndShift.y() * sn) * siteForce[i];
+      siteX[i].tau -= (fixed->start.x() * s0 + fixed->end.x() * sn) * siteForce[i];
+      siteY[i].tau -= (fixed->start.y() * s0 + fixed->end.y() * sn) * siteForce[i];
     }
-    result.zmpStartShift = fixed->zmpStartShift;
-    result.zmpEndShift = fixed->zmpEndShift;
-    ends = ZmpEnds::kAsPlanned;  // nothing more to fit
+    result.zmpStartShift = fixed->start;
+    result.zmpEndShift = fixed->end;
   }
 
   // Standing still at both ends (6): the position that balances the model, F = tau / gamma.
   // Right-hand sides: x, y, and (with corrections to fit) the responses to b_0 and b_n.
-  const bool fit = ends == ZmpEnds::kCorrected;
-  const std::array<PiecewisePolynomial, 2> shapes = fit ? zmpBoundaryShapes(zmp) : std::array<PiecewisePolynomial, 2>{};
+  const bool fit = shapes && !fixed;
   std::vector<CollocationRhs> rhsList(fit ? 4 : 2);
   for (int axis = 0; axis < 2; ++axis) {
     const auto& e = axis == 0 ? endX : endY;
@@ -286,7 +293,7 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
     for (const OdeCoefficients& o : axis == 0 ? siteX : siteY) r.tauAtSites.push_back(o.tau);
   }
   for (int j = 0; fit && j < 2; ++j) {
-    MonotoneEvaluator b(shapes[j]);
+    MonotoneEvaluator b((*shapes)[j]);
     for (std::size_t i = 0; i < sites.size(); ++i)
       rhsList[2 + j].tauAtSites.push_back(-b.evaluate(sites[i]) * siteForce[i]);
   }
@@ -304,7 +311,8 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
   // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
   // least-squares sense.
   std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
-  const std::array<Eigen::Vector2d, 2> c = fitBoundaryAmplitudes(samples, F0, response, shapes);  // [axis] = (c_0, c_n)
+  const std::array<Eigen::Vector2d, 2> c =
+      fitBoundaryAmplitudes(samples, F0, response, *shapes);  // [axis] = (c_0, c_n)
   result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
   result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
   result.zmpStartShift = {c[0](0), c[1](0)};
@@ -314,18 +322,18 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, const ZmpPlan& zmp, std
 
 /// The model-ZMP deviation |residual| / contact force [m] of `motion` at the samples, the largest
 /// per knot interval; the residual RMS per axis goes to `motion`.
-std::vector<double> deviationPerInterval(const ZmpPlan& zmp, const ModelSamples& samples, HorizontalMotion& motion,
-                                         ZmpEnds ends) {
-  const std::array<PiecewisePolynomial, 2> shapes =
-      ends == ZmpEnds::kCorrected ? zmpBoundaryShapes(zmp) : std::array<PiecewisePolynomial, 2>{motion.x_t, motion.x_t};
-  MonotoneEvaluator fx(motion.x_t), fy(motion.y_t), b0(shapes[0]), bn(shapes[1]);
+std::vector<double> deviationPerInterval(const ModelSamples& samples, HorizontalMotion& motion,
+                                         const CorrectionShapes* shapes) {
+  MonotoneEvaluator fx(motion.x_t), fy(motion.y_t);
+  std::optional<MonotoneEvaluator> b0, bn;
+  if (shapes) b0.emplace((*shapes)[0]), bn.emplace((*shapes)[1]);
   std::vector<double> worst(motion.knots.size() - 1, 0.0);
   double sumX = 0.0, sumY = 0.0;
   for (std::size_t i = 0; i < samples.times.size(); ++i) {
     const double s = samples.times[i];
     OdeCoefficients ox = samples.x[i], oy = samples.y[i];
-    if (ends == ZmpEnds::kCorrected) {
-      const double s0 = b0.evaluate(s), sn = bn.evaluate(s);
+    if (shapes) {
+      const double s0 = b0->evaluate(s), sn = bn->evaluate(s);
       ox.tau -= (motion.zmpStartShift.x() * s0 + motion.zmpEndShift.x() * sn) * samples.force[i];
       oy.tau -= (motion.zmpStartShift.y() * s0 + motion.zmpEndShift.y() * sn) * samples.force[i];
     }
@@ -369,20 +377,23 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
   if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
   ThreeMassModel model(feet, zmp, z_t, robot, lean);
   std::vector<double> knots = collocationKnots(feet, dt_coll);
+  std::optional<CorrectionShapes> shapes;
+  if (ends == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
+  const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
   if (residualSamplesPerSegment == 0) {
     // No residual: the corrections are fitted at samples near the ends only.
-    HorizontalMotion result =
-        collocateOnKnots(model, zmp, knots, ModelSamples(model, knots, kBoundarySamplesPerInterval, true), mode, ends);
+    HorizontalMotion result = collocateOnKnots(
+        model, knots, ModelSamples(model, knots, kBoundarySamplesPerInterval, true), mode, corrections);
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
-  HorizontalMotion first;  // the amplitudes are fitted once, on the first knots
+  CorrectionAmplitudes first{};  // the amplitudes are fitted once, on the first knots
   for (int round = 0;; ++round) {
     const ModelSamples samples(model, knots, residualSamplesPerSegment, false);
     HorizontalMotion result =
-        collocateOnKnots(model, zmp, std::move(knots), samples, mode, ends, round == 0 ? nullptr : &first);
-    if (round == 0) first = result;
-    const std::vector<double> worst = deviationPerInterval(zmp, samples, result, ends);
+        collocateOnKnots(model, std::move(knots), samples, mode, corrections, round == 0 ? nullptr : &first);
+    if (round == 0) first = {result.zmpStartShift, result.zmpEndShift};
+    const std::vector<double> worst = deviationPerInterval(samples, result, corrections);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
     // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
     knots.clear();
