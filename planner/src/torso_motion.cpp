@@ -85,48 +85,7 @@ class ThreeMassModel {
     if (force) *force = contactForce;
   }
 
-  /// Both axes at all `times` (increasing; and the contact force, if `force` is given). Times
-  /// met before are answered from a memo: refining knots keeps most sites and samples.
-  void evaluate(const std::vector<double>& times, std::vector<OdeCoefficients>& x, std::vector<OdeCoefficients>& y,
-                std::vector<double>* force = nullptr) {
-    if (!std::is_sorted(times.begin(), times.end())) {
-      throw InvalidArgumentError("ThreeMassModel::evaluate: the times must increase");
-    }
-    x.resize(times.size());
-    y.resize(times.size());
-    if (force) force->resize(times.size());
-    std::vector<Entry> fresh;
-    fresh.reserve(times.size());
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      while (m < memo_.size() && memo_[m].t < times[i]) ++m;
-      const Entry* e = nullptr;
-      if (m < memo_.size() && memo_[m].t == times[i]) {
-        e = &memo_[m];
-      } else {
-        fresh.push_back({times[i], {}, {}, 0.0});
-        evaluate(times[i], fresh.back().x, fresh.back().y, &fresh.back().force);
-        e = &fresh.back();
-      }
-      x[i] = e->x;
-      y[i] = e->y;
-      if (force) (*force)[i] = e->force;
-    }
-    if (fresh.empty()) return;
-    std::vector<Entry> merged;
-    merged.reserve(memo_.size() + fresh.size());
-    std::merge(memo_.begin(), memo_.end(), fresh.begin(), fresh.end(), std::back_inserter(merged),
-               [](const Entry& a, const Entry& b) { return a.t < b.t; });
-    memo_.swap(merged);
-  }
-
  private:
-  struct Entry {
-    double t;
-    OdeCoefficients x, y;
-    double force;
-  };
-  std::vector<Entry> memo_;  ///< by increasing t
   const RobotParameters& robot_;
   const FootMotion& motion_;
   TorsoLean lean_;
@@ -188,39 +147,119 @@ double residualAt(MonotoneEvaluator& f, double t, const OdeCoefficients& c) {
   return c.alpha * v[2] + c.beta * v[1] + c.gamma * v[0] - c.tau;
 }
 
-/// The three-mass model at sample times between the knots: `perInterval` midpoints of equal
-/// sub-intervals of every knot interval (all of them, or only those within kBoundaryWindow of
-/// either end), with the interval each belongs to.
-struct ModelSamples {
-  std::vector<double> times;
-  std::vector<std::size_t> interval;
-  std::vector<OdeCoefficients> x, y;
-  std::vector<double> force;  ///< m (z''_CoM + g) [N]
+/// The shapes b_0, b_n of the ZMP's boundary corrections (zmpBoundaryShapes).
+using CorrectionShapes = std::array<PiecewisePolynomial, 2>;
 
-  ModelSamples(ThreeMassModel& model, const std::vector<double>& knots, int perInterval, bool onlyNearTheEnds) {
+/// b_0(t), b_n(t), read from their only non-zero segments (the first and the last; zero without
+/// shapes).
+std::array<double, 2> shapesAt(const CorrectionShapes* shapes, double t) {
+  if (!shapes) return {0.0, 0.0};
+  const PiecewisePolynomial &b0 = (*shapes)[0], &bn = (*shapes)[1];
+  const std::size_t last = bn.segmentCount() - 1;
+  return {t < b0.breakpoints()[1] ? b0.segment(0).value(t - b0.startTime()) : 0.0,
+          t >= bn.breakpoints()[last] ? bn.segment(last).value(t - bn.breakpoints()[last]) : 0.0};
+}
+
+/// The three-mass model at increasing times: eq. (5)'s coefficients per axis, the contact force
+/// m (z''_CoM + g) [N] and the correction shapes b_0, b_n.
+struct ModelAt {
+  std::vector<double> times;
+  std::vector<OdeCoefficients> x, y;
+  std::vector<double> force;
+  std::vector<std::array<double, 2>> shape;
+
+  void reserve(std::size_t n) { times.reserve(n), x.reserve(n), y.reserve(n), force.reserve(n), shape.reserve(n); }
+  /// Appends the model at t.
+  void add(ThreeMassModel& model, const CorrectionShapes* shapes, double t) {
+    times.push_back(t);
+    x.emplace_back(), y.emplace_back(), force.emplace_back();
+    model.evaluate(t, x.back(), y.back(), &force.back());
+    shape.push_back(shapesAt(shapes, t));
+  }
+  /// Appends entry i of `other`.
+  void copy(const ModelAt& other, std::size_t i) {
+    times.push_back(other.times[i]);
+    x.push_back(other.x[i]), y.push_back(other.y[i]), force.push_back(other.force[i]);
+    shape.push_back(other.shape[i]);
+  }
+};
+
+/// One set of knots with the model at its sites (the interior knots) and at samples between
+/// them: `perInterval` midpoints of equal sub-intervals of every knot interval, or only of those
+/// within kBoundaryWindow of either end, each with the interval it belongs to.
+struct KnotGrid {
+  std::vector<double> knots;
+  ModelAt sites, samples;
+  std::vector<std::size_t> interval;  ///< of each sample
+
+  KnotGrid(ThreeMassModel& model, const CorrectionShapes* shapes, std::vector<double> knotTimes, int perInterval,
+           bool onlyNearTheEnds)
+      : knots(std::move(knotTimes)) {
+    sites.reserve(knots.size());
+    for (std::size_t i = 1; i + 1 < knots.size(); ++i) sites.add(model, shapes, knots[i]);
     const double t0 = knots.front(), tn = knots.back();
+    samples.reserve((knots.size() - 1) * static_cast<std::size_t>(perInterval));
     for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
       if (onlyNearTheEnds && knots[i] >= t0 + kBoundaryWindow && knots[i + 1] <= tn - kBoundaryWindow) continue;
-      const double h = (knots[i + 1] - knots[i]) / perInterval;
-      for (int k = 0; k < perInterval; ++k) {
-        times.push_back(knots[i] + (k + 0.5) * h);
-        interval.push_back(i);
+      addSamples(model, shapes, knots[i], knots[i + 1], perInterval, i);
+    }
+  }
+
+  /// `coarse` with knot interval i split into parts[i] equal ones: the model is evaluated only at
+  /// the new knots and in the split intervals (coarse must sample every interval).
+  KnotGrid(ThreeMassModel& model, const CorrectionShapes* shapes, const KnotGrid& coarse, const std::vector<int>& parts,
+           int perInterval) {
+    const std::size_t n = coarse.knots.size() - 1;
+    std::size_t fine = 0;
+    for (int p : parts) fine += static_cast<std::size_t>(p);
+    knots.reserve(fine + 1);
+    sites.reserve(fine);
+    samples.reserve(fine * static_cast<std::size_t>(perInterval));
+    interval.reserve(fine * static_cast<std::size_t>(perInterval));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = coarse.knots[i], h = coarse.knots[i + 1] - a;
+      if (parts[i] == 1) {
+        if (i > 0) sites.copy(coarse.sites, i - 1);
+        knots.push_back(a);
+        for (int k = 0; k < perInterval; ++k) {
+          samples.copy(coarse.samples, i * static_cast<std::size_t>(perInterval) + static_cast<std::size_t>(k));
+          interval.push_back(knots.size() - 1);
+        }
+        continue;
+      }
+      for (int k = 0; k < parts[i]; ++k) {
+        const double start = a + h * k / parts[i],
+                     end = k + 1 == parts[i] ? coarse.knots[i + 1] : a + h * (k + 1) / parts[i];
+        if (k > 0)
+          sites.add(model, shapes, start);
+        else if (i > 0)
+          sites.copy(coarse.sites, i - 1);
+        knots.push_back(start);
+        addSamples(model, shapes, start, end, perInterval, knots.size() - 1);
       }
     }
-    model.evaluate(times, x, y, &force);
+    knots.push_back(coarse.knots.back());
+  }
+
+ private:
+  void addSamples(ThreeMassModel& model, const CorrectionShapes* shapes, double a, double b, int perInterval,
+                  std::size_t i) {
+    const double h = (b - a) / perInterval;
+    for (int k = 0; k < perInterval; ++k) {
+      samples.add(model, shapes, a + (k + 0.5) * h);
+      interval.push_back(i);
+    }
   }
 };
 
 /// The amplitudes (c_0, c_n) per axis of the ZMP's boundary corrections: least squares of the
 /// model-ZMP deviation (residual / contact force) of F0 + c_0 F_0 + c_n F_n at the samples within
 /// kBoundaryWindow of the ends.
-std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelSamples& samples,
+std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelAt& samples,
                                                      const std::array<PiecewisePolynomial, 2>& F0,
-                                                     const std::array<PiecewisePolynomial, 2>& response,
-                                                     const std::array<PiecewisePolynomial, 2>& shapes) {
+                                                     const std::array<PiecewisePolynomial, 2>& response) {
   MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
   MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
-  MonotoneEvaluator b[2] = {MonotoneEvaluator(shapes[0]), MonotoneEvaluator(shapes[1])};
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   const double t0 = F0[0].startTime(), tn = F0[0].endTime();
@@ -230,7 +269,7 @@ std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelSamples& samples
     Eigen::Vector2d a;
     for (int j = 0; j < 2; ++j) {
       OdeCoefficients o = samples.x[i];
-      o.tau = -b[j].evaluate(s) * samples.force[i];
+      o.tau = -samples.shape[i][j] * samples.force[i];
       a(j) = residualAt(fr[j], s, o) / samples.force[i];
     }
     normal += a * a.transpose();
@@ -245,63 +284,57 @@ std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelSamples& samples
   return {ldlt.solve(rhs[0]), ldlt.solve(rhs[1])};
 }
 
-/// The shapes b_0, b_n of the ZMP's boundary corrections (zmpBoundaryShapes).
-using CorrectionShapes = std::array<PiecewisePolynomial, 2>;
-
 /// Amplitudes (x, y) [m] of b_0 and b_n.
 struct CorrectionAmplitudes {
-  Eigen::Vector2d start, end;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero(), end = Eigen::Vector2d::Zero();
 };
 
-/// The collocation of one set of knots: x_t, y_t, and with `shapes` the ZMP's boundary corrections,
-/// whose amplitudes are fitted at the samples within kBoundaryWindow of the ends, or taken from
-/// `fixed`. Without `shapes`, Stage 2's ZMP as it is.
-HorizontalMotion collocateOnKnots(ThreeMassModel& model, std::vector<double> knots, const ModelSamples& samples,
-                                  CollocationMode mode, const CorrectionShapes* shapes,
-                                  const CorrectionAmplitudes* fixed = nullptr) {
-  HorizontalMotion result;
-  result.knots = std::move(knots);
-  const std::vector<double>& t = result.knots;
-  const std::vector<double> sites = collocationSites(t);
-  std::vector<OdeCoefficients> siteX, siteY, endX(2), endY(2);
-  std::vector<double> siteForce;
-  model.evaluate(sites, siteX, siteY, &siteForce);
-  model.evaluate(t.front(), endX[0], endY[0]);
-  model.evaluate(t.back(), endX[1], endY[1]);
-  if (shapes && fixed) {
-    // The amplitudes are given: collocate the corrected ZMP itself (b_0, b_n vanish at the ends,
-    // so the boundary values are unchanged).
-    MonotoneEvaluator b0((*shapes)[0]), bn((*shapes)[1]);
-    for (std::size_t i = 0; i < sites.size(); ++i) {
-      const double s0 = b0.evaluate(sites[i]), sn = bn.evaluate(sites[i]);
-      siteX[i].tau -= (fixed->start.x() * s0 + fixed->end.x() * sn) * siteForce[i];
-      siteY[i].tau -= (fixed->start.y() * s0 + fixed->end.y() * sn) * siteForce[i];
-    }
-    result.zmpStartShift = fixed->start;
-    result.zmpEndShift = fixed->end;
-  }
+/// The model at both ends of the walk (the boundary conditions (6) balance it there).
+struct ModelAtEnds {
+  std::array<OdeCoefficients, 2> x, y;
+};
 
-  // Standing still at both ends (6): the position that balances the model, F = tau / gamma.
+/// tau at the sites with the ZMP moved by the corrections `c` (zero: Stage 2's ZMP).
+std::vector<double> correctedTau(const ModelAt& sites, const std::vector<OdeCoefficients>& axis,
+                                 const Eigen::Vector2d& c) {
+  std::vector<double> tau(axis.size());
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    tau[i] = axis[i].tau - (c(0) * sites.shape[i][0] + c(1) * sites.shape[i][1]) * sites.force[i];
+  }
+  return tau;
+}
+
+/// The collocation of one grid: x_t, y_t, and with `fit` the ZMP's boundary corrections, whose
+/// amplitudes are fitted at the samples within kBoundaryWindow of the ends; otherwise those of
+/// `fixed` (zero: Stage 2's ZMP as it is).
+HorizontalMotion collocateOnGrid(const KnotGrid& grid, const ModelAtEnds& ends, CollocationMode mode, bool fit,
+                                 const CorrectionAmplitudes& fixed) {
+  HorizontalMotion result;
+  result.knots = grid.knots;
+  // Standing still at both ends (6): the position that balances the model, F = tau / gamma (the
+  // shapes b_0, b_n vanish at the ends, so the corrections leave these unchanged).
   // Right-hand sides: x, y, and (with corrections to fit) the responses to b_0 and b_n.
-  const bool fit = shapes && !fixed;
   std::vector<CollocationRhs> rhsList(fit ? 4 : 2);
   for (int axis = 0; axis < 2; ++axis) {
-    const auto& e = axis == 0 ? endX : endY;
+    const auto& e = axis == 0 ? ends.x : ends.y;
     CollocationRhs& r = rhsList[axis];
     r.start = {e[0].tau / e[0].gamma, 0.0, 0.0};
     r.end = {e[1].tau / e[1].gamma, 0.0, 0.0};
-    for (const OdeCoefficients& o : axis == 0 ? siteX : siteY) r.tauAtSites.push_back(o.tau);
+    r.tauAtSites =
+        correctedTau(grid.sites, axis == 0 ? grid.sites.x : grid.sites.y, {fixed.start(axis), fixed.end(axis)});
   }
   for (int j = 0; fit && j < 2; ++j) {
-    MonotoneEvaluator b((*shapes)[j]);
-    for (std::size_t i = 0; i < sites.size(); ++i)
-      rhsList[2 + j].tauAtSites.push_back(-b.evaluate(sites[i]) * siteForce[i]);
+    std::vector<double>& tau = rhsList[2 + j].tauAtSites;
+    tau.resize(grid.sites.times.size());
+    for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = -grid.sites.shape[i][j] * grid.sites.force[i];
   }
-  std::vector<PiecewisePolynomial> solved = collocateAll(t, siteX, rhsList, mode);
+  std::vector<PiecewisePolynomial> solved = collocateAll(grid.knots, grid.sites.x, rhsList, mode);
   std::array<PiecewisePolynomial, 2> F0{std::move(solved[0]), std::move(solved[1])};
   if (!fit) {
     result.x_t = std::move(F0[0]);
     result.y_t = std::move(F0[1]);
+    result.zmpStartShift = fixed.start;
+    result.zmpEndShift = fixed.end;
     return result;
   }
 
@@ -311,8 +344,7 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, std::vector<double> kno
   // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
   // least-squares sense.
   std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
-  const std::array<Eigen::Vector2d, 2> c =
-      fitBoundaryAmplitudes(samples, F0, response, *shapes);  // [axis] = (c_0, c_n)
+  const std::array<Eigen::Vector2d, 2> c = fitBoundaryAmplitudes(grid.samples, F0, response);  // [axis] = (c_0, c_n)
   result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
   result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
   result.zmpStartShift = {c[0](0), c[1](0)};
@@ -320,27 +352,23 @@ HorizontalMotion collocateOnKnots(ThreeMassModel& model, std::vector<double> kno
   return result;
 }
 
-/// The model-ZMP deviation |residual| / contact force [m] of `motion` at the samples, the largest
-/// per knot interval; the residual RMS per axis goes to `motion`.
-std::vector<double> deviationPerInterval(const ModelSamples& samples, HorizontalMotion& motion,
-                                         const CorrectionShapes* shapes) {
+/// The model-ZMP deviation |residual| / contact force [m] of `motion` at the grid's samples, the
+/// largest per knot interval; the residual RMS per axis goes to `motion`.
+std::vector<double> deviationPerInterval(const KnotGrid& grid, HorizontalMotion& motion) {
   MonotoneEvaluator fx(motion.x_t), fy(motion.y_t);
-  std::optional<MonotoneEvaluator> b0, bn;
-  if (shapes) b0.emplace((*shapes)[0]), bn.emplace((*shapes)[1]);
+  const ModelAt& samples = grid.samples;
   std::vector<double> worst(motion.knots.size() - 1, 0.0);
   double sumX = 0.0, sumY = 0.0;
   for (std::size_t i = 0; i < samples.times.size(); ++i) {
     const double s = samples.times[i];
     OdeCoefficients ox = samples.x[i], oy = samples.y[i];
-    if (shapes) {
-      const double s0 = b0->evaluate(s), sn = bn->evaluate(s);
-      ox.tau -= (motion.zmpStartShift.x() * s0 + motion.zmpEndShift.x() * sn) * samples.force[i];
-      oy.tau -= (motion.zmpStartShift.y() * s0 + motion.zmpEndShift.y() * sn) * samples.force[i];
-    }
+    const auto& b = samples.shape[i];
+    ox.tau -= (motion.zmpStartShift.x() * b[0] + motion.zmpEndShift.x() * b[1]) * samples.force[i];
+    oy.tau -= (motion.zmpStartShift.y() * b[0] + motion.zmpEndShift.y() * b[1]) * samples.force[i];
     const double rx = residualAt(fx, s, ox), ry = residualAt(fy, s, oy);
     sumX += rx * rx;
     sumY += ry * ry;
-    double& w = worst[samples.interval[i]];
+    double& w = worst[grid.interval[i]];
     w = std::max(w, std::sqrt(rx * rx + ry * ry) / samples.force[i]);
   }
   motion.residualRmsX = std::sqrt(sumX / static_cast<double>(samples.times.size()));
@@ -376,35 +404,36 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
   }
   if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
   ThreeMassModel model(feet, zmp, z_t, robot, lean);
-  std::vector<double> knots = collocationKnots(feet, dt_coll);
   std::optional<CorrectionShapes> shapes;
   if (ends == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
   const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
+  const int perInterval = residualSamplesPerSegment == 0 ? kBoundarySamplesPerInterval : residualSamplesPerSegment;
+  // No residual: the corrections are fitted at samples near the ends only.
+  KnotGrid grid(model, corrections, collocationKnots(feet, dt_coll), perInterval, residualSamplesPerSegment == 0);
+  ModelAtEnds atEnds;
+  model.evaluate(grid.knots.front(), atEnds.x[0], atEnds.y[0]);
+  model.evaluate(grid.knots.back(), atEnds.x[1], atEnds.y[1]);
+  HorizontalMotion result = collocateOnGrid(grid, atEnds, mode, corrections != nullptr, CorrectionAmplitudes{});
   if (residualSamplesPerSegment == 0) {
-    // No residual: the corrections are fitted at samples near the ends only.
-    HorizontalMotion result = collocateOnKnots(
-        model, knots, ModelSamples(model, knots, kBoundarySamplesPerInterval, true), mode, corrections);
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
-  CorrectionAmplitudes first{};  // the amplitudes are fitted once, on the first knots
+  // The amplitudes are fitted once, on the first knots; the refinements collocate the corrected ZMP.
+  const CorrectionAmplitudes first{result.zmpStartShift, result.zmpEndShift};
   for (int round = 0;; ++round) {
-    const ModelSamples samples(model, knots, residualSamplesPerSegment, false);
-    HorizontalMotion result =
-        collocateOnKnots(model, std::move(knots), samples, mode, corrections, round == 0 ? nullptr : &first);
-    if (round == 0) first = {result.zmpStartShift, result.zmpEndShift};
-    const std::vector<double> worst = deviationPerInterval(samples, result, corrections);
+    const std::vector<double> worst = deviationPerInterval(grid, result);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
     // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
-    knots.clear();
+    std::vector<int> parts(worst.size(), 1);
+    bool any = false;
     for (std::size_t i = 0; i < worst.size(); ++i) {
-      const double a = result.knots[i], h = result.knots[i + 1] - a;
-      const int parts =
-          worst[i] > refineAbove ? static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0)) : 1;
-      for (int k = 0; k < parts; ++k) knots.push_back(a + h * k / parts);
+      if (!(worst[i] > refineAbove)) continue;
+      parts[i] = static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0));
+      any = true;
     }
-    knots.push_back(result.knots.back());
-    if (knots.size() == result.knots.size()) return result;
+    if (!any) return result;
+    grid = KnotGrid(model, corrections, grid, parts, perInterval);
+    result = collocateOnGrid(grid, atEnds, mode, false, first);
   }
 }
 
