@@ -69,6 +69,19 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
     throw InvalidArgumentError("linearCombination: need as many weights as functions, at least one");
   }
   const double t0 = functions.front()->startTime(), tn = functions.front()->endTime();
+  const auto sameBreakpoints = [&](const PiecewisePolynomial* f) {
+    return f->breakpoints() == functions.front()->breakpoints();
+  };
+  if (std::all_of(functions.begin(), functions.end(), sameBreakpoints)) {
+    // One set of segments (the responses of one collocation): segment by segment.
+    std::vector<Polynomial> segments(functions.front()->segmentCount());
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      for (std::size_t j = 0; j < functions.size(); ++j) {
+        segments[i] = Polynomial::combination(1.0, segments[i], weights[j], functions[j]->segment(i));
+      }
+    }
+    return PiecewisePolynomial(functions.front()->breakpoints(), std::move(segments));
+  }
   std::vector<double> breaks, scratch;
   for (const auto* f : functions) {
     if (std::abs(f->startTime() - t0) > PiecewisePolynomial::kDomainTolerance ||

@@ -23,7 +23,7 @@ double Polynomial::evaluate(double tau, int derivative) const {
 }
 
 Polynomial Polynomial::shifted(double delta) const {
-  if (delta == 0.0) return *this;
+  if (delta == 0.0 || isConstant()) return *this;
   // Repeated synthetic division by (tau - delta) (Horner's scheme for the Taylor shift).
   Coefficients c = c_;
   for (int k = 0; k < kMaxDegree; ++k) {

@@ -116,5 +116,32 @@ TEST(PiecewisePolynomial, MonotoneEvaluationEqualsBinarySearch) {
   EXPECT_THROW(evaluator.evaluate(f.endTime() + 1.0), InvalidArgumentError);
 }
 
+TEST(PiecewisePolynomial, MonotoneEvaluationOfConstantSegments) {
+  // A standing foot: constant segments between moving ones, read forwards and backwards.
+  const PiecewisePolynomial f({0.0, 0.4, 1.0, 1.5, 2.0},
+                              {Polynomial(Polynomial::Coefficients{0.2, 0, 0, 0, 0, 0}),
+                               Polynomial(Polynomial::Coefficients{0.2, 0.1, -0.3, 0.5, 0.2, -0.1}),
+                               Polynomial(Polynomial::Coefficients{-0.7, 0, 0, 0, 0, 0}),
+                               Polynomial(Polynomial::Coefficients{-0.7, 0, 0, 1e-300, 0, 0})});
+  EXPECT_TRUE(f.segment(0).isConstant());
+  EXPECT_FALSE(f.segment(1).isConstant());
+  EXPECT_FALSE(f.segment(3).isConstant());
+  MonotoneEvaluator evaluator(f);
+  std::vector<double> times = testing::grid(0.0, 2.0, 401);
+  const std::vector<double> back = {1.9, 1.2, 0.5, 0.1, 1.7};
+  times.insert(times.end(), back.begin(), back.end());
+  for (double t : times) {
+    const auto v = evaluator.evaluateUpToSecond(t);
+    for (int d = 0; d <= 2; ++d) ASSERT_NEAR(v[static_cast<std::size_t>(d)], f.evaluate(t, d), 1e-13) << "t " << t;
+    if (f.segment(f.segmentIndex(t)).isConstant()) {
+      EXPECT_EQ(v[0], f.evaluate(t));
+      EXPECT_EQ(v[1], 0.0);
+      EXPECT_EQ(v[2], 0.0);
+    }
+  }
+  // The Taylor shift of a constant is the constant.
+  EXPECT_EQ(f.segment(2).shifted(0.3).coefficients(), f.segment(2).coefficients());
+}
+
 }  // namespace
 }  // namespace wpg::planner

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <random>
 
@@ -41,6 +43,30 @@ TEST(LinearCombination, EqualsTheWeightedSumOnTheMergedBreakpoints) {
   for (double t : testing::grid(0.0, 2.0, 201)) {
     for (int d = 0; d <= 3; ++d) {
       EXPECT_NEAR(sum.evaluate(t, d), 0.9 * a.evaluate(t, d) + 0.05 * b.evaluate(t, d) + 0.05 * e.evaluate(t, d),
+                  1e-12);
+    }
+  }
+}
+
+TEST(LinearCombination, OnSharedBreakpointsKeepsThemAndSumsSegmentBySegment) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> c(-1.0, 1.0);
+  const std::vector<double> breaks{0.0, 0.3, 0.35, 1.1, 2.0};
+  std::array<PiecewisePolynomial, 3> f;
+  for (auto& spline : f) {
+    std::vector<Polynomial> segments;
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+      Polynomial::Coefficients k;
+      for (double& v : k) v = c(rng);
+      segments.emplace_back(k);
+    }
+    spline = PiecewisePolynomial(breaks, std::move(segments));
+  }
+  const PiecewisePolynomial sum = linearCombination({1.0, -0.4, 2.5}, {&f[0], &f[1], &f[2]});
+  EXPECT_EQ(sum.breakpoints(), breaks);
+  for (double t : testing::grid(0.0, 2.0, 201)) {
+    for (int d = 0; d <= 3; ++d) {
+      EXPECT_NEAR(sum.evaluate(t, d), f[0].evaluate(t, d) - 0.4 * f[1].evaluate(t, d) + 2.5 * f[2].evaluate(t, d),
                   1e-12);
     }
   }

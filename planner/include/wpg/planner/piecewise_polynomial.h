@@ -62,17 +62,25 @@ class MonotoneEvaluator {
     return derivative == 0 ? spline_.segment(index_).value(tau) : spline_.segment(index_).evaluate(tau, derivative);
   }
 
-  /// f, f', f'' at t; same requirement as evaluate().
+  /// f, f', f'' at t; same requirement as evaluate(). A constant segment (a standing foot) is
+  /// answered without Horner's scheme.
   std::array<double, 3> evaluateUpToSecond(double t) {
     const double tau = advanceTo(t);
-    return spline_.segment(index_).evaluateUpToSecond(tau);
+    const Polynomial& p = spline_.segment(index_);
+    if (constant_) return {p.coefficients()[0], 0.0, 0.0};
+    return p.evaluateUpToSecond(tau);
   }
 
  private:
   /// Moves to the segment containing t and returns the local time t - t_i. (Inline: it is called
   /// in the planner's inner loops; the rare cases are out of line.)
   double advanceTo(double t) {
-    index_ = locate(t);
+    const std::size_t i = locate(t);
+    if (i != constantIndex_) {
+      constantIndex_ = i;
+      constant_ = spline_.segment(i).isConstant();
+    }
+    index_ = i;
     return t - spline_.breakpoints()[index_];
   }
   std::size_t locate(double t) {
@@ -92,6 +100,8 @@ class MonotoneEvaluator {
 
   const PiecewisePolynomial& spline_;
   std::size_t index_ = 0;
+  std::size_t constantIndex_ = static_cast<std::size_t>(-1);  ///< the segment constant_ is about
+  bool constant_ = false;
   double lastTime_;
 };
 

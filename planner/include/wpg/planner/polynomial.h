@@ -42,6 +42,9 @@ class Polynomial {
 
   const Coefficients& coefficients() const { return c_; }
 
+  /// Whether p is a constant (c_1 .. c_5 zero): a standing foot, a flat ZMP height.
+  bool isConstant() const { return c_[1] == 0.0 && c_[2] == 0.0 && c_[3] == 0.0 && c_[4] == 0.0 && c_[5] == 0.0; }
+
   /// Quintic Hermite segment on [0, h] with p(0) = y0, p'(0) = d0, p''(0) = a0 and
   /// p(h) = y1, p'(h) = d1, p''(h) = a1. Requires h > 0.
   /// Inline: spline builders call it once per segment, and a result that stays in registers
