@@ -118,8 +118,24 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
 }
 
 MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
-    : spline_(spline), lastTime_(-std::numeric_limits<double>::infinity()) {
+    : spline_(spline),
+      segmentEnd_(-std::numeric_limits<double>::infinity()),
+      lastTime_(-std::numeric_limits<double>::infinity()) {
   if (spline.empty()) throw InvalidArgumentError("MonotoneEvaluator: the spline has no segments");
+}
+
+void MonotoneEvaluator::moveTo(double t) {
+  const std::vector<double>& breaks = spline_.breakpoints();
+  const double tn = breaks.back() + PiecewisePolynomial::kDomainTolerance;
+  if (!(t >= breaks.front() - PiecewisePolynomial::kDomainTolerance && t <= tn)) throwOutOfDomain(t);
+  std::size_t i = t < lastTime_ ? spline_.segmentIndex(t) : index_;
+  const std::size_t last = spline_.segmentCount() - 1;
+  while (i < last && t >= breaks[i + 1]) ++i;
+  index_ = i;
+  segment_ = &spline_.segment(i);
+  segmentStart_ = breaks[i];
+  segmentEnd_ = i < last ? breaks[i + 1] : tn;
+  constant_ = segment_->isConstant();
 }
 
 void MonotoneEvaluator::throwOutOfDomain(double t) const {

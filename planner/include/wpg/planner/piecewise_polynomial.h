@@ -59,48 +59,34 @@ class MonotoneEvaluator {
   /// d^derivative f / dt^derivative at t; requires t within the spline's domain.
   double evaluate(double t, int derivative = 0) {
     const double tau = advanceTo(t);
-    return derivative == 0 ? spline_.segment(index_).value(tau) : spline_.segment(index_).evaluate(tau, derivative);
+    return derivative == 0 ? segment_->value(tau) : segment_->evaluate(tau, derivative);
   }
 
   /// f, f', f'' at t; same requirement as evaluate(). A constant segment (a standing foot) is
   /// answered without Horner's scheme.
   std::array<double, 3> evaluateUpToSecond(double t) {
     const double tau = advanceTo(t);
-    const Polynomial& p = spline_.segment(index_);
-    if (constant_) return {p.coefficients()[0], 0.0, 0.0};
-    return p.evaluateUpToSecond(tau);
+    if (constant_) return {segment_->coefficients()[0], 0.0, 0.0};
+    return segment_->evaluateUpToSecond(tau);
   }
 
  private:
-  /// Moves to the segment containing t and returns the local time t - t_i. (Inline: it is called
-  /// in the planner's inner loops; the rare cases are out of line.)
+  /// The local time t - t_i in the segment containing t. (Inline: it is called in the planner's
+  /// inner loops; a time in the current segment, not before the last one, is the common case.)
   double advanceTo(double t) {
-    const std::size_t i = locate(t);
-    if (i != constantIndex_) {
-      constantIndex_ = i;
-      constant_ = spline_.segment(i).isConstant();
-    }
-    index_ = i;
-    return t - spline_.breakpoints()[index_];
-  }
-  std::size_t locate(double t) {
-    const auto& breaks = spline_.breakpoints();
-    if (!(t >= breaks.front() - PiecewisePolynomial::kDomainTolerance &&
-          t <= breaks.back() + PiecewisePolynomial::kDomainTolerance)) {
-      throwOutOfDomain(t);
-    }
-    if (t < lastTime_) index_ = spline_.segmentIndex(t);
+    if (!(t >= lastTime_ && t < segmentEnd_)) moveTo(t);
     lastTime_ = t;
-    const std::size_t last = spline_.segmentCount() - 1;
-    std::size_t i = index_;
-    while (i < last && t >= breaks[i + 1]) ++i;
-    return i;
+    return t - segmentStart_;
   }
+  /// Checks the domain and finds the segment of t (binary search backwards, walk forwards).
+  void moveTo(double t);
   [[noreturn]] void throwOutOfDomain(double t) const;
 
   const PiecewisePolynomial& spline_;
   std::size_t index_ = 0;
-  std::size_t constantIndex_ = static_cast<std::size_t>(-1);  ///< the segment constant_ is about
+  const Polynomial* segment_ = nullptr;
+  double segmentStart_ = 0.0;
+  double segmentEnd_;  ///< the next breakpoint; the domain's end (with tolerance) for the last segment
   bool constant_ = false;
   double lastTime_;
 };
