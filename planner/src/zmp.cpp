@@ -39,6 +39,7 @@ bool separated(const Polygon& a, const Polygon& b) {
 PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector<double>& v) {
   std::vector<Polynomial> segments;
   const std::size_t n = t.size() - 1;
+  segments.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double h = t[i + 1] - t[i], dv = v[i + 1] - v[i];
     if (i == 0) {
@@ -59,19 +60,23 @@ PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector
 /// `polygon` clipped by the half-planes of the edges of the convex `clip`, each moved inwards by
 /// `margin` (Sutherland-Hodgman; robust when edges vanish). May return fewer than 3 points.
 Polygon clipByEdges(const Polygon& polygon, const Polygon& clip, double margin) {
-  Polygon result = polygon;
+  // Each clip by a half-plane adds at most one vertex.
+  Polygon result, clipped;
+  result.reserve(polygon.size() + clip.size());
+  clipped.reserve(polygon.size() + clip.size());
+  result = polygon;
   for (std::size_t e = 0; e < clip.size() && !result.empty(); ++e) {
     const Eigen::Vector2d a = clip[e], edge = clip[(e + 1) % clip.size()] - a;
     const Eigen::Vector2d inward = Eigen::Vector2d(-edge.y(), edge.x()).normalized();
     auto inside = [&](const Eigen::Vector2d& p) { return inward.dot(p - a) - margin; };
-    Polygon clipped;
+    clipped.clear();
     for (std::size_t i = 0; i < result.size(); ++i) {
       const Eigen::Vector2d p = result[i], q = result[(i + 1) % result.size()];
       const double dp = inside(p), dq = inside(q);
       if (dp >= 0.0) clipped.push_back(p);
       if ((dp >= 0.0) != (dq >= 0.0)) clipped.push_back(p + dp / (dp - dq) * (q - p));
     }
-    result = clipped;
+    result.swap(clipped);
   }
   return result;
 }
@@ -93,6 +98,7 @@ Polygon grahamScan(std::vector<Eigen::Vector2d> points) {
     return (a - pivot).squaredNorm() < (b - pivot).squaredNorm();
   });
   Polygon hull;
+  hull.reserve(points.size());
   for (const auto& p : points) {
     if (!hull.empty() && (p - hull.back()).squaredNorm() == 0.0) continue;
     while (hull.size() >= 2 && cross(hull.back() - hull[hull.size() - 2], p - hull.back()) <= 0.0) hull.pop_back();
@@ -162,6 +168,7 @@ Connection shortestConnection(const Polygon& a, const Polygon& b) {
   }
   // Candidates: every vertex against every edge of the other polygon.
   std::vector<Connection> candidates;
+  candidates.reserve(2 * a.size() * b.size());
   auto consider = [&](const Polygon& from, const Polygon& to, bool fromIsA) {
     for (const auto& v : from) {
       for (std::size_t i = 0; i < to.size(); ++i) {
@@ -210,6 +217,7 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
   FootPose pose[2] = {scenario.startLeft, scenario.startRight};  // [left, right]
   auto doubleSupport = [&]() {
     std::vector<Eigen::Vector2d> corners;
+    corners.reserve(8);
     for (const auto& p : pose) {
       for (const auto& v : solePolygon(p, robot.foot)) corners.push_back(v);
     }
@@ -218,6 +226,9 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
   auto height = [&](int foot) { return pose[foot].position.z(); };
 
   ZmpPlan plan;
+  plan.supportPolygons.reserve(2 * n + 1);
+  plan.controlTimes.reserve(2 * n + 2);
+  plan.controlPoints.reserve(2 * n + 2);
   std::vector<Polygon> single(n);  // the stance SP of every step's single support
   std::vector<double> stanceHeight(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -259,6 +270,7 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
   addPoint(feet.endTime, last, lastHeight);
 
   std::vector<double> xs, ys, zs;
+  xs.reserve(plan.controlPoints.size()), ys.reserve(plan.controlPoints.size()), zs.reserve(plan.controlPoints.size());
   for (const auto& p : plan.controlPoints) {
     xs.push_back(p.x());
     ys.push_back(p.y());
