@@ -61,31 +61,6 @@ void checkProblem(const char* where, const CollocationProblem& problem, const Co
     throw InvalidArgumentError(std::string(where) + ": residualSamplesPerSegment must be >= 0, got " +
                                std::to_string(options.residualSamplesPerSegment));
   }
-  const std::size_t n = problem.knots.size() - 1;
-  for (std::size_t j = 0; j < problem.kinks.size(); ++j) {
-    const CoefficientKink& c = problem.kinks[j];
-    if (c.knot < 1 || c.knot >= n || (j > 0 && !(c.knot > problem.kinks[j - 1].knot))) {
-      throw InvalidArgumentError(std::string(where) + ": kink " + std::to_string(j) + " is at knot " +
-                                 std::to_string(c.knot) + "; kinks must be at increasing interior knots 1.." +
-                                 std::to_string(n - 1));
-    }
-    for (const auto* v : {&c.dAlpha, &c.ddAlpha, &c.dGamma, &c.ddGamma}) {
-      for (double x : *v) detail::checkFinite(where, x, [&] { return "derivative of kink " + std::to_string(j); });
-    }
-  }
-}
-
-/// Throws unless `tauKinks` has one finite entry per kink.
-void checkTauKinks(const char* where, const std::vector<TauKink>& tauKinks, std::size_t kinks, const std::string& of) {
-  if (tauKinks.size() != kinks) {
-    throw InvalidArgumentError(std::string(where) + ": " + of + " has " + std::to_string(tauKinks.size()) +
-                               " tau kinks for " + std::to_string(kinks) + " kinks");
-  }
-  for (const TauKink& k : tauKinks) {
-    for (double x : {k.dTau[0], k.dTau[1], k.ddTau[0], k.ddTau[1]}) {
-      detail::checkFinite(where, x, [&] { return "tau derivative at a kink of " + of; });
-    }
-  }
 }
 
 /// The coefficients at all `times`, from whichever form the problem gives.
@@ -152,61 +127,13 @@ CollocationResult finish(const char* where, PiecewisePolynomial spline, Collocat
 // ---------------------------------------------------------------------------------------------
 // Quintic
 
-/// [F'''] and [F''''] (right minus left) at a kink knot where F = y, F' = d, F'' = a: the ODE
-/// differentiated once and twice on either side, alpha F''' = tau' - alpha' F'' - gamma' F - gamma F'
-/// and alpha F'''' = tau'' - alpha'' F'' - 2 alpha' F''' - gamma'' F - 2 gamma' F' - gamma F''
-/// (beta = 0). Linear in (y, d, a, the tau derivatives).
-std::array<double, 2> kinkJumps(const OdeCoefficients& o, const CoefficientKink& c, const TauKink& t, double y,
-                                double d, double a) {
-  double third[2], fourth[2];
-  for (int side = 0; side < 2; ++side) {
-    third[side] = (t.dTau[side] - c.dAlpha[side] * a - c.dGamma[side] * y - o.gamma * d) / o.alpha;
-    fourth[side] = (t.ddTau[side] - c.ddAlpha[side] * a - 2.0 * c.dAlpha[side] * third[side] - c.ddGamma[side] * y -
-                    2.0 * c.dGamma[side] * d - o.gamma * a) /
-                   o.alpha;
-  }
-  return {third[1] - third[0], fourth[1] - fourth[0]};
-}
-
-/// The kink (index into problem.kinks) of every knot, -1 where there is none; beta must vanish at
-/// kink sites.
-std::vector<int> kinkOfKnot(const char* where, const std::vector<CoefficientKink>& kinks, std::size_t n,
-                            const std::vector<OdeCoefficients>& site) {
-  std::vector<int> at(n + 1, -1);
-  for (std::size_t j = 0; j < kinks.size(); ++j) {
-    at[kinks[j].knot] = static_cast<int>(j);
-    if (site[kinks[j].knot].beta != 0.0) {
-      throw InvalidArgumentError(std::string(where) + ": beta must be 0 at the kink at knot " +
-                                 std::to_string(kinks[j].knot));
-    }
-  }
-  return at;
-}
-
 /// The quintic collocation equations in unreduced form: unknowns (F_i, s_i F'_i, s_i^2 F''_i) per
 /// interior knot, rows C3 * s_i^3, C4 * s_i^4 and ODE * s_i^2 / alpha_i.
 std::vector<double> solveQuinticDense(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
-                                      const BoundaryTriple& start, const BoundaryTriple& end,
-                                      const std::vector<CoefficientKink>& kinks, const std::vector<TauKink>& tauKinks) {
+                                      const BoundaryTriple& start, const BoundaryTriple& end) {
   const std::size_t n = k.inverseLength.size();
   const std::vector<double>& s = k.scale;
   DenseSystem system(3 * (n - 1));
-  for (std::size_t j = 0; j < kinks.size(); ++j) {
-    // Row + s_i^(3+r) [F^(3+r)] = 0 with the jump linear in (F, F', F'') and tau's derivatives.
-    const std::size_t i = kinks[j].knot, col = 3 * (i - 1);
-    const double scale[2] = {s[i] * s[i] * s[i], s[i] * s[i] * s[i] * s[i]};
-    const TauKink none{};
-    const auto perY = kinkJumps(site[i], kinks[j], none, 1.0, 0.0, 0.0);
-    const auto perD = kinkJumps(site[i], kinks[j], none, 0.0, 1.0, 0.0);
-    const auto perA = kinkJumps(site[i], kinks[j], none, 0.0, 0.0, 1.0);
-    const auto known = kinkJumps(site[i], kinks[j], tauKinks[j], 0.0, 0.0, 0.0);
-    for (int r = 0; r < 2; ++r) {
-      system.add(col + r, col, scale[r] * perY[r]);
-      system.add(col + r, col + 1, scale[r] * perD[r] / s[i]);
-      system.add(col + r, col + 2, scale[r] * perA[r] / (s[i] * s[i]));
-      system.addRhs(col + r, -scale[r] * known[r]);
-    }
-  }
   const double known[2][3] = {{start.value, start.derivative, start.second}, {end.value, end.derivative, end.second}};
   for (std::size_t i = 1; i < n; ++i) {
     const auto jumps = detail::scaledQuinticKnotJumps(k, i);
@@ -291,28 +218,6 @@ QuinticRow quinticRow(const detail::KnotScales& k, const std::vector<OdeCoeffici
   return row;
 }
 
-/// Block row i of a kink knot: s_i^3 [F'''] and s_i^4 [F''''] added, their unknown part (in F_i and
-/// s_i F'_i, with F''_i = (tau_i - gamma_i F_i) / alpha_i) to the D block.
-void addKinkBlock(QuinticRow& row, const detail::KnotScales& k, const OdeCoefficients& o, const CoefficientKink& c,
-                  std::size_t i) {
-  const TauKink none{};
-  const auto perY = kinkJumps(o, c, none, 1.0, 0.0, -o.gamma / o.alpha);
-  const auto perD = kinkJumps(o, c, none, 0.0, 1.0, 0.0);
-  const double s = k.scale[i], scale[2] = {s * s * s, s * s * s * s};
-  for (int r = 0; r < 2; ++r) {
-    row.block[1](r, 0) += scale[r] * perY[r];
-    row.block[1](r, 1) += scale[r] * perD[r] * k.inverseScale[i];
-  }
-}
-
-/// ... and its known part (from tau_i and tau's one-sided derivatives), on the right-hand side.
-Eigen::Vector2d kinkRhs(const detail::KnotScales& k, const OdeCoefficients& o, double tau, const CoefficientKink& c,
-                        const TauKink& t, std::size_t i) {
-  const auto known = kinkJumps(o, c, t, 0.0, 0.0, tau / o.alpha);
-  const double s = k.scale[i];
-  return {-s * s * s * known[0], -s * s * s * s * known[1]};
-}
-
 /// The knot triples (F, F', F'') of the interior knots from the reduced unknowns (F_i, s_i F'_i)
 /// (x[2 (i - 1)], x[2 (i - 1) + 1]), F''_i from the ODE row with tau(i) at site i.
 template <class Tau>
@@ -334,21 +239,14 @@ std::vector<double> quinticTriples(const detail::KnotScales& k, const std::vecto
 /// unknowns (F_i, s_i F'_i), block row i - 1 = the C3 * s_i^3 and C4 * s_i^4 rows of knot i.
 std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
                                       const BoundaryTriple& start, const BoundaryTriple& end,
-                                      const std::vector<CoefficientKink>& kinks, const std::vector<TauKink>& tauKinks,
                                       CollocationSolver& solver) {
   const std::size_t n = k.inverseLength.size();
-  const std::vector<int> kinkAt = kinkOfKnot("collocateQuintic", kinks, n, site);
   auto assembleKnot = [&](std::size_t row, BlockRow& equations) {
     const std::size_t i = row + 1;
-    QuinticRow q = quinticRow(k, site, i);
+    const QuinticRow q = quinticRow(k, site, i);
+    for (int offset = -1; offset <= 1; ++offset) equations.block(offset) += q.block[offset + 1];
     const double tau[3] = {site[i - 1].tau, site[i].tau, site[i + 1].tau};
     equations.b += q.rhs(start, end, tau, i, n);
-    if (kinkAt[i] >= 0) {
-      const auto j = static_cast<std::size_t>(kinkAt[i]);
-      addKinkBlock(q, k, site[i], kinks[j], i);
-      equations.b += kinkRhs(k, site[i], site[i].tau, kinks[j], tauKinks[j], i);
-    }
-    for (int offset = -1; offset <= 1; ++offset) equations.block(offset) += q.block[offset + 1];
   };
   const BlockTridiagonalSolution solution = solveBlockTridiagonal(
       n - 1, assembleKnot,
@@ -497,25 +395,18 @@ bool accurate(const std::vector<Eigen::Matrix2d>& L, const std::vector<Eigen::Ma
 /// (the caller then solves each on its own).
 std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
                                                     const std::vector<OdeCoefficients>& site,
-                                                    const std::vector<CoefficientKink>& kinks,
                                                     const std::vector<CollocationRhs>& rhs) {
   const std::size_t n = k.inverseLength.size(), m = n - 1, K = rhs.size();
-  const std::vector<int> kinkAt = kinkOfKnot("collocateQuinticShared", kinks, n, site);
   std::vector<Eigen::Matrix2d> L(m), D(m), U(m);
   std::vector<Eigen::Vector2d> b(m * K);  // b[i * K + j]
   for (std::size_t row = 0; row < m; ++row) {
     const std::size_t i = row + 1;
-    QuinticRow q = quinticRow(k, site, i);
-    if (kinkAt[i] >= 0) addKinkBlock(q, k, site[i], kinks[static_cast<std::size_t>(kinkAt[i])], i);
+    const QuinticRow q = quinticRow(k, site, i);
     L[row] = q.block[0], D[row] = q.block[1], U[row] = q.block[2];
     for (std::size_t j = 0; j < K; ++j) {
       const std::vector<double>& tau = rhs[j].tauAtSites;  // site q at tau[q - 1]
       const double near[3] = {i > 1 ? tau[i - 2] : 0.0, tau[i - 1], i + 1 < n ? tau[i] : 0.0};
       b[row * K + j] = q.rhs(rhs[j].start, rhs[j].end, near, i, n);
-      if (kinkAt[i] >= 0) {
-        const auto c = static_cast<std::size_t>(kinkAt[i]);
-        b[row * K + j] += kinkRhs(k, site[i], tau[i - 1], kinks[c], rhs[j].tauKinks[c], i);
-      }
     }
   }
   // Forward: S_i = D_i - L_i G_{i-1}, G_i = S_i^-1 U_i, g_i = S_i^-1 (b_i - L_i g_{i-1}).
@@ -581,7 +472,6 @@ double odeResidualRms(const PiecewisePolynomial& spline, const std::vector<doubl
 CollocationResult collocateQuintic(const CollocationProblem& problem, const CollocationOptions& options) {
   constexpr const char* kWhere = "collocateQuintic";
   checkProblem(kWhere, problem, options);
-  checkTauKinks(kWhere, problem.tauKinks, problem.kinks.size(), "the problem");
   const std::vector<double>& t = problem.knots;
   const std::size_t n = t.size() - 1;
   const detail::KnotScales scales = detail::knotScales(t);
@@ -591,10 +481,9 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
   for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], scales.scale[i]);
 
   CollocationSolver used = options.solver;
-  const std::vector<double> triples =
-      used == CollocationSolver::kDenseQr
-          ? solveQuinticDense(scales, site, problem.start, problem.end, problem.kinks, problem.tauKinks)
-          : solveQuinticBlock(scales, site, problem.start, problem.end, problem.kinks, problem.tauKinks, used);
+  const std::vector<double> triples = used == CollocationSolver::kDenseQr
+                                          ? solveQuinticDense(scales, site, problem.start, problem.end)
+                                          : solveQuinticBlock(scales, site, problem.start, problem.end, used);
 
   return finish(kWhere, quinticSpline(t, triples, problem.start, problem.end), used, problem, options);
 }
@@ -670,7 +559,6 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
     for (double tau : rhs[j].tauAtSites) {
       detail::checkFinite(kWhere, tau, [&] { return "tau of right-hand side " + std::to_string(j); });
     }
-    checkTauKinks(kWhere, rhs[j].tauKinks, problem.kinks.size(), "right-hand side " + std::to_string(j));
     for (const BoundaryTriple& e : {rhs[j].start, rhs[j].end}) {
       for (double v : {e.value, e.derivative, e.second}) {
         detail::checkFinite(kWhere, v, [&] { return "boundary value of right-hand side " + std::to_string(j); });
@@ -678,7 +566,7 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
     }
   }
   std::vector<PiecewisePolynomial> splines;
-  const std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, problem.kinks, rhs);
+  const std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, rhs);
   for (std::size_t j = 0; j < rhs.size(); ++j) {
     if (!triples.empty()) {
       splines.push_back(quinticSpline(t, triples[j], rhs[j].start, rhs[j].end));
@@ -692,8 +580,6 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
     single.coefficientBatch = [&own](const std::vector<double>&, std::vector<OdeCoefficients>& out) { out = own; };
     single.start = rhs[j].start;
     single.end = rhs[j].end;
-    single.kinks = problem.kinks;
-    single.tauKinks = rhs[j].tauKinks;
     splines.push_back(collocateQuintic(single, {0, CollocationSolver::kBlockLu}).spline);
   }
   return splines;

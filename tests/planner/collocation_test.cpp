@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -317,121 +315,6 @@ TEST(Collocation, DetectsSingularSystems) {
     p.coefficients = [regular](double) { return OdeCoefficients{1.0, 0.0, regular, 0.0}; };
     EXPECT_NO_THROW(c.method(p, {}));
   }
-}
-
-// A solution that is C2 only, as eq. (5)'s is where the ZMP kinks: F = G + c u+^3 + d u+^4 with
-// u+ = max(t - 1.5, 0) and G the smooth F above (G's derivatives up to the fourth here), and
-// coefficients that kink there too: alpha = 1 + 0.2 u+ + 0.1 u+^2, gamma = -3 - 0.5 u+, beta = 0.
-struct Kinked {
-  static constexpr double kKink = 1.5, c = 0.8, d = -0.6;
-  static double G(double t, int k) {
-    const double a = 1.3, b = 2.1;
-    switch (k) {
-      case 0:
-      case 1:
-      case 2:
-        return F(t, k);
-      case 3:
-        return -a * a * a * std::cos(a * t) + 0.4 * b * b * b * std::sin(b * t);
-      default:
-        return a * a * a * a * std::sin(a * t) + 0.4 * b * b * b * b * std::cos(b * t);
-    }
-  }
-  /// The k-th derivative of F; `right` picks the side (at the kink itself).
-  static double solution(double t, int k, bool right) {
-    const double u = right ? std::max(t - kKink, 0.0) : 0.0;
-    const double powers[5][2] = {
-        {u * u * u, u * u * u * u}, {3 * u * u, 4 * u * u * u}, {6 * u, 12 * u * u}, {6, 24 * u}, {0, 24}};
-    return G(t, k) + (right ? c * powers[k][0] + d * powers[k][1] : 0.0);
-  }
-  static std::array<double, 3> alpha(double t, bool right) {
-    const double u = right ? std::max(t - kKink, 0.0) : 0.0;
-    return {1.0 + 0.2 * u + 0.1 * u * u, right ? 0.2 + 0.2 * u : 0.0, right ? 0.2 : 0.0};
-  }
-  static std::array<double, 3> gamma(double t, bool right) {
-    const double u = right ? std::max(t - kKink, 0.0) : 0.0;
-    return {-3.0 - 0.5 * u, right ? -0.5 : 0.0, 0.0};
-  }
-  /// tau = alpha F'' + gamma F and its first two derivatives.
-  static std::array<double, 3> tau(double t, bool right) {
-    const auto a = alpha(t, right), g = gamma(t, right);
-    double f[5];
-    for (int k = 0; k < 5; ++k) f[k] = solution(t, k, right);
-    return {a[0] * f[2] + g[0] * f[0], a[1] * f[2] + a[0] * f[3] + g[1] * f[0] + g[0] * f[1],
-            a[2] * f[2] + 2 * a[1] * f[3] + a[0] * f[4] + g[2] * f[0] + 2 * g[1] * f[1] + g[0] * f[2]};
-  }
-  static CollocationProblem problem(std::size_t segments, bool withKink) {
-    CollocationProblem p;
-    p.knots = testing::knots(0.0, 3.0, segments, true);  // even: t = 1.5 is a knot
-    p.coefficients = [](double t) {
-      const bool right = t > kKink;
-      return OdeCoefficients{alpha(t, right)[0], 0.0, gamma(t, right)[0], tau(t, right)[0]};
-    };
-    p.start = {solution(0.0, 0, false), solution(0.0, 1, false), solution(0.0, 2, false)};
-    p.end = {solution(3.0, 0, true), solution(3.0, 1, true), solution(3.0, 2, true)};
-    if (withKink) {
-      CoefficientKink k;
-      k.knot = segments / 2;
-      TauKink t;
-      for (int side = 0; side < 2; ++side) {
-        const auto a = alpha(kKink, side == 1), g = gamma(kKink, side == 1), f = tau(kKink, side == 1);
-        k.dAlpha[side] = a[1], k.ddAlpha[side] = a[2], k.dGamma[side] = g[1], k.ddGamma[side] = g[2];
-        t.dTau[side] = f[1], t.ddTau[side] = f[2];
-      }
-      p.kinks = {k};
-      p.tauKinks = {t};
-    }
-    return p;
-  }
-  static double maxError(const PiecewisePolynomial& s) {
-    double e = 0.0;
-    for (double t : grid(0.0, 3.0, 3001)) e = std::max(e, std::abs(s.evaluate(t) - solution(t, 0, t > kKink)));
-    return e;
-  }
-};
-
-// With the jumps of the exact solution imposed at the kink, quintic collocation of a C2 solution
-// converges as for a smooth one (order >= 3.8 in F, the bound of the smooth case above), and the
-// spline's third and fourth derivatives jump there as the solution's do (6 c and 24 d, to 1e-5:
-// F, F', F'' at the knot are accurate to ~1e-8); ignoring
-// the kink, the C4 spline cannot follow and the error stays > 10 times larger.
-TEST(Collocation, QuinticImposesTheSolutionsJumpsAtKinks) {
-  const auto coarse = collocateQuintic(Kinked::problem(32, true), {});
-  const auto fine = collocateQuintic(Kinked::problem(64, true), {});
-  const auto ignored = collocateQuintic(Kinked::problem(64, false), {});
-  const double order = std::log2(Kinked::maxError(coarse.spline) / Kinked::maxError(fine.spline));
-  EXPECT_GE(order, 3.8) << "error " << Kinked::maxError(fine.spline);
-  EXPECT_GT(Kinked::maxError(ignored.spline), 10.0 * Kinked::maxError(fine.spline));
-  const PiecewisePolynomial& s = fine.spline;
-  const std::size_t i = 32;  // the kink's knot
-  const double h = s.breakpoints()[i] - s.breakpoints()[i - 1];
-  auto jump = [&](int k) { return s.segment(i).evaluate(0.0, k) - s.segment(i - 1).evaluate(h, k); };
-  EXPECT_NEAR(jump(3), 6.0 * Kinked::c, 1e-5 * 6.0 * Kinked::c);
-  EXPECT_NEAR(jump(4), 24.0 * Kinked::d, 1e-5 * 24.0 * std::abs(Kinked::d));
-  // The same with the pivoting solver, the dense oracle and the shared solver.
-  const CollocationProblem p = Kinked::problem(64, true);
-  const auto dense = collocateQuintic(p, {0, CollocationSolver::kDenseQr});
-  const auto banded = collocateQuintic(p, {0, CollocationSolver::kBandedLu});
-  CollocationRhs rhs;
-  for (double t : collocationSites(p.knots)) rhs.tauAtSites.push_back(p.coefficients(t).tau);
-  rhs.start = p.start, rhs.end = p.end, rhs.tauKinks = p.tauKinks;
-  const auto shared = collocateQuinticShared(p, {rhs});
-  for (const PiecewisePolynomial* other : {&dense.spline, &banded.spline, &shared.front()}) {
-    const auto [diff, scale] = difference(*other, s, 2001);
-    EXPECT_LE(diff, 1e-10 * scale);
-  }
-  // One finite tau kink per kink; kinks at increasing interior knots.
-  CollocationProblem bad = p;
-  bad.tauKinks.clear();
-  EXPECT_THROW(collocateQuintic(bad, {}), InvalidArgumentError);
-  bad = p;
-  bad.kinks[0].knot = 64;
-  EXPECT_THROW(collocateQuintic(bad, {}), InvalidArgumentError);
-  bad = p;
-  bad.tauKinks[0].ddTau[1] = std::nan("");
-  EXPECT_THROW(collocateQuintic(bad, {}), InvalidArgumentError);
-  rhs.tauKinks.clear();
-  EXPECT_THROW(collocateQuinticShared(p, {rhs}), InvalidArgumentError);
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 // conditions a true solution usually does not exist; collocation finds a spline that meets the
 // boundary conditions and satisfies the ODE at the collocation sites, the interior knots.
 
-#include <array>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -35,35 +34,14 @@ using OdeCoefficientFunction = std::function<OdeCoefficients(double t)>;
 /// by the caller. For providers that evaluate many splines, in one monotone sweep.
 using OdeCoefficientBatch = std::function<void(const std::vector<double>& times, std::vector<OdeCoefficients>& out)>;
 
-/// An interior knot where alpha and gamma are continuous but not smooth: their one-sided first
-/// and second derivatives, [0] from the left and [1] from the right. beta must be 0 there.
-struct CoefficientKink {
-  std::size_t knot = 0;  ///< index of the interior knot, 1..n-1
-  std::array<double, 2> dAlpha{}, ddAlpha{}, dGamma{}, ddGamma{};
-};
-
-/// tau's one-sided first and second derivatives at a kink knot ([0] left, [1] right); tau itself
-/// is continuous there.
-struct TauKink {
-  std::array<double, 2> dTau{}, ddTau{};
-};
-
 /// The boundary value problem: knots t_0 < ... < t_n (n >= 2 segments; the sites are
 /// t_1..t_{n-1}), the ODE coefficients (exactly one of the two forms) and the end conditions.
-///
-/// Where the coefficients kink (eq. (5) at the ZMP's control points and the feet's lift-off and
-/// touch-down), the exact solution is C2 only: differentiating the ODE once and twice on either
-/// side gives the jumps [F'''] and [F''''] it has there. With `kinks` (and one `tauKinks` entry per
-/// kink, in the same order) quintic collocation imposes these jumps at those knots instead of zero;
-/// a cubic spline has F''' jumps anyway and ignores them.
 struct CollocationProblem {
   std::vector<double> knots;
   OdeCoefficientFunction coefficients;
   OdeCoefficientBatch coefficientBatch;
   BoundaryTriple start;  ///< (F, F', F'')(t_0)
   BoundaryTriple end;    ///< (F, F', F'')(t_n)
-  std::vector<CoefficientKink> kinks;
-  std::vector<TauKink> tauKinks;
 };
 
 /// How the collocation system is solved.
@@ -97,11 +75,7 @@ struct CollocationResult {
 /// spline on the knots; each segment is the quintic Hermite polynomial of its end triples
 /// (F, F', F''), so C2 holds by construction and the six boundary conditions are the end triples
 /// themselves, met exactly. Per interior knot t_i three equations fix its triple:
-/// [F'''](t_i) = 0, [F''''](t_i) = 0 and alpha_i F''_i + beta_i F'_i + gamma_i F_i = tau_i; at a
-/// kink knot (CollocationProblem::kinks) the jumps of the exact solution instead,
-///   [F'''] = [tau' - alpha' F'' - gamma' F] / alpha,
-///   [F''''] = [tau'' - alpha'' F'' - 2 alpha' F''' - gamma'' F - 2 gamma' F'] / alpha
-/// (beta = 0; F''' one-sided from the first line).
+/// [F'''](t_i) = 0, [F''''](t_i) = 0 and alpha_i F''_i + beta_i F'_i + gamma_i F_i = tau_i.
 /// The O(n) solvers eliminate F''_i with the ODE row (needs alpha_i != 0) and solve the
 /// remaining 2(n-1) unknowns, a 2x2 block-tridiagonal system; the dense oracle solves all 3(n-1).
 ///
@@ -114,7 +88,6 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
 struct CollocationRhs {
   std::vector<double> tauAtSites;
   BoundaryTriple start, end;
-  std::vector<TauKink> tauKinks;  ///< one per kink of the problem
 };
 
 /// collocateQuintic of several problems that differ only in tau and the boundary conditions:
