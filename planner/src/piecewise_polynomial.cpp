@@ -19,6 +19,12 @@ namespace {
   throw InvalidArgumentError(msg.str());
 }
 
+/// sum += w q, coefficient by coefficient.
+void addScaled(Polynomial::Coefficients& sum, double w, const Polynomial& q) {
+  const Polynomial::Coefficients& c = q.coefficients();
+  for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += w * c[k];
+}
+
 }  // namespace
 
 PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breakpoints, std::vector<Polynomial> segments)
@@ -74,11 +80,12 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
   };
   if (std::all_of(functions.begin(), functions.end(), sameBreakpoints)) {
     // One set of segments (the responses of one collocation): segment by segment.
-    std::vector<Polynomial> segments(functions.front()->segmentCount());
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-      for (std::size_t j = 0; j < functions.size(); ++j) {
-        segments[i] = Polynomial::combination(1.0, segments[i], weights[j], functions[j]->segment(i));
-      }
+    std::vector<Polynomial> segments;
+    segments.reserve(functions.front()->segmentCount());
+    for (std::size_t i = 0; i < functions.front()->segmentCount(); ++i) {
+      Polynomial::Coefficients sum{};
+      for (std::size_t j = 0; j < functions.size(); ++j) addScaled(sum, weights[j], functions[j]->segment(i));
+      segments.emplace_back(sum);
     }
     return PiecewisePolynomial(functions.front()->breakpoints(), std::move(segments));
   }
@@ -100,19 +107,20 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
     if (b - merged.back() > PiecewisePolynomial::kDomainTolerance) merged.push_back(b);
   }
   merged.back() = tn;
-  std::vector<Polynomial> segments(merged.size() - 1);
+  std::vector<Polynomial> segments;
+  segments.reserve(merged.size() - 1);
   std::vector<std::size_t> index(functions.size(), 0);  // each function's segment, walked forward
   for (std::size_t i = 0; i + 1 < merged.size(); ++i) {
     const double middle = 0.5 * (merged[i] + merged[i + 1]);
-    Polynomial sum;
+    Polynomial::Coefficients sum{};
     for (std::size_t j = 0; j < functions.size(); ++j) {
       const PiecewisePolynomial& f = *functions[j];
       std::size_t& k = index[j];
       while (k + 1 < f.segmentCount() && f.breakpoints()[k + 1] <= middle) ++k;
       const double offset = merged[i] - f.breakpoints()[k];
-      sum = Polynomial::combination(1.0, sum, weights[j], offset == 0.0 ? f.segment(k) : f.segment(k).shifted(offset));
+      addScaled(sum, weights[j], offset == 0.0 ? f.segment(k) : f.segment(k).shifted(offset));
     }
-    segments[i] = sum;
+    segments.emplace_back(sum);
   }
   return PiecewisePolynomial(std::move(merged), std::move(segments));
 }
