@@ -30,7 +30,20 @@ LegPose legPoseFromAnkle(const SagittalLeg& leg, const LegModel& model, double p
 
 namespace {
 
-/// sin and cos of the knee's and the ankle's limits, once per leg model.
+/// The hip's bounds on xi = sin(gamma) for a torso inclination phi_t in the leg's plane:
+/// phi_H = -gamma - phi_t in [hip.min, hip.max]  <=>  gamma in [-phi_t - max, -phi_t - min].
+struct HipBounds {
+  HipBounds(const LegModel& model, double phi_t)
+      : possible(-phi_t - model.hip.max <= M_PI_2 && -phi_t - model.hip.min >= -M_PI_2),
+        xiMin(std::sin(std::clamp(-phi_t - model.hip.max, -M_PI_2, M_PI_2))),
+        xiMax(std::sin(std::clamp(-phi_t - model.hip.min, -M_PI_2, M_PI_2))) {}
+  bool possible;
+  double xiMin, xiMax;
+};
+
+/// What depends on the leg model only, once per plan: sin and cos of the knee's and the ankle's
+/// limits, a = l5 / l6, the knee bounds' amplitude and phase (below) and the hip's bounds for an
+/// upright torso.
 struct LimitTrig {
   explicit LimitTrig(const LegModel& model)
       : sinKneeMin(std::sin(model.knee.min)),
@@ -40,9 +53,26 @@ struct LimitTrig {
         sinAnkleMin(std::sin(model.ankle.min)),
         cosAnkleMin(std::cos(model.ankle.min)),
         sinAnkleMax(std::sin(model.ankle.max)),
-        cosAnkleMax(std::cos(model.ankle.max)) {}
+        cosAnkleMax(std::cos(model.ankle.max)),
+        a(model.l[4] / model.l[5]),
+        kneeR{std::hypot(a + cosKneeMin, sinKneeMin), std::hypot(a + cosKneeMax, sinKneeMax)},
+        kneeDelta{std::atan2(sinKneeMin, a + cosKneeMin), std::atan2(sinKneeMax, a + cosKneeMax)},
+        upright(model, 0.0) {}
   double sinKneeMin, cosKneeMin, sinKneeMax, cosKneeMax;
   double sinAnkleMin, cosAnkleMin, sinAnkleMax, cosAnkleMax;
+  double a;
+  double kneeR[2], kneeDelta[2];  ///< [min, max]
+  HipBounds upright;
+};
+
+/// sin and cos of a leg's fixed angles: phi_F, alpha = phi_F - phi_T and phi_t.
+struct LegAngles {
+  explicit LegAngles(const SagittalLeg& leg)
+      : LegAngles(std::sin(leg.phi_F), std::cos(leg.phi_F), std::sin(leg.phi_F - leg.phi_T),
+                  std::cos(leg.phi_F - leg.phi_T), std::sin(leg.phi_t), std::cos(leg.phi_t)) {}
+  LegAngles(double sinF, double cosF, double sinAlpha, double cosAlpha, double sinT, double cosT)
+      : sinF(sinF), cosF(cosF), sinAlpha(sinAlpha), cosAlpha(cosAlpha), sinT(sinT), cosT(cosT) {}
+  double sinF, cosF, sinAlpha, cosAlpha, sinT, cosT;
 };
 
 /// One leg's eqs. (1)-(3) as functions of beta = alpha - phi_A given by (beta, sin beta, cos beta),
@@ -50,31 +80,28 @@ struct LimitTrig {
 ///   xi(beta) = c0 + a sin(beta), a = l5 / l6,   z_t(beta) = z_A + l5 cos(beta) + l6 sqrt(1 - xi^2) + l7 cos(phi_t).
 class LegEquations {
  public:
-  LegEquations(const SagittalLeg& leg, const LegModel& model, const LimitTrig& trig) : model_(model), trig_(trig) {
+  LegEquations(const SagittalLeg& leg, const LegAngles& angles, const LegModel& model, const LimitTrig& trig)
+      : model_(model), trig_(trig), hip_(leg.phi_t == 0.0 ? trig.upright : HipBounds(model, leg.phi_t)) {
     const auto& l = model.l;
     alpha_ = leg.phi_F - leg.phi_T;
-    sinAlpha_ = std::sin(alpha_);
-    cosAlpha_ = std::cos(alpha_);
-    const double sinF = std::sin(leg.phi_F), cosF = std::cos(leg.phi_F);
+    sinAlpha_ = angles.sinAlpha;
+    cosAlpha_ = angles.cosAlpha;
+    const double sinF = angles.sinF, cosF = angles.cosF;
     const double x_A = leg.x_F + l[0] * sinF - l[1] * cosF - l[2] * cosAlpha_ + l[3] * sinAlpha_;
     z_A_ = leg.z_F + l[0] * cosF + l[1] * sinF + l[2] * sinAlpha_ + l[3] * cosAlpha_;
-    a_ = l[4] / l[5];
-    c0_ = (x_A - leg.x_t) / l[5] + l[6] / l[5] * std::sin(leg.phi_t);
-    torsoTop_ = l[6] * std::cos(leg.phi_t);
-    // Hip: phi_H = -gamma - phi_t in [hip.min, hip.max]  <=>  gamma in [-phi_t - max, -phi_t - min].
-    hipPossible_ = -leg.phi_t - model.hip.max <= M_PI_2 && -leg.phi_t - model.hip.min >= -M_PI_2;
-    xiHipMin_ = std::sin(std::clamp(-leg.phi_t - model.hip.max, -M_PI_2, M_PI_2));
-    xiHipMax_ = std::sin(std::clamp(-leg.phi_t - model.hip.min, -M_PI_2, M_PI_2));
+    a_ = trig.a;
+    c0_ = (x_A - leg.x_t) / l[5] + l[6] / l[5] * angles.sinT;
+    torsoTop_ = l[6] * angles.cosT;
   }
 
   /// How far beta is inside all limits: the least of the margins of the reach (1 - |xi|), of the
   /// knee and the hip (in xi) and of the knee's branch conditions (in rad); >= 0 exactly where the
   /// pose is within every limit.
   double margin(double beta, double s, double c) const {
-    if (!hipPossible_) return -1.0;
+    if (!hip_.possible) return -1.0;
     const double xi = c0_ + a_ * s;
     const double lower = model_.knee.min - beta, upper = model_.knee.max - beta;
-    double m = std::min({1.0 - std::abs(xi), M_PI_2 - lower, upper + M_PI_2, xi - xiHipMin_, xiHipMax_ - xi});
+    double m = std::min({1.0 - std::abs(xi), M_PI_2 - lower, upper + M_PI_2, xi - hip_.xiMin, hip_.xiMax - xi});
     // Knee: phi_K = beta + gamma in [min, max]  <=>  xi = sin(gamma) in [sin(min - beta), sin(max - beta)].
     if (lower > -M_PI_2) m = std::min(m, xi - (trig_.sinKneeMin * c - trig_.cosKneeMin * s));
     if (upper < M_PI_2) m = std::min(m, (trig_.sinKneeMax * c - trig_.cosKneeMax * s) - xi);
@@ -91,15 +118,14 @@ class LegEquations {
   double cosAlpha() const { return cosAlpha_; }
   double a() const { return a_; }
   double c0() const { return c0_; }
-  double xiHipMin() const { return xiHipMin_; }
-  double xiHipMax() const { return xiHipMax_; }
+  double xiHipMin() const { return hip_.xiMin; }
+  double xiHipMax() const { return hip_.xiMax; }
 
  private:
   const LegModel& model_;
-  double alpha_, sinAlpha_, cosAlpha_, z_A_, a_, c0_, torsoTop_;
-  double xiHipMin_, xiHipMax_;
-  bool hipPossible_;
   const LimitTrig& trig_;
+  HipBounds hip_;
+  double alpha_, sinAlpha_, cosAlpha_, z_A_, a_, c0_, torsoTop_;
 };
 
 /// The extrema of z_t over the feasible ankle angles, from their candidates.
@@ -183,8 +209,9 @@ class Extrema {
 
 namespace {
 
-HeightLimits heightLimits(const SagittalLeg& leg, const LegModel& model, const LimitTrig& trig) {
-  const LegEquations e(leg, model, trig);
+HeightLimits heightLimits(const SagittalLeg& leg, const LegAngles& angles, const LegModel& model,
+                          const LimitTrig& trig) {
+  const LegEquations e(leg, angles, model, trig);
   Extrema x(e, model);
   // z_t is smooth inside the feasible set; dz/dbeta = 0 where sin(beta + gamma) = 0: the stretched
   // knee, xi = -sin(beta) (phi_K = 0), or xi = sin(beta) (phi_K = +-pi). Every other extremum is at
@@ -206,8 +233,8 @@ HeightLimits heightLimits(const SagittalLeg& leg, const LegModel& model, const L
     // i.e. R sin(beta - delta) = -c0 with R cos(delta) = a + cos k, R sin(delta) = sin k.
     const double sk = limit == 0 ? trig.sinKneeMin : trig.sinKneeMax,
                  ck = limit == 0 ? trig.cosKneeMin : trig.cosKneeMax;
-    const double R = std::hypot(a + ck, sk);
-    if (R > 1e-12) x.offerShiftedSine(-c0, R, std::atan2(sk, a + ck), sk / R, (a + ck) / R);
+    const double R = trig.kneeR[limit];
+    if (R > 1e-12) x.offerShiftedSine(-c0, R, trig.kneeDelta[limit], sk / R, (a + ck) / R);
     // Its branch conditions, k - beta = +-pi/2.
     x.offer(k - M_PI_2, -ck, sk);
     x.offer(k + M_PI_2, ck, -sk);
@@ -218,7 +245,7 @@ HeightLimits heightLimits(const SagittalLeg& leg, const LegModel& model, const L
 }  // namespace
 
 HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
-  return heightLimits(leg, model, LimitTrig(model));
+  return heightLimits(leg, LegAngles(leg), model, LimitTrig(model));
 }
 
 namespace {
@@ -228,10 +255,21 @@ struct FootState {
   double x, y, z, yaw, phi_F, phi_T;
 };
 
-SagittalLeg sagittalLegOf(const FootState& foot, double x_t, double y_t, const RobotParameters& robot,
-                          const Eigen::Vector3d& torsoAxis) {
-  const double ux = std::cos(foot.yaw), uy = std::sin(foot.yaw), alpha = foot.phi_F - foot.phi_T;
-  const double ca = std::cos(alpha), sa = std::sin(alpha), cf = std::cos(foot.phi_F), sf = std::sin(foot.phi_F);
+/// sin and cos of a foot's yaw, heel-segment pitch alpha = phi_F - phi_T and phi_F.
+struct FootTrig {
+  explicit FootTrig(const FootState& foot)
+      : ux(std::cos(foot.yaw)),
+        uy(std::sin(foot.yaw)),
+        ca(std::cos(foot.phi_F - foot.phi_T)),
+        sa(std::sin(foot.phi_F - foot.phi_T)),
+        cf(std::cos(foot.phi_F)),
+        sf(std::sin(foot.phi_F)) {}
+  double ux, uy, ca, sa, cf, sf;
+};
+
+SagittalLeg sagittalLegOf(const FootState& foot, const FootTrig& trig, double x_t, double y_t,
+                          const RobotParameters& robot, const Eigen::Vector3d& torsoAxis) {
+  const double ux = trig.ux, uy = trig.uy, ca = trig.ca, sa = trig.sa, cf = trig.cf, sf = trig.sf;
   const FootGeometry& f = robot.foot;
   // Toe tip = reference + heel segment to the toe joint + toe segment to its tip (on the sole),
   // each a sagittal vector (x, z) pitched about the foot's y axis: (x cos + z sin, -x sin + z cos).
@@ -248,17 +286,26 @@ SagittalLeg sagittalLegOf(const FootState& foot, double x_t, double y_t, const R
   return leg;
 }
 
-/// A foot's splines read along increasing times.
+/// A foot's splines read along increasing times, with the sines and cosines of its angles (kept
+/// while they do not change: a standing foot).
 class FootReader {
  public:
   explicit FootReader(const FootTrajectory& f)
-      : x_(f.x), y_(f.y), z_(f.z), yaw_(f.yaw), phi_F_(f.phi_F), phi_T_(f.phi_T) {}
-  FootState at(double t) {
-    return {x_.evaluate(t), y_.evaluate(t), z_.evaluate(t), yaw_.evaluate(t), phi_F_.evaluate(t), phi_T_.evaluate(t)};
+      : x_(f.x), y_(f.y), z_(f.z), yaw_(f.yaw), phi_F_(f.phi_F), phi_T_(f.phi_T), trig_(last_) {}
+  const FootState& at(double t) {
+    state_ = {x_.evaluate(t), y_.evaluate(t), z_.evaluate(t), yaw_.evaluate(t), phi_F_.evaluate(t), phi_T_.evaluate(t)};
+    if (state_.yaw != last_.yaw || state_.phi_F != last_.phi_F || state_.phi_T != last_.phi_T) {
+      last_ = state_;
+      trig_ = FootTrig(last_);
+    }
+    return state_;
   }
+  const FootTrig& trig() const { return trig_; }
 
  private:
   MonotoneEvaluator x_, y_, z_, yaw_, phi_F_, phi_T_;
+  FootState state_{}, last_{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  FootTrig trig_;
 };
 
 }  // namespace
@@ -267,7 +314,7 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
                         const Eigen::Vector3d& torsoAxis) {
   const FootState state{foot.x.evaluate(t),   foot.y.evaluate(t),     foot.z.evaluate(t),
                         foot.yaw.evaluate(t), foot.phi_F.evaluate(t), foot.phi_T.evaluate(t)};
-  return sagittalLegOf(state, x_t, y_t, robot, torsoAxis);
+  return sagittalLegOf(state, FootTrig(state), x_t, y_t, robot, torsoAxis);
 }
 
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
@@ -289,7 +336,12 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     const Eigen::Vector3d axis =
         lean.upright() ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(torsoRotation(feet, lean, t).R.col(2));
     for (FootReader* foot : {&left, &right}) {
-      const HeightLimits limits = heightLimits(sagittalLegOf(foot->at(t), x_t, y_t, robot, axis), robot.leg, trig);
+      const FootState& state = foot->at(t);
+      const FootTrig& f = foot->trig();
+      const SagittalLeg leg = sagittalLegOf(state, f, x_t, y_t, robot, axis);
+      // alpha and phi_F as in sagittalLegOf; phi_t = 0 for an upright torso.
+      const LegAngles angles = leg.phi_t == 0.0 ? LegAngles(f.sf, f.cf, f.sa, f.ca, 0.0, 1.0) : LegAngles(leg);
+      const HeightLimits limits = heightLimits(leg, angles, robot.leg, trig);
       zMin = std::max(zMin, limits.feasible ? limits.zMin : inf);
       zMax = std::min(zMax, limits.feasible ? limits.zMax : -inf);
     }
