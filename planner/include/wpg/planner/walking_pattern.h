@@ -23,15 +23,21 @@ namespace wpg::planner {
 /// | collocationSpacing    | s    | knot spacing of Stage 4.2 (paper: 0.1 s)          |
 /// | controlPointSpacing   | s    | z_t control points of Stage 3.2 (paper: 0.1 s)    |
 /// | residualSamples       |      | residual samples per knot interval of Stage 4.2   |
+/// |                       |      | (midpoints of equal parts; 2: at 1/4 and 3/4)     |
 /// | zmpEnds               |      | Stage 4 may correct the ZMP at the ends (default) |
 /// | refineAbove           | m    | Stage 4.2 splits knot intervals whose model-ZMP   |
 /// |                       |      | deviation exceeds this (at the residual samples)  |
+///
+/// The residual vanishes at the knots (the collocation sites), so in between it peaks near the
+/// middle: samples at 1/4 and 3/4 see about 3/4 of a parabola's peak. With 2 samples and 10 mm the
+/// shipped plans keep their model ZMP within 12.6 mm of the planned one every 1 ms (with 4 samples
+/// within 10.1 mm, at a third more work for the whole plan; see the README's runtime section).
 struct PlannerOptions {
   CollocationMode collocation = CollocationMode::kQuintic;
   double provisionalSpacing = 0.2;
   double collocationSpacing = 0.1;
   double controlPointSpacing = 0.1;
-  int residualSamples = 4;
+  int residualSamples = 2;
   ZmpEnds zmpEnds = ZmpEnds::kCorrected;
   double refineAbove = 0.01;
 };
