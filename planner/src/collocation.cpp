@@ -219,18 +219,20 @@ QuinticRow quinticRow(const detail::KnotScales& k, const std::vector<OdeCoeffici
 }
 
 /// The knot triples (F, F', F'') of the interior knots from the reduced unknowns (F_i, s_i F'_i)
-/// (x[2 (i - 1)], x[2 (i - 1) + 1]), F''_i from the ODE row with tau(i) at site i.
-template <class Tau>
+/// (unknown(i), a 2-vector), F''_i from the ODE row with tau(i) at site i.
+template <class Unknown, class Tau>
 std::vector<double> quinticTriples(const detail::KnotScales& k, const std::vector<OdeCoefficients>& site,
-                                   const std::vector<double>& x, Tau&& tau) {
+                                   Unknown&& unknown, Tau&& tau) {
   const std::size_t n = k.inverseLength.size();
-  std::vector<double> triples(3 * (n - 1));
+  std::vector<double> triples;
+  triples.reserve(3 * (n - 1));
   for (std::size_t i = 1; i < n; ++i) {
-    const double y = x[2 * (i - 1)], d = x[2 * (i - 1) + 1] * k.inverseScale[i];
+    const Eigen::Vector2d x = unknown(i);
+    const double y = x(0), d = x(1) * k.inverseScale[i];
     const OdeCoefficients& o = site[i];
-    triples[3 * (i - 1)] = y;
-    triples[3 * (i - 1) + 1] = d;
-    triples[3 * (i - 1) + 2] = (tau(i) - o.beta * d - o.gamma * y) / o.alpha;
+    triples.push_back(y);
+    triples.push_back(d);
+    triples.push_back((tau(i) - o.beta * d - o.gamma * y) / o.alpha);
   }
   return triples;
 }
@@ -252,7 +254,9 @@ std::vector<double> solveQuinticBlock(const detail::KnotScales& k, const std::ve
       n - 1, assembleKnot,
       solver == CollocationSolver::kBlockLu ? BlockTridiagonalSolver::kBlockLu : BlockTridiagonalSolver::kBandedLu);
   if (solution.solvedBy == BlockTridiagonalSolver::kBandedLu) solver = CollocationSolver::kBandedLu;
-  return quinticTriples(k, site, solution.x, [&](std::size_t i) { return site[i].tau; });
+  return quinticTriples(
+      k, site, [&](std::size_t i) { return Eigen::Vector2d(solution.x[2 * (i - 1)], solution.x[2 * (i - 1) + 1]); },
+      [&](std::size_t i) { return site[i].tau; });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -350,8 +354,9 @@ DenseSystem denseFromBlockRows(std::size_t m, const AssembleRow& assembleRow) {
 }
 
 /// The C2 quintic spline of the knot triples: `start`, the interior ones (3 per knot), `end`.
-PiecewisePolynomial quinticSpline(const std::vector<double>& t, const std::vector<double>& triples,
-                                  const BoundaryTriple& start, const BoundaryTriple& end) {
+PiecewisePolynomial quinticSpline(const std::vector<double>& t, const detail::KnotScales& k,
+                                  const std::vector<double>& triples, const BoundaryTriple& start,
+                                  const BoundaryTriple& end) {
   const std::size_t n = t.size() - 1;
   auto triple = [&](std::size_t k) -> BoundaryTriple {
     if (k == 0) return start;
@@ -363,8 +368,8 @@ PiecewisePolynomial quinticSpline(const std::vector<double>& t, const std::vecto
   BoundaryTriple left = triple(0);
   for (std::size_t i = 0; i < n; ++i) {
     const BoundaryTriple right = triple(i + 1);
-    segments.push_back(Polynomial::quinticHermite(t[i + 1] - t[i], left.value, left.derivative, left.second,
-                                                  right.value, right.derivative, right.second));
+    segments.push_back(Polynomial::quinticHermite(t[i + 1] - t[i], k.inverseLength[i], left.value, left.derivative,
+                                                  left.second, right.value, right.derivative, right.second));
     left = right;
   }
   return PiecewisePolynomial(t, std::move(segments));
@@ -432,9 +437,8 @@ std::vector<std::vector<double>> solveQuinticShared(const detail::KnotScales& k,
     x[m - 1] = g[(m - 1) * K + j];
     for (std::size_t i = m - 1; i-- > 0;) x[i] = g[i * K + j] - G[i] * x[i + 1];
     if (!accurate(L, D, U, b, K, j, x)) return {};
-    std::vector<double> flat(2 * m);
-    for (std::size_t i = 0; i < m; ++i) flat[2 * i] = x[i](0), flat[2 * i + 1] = x[i](1);
-    triples.push_back(quinticTriples(k, site, flat, [&](std::size_t i) { return rhs[j].tauAtSites[i - 1]; }));
+    triples.push_back(quinticTriples(
+        k, site, [&](std::size_t i) { return x[i - 1]; }, [&](std::size_t i) { return rhs[j].tauAtSites[i - 1]; }));
   }
   return triples;
 }
@@ -485,7 +489,7 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
                                           ? solveQuinticDense(scales, site, problem.start, problem.end)
                                           : solveQuinticBlock(scales, site, problem.start, problem.end, used);
 
-  return finish(kWhere, quinticSpline(t, triples, problem.start, problem.end), used, problem, options);
+  return finish(kWhere, quinticSpline(t, scales, triples, problem.start, problem.end), used, problem, options);
 }
 
 CollocationResult collocateCubic(const CollocationProblem& problem, const CollocationOptions& options) {
@@ -569,7 +573,7 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
   const std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, rhs);
   for (std::size_t j = 0; j < rhs.size(); ++j) {
     if (!triples.empty()) {
-      splines.push_back(quinticSpline(t, triples[j], rhs[j].start, rhs[j].end));
+      splines.push_back(quinticSpline(t, scales, triples[j], rhs[j].start, rhs[j].end));
       continue;
     }
     // A near-singular pivot or an inaccurate solution: each on its own, with the checked solvers.
