@@ -544,8 +544,8 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
   return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), used, problem, options);
 }
 
-std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
-                                                        const std::vector<CollocationRhs>& rhs) {
+std::vector<std::vector<double>> collocateQuinticSharedTriples(const CollocationProblem& problem,
+                                                               const std::vector<CollocationRhs>& rhs) {
   constexpr const char* kWhere = "collocateQuinticShared";
   checkProblem(kWhere, problem, {0, CollocationSolver::kBlockLu});
   const std::vector<double>& t = problem.knots;
@@ -569,14 +569,11 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
       }
     }
   }
-  std::vector<PiecewisePolynomial> splines;
-  const std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, rhs);
+  std::vector<std::vector<double>> triples = solveQuinticShared(scales, site, rhs);
+  if (!triples.empty()) return triples;
+  // A near-singular pivot or an inaccurate solution: each on its own, with the checked solvers;
+  // a segment's Taylor coefficients at its start are (F, F', F''/2) of the knot.
   for (std::size_t j = 0; j < rhs.size(); ++j) {
-    if (!triples.empty()) {
-      splines.push_back(quinticSpline(t, scales, triples[j], rhs[j].start, rhs[j].end));
-      continue;
-    }
-    // A near-singular pivot or an inaccurate solution: each on its own, with the checked solvers.
     std::vector<OdeCoefficients> own(site.begin() + 1, site.end() - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) own[i].tau = rhs[j].tauAtSites[i];
     CollocationProblem single;
@@ -584,9 +581,35 @@ std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem
     single.coefficientBatch = [&own](const std::vector<double>&, std::vector<OdeCoefficients>& out) { out = own; };
     single.start = rhs[j].start;
     single.end = rhs[j].end;
-    splines.push_back(collocateQuintic(single, {0, CollocationSolver::kBlockLu}).spline);
+    const PiecewisePolynomial spline = collocateQuintic(single, {0, CollocationSolver::kBlockLu}).spline;
+    std::vector<double>& own3 = triples.emplace_back();
+    for (std::size_t i = 1; i < n; ++i) {
+      const Polynomial::Coefficients& c = spline.segment(i).coefficients();
+      own3.insert(own3.end(), {c[0], c[1], 2.0 * c[2]});
+    }
+  }
+  return triples;
+}
+
+std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
+                                                        const std::vector<CollocationRhs>& rhs) {
+  const std::vector<std::vector<double>> triples = collocateQuinticSharedTriples(problem, rhs);
+  const detail::KnotScales scales = detail::knotScales(problem.knots);
+  std::vector<PiecewisePolynomial> splines;
+  for (std::size_t j = 0; j < rhs.size(); ++j) {
+    splines.push_back(quinticSpline(problem.knots, scales, triples[j], rhs[j].start, rhs[j].end));
   }
   return splines;
+}
+
+PiecewisePolynomial quinticSplineOfTriples(const std::vector<double>& knots, const std::vector<double>& triples,
+                                           const BoundaryTriple& start, const BoundaryTriple& end) {
+  detail::checkKnots("quinticSplineOfTriples", knots, 2);
+  if (triples.size() != 3 * (knots.size() - 2)) {
+    throw InvalidArgumentError("quinticSplineOfTriples: need 3 values per interior knot, got " +
+                               std::to_string(triples.size()) + " for " + std::to_string(knots.size() - 2));
+  }
+  return quinticSpline(knots, detail::knotScales(knots), triples, start, end);
 }
 
 }  // namespace wpg::planner

@@ -141,10 +141,14 @@ std::vector<PiecewisePolynomial> collocateAll(const std::vector<double>& knots,
   return splines;
 }
 
+/// The residual alpha F'' + gamma F - tau of eq. (5) for F, F', F'' = v.
+double residualOf(const std::array<double, 3>& v, const OdeCoefficients& c) {
+  return c.alpha * v[2] + c.beta * v[1] + c.gamma * v[0] - c.tau;
+}
+
 /// The residual alpha F'' + gamma F - tau of eq. (5) at t.
 double residualAt(MonotoneEvaluator& f, double t, const OdeCoefficients& c) {
-  const auto v = f.evaluateUpToSecond(t);
-  return c.alpha * v[2] + c.beta * v[1] + c.gamma * v[0] - c.tau;
+  return residualOf(f.evaluateUpToSecond(t), c);
 }
 
 /// The shapes b_0, b_n of the ZMP's boundary corrections (zmpBoundaryShapes).
@@ -252,17 +256,56 @@ struct KnotGrid {
   }
 };
 
+/// A solution read at the samples: a spline (cubic collocation), or the quintic Hermite segment of
+/// knot triples for the sample's knot interval (quintic, before the solutions are combined).
+class SplineReader {
+ public:
+  explicit SplineReader(const PiecewisePolynomial& f) : f_(f) {}
+  std::array<double, 3> at(double t, std::size_t) { return f_.evaluateUpToSecond(t); }
+
+ private:
+  MonotoneEvaluator f_;
+};
+
+class TripleReader {
+ public:
+  TripleReader(const std::vector<double>& knots, const std::vector<double>& triples, const BoundaryTriple& start,
+               const BoundaryTriple& end)
+      : knots_(knots), triples_(triples), start_(start), end_(end) {}
+  std::array<double, 3> at(double t, std::size_t interval) {
+    if (interval != interval_) {
+      interval_ = interval;
+      const BoundaryTriple a = triple(interval), b = triple(interval + 1);
+      const double h = knots_[interval + 1] - knots_[interval];
+      segment_ =
+          Polynomial::quinticHermite(h, 1.0 / h, a.value, a.derivative, a.second, b.value, b.derivative, b.second);
+    }
+    return segment_.evaluateUpToSecond(t - knots_[interval]);
+  }
+
+ private:
+  BoundaryTriple triple(std::size_t k) const {
+    if (k == 0) return start_;
+    if (k + 1 == knots_.size()) return end_;
+    return {triples_[3 * (k - 1)], triples_[3 * (k - 1) + 1], triples_[3 * (k - 1) + 2]};
+  }
+  const std::vector<double>& knots_;
+  const std::vector<double>& triples_;
+  BoundaryTriple start_, end_;
+  std::size_t interval_ = static_cast<std::size_t>(-1);
+  Polynomial segment_;
+};
+
 /// The amplitudes (c_0, c_n) per axis of the ZMP's boundary corrections: least squares of the
-/// model-ZMP deviation (residual / contact force) of F0 + c_0 F_0 + c_n F_n at the samples within
-/// kBoundaryWindow of the ends.
-std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelAt& samples,
-                                                     const std::array<PiecewisePolynomial, 2>& F0,
-                                                     const std::array<PiecewisePolynomial, 2>& response) {
-  MonotoneEvaluator f0[2] = {MonotoneEvaluator(F0[0]), MonotoneEvaluator(F0[1])};
-  MonotoneEvaluator fr[2] = {MonotoneEvaluator(response[0]), MonotoneEvaluator(response[1])};
+/// model-ZMP deviation (residual / contact force) of F0 + c_0 F_0 + c_n F_n at the grid's samples
+/// within kBoundaryWindow of the ends (F0 per axis, F_0 and F_n the responses).
+template <class Reader>
+std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const KnotGrid& grid, std::array<Reader, 2> F0,
+                                                     std::array<Reader, 2> response) {
+  const ModelAt& samples = grid.samples;
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  const double t0 = F0[0].startTime(), tn = F0[0].endTime();
+  const double t0 = grid.knots.front(), tn = grid.knots.back();
   for (std::size_t i = 0; i < samples.times.size(); ++i) {
     const double s = samples.times[i];
     if (s > t0 + kBoundaryWindow && s < tn - kBoundaryWindow) continue;
@@ -270,11 +313,12 @@ std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const ModelAt& samples,
     for (int j = 0; j < 2; ++j) {
       OdeCoefficients o = samples.x[i];
       o.tau = -samples.shape[i][j] * samples.force[i];
-      a(j) = residualAt(fr[j], s, o) / samples.force[i];
+      a(j) = residualOf(response[j].at(s, grid.interval[i]), o) / samples.force[i];
     }
     normal += a * a.transpose();
     for (int axis = 0; axis < 2; ++axis) {
-      rhs[axis] -= a * residualAt(f0[axis], s, axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
+      const OdeCoefficients& o = axis == 0 ? samples.x[i] : samples.y[i];
+      rhs[axis] -= a * residualOf(F0[axis].at(s, grid.interval[i]), o) / samples.force[i];
     }
   }
   const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
@@ -304,6 +348,34 @@ std::vector<double> correctedTau(const ModelAt& sites, const std::vector<OdeCoef
   return tau;
 }
 
+/// Quintic collocation of the four right-hand sides (x, y and the responses to b_0, b_n) with the
+/// corrections fitted: the solutions are combined as knot triples, so that only x_t and y_t
+/// become splines.
+HorizontalMotion fitAndCombine(const KnotGrid& grid, const std::vector<CollocationRhs>& rhs) {
+  CollocationProblem problem;
+  problem.knots = grid.knots;
+  problem.coefficientBatch = [&](const std::vector<double>&, std::vector<OdeCoefficients>& out) { out = grid.sites.x; };
+  const std::vector<std::vector<double>> triples = collocateQuinticSharedTriples(problem, rhs);
+  auto reader = [&](std::size_t j) { return TripleReader(grid.knots, triples[j], rhs[j].start, rhs[j].end); };
+  const std::array<Eigen::Vector2d, 2> c =  // [axis] = (c_0, c_n)
+      fitBoundaryAmplitudes(grid, std::array<TripleReader, 2>{reader(0), reader(1)},
+                            std::array<TripleReader, 2>{reader(2), reader(3)});
+  HorizontalMotion result;
+  result.knots = grid.knots;
+  for (int axis = 0; axis < 2; ++axis) {
+    std::vector<double> combined = triples[axis];
+    for (std::size_t k = 0; k < combined.size(); ++k) {
+      combined[k] += c[axis](0) * triples[2][k] + c[axis](1) * triples[3][k];
+    }
+    // The responses' end triples are zero: the ends stay those of F0.
+    (axis == 0 ? result.x_t : result.y_t) =
+        quinticSplineOfTriples(grid.knots, combined, rhs[axis].start, rhs[axis].end);
+  }
+  result.zmpStartShift = {c[0](0), c[1](0)};
+  result.zmpEndShift = {c[0](1), c[1](1)};
+  return result;
+}
+
 /// The collocation of one grid: x_t, y_t, and with `fit` the ZMP's boundary corrections, whose
 /// amplitudes are fitted at the samples within kBoundaryWindow of the ends; otherwise those of
 /// `fixed` (zero: Stage 2's ZMP as it is).
@@ -328,6 +400,7 @@ HorizontalMotion collocateOnGrid(const KnotGrid& grid, const ModelAtEnds& ends, 
     tau.resize(grid.sites.times.size());
     for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = -grid.sites.shape[i][j] * grid.sites.force[i];
   }
+  if (fit && mode == CollocationMode::kQuintic) return fitAndCombine(grid, rhsList);
   std::vector<PiecewisePolynomial> solved = collocateAll(grid.knots, grid.sites.x, rhsList, mode);
   std::array<PiecewisePolynomial, 2> F0{std::move(solved[0]), std::move(solved[1])};
   if (!fit) {
@@ -344,7 +417,9 @@ HorizontalMotion collocateOnGrid(const KnotGrid& grid, const ModelAtEnds& ends, 
   // axis minimise the model-ZMP deviation (residual / contact force) near the ends in the
   // least-squares sense.
   std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
-  const std::array<Eigen::Vector2d, 2> c = fitBoundaryAmplitudes(grid.samples, F0, response);  // [axis] = (c_0, c_n)
+  const std::array<Eigen::Vector2d, 2> c =  // [axis] = (c_0, c_n)
+      fitBoundaryAmplitudes(grid, std::array<SplineReader, 2>{SplineReader(F0[0]), SplineReader(F0[1])},
+                            std::array<SplineReader, 2>{SplineReader(response[0]), SplineReader(response[1])});
   result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
   result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
   result.zmpStartShift = {c[0](0), c[1](0)};

@@ -99,6 +99,17 @@ struct CollocationRhs {
 std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
                                                         const std::vector<CollocationRhs>& rhs);
 
+/// collocateQuinticShared's solutions as their knot triples, (F, F', F'') of t_1..t_{n-1} in a
+/// row per rhs (the end triples are rhs[j]'s): solutions can be combined linearly before one
+/// spline is made of them (quinticSplineOfTriples).
+std::vector<std::vector<double>> collocateQuinticSharedTriples(const CollocationProblem& problem,
+                                                               const std::vector<CollocationRhs>& rhs);
+
+/// The C2 quintic spline whose segments are the quintic Hermite polynomials of the knot triples
+/// `start`, triples (3 per interior knot), `end`. Throws for bad knots or a wrong triple count.
+PiecewisePolynomial quinticSplineOfTriples(const std::vector<double>& knots, const std::vector<double>& triples,
+                                           const BoundaryTriple& start, const BoundaryTriple& end);
+
 /// Cubic spline collocation (the earlier method, Buschmann et al. [4]). F is a C2 cubic spline
 /// stored by knot values and moments F''. F(t_0), F''(t_0), F(t_n), F''(t_n) hold by
 /// construction. F'(t_0) and F'(t_n) are met through two virtual knots at the midpoints of the
