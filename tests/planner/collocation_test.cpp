@@ -224,6 +224,42 @@ TEST(Collocation, SharedQuinticEqualsOneCollocationPerRightHandSide) {
   EXPECT_THROW(collocateQuinticShared(p, wrong), InvalidArgumentError);
 }
 
+// The triples are the splines' (F, F', F'') at the interior knots, and a linear combination of
+// triples makes the spline of the combined right-hand sides (superposition, 1e-10 relative).
+TEST(Collocation, SharedTriplesCombineLinearly) {
+  CollocationProblem p = inconsistentProblem(40);
+  const std::vector<double> sites = collocationSites(p.knots);
+  std::vector<CollocationRhs> rhs(3);
+  for (std::size_t j = 0; j < 2; ++j) {
+    for (double t : sites) rhs[j].tauAtSites.push_back(p.coefficients(t).tau * (1.0 + j) + 3.0 * j * std::cos(t));
+    rhs[j].start = {0.1 + j, -0.2 * j, 0.3};
+    rhs[j].end = {-0.1, 0.05 * j, 0.0};
+  }
+  const double w = -0.7;  // rhs 2 = rhs 0 + w rhs 1
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    rhs[2].tauAtSites.push_back(rhs[0].tauAtSites[i] + w * rhs[1].tauAtSites[i]);
+  rhs[2].start = {rhs[0].start.value + w * rhs[1].start.value, rhs[0].start.derivative + w * rhs[1].start.derivative,
+                  rhs[0].start.second + w * rhs[1].start.second};
+  rhs[2].end = {rhs[0].end.value + w * rhs[1].end.value, rhs[0].end.derivative + w * rhs[1].end.derivative,
+                rhs[0].end.second + w * rhs[1].end.second};
+  const auto triples = collocateQuinticSharedTriples(p, rhs);
+  const auto splines = collocateQuinticShared(p, rhs);
+  ASSERT_EQ(triples.size(), 3u);
+  for (std::size_t i = 1; i + 1 < p.knots.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(triples[0][3 * (i - 1) + d], splines[0].evaluate(p.knots[i], d),
+                  1e-12 * (1.0 + std::abs(triples[0][3 * (i - 1) + d])));
+    }
+  }
+  std::vector<double> combined(triples[0]);
+  for (std::size_t k = 0; k < combined.size(); ++k) combined[k] += w * triples[1][k];
+  const PiecewisePolynomial sum = quinticSplineOfTriples(p.knots, combined, rhs[2].start, rhs[2].end);
+  const auto [diff, scale] = difference(sum, splines[2], 2001);
+  EXPECT_LE(diff, 1e-10 * scale);
+  combined.pop_back();
+  EXPECT_THROW(quinticSplineOfTriples(p.knots, combined, rhs[2].start, rhs[2].end), InvalidArgumentError);
+}
+
 // Beyond the reach of the dense oracle: block LU (no pivoting) against banded LU with partial
 // pivoting on long horizons of eq. (5)-like problems (m_t z_t ~ 50 kg m, 0.1 s knots).
 TEST(Collocation, BlockLuEqualsPivotingLuOnLongHorizons) {
