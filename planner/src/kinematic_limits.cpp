@@ -250,6 +250,29 @@ HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model) {
 
 namespace {
 
+HeightLimits stretchedKnee(const SagittalLeg& leg, const LegAngles& angles, const LegModel& model,
+                           const LimitTrig& trig) {
+  const LegEquations e(leg, angles, model, trig);
+  HeightLimits limits;
+  const double s = -e.c0() / (1.0 + e.a());  // sin(beta)
+  if (!(std::abs(s) <= 1.0)) return limits;
+  const double beta = std::asin(s);
+  limits.feasible = true;
+  limits.zMax = e.height(s, std::sqrt(1.0 - s * s));
+  limits.phi_AAtMax = e.alpha() - beta;
+  limits.zMin = -std::numeric_limits<double>::infinity();
+  limits.phi_AAtMin = limits.phi_AAtMax;
+  return limits;
+}
+
+}  // namespace
+
+HeightLimits stretchedKneeLimits(const SagittalLeg& leg, const LegModel& model) {
+  return stretchedKnee(leg, LegAngles(leg), model, LimitTrig(model));
+}
+
+namespace {
+
 /// A foot's state at one instant.
 struct FootState {
   double x, y, z, yaw, phi_F, phi_T;
@@ -319,7 +342,7 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
 
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
                                         const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
-                                        const TorsoLean& lean) {
+                                        const TorsoLean& lean, VerticalBounds bounds) {
   if (!(dt > 0.0)) throw InvalidArgumentError("planTorsoHeightWithinLimits: dt must be > 0 s");
   const double T = feet.endTime;
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(T / dt)));
@@ -341,7 +364,8 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
       const SagittalLeg leg = sagittalLegOf(state, f, x_t, y_t, robot, axis);
       // alpha and phi_F as in sagittalLegOf; phi_t = 0 for an upright torso.
       const LegAngles angles = leg.phi_t == 0.0 ? LegAngles(f.sf, f.cf, f.sa, f.ca, 0.0, 1.0) : LegAngles(leg);
-      const HeightLimits limits = heightLimits(leg, angles, robot.leg, trig);
+      const HeightLimits limits = bounds == VerticalBounds::kLimits ? heightLimits(leg, angles, robot.leg, trig)
+                                                                    : stretchedKnee(leg, angles, robot.leg, trig);
       zMin = std::max(zMin, limits.feasible ? limits.zMin : inf);
       zMax = std::min(zMax, limits.feasible ? limits.zMax : -inf);
     }

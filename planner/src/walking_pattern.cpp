@@ -156,8 +156,8 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
   times.provisionalCollocation = secondsSince(start);
 
   start = Clock::now();
-  TorsoHeight height =
-      planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing, scenario.torsoLean);
+  TorsoHeight height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing,
+                                                   scenario.torsoLean, options.vertical);
   times.torsoHeightLimits = secondsSince(start);
 
   start = Clock::now();

@@ -25,6 +25,13 @@ corrected=$(maxDeviation)
 asPlanned=$(maxDeviation)
 check "--zmp-ends: corrected within 25 mm ($corrected), as-planned beyond 100 mm ($asPlanned)" \
   awk -v c="$corrected" -v a="$asPlanned" 'BEGIN { exit !(c != "" && a != "" && c <= 25 && a > 100) }'
+# The previous method's vertical bound (the stretched knee, no lower limit) never overlaps; the
+# exact limits do at a few control points of the platform.
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical limits >"$work/out" 2>&1
+check "--vertical limits: the limits overlap somewhere" grep -qE "limits overlap at [1-9][0-9]* of 180 control points" "$work/out"
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical stretched >"$work/out" 2>&1
+check "--vertical stretched: plans" test $? -eq 0
+check "--vertical stretched: no lower limit, nothing overlaps" grep -q "limits overlap at 0 of 180 control points" "$work/out"
 
 # Bad input: expect exit 2, a message with the given text, and no csv.
 bad() {  # bad NAME TEXT SCENARIO-FILE [ARGS...]
@@ -50,6 +57,7 @@ bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
 bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
 bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
 bad "bad zmp ends" "--zmp-ends: expected corrected or as-planned, got 'sideways'" "$root/scenarios/flat_10_steps.yaml" --zmp-ends sideways
+bad "bad vertical" "--vertical: expected limits or stretched, got 'up'" "$root/scenarios/flat_10_steps.yaml" --vertical up
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
 bad "option of another command" "plan: option --video does not apply here" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
 # wpg sim: closed loop with a log, and its bad input.

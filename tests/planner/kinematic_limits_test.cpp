@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
@@ -101,6 +102,64 @@ TEST(TorsoHeightLimits, TheClosedFormFindsTheBruteForceOptima) {
     }
   }
   EXPECT_GT(feasible, 300);
+}
+
+// The previous method's bound: the stretched leg's height is the largest z_t of eqs. (1)-(3) over
+// every ankle angle, with no joint range (20001 samples of phi_A over a full turn come within
+// 1 mm and never above), attained with the knee at phi_K = 0; it is above the exact limits'
+// z_t,max (which keep the joints in range), and there is no lower bound.
+TEST(StretchedKneeLimits, TheStretchedLegIsTheHighestPose) {
+  const LegModel model = lolaParameters().leg;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0), lean(-0.3, 0.3);
+  int feasible = 0;
+  for (int draw = 0; draw < 200; ++draw) {
+    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), draw % 2 ? lean(rng) : 0.0, dx(rng)};
+    const HeightLimits stretched = stretchedKneeLimits(leg, model);
+    double best = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 20000; ++k) {
+      const LegPose p = legPoseFromAnkle(leg, model, -M_PI + 2.0 * M_PI * k / 20000.0);
+      if (p.reachable) best = std::max(best, p.z_t);
+    }
+    ASSERT_EQ(stretched.feasible, std::isfinite(best)) << "draw " << draw;
+    if (!stretched.feasible) continue;
+    ++feasible;
+    EXPECT_GE(stretched.zMax, best - 1e-12) << "draw " << draw;
+    EXPECT_LT(stretched.zMax - best, 1e-3) << "draw " << draw;
+    EXPECT_EQ(stretched.zMin, -std::numeric_limits<double>::infinity());
+    const LegPose p = legPoseFromAnkle(leg, model, stretched.phi_AAtMax);
+    ASSERT_TRUE(p.reachable);
+    EXPECT_NEAR(p.phi_K, 0.0, 1e-6) << "draw " << draw;
+    EXPECT_NEAR(p.z_t, stretched.zMax, 1e-9) << "draw " << draw;
+    const HeightLimits exact = torsoHeightLimits(leg, model);
+    if (exact.feasible) {
+      EXPECT_GE(stretched.zMax, exact.zMax - 1e-12) << "draw " << draw;
+    }
+  }
+  EXPECT_GT(feasible, 150);
+}
+
+// Stage 3.2 with the stretched-knee bound: no lower limit, every control point below z_t,max
+// minus the safety margin, and the plan's z_t at least as high as with the exact limits
+// somewhere (the bound is looser).
+TEST(PlanTorsoHeightWithinLimits, TheStretchedBoundHasNoLowerLimit) {
+  const RobotParameters robot = lolaParameters();
+  const Scenario s = testing::randomScenario(3, 12);
+  const FootMotion feet = planFootMotion(s, robot);
+  const ZmpPlan zmp = planZmp(s, feet, robot);
+  const PiecewisePolynomial z_des = planTorsoHeight(s, feet, robot);
+  const HorizontalMotion provisional = collocateHorizontal(feet, zmp, z_des, robot, CollocationMode::kQuintic, 0.2);
+  const TorsoHeight exact = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1);
+  const TorsoHeight stretched =
+      planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1, {}, VerticalBounds::kStretched);
+  ASSERT_EQ(stretched.controlTimes.size(), exact.controlTimes.size());
+  for (std::size_t k = 0; k < stretched.controlTimes.size(); ++k) {
+    EXPECT_EQ(stretched.zMin[k], -std::numeric_limits<double>::infinity());
+    EXPECT_GE(stretched.zMax[k], exact.zMax[k] - 1e-12) << k;
+    if (k > 0 && k + 1 < stretched.controlTimes.size()) {
+      EXPECT_LE(stretched.controlValues[k], stretched.zMax[k] - robot.torsoHeightSafety + 1e-12) << k;
+    }
+  }
 }
 
 TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4) {

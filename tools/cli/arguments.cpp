@@ -96,6 +96,11 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       if (ends != "corrected" && ends != "as-planned")
         throw UsageError{"--zmp-ends: expected corrected or as-planned, got '" + ends + "'"};
       a.zmpEndsAsPlanned = ends == "as-planned";
+    } else if (arg == "--vertical") {
+      const std::string bounds = value();
+      if (bounds != "limits" && bounds != "stretched")
+        throw UsageError{"--vertical: expected limits or stretched, got '" + bounds + "'"};
+      a.vertical = bounds == "limits" ? planner::VerticalBounds::kLimits : planner::VerticalBounds::kStretched;
     } else if (arg == "--csv") {
       a.csv = value();
     } else if (arg == "--dt") {
@@ -194,6 +199,7 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
   in.robot = config::loadRobotParameters(a.robot);
   in.scenario = config::loadScenario(a.scenario, in.robot);
   in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
+  in.options.vertical = a.vertical;
   if (a.zmpEndsAsPlanned) {  // the paper's Stage 4: Stage 2's ZMP as it is, no refinement
     in.options.zmpEnds = planner::ZmpEnds::kAsPlanned;
     in.options.refineAbove = std::numeric_limits<double>::infinity();

@@ -50,6 +50,8 @@ struct PlanArguments {
   bool collocationGiven = false;
   planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
   bool zmpEndsAsPlanned = false;  ///< --zmp-ends as-planned: Stage 4 without the boundary corrections
+  /// --vertical limits (default: the exact kinematic limits) or stretched (the previous method's bound)
+  planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
   double dt = 0.01;
   int repeat = 1;
   std::string log;

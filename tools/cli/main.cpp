@@ -14,8 +14,9 @@ namespace wpg::cli {
 
 const char* const kUsage =
     "usage: wpg plan <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends corrected|as-planned]\n"
-    "                [--csv FILE] [--dt S] [--repeat N] [--robot FILE]\n"
-    "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends ...] [--log FILE] [--until S]\n"
+    "                [--vertical limits|stretched] [--csv FILE] [--dt S] [--repeat N] [--robot FILE]\n"
+    "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends ...] [--vertical ...]\n"
+    "                [--log FILE] [--until S]\n"
     "                [--robot FILE]\n"
     "                [--controller FILE] [--sensors ideal|lola|FILE] [--model-error FILE]\n"
     "                [--joints elastic|rigid]\n"
@@ -27,6 +28,8 @@ const char* const kUsage =
     "  --zmp-ends E   (plan, sim) corrected (default: Stage 4 moves the ZMP near the ends so that the\n"
     "                 plan is consistent with its model, and refines its knots) or as-planned (the\n"
     "                 paper: Stage 2's ZMP as it is)\n"
+    "  --vertical V   (plan, sim) Stage 3.2's bounds: limits (default: the exact knee, ankle and hip\n"
+    "                 limits) or stretched (the previous method: below the fully stretched knee only)\n"
     "  --csv FILE     write the trajectories sampled every --dt seconds (default 0.01 s)\n"
     "  --repeat N     plan N times, report the median time of each stage (default 1)\n"
     "  --robot FILE   robot parameters (default: models/lola/robot.yaml of this project)\n"

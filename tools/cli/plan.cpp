@@ -64,7 +64,7 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
 
 int plan(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("plan", {"--collocation", "--zmp-ends", "--csv", "--dt", "--repeat", "--robot"});
+  a.allowOnly("plan", {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot"});
   const Inputs in = loadInputs(a, false);
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;

@@ -26,8 +26,9 @@ namespace wpg::cli {
 
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("sim", with(kRenderOptions, {"--collocation", "--zmp-ends", "--log", "--until", "--robot", "--controller",
-                                           "--sensors", "--model-error", "--joints", "--video", "--frames"}));
+  a.allowOnly("sim",
+              with(kRenderOptions, {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot",
+                                    "--controller", "--sensors", "--model-error", "--joints", "--video", "--frames"}));
   if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
     throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
   }

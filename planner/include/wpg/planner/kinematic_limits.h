@@ -46,6 +46,19 @@ struct HeightLimits {
 };
 HeightLimits torsoHeightLimits(const SagittalLeg& leg, const LegModel& model);
 
+/// The previous method's bound (Buschmann et al., as the paper describes it): z_t,max of the leg
+/// with its knee fully stretched (phi_K = 0), at whatever ankle angle that takes and ignoring the
+/// joints' ranges, and no lower bound (zMin = -inf). With the knee stretched gamma = -beta, so
+/// xi = -sin(beta) = c0 + (l5 / l6) sin(beta) fixes beta (the hip straight above or beside the
+/// ankle), and z_t = z_A + (l5 + l6) cos(beta) + l7 cos(phi_t). Infeasible where even the
+/// stretched leg does not reach x_t. An approximation of that method, whose parametric torso-height
+/// optimisation the paper does not give in full.
+HeightLimits stretchedKneeLimits(const SagittalLeg& leg, const LegModel& model);
+
+/// Which bounds Stage 3.2 projects z_t,des into: the paper's exact kinematic limits, or the
+/// previous method's stretched-knee upper bound (stretchedKneeLimits).
+enum class VerticalBounds { kLimits, kStretched };
+
 /// The result of Stage 3.2, with the diagnostics of Fig. 7.
 struct TorsoHeight {
   PiecewisePolynomial z_t;            ///< C4 quintic [m]
@@ -66,9 +79,9 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
 /// [z_t,min + z_t,safety, z_t,max - z_t,safety] (the mean of the limits where they overlap),
 /// the change between neighbours limited to g dt^2 / 2 (so z_t never has to fall faster than
 /// gravity allows), interpolated by a C4 quintic spline with z_t,des's end values and zero end
-/// velocity and acceleration.
+/// velocity and acceleration. With VerticalBounds::kStretched the limits are stretchedKneeLimits.
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
                                         const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
-                                        const TorsoLean& lean = {});
+                                        const TorsoLean& lean = {}, VerticalBounds bounds = VerticalBounds::kLimits);
 
 }  // namespace wpg::planner

@@ -27,6 +27,8 @@ namespace wpg::planner {
 /// | zmpEnds               |      | Stage 4 may correct the ZMP at the ends (default) |
 /// | refineAbove           | m    | Stage 4.2 splits knot intervals whose model-ZMP   |
 /// |                       |      | deviation exceeds this (at the residual samples)  |
+/// | vertical              |      | Stage 3.2's bounds: the exact kinematic limits    |
+/// |                       |      | (default) or the previous method's stretched knee |
 ///
 /// The residual vanishes at the knots (the collocation sites), so in between it peaks near the
 /// middle: samples at 1/4 and 3/4 see about 3/4 of a parabola's peak. With 2 samples and 10 mm the
@@ -40,6 +42,7 @@ struct PlannerOptions {
   int residualSamples = 2;
   ZmpEnds zmpEnds = ZmpEnds::kCorrected;
   double refineAbove = 0.01;
+  VerticalBounds vertical = VerticalBounds::kLimits;
 };
 
 /// Wall-clock time of each stage of one plan [s], in the paper's order.
