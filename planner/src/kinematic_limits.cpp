@@ -138,8 +138,13 @@ class Extrema {
   /// roots of a limit).
   void offer(double beta, double s, double c) {
     double phi_A = leg_.alpha() - beta;
+    // phi_A += 2 pi ceil(turns); the ceiling is 0 or 1 for the candidates of a real leg.
     const double turns = (model_.ankle.min - phi_A) / (2.0 * M_PI) - 1e-12;
-    if (!(turns <= 0.0 && turns > -1.0)) phi_A += 2.0 * M_PI * std::ceil(turns);  // else ceil is 0
+    if (turns > 0.0 && turns <= 1.0) {
+      phi_A += 2.0 * M_PI;
+    } else if (!(turns <= 0.0 && turns > -1.0)) {
+      phi_A += 2.0 * M_PI * std::ceil(turns);
+    }
     if (phi_A > model_.ankle.max + 1e-12) return;
     phi_A = std::clamp(phi_A, model_.ankle.min, model_.ankle.max);
     if (!(leg_.margin(leg_.alpha() - phi_A, s, c) >= -1e-12)) return;
