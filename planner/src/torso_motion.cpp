@@ -333,10 +333,14 @@ struct CorrectionAmplitudes {
   Eigen::Vector2d start = Eigen::Vector2d::Zero(), end = Eigen::Vector2d::Zero();
 };
 
-/// The model at both ends of the walk (the boundary conditions (6) balance it there).
-struct ModelAtEnds {
-  std::array<OdeCoefficients, 2> x, y;
+/// The boundary values (F, F', F'') of x_t and y_t at the first and the last knot.
+struct EndTriples {
+  std::array<BoundaryTriple, 2> start, end;  ///< [axis]
 };
+
+/// Standing still (6): at rest, at the position that balances the model, F = tau / gamma (the
+/// shapes b_0, b_n vanish at the ends, so the corrections leave these unchanged).
+BoundaryTriple standing(const OdeCoefficients& c) { return {c.tau / c.gamma, 0.0, 0.0}; }
 
 /// tau at the sites with the ZMP moved by the corrections `c` (zero: Stage 2's ZMP).
 std::vector<double> correctedTau(const ModelAt& sites, const std::vector<OdeCoefficients>& axis,
@@ -379,19 +383,16 @@ HorizontalMotion fitAndCombine(const KnotGrid& grid, const std::vector<Collocati
 /// The collocation of one grid: x_t, y_t, and with `fit` the ZMP's boundary corrections, whose
 /// amplitudes are fitted at the samples within kBoundaryWindow of the ends; otherwise those of
 /// `fixed` (zero: Stage 2's ZMP as it is).
-HorizontalMotion collocateOnGrid(const KnotGrid& grid, const ModelAtEnds& ends, CollocationMode mode, bool fit,
+HorizontalMotion collocateOnGrid(const KnotGrid& grid, const EndTriples& ends, CollocationMode mode, bool fit,
                                  const CorrectionAmplitudes& fixed) {
   HorizontalMotion result;
   result.knots = grid.knots;
-  // Standing still at both ends (6): the position that balances the model, F = tau / gamma (the
-  // shapes b_0, b_n vanish at the ends, so the corrections leave these unchanged).
   // Right-hand sides: x, y, and (with corrections to fit) the responses to b_0 and b_n.
   std::vector<CollocationRhs> rhsList(fit ? 4 : 2);
   for (int axis = 0; axis < 2; ++axis) {
-    const auto& e = axis == 0 ? ends.x : ends.y;
     CollocationRhs& r = rhsList[axis];
-    r.start = {e[0].tau / e[0].gamma, 0.0, 0.0};
-    r.end = {e[1].tau / e[1].gamma, 0.0, 0.0};
+    r.start = ends.start[axis];
+    r.end = ends.end[axis];
     r.tauAtSites =
         correctedTau(grid.sites, axis == 0 ? grid.sites.x : grid.sites.y, {fixed.start(axis), fixed.end(axis)});
   }
@@ -469,32 +470,14 @@ std::vector<double> collocationKnots(const FootMotion& feet, double dt_coll) {
   return knots;
 }
 
-HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
-                                     const RobotParameters& robot, CollocationMode mode, double dt_coll,
-                                     int residualSamplesPerSegment, ZmpEnds ends, double refineAbove,
-                                     const TorsoLean& lean) {
-  if (residualSamplesPerSegment < 0) {
-    throw InvalidArgumentError("collocateHorizontal: residualSamplesPerSegment must be >= 0, got " +
-                               std::to_string(residualSamplesPerSegment));
-  }
-  if (!(refineAbove > 0.0)) throw InvalidArgumentError("collocateHorizontal: refineAbove must be > 0 m");
-  ThreeMassModel model(feet, zmp, z_t, robot, lean);
-  std::optional<CorrectionShapes> shapes;
-  if (ends == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
-  const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
-  const int perInterval = residualSamplesPerSegment == 0 ? kBoundarySamplesPerInterval : residualSamplesPerSegment;
-  // No residual: the corrections are fitted at samples near the ends only.
-  KnotGrid grid(model, corrections, collocationKnots(feet, dt_coll), perInterval, residualSamplesPerSegment == 0);
-  ModelAtEnds atEnds;
-  model.evaluate(grid.knots.front(), atEnds.x[0], atEnds.y[0]);
-  model.evaluate(grid.knots.back(), atEnds.x[1], atEnds.y[1]);
-  HorizontalMotion result = collocateOnGrid(grid, atEnds, mode, corrections != nullptr, CorrectionAmplitudes{});
-  if (residualSamplesPerSegment == 0) {
-    result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
-    return result;
-  }
-  // The amplitudes are fitted once, on the first knots; the refinements collocate the corrected ZMP.
-  const CorrectionAmplitudes first{result.zmpStartShift, result.zmpEndShift};
+namespace {
+
+/// Splits the knot intervals whose deviation exceeds refineAbove and collocates again with the
+/// amplitudes `fixed`, at most kMaxRefinements times; the residual RMS of the last grid goes to the
+/// result.
+HorizontalMotion refined(ThreeMassModel& model, const CorrectionShapes* corrections, KnotGrid grid,
+                         HorizontalMotion result, const EndTriples& ends, CollocationMode mode, double refineAbove,
+                         int perInterval, const CorrectionAmplitudes& fixed) {
   for (int round = 0;; ++round) {
     const std::vector<double> worst = deviationPerInterval(grid, result);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
@@ -508,8 +491,80 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
     }
     if (!any) return result;
     grid = KnotGrid(model, corrections, grid, parts, perInterval);
-    result = collocateOnGrid(grid, atEnds, mode, false, first);
+    result = collocateOnGrid(grid, ends, mode, false, fixed);
   }
+}
+
+void checkSampling(const char* where, int residualSamplesPerSegment, double refineAbove) {
+  if (residualSamplesPerSegment < 0) {
+    throw InvalidArgumentError(std::string(where) + ": residualSamplesPerSegment must be >= 0, got " +
+                               std::to_string(residualSamplesPerSegment));
+  }
+  if (!(refineAbove > 0.0)) throw InvalidArgumentError(std::string(where) + ": refineAbove must be > 0 m");
+}
+
+}  // namespace
+
+HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
+                                     const RobotParameters& robot, CollocationMode mode, double dt_coll,
+                                     int residualSamplesPerSegment, ZmpEnds ends, double refineAbove,
+                                     const TorsoLean& lean) {
+  checkSampling("collocateHorizontal", residualSamplesPerSegment, refineAbove);
+  ThreeMassModel model(feet, zmp, z_t, robot, lean);
+  std::optional<CorrectionShapes> shapes;
+  if (ends == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
+  const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
+  const int perInterval = residualSamplesPerSegment == 0 ? kBoundarySamplesPerInterval : residualSamplesPerSegment;
+  // No residual: the corrections are fitted at samples near the ends only.
+  KnotGrid grid(model, corrections, collocationKnots(feet, dt_coll), perInterval, residualSamplesPerSegment == 0);
+  OdeCoefficients x0, y0, xn, yn;
+  model.evaluate(grid.knots.front(), x0, y0);
+  model.evaluate(grid.knots.back(), xn, yn);
+  EndTriples standingEnds;
+  standingEnds.start = {standing(x0), standing(y0)};
+  standingEnds.end = {standing(xn), standing(yn)};
+  HorizontalMotion result = collocateOnGrid(grid, standingEnds, mode, corrections != nullptr, CorrectionAmplitudes{});
+  if (residualSamplesPerSegment == 0) {
+    result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  // The amplitudes are fitted once, on the first knots; the refinements collocate the corrected ZMP.
+  const CorrectionAmplitudes first{result.zmpStartShift, result.zmpEndShift};
+  return refined(model, corrections, std::move(grid), std::move(result), standingEnds, mode, refineAbove, perInterval,
+                 first);
+}
+
+HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vector<double> knots,
+                                         const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
+                                         const RobotParameters& robot, CollocationMode mode,
+                                         int residualSamplesPerSegment, double refineAbove, const TorsoLean& lean) {
+  constexpr const char* kWhere = "collocateHorizontalFrom";
+  checkSampling(kWhere, residualSamplesPerSegment, refineAbove);
+  if (knots.size() < 3 || std::abs(knots.front() - start.t) > PiecewisePolynomial::kDomainTolerance ||
+      std::abs(knots.back() - feet.endTime) > PiecewisePolynomial::kDomainTolerance) {
+    throw InvalidArgumentError(std::string(kWhere) + ": need at least 3 knots from the start time " +
+                               std::to_string(start.t) + " s to the end of the walk " + std::to_string(feet.endTime) +
+                               " s");
+  }
+  for (const BoundaryTriple& b : {start.x, start.y}) {
+    for (double v : {b.value, b.derivative, b.second}) {
+      if (!std::isfinite(v)) throw InvalidArgumentError(std::string(kWhere) + ": the start state is not finite");
+    }
+  }
+  ThreeMassModel model(feet, zmp, z_t, robot, lean);
+  KnotGrid grid(model, nullptr, std::move(knots), residualSamplesPerSegment, false);
+  EndTriples ends;
+  ends.start = {start.x, start.y};
+  OdeCoefficients x, y;
+  model.evaluate(grid.knots.back(), x, y);
+  ends.end = {standing(x), standing(y)};
+  HorizontalMotion result = collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
+  if (residualSamplesPerSegment == 0) {
+    result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  return refined(model, nullptr, std::move(grid), std::move(result), ends, mode, refineAbove, residualSamplesPerSegment,
+                 CorrectionAmplitudes{});
 }
 
 }  // namespace wpg::planner

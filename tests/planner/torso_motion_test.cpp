@@ -153,6 +153,53 @@ TEST(CollocateHorizontal, BoundaryCorrectionsMakeTheEndsConsistent) {
   }
 }
 
+// Replanning Stage 4 from the plan's own state at a step boundary t_r, with the plan's inputs and
+// its knots from t_r on, both modes: the splice meets F, F', F'' of the old plan at t_r exactly
+// (1e-12 m, m/s, m/s^2), and the remainder is the old solution itself (1e-9 m, m/s, m/s^2), which
+// satisfies every equation of the shorter problem (for cubic collocation, whose F'(t_r) needs a
+// virtual knot in the first interval, the old spline is the case without a break there).
+TEST(CollocateHorizontalFrom, ReplanningWithUnchangedInputReproducesTheRemainder) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const Plan p = plan(4, mode);               // p.zmp carries the plan's boundary corrections
+    const double t_r = p.feet.phases[7].start;  // a step boundary, a knot
+    const auto& knots = p.horizontal.knots;
+    const auto first = std::lower_bound(knots.begin(), knots.end(), t_r - 1e-12);
+    ASSERT_NEAR(*first, t_r, 1e-12);
+    HorizontalStart start;
+    start.t = *first;
+    const PiecewisePolynomial* old[2] = {&p.horizontal.x_t, &p.horizontal.y_t};
+    start.x = {old[0]->evaluate(start.t), old[0]->evaluate(start.t, 1), old[0]->evaluate(start.t, 2)};
+    start.y = {old[1]->evaluate(start.t), old[1]->evaluate(start.t, 1), old[1]->evaluate(start.t, 2)};
+    const HorizontalMotion again =
+        collocateHorizontalFrom(start, std::vector<double>(first, knots.end()), p.feet, p.zmp, p.z_t, robot, mode, 4);
+    const PiecewisePolynomial* now[2] = {&again.x_t, &again.y_t};
+    double largest = 0.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int d = 0; d <= 2; ++d) {
+        EXPECT_NEAR(now[axis]->evaluate(start.t, d), old[axis]->evaluate(start.t, d), 1e-12) << "axis " << axis;
+        for (double t = start.t; t <= p.feet.endTime; t += 0.005) {
+          largest = std::max(largest, std::abs(now[axis]->evaluate(t, d) - old[axis]->evaluate(t, d)));
+        }
+      }
+    }
+    EXPECT_LT(largest, 1e-9) << "the remainder is the old plan's";
+    EXPECT_TRUE(std::isfinite(again.residualRmsX));
+  }
+  // The start must be the first knot, and finite.
+  const Plan p = plan(4, CollocationMode::kQuintic);
+  HorizontalStart start;
+  start.t = 1.0;
+  EXPECT_THROW(collocateHorizontalFrom(start, p.horizontal.knots, p.feet, p.zmp, p.z_t, lolaParameters(),
+                                       CollocationMode::kQuintic),
+               InvalidArgumentError);
+  start.t = 0.0;
+  start.x.value = std::nan("");
+  EXPECT_THROW(collocateHorizontalFrom(start, p.horizontal.knots, p.feet, p.zmp, p.z_t, lolaParameters(),
+                                       CollocationMode::kQuintic),
+               InvalidArgumentError);
+}
+
 TEST(CollocationKnots, ThePhaseBoundariesAreKnotsAtMostDtApart) {
   const Plan p = plan(2, CollocationMode::kQuintic);
   const std::vector<double> knots = collocationKnots(p.feet, 0.1);

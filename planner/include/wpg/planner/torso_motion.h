@@ -76,6 +76,31 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
                                      double refineAbove = std::numeric_limits<double>::infinity(),
                                      const TorsoLean& lean = {});
 
+/// Where a replanned Stage 4 starts: the time t_r of the splice and the RMT's (F, F', F'') there,
+/// per axis, from the plan being replaced [s, m, m/s, m/s^2].
+struct HorizontalStart {
+  double t = 0.0;
+  BoundaryTriple x, y;
+};
+
+/// Stage 4 from a moving start, for replanning: eq. (5) collocated on `knots` (the first is
+/// start.t, the last the end of the walk) with start.x, start.y as the boundary values at t_r and
+/// standing still at the end (6). Quintic collocation takes F, F', F'' at t_r directly as the first
+/// knot's triple, so the splice with the old plan is C2 by construction, and on the old plan's own
+/// knots from t_r and with its inputs the remainder is the old solution itself (it satisfies every
+/// equation of the shorter problem). Cubic collocation meets F, F', F'' at t_r as well (F' through
+/// a virtual knot in the first interval) and reproduces its remainder too: the old spline is the
+/// case without a break at that knot. Neither matches F''' at t_r: the splice is C2, where a
+/// quintic plan is C4 elsewhere. The ZMP is taken as it is: the plan being replaced already carries its
+/// boundary corrections, and a robot in motion has no start to correct. Residual and refinement
+/// as collocateHorizontal.
+HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vector<double> knots,
+                                         const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
+                                         const RobotParameters& robot, CollocationMode mode,
+                                         int residualSamplesPerSegment = 2,
+                                         double refineAbove = std::numeric_limits<double>::infinity(),
+                                         const TorsoLean& lean = {});
+
 /// The collocation knots: every support phase of `feet` split into the fewest equal intervals
 /// of at most dt_coll [s], so that the phase boundaries (the ZMP's control points, where tau has
 /// kinks) are knots.
