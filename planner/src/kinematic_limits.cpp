@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "wpg/planner/error.h"
 #include "wpg/planner/spline_interpolation.h"
@@ -347,7 +348,11 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
 
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
                                         const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
-                                        const TorsoLean& lean, VerticalBounds bounds) {
+                                        const TorsoLean& lean, VerticalBounds bounds,
+                                        const std::optional<BoundaryTriple>& start) {
+  if (start && !(std::isfinite(start->value) && std::isfinite(start->derivative) && std::isfinite(start->second))) {
+    throw InvalidArgumentError("planTorsoHeightWithinLimits: the start state is not finite");
+  }
   if (!(dt > 0.0)) throw InvalidArgumentError("planTorsoHeightWithinLimits: dt must be > 0 s");
   const double T = feet.endTime;
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(T / dt)));
@@ -388,16 +393,18 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     }
     result.controlValues.push_back(value);
   }
-  // The ends are the standing poses; then the change between neighbours is limited so that the
-  // torso never needs to fall faster than under gravity between control points.
-  result.controlValues.front() = z_t_des.evaluate(0.0);
+  // The ends are the standing poses (or the given start state); then the change between
+  // neighbours is limited so that the torso never needs to fall faster than under gravity between
+  // control points.
+  result.controlValues.front() = start ? start->value : z_t_des.evaluate(0.0);
   result.controlValues.back() = z_t_des.evaluate(T);
   const double maxChange = 0.5 * robot.gravity * dt * dt;
   for (std::size_t k = 1; k < result.controlValues.size(); ++k) {
     const double previous = result.controlValues[k - 1];
     result.controlValues[k] = std::clamp(result.controlValues[k], previous - maxChange, previous + maxChange);
   }
-  result.z_t = interpolateQuintic(result.controlTimes, result.controlValues, {result.controlValues.front(), 0.0, 0.0},
+  result.z_t = interpolateQuintic(result.controlTimes, result.controlValues,
+                                  start ? *start : BoundaryTriple{result.controlValues.front(), 0.0, 0.0},
                                   {result.controlValues.back(), 0.0, 0.0});
   return result;
 }

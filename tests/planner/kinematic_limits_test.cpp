@@ -7,6 +7,7 @@
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
+#include "wpg/planner/error.h"
 
 namespace wpg::planner {
 namespace {
@@ -160,6 +161,35 @@ TEST(PlanTorsoHeightWithinLimits, TheStretchedBoundHasNoLowerLimit) {
       EXPECT_LE(stretched.controlValues[k], stretched.zMax[k] - robot.torsoHeightSafety + 1e-12) << k;
     }
   }
+}
+
+// A replan's splice: given z_t, z_t', z_t'' at the first control point, the spline starts with
+// exactly that state (1e-12 m, m/s, m/s^2) and the other control points keep the limits and the
+// gradient limit as without it; a start that is not finite is refused.
+TEST(PlanTorsoHeightWithinLimits, AGivenStartStateIsMetExactly) {
+  const RobotParameters robot = lolaParameters();
+  const Scenario s = testing::randomScenario(2, 12);
+  const FootMotion feet = planFootMotion(s, robot);
+  const ZmpPlan zmp = planZmp(s, feet, robot);
+  const PiecewisePolynomial z_des = planTorsoHeight(s, feet, robot);
+  const HorizontalMotion provisional = collocateHorizontal(feet, zmp, z_des, robot, CollocationMode::kQuintic, 0.2);
+  const BoundaryTriple start{z_des.evaluate(0.0) - 0.01, 0.04, -0.3};
+  const TorsoHeight h =
+      planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1, {}, VerticalBounds::kLimits, start);
+  EXPECT_NEAR(h.z_t.evaluate(0.0), start.value, 1e-12);
+  EXPECT_NEAR(h.z_t.evaluate(0.0, 1), start.derivative, 1e-12);
+  EXPECT_NEAR(h.z_t.evaluate(0.0, 2), start.second, 1e-12);
+  const double maxChange = 0.5 * robot.gravity * 0.01;
+  for (std::size_t k = 1; k + 1 < h.controlTimes.size(); ++k) {
+    EXPECT_LE(std::abs(h.controlValues[k] - h.controlValues[k - 1]), maxChange + 1e-15);
+    if (!h.overlapping[k] && std::abs(h.controlValues[k] - h.controlValues[k - 1]) < maxChange) {
+      EXPECT_GE(h.controlValues[k], h.zMin[k] + robot.torsoHeightSafety - 1e-12) << k;
+      EXPECT_LE(h.controlValues[k], h.zMax[k] - robot.torsoHeightSafety + 1e-12) << k;
+    }
+  }
+  const BoundaryTriple bad{std::nan(""), 0.0, 0.0};
+  EXPECT_THROW(planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1, {}, VerticalBounds::kLimits, bad),
+               InvalidArgumentError);
 }
 
 TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4) {

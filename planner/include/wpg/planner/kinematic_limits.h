@@ -2,6 +2,7 @@
 // Stage 3.2 of the paper: limits of the torso height from the simplified sagittal leg model
 // (Fig. 6 left, eqs. (1)-(3)), and z_t(t) projected into them.
 
+#include <optional>
 #include <vector>
 
 #include "wpg/planner/foot_motion.h"
@@ -80,8 +81,12 @@ SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double
 /// the change between neighbours limited to g dt^2 / 2 (so z_t never has to fall faster than
 /// gravity allows), interpolated by a C4 quintic spline with z_t,des's end values and zero end
 /// velocity and acceleration. With VerticalBounds::kStretched the limits are stretchedKneeLimits.
+/// With `start` (a replan's splice: the old plan's z_t, z_t', z_t'' at the first control point
+/// [m, m/s, m/s^2]) the spline starts with that state instead of standing at z_t,des, so the
+/// splice is C2.
 TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const HorizontalMotion& provisional,
                                         const PiecewisePolynomial& z_t_des, const RobotParameters& robot, double dt,
-                                        const TorsoLean& lean = {}, VerticalBounds bounds = VerticalBounds::kLimits);
+                                        const TorsoLean& lean = {}, VerticalBounds bounds = VerticalBounds::kLimits,
+                                        const std::optional<BoundaryTriple>& start = std::nullopt);
 
 }  // namespace wpg::planner
