@@ -36,13 +36,15 @@ bool separated(const Polygon& a, const Polygon& b) {
   return false;
 }
 
-PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector<double>& v) {
+/// Linear between the control points; the last segment, and the first unless `movingStart`, a cubic
+/// at rest at its end.
+PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector<double>& v, bool movingStart) {
   std::vector<Polynomial> segments;
   const std::size_t n = t.size() - 1;
   segments.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double h = t[i + 1] - t[i], dv = v[i + 1] - v[i];
-    if (i == 0) {
+    if (i == 0 && !movingStart) {
       // Cubic with zero velocity and acceleration at the first control point.
       segments.emplace_back(Polynomial::Coefficients{v[0], 0.0, 0.0, dv / (h * h * h), 0.0, 0.0});
     } else if (i + 1 == n) {
@@ -208,7 +210,9 @@ Polygon solePolygon(const FootPose& pose, const FootGeometry& foot) {
                      c + R * Eigen::Vector2d(a, -b)});
 }
 
-ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot) {
+ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot,
+                const std::optional<Eigen::Vector3d>& startPoint) {
+  if (startPoint && !startPoint->allFinite()) throw InvalidArgumentError("planZmp: the start point is not finite");
   const std::size_t n = scenario.steps.size();
   if (n == 0 || feet.phases.size() != 2 * n + 1) {
     throw InvalidArgumentError("planZmp: the foot motion does not belong to the scenario");
@@ -249,7 +253,14 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
   const double lastHeight = 0.5 * (pose[0].position.z() + pose[1].position.z());
 
   std::vector<Eigen::Vector2d> start(n), end(n);
-  start[0] = closestPointInPolygon(single[0], first);
+  if (startPoint) {
+    // In motion, as in the plan being replaced: from the foot that swings first to the stance foot.
+    const int swing = scenario.steps[0].side == Side::kLeft ? 0 : 1;
+    const FootPose before = swing == 0 ? scenario.startLeft : scenario.startRight;
+    start[0] = shortestConnection(shrinkPolygon(solePolygon(before, robot.foot), margin), single[0]).onB;
+  } else {
+    start[0] = closestPointInPolygon(single[0], first);
+  }
   for (std::size_t i = 1; i < n; ++i) {
     const Connection c = shortestConnection(single[i - 1], single[i]);
     end[i - 1] = c.onA;
@@ -261,7 +272,11 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
     plan.controlTimes.push_back(t);
     plan.controlPoints.emplace_back(p.x(), p.y(), z);
   };
-  addPoint(0.0, first, firstHeight);
+  if (startPoint) {
+    addPoint(0.0, startPoint->head<2>(), startPoint->z());
+  } else {
+    addPoint(0.0, first, firstHeight);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const SupportPhase& ss = feet.phases[2 * i + 1];
     addPoint(ss.start, start[i], stanceHeight[i]);
@@ -276,9 +291,9 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
     ys.push_back(p.y());
     zs.push_back(p.z());
   }
-  plan.x = linearPieces(plan.controlTimes, xs);
-  plan.y = linearPieces(plan.controlTimes, ys);
-  plan.z = linearPieces(plan.controlTimes, zs);
+  plan.x = linearPieces(plan.controlTimes, xs, startPoint.has_value());
+  plan.y = linearPieces(plan.controlTimes, ys, startPoint.has_value());
+  plan.z = linearPieces(plan.controlTimes, zs, startPoint.has_value());
   return plan;
 }
 

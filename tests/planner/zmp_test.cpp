@@ -134,6 +134,43 @@ TEST(PlanZmp, StraightWalkCrossesBetweenTheFeetAlongTheShortestConnection) {
 // The boundary shapes: peak 1 at 60 % of the first segment (40 % of the last), b, b', b'' zero at
 // the standing ends, b and b' at the inner ends of their segments, zero elsewhere; the shift moves
 // x and y by amplitude * shape and leaves z alone.
+// A replan's ZMP: the remainder of a walk from the start of step k (both feet standing on their
+// footholds there), started at the old ZMP at t_r, in motion. Stage 1 of the remainder is the old
+// foot motion shifted by t_r (1e-9 m). The ZMP starts exactly at the old one, and from the first
+// single support on it is the old ZMP shifted by t_r (1e-9 m): the same control points, the first
+// support's start found from the foot about to swing, as in the old plan.
+TEST(PlanZmp, AReplanFromAStepBoundaryContinuesTheOldZmp) {
+  const RobotParameters robot = testing::lolaParameters();
+  const Scenario s = testing::randomScenario(5, 10);
+  const FootMotion feet = planFootMotion(s, robot);
+  const ZmpPlan zmp = planZmp(s, feet, robot);
+  const std::size_t k = 4;
+  Scenario rest = s;
+  rest.steps.assign(s.steps.begin() + static_cast<long>(k), s.steps.end());
+  rest.initialDoubleSupport = 0.0;
+  for (std::size_t i = 0; i < k; ++i)
+    (s.steps[i].side == Side::kLeft ? rest.startLeft : rest.startRight) = s.steps[i].target;
+  const FootMotion restFeet = planFootMotion(rest, robot);
+  const double t_r = feet.stepTimes[k];
+  ASSERT_NEAR(restFeet.endTime + t_r, feet.endTime, 1e-9) << "Stage 1 of the remainder lasts as long";
+  for (double t = 0.0; t <= restFeet.endTime; t += 0.01) {
+    for (int side = 0; side < 2; ++side) {
+      const FootTrajectory& a = side == 0 ? restFeet.left : restFeet.right;
+      const FootTrajectory& b = side == 0 ? feet.left : feet.right;
+      ASSERT_NEAR((a.position(t) - b.position(t + t_r)).norm(), 0.0, 1e-9) << "Stage 1 too: t " << t;
+    }
+  }
+  const ZmpPlan again = planZmp(rest, restFeet, robot, zmp.position(t_r));
+  EXPECT_NEAR((again.position(0.0) - zmp.position(t_r)).norm(), 0.0, 1e-12);
+  const double firstSingle = restFeet.phases[1].start;
+  for (double t = firstSingle; t <= restFeet.endTime; t += 0.01) {
+    ASSERT_NEAR((again.position(t) - zmp.position(t + t_r)).norm(), 0.0, 1e-9) << "t " << t;
+  }
+  // In motion: linear up to the first single support, no cubic at rest.
+  EXPECT_NEAR(again.x.evaluate(0.5 * firstSingle, 2), 0.0, 1e-12);
+  EXPECT_THROW(planZmp(rest, restFeet, robot, Eigen::Vector3d(std::nan(""), 0.0, 0.0)), InvalidArgumentError);
+}
+
 TEST(ZmpBoundaryShapes, VanishWhereTheyMustAndPeakAtOne) {
   const RobotParameters robot = testing::lolaParameters();
   const Scenario scenario = testing::randomScenario(4, 6);

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "wpg/planner/foot_motion.h"
@@ -71,8 +72,12 @@ struct ZmpPlan {
   Eigen::Vector3d position(double t) const { return {x.evaluate(t), y.evaluate(t), z.evaluate(t)}; }
 };
 
-/// Stage 2: the ZMP reference for the foot motion of Stage 1.
-ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot);
+/// Stage 2: the ZMP reference for the foot motion of Stage 1. It starts at the first double
+/// support's centroid, at rest (a cubic first segment with zero velocity and acceleration); with
+/// `start` (a replan's splice: the old plan's ZMP at its splice time [m]) at that point instead,
+/// in motion (a linear first segment, as between any two control points).
+ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot,
+                const std::optional<Eigen::Vector3d>& start = std::nullopt);
 
 /// The shapes of the two boundary corrections of the ZMP, on the plan's control times. b_0 over
 /// the first segment [c_0, c_1] (the first double support): b_0 = k s^3 (1 - s)^2,
