@@ -534,10 +534,49 @@ HorizontalMotion collocateHorizontal(const FootMotion& feet, const ZmpPlan& zmp,
                  first);
 }
 
+namespace {
+
+/// A moving start with the end's correction only: x_t, y_t for the ZMP p + c_n b_n, with c_n per
+/// axis the least-squares fit of the model-ZMP deviation within kBoundaryWindow of the end (the
+/// response F_n to tau = -b_n m (z''_CoM + g) under zero boundary values, as in collocateOnGrid).
+HorizontalMotion collocateWithEndCorrection(const KnotGrid& grid, const EndTriples& ends, CollocationMode mode) {
+  HorizontalMotion result = collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
+  CollocationRhs response;
+  response.tauAtSites.resize(grid.sites.times.size());
+  for (std::size_t i = 0; i < response.tauAtSites.size(); ++i) {
+    response.tauAtSites[i] = -grid.sites.shape[i][1] * grid.sites.force[i];
+  }
+  const PiecewisePolynomial Fn = std::move(collocateAll(grid.knots, grid.sites.x, {response}, mode).front());
+  const ModelAt& samples = grid.samples;
+  SplineReader fn(Fn), f0[2] = {SplineReader(result.x_t), SplineReader(result.y_t)};
+  double normal = 0.0, rhs[2] = {0.0, 0.0};
+  for (std::size_t i = 0; i < samples.times.size(); ++i) {
+    const double s = samples.times[i];
+    if (s < grid.knots.back() - kBoundaryWindow) continue;
+    OdeCoefficients o = samples.x[i];
+    o.tau = -samples.shape[i][1] * samples.force[i];
+    const double a = residualOf(fn.at(s, grid.interval[i]), o) / samples.force[i];
+    normal += a * a;
+    for (int axis = 0; axis < 2; ++axis) {
+      rhs[axis] -=
+          a * residualOf(f0[axis].at(s, grid.interval[i]), axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
+    }
+  }
+  if (!(normal > 0.0)) throw SingularSystemError("collocateHorizontalFrom: the end's correction is not determined");
+  const Eigen::Vector2d c(rhs[0] / normal, rhs[1] / normal);
+  result.x_t = linearCombination({1.0, c.x()}, {&result.x_t, &Fn});
+  result.y_t = linearCombination({1.0, c.y()}, {&result.y_t, &Fn});
+  result.zmpEndShift = c;
+  return result;
+}
+
+}  // namespace
+
 HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vector<double> knots,
                                          const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                          const RobotParameters& robot, CollocationMode mode,
-                                         int residualSamplesPerSegment, double refineAbove, const TorsoLean& lean) {
+                                         int residualSamplesPerSegment, double refineAbove, const TorsoLean& lean,
+                                         ZmpEnds end) {
   constexpr const char* kWhere = "collocateHorizontalFrom";
   checkSampling(kWhere, residualSamplesPerSegment, refineAbove);
   if (knots.size() < 3 || std::abs(knots.front() - start.t) > PiecewisePolynomial::kDomainTolerance ||
@@ -552,19 +591,25 @@ HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vect
     }
   }
   ThreeMassModel model(feet, zmp, z_t, robot, lean);
-  KnotGrid grid(model, nullptr, std::move(knots), residualSamplesPerSegment, false);
+  std::optional<CorrectionShapes> shapes;
+  if (end == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
+  const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
+  const int perInterval = residualSamplesPerSegment == 0 ? kBoundarySamplesPerInterval : residualSamplesPerSegment;
+  // No residual: the end's correction is fitted at samples near the ends only.
+  KnotGrid grid(model, corrections, std::move(knots), perInterval, residualSamplesPerSegment == 0);
   EndTriples ends;
   ends.start = {start.x, start.y};
   OdeCoefficients x, y;
   model.evaluate(grid.knots.back(), x, y);
   ends.end = {standing(x), standing(y)};
-  HorizontalMotion result = collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
+  HorizontalMotion result = corrections ? collocateWithEndCorrection(grid, ends, mode)
+                                        : collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
   if (residualSamplesPerSegment == 0) {
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
-  return refined(model, nullptr, std::move(grid), std::move(result), ends, mode, refineAbove, residualSamplesPerSegment,
-                 CorrectionAmplitudes{});
+  const CorrectionAmplitudes fixed{Eigen::Vector2d::Zero(), result.zmpEndShift};
+  return refined(model, corrections, std::move(grid), std::move(result), ends, mode, refineAbove, perInterval, fixed);
 }
 
 }  // namespace wpg::planner

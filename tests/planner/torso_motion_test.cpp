@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
@@ -198,6 +199,57 @@ TEST(CollocateHorizontalFrom, ReplanningWithUnchangedInputReproducesTheRemainder
   EXPECT_THROW(collocateHorizontalFrom(start, p.horizontal.knots, p.feet, p.zmp, p.z_t, lolaParameters(),
                                        CollocationMode::kQuintic),
                InvalidArgumentError);
+}
+
+// Replanning changed steps: the remainder from step 4 with its last two footholds 4 cm further
+// on, its ZMP fresh from Stage 2 (in motion at the splice), started from the old plan's state.
+// Standing at the new end contradicts eq. (5) as at the end of any plan; with the end's
+// correction alone fitted (ZmpEnds::kCorrected) the model ZMP stays within 25 mm of the planned
+// one over the last second, at least twice closer than without; the splice holds (1e-12).
+TEST(CollocateHorizontalFrom, AReplanOfChangedStepsCorrectsItsEnd) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const Plan p = plan(4, mode);
+    const std::size_t k = 4;
+    Plan rest;
+    rest.scenario = p.scenario;
+    rest.scenario.steps.assign(p.scenario.steps.begin() + static_cast<long>(k), p.scenario.steps.end());
+    rest.scenario.initialDoubleSupport = 0.0;
+    for (std::size_t i = 0; i < k; ++i) {
+      (p.scenario.steps[i].side == Side::kLeft ? rest.scenario.startLeft : rest.scenario.startRight) =
+          p.scenario.steps[i].target;
+    }
+    for (std::size_t i = rest.scenario.steps.size() - 2; i < rest.scenario.steps.size(); ++i) {
+      rest.scenario.steps[i].target.position.x() += 0.04;
+    }
+    const double t_r = p.feet.stepTimes[k];
+    rest.feet = planFootMotion(rest.scenario, robot);
+    rest.zmp = planZmp(rest.scenario, rest.feet, robot, p.zmp.position(t_r));
+    rest.z_t = planTorsoHeight(rest.scenario, rest.feet, robot);
+    HorizontalStart start;
+    const PiecewisePolynomial* old[2] = {&p.horizontal.x_t, &p.horizontal.y_t};
+    start.x = {old[0]->evaluate(t_r), old[0]->evaluate(t_r, 1), old[0]->evaluate(t_r, 2)};
+    start.y = {old[1]->evaluate(t_r), old[1]->evaluate(t_r, 1), old[1]->evaluate(t_r, 2)};
+    double worst[2] = {0.0, 0.0};  // as planned, corrected
+    for (int corrected = 0; corrected < 2; ++corrected) {
+      Plan q = rest;
+      q.horizontal = collocateHorizontalFrom(start, collocationKnots(q.feet, 0.1), q.feet, q.zmp, q.z_t, robot, mode, 4,
+                                             std::numeric_limits<double>::infinity(), {},
+                                             corrected ? ZmpEnds::kCorrected : ZmpEnds::kAsPlanned);
+      shiftZmpAtBoundaries(q.zmp, Eigen::Vector2d::Zero(), q.horizontal.zmpEndShift);
+      EXPECT_NEAR(q.horizontal.x_t.evaluate(0.0, 1), start.x.derivative, 1e-12);
+      EXPECT_NEAR(q.horizontal.y_t.evaluate(0.0, 2), start.y.second, 1e-12);
+      for (double t = q.feet.endTime - 1.0; t <= q.feet.endTime; t += 0.001) {
+        const Eigen::Vector2d model(modelZmp(q, robot, t, 0), modelZmp(q, robot, t, 1));
+        worst[corrected] =
+            std::max(worst[corrected], (model - Eigen::Vector2d(q.zmp.x.evaluate(t), q.zmp.y.evaluate(t))).norm());
+      }
+    }
+    RecordProperty(mode == CollocationMode::kQuintic ? "quintic_end_deviation_m" : "cubic_end_deviation_m",
+                   std::to_string(worst[0]) + " " + std::to_string(worst[1]));
+    EXPECT_LE(worst[1], 0.025) << "m";
+    EXPECT_GT(worst[0], 2.0 * worst[1]) << "m: the correction does something";
+  }
 }
 
 TEST(CollocationKnots, ThePhaseBoundariesAreKnotsAtMostDtApart) {

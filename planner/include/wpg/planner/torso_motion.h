@@ -91,15 +91,17 @@ struct HorizontalStart {
 /// equation of the shorter problem). Cubic collocation meets F, F', F'' at t_r as well (F' through
 /// a virtual knot in the first interval) and reproduces its remainder too: the old spline is the
 /// case without a break at that knot. Neither matches F''' at t_r: the splice is C2, where a
-/// quintic plan is C4 elsewhere. The ZMP is taken as it is: the plan being replaced already carries its
-/// boundary corrections, and a robot in motion has no start to correct. Residual and refinement
-/// as collocateHorizontal.
+/// quintic plan is C4 elsewhere. A robot in motion has no start to correct: with
+/// ZmpEnds::kAsPlanned (the default; a ZMP that already carries its corrections, such as the
+/// plan's being replaced) the ZMP is taken as it is; with kCorrected the end's correction
+/// c_n b_n alone is fitted as in collocateHorizontal (a ZMP fresh from Stage 2 for changed steps).
+/// Residual and refinement as collocateHorizontal.
 HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vector<double> knots,
                                          const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                          const RobotParameters& robot, CollocationMode mode,
                                          int residualSamplesPerSegment = 2,
                                          double refineAbove = std::numeric_limits<double>::infinity(),
-                                         const TorsoLean& lean = {});
+                                         const TorsoLean& lean = {}, ZmpEnds end = ZmpEnds::kAsPlanned);
 
 /// The collocation knots: every support phase of `feet` split into the fewest equal intervals
 /// of at most dt_coll [s], so that the phase boundaries (the ZMP's control points, where tau has
