@@ -11,4 +11,5 @@ wpg_component(planner
     src/torso_orientation.cpp
     src/kinematic_limits.cpp
     src/walking_pattern.cpp
+    src/replanning.cpp
   PUBLIC Eigen3::Eigen)

@@ -25,6 +25,7 @@ if(WPG_BUILD_TESTS)
     planner/zmp_test.cpp
     planner/torso_motion_test.cpp
     planner/kinematic_limits_test.cpp
+    planner/replanning_test.cpp
     planner/walking_pattern_test.cpp)
 
   # Install the project to a scratch prefix and build a consumer with find_package(wpg).

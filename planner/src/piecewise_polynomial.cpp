@@ -125,6 +125,36 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
   return PiecewisePolynomial(std::move(merged), std::move(segments));
 }
 
+PiecewisePolynomial shiftedInTime(const PiecewisePolynomial& f, double dt) {
+  std::vector<double> breaks = f.breakpoints();
+  for (double& b : breaks) b += dt;
+  std::vector<Polynomial> segments;
+  segments.reserve(f.segmentCount());
+  for (std::size_t i = 0; i < f.segmentCount(); ++i) segments.push_back(f.segment(i));
+  return PiecewisePolynomial(std::move(breaks), std::move(segments));
+}
+
+PiecewisePolynomial spliced(const PiecewisePolynomial& before, const PiecewisePolynomial& after, double t) {
+  constexpr double tol = PiecewisePolynomial::kDomainTolerance;
+  if (!(std::abs(after.startTime() - t) <= tol) || !(t > before.startTime() + tol && t <= before.endTime() + tol)) {
+    throw InvalidArgumentError(
+        "spliced: the second spline must start at the splice time, inside the first one's domain");
+  }
+  const std::vector<double>& b = before.breakpoints();
+  std::vector<double> breaks;
+  std::vector<Polynomial> segments;
+  for (std::size_t i = 0; i < before.segmentCount() && b[i] < t - tol; ++i) {
+    breaks.push_back(b[i]);
+    segments.push_back(before.segment(i));  // the last one kept is cut at t
+  }
+  for (std::size_t i = 0; i < after.segmentCount(); ++i) {
+    breaks.push_back(i == 0 ? t : after.breakpoints()[i]);
+    segments.push_back(after.segment(i));
+  }
+  breaks.push_back(after.endTime());
+  return PiecewisePolynomial(std::move(breaks), std::move(segments));
+}
+
 MonotoneEvaluator::MonotoneEvaluator(const PiecewisePolynomial& spline)
     : spline_(spline),
       segmentEnd_(-std::numeric_limits<double>::infinity()),

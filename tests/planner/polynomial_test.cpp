@@ -143,5 +143,23 @@ TEST(PiecewisePolynomial, MonotoneEvaluationOfConstantSegments) {
   EXPECT_EQ(f.segment(2).shifted(0.3).coefficients(), f.segment(2).coefficients());
 }
 
+// A splice takes the first spline up to t (cutting the segment that contains it) and the second
+// from t on; shifting in time moves the breakpoints and keeps the segments.
+TEST(PiecewisePolynomial, SplicedAndShiftedInTime) {
+  const PiecewisePolynomial a({0.0, 1.0, 2.0}, {Polynomial(Polynomial::Coefficients{1, 2, 0, 0, 0, 0}),
+                                                Polynomial(Polynomial::Coefficients{3, -1, 0.5, 0, 0, 0})});
+  const PiecewisePolynomial b({0.0, 0.7}, {Polynomial(Polynomial::Coefficients{-2, 0.3, 0, 1, 0, 0})});
+  const PiecewisePolynomial later = shiftedInTime(b, 1.3);
+  EXPECT_EQ(later.startTime(), 1.3);
+  EXPECT_NEAR(later.evaluate(1.5, 1), b.evaluate(0.2, 1), 1e-12);
+  const PiecewisePolynomial s = spliced(a, later, 1.3);
+  EXPECT_EQ(s.segmentCount(), 3u);
+  EXPECT_EQ(s.endTime(), 2.0);
+  for (double t : {0.0, 0.5, 1.0, 1.2}) EXPECT_EQ(s.evaluate(t), a.evaluate(t)) << t;
+  for (double t : {1.3, 1.6, 2.0}) EXPECT_EQ(s.evaluate(t, 2), later.evaluate(t, 2)) << t;
+  EXPECT_THROW(spliced(a, later, 1.0), InvalidArgumentError);                  // the second does not start there
+  EXPECT_THROW(spliced(a, shiftedInTime(b, 2.5), 2.5), InvalidArgumentError);  // outside the first
+}
+
 }  // namespace
 }  // namespace wpg::planner

@@ -49,6 +49,14 @@ class PiecewisePolynomial {
 PiecewisePolynomial linearCombination(const std::vector<double>& weights,
                                       const std::vector<const PiecewisePolynomial*>& functions);
 
+/// f(t - dt): the same segments on the breakpoints moved by dt [s] (their local times are unchanged).
+PiecewisePolynomial shiftedInTime(const PiecewisePolynomial& f, double dt);
+
+/// `before` up to t and `after` from t on, where `after` starts (within kDomainTolerance) and t is
+/// inside `before`'s domain: a replan's splice. Continuous where both agree at t. Throws
+/// InvalidArgumentError otherwise.
+PiecewisePolynomial spliced(const PiecewisePolynomial& before, const PiecewisePolynomial& after, double t);
+
 /// Evaluates a PiecewisePolynomial along nondecreasing times in amortised O(1): it remembers
 /// the last segment and walks forward (a time before the last one costs a binary search).
 /// Holds a reference; the spline must outlive it.

@@ -1,0 +1,96 @@
+#include "wpg/planner/replanning.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/scenario_fixtures.h"
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+using testing::lolaParameters;
+
+/// The largest jump at t of f and its first `derivatives` derivatives (left segment's end against
+/// the right segment's start).
+double jumpAt(const PiecewisePolynomial& f, double t, int derivatives) {
+  const std::size_t i = f.segmentIndex(t);
+  if (i == 0) return 0.0;
+  const double h = f.breakpoints()[i] - f.breakpoints()[i - 1];
+  double worst = 0.0;
+  for (int d = 0; d <= derivatives; ++d) {
+    worst = std::max(worst, std::abs(f.segment(i).evaluate(t - f.breakpoints()[i], d) - f.segment(i - 1).evaluate(h, d)));
+  }
+  return worst;
+}
+
+// Replanning at a step boundary with the same steps, both modes: the splice is C2 in the feet,
+// z_t, x_t, y_t and the CoM and C0 in the ZMP (1e-9 in m, m/s, m/s^2), the feet are the old ones
+// (1e-9 m), and the torso, the CoM and the ZMP keep within 1 mm of the old plan, below what the
+// robot's landing and sensing resolve (measured: 0.034 mm, 0.030 mm, 2e-10 m; what differs is
+// Stage 3.2's control points, which fall at other times, and Stage 4.1's start, taken from the
+// final x_t); the plan stays consistent with its model (within 25 mm every 1 ms).
+TEST(ReplanWalkingPattern, TheSameStepsGiveTheSamePlanAndAC2Splice) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    Scenario s = testing::randomScenario(6, 10);
+    PlannerOptions options;
+    options.collocation = mode;
+    const WalkingPattern current = planWalkingPattern(s, robot, options);
+    const std::size_t k = 4;
+    const WalkingPattern again = replanWalkingPattern(current, s, k, robot, options);
+    const double t_r = current.feet().stepTimes[k];
+    ASSERT_NEAR(again.endTime(), current.endTime(), 1e-9);
+    for (const PiecewisePolynomial* f :
+         {&again.horizontal().x_t, &again.horizontal().y_t, &again.torsoHeight().z_t, &again.com(0), &again.com(1),
+          &again.com(2), &again.feet().left.x, &again.feet().left.z, &again.feet().right.x, &again.feet().right.z}) {
+      EXPECT_LT(jumpAt(*f, t_r, 2), 1e-9);
+    }
+    EXPECT_LT(jumpAt(again.zmp().x, t_r, 0), 1e-9);
+    EXPECT_LT(jumpAt(again.zmp().y, t_r, 0), 1e-9);
+    double torso = 0.0, com = 0.0, zmp = 0.0, feet = 0.0;
+    for (double t = 0.0; t <= current.endTime(); t += 0.005) {
+      const PatternSample a = again.sample(t), b = current.sample(t);
+      torso = std::max(torso, (a.rmt.position - b.rmt.position).norm());
+      com = std::max(com, (a.com.position - b.com.position).norm());
+      zmp = std::max(zmp, (a.zmp - b.zmp).norm());
+      feet = std::max({feet, (a.left.motion.position - b.left.motion.position).norm(),
+                       (a.right.motion.position - b.right.motion.position).norm()});
+    }
+    EXPECT_LT(feet, 1e-9);
+    EXPECT_LT(torso, 1e-3);
+    EXPECT_LT(com, 1e-3);
+    EXPECT_LT(zmp, 1e-3);
+    const ModelZmpCheck check = checkModelZmp(again, robot, 0.001);
+    EXPECT_LE(check.maxDeviation, 0.025);
+    EXPECT_FALSE(check.leavesSupport);
+  }
+}
+
+// Changed steps: the last two footholds 4 cm further on. The replan reaches them, its splice is
+// C2, and it is consistent with its model (within 25 mm every 1 ms, inside the support polygon;
+// measured 4.5 mm). A step that is no boundary inside the walk is refused.
+TEST(ReplanWalkingPattern, ChangedStepsAreReachedConsistently) {
+  const RobotParameters robot = lolaParameters();
+  Scenario s = testing::randomScenario(6, 10);
+  const WalkingPattern current = planWalkingPattern(s, robot, {});
+  for (std::size_t i = s.steps.size() - 2; i < s.steps.size(); ++i) s.steps[i].target.position.x() += 0.04;
+  const std::size_t k = 4;
+  const WalkingPattern again = replanWalkingPattern(current, s, k, robot, {});
+  const double t_r = current.feet().stepTimes[k];
+  EXPECT_LT(jumpAt(again.horizontal().x_t, t_r, 2), 1e-9);
+  EXPECT_LT(jumpAt(again.com(0), t_r, 2), 1e-9);
+  const Step& last = s.steps.back();
+  const FootTrajectory& foot = last.side == Side::kLeft ? again.feet().left : again.feet().right;
+  EXPECT_LT((foot.position(again.endTime()) - last.target.position).norm(), 1e-9);
+  const ModelZmpCheck check = checkModelZmp(again, robot, 0.001);
+  EXPECT_LE(check.maxDeviation, 0.025);
+  EXPECT_FALSE(check.leavesSupport);
+  EXPECT_THROW(replanWalkingPattern(current, s, 0, robot, {}), InvalidArgumentError);
+  EXPECT_THROW(replanWalkingPattern(current, s, s.steps.size(), robot, {}), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace wpg::planner
