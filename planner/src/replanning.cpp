@@ -13,7 +13,9 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-BoundaryTriple tripleAt(const PiecewisePolynomial& f, double t) { return {f.evaluate(t), f.evaluate(t, 1), f.evaluate(t, 2)}; }
+BoundaryTriple tripleAt(const PiecewisePolynomial& f, double t) {
+  return {f.evaluate(t), f.evaluate(t, 1), f.evaluate(t, 2)};
+}
 
 /// The scenario of the walk's remainder: `scenario` from step k on, starting from the footholds
 /// the feet of `current` stand on at t_r, without a weight shift.
@@ -145,9 +147,9 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
                                                    options.vertical, tripleAt(current.torsoHeight().z_t, t_r));
   times.torsoHeightLimits = secondsSince(start);
   start = Clock::now();
-  HorizontalMotion horizontal = collocateHorizontalFrom(
-      from, collocationKnots(feet, options.collocationSpacing), feet, zmp, height.z_t, robot, options.collocation,
-      options.residualSamples, options.refineAbove, {}, options.zmpEnds);
+  HorizontalMotion horizontal =
+      collocateHorizontalFrom(from, collocationKnots(feet, options.collocationSpacing), feet, zmp, height.z_t, robot,
+                              options.collocation, options.residualSamples, options.refineAbove, {}, options.zmpEnds);
   shiftZmpAtBoundaries(zmp, Eigen::Vector2d::Zero(), horizontal.zmpEndShift);
   times.collocation = secondsSince(start);
 

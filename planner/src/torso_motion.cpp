@@ -540,13 +540,23 @@ namespace {
 /// axis the least-squares fit of the model-ZMP deviation within kBoundaryWindow of the end (the
 /// response F_n to tau = -b_n m (z''_CoM + g) under zero boundary values, as in collocateOnGrid).
 HorizontalMotion collocateWithEndCorrection(const KnotGrid& grid, const EndTriples& ends, CollocationMode mode) {
-  HorizontalMotion result = collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
-  CollocationRhs response;
-  response.tauAtSites.resize(grid.sites.times.size());
-  for (std::size_t i = 0; i < response.tauAtSites.size(); ++i) {
-    response.tauAtSites[i] = -grid.sites.shape[i][1] * grid.sites.force[i];
+  // One elimination for x, y and the response.
+  std::vector<CollocationRhs> rhsList(3);
+  for (int axis = 0; axis < 2; ++axis) {
+    rhsList[axis].start = ends.start[axis];
+    rhsList[axis].end = ends.end[axis];
+    for (const OdeCoefficients& o : axis == 0 ? grid.sites.x : grid.sites.y) rhsList[axis].tauAtSites.push_back(o.tau);
   }
-  const PiecewisePolynomial Fn = std::move(collocateAll(grid.knots, grid.sites.x, {response}, mode).front());
+  rhsList[2].tauAtSites.resize(grid.sites.times.size());
+  for (std::size_t i = 0; i < rhsList[2].tauAtSites.size(); ++i) {
+    rhsList[2].tauAtSites[i] = -grid.sites.shape[i][1] * grid.sites.force[i];
+  }
+  std::vector<PiecewisePolynomial> solved = collocateAll(grid.knots, grid.sites.x, rhsList, mode);
+  HorizontalMotion result;
+  result.knots = grid.knots;
+  result.x_t = std::move(solved[0]);
+  result.y_t = std::move(solved[1]);
+  const PiecewisePolynomial& Fn = solved[2];
   const ModelAt& samples = grid.samples;
   SplineReader fn(Fn), f0[2] = {SplineReader(result.x_t), SplineReader(result.y_t)};
   double normal = 0.0, rhs[2] = {0.0, 0.0};

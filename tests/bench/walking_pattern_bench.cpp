@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
+#include "wpg/planner/replanning.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace {
@@ -126,6 +127,16 @@ void BM_PlanWalkingPattern(benchmark::State& state) {
   }
 }
 
+// Replanning during the walk (issue 14): the platform plan replanned at the start of step k with
+// the same steps, a remainder of 20 - k steps (the wall-clock time of planning and splicing).
+void BM_ReplanWalkingPattern(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  const PlannerOptions options;
+  const WalkingPattern current = planWalkingPattern(p.scenario, p.robot, options);
+  const auto k = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(replanWalkingPattern(current, p.scenario, k, p.robot, options));
+}
+
 BENCHMARK(BM_Stage1_FootMotion)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage2_Zmp)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage3_1_TorsoHeightDesired)->Unit(benchmark::kMicrosecond);
@@ -133,6 +144,7 @@ BENCHMARK(BM_Stage4_1_ProvisionalCollocation)->ArgName("cubic")->Arg(0)->Arg(1)-
 BENCHMARK(BM_Stage3_2_TorsoHeightLimits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage4_2_Collocation)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage5_Com)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReplanWalkingPattern)->ArgName("k")->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanWalkingPattern)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -21,7 +21,8 @@ double jumpAt(const PiecewisePolynomial& f, double t, int derivatives) {
   const double h = f.breakpoints()[i] - f.breakpoints()[i - 1];
   double worst = 0.0;
   for (int d = 0; d <= derivatives; ++d) {
-    worst = std::max(worst, std::abs(f.segment(i).evaluate(t - f.breakpoints()[i], d) - f.segment(i - 1).evaluate(h, d)));
+    worst =
+        std::max(worst, std::abs(f.segment(i).evaluate(t - f.breakpoints()[i], d) - f.segment(i - 1).evaluate(h, d)));
   }
   return worst;
 }
