@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -134,7 +135,14 @@ void BM_ReplanWalkingPattern(benchmark::State& state) {
   const PlannerOptions options;
   const WalkingPattern current = planWalkingPattern(p.scenario, p.robot, options);
   const auto k = static_cast<std::size_t>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(replanWalkingPattern(current, p.scenario, k, p.robot, options));
+  double slowest = 0.0;  // one replan's wall-clock time [us], the largest of the iterations
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(replanWalkingPattern(current, p.scenario, k, p.robot, options));
+    slowest =
+        std::max(slowest, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["max_us"] = slowest;
 }
 
 BENCHMARK(BM_Stage1_FootMotion)->Unit(benchmark::kMicrosecond);
