@@ -1,17 +1,13 @@
 #include "wpg/planner/replanning.h"
 
-#include <chrono>
 #include <string>
 #include <utility>
 
+#include "pipeline.h"
 #include "wpg/planner/error.h"
 
 namespace wpg::planner {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 BoundaryTriple tripleAt(const PiecewisePolynomial& f, double t) {
   return {f.evaluate(t), f.evaluate(t, 1), f.evaluate(t, 2)};
@@ -122,51 +118,20 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
     throw InvalidArgumentError("replanWalkingPattern: a leaning torso is not replanned yet");
   }
   const double t_r = current.feet().stepTimes[k];
-  const Scenario rest = remainder(current, scenario, k, t_r);
-  StageTimes times;
-  auto start = Clock::now();
-  FootMotion feet = planFootMotion(rest, robot);
-  times.footMotion = secondsSince(start);
-  start = Clock::now();
-  ZmpPlan zmp = planZmp(rest, feet, robot, current.zmp().position(t_r));
-  times.zmp = secondsSince(start);
-  start = Clock::now();
-  const PiecewisePolynomial z_des = planTorsoHeight(rest, feet, robot);
-  times.torsoHeightDesired = secondsSince(start);
+  detail::PlanStart from;  // in the remainder's own time, which starts at 0
+  from.zmp = current.zmp().position(t_r);
+  from.z_t = tripleAt(current.torsoHeight().z_t, t_r);
+  from.rmt.x = tripleAt(current.horizontal().x_t, t_r);
+  from.rmt.y = tripleAt(current.horizontal().y_t, t_r);
+  const WalkingPattern rest = detail::planStages(remainder(current, scenario, k, t_r), robot, options, &from);
 
-  HorizontalStart from;  // in the remainder's own time, which starts at 0
-  from.x = tripleAt(current.horizontal().x_t, t_r);
-  from.y = tripleAt(current.horizontal().y_t, t_r);
-  start = Clock::now();
-  const HorizontalMotion provisional =
-      collocateHorizontalFrom(from, collocationKnots(feet, options.provisionalSpacing), feet, zmp, z_des, robot,
-                              options.collocation, 0, std::numeric_limits<double>::infinity(), {}, options.zmpEnds);
-  times.provisionalCollocation = secondsSince(start);
-  start = Clock::now();
-  TorsoHeight height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing, {},
-                                                   options.vertical, tripleAt(current.torsoHeight().z_t, t_r));
-  times.torsoHeightLimits = secondsSince(start);
-  start = Clock::now();
-  HorizontalMotion horizontal =
-      collocateHorizontalFrom(from, collocationKnots(feet, options.collocationSpacing), feet, zmp, height.z_t, robot,
-                              options.collocation, options.residualSamples, options.refineAbove, {}, options.zmpEnds);
-  shiftZmpAtBoundaries(zmp, Eigen::Vector2d::Zero(), horizontal.zmpEndShift);
-  times.collocation = secondsSince(start);
-
-  start = Clock::now();
-  const double m = robot.totalMass(), wt = robot.torsoMass / m, wf = robot.footMass / m;
-  std::array<PiecewisePolynomial, 3> com{
-      linearCombination({wt, wf, wf}, {&horizontal.x_t, &feet.left.x, &feet.right.x}),
-      linearCombination({wt, wf, wf}, {&horizontal.y_t, &feet.left.y, &feet.right.y}),
-      linearCombination({wt, wf, wf}, {&height.z_t, &feet.left.z, &feet.right.z})};
-  times.com = secondsSince(start);
-
-  std::array<PiecewisePolynomial, 3> splicedCom;
-  for (int axis = 0; axis < 3; ++axis) splicedCom[axis] = splicedAt(current.com(axis), com[axis], t_r);
-  return WalkingPattern(splicedFeet(current.feet(), feet, k, t_r), splicedZmp(current.zmp(), zmp, current.feet(), t_r),
-                        splicedHeight(current.torsoHeight(), height, t_r),
-                        splicedHorizontal(current.horizontal(), horizontal, t_r), std::move(splicedCom), times,
-                        current.torsoLean());
+  std::array<PiecewisePolynomial, 3> com;
+  for (int axis = 0; axis < 3; ++axis) com[axis] = splicedAt(current.com(axis), rest.com(axis), t_r);
+  return WalkingPattern(splicedFeet(current.feet(), rest.feet(), k, t_r),
+                        splicedZmp(current.zmp(), rest.zmp(), current.feet(), t_r),
+                        splicedHeight(current.torsoHeight(), rest.torsoHeight(), t_r),
+                        splicedHorizontal(current.horizontal(), rest.horizontal(), t_r), std::move(com),
+                        rest.stageTimes(), current.torsoLean());
 }
 
 }  // namespace wpg::planner

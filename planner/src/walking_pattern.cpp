@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "pipeline.h"
 #include "wpg/planner/error.h"
 
 namespace wpg::planner {
@@ -133,37 +135,47 @@ double WalkingPattern::minimumLimitDistance() const {
   return least;
 }
 
-WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,
-                                  const PlannerOptions& options) {
+namespace detail {
+
+WalkingPattern planStages(const Scenario& scenario, const RobotParameters& robot, const PlannerOptions& options,
+                          const PlanStart* from) {
   StageTimes times;
   auto start = Clock::now();
   FootMotion feet = planFootMotion(scenario, robot);
   times.footMotion = secondsSince(start);
 
   start = Clock::now();
-  ZmpPlan zmp = planZmp(scenario, feet, robot);
+  ZmpPlan zmp = from ? planZmp(scenario, feet, robot, from->zmp) : planZmp(scenario, feet, robot);
   times.zmp = secondsSince(start);
 
   start = Clock::now();
   const PiecewisePolynomial z_des = planTorsoHeight(scenario, feet, robot);
   times.torsoHeightDesired = secondsSince(start);
 
+  // Stage 4 from rest (both ends standing, corrected) or from the start (only the end corrected).
+  const auto stage4 = [&](const PiecewisePolynomial& z_t, double spacing, int samples, double refineAbove) {
+    if (!from) {
+      return collocateHorizontal(feet, zmp, z_t, robot, options.collocation, spacing, samples, options.zmpEnds,
+                                 refineAbove, scenario.torsoLean);
+    }
+    return collocateHorizontalFrom(from->rmt, collocationKnots(feet, spacing), feet, zmp, z_t, robot,
+                                   options.collocation, samples, refineAbove, scenario.torsoLean, options.zmpEnds);
+  };
   start = Clock::now();
   // The provisional run only feeds Stage 3.2: no residual.
   const HorizontalMotion provisional =
-      collocateHorizontal(feet, zmp, z_des, robot, options.collocation, options.provisionalSpacing, 0, options.zmpEnds,
-                          std::numeric_limits<double>::infinity(), scenario.torsoLean);
+      stage4(z_des, options.provisionalSpacing, 0, std::numeric_limits<double>::infinity());
   times.provisionalCollocation = secondsSince(start);
 
   start = Clock::now();
-  TorsoHeight height = planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing,
-                                                   scenario.torsoLean, options.vertical);
+  TorsoHeight height =
+      planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing, scenario.torsoLean,
+                                  options.vertical, from ? std::optional<BoundaryTriple>(from->z_t) : std::nullopt);
   times.torsoHeightLimits = secondsSince(start);
 
   start = Clock::now();
   HorizontalMotion horizontal =
-      collocateHorizontal(feet, zmp, height.z_t, robot, options.collocation, options.collocationSpacing,
-                          options.residualSamples, options.zmpEnds, options.refineAbove, scenario.torsoLean);
+      stage4(height.z_t, options.collocationSpacing, options.residualSamples, options.refineAbove);
   shiftZmpAtBoundaries(zmp, horizontal.zmpStartShift, horizontal.zmpEndShift);
   times.collocation = secondsSince(start);
 
@@ -178,6 +190,13 @@ WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameter
 
   return WalkingPattern(std::move(feet), std::move(zmp), std::move(height), std::move(horizontal), std::move(com),
                         times, scenario.torsoLean);
+}
+
+}  // namespace detail
+
+WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,
+                                  const PlannerOptions& options) {
+  return detail::planStages(scenario, robot, options, nullptr);
 }
 
 }  // namespace wpg::planner
