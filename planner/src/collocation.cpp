@@ -90,6 +90,17 @@ const OdeCoefficients& checkedSite(const char* where, const OdeCoefficients& c, 
   return c;
 }
 
+/// The coefficients at the sites t_1..t_{n-1}, checked, as site[1..n-1] (site[0], site[n] unused).
+std::vector<OdeCoefficients> checkedSites(const char* where, const CollocationProblem& problem,
+                                          const detail::KnotScales& scales) {
+  const std::vector<double>& t = problem.knots;
+  const std::size_t n = t.size() - 1;
+  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
+  std::vector<OdeCoefficients> site(n + 1);
+  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(where, atSites[i - 1], t[i], scales.scale[i]);
+  return site;
+}
+
 /// RMS of the residual of `spline` at `times` with coefficients c.
 double residualRms(const PiecewisePolynomial& spline, const std::vector<double>& times,
                    const std::vector<OdeCoefficients>& c) {
@@ -477,12 +488,8 @@ CollocationResult collocateQuintic(const CollocationProblem& problem, const Coll
   constexpr const char* kWhere = "collocateQuintic";
   checkProblem(kWhere, problem, options);
   const std::vector<double>& t = problem.knots;
-  const std::size_t n = t.size() - 1;
   const detail::KnotScales scales = detail::knotScales(t);
-
-  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
-  std::vector<OdeCoefficients> site(n + 1);
-  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], scales.scale[i]);
+  const std::vector<OdeCoefficients> site = checkedSites(kWhere, problem, scales);
 
   CollocationSolver used = options.solver;
   const std::vector<double> triples = used == CollocationSolver::kDenseQr
@@ -544,16 +551,16 @@ CollocationResult collocateCubic(const CollocationProblem& problem, const Colloc
   return finish(kWhere, PiecewisePolynomial(std::move(u), std::move(segments)), used, problem, options);
 }
 
-std::vector<std::vector<double>> collocateQuinticSharedTriples(const CollocationProblem& problem,
-                                                               const std::vector<CollocationRhs>& rhs) {
+namespace {
+
+/// collocateQuinticSharedTriples on the knot scales of problem.knots.
+std::vector<std::vector<double>> sharedTriples(const CollocationProblem& problem,
+                                               const std::vector<CollocationRhs>& rhs,
+                                               const detail::KnotScales& scales) {
   constexpr const char* kWhere = "collocateQuinticShared";
-  checkProblem(kWhere, problem, {0, CollocationSolver::kBlockLu});
   const std::vector<double>& t = problem.knots;
   const std::size_t n = t.size() - 1;
-  const detail::KnotScales scales = detail::knotScales(t);
-  const std::vector<OdeCoefficients> atSites = coefficientsAt(problem, collocationSites(t));
-  std::vector<OdeCoefficients> site(n + 1);
-  for (std::size_t i = 1; i < n; ++i) site[i] = checkedSite(kWhere, atSites[i - 1], t[i], scales.scale[i]);
+  const std::vector<OdeCoefficients> site = checkedSites(kWhere, problem, scales);
   for (std::size_t j = 0; j < rhs.size(); ++j) {
     if (rhs[j].tauAtSites.size() != n - 1) {
       throw InvalidArgumentError(std::string(kWhere) + ": right-hand side " + std::to_string(j) + " has " +
@@ -591,10 +598,19 @@ std::vector<std::vector<double>> collocateQuinticSharedTriples(const Collocation
   return triples;
 }
 
+}  // namespace
+
+std::vector<std::vector<double>> collocateQuinticSharedTriples(const CollocationProblem& problem,
+                                                               const std::vector<CollocationRhs>& rhs) {
+  checkProblem("collocateQuinticShared", problem, {0, CollocationSolver::kBlockLu});
+  return sharedTriples(problem, rhs, detail::knotScales(problem.knots));
+}
+
 std::vector<PiecewisePolynomial> collocateQuinticShared(const CollocationProblem& problem,
                                                         const std::vector<CollocationRhs>& rhs) {
-  const std::vector<std::vector<double>> triples = collocateQuinticSharedTriples(problem, rhs);
+  checkProblem("collocateQuinticShared", problem, {0, CollocationSolver::kBlockLu});
   const detail::KnotScales scales = detail::knotScales(problem.knots);
+  const std::vector<std::vector<double>> triples = sharedTriples(problem, rhs, scales);
   std::vector<PiecewisePolynomial> splines;
   for (std::size_t j = 0; j < rhs.size(); ++j) {
     splines.push_back(quinticSpline(problem.knots, scales, triples[j], rhs[j].start, rhs[j].end));
