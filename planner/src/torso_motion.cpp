@@ -296,23 +296,29 @@ class TripleReader {
   Polynomial segment_;
 };
 
-/// The amplitudes (c_0, c_n) per axis of the ZMP's boundary corrections: least squares of the
-/// model-ZMP deviation (residual / contact force) of F0 + c_0 F_0 + c_n F_n at the grid's samples
-/// within kBoundaryWindow of the ends (F0 per axis, F_0 and F_n the responses).
-template <class Reader>
-std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const KnotGrid& grid, std::array<Reader, 2> F0,
-                                                     std::array<Reader, 2> response) {
+/// The amplitudes per axis of K of the ZMP's boundary corrections (shapes[k] = 0 for b_0, 1 for
+/// b_n): least squares of the model-ZMP deviation (residual / contact force) of
+/// F0 + sum_k c_k F_k at the grid's samples within kBoundaryWindow of the corrected ends (F0 per
+/// axis, F_k the responses).
+template <int K, class Reader>
+std::array<Eigen::Matrix<double, K, 1>, 2> fitBoundaryAmplitudes(const KnotGrid& grid, const std::array<int, K>& shapes,
+                                                                 std::array<Reader, 2> F0,
+                                                                 std::array<Reader, K> response) {
+  using Vector = Eigen::Matrix<double, K, 1>;
+  using Matrix = Eigen::Matrix<double, K, K>;
   const ModelAt& samples = grid.samples;
-  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d rhs[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  Matrix normal = Matrix::Zero();
+  Vector rhs[2] = {Vector::Zero(), Vector::Zero()};
   const double t0 = grid.knots.front(), tn = grid.knots.back();
+  bool nearStart = false, nearEnd = false;
+  for (int shape : shapes) (shape == 0 ? nearStart : nearEnd) = true;
   for (std::size_t i = 0; i < samples.times.size(); ++i) {
     const double s = samples.times[i];
-    if (s > t0 + kBoundaryWindow && s < tn - kBoundaryWindow) continue;
-    Eigen::Vector2d a;
-    for (int j = 0; j < 2; ++j) {
+    if (!(nearStart && s <= t0 + kBoundaryWindow) && !(nearEnd && s >= tn - kBoundaryWindow)) continue;
+    Vector a;
+    for (int j = 0; j < K; ++j) {
       OdeCoefficients o = samples.x[i];
-      o.tau = -samples.shape[i][j] * samples.force[i];
+      o.tau = -samples.shape[i][shapes[j]] * samples.force[i];
       a(j) = residualOf(response[j].at(s, grid.interval[i]), o) / samples.force[i];
     }
     normal += a * a.transpose();
@@ -321,7 +327,7 @@ std::array<Eigen::Vector2d, 2> fitBoundaryAmplitudes(const KnotGrid& grid, std::
       rhs[axis] -= a * residualOf(F0[axis].at(s, grid.interval[i]), o) / samples.force[i];
     }
   }
-  const Eigen::LDLT<Eigen::Matrix2d> ldlt(normal);
+  const Eigen::LDLT<Matrix> ldlt(normal);
   if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * normal.trace())) {
     throw SingularSystemError("collocateHorizontal: the ZMP's boundary corrections are not determined");
   }
@@ -352,6 +358,28 @@ std::vector<double> correctedTau(const ModelAt& sites, const std::vector<OdeCoef
   return tau;
 }
 
+/// The right-hand sides for x and y: the ends' triples and tau at the sites with the ZMP moved by
+/// the corrections `fixed` (zero: Stage 2's ZMP).
+std::vector<CollocationRhs> axisRhs(const KnotGrid& grid, const EndTriples& ends, const CorrectionAmplitudes& fixed) {
+  std::vector<CollocationRhs> rhs(2);
+  for (int axis = 0; axis < 2; ++axis) {
+    rhs[axis].start = ends.start[axis];
+    rhs[axis].end = ends.end[axis];
+    rhs[axis].tauAtSites =
+        correctedTau(grid.sites, axis == 0 ? grid.sites.x : grid.sites.y, {fixed.start(axis), fixed.end(axis)});
+  }
+  return rhs;
+}
+
+/// The right-hand side of the response to shape j (0: b_0, 1: b_n): tau = -b_j m (z''_CoM + g)
+/// under zero boundary values.
+CollocationRhs responseRhs(const KnotGrid& grid, int j) {
+  CollocationRhs r;
+  r.tauAtSites.resize(grid.sites.times.size());
+  for (std::size_t i = 0; i < r.tauAtSites.size(); ++i) r.tauAtSites[i] = -grid.sites.shape[i][j] * grid.sites.force[i];
+  return r;
+}
+
 /// Quintic collocation of the four right-hand sides (x, y and the responses to b_0, b_n) with the
 /// corrections fitted: the solutions are combined as knot triples, so that only x_t and y_t
 /// become splines.
@@ -362,8 +390,8 @@ HorizontalMotion fitAndCombine(const KnotGrid& grid, const std::vector<Collocati
   const std::vector<std::vector<double>> triples = collocateQuinticSharedTriples(problem, rhs);
   auto reader = [&](std::size_t j) { return TripleReader(grid.knots, triples[j], rhs[j].start, rhs[j].end); };
   const std::array<Eigen::Vector2d, 2> c =  // [axis] = (c_0, c_n)
-      fitBoundaryAmplitudes(grid, std::array<TripleReader, 2>{reader(0), reader(1)},
-                            std::array<TripleReader, 2>{reader(2), reader(3)});
+      fitBoundaryAmplitudes<2>(grid, {0, 1}, std::array<TripleReader, 2>{reader(0), reader(1)},
+                               std::array<TripleReader, 2>{reader(2), reader(3)});
   HorizontalMotion result;
   result.knots = grid.knots;
   for (int axis = 0; axis < 2; ++axis) {
@@ -388,19 +416,8 @@ HorizontalMotion collocateOnGrid(const KnotGrid& grid, const EndTriples& ends, C
   HorizontalMotion result;
   result.knots = grid.knots;
   // Right-hand sides: x, y, and (with corrections to fit) the responses to b_0 and b_n.
-  std::vector<CollocationRhs> rhsList(fit ? 4 : 2);
-  for (int axis = 0; axis < 2; ++axis) {
-    CollocationRhs& r = rhsList[axis];
-    r.start = ends.start[axis];
-    r.end = ends.end[axis];
-    r.tauAtSites =
-        correctedTau(grid.sites, axis == 0 ? grid.sites.x : grid.sites.y, {fixed.start(axis), fixed.end(axis)});
-  }
-  for (int j = 0; fit && j < 2; ++j) {
-    std::vector<double>& tau = rhsList[2 + j].tauAtSites;
-    tau.resize(grid.sites.times.size());
-    for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = -grid.sites.shape[i][j] * grid.sites.force[i];
-  }
+  std::vector<CollocationRhs> rhsList = axisRhs(grid, ends, fixed);
+  for (int j = 0; fit && j < 2; ++j) rhsList.push_back(responseRhs(grid, j));
   if (fit && mode == CollocationMode::kQuintic) return fitAndCombine(grid, rhsList);
   std::vector<PiecewisePolynomial> solved = collocateAll(grid.knots, grid.sites.x, rhsList, mode);
   std::array<PiecewisePolynomial, 2> F0{std::move(solved[0]), std::move(solved[1])};
@@ -419,8 +436,8 @@ HorizontalMotion collocateOnGrid(const KnotGrid& grid, const EndTriples& ends, C
   // least-squares sense.
   std::array<PiecewisePolynomial, 2> response{std::move(solved[2]), std::move(solved[3])};
   const std::array<Eigen::Vector2d, 2> c =  // [axis] = (c_0, c_n)
-      fitBoundaryAmplitudes(grid, std::array<SplineReader, 2>{SplineReader(F0[0]), SplineReader(F0[1])},
-                            std::array<SplineReader, 2>{SplineReader(response[0]), SplineReader(response[1])});
+      fitBoundaryAmplitudes<2>(grid, {0, 1}, std::array<SplineReader, 2>{SplineReader(F0[0]), SplineReader(F0[1])},
+                               std::array<SplineReader, 2>{SplineReader(response[0]), SplineReader(response[1])});
   result.x_t = linearCombination({1.0, c[0](0), c[0](1)}, {&F0[0], &response[0], &response[1]});
   result.y_t = linearCombination({1.0, c[1](0), c[1](1)}, {&F0[1], &response[0], &response[1]});
   result.zmpStartShift = {c[0](0), c[1](0)};
@@ -541,42 +558,17 @@ namespace {
 /// response F_n to tau = -b_n m (z''_CoM + g) under zero boundary values, as in collocateOnGrid).
 HorizontalMotion collocateWithEndCorrection(const KnotGrid& grid, const EndTriples& ends, CollocationMode mode) {
   // One elimination for x, y and the response.
-  std::vector<CollocationRhs> rhsList(3);
-  for (int axis = 0; axis < 2; ++axis) {
-    rhsList[axis].start = ends.start[axis];
-    rhsList[axis].end = ends.end[axis];
-    for (const OdeCoefficients& o : axis == 0 ? grid.sites.x : grid.sites.y) rhsList[axis].tauAtSites.push_back(o.tau);
-  }
-  rhsList[2].tauAtSites.resize(grid.sites.times.size());
-  for (std::size_t i = 0; i < rhsList[2].tauAtSites.size(); ++i) {
-    rhsList[2].tauAtSites[i] = -grid.sites.shape[i][1] * grid.sites.force[i];
-  }
+  std::vector<CollocationRhs> rhsList = axisRhs(grid, ends, CorrectionAmplitudes{});
+  rhsList.push_back(responseRhs(grid, 1));
   std::vector<PiecewisePolynomial> solved = collocateAll(grid.knots, grid.sites.x, rhsList, mode);
+  const std::array<Eigen::Matrix<double, 1, 1>, 2> c =  // [axis] = c_n
+      fitBoundaryAmplitudes<1>(grid, {1}, std::array<SplineReader, 2>{SplineReader(solved[0]), SplineReader(solved[1])},
+                               std::array<SplineReader, 1>{SplineReader(solved[2])});
   HorizontalMotion result;
   result.knots = grid.knots;
-  result.x_t = std::move(solved[0]);
-  result.y_t = std::move(solved[1]);
-  const PiecewisePolynomial& Fn = solved[2];
-  const ModelAt& samples = grid.samples;
-  SplineReader fn(Fn), f0[2] = {SplineReader(result.x_t), SplineReader(result.y_t)};
-  double normal = 0.0, rhs[2] = {0.0, 0.0};
-  for (std::size_t i = 0; i < samples.times.size(); ++i) {
-    const double s = samples.times[i];
-    if (s < grid.knots.back() - kBoundaryWindow) continue;
-    OdeCoefficients o = samples.x[i];
-    o.tau = -samples.shape[i][1] * samples.force[i];
-    const double a = residualOf(fn.at(s, grid.interval[i]), o) / samples.force[i];
-    normal += a * a;
-    for (int axis = 0; axis < 2; ++axis) {
-      rhs[axis] -=
-          a * residualOf(f0[axis].at(s, grid.interval[i]), axis == 0 ? samples.x[i] : samples.y[i]) / samples.force[i];
-    }
-  }
-  if (!(normal > 0.0)) throw SingularSystemError("collocateHorizontalFrom: the end's correction is not determined");
-  const Eigen::Vector2d c(rhs[0] / normal, rhs[1] / normal);
-  result.x_t = linearCombination({1.0, c.x()}, {&result.x_t, &Fn});
-  result.y_t = linearCombination({1.0, c.y()}, {&result.y_t, &Fn});
-  result.zmpEndShift = c;
+  result.x_t = linearCombination({1.0, c[0](0)}, {&solved[0], &solved[2]});
+  result.y_t = linearCombination({1.0, c[1](0)}, {&solved[1], &solved[2]});
+  result.zmpEndShift = {c[0](0), c[1](0)};
   return result;
 }
 
