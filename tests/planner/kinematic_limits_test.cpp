@@ -73,14 +73,24 @@ HeightLimits bruteForce(const SagittalLeg& leg, const LegModel& model) {
   return limits;
 }
 
+/// Seeded legs: the hip up to 0.45 m before or behind the toe tip, feet pitched and in toe-off,
+/// every other draw with a leaning torso (phi_t).
+struct RandomLegs {
+  explicit RandomLegs(unsigned seed) : rng(seed) {}
+  SagittalLeg next(int draw) {
+    const double phi_F = phiF(rng), phi_T = phiT(rng), phi_t = draw % 2 ? lean(rng) : 0.0;
+    return {0.0, 0.0, phi_F, phi_T, phi_t, dx(rng)};
+  }
+  std::mt19937 rng;
+  std::uniform_real_distribution<double> dx{-0.45, 0.45}, phiF{-0.1, 0.1}, phiT{-0.4, 0.0}, lean{-0.3, 0.3};
+};
+
 TEST(TorsoHeightLimits, TheClosedFormFindsTheBruteForceOptima) {
   const LegModel model = lolaParameters().leg;
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0), lean(-0.3, 0.3);
+  RandomLegs legs(4);
   int feasible = 0;
   for (int draw = 0; draw < 400; ++draw) {
-    // Every other draw with a leaning torso (phi_t).
-    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), draw % 2 ? lean(rng) : 0.0, dx(rng)};
+    const SagittalLeg leg = legs.next(draw);
     const HeightLimits fast = torsoHeightLimits(leg, model), brute = bruteForce(leg, model);
     ASSERT_EQ(fast.feasible, brute.feasible) << "draw " << draw;
     if (!fast.feasible) continue;
@@ -111,11 +121,10 @@ TEST(TorsoHeightLimits, TheClosedFormFindsTheBruteForceOptima) {
 // z_t,max (which keep the joints in range), and there is no lower bound.
 TEST(StretchedKneeLimits, TheStretchedLegIsTheHighestPose) {
   const LegModel model = lolaParameters().leg;
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> dx(-0.45, 0.45), phiF(-0.1, 0.1), phiT(-0.4, 0.0), lean(-0.3, 0.3);
+  RandomLegs legs(9);
   int feasible = 0;
   for (int draw = 0; draw < 200; ++draw) {
-    const SagittalLeg leg{0.0, 0.0, phiF(rng), phiT(rng), draw % 2 ? lean(rng) : 0.0, dx(rng)};
+    const SagittalLeg leg = legs.next(draw);
     const HeightLimits stretched = stretchedKneeLimits(leg, model);
     double best = -std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 20000; ++k) {
