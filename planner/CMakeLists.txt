@@ -12,4 +12,5 @@ wpg_component(planner
     src/kinematic_limits.cpp
     src/walking_pattern.cpp
     src/replanning.cpp
+    src/online_input.cpp
   PUBLIC Eigen3::Eigen)

@@ -159,7 +159,7 @@ planner::RobotParameters loadRobotParameters(const std::string& path) {
 
 sim::ClosedLoopParameters parseControllerParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-controller 1");
-  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "fall"});
+  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "replanning", "fall"});
   sim::ClosedLoopParameters parameters;
   controllers::ControllerParameters& o = parameters.controller;
 
@@ -218,6 +218,12 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   loop.onlyKeys({"settle_time", "hold_time"});
   o.settleTime = loop["settle_time"].number("s", 0.01, 60.0);
   parameters.holdTime = loop["hold_time"].number("s", 0.0, 60.0);
+
+  const Field replan = top["replanning"];
+  replan.onlyKeys({"period", "latency", "mode"});
+  o.replanning.period = replan["period"].number("s", 0.01, 10.0);
+  o.replanning.latency = replan["latency"].number("s", 0.0, 1.0);
+  o.replanning.asynchronous = replan["mode"].choice({"deterministic", "asynchronous"}) == "asynchronous";
 
   const Field fall = top["fall"];
   fall.onlyKeys({"min_pelvis_height", "max_tilt"});
@@ -310,11 +316,98 @@ sim::SensorModelParameters loadSensorParameters(const std::string& path) {
   return parseSensorParameters(detail::readFile(path), path);
 }
 
+namespace {
+
+/// One step of a foothold sequence, checked against the robot's reach from the feet at `left`,
+/// `right` (updated to after the step).
+planner::Step parseStep(const Field& f, FootPose& left, FootPose& right, const planner::RobotParameters& robot) {
+  planner::Step step;
+  step.side = f["side"].choice({"left", "right"}) == "left" ? Side::kLeft : Side::kRight;
+  step.target = footPose(f);
+  step.duration = f["duration"].number("s", 0.3, 10.0);
+  FootPose& moving = step.side == Side::kLeft ? left : right;
+  const FootPose& stance = step.side == Side::kLeft ? right : left;
+  const double length = (step.target.position.head<2>() - moving.position.head<2>()).norm();
+  if (length > robot.reach.stepLength) {
+    f.fail("the foothold is out of leg reach: the foot would travel " + std::to_string(length) + " m, at most " +
+           std::to_string(robot.reach.stepLength) + " m");
+  }
+  const double rise = std::abs(step.target.position.z() - moving.position.z());
+  if (rise > robot.reach.stepHeight) {
+    f.fail("the foothold is out of leg reach: a height change of " + std::to_string(rise) + " m, at most " +
+           std::to_string(robot.reach.stepHeight) + " m");
+  }
+  checkStance(f, step.side, step.target, stance, robot);
+  moving = step.target;
+  return step;
+}
+
+/// events: [{name, t, from_step, steps: [...]}], by time; each event's steps are checked against the
+/// reach from the feet after the steps before from_step (as known at its time).
+std::vector<planner::StepEvent> stepEvents(const Field& list, const planner::Scenario& s,
+                                           const planner::RobotParameters& robot) {
+  std::vector<planner::StepEvent> events;
+  std::vector<planner::Step> known = s.steps;
+  for (const Field& f : list.items()) {
+    f.onlyKeys({"name", "t", "from_step", "steps"});
+    planner::StepEvent e;
+    e.name = f["name"].text();
+    e.time = f["t"].number("s", 0.0, 1e4);
+    if (!events.empty() && e.time < events.back().time) f["t"].fail("events must be in time order");
+    const double from = f["from_step"].number("1", 1.0, 1e4);
+    if (from != std::floor(from)) f["from_step"].fail("expected a whole step index >= 1");
+    e.fromStep = static_cast<std::size_t>(from);
+    if (e.fromStep > known.size()) {
+      f["from_step"].fail("the walk has " + std::to_string(known.size()) + " steps then (indices from 0)");
+    }
+    FootPose left = s.startLeft, right = s.startRight;
+    for (std::size_t i = 0; i < e.fromStep; ++i) (known[i].side == Side::kLeft ? left : right) = known[i].target;
+    const auto steps = f["steps"].items();
+    if (steps.empty()) f["steps"].fail("expected at least one step (to stop, close the feet)");
+    for (const Field& step : steps) e.steps.push_back(parseStep(step, left, right, robot));
+    known.resize(e.fromStep);
+    known.insert(known.end(), e.steps.begin(), e.steps.end());
+    events.push_back(std::move(e));
+  }
+  if (events.empty()) list.fail("expected at least one event");
+  return events;
+}
+
+/// command: {step_duration, width, max_turn, velocities: [{t, vx, vy, omega}, ...]}: by time, the
+/// first at 0, the last zero (the robot stops).
+planner::CommandMode commandMode(const Field& f, const planner::RobotParameters& robot) {
+  f.onlyKeys({"step_duration", "width", "max_turn", "velocities"});
+  planner::CommandMode c;
+  c.stepDuration = f["step_duration"].number("s", 0.3, 10.0);
+  c.width = f["width"].number("m", robot.reach.minWidth, robot.reach.maxWidth);
+  c.maxTurn = f["max_turn"].number("rad", 0.0, 0.8);
+  for (const Field& v : f["velocities"].items()) {
+    v.onlyKeys({"t", "vx", "vy", "omega"});
+    planner::VelocityCommand command;
+    command.time = v["t"].number("s", 0.0, 1e4);
+    command.vx = v["vx"].number("m/s", -1.0, 1.0);
+    command.vy = v["vy"].number("m/s", -1.0, 1.0);
+    command.omega = v["omega"].number("rad/s", -2.0, 2.0);
+    if (c.commands.empty() && command.time != 0.0) v["t"].fail("the first command must start at 0 s");
+    if (!c.commands.empty() && !(command.time > c.commands.back().time)) v["t"].fail("commands must be in time order");
+    c.commands.push_back(command);
+  }
+  if (c.commands.size() < 2) f["velocities"].fail("expected at least two commands, the last zero (stop)");
+  const planner::VelocityCommand& last = c.commands.back();
+  if (last.vx != 0.0 || last.vy != 0.0 || last.omega != 0.0) {
+    f["velocities"].fail("the last command must be zero: the robot stops");
+  }
+  return c;
+}
+
+}  // namespace
+
 planner::Scenario parseScenario(const std::string& text, const std::string& source,
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
   top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
-                "final_double_support", "torso", "start", "steps", "terrain", "expect"});
+                "final_double_support", "torso", "start", "steps", "terrain", "expect", "events", "command",
+                "horizon"});
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
@@ -337,30 +430,23 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
   s.startRight = footPose(start["right"]);
   checkStance(start, Side::kLeft, s.startLeft, s.startRight, robot);
 
-  FootPose left = s.startLeft, right = s.startRight;
-  const auto steps = top["steps"].items();
-  if (steps.empty()) top["steps"].fail("expected at least one step");
-  for (const Field& f : steps) {
-    planner::Step step;
-    step.side = f["side"].choice({"left", "right"}) == "left" ? Side::kLeft : Side::kRight;
-    step.target = footPose(f);
-    step.duration = f["duration"].number("s", 0.3, 10.0);
-    FootPose& moving = step.side == Side::kLeft ? left : right;
-    const FootPose& stance = step.side == Side::kLeft ? right : left;
-    const double length = (step.target.position.head<2>() - moving.position.head<2>()).norm();
-    if (length > robot.reach.stepLength) {
-      f.fail("the foothold is out of leg reach: the foot would travel " + std::to_string(length) + " m, at most " +
-             std::to_string(robot.reach.stepLength) + " m");
-    }
-    const double rise = std::abs(step.target.position.z() - moving.position.z());
-    if (rise > robot.reach.stepHeight) {
-      f.fail("the foothold is out of leg reach: a height change of " + std::to_string(rise) + " m, at most " +
-             std::to_string(robot.reach.stepHeight) + " m");
-    }
-    checkStance(f, step.side, step.target, stance, robot);
-    moving = step.target;
-    s.steps.push_back(step);
+  if (top.has("command")) {
+    if (top.has("steps")) top["steps"].fail("a scenario has steps or a command, not both");
+    if (top.has("events")) top["events"].fail("events replace steps; a command scenario has none");
+    s.command = commandMode(top["command"], robot);
+    if (!top.has("horizon")) top.fail("missing field 'horizon' (a command scenario plans this many steps ahead)");
+  } else {
+    FootPose left = s.startLeft, right = s.startRight;
+    const auto steps = top["steps"].items();
+    if (steps.empty()) top["steps"].fail("expected at least one step");
+    for (const Field& f : steps) s.steps.push_back(parseStep(f, left, right, robot));
   }
+  if (top.has("horizon")) {
+    const double h = top["horizon"].number("steps", 2.0, 1000.0);
+    if (h != std::floor(h)) top["horizon"].fail("expected a whole number of steps >= 2");
+    s.horizon = static_cast<int>(h);
+  }
+  if (top.has("events")) s.events = stepEvents(top["events"], s, robot);
 
   if (top.has("terrain")) {
     for (const Field& f : top["terrain"].items()) {

@@ -46,7 +46,7 @@ IkTargets plannedTargets(const planner::PatternSample& s, bool moving) {
 WalkingController::WalkingController(const std::string& modelPath, const planner::WalkingPattern& pattern,
                                      const planner::RobotParameters& robot, const ControllerParameters& parameters)
     : model_(modelPath),
-      pattern_(pattern),
+      pattern_(&pattern),
       parameters_(parameters),
       dt_(model_.get().opt.timestep),
       estimator_(model_, parameters.estimator),
@@ -88,8 +88,8 @@ const JointCommands& WalkingController::step(const SensorReadings& r) {
     sample_ = first_;
     targets_ = blend(start_, initial_, w);
   } else {
-    const bool moving = planTime_ < pattern_.endTime();
-    sample_ = pattern_.sample(std::min(planTime_, pattern_.endTime()));
+    const bool moving = planTime_ < pattern_->endTime();
+    sample_ = pattern_->sample(std::min(planTime_, pattern_->endTime()));
     targets_ = plannedTargets(sample_, moving);
     if (parameters_.stabilize) stabilizer_.update(sample_, estimator_.state(), dt_, targets_);
   }

@@ -46,6 +46,11 @@ closed_loop:
   settle_time: 1.5           # blend from the model's home pose to the plan's first pose, s
   hold_time: 1.0             # standing on after the plan's end, s
 
+replanning:                  # the online WPG, when the run replans (events, command, horizon, --replan)
+  period: 0.6                # triggered at every step's start and at least this often, s (paper: T_step,min)
+  latency: 0.01              # a plan comes into force this long after its trigger, s; its splice lies further ahead
+  mode: deterministic        # deterministic (at the latency, reproducible) or asynchronous (when ready, wall clock)
+
 fall:                        # a run has fallen when
   min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m
   max_tilt: 0.6              # or the torso is tilted further than this from upright, rad

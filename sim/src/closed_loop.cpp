@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
+
+#include "wpg/planner/online_input.h"
 
 namespace wpg::sim {
 namespace {
@@ -15,14 +18,30 @@ void placeOnPlanStart(const planner::WalkingPattern& pattern, Simulation& simula
   simulation.translateRobot(Eigen::Vector3d(plan.x() - robot.x(), plan.y() - robot.y(), 0.0));
 }
 
-}  // namespace
+std::string controllerModelPath(const ClosedLoopOptions& options, const Simulation& simulation) {
+  return options.controllerModel.empty() ? simulation.modelPath() : options.controllerModel;
+}
 
-RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
-                         Simulation& simulation, const ClosedLoopOptions& options) {
+/// The run's statistics of the online WPG.
+void addReplanning(const controllers::OnlinePlanner& wpg, RunSummary& summary) {
+  const controllers::ReplanStatistics r = wpg.statistics();
+  summary.replanning = true;
+  summary.replans = r.count;
+  summary.missedReplans = r.missed;
+  summary.replanMedian = r.median;
+  summary.replanMax = r.max;
+}
+
+/// The loop of runClosedLoop, with the plan fixed (wpg null) or replanned online.
+RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg,
+               const planner::RobotParameters& robot, Simulation& simulation, const ClosedLoopOptions& options) {
   placeOnPlanStart(pattern, simulation);
   const ClosedLoopParameters& p = options.parameters;
-  controllers::WalkingController controller(
-      options.controllerModel.empty() ? simulation.modelPath() : options.controllerModel, pattern, robot, p.controller);
+  controllers::WalkingController controller(controllerModelPath(options, simulation), pattern, robot, p.controller);
+  if (wpg && std::abs(wpg->controlPeriod() - controller.period()) > 1e-12) {
+    throw SimulationError("runClosedLoop: the online planner's control period " + std::to_string(wpg->controlPeriod()) +
+                          " s is not the controller's " + std::to_string(controller.period()) + " s");
+  }
   const int substeps = static_cast<int>(std::lround(controller.period() / simulation.timestep()));
   if (substeps < 1 || std::abs(substeps * simulation.timestep() - controller.period()) > 1e-12) {
     throw SimulationError("runClosedLoop: the control period " + std::to_string(controller.period()) +
@@ -33,7 +52,8 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
                           Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu));
   RunMetrics metrics(simulation, pattern, p.controller.stabilizer.minLoad);
 
-  const double stopTime = options.until >= 0.0 ? options.until : pattern.endTime() + p.holdTime;
+  const planner::WalkingPattern* plan = &pattern;
+  auto stopTime = [&] { return options.until >= 0.0 ? options.until : plan->endTime() + p.holdTime; };
   const auto wallStart = std::chrono::steady_clock::now();
   const double simStart = simulation.time();
   FallStatus fall;
@@ -49,12 +69,17 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
 
     const double t = controller.planTime();
     if (t < -1e-9) continue;
+    if (wpg && wpg->update(t)) {  // in force from the next tick
+      plan = &wpg->pattern();
+      controller.replacePattern(*plan);
+      metrics.replanned(*plan);
+    }
     metrics.record(t, controller.sample(), controller, simulation);
     if (options.onStep) {
-      options.onStep({t, &controller.sample(), &controller.targets(), &controller, &readings, &simulation});
+      options.onStep({t, &controller.sample(), &controller.targets(), &controller, &readings, &simulation, stopTime()});
     }
     fall = simulation.checkFall(p.fall);
-    if (fall.fallen() || t >= stopTime - 1e-9) break;
+    if (fall.fallen() || t >= stopTime() - 1e-9) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   RunSummary summary = metrics.summary();
@@ -63,7 +88,32 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
   summary.simulatedTime = std::max(0.0, simulation.time() - simStart - settle);
   if (fall.fallen()) summary.fall.time = std::max(0.0, fall.time - simStart - settle);
   summary.realTimeFactor = (simulation.time() - simStart) / wall;
+  summary.plannedTime = plan->endTime();
+  if (wpg) addReplanning(*wpg, summary);
   return summary;
+}
+
+}  // namespace
+
+RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
+                         Simulation& simulation, const ClosedLoopOptions& options) {
+  return run(pattern, nullptr, robot, simulation, options);
+}
+
+RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
+                       const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
+                       bool replan) {
+  if (!replan && !planner::needsReplanning(scenario)) {
+    return runClosedLoop(planner::planWalkingPattern(scenario, robot, options), robot, simulation, loop);
+  }
+  controllers::OnlinePlanner wpg(scenario, robot, options, loop.parameters.controller.replanning,
+                                 controllers::RobotModel(controllerModelPath(loop, simulation)).get().opt.timestep);
+  return runClosedLoop(wpg, robot, simulation, loop);
+}
+
+RunSummary runClosedLoop(controllers::OnlinePlanner& wpg, const planner::RobotParameters& robot, Simulation& simulation,
+                         const ClosedLoopOptions& options) {
+  return run(wpg.pattern(), &wpg, robot, simulation, options);
 }
 
 }  // namespace wpg::sim

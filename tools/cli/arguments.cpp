@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "wpg/planner/online_input.h"
 #include "wpg/sim/video.h"
 
 namespace wpg::cli {
@@ -101,6 +102,14 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       if (bounds != "limits" && bounds != "stretched")
         throw UsageError{"--vertical: expected limits or stretched, got '" + bounds + "'"};
       a.vertical = bounds == "limits" ? planner::VerticalBounds::kLimits : planner::VerticalBounds::kStretched;
+    } else if (arg == "--horizon") {
+      const double n = parseNumber(arg, value());
+      if (!(n >= 2.0) || n != std::floor(n) || n > 1000.0) {
+        throw UsageError{"--horizon: expected a whole number of steps >= 2"};
+      }
+      a.horizon = static_cast<int>(n);
+    } else if (arg == "--replan") {
+      a.replan = true;
     } else if (arg == "--csv") {
       a.csv = value();
     } else if (arg == "--dt") {
@@ -200,6 +209,8 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
   in.scenario = config::loadScenario(a.scenario, in.robot);
   in.options.collocation = a.collocationGiven ? a.collocation : in.scenario.collocation;
   in.options.vertical = a.vertical;
+  if (a.horizon > 0) in.scenario.horizon = a.horizon;
+  in.replan = a.replan || planner::needsReplanning(in.scenario);
   if (a.zmpEndsAsPlanned) {  // the paper's Stage 4: Stage 2's ZMP as it is, no refinement
     in.options.zmpEnds = planner::ZmpEnds::kAsPlanned;
     in.options.refineAbove = std::numeric_limits<double>::infinity();

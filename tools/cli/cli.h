@@ -53,6 +53,8 @@ struct PlanArguments {
   /// --vertical limits (default: the exact kinematic limits) or stretched (the previous method's bound)
   planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
   double dt = 0.01;
+  int horizon = -1;     ///< --horizon N (>= 2; -1: the scenario's)
+  bool replan = false;  ///< --replan: the WPG online even when the scenario does not need it
   int repeat = 1;
   std::string log;
   double until = -1.0;
@@ -88,6 +90,7 @@ struct Inputs {
   sim::ClosedLoopOptions loop;  ///< from the controller and the sensor files
   sim::ModelError modelError;   ///< from --model-error (no bodies: none)
   bool elasticJoints = true;    ///< from --joints
+  bool replan = false;          ///< the WPG online (--replan, or the scenario needs it)
 };
 
 /// The simulated robot in the scenario's world, with the model error applied.

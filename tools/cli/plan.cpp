@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "wpg/planner/online_input.h"
 #include "wpg/sim/video.h"
 
 namespace wpg::cli {
@@ -64,10 +65,12 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
 
 int plan(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("plan", {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot"});
+  a.allowOnly("plan",
+              {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot", "--horizon"});
   const Inputs in = loadInputs(a, false);
   const planner::RobotParameters& robot = in.robot;
-  const planner::Scenario& scenario = in.scenario;
+  // The plan before the walk: with a horizon or a command, its first steps only (replans: wpg sim).
+  const planner::Scenario scenario = planner::initialInput(in.scenario, robot);
   const planner::PlannerOptions& options = in.options;
   std::vector<planner::StageTimes> runs;
   planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);

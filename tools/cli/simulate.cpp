@@ -20,15 +20,29 @@
 #include <vector>
 
 #include "cli.h"
+#include "wpg/planner/online_input.h"
 #include "wpg/sim/video.h"
 
 namespace wpg::cli {
 
+namespace {
+
+void printReplanning(const sim::RunSummary& r, const controllers::ReplanningParameters& p, int horizon) {
+  std::printf("replanning        %d replans, WPG median %.3f ms, max %.3f ms (wall clock); %s", r.replans,
+              r.replanMedian * 1e3, r.replanMax * 1e3, p.asynchronous ? "asynchronous" : "deterministic");
+  if (!p.asynchronous) std::printf(", in force %.0f ms after the trigger", p.latency * 1e3);
+  if (r.missedReplans > 0) std::printf(", %d missed their splice", r.missedReplans);
+  if (horizon > 0) std::printf(", horizon %d steps", horizon);
+  std::printf("\n");
+}
+
+}  // namespace
+
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("sim",
-              with(kRenderOptions, {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot",
-                                    "--controller", "--sensors", "--model-error", "--joints", "--video", "--frames"}));
+  a.allowOnly("sim", with(kRenderOptions,
+                          {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot", "--controller",
+                           "--sensors", "--model-error", "--joints", "--video", "--frames", "--horizon", "--replan"}));
   if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
     throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
   }
@@ -36,7 +50,9 @@ int simulate(const std::vector<std::string>& args) {
   const planner::RobotParameters& robot = in.robot;
   const planner::Scenario& scenario = in.scenario;
   const planner::PlannerOptions& options = in.options;
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+  // The overlays show the plan of the walk's start (with replanning, the plan before any replan).
+  const planner::WalkingPattern pattern =
+      planner::planWalkingPattern(planner::initialInput(scenario, robot), robot, options);
   const std::unique_ptr<sim::Simulation> owned = simulationFor(in);
   sim::Simulation& simulation = *owned;
   sim::ClosedLoopOptions loop = in.loop;
@@ -56,10 +72,9 @@ int simulate(const std::vector<std::string>& args) {
     if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
   }
   // Frame k shows plan time k / fps; the frames cover [0, end of the run): ceil(T fps) of them.
-  const double runEnd = a.until >= 0.0 ? a.until : pattern.endTime() + loop.parameters.holdTime;
   int nextFrame = 0;
   auto renderStep = [&](const sim::StepRecord& r) {
-    if (!renderer || r.t + 1e-9 < nextFrame / a.fps || nextFrame / a.fps > runEnd - 1e-9) return;
+    if (!renderer || r.t + 1e-9 < nextFrame / a.fps || nextFrame / a.fps > r.end - 1e-9) return;
     const std::vector<unsigned char>& rgb = renderer->render(*r.simulation, r.plan, r.t);
     if (video) video->write(rgb);
     if (frames) frames->write(rgb);
@@ -73,15 +88,16 @@ int simulate(const std::vector<std::string>& args) {
     renderStep(r);
     if (log) log->record(r);
   };
-  const sim::RunSummary r = sim::runClosedLoop(pattern, robot, simulation, loop);
+  const sim::RunSummary r = sim::runScenario(scenario, robot, options, simulation, loop, in.replan);
   std::printf("scenario          %s, %s collocation, %.2f s planned + %.1f s standing, sensors %s\n",
-              scenario.name.c_str(), mode.c_str(), pattern.endTime(), loop.parameters.holdTime, a.sensors.c_str());
+              scenario.name.c_str(), mode.c_str(), r.plannedTime, loop.parameters.holdTime, a.sensors.c_str());
   if (r.fall.fallen()) {
     std::printf("result            FELL at %.3f s: %s (%s)\n", r.fall.time, fallText(r.fall.reason),
                 r.fall.detail.c_str());
   } else {
     std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
   }
+  if (r.replanning) printReplanning(r, loop.parameters.controller.replanning, scenario.horizon);
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (true torso vs plan)\n",
               r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
   std::printf(

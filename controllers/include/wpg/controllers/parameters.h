@@ -90,14 +90,30 @@ struct EstimatorParameters {
   double yawTime = 0.0;
 };
 
+/// Replanning while walking (online_planner.h).
+///
+/// | field        | unit | meaning                                                               |
+/// |--------------|------|-----------------------------------------------------------------------|
+/// | period       | s    | the WPG is triggered at every step's start and at least this often    |
+/// | latency      | s    | deterministic: a plan comes into force this long after its trigger;   |
+/// |              |      | both modes: its splice lies at least this far (+ 2 ticks) ahead       |
+/// | asynchronous | -    | true: a plan comes into force when it is ready (wall clock, runs vary) |
+struct ReplanningParameters {
+  double period = 0.6;
+  double latency = 0.01;
+  bool asynchronous = false;
+};
+
 /// | field      | unit | meaning                                                          |
 /// |------------|------|------------------------------------------------------------------|
+/// | replanning | -    | the online WPG's timing (used when the closed loop replans)       |
 /// | settleTime | s    | blend from the start pose to the plan's first pose before walking |
 /// | stabilize  | -    | false: the plan is replayed through the IK without force feedback |
 struct ControllerParameters {
   IkParameters ik;
   StabilizerParameters stabilizer;
   EstimatorParameters estimator;
+  ReplanningParameters replanning;
   double settleTime = 1.5;
   bool stabilize = true;
 };

@@ -30,6 +30,9 @@ class WalkingController {
 
   /// One control tick.
   const JointCommands& step(const SensorReadings& readings);
+  /// From the next tick on, `next` is the plan (a replan: equal to the one in force up to its
+  /// splice, which lies ahead; online_planner.h). It must outlive the controller or the next call.
+  void replacePattern(const planner::WalkingPattern& next) { pattern_ = &next; }
 
   double period() const { return dt_; }  ///< control period [s]
   /// Plan time of the last tick [s] (negative while settling).
@@ -46,7 +49,7 @@ class WalkingController {
   void start(const SensorReadings& readings);
 
   RobotModel model_;
-  const planner::WalkingPattern& pattern_;
+  const planner::WalkingPattern* pattern_;
   ControllerParameters parameters_;
   double dt_;
   StateEstimator estimator_;

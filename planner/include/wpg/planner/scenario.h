@@ -3,6 +3,7 @@
 // loaded from scenarios/*.yaml by wpg::config.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,6 +49,39 @@ struct TorsoLean {
   bool upright() const { return pitch == 0.0 && roll == 0.0; }
 };
 
+/// At plan time `time` the footholds from step `fromStep` on become `steps` (a new goal, a shortened
+/// step, stop now, a box that was not announced). The online planner learns it at its first
+/// trigger at or after `time` (online_input.h).
+struct StepEvent {
+  std::string name;
+  double time = 0.0;         ///< [s], plan time
+  std::size_t fromStep = 0;  ///< the first step replaced
+  std::vector<Step> steps;   ///< at least one
+};
+
+/// From plan time `time` on, walk at (vx, vy) [m/s] in the frame of the feet's mean heading,
+/// turning at omega [rad/s]; piecewise constant until the next command.
+struct VelocityCommand {
+  double time = 0.0;
+  double vx = 0.0, vy = 0.0, omega = 0.0;
+};
+
+/// The velocity-command mode: footsteps generated online from the command in force (online_input.h).
+///
+/// | field        | unit | meaning                                                            |
+/// |--------------|------|--------------------------------------------------------------------|
+/// | commands     | -    | by time, the first at 0; the last must be zero: the robot stops     |
+/// | stepDuration | s    | T_step of every generated step                                     |
+/// | width        | m    | lateral distance of the feet when walking straight (stance frame)  |
+/// | maxTurn      | rad  | largest yaw of a swing foot relative to the stance foot            |
+struct CommandMode {
+  std::vector<VelocityCommand> commands;
+  double stepDuration = 0.8;
+  double width = 0.2;
+  double maxTurn = 0.3;
+  bool active() const { return !commands.empty(); }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -62,6 +96,11 @@ struct Scenario {
   CollocationMode collocation = CollocationMode::kQuintic;
   TorsoLean torsoLean;  ///< reached over the first double support, held after
   std::vector<TerrainBox> terrain;
+  std::vector<StepEvent> events;  ///< by time; they need replanning in the closed loop
+  CommandMode command;            ///< active: `steps` is empty, the footsteps come from it
+  /// Receding horizon: every plan holds at most this many steps from the replanning step on,
+  /// and ends standing (0: the whole walk). 2 is the paper's previous method.
+  int horizon = 0;
   /// Optional bounds the closed-loop tests check, by name: max_torso_error_deg,
   /// max_landing_error_mm, max_zmp_tracking_rms_mm, min_knee_reserve_rad, min_ankle_reserve_rad.
   /// The planner ignores them.

@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "wpg/controllers/online_planner.h"
 #include "wpg/controllers/walking_controller.h"
 #include "wpg/sim/metrics.h"
 #include "wpg/sim/parameters.h"
@@ -27,6 +28,7 @@ struct StepRecord {
   const controllers::WalkingController* controller = nullptr;  ///< its estimate, desired ZMP, ...
   const controllers::SensorReadings* readings = nullptr;       ///< what the controller read
   const Simulation* simulation = nullptr;                      ///< the true state after the step
+  double end = 0.0;  ///< the run's end as planned now [s], plan time (replans move it)
 };
 
 struct ClosedLoopOptions {
@@ -44,5 +46,17 @@ struct ClosedLoopOptions {
 /// where the plan starts. Returns the run's metrics.
 RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
                          Simulation& simulation, const ClosedLoopOptions& options);
+
+/// `scenario` closed loop: with the WPG online when `replan` or the scenario needs it
+/// (planner::needsReplanning), else planned once before the walk.
+RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
+                       const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
+                       bool replan);
+
+/// The same with the WPG online (online_planner.h): it starts from wpg.pattern() and replans while
+/// the robot walks; the run lasts until the end of the plan finally in force + holdTime. The
+/// summary holds the replans' count and wall-clock times.
+RunSummary runClosedLoop(controllers::OnlinePlanner& wpg, const planner::RobotParameters& robot, Simulation& simulation,
+                         const ClosedLoopOptions& options);
 
 }  // namespace wpg::sim

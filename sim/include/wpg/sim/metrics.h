@@ -57,6 +57,11 @@ struct RunSummary {
   double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;
   double maxFootYawTorque = 0.0;  ///< largest |yaw torque| at a loaded foot [N m]
   ErrorStatistics comEstimation, baseEstimation;
+  bool replanning = false;                     ///< the WPG replanned online; then:
+  int replans = 0;                             ///< plans that came into force
+  int missedReplans = 0;                       ///< asynchronous plans dropped because their splice had passed
+  double replanMedian = 0.0, replanMax = 0.0;  ///< the WPG's wall-clock time per replan [s]
+  double plannedTime = 0.0;                    ///< the end of the plan finally in force [s]
 };
 
 /// Accumulates the metrics of one run, a control tick at a time (plan time >= 0).
@@ -67,6 +72,8 @@ class RunMetrics {
   RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad);
   void record(double t, const planner::PatternSample& plan, const controllers::WalkingController& controller,
               const Simulation& simulation);
+  /// A replan came into force: the stepping windows are those of `pattern` (the same before its splice).
+  void replanned(const planner::WalkingPattern& pattern) { windows_ = steppingWindows(pattern); }
   /// The summary so far; `fall`, the times and the real-time factor are the caller's.
   RunSummary summary() const;
 

@@ -1,0 +1,95 @@
+#pragma once
+// The walking-pattern generator as it runs on LOLA's computer beside the SIK (issue 14): on its own
+// thread, triggered at every step's start and at least every `period`, it plans the walk from the
+// next step boundary it can still reach (replanning.h) with what it knows at the trigger (events,
+// the velocity command, the receding horizon: online_input.h), and the SIK picks the plan up when
+// it is ready. The splice lies ahead of the pick-up, so the plan in force never changes under the
+// robot's feet: before the splice the new plan is the old one.
+//
+// Pick-up: deterministic (the plan comes into force `latency` after its trigger, the SIK waits for
+// it if it is late: tests and CI), or asynchronous (when it is ready, by the wall clock; a plan
+// whose splice has passed is dropped and counted as missed).
+//
+// update() runs on the SIK's thread every tick and allocates nothing: the requests are plain data,
+// the plans are built, and the replaced plans freed, on the WPG's thread.
+
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "wpg/controllers/parameters.h"
+#include "wpg/planner/walking_pattern.h"
+
+namespace wpg::controllers {
+
+/// The replans of a run: how many came into force, how many were dropped (asynchronous, late),
+/// and the WPG's wall-clock time per replan [s].
+struct ReplanStatistics {
+  int count = 0;
+  int missed = 0;
+  double median = 0.0, max = 0.0;  ///< [s]
+};
+
+class OnlinePlanner {
+ public:
+  /// Plans the walk's start (planner::initialInput) on the calling thread and starts the WPG's.
+  /// `controlPeriod`: the SIK's tick [s].
+  OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot, planner::PlannerOptions options,
+                ReplanningParameters parameters, double controlPeriod);
+  ~OnlinePlanner();
+  OnlinePlanner(const OnlinePlanner&) = delete;
+  OnlinePlanner& operator=(const OnlinePlanner&) = delete;
+
+  /// The plan in force; valid until the next update() that returns true.
+  const planner::WalkingPattern& pattern() const { return *inForce_; }
+  /// Once per tick at plan time t >= 0, on the SIK's thread: picks up a ready plan, triggers the
+  /// WPG when it is due. True when a new plan came into force (for the next tick). Rethrows the
+  /// WPG's error (e.g. an event that comes too late).
+  bool update(double t);
+  /// After the run.
+  ReplanStatistics statistics() const;
+  double controlPeriod() const { return dt_; }  ///< [s]
+
+ private:
+  enum class State { kIdle, kQueued, kRunning, kDone };
+  struct Request {
+    double tau = 0.0;     ///< trigger time [s]
+    std::size_t k = 0;    ///< the step boundary the replan starts at
+    double pickUp = 0.0;  ///< deterministic: when it comes into force [s]
+  };
+
+  void work();
+  bool pickUp(double t);
+  void trigger(double t);
+
+  const planner::Scenario scenario_;
+  const planner::RobotParameters robot_;
+  const planner::PlannerOptions options_;
+  const ReplanningParameters parameters_;
+  const double dt_;
+
+  // Shared with the WPG's thread, under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  State state_ = State::kIdle;
+  bool quit_ = false;
+  Request request_;
+  std::shared_ptr<const planner::WalkingPattern> inForce_, result_;  // result_: next, then the replaced
+  std::vector<planner::Step> steps_, resultSteps_;                    // of inForce_, of result_
+  bool resultIsPlan_ = false;
+  std::vector<double> wallTimes_;
+  std::exception_ptr error_;
+
+  // The SIK's side.
+  double lastTrigger_ = -1e300;
+  std::size_t nextStart_ = 0;  // the next step start that triggers
+  bool pending_ = false;
+  int count_ = 0, missed_ = 0;
+
+  std::thread worker_;  // last: started when the rest exists
+};
+
+}  // namespace wpg::controllers

@@ -1,0 +1,160 @@
+#include "wpg/controllers/online_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "wpg/planner/error.h"
+#include "wpg/planner/online_input.h"
+#include "wpg/planner/replanning.h"
+
+namespace wpg::controllers {
+namespace {
+
+constexpr double kTimeTolerance = 1e-9;  // [s]
+
+planner::FootPose footholdAt(const planner::FootTrajectory& foot, double t) {
+  return {foot.position(t), foot.yaw.evaluate(t)};
+}
+
+}  // namespace
+
+OnlinePlanner::OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot,
+                             planner::PlannerOptions options, ReplanningParameters parameters, double controlPeriod)
+    : scenario_(std::move(scenario)),
+      robot_(std::move(robot)),
+      options_(options),
+      parameters_(parameters),
+      dt_(controlPeriod) {
+  if (!(parameters_.period > 0.0) || !(parameters_.latency >= 0.0) || !(dt_ > 0.0)) {
+    throw InvalidArgumentError("OnlinePlanner: period and control period must be > 0 s, latency >= 0 s");
+  }
+  const planner::Scenario first = planner::initialInput(scenario_, robot_);
+  steps_ = first.steps;
+  inForce_ = std::make_shared<const planner::WalkingPattern>(planner::planWalkingPattern(first, robot_, options_));
+  wallTimes_.reserve(1024);
+  worker_ = std::thread([this] { work(); });
+}
+
+OnlinePlanner::~OnlinePlanner() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+// The WPG's thread: one request at a time, from the plan in force (which the SIK does not replace
+// while a request is open).
+void OnlinePlanner::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return quit_ || state_ == State::kQueued; });
+    if (quit_) return;
+    state_ = State::kRunning;
+    const Request r = request_;
+    const std::shared_ptr<const planner::WalkingPattern> base = inForce_;
+    lock.unlock();
+    std::shared_ptr<const planner::WalkingPattern> next;
+    std::vector<planner::Step> steps;
+    std::exception_ptr error;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      const double t_k = base->feet().stepTimes[r.k];
+      const planner::Scenario in = planner::planningInput(scenario_, steps_, r.k, r.tau, robot_,
+                                                          footholdAt(base->feet().left, t_k),
+                                                          footholdAt(base->feet().right, t_k));
+      if (in.steps.size() > r.k) {
+        next = std::make_shared<const planner::WalkingPattern>(
+            planner::replanWalkingPattern(*base, in, r.k, robot_, options_));
+        steps = in.steps;
+      }
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    lock.lock();
+    result_ = std::move(next);  // frees the plan the last pick-up replaced, here
+    resultSteps_ = std::move(steps);
+    resultIsPlan_ = result_ != nullptr;
+    error_ = error;
+    if (resultIsPlan_) wallTimes_.push_back(wall);
+    state_ = State::kDone;
+    wake_.notify_all();
+  }
+}
+
+// A finished request comes into force (deterministic: at its pick-up time, waiting for it;
+// asynchronous: if its splice is still ahead).
+bool OnlinePlanner::pickUp(double t) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (state_ == State::kIdle) return false;
+  if (!parameters_.asynchronous) {
+    if (t + kTimeTolerance < request_.pickUp) return false;
+    wake_.wait(lock, [this] { return state_ == State::kDone; });
+  } else if (state_ != State::kDone) {
+    return false;
+  }
+  state_ = State::kIdle;
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  if (!resultIsPlan_) return false;
+  if (result_->feet().stepTimes[request_.k] <= t + kTimeTolerance) {  // too late: the splice has passed
+    ++missed_;
+    return false;
+  }
+  std::swap(inForce_, result_);
+  steps_.swap(resultSteps_);
+  ++count_;
+  const std::vector<double>& starts = inForce_->feet().stepTimes;
+  while (nextStart_ > 0 && starts[nextStart_ - 1] > t + kTimeTolerance) --nextStart_;
+  while (nextStart_ < starts.size() && starts[nextStart_] <= t + kTimeTolerance) ++nextStart_;
+  return true;
+}
+
+// Due at every step's start and `period` after the last trigger; the replan starts at the first
+// step boundary (1 <= k < n) at least latency + 2 ticks ahead.
+void OnlinePlanner::trigger(double t) {
+  const std::vector<double>& starts = inForce_->feet().stepTimes;  // t_0 .. t_n
+  const std::size_t n = starts.size() - 1;
+  while (nextStart_ < n && starts[nextStart_] <= t + kTimeTolerance) {
+    ++nextStart_;
+    pending_ = true;
+  }
+  if (t >= lastTrigger_ + parameters_.period - kTimeTolerance) pending_ = true;
+  if (!pending_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (state_ != State::kIdle) return;  // one request at a time: this one waits
+  pending_ = false;
+  lastTrigger_ = t;
+  const double ahead = t + parameters_.latency + 2.0 * dt_;
+  std::size_t k = 1;
+  while (k < n && starts[k] < ahead) ++k;
+  if (k >= n) return;  // no boundary left to replan from: the walk ends with this plan
+  request_ = {t, k, t + parameters_.latency};
+  state_ = State::kQueued;
+  wake_.notify_all();
+}
+
+bool OnlinePlanner::update(double t) {
+  const bool adopted = pickUp(t);
+  trigger(t);
+  return adopted;
+}
+
+ReplanStatistics OnlinePlanner::statistics() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ReplanStatistics s;
+  s.count = count_;
+  s.missed = missed_;
+  if (!wallTimes_.empty()) {
+    std::vector<double> sorted = wallTimes_;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t m = sorted.size();
+    s.median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
+    s.max = sorted.back();
+  }
+  return s;
+}
+
+}  // namespace wpg::controllers

@@ -1,0 +1,125 @@
+#include "wpg/planner/online_input.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "wpg/planner/error.h"
+
+namespace wpg::planner {
+namespace {
+
+bool sameStep(const Step& a, const Step& b) {
+  return a.side == b.side && a.target.position == b.target.position && a.target.yaw == b.target.yaw &&
+         a.duration == b.duration;
+}
+
+Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
+
+/// The swing foot's target for a walking command, in the stance foot's frame (see stepsFromCommand).
+FootPose commandedTarget(const VelocityCommand& c, const CommandMode& mode, const StepReach& reach,
+                         const FootPose& stance, const FootPose& swing, double sigma) {
+  const double T = mode.stepDuration;
+  const double turn = std::clamp(c.omega * T, -mode.maxTurn, mode.maxTurn);
+  double lateral = mode.width + (sigma * c.vy > 0.0 ? 2.0 * std::abs(c.vy) * T : 0.0);
+  lateral = std::clamp(lateral, reach.minWidth, reach.maxWidth);
+  const double cs = std::cos(stance.yaw), sn = std::sin(stance.yaw);
+  FootPose target;
+  target.yaw = stance.yaw + turn;
+  double forward = c.vx * T;
+  for (int i = 0; i < 60; ++i, forward *= 0.9) {  // shorten the step until the foot reaches
+    target.position = stance.position + Eigen::Vector3d(cs * forward - sn * sigma * lateral,
+                                                        sn * forward + cs * sigma * lateral, 0.0);
+    if ((target.position - swing.position).head<2>().norm() <= reach.stepLength) break;
+  }
+  return target;
+}
+
+}  // namespace
+
+std::vector<Step> stepsKnownAt(const Scenario& scenario, double tau) {
+  std::vector<Step> steps = scenario.steps;
+  for (const StepEvent& e : scenario.events) {
+    if (e.time > tau) break;
+    if (e.fromStep > steps.size()) {
+      throw InvalidArgumentError("event '" + e.name + "': replaces steps from " + std::to_string(e.fromStep) +
+                                 " on, but the walk has " + std::to_string(steps.size()) + " steps then");
+    }
+    steps.resize(e.fromStep);
+    steps.insert(steps.end(), e.steps.begin(), e.steps.end());
+  }
+  return steps;
+}
+
+const VelocityCommand& commandAt(const CommandMode& mode, double tau) {
+  if (mode.commands.empty()) throw InvalidArgumentError("commandAt: no velocity command");
+  std::size_t i = 0;
+  while (i + 1 < mode.commands.size() && mode.commands[i + 1].time <= tau) ++i;
+  return mode.commands[i];
+}
+
+std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& reach, double tau, FootPose left,
+                                   FootPose right, Side next, std::size_t count) {
+  const VelocityCommand& c = commandAt(mode, tau);
+  const bool stop = &c == &mode.commands.back();
+  std::vector<Step> steps;
+  Side side = next;
+  for (std::size_t i = 0; i < count; ++i, side = other(side)) {
+    FootPose& swing = side == Side::kLeft ? left : right;
+    const FootPose& stance = side == Side::kLeft ? right : left;
+    const double sigma = side == Side::kLeft ? 1.0 : -1.0;
+    Step step;
+    step.side = side;
+    step.duration = mode.stepDuration;
+    if (stop) {
+      step.target = commandedTarget(VelocityCommand{}, mode, reach, stance, swing, sigma);
+      steps.push_back(step);
+      break;
+    }
+    step.target = commandedTarget(c, mode, reach, stance, swing, sigma);
+    swing = step.target;
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked, std::size_t k, double tau,
+                       const RobotParameters& robot, const FootPose& left, const FootPose& right) {
+  if (k > walked.size()) {
+    throw InvalidArgumentError("planningInput: boundary " + std::to_string(k) + " after the " +
+                               std::to_string(walked.size()) + " steps of the plan in force");
+  }
+  Scenario in = scenario;
+  in.steps.assign(walked.begin(), walked.begin() + static_cast<long>(k));
+  if (scenario.command.active()) {
+    if (scenario.horizon < 1) throw InvalidArgumentError("planningInput: the command mode needs a horizon >= 1");
+    const VelocityCommand& c = commandAt(scenario.command, tau);
+    const Side next = k > 0 ? other(walked[k - 1].side) : (c.vy > 0.0 || c.omega > 0.0 ? Side::kLeft : Side::kRight);
+    const std::vector<Step> future = stepsFromCommand(scenario.command, robot.reach, tau, left, right, next,
+                                                      static_cast<std::size_t>(scenario.horizon));
+    in.steps.insert(in.steps.end(), future.begin(), future.end());
+    return in;
+  }
+  const std::vector<Step> known = stepsKnownAt(scenario, tau);
+  for (std::size_t i = 0; i < k; ++i) {
+    if (i >= known.size() || !sameStep(known[i], walked[i])) {
+      throw InvalidArgumentError("planningInput: an event known at " + std::to_string(tau) + " s changes step " +
+                                 std::to_string(i) + ", which has begun (the next replan starts at step " +
+                                 std::to_string(k) + ")");
+    }
+  }
+  std::size_t end = known.size();
+  if (scenario.horizon > 0) end = std::min(end, k + static_cast<std::size_t>(scenario.horizon));
+  in.steps.insert(in.steps.end(), known.begin() + static_cast<long>(k), known.begin() + static_cast<long>(end));
+  return in;
+}
+
+bool needsReplanning(const Scenario& scenario) {
+  return !scenario.events.empty() || scenario.command.active() || scenario.horizon > 0;
+}
+
+Scenario initialInput(const Scenario& scenario, const RobotParameters& robot) {
+  return planningInput(scenario, {}, 0, 0.0, robot, scenario.startLeft, scenario.startRight);
+}
+
+}  // namespace wpg::planner
