@@ -44,7 +44,7 @@ endif()
 
 if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp scenarios/shipped_scenarios_test.cpp
-            LIBS wpg::config)
+            LIBS wpg::config wpg::controllers)
 endif()
 
 if(WPG_BUILD_TESTS)
@@ -66,6 +66,7 @@ if(WPG_BUILD_TESTS)
           LIBS wpg::sim wpg::config)
   wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
+            controllers/replanning_closed_loop_test.cpp
             LIBS wpg::sim wpg::config)
   wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp
             LIBS wpg::sim wpg::config)

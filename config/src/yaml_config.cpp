@@ -376,11 +376,13 @@ std::vector<planner::StepEvent> stepEvents(const Field& list, const planner::Sce
 /// command: {step_duration, width, max_turn, velocities: [{t, vx, vy, omega}, ...]}: by time, the
 /// first at 0, the last zero (the robot stops).
 planner::CommandMode commandMode(const Field& f, const planner::RobotParameters& robot) {
-  f.onlyKeys({"step_duration", "width", "max_turn", "velocities"});
+  f.onlyKeys({"step_duration", "width", "max_turn", "max_acceleration", "max_angular_acceleration", "velocities"});
   planner::CommandMode c;
   c.stepDuration = f["step_duration"].number("s", 0.3, 10.0);
   c.width = f["width"].number("m", robot.reach.minWidth, robot.reach.maxWidth);
   c.maxTurn = f["max_turn"].number("rad", 0.0, 0.8);
+  c.maxAcceleration = f["max_acceleration"].positive("m/s^2");
+  c.maxAngularAcceleration = f["max_angular_acceleration"].positive("rad/s^2");
   for (const Field& v : f["velocities"].items()) {
     v.onlyKeys({"t", "vx", "vy", "omega"});
     planner::VelocityCommand command;

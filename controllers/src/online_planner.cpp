@@ -62,9 +62,9 @@ void OnlinePlanner::work() {
     const auto start = std::chrono::steady_clock::now();
     try {
       const double t_k = base->feet().stepTimes[r.k];
-      const planner::Scenario in = planner::planningInput(scenario_, steps_, r.k, r.tau, robot_,
-                                                          footholdAt(base->feet().left, t_k),
-                                                          footholdAt(base->feet().right, t_k));
+      const planner::Scenario in =
+          planner::planningInput(scenario_, steps_, r.k, r.tau, robot_, footholdAt(base->feet().left, t_k),
+                                 footholdAt(base->feet().right, t_k), t_k);
       if (in.steps.size() > r.k) {
         next = std::make_shared<const planner::WalkingPattern>(
             planner::replanWalkingPattern(*base, in, r.k, robot_, options_));

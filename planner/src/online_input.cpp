@@ -28,8 +28,8 @@ FootPose commandedTarget(const VelocityCommand& c, const CommandMode& mode, cons
   target.yaw = stance.yaw + turn;
   double forward = c.vx * T;
   for (int i = 0; i < 60; ++i, forward *= 0.9) {  // shorten the step until the foot reaches
-    target.position = stance.position + Eigen::Vector3d(cs * forward - sn * sigma * lateral,
-                                                        sn * forward + cs * sigma * lateral, 0.0);
+    target.position = stance.position +
+                      Eigen::Vector3d(cs * forward - sn * sigma * lateral, sn * forward + cs * sigma * lateral, 0.0);
     if ((target.position - swing.position).head<2>().norm() <= reach.stepLength) break;
   }
   return target;
@@ -58,25 +58,47 @@ const VelocityCommand& commandAt(const CommandMode& mode, double tau) {
   return mode.commands[i];
 }
 
-std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& reach, double tau, FootPose left,
-                                   FootPose right, Side next, std::size_t count) {
-  const VelocityCommand& c = commandAt(mode, tau);
-  const bool stop = &c == &mode.commands.back();
+VelocityCommand rampedVelocity(const CommandMode& mode, double tau, double t) {
+  if (mode.commands.empty()) throw InvalidArgumentError("rampedVelocity: no velocity command");
+  VelocityCommand v;  // from rest
+  double now = 0.0;
+  auto follow = [&](const VelocityCommand& target, double until) {  // rate-limited over [now, until]
+    const double dt = std::max(0.0, until - now);
+    const double a = mode.maxAcceleration * dt, alpha = mode.maxAngularAcceleration * dt;
+    v.vx += std::clamp(target.vx - v.vx, -a, a);
+    v.vy += std::clamp(target.vy - v.vy, -a, a);
+    v.omega += std::clamp(target.omega - v.omega, -alpha, alpha);
+    now = std::max(now, until);
+  };
+  for (std::size_t i = 0; i < mode.commands.size() && mode.commands[i].time <= tau; ++i) {
+    const bool known = i + 1 < mode.commands.size() && mode.commands[i + 1].time <= tau;
+    const double until = known ? std::min(mode.commands[i + 1].time, t) : t;
+    follow(mode.commands[i], until);
+    if (until >= t) break;
+  }
+  v.time = t;
+  return v;
+}
+
+std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& reach, double tau, double t_first,
+                                   FootPose left, FootPose right, Side next, std::size_t count) {
+  const bool stopping = &commandAt(mode, tau) == &mode.commands.back();
   std::vector<Step> steps;
   Side side = next;
   for (std::size_t i = 0; i < count; ++i, side = other(side)) {
     FootPose& swing = side == Side::kLeft ? left : right;
     const FootPose& stance = side == Side::kLeft ? right : left;
     const double sigma = side == Side::kLeft ? 1.0 : -1.0;
+    const VelocityCommand v = rampedVelocity(mode, tau, t_first + (static_cast<double>(i) + 0.5) * mode.stepDuration);
     Step step;
     step.side = side;
     step.duration = mode.stepDuration;
-    if (stop) {
+    if (stopping && v.vx == 0.0 && v.vy == 0.0 && v.omega == 0.0) {
       step.target = commandedTarget(VelocityCommand{}, mode, reach, stance, swing, sigma);
       steps.push_back(step);
       break;
     }
-    step.target = commandedTarget(c, mode, reach, stance, swing, sigma);
+    step.target = commandedTarget(v, mode, reach, stance, swing, sigma);
     swing = step.target;
     steps.push_back(step);
   }
@@ -84,7 +106,7 @@ std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& rea
 }
 
 Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked, std::size_t k, double tau,
-                       const RobotParameters& robot, const FootPose& left, const FootPose& right) {
+                       const RobotParameters& robot, const FootPose& left, const FootPose& right, double t_k) {
   if (k > walked.size()) {
     throw InvalidArgumentError("planningInput: boundary " + std::to_string(k) + " after the " +
                                std::to_string(walked.size()) + " steps of the plan in force");
@@ -95,7 +117,7 @@ Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked
     if (scenario.horizon < 1) throw InvalidArgumentError("planningInput: the command mode needs a horizon >= 1");
     const VelocityCommand& c = commandAt(scenario.command, tau);
     const Side next = k > 0 ? other(walked[k - 1].side) : (c.vy > 0.0 || c.omega > 0.0 ? Side::kLeft : Side::kRight);
-    const std::vector<Step> future = stepsFromCommand(scenario.command, robot.reach, tau, left, right, next,
+    const std::vector<Step> future = stepsFromCommand(scenario.command, robot.reach, tau, t_k, left, right, next,
                                                       static_cast<std::size_t>(scenario.horizon));
     in.steps.insert(in.steps.end(), future.begin(), future.end());
     return in;
@@ -103,9 +125,13 @@ Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked
   const std::vector<Step> known = stepsKnownAt(scenario, tau);
   for (std::size_t i = 0; i < k; ++i) {
     if (i >= known.size() || !sameStep(known[i], walked[i])) {
-      throw InvalidArgumentError("planningInput: an event known at " + std::to_string(tau) + " s changes step " +
-                                 std::to_string(i) + ", which has begun (the next replan starts at step " +
-                                 std::to_string(k) + ")");
+      std::string event = "an event";
+      for (const StepEvent& e : scenario.events) {
+        if (e.time <= tau && e.fromStep <= i) event = "event '" + e.name + "' at " + std::to_string(e.time) + " s";
+      }
+      throw InvalidArgumentError(event + " changes step " + std::to_string(i) +
+                                 ", which has begun when the planner learns it (at " + std::to_string(tau) +
+                                 " s; its replan starts at step " + std::to_string(k) + ")");
     }
   }
   std::size_t end = known.size();
@@ -119,7 +145,8 @@ bool needsReplanning(const Scenario& scenario) {
 }
 
 Scenario initialInput(const Scenario& scenario, const RobotParameters& robot) {
-  return planningInput(scenario, {}, 0, 0.0, robot, scenario.startLeft, scenario.startRight);
+  return planningInput(scenario, {}, 0, 0.0, robot, scenario.startLeft, scenario.startRight,
+                       scenario.initialDoubleSupport);
 }
 
 }  // namespace wpg::planner

@@ -8,10 +8,10 @@
 
 namespace wpg::planner::detail {
 
-/// Where a remainder starts, at its own time 0: the ZMP [m] (in motion), z_t's and the RMT's
-/// (F, F', F'') [m, m/s, m/s^2].
+/// Where a remainder starts, at its own time 0: the ZMP and its velocity [m, m/s] (in motion),
+/// z_t's and the RMT's (F, F', F'') [m, m/s, m/s^2].
 struct PlanStart {
-  Eigen::Vector3d zmp = Eigen::Vector3d::Zero();
+  ZmpStart zmp;
   BoundaryTriple z_t;
   HorizontalStart rmt;
 };

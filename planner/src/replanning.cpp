@@ -9,6 +9,8 @@
 namespace wpg::planner {
 namespace {
 
+constexpr double kAfter = 1e-9;  // [s]: the old ZMP's velocity just after t_r, a control point
+
 BoundaryTriple tripleAt(const PiecewisePolynomial& f, double t) {
   return {f.evaluate(t), f.evaluate(t, 1), f.evaluate(t, 2)};
 }
@@ -119,7 +121,7 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
   }
   const double t_r = current.feet().stepTimes[k];
   detail::PlanStart from;  // in the remainder's own time, which starts at 0
-  from.zmp = current.zmp().position(t_r);
+  from.zmp = {current.zmp().position(t_r), current.zmp().velocity(t_r + kAfter)};
   from.z_t = tripleAt(current.torsoHeight().z_t, t_r);
   from.rmt.x = tripleAt(current.horizontal().x_t, t_r);
   from.rmt.y = tripleAt(current.horizontal().y_t, t_r);

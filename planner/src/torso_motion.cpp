@@ -494,14 +494,16 @@ namespace {
 /// result.
 HorizontalMotion refined(ThreeMassModel& model, const CorrectionShapes* corrections, KnotGrid grid,
                          HorizontalMotion result, const EndTriples& ends, CollocationMode mode, double refineAbove,
-                         int perInterval, const CorrectionAmplitudes& fixed) {
+                         int perInterval, const CorrectionAmplitudes& fixed, bool movingStart = false) {
   for (int round = 0;; ++round) {
     const std::vector<double> worst = deviationPerInterval(grid, result);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
     // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
     std::vector<int> parts(worst.size(), 1);
     bool any = false;
-    for (std::size_t i = 0; i < worst.size(); ++i) {
+    // After a moving start the first interval stays whole: its start triple (F, F', F'') is given
+    // but not its third derivative, and knots crowded against such a start make the quintic ring.
+    for (std::size_t i = movingStart ? 1 : 0; i < worst.size(); ++i) {
       if (!(worst[i] > refineAbove)) continue;
       parts[i] = static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0));
       any = true;
@@ -594,10 +596,10 @@ HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vect
   }
   ThreeMassModel model(feet, zmp, z_t, robot, lean);
   std::optional<CorrectionShapes> shapes;
-  if (end == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp);
+  if (end == ZmpEnds::kCorrected) shapes = zmpBoundaryShapes(zmp, true);
   const CorrectionShapes* corrections = shapes ? &*shapes : nullptr;
   const int perInterval = residualSamplesPerSegment == 0 ? kBoundarySamplesPerInterval : residualSamplesPerSegment;
-  // No residual: the end's correction is fitted at samples near the ends only.
+  // No residual: the corrections are fitted at samples near the ends only.
   KnotGrid grid(model, corrections, std::move(knots), perInterval, residualSamplesPerSegment == 0);
   EndTriples ends;
   ends.start = {start.x, start.y};
@@ -606,12 +608,19 @@ HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vect
   ends.end = {standing(x), standing(y)};
   HorizontalMotion result = corrections ? collocateWithEndCorrection(grid, ends, mode)
                                         : collocateOnGrid(grid, ends, mode, false, CorrectionAmplitudes{});
+  // The first interval, which is never split, deviates by more than the refinement bound: both
+  // corrections, the start's with the moving shape (zmpBoundaryShapes), which sets the ZMP's
+  // velocity at the splice to what the clamped start of x_t, y_t calls for.
+  if (corrections && deviationPerInterval(grid, result).front() > refineAbove) {
+    result = collocateOnGrid(grid, ends, mode, true, CorrectionAmplitudes{});
+  }
   if (residualSamplesPerSegment == 0) {
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
-  const CorrectionAmplitudes fixed{Eigen::Vector2d::Zero(), result.zmpEndShift};
-  return refined(model, corrections, std::move(grid), std::move(result), ends, mode, refineAbove, perInterval, fixed);
+  const CorrectionAmplitudes fixed{result.zmpStartShift, result.zmpEndShift};
+  return refined(model, corrections, std::move(grid), std::move(result), ends, mode, refineAbove, perInterval, fixed,
+                 true);
 }
 
 }  // namespace wpg::planner

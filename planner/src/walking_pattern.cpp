@@ -176,7 +176,7 @@ WalkingPattern planStages(const Scenario& scenario, const RobotParameters& robot
   start = Clock::now();
   HorizontalMotion horizontal =
       stage4(height.z_t, options.collocationSpacing, options.residualSamples, options.refineAbove);
-  shiftZmpAtBoundaries(zmp, horizontal.zmpStartShift, horizontal.zmpEndShift);
+  shiftZmpAtBoundaries(zmp, horizontal.zmpStartShift, horizontal.zmpEndShift, from != nullptr);
   times.collocation = secondsSince(start);
 
   // Stage 5: r_CoM = (m_t r_t + m_F (r_F,right + r_F,left)) / m, exactly, as piecewise polynomials.

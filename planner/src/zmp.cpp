@@ -36,15 +36,20 @@ bool separated(const Polygon& a, const Polygon& b) {
   return false;
 }
 
-/// Linear between the control points; the last segment, and the first unless `movingStart`, a cubic
-/// at rest at its end.
-PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector<double>& v, bool movingStart) {
+/// Linear between the control points; the last segment a cubic at rest at its end; the first a
+/// cubic at rest at its start, or with `startSlope` the cubic Hermite from (v_0, startSlope) to
+/// (v_1, the chord's slope): linear when startSlope is the chord's.
+PiecewisePolynomial linearPieces(const std::vector<double>& t, const std::vector<double>& v, const double* startSlope) {
   std::vector<Polynomial> segments;
   const std::size_t n = t.size() - 1;
   segments.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double h = t[i + 1] - t[i], dv = v[i + 1] - v[i];
-    if (i == 0 && !movingStart) {
+    if (i == 0 && startSlope && n > 1) {
+      const double s0 = *startSlope, s1 = dv / h;
+      segments.emplace_back(Polynomial::Coefficients{v[0], s0, (3.0 * dv / h - 2.0 * s0 - s1) / h,
+                                                     (s0 + s1 - 2.0 * dv / h) / (h * h), 0.0, 0.0});
+    } else if (i == 0 && !startSlope) {
       // Cubic with zero velocity and acceleration at the first control point.
       segments.emplace_back(Polynomial::Coefficients{v[0], 0.0, 0.0, dv / (h * h * h), 0.0, 0.0});
     } else if (i + 1 == n) {
@@ -211,8 +216,10 @@ Polygon solePolygon(const FootPose& pose, const FootGeometry& foot) {
 }
 
 ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot,
-                const std::optional<Eigen::Vector3d>& startPoint) {
-  if (startPoint && !startPoint->allFinite()) throw InvalidArgumentError("planZmp: the start point is not finite");
+                const std::optional<ZmpStart>& startPoint) {
+  if (startPoint && !(startPoint->position.allFinite() && startPoint->velocity.allFinite())) {
+    throw InvalidArgumentError("planZmp: the start point or its velocity is not finite");
+  }
   const std::size_t n = scenario.steps.size();
   if (n == 0 || feet.phases.size() != 2 * n + 1) {
     throw InvalidArgumentError("planZmp: the foot motion does not belong to the scenario");
@@ -273,7 +280,7 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
     plan.controlPoints.emplace_back(p.x(), p.y(), z);
   };
   if (startPoint) {
-    addPoint(0.0, startPoint->head<2>(), startPoint->z());
+    addPoint(0.0, startPoint->position.head<2>(), startPoint->position.z());
   } else {
     addPoint(0.0, first, firstHeight);
   }
@@ -291,13 +298,14 @@ ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotPar
     ys.push_back(p.y());
     zs.push_back(p.z());
   }
-  plan.x = linearPieces(plan.controlTimes, xs, startPoint.has_value());
-  plan.y = linearPieces(plan.controlTimes, ys, startPoint.has_value());
-  plan.z = linearPieces(plan.controlTimes, zs, startPoint.has_value());
+  const Eigen::Vector3d* v = startPoint ? &startPoint->velocity : nullptr;
+  plan.x = linearPieces(plan.controlTimes, xs, v ? &v->x() : nullptr);
+  plan.y = linearPieces(plan.controlTimes, ys, v ? &v->y() : nullptr);
+  plan.z = linearPieces(plan.controlTimes, zs, v ? &v->z() : nullptr);
   return plan;
 }
 
-std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan) {
+std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan, bool movingStart) {
   const std::vector<double>& c = plan.controlTimes;
   const std::size_t n = c.size() - 1;
   if (n < 3) throw InvalidArgumentError("zmpBoundaryShapes: the ZMP plan needs at least three segments");
@@ -305,15 +313,18 @@ std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan) {
   std::array<std::vector<Polynomial>, 2> segments{std::vector<Polynomial>(n), std::vector<Polynomial>(n)};
   // k s^3 (1 - s)^2 = k (s^3 - 2 s^4 + s^5) and k s^2 (1 - s)^3 = k (s^2 - 3 s^3 + 3 s^4 - s^5), s = tau / h.
   const double h0 = c[1] - c[0], hn = c[n] - c[n - 1];
-  segments[0][0] = Polynomial(
-      Polynomial::Coefficients{0.0, 0.0, 0.0, k / std::pow(h0, 3), -2.0 * k / std::pow(h0, 4), k / std::pow(h0, 5)});
+  constexpr double kMoving = 27.0 / 4.0;  // k s (1 - s)^2 = k (s - 2 s^2 + s^3): peak 1 at s = 1/3
+  segments[0][0] = movingStart ? Polynomial(Polynomial::Coefficients{0.0, kMoving / h0, -2.0 * kMoving / (h0 * h0),
+                                                                     kMoving / std::pow(h0, 3), 0.0, 0.0})
+                               : Polynomial(Polynomial::Coefficients{0.0, 0.0, 0.0, k / std::pow(h0, 3),
+                                                                     -2.0 * k / std::pow(h0, 4), k / std::pow(h0, 5)});
   segments[1][n - 1] = Polynomial(Polynomial::Coefficients{0.0, 0.0, k / (hn * hn), -3.0 * k / std::pow(hn, 3),
                                                            3.0 * k / std::pow(hn, 4), -k / std::pow(hn, 5)});
   return {PiecewisePolynomial(c, std::move(segments[0])), PiecewisePolynomial(c, std::move(segments[1]))};
 }
 
-void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end) {
-  const std::array<PiecewisePolynomial, 2> b = zmpBoundaryShapes(plan);
+void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end, bool movingStart) {
+  const std::array<PiecewisePolynomial, 2> b = zmpBoundaryShapes(plan, movingStart);
   plan.x = linearCombination({1.0, start.x(), end.x()}, {&plan.x, &b[0], &b[1]});
   plan.y = linearCombination({1.0, start.y(), end.y()}, {&plan.y, &b[0], &b[1]});
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
+#include "wpg/planner/online_input.h"
 
 namespace wpg::sim {
 namespace {
@@ -268,11 +269,14 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   const planner::RobotParameters robot = lola();
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
   const ClosedLoopOptions options = shippedOptions(true);
-  const planner::WalkingPattern pattern = plan(scenario, robot, mode);
+  planner::PlannerOptions planning;
+  planning.collocation = mode;
   Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
-  const RunSummary r = runClosedLoop(pattern, robot, sim, options);
+  // Planned once, or with the WPG online for the scenarios with events, a command or a horizon.
+  const RunSummary r = runScenario(scenario, robot, planning, sim, options, false);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
-  EXPECT_NEAR(r.simulatedTime, pattern.endTime() + options.parameters.holdTime, 0.01) << "s";
+  EXPECT_NEAR(r.simulatedTime, r.plannedTime + options.parameters.holdTime, 0.01) << "s";
+  EXPECT_EQ(r.replanning, planner::needsReplanning(scenario));
 
   // Every shipped scenario states all its bounds.
   const auto& e = scenario.expectations;
@@ -305,7 +309,8 @@ INSTANTIATE_TEST_SUITE_P(
     Shipped, ShippedScenarioClosedLoop,
     ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps", "platform_12_5cm",
                                          "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
-                                         "s_curve", "leaning_curve"),
+                                         "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
+                                         "command_walk"),
                        ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
     scenarioTestName);
 
@@ -387,9 +392,20 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
   for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
     if (entry.path().extension() == ".yaml") files.insert(entry.path().stem().string());
   }
-  const std::set<std::string> tested = {"flat_10_steps", "long_steps",     "lateral_steps", "platform_12_5cm",
-                                        "turn_in_place", "stairs_up_down", "start_on_box",  "curve_r1_2",
-                                        "turn_180",      "s_curve",        "leaning_curve"};
+  const std::set<std::string> tested = {"flat_10_steps",
+                                        "long_steps",
+                                        "lateral_steps",
+                                        "platform_12_5cm",
+                                        "turn_in_place",
+                                        "stairs_up_down",
+                                        "start_on_box",
+                                        "curve_r1_2",
+                                        "turn_180",
+                                        "s_curve",
+                                        "leaning_curve",
+                                        "events_shorten_stop",
+                                        "events_unannounced_box",
+                                        "command_walk"};
   EXPECT_EQ(files, tested);
 }
 

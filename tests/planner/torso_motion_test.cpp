@@ -224,7 +224,7 @@ TEST(CollocateHorizontalFrom, AReplanOfChangedStepsCorrectsItsEnd) {
     }
     const double t_r = p.feet.stepTimes[k];
     rest.feet = planFootMotion(rest.scenario, robot);
-    rest.zmp = planZmp(rest.scenario, rest.feet, robot, p.zmp.position(t_r));
+    rest.zmp = planZmp(rest.scenario, rest.feet, robot, ZmpStart{p.zmp.position(t_r), p.zmp.velocity(t_r + 1e-9)});
     rest.z_t = planTorsoHeight(rest.scenario, rest.feet, robot);
     HorizontalStart start;
     const PiecewisePolynomial* old[2] = {&p.horizontal.x_t, &p.horizontal.y_t};

@@ -160,15 +160,22 @@ TEST(PlanZmp, AReplanFromAStepBoundaryContinuesTheOldZmp) {
       ASSERT_NEAR((a.position(t) - b.position(t + t_r)).norm(), 0.0, 1e-9) << "Stage 1 too: t " << t;
     }
   }
-  const ZmpPlan again = planZmp(rest, restFeet, robot, zmp.position(t_r));
+  const ZmpPlan again = planZmp(rest, restFeet, robot, ZmpStart{zmp.position(t_r), zmp.velocity(t_r + 1e-9)});
   EXPECT_NEAR((again.position(0.0) - zmp.position(t_r)).norm(), 0.0, 1e-12);
   const double firstSingle = restFeet.phases[1].start;
   for (double t = firstSingle; t <= restFeet.endTime; t += 0.01) {
     ASSERT_NEAR((again.position(t) - zmp.position(t + t_r)).norm(), 0.0, 1e-9) << "t " << t;
   }
-  // In motion: linear up to the first single support, no cubic at rest.
-  EXPECT_NEAR(again.x.evaluate(0.5 * firstSingle, 2), 0.0, 1e-12);
-  EXPECT_THROW(planZmp(rest, restFeet, robot, Eigen::Vector3d(std::nan(""), 0.0, 0.0)), InvalidArgumentError);
+  // In motion: linear up to the first single support (the old velocity is the chord's), no cubic at rest.
+  EXPECT_NEAR(again.x.evaluate(0.5 * firstSingle, 2), 0.0, 1e-9);
+  EXPECT_NEAR((again.position(0.5 * firstSingle) - zmp.position(0.5 * firstSingle + t_r)).norm(), 0.0, 1e-9);
+  // Another velocity: C1 at the splice, the same point at the first single support's start.
+  const Eigen::Vector3d v(0.3, -0.2, 0.0);
+  const ZmpPlan turned = planZmp(rest, restFeet, robot, ZmpStart{zmp.position(t_r), v});
+  EXPECT_NEAR((turned.velocity(0.0) - v).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((turned.position(firstSingle) - again.position(firstSingle)).norm(), 0.0, 1e-12);
+  EXPECT_THROW(planZmp(rest, restFeet, robot, ZmpStart{Eigen::Vector3d(std::nan(""), 0.0, 0.0), v}),
+               InvalidArgumentError);
 }
 
 TEST(ZmpBoundaryShapes, VanishWhereTheyMustAndPeakAtOne) {

@@ -7,6 +7,8 @@
 
 #include "planner/spline_checks.h"
 #include "wpg/config/yaml_config.h"
+#include "wpg/controllers/online_planner.h"
+#include "wpg/planner/online_input.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace wpg {
@@ -18,12 +20,19 @@ const std::string kRoot = WPG_SOURCE_DIR;
 
 planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/models/lola/robot.yaml"); }
 
+/// The walk as planned: once, or, for a scenario that needs replanning (events, a command, a
+/// horizon), the plan finally in force after the online WPG ran through it tick by tick (1 kHz,
+/// deterministic pick-up, no robot).
 planner::WalkingPattern planScenario(const std::string& name, CollocationMode mode) {
   const auto robot = lola();
   const auto scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
   planner::PlannerOptions options;
   options.collocation = mode;
-  return planner::planWalkingPattern(scenario, robot, options);
+  if (!planner::needsReplanning(scenario)) return planner::planWalkingPattern(scenario, robot, options);
+  controllers::OnlinePlanner wpg(scenario, robot, options, {}, 0.001);
+  for (long k = 0; k * 0.001 <= wpg.pattern().endTime(); ++k) wpg.update(k * 0.001);
+  EXPECT_GT(wpg.statistics().count, 0) << name;
+  return wpg.pattern();
 }
 
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
@@ -66,7 +75,31 @@ TEST_P(ShippedScenario, TheModelZmpFollowsThePlannedZmpEveryMillisecond) {
 INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                          ::testing::Values("flat_10_steps", "platform_12_5cm", "long_steps", "lateral_steps",
                                            "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
-                                           "s_curve", "leaning_curve"));
+                                           "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
+                                           "command_walk"));
+
+// The events come into force: the walk ends where the last event's steps end (the shortened
+// walk stops at 1.15 m, the box is climbed, crossed and left at 3.0 m), and the command walk
+// turns as commanded (0.15 rad/s for 3.5 s, from 3.0 s; the first steps at the new yaw rate are
+// planned at the trigger after 3.0 s) and stops with its feet side by side, 0.2 m apart.
+TEST(ReplanningScenarios, EndWhereTheirEventsAndCommandsLead) {
+  const planner::WalkingPattern stop = planScenario("events_shorten_stop", CollocationMode::kQuintic);
+  EXPECT_NEAR(stop.feet().left.position(stop.endTime()).x(), 1.15, 1e-9);
+  EXPECT_NEAR(stop.feet().right.position(stop.endTime()).x(), 1.15, 1e-9);
+  EXPECT_EQ(stop.feet().stepTimes.size(), 7u);  // six steps
+  const planner::WalkingPattern box = planScenario("events_unannounced_box", CollocationMode::kQuintic);
+  EXPECT_NEAR(box.feet().left.position(box.endTime()).x(), 3.0, 1e-9);
+  EXPECT_NEAR(box.feet().right.position(7.0).z(), 0.125, 1e-9);  // on the box
+  const planner::WalkingPattern walk = planScenario("command_walk", CollocationMode::kQuintic);
+  const double t = walk.endTime();
+  const Eigen::Vector3d gap = walk.feet().left.position(t) - walk.feet().right.position(t);
+  const double yaw = walk.feet().left.yaw.evaluate(t);
+  EXPECT_NEAR(walk.feet().right.yaw.evaluate(t), yaw, 1e-12);
+  EXPECT_NEAR(gap.norm(), 0.2, 1e-9);
+  EXPECT_NEAR(gap.x() * std::cos(yaw) + gap.y() * std::sin(yaw), 0.0, 1e-9);  // side by side
+  // 3.5 s at 0.15 rad/s: 0.525 rad, in whole steps of 0.12 rad; one step more or less.
+  EXPECT_NEAR(yaw, 0.525, 0.12 + 1e-9);
+}
 
 // The paper's 17.6 s of walking after the initial weight shift.
 TEST(PlatformScenario, TheZmpIsOnThePlatformAndTheTimingIsThePapers) {

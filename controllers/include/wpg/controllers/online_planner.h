@@ -78,7 +78,7 @@ class OnlinePlanner {
   bool quit_ = false;
   Request request_;
   std::shared_ptr<const planner::WalkingPattern> inForce_, result_;  // result_: next, then the replaced
-  std::vector<planner::Step> steps_, resultSteps_;                    // of inForce_, of result_
+  std::vector<planner::Step> steps_, resultSteps_;                   // of inForce_, of result_
   bool resultIsPlan_ = false;
   std::vector<double> wallTimes_;
   std::exception_ptr error_;

@@ -20,23 +20,29 @@ std::vector<Step> stepsKnownAt(const Scenario& scenario, double tau);
 /// The velocity command in force at plan time tau (the last one with time <= tau).
 const VelocityCommand& commandAt(const CommandMode& mode, double tau);
 
-/// `count` steps from the feet at `left`, `right` with `next` stepping first, for the command in
-/// force at tau, alternating sides. The swing foot's yaw is the stance foot's + clamp(omega T_step,
-/// +-maxTurn); its target, in the frame of the mean of the two yaws, is vx T_step ahead of the
-/// stance foot and width (+ 2 vy T_step when stepping towards vy) beside it, the lateral distance
-/// clamped to [reach.minWidth, reach.maxWidth] and the travel to reach.stepLength; the height is the
-/// stance foot's (level ground). The last command (zero) gives one step, `width` beside the stance
-/// foot with its yaw: the robot closes its feet and stops (at most once: after it the walk ends).
-std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& reach, double tau, FootPose left,
-                                   FootPose right, Side next, std::size_t count);
+/// The walking velocity at plan time t as the planner sees it at tau: from rest at 0, it follows
+/// the commands known at tau (those with time <= tau; the last of them held) with its rate of
+/// change limited to maxAcceleration (vx, vy) and maxAngularAcceleration (omega).
+VelocityCommand rampedVelocity(const CommandMode& mode, double tau, double t);
+
+/// `count` steps from the feet at `left`, `right`, the first starting at t_first with `next`
+/// stepping, alternating sides, each for the ramped velocity (rampedVelocity, seen at tau) at its
+/// middle. The swing foot's yaw is the stance foot's + clamp(omega T_step, +-maxTurn); its target, in
+/// the stance foot's frame, is vx T_step ahead and width (+ 2 vy T_step when stepping towards vy)
+/// beside it, the lateral distance clamped to [reach.minWidth, reach.maxWidth] and the travel to
+/// reach.stepLength (the step shortened); the height is the stance foot's (level ground). Once the
+/// last command (zero) is in force and the ramped velocity has reached it, one step places the
+/// swing foot `width` beside the stance foot with its yaw: the robot closes its feet and stops.
+std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& reach, double tau, double t_first,
+                                   FootPose left, FootPose right, Side next, std::size_t count);
 
 /// What the planner is given at a trigger at plan time tau for a plan from step boundary k on:
 /// `scenario` with the steps `walked[0..k)` (the plan in force's, which have begun) followed by
 /// the steps known at tau from k on (events or command), at most `scenario.horizon` of them when
-/// it is > 0. `left`, `right`: the feet's footholds at the boundary (for the command mode).
+/// it is > 0. `left`, `right`: the feet's footholds at the boundary, t_k its time (for the command mode).
 /// InvalidArgumentError when an event known at tau changes a step before k (too late to change).
 Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked, std::size_t k, double tau,
-                       const RobotParameters& robot, const FootPose& left, const FootPose& right);
+                       const RobotParameters& robot, const FootPose& left, const FootPose& right, double t_k);
 
 /// Whether the walk needs the WPG online: it has events, a command or a receding horizon.
 bool needsReplanning(const Scenario& scenario);

@@ -74,11 +74,15 @@ struct VelocityCommand {
 /// | stepDuration | s    | T_step of every generated step                                     |
 /// | width        | m    | lateral distance of the feet when walking straight (stance frame)  |
 /// | maxTurn      | rad  | largest yaw of a swing foot relative to the stance foot            |
+/// | maxAcceleration | m/s^2 | the walking velocity follows a command change at most this fast |
+/// | maxAngularAcceleration | rad/s^2 | ... and the yaw rate                                 |
 struct CommandMode {
   std::vector<VelocityCommand> commands;
   double stepDuration = 0.8;
   double width = 0.2;
   double maxTurn = 0.3;
+  double maxAcceleration = 0.1;
+  double maxAngularAcceleration = 0.1;
   bool active() const { return !commands.empty(); }
 };
 

@@ -90,12 +90,15 @@ struct HorizontalStart {
 /// knots from t_r and with its inputs the remainder is the old solution itself (it satisfies every
 /// equation of the shorter problem). Cubic collocation meets F, F', F'' at t_r as well (F' through
 /// a virtual knot in the first interval) and reproduces its remainder too: the old spline is the
-/// case without a break at that knot. Neither matches F''' at t_r: the splice is C2, where a
-/// quintic plan is C4 elsewhere. A robot in motion has no start to correct: with
-/// ZmpEnds::kAsPlanned (the default; a ZMP that already carries its corrections, such as the
-/// plan's being replaced) the ZMP is taken as it is; with kCorrected the end's correction
-/// c_n b_n alone is fitted as in collocateHorizontal (a ZMP fresh from Stage 2 for changed steps).
-/// Residual and refinement as collocateHorizontal.
+/// case without a break at that knot. Neither matches the third derivative at t_r: the splice is
+/// C2, where a quintic plan is C4 elsewhere. With ZmpEnds::kAsPlanned (the default; a ZMP that
+/// already carries its corrections, such as the plan's being replaced) the ZMP is taken as it is.
+/// With kCorrected (a ZMP fresh from Stage 2 for changed steps) both corrections are fitted as in
+/// collocateHorizontal, the start's with the moving shape of zmpBoundaryShapes: it sets the ZMP's
+/// velocity at the splice to what the clamped start asks for (without it a changed next step
+/// leaves the model ZMP up to 0.24 m off the plan just after the splice). Residual and refinement
+/// as collocateHorizontal, except that the first knot interval is never split: knots crowded
+/// against a clamped start make the quintic ring (0.6 m off in the unannounced-box scenario).
 HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vector<double> knots,
                                          const FootMotion& feet, const ZmpPlan& zmp, const PiecewisePolynomial& z_t,
                                          const RobotParameters& robot, CollocationMode mode,

@@ -70,24 +70,38 @@ struct ZmpPlan {
   std::vector<Polygon> supportPolygons;        ///< one per FootMotion phase, shrunk by the margin
 
   Eigen::Vector3d position(double t) const { return {x.evaluate(t), y.evaluate(t), z.evaluate(t)}; }
+  Eigen::Vector3d velocity(double t) const { return {x.evaluate(t, 1), y.evaluate(t, 1), z.evaluate(t, 1)}; }
+};
+
+/// A replan's splice: the old plan's ZMP at its splice time and its velocity just after [m, m/s].
+struct ZmpStart {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
 };
 
 /// Stage 2: the ZMP reference for the foot motion of Stage 1. It starts at the first double
 /// support's centroid, at rest (a cubic first segment with zero velocity and acceleration); with
-/// `start` (a replan's splice: the old plan's ZMP at its splice time [m]) at that point instead,
-/// in motion (a linear first segment, as between any two control points).
+/// `start` (a replan's splice) at the old plan's ZMP instead, in motion: the first segment is the
+/// cubic Hermite from its position and velocity to the first single support's start, arriving
+/// with the chord's slope (linear, as between any two control points, when the old velocity is
+/// the chord's). The ZMP is C1 at the splice: a kink there would ask the torso for a jump of its
+/// third derivative, which the clamped start of the quintic collocation cannot give.
 ZmpPlan planZmp(const Scenario& scenario, const FootMotion& feet, const RobotParameters& robot,
-                const std::optional<Eigen::Vector3d>& start = std::nullopt);
+                const std::optional<ZmpStart>& start = std::nullopt);
 
 /// The shapes of the two boundary corrections of the ZMP, on the plan's control times. b_0 over
 /// the first segment [c_0, c_1] (the first double support): b_0 = k s^3 (1 - s)^2,
 /// s = (t - c_0) / (c_1 - c_0), k = 3125 / 108 (peak 1 at s = 0.6); b_n over the last segment,
 /// mirrored; both zero elsewhere. b, b', b'' vanish at the standing ends (t_0, t_n), b and b' at
 /// c_1 and c_{n-1}. Stage 4 chooses their amplitudes (collocateHorizontal).
-std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan);
+/// With `movingStart` (a replan's), b_0 = k s (1 - s)^2, k = 27 / 4 (peak 1 at s = 1/3) instead:
+/// zero at the splice but not its slope, so that the correction can set the ZMP's velocity there to
+/// the one the torso's clamped start calls for; b and b' still vanish at c_1.
+std::array<PiecewisePolynomial, 2> zmpBoundaryShapes(const ZmpPlan& plan, bool movingStart = false);
 
 /// Moves the ZMP by start * b_0(t) + end * b_n(t) [m] in x and y (zmpBoundaryShapes); z, the
 /// control points and the support polygons are unchanged.
-void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end);
+void shiftZmpAtBoundaries(ZmpPlan& plan, const Eigen::Vector2d& start, const Eigen::Vector2d& end,
+                          bool movingStart = false);
 
 }  // namespace wpg::planner

@@ -1,0 +1,91 @@
+// Replanning in the closed loop (issue 14): the WPG online beside the SIK, on the compliant robot
+// with LOLA's sensors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/sim/closed_loop.h"
+
+namespace wpg::sim {
+namespace {
+
+const std::string kRoot = WPG_SOURCE_DIR;
+constexpr double kDegrees = 180.0 / M_PI;
+
+struct Fixture {
+  planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  ClosedLoopOptions options;
+  Fixture() {
+    options.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
+    options.sensors = config::loadSensorParameters(kRoot + "/models/lola/sensors.yaml");
+    options.controllerModel = kRoot + "/models/lola/lola.xml";
+  }
+  planner::Scenario scenario(const std::string& name) const {
+    return config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  }
+  RunSummary run(const planner::Scenario& s, bool replan, const ClosedLoopOptions& o) const {
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", s.terrain, {}, robotStart(s));
+    return runScenario(s, robot, {}, sim, o, replan);
+  }
+};
+
+double torsoError(const RunSummary& r) { return std::max(r.maxTorsoRollError, r.maxTorsoPitchError); }
+
+// The WPG replanning at every step's start and every 0.6 s with the scenario unchanged gives the
+// walk it gives planned once: each replan moves the plan by less than 0.04 mm (planner test), and
+// the run's torso error and ZMP tracking keep within 0.05 deg and 1 mm of it (the README's tables
+// resolve 0.01 deg and 0.1 mm; the closed loop magnifies small plan changes, see README).
+TEST(ReplanningClosedLoop, UnchangedInputWalksAsPlannedOnce) {
+  const Fixture f;
+  const planner::Scenario s = f.scenario("flat_10_steps");
+  const RunSummary once = f.run(s, false, f.options);
+  const RunSummary online = f.run(s, true, f.options);
+  ASSERT_FALSE(online.fall.fallen()) << online.fall.detail;
+  EXPECT_FALSE(once.replanning);
+  EXPECT_TRUE(online.replanning);
+  EXPECT_GE(online.replans, 10);  // at least one per step
+  EXPECT_EQ(online.missedReplans, 0);
+  EXPECT_NEAR(online.plannedTime, once.plannedTime, 1e-9);
+  EXPECT_NEAR(torsoError(online) * kDegrees, torsoError(once) * kDegrees, 0.05);
+  EXPECT_NEAR(online.zmpTrackingRms, once.zmpTrackingRms, 1e-3);
+  EXPECT_NEAR(online.maxLandingError, once.maxLandingError, 1e-3);
+  EXPECT_GT(online.replanMax, 0.0);
+  EXPECT_LE(online.replanMedian, online.replanMax);
+}
+
+// The deterministic mode (tests, CI): the same run twice is the same, bit for bit, whatever the
+// WPG's thread took; the asynchronous mode (plans in force when ready) walks the same events to the
+// same end without a fall.
+TEST(ReplanningClosedLoop, DeterministicRunsRepeatAndAsynchronousOnesWalk) {
+  const Fixture f;
+  const planner::Scenario s = f.scenario("events_shorten_stop");
+  const RunSummary a = f.run(s, false, f.options), b = f.run(s, false, f.options);
+  ASSERT_FALSE(a.fall.fallen()) << a.fall.detail;
+  EXPECT_EQ(a.replans, b.replans);
+  EXPECT_EQ(torsoError(a), torsoError(b));
+  EXPECT_EQ(a.zmpTrackingRms, b.zmpTrackingRms);
+  EXPECT_EQ(a.minAnkleReserve, b.minAnkleReserve);
+  EXPECT_NEAR(a.plannedTime, 6.1, 1e-9);  // 0.3 s weight shift, six steps of 0.8 s, 1 s standing
+
+  ClosedLoopOptions async = f.options;
+  async.parameters.controller.replanning.asynchronous = true;
+  const RunSummary c = f.run(s, false, async);
+  EXPECT_FALSE(c.fall.fallen()) << c.fall.detail;
+  EXPECT_GE(c.replans, 5);
+  EXPECT_NEAR(c.plannedTime, 6.1, 1e-9);
+}
+
+// An event that comes too late (it changes a step that has begun) stops the run with an error
+// naming the event's time and the step.
+TEST(ReplanningClosedLoop, AnEventTooLateIsAnError) {
+  const Fixture f;
+  planner::Scenario s = f.scenario("events_shorten_stop");
+  s.events.resize(1);
+  s.events[0].time = 3.0;  // step 3 began at 2.7 s
+  EXPECT_THROW(f.run(s, false, f.options), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace wpg::sim
