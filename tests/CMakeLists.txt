@@ -26,6 +26,7 @@ if(WPG_BUILD_TESTS)
     planner/torso_motion_test.cpp
     planner/kinematic_limits_test.cpp
     planner/replanning_test.cpp
+    planner/online_input_test.cpp
     planner/walking_pattern_test.cpp)
 
   # Install the project to a scratch prefix and build a consumer with find_package(wpg).

@@ -93,6 +93,50 @@ TEST(ScenarioYaml, ATerrainBoxMayBeElsewhereThanPlanned) {
   expectError(box, "size: [0.6, 1.0, 0.125], error: [0.0, 0.0, 0.9]}", {"terrain[0].error", "0.5 m"});
 }
 
+// Events, a horizon and a velocity command: what parses, and the errors naming the field.
+TEST(ScenarioYaml, EventsHorizonAndCommand) {
+  const std::string at = "terrain:";
+  const std::string event =
+      "events:\n  - {name: longer, t: 0.5, from_step: 1, steps: [{side: left, x: 0.7, y: 0.1, duration: 0.8}]}\n";
+  std::string text = kGood;
+  text.replace(text.find(at), at.size(), event + "horizon: 3\nterrain:");
+  const auto s = parseScenario(text, "good.yaml", lola());
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events[0].fromStep, 1u);
+  EXPECT_EQ(s.events[0].steps[0].target.position.x(), 0.7);
+  EXPECT_EQ(s.horizon, 3);
+  expectError(at, "horizon: 1\nterrain:", {"horizon", "[2, 1000]"});
+  expectError(at, "horizon: 2.5\nterrain:", {"horizon", "whole number"});
+  expectError(
+      at,
+      "events:\n  - {name: far, t: 0.5, from_step: 5, steps: [{side: left, x: 0.7, y: 0.1, duration: 0.8}]}\nterrain:",
+      {"events[0].from_step", "2 steps"});
+  expectError(
+      at,
+      "events:\n  - {name: jump, t: 0.5, from_step: 1, steps: [{side: left, x: 1.6, y: 0.1, duration: 0.8}]}\nterrain:",
+      {"events[0].steps[0]", "out of leg reach"});
+  expectError(
+      at, "events:\n  - {name: none, t: 0.5, from_step: 1, steps: []}\nterrain:", {"events[0].steps", "at least one"});
+
+  const std::string steps =
+      "steps:\n  - {side: right, x: 0.3, y: -0.1, duration: 0.8}\n  - {side: left, x: 0.6, y: 0.1, duration: 0.8}\n";
+  const std::string command =
+      "horizon: 4\ncommand:\n  step_duration: 0.8\n  width: 0.2\n  max_turn: 0.2\n  max_acceleration: 0.1\n"
+      "  max_angular_acceleration: 0.1\n  velocities:\n    - {t: 0.0, vx: 0.2, vy: 0.0, omega: 0.0}\n"
+      "    - {t: 3.0, vx: 0.0, vy: 0.0, omega: 0.0}\n";
+  text = kGood;
+  text.replace(text.find(steps), steps.size(), command);
+  const auto c = parseScenario(text, "good.yaml", lola());
+  EXPECT_TRUE(c.steps.empty());
+  ASSERT_EQ(c.command.commands.size(), 2u);
+  EXPECT_EQ(c.command.commands[0].vx, 0.2);
+  expectError(steps, command + steps, {"steps", "steps or a command"});
+  std::string stopless = command;
+  stopless.replace(stopless.find("vx: 0.0, vy: 0.0"), 7, "vx: 0.1");
+  expectError(steps, stopless, {"command.velocities", "last command must be zero"});
+  expectError(steps, command.substr(command.find("command:")), {"missing field 'horizon'"});
+}
+
 TEST(ScenarioYaml, TheTorsoLeanAndTheWeightShift) {
   EXPECT_TRUE(parseScenario(kGood, "good.yaml", lola()).torsoLean.upright()) << "upright unless asked";
   EXPECT_EQ(parseScenario(kGood, "good.yaml", lola()).initialDoubleSupport, planner::Scenario{}.initialDoubleSupport);
@@ -169,6 +213,9 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_GT(o.controller.settleTime, 0.0);
   EXPECT_GT(o.controller.estimator.contactForce, o.controller.estimator.switchForce);
   EXPECT_GT(o.fall.maxTilt, 0.0);
+  EXPECT_EQ(o.controller.replanning.period, 0.6);
+  EXPECT_EQ(o.controller.replanning.latency, 0.01);
+  EXPECT_FALSE(o.controller.replanning.asynchronous);
 
   auto expectControllerError = [&](const std::string& from, const std::string& to,
                                    const std::vector<std::string>& parts) {
@@ -180,6 +227,8 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("enabled: true", "enabled: yes please", {"stabilizer.enabled", "expected one of"});
   expectControllerError("max_tilt: 0.6", "max_tilt: .inf", {"fall.max_tilt", "finite"});
   expectControllerError("  hold_time: 1.0", "", {"closed_loop", "missing field 'hold_time'"});
+  expectControllerError("mode: deterministic", "mode: soon", {"replanning.mode", "expected one of"});
+  expectControllerError("period: 0.6", "period: 0", {"replanning.period", "[0.01, 10]"});
   expectControllerError("switch_force: 20.0", "switch_force: 200.0", {"estimator.switch_force", "contact_force"});
   expectControllerError("yaw_time: 0.0", "yaw_time: fast", {"estimator.yaw_time", "expected a number [s]"});
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
