@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "wpg/planner/online_input.h"
 
@@ -102,13 +103,18 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
 
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                        const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
-                       bool replan) {
+                       bool replan, std::optional<planner::WalkingPattern>* walked) {
   if (!replan && !planner::needsReplanning(scenario)) {
-    return runClosedLoop(planner::planWalkingPattern(scenario, robot, options), robot, simulation, loop);
+    planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
+    const RunSummary r = runClosedLoop(pattern, robot, simulation, loop);
+    if (walked) walked->emplace(std::move(pattern));
+    return r;
   }
   controllers::OnlinePlanner wpg(scenario, robot, options, loop.parameters.controller.replanning,
                                  controllers::RobotModel(controllerModelPath(loop, simulation)).get().opt.timestep);
-  return runClosedLoop(wpg, robot, simulation, loop);
+  const RunSummary r = runClosedLoop(wpg, robot, simulation, loop);
+  if (walked) walked->emplace(wpg.pattern());
+  return r;
 }
 
 RunSummary runClosedLoop(controllers::OnlinePlanner& wpg, const planner::RobotParameters& robot, Simulation& simulation,

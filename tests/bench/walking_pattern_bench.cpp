@@ -145,6 +145,36 @@ void BM_ReplanWalkingPattern(benchmark::State& state) {
   state.counters["max_us"] = slowest;
 }
 
+// Issue 14's bound: replanning a 20-step remainder, <= 0.3 ms median and <= 1 ms max (one control
+// tick). A straight walk of 21 steps of 0.3 m, 0.8 s, replanned at the start of step 1; with
+// range(0) = 1 the remainder's steps are 5 cm shorter than planned (a changed input: the start's
+// correction is fitted), with 0 they are the same.
+void BM_ReplanTwentyStepRemainder(benchmark::State& state) {
+  const Platform& p = platform(CollocationMode::kQuintic);
+  Scenario walk = p.scenario;
+  walk.terrain.clear();
+  walk.steps.clear();
+  for (int i = 0; i < 21; ++i) {
+    const Side side = i % 2 == 0 ? Side::kRight : Side::kLeft;
+    const double x = i == 20 ? 0.3 * 19 : 0.15 + 0.3 * i;
+    walk.steps.push_back({side, {Eigen::Vector3d(x, side == Side::kLeft ? 0.1 : -0.1, 0.0), 0.0}, 0.8});
+  }
+  const PlannerOptions options;
+  const WalkingPattern current = planWalkingPattern(walk, p.robot, options);
+  Scenario changed = walk;
+  if (state.range(0) == 1) {
+    for (std::size_t i = 1; i < changed.steps.size(); ++i) changed.steps[i].target.position.x() -= 0.05 * i / 20.0;
+  }
+  double slowest = 0.0;  // [us]
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(replanWalkingPattern(current, changed, 1, p.robot, options));
+    slowest =
+        std::max(slowest, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["max_us"] = slowest;
+}
+
 BENCHMARK(BM_Stage1_FootMotion)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage2_Zmp)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage3_1_TorsoHeightDesired)->Unit(benchmark::kMicrosecond);
@@ -153,6 +183,7 @@ BENCHMARK(BM_Stage3_2_TorsoHeightLimits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage4_2_Collocation)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stage5_Com)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReplanWalkingPattern)->ArgName("k")->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReplanTwentyStepRemainder)->ArgName("changed")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanWalkingPattern)->ArgName("cubic")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -12,7 +12,7 @@ check "compare exits 0 (no fall)" test $? -eq 0
 cat "$work/compare"
 row() { grep "$1" "$work/compare" | awk -v c="$2" '{print $c}'; }
 for kind in up down; do
-  check "stepping $kind: both modes non-zero" awk -v a="$(row "stepping $kind" 5)" -v b="$(row "stepping $kind" 7)" \
+  check "stepping $kind: both modes non-zero" awk -v a="$(row "stepping $kind" 6)" -v b="$(row "stepping $kind" 8)" \
     'BEGIN { exit !(a > 0 && b > 0) }'
 done
 
@@ -27,6 +27,20 @@ check "knee reserve: compare = sim (cubic)" test "$(row 'knee reserve' 3)" = "$(
 check "knee reserve: compare = sim (quintic)" test "$(row 'knee reserve' 5)" = "$(sim_knee quintic)"
 check "ZMP tracking: compare = sim (cubic)" test "$(row 'ZMP tracking' 4)" = "$(sim_zmp cubic)"
 check "ZMP tracking: compare = sim (quintic)" test "$(row 'ZMP tracking' 6)" = "$(sim_zmp quintic)"
+
+# --ablation: the 2 x 2 x 2 table, eight rows; its new-method row (quintic, limits, whole walk)
+# and its cubic row are the runs above (one metrics module, deterministic runs).
+"$wpg" compare "$platform" --ablation >"$work/ablation" 2>&1
+check "ablation exits 0 (no fall)" test $? -eq 0
+cat "$work/ablation"
+check "ablation: eight combinations" test "$(grep -cE '^  (cubic|quintic) +(stretched|limits) ' "$work/ablation")" -eq 8
+ablation_row() { grep -E "^  $1 +$2 +$3" "$work/ablation"; }
+check "ablation: quintic/limits/whole walk torso up = compare's" \
+  test "$(ablation_row quintic limits 'whole walk' | awk '{print $5}')" = "$(row 'stepping up' 8)"
+check "ablation: cubic/limits/whole walk knee = compare's" \
+  test "$(ablation_row cubic limits 'whole walk' | awk '{print $9}')" = "$(row 'knee reserve' 3)"
+check "ablation: the horizon of 2 replans (other numbers)" \
+  test "$(ablation_row quintic limits '2 steps' | awk '{print $5}')" != "$(ablation_row quintic limits 'whole walk' | awk '{print $5}')"
 
 "$wpg" compare "$platform" --sensors ideal >"$work/ideal" 2>&1
 check "ideal sensors: exit 0" test $? -eq 0

@@ -110,6 +110,8 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
       a.horizon = static_cast<int>(n);
     } else if (arg == "--replan") {
       a.replan = true;
+    } else if (arg == "--ablation") {
+      a.ablation = true;
     } else if (arg == "--csv") {
       a.csv = value();
     } else if (arg == "--dt") {

@@ -55,6 +55,7 @@ struct PlanArguments {
   double dt = 0.01;
   int horizon = -1;     ///< --horizon N (>= 2; -1: the scenario's)
   bool replan = false;  ///< --replan: the WPG online even when the scenario does not need it
+  bool ablation = false;  ///< compare --ablation: the 2 x 2 x 2 table of the previous method's pieces
   int repeat = 1;
   std::string log;
   double until = -1.0;

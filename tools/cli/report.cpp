@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -213,31 +214,84 @@ int report(const std::vector<std::string>& args) {
   return 0;
 }
 
-/// Paper Figs. 10 and 11: both collocation modes on one scenario, from the runs' metrics.
+namespace {
+
+/// Largest jump of the lateral CoM jerk at a breakpoint [m/s^3] (Fig. 8's quintic property).
+double lateralJerkJump(const planner::WalkingPattern& pattern) {
+  const planner::PiecewisePolynomial& y = pattern.com(1);
+  double jump = 0.0;
+  for (std::size_t k = 1; k < y.segmentCount(); ++k) {
+    const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
+    jump = std::max(jump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
+  }
+  return jump;
+}
+
+/// One closed-loop run of `scenario` with these planner options (online when it needs replanning).
+sim::RunSummary runOnce(const Inputs& in, const planner::Scenario& scenario, const planner::PlannerOptions& options,
+                        std::optional<planner::WalkingPattern>* walked = nullptr) {
+  Inputs run = in;
+  run.scenario = scenario;
+  const std::unique_ptr<sim::Simulation> owned = simulationFor(run);
+  sim::ClosedLoopOptions loop = in.loop;
+  loop.onStep = [&](const sim::StepRecord&) { stopIfInterrupted(); };
+  return sim::runScenario(scenario, in.robot, options, *owned, loop, in.replan, walked);
+}
+
+/// The previous method's three pieces switched one by one (issue 14): collocation x vertical
+/// bound x horizon, closed loop, one line per combination.
+int ablation(const Inputs& in, const std::string& sensors) {
+  std::printf("ablation %s (sensors %s): collocation x vertical bound x horizon, closed loop\n",
+              in.scenario.name.c_str(), sensors.c_str());
+  std::printf("  collocation  vertical   horizon     torso up   torso down   knee reserve  ankle reserve  result\n");
+  bool anyFell = false;
+  for (const int horizon : {2, 0}) {
+    for (const auto vertical : {planner::VerticalBounds::kStretched, planner::VerticalBounds::kLimits}) {
+      for (const auto mode : {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic}) {
+        planner::PlannerOptions options = in.options;
+        options.collocation = mode;
+        options.vertical = vertical;
+        planner::Scenario scenario = in.scenario;
+        scenario.horizon = horizon;
+        const sim::RunSummary r = runOnce(in, scenario, options);
+        anyFell = anyFell || r.fall.fallen();
+        char result[96];
+        if (r.fall.fallen()) {
+          std::snprintf(result, sizeof result, "FELL at %.2f s (%s)", r.fall.time, fallText(r.fall.reason));
+        } else {
+          std::snprintf(result, sizeof result, "no fall");
+        }
+        std::printf("  %-11s  %-9s  %-10s %6.2f deg   %6.2f deg   %8.3f rad   %8.3f rad    %s\n", modeName(mode),
+                    vertical == planner::VerticalBounds::kLimits ? "limits" : "stretched",
+                    horizon > 0 ? "2 steps" : "whole walk", r.maxTorsoErrorUp * kDegrees,
+                    r.maxTorsoErrorDown * kDegrees, r.minKneeReserve, r.minAnkleReserve, result);
+      }
+    }
+  }
+  std::printf("  (the paper's previous method: cubic, stretched, 2 steps; its new one: quintic, limits, whole walk)\n");
+  return anyFell ? 1 : 0;
+}
+
+}  // namespace
+
+/// Paper Figs. 10 and 11: both collocation modes on one scenario, from the runs' metrics; with
+/// --ablation the 2 x 2 x 2 table of the previous method's pieces.
 int compare(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error", "--joints"});
+  a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error", "--joints", "--ablation"});
   const Inputs in = loadInputs(a);
+  if (a.ablation) return ablation(in, a.sensors);
   struct Row {
     sim::RunSummary summary;
     double jerkJump = 0.0;
   } rows[2];
   const planner::CollocationMode modes[2] = {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic};
   for (int i = 0; i < 2; ++i) {
-    planner::PlannerOptions options;
+    planner::PlannerOptions options = in.options;
     options.collocation = modes[i];
-    const planner::WalkingPattern pattern = planner::planWalkingPattern(in.scenario, in.robot, options);
-    const std::unique_ptr<sim::Simulation> owned = simulationFor(in);
-    sim::Simulation& simulation = *owned;
-    sim::ClosedLoopOptions loop = in.loop;
-    loop.onStep = [&](const sim::StepRecord&) { stopIfInterrupted(); };
-    rows[i].summary = sim::runClosedLoop(pattern, in.robot, simulation, loop);
-    const planner::PiecewisePolynomial& y = pattern.com(1);
-    for (std::size_t k = 1; k < y.segmentCount(); ++k) {
-      const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
-      rows[i].jerkJump =
-          std::max(rows[i].jerkJump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
-    }
+    std::optional<planner::WalkingPattern> walked;
+    rows[i].summary = runOnce(in, in.scenario, options, &walked);
+    rows[i].jerkJump = lateralJerkJump(*walked);
   }
   auto reduction = [](double previous, double proposed) {
     return previous > 0.0 ? 100.0 * (proposed - previous) / previous : 0.0;

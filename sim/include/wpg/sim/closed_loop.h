@@ -9,6 +9,7 @@
 // subtree_com) describe the same instant as the readings.
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "wpg/controllers/online_planner.h"
@@ -48,10 +49,11 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
                          Simulation& simulation, const ClosedLoopOptions& options);
 
 /// `scenario` closed loop: with the WPG online when `replan` or the scenario needs it
-/// (planner::needsReplanning), else planned once before the walk.
+/// (planner::needsReplanning), else planned once before the walk. `walked`, if given, receives
+/// the plan finally in force.
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                        const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
-                       bool replan);
+                       bool replan, std::optional<planner::WalkingPattern>* walked = nullptr);
 
 /// The same with the WPG online (online_planner.h): it starts from wpg.pattern() and replans while
 /// the robot walks; the run lasts until the end of the plan finally in force + holdTime. The
