@@ -494,9 +494,12 @@ namespace {
 /// result.
 HorizontalMotion refined(ThreeMassModel& model, const CorrectionShapes* corrections, KnotGrid grid,
                          HorizontalMotion result, const EndTriples& ends, CollocationMode mode, double refineAbove,
-                         int perInterval, const CorrectionAmplitudes& fixed, bool movingStart = false) {
+                         int perInterval, const CorrectionAmplitudes& fixed, bool movingStart = false,
+                         std::vector<double> known = {}) {
   for (int round = 0;; ++round) {
-    const std::vector<double> worst = deviationPerInterval(grid, result);
+    // `known`: the first round's deviations, computed by the caller for this result.
+    const std::vector<double> worst =
+        round == 0 && !known.empty() ? std::move(known) : deviationPerInterval(grid, result);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
     // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
     std::vector<int> parts(worst.size(), 1);
@@ -611,8 +614,13 @@ HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vect
   // The first interval, which is never split, deviates by more than the refinement bound: both
   // corrections, the start's with the moving shape (zmpBoundaryShapes), which sets the ZMP's
   // velocity at the splice to what the clamped start of x_t, y_t calls for.
-  if (corrections && deviationPerInterval(grid, result).front() > refineAbove) {
-    result = collocateOnGrid(grid, ends, mode, true, CorrectionAmplitudes{});
+  std::vector<double> worst;
+  if (corrections && std::isfinite(refineAbove)) {
+    worst = deviationPerInterval(grid, result);
+    if (worst.front() > refineAbove) {
+      result = collocateOnGrid(grid, ends, mode, true, CorrectionAmplitudes{});
+      worst.clear();
+    }
   }
   if (residualSamplesPerSegment == 0) {
     result.residualRmsX = result.residualRmsY = std::numeric_limits<double>::quiet_NaN();
@@ -620,7 +628,7 @@ HorizontalMotion collocateHorizontalFrom(const HorizontalStart& start, std::vect
   }
   const CorrectionAmplitudes fixed{result.zmpStartShift, result.zmpEndShift};
   return refined(model, corrections, std::move(grid), std::move(result), ends, mode, refineAbove, perInterval, fixed,
-                 true);
+                 true, std::move(worst));
 }
 
 }  // namespace wpg::planner

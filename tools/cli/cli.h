@@ -53,8 +53,8 @@ struct PlanArguments {
   /// --vertical limits (default: the exact kinematic limits) or stretched (the previous method's bound)
   planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
   double dt = 0.01;
-  int horizon = -1;     ///< --horizon N (>= 2; -1: the scenario's)
-  bool replan = false;  ///< --replan: the WPG online even when the scenario does not need it
+  int horizon = -1;       ///< --horizon N (>= 2; -1: the scenario's)
+  bool replan = false;    ///< --replan: the WPG online even when the scenario does not need it
   bool ablation = false;  ///< compare --ablation: the 2 x 2 x 2 table of the previous method's pieces
   int repeat = 1;
   std::string log;
