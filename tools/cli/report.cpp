@@ -189,6 +189,11 @@ int report(const std::vector<std::string>& args) {
                      " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup does)");
   }
   const Inputs in = loadInputs(a);
+  if (in.replan) {
+    throw UsageError{"report: " + a.scenario +
+                     " replans while walking (events, a command or a horizon); the report covers walks planned once: "
+                     "use wpg sim or wpg compare"};
+  }
   // Plan and run both modes first: a scenario that fails to plan leaves nothing behind.
   ReportRun runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, "", {}, {}},
                        {"quintic", planner::CollocationMode::kQuintic, nullptr, "", {}, {}}};

@@ -135,14 +135,16 @@ int simulate(const std::vector<std::string>& args) {
 int snapshot(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
   a.allowOnly("snapshot", with(kRenderOptions, {"--collocation", "--time", "--out", "--robot", "--controller",
-                                                "--sensors", "--model-error", "--joints"}));
+                                                "--sensors", "--model-error", "--joints", "--horizon", "--replan"}));
   if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
   if (a.time < 0.0) throw UsageError{"snapshot: --time S is required"};
   const Inputs in = loadInputs(a);
-  const planner::WalkingPattern pattern = planner::planWalkingPattern(in.scenario, in.robot, in.options);
+  // The overlays show the plan of the walk's start; with replanning the run's end is known after it.
+  const planner::WalkingPattern pattern =
+      planner::planWalkingPattern(planner::initialInput(in.scenario, in.robot), in.robot, in.options);
   sim::ClosedLoopOptions loop = in.loop;
   const double end = pattern.endTime() + loop.parameters.holdTime;
-  if (a.time > end) {
+  if (!in.replan && a.time > end) {
     std::ostringstream s;
     s << "snapshot: --time " << a.time << " s is after the run's end (" << end << " s)";
     throw UsageError{s.str()};
@@ -160,7 +162,13 @@ int snapshot(const std::vector<std::string>& args) {
     last = *r.plan;
     lastTime = r.t;
   };
-  const sim::RunSummary r = sim::runClosedLoop(pattern, in.robot, simulation, loop);
+  const sim::RunSummary r = sim::runScenario(in.scenario, in.robot, in.options, simulation, loop, in.replan);
+  if (a.time > r.plannedTime + loop.parameters.holdTime + 1e-9) {  // known after the run when it replans
+    std::ostringstream s;
+    s << "snapshot: --time " << a.time << " s is after the run's end (" << r.plannedTime + loop.parameters.holdTime
+      << " s)";
+    throw UsageError{s.str()};
+  }
   sim::writePng(a.out, renderer.render(simulation, &last, lastTime), renderer.width(), renderer.height());
   if (r.fall.fallen()) {
     std::printf("snapshot          %s at %.3f s: the robot FELL at %.3f s (%s)\n", a.out.c_str(), lastTime, r.fall.time,
