@@ -46,7 +46,7 @@ TEST(ControllerTick, DoesNotAllocate) {
   EXPECT_EQ(allocations, 0) << "heap allocations in 50 control ticks (sensor model, estimator, stabiliser, IK)";
 }
 
-// Replanning while walking: every tick of a walk with two events (17 replans come into force,
+// Replanning while walking: every tick of a walk with two events (10 replans come into force,
 // each picked up after 10 ms; the SIK's thread waits for none of them longer than the WPG needs),
 // the online planner's update() allocates nothing on the SIK's thread.
 TEST(OnlinePlannerUpdate, DoesNotAllocateOnTheSiksThread) {
