@@ -55,7 +55,9 @@ void OnlinePlanner::work() {
     state_ = State::kRunning;
     const Request r = request_;
     const std::shared_ptr<const planner::WalkingPattern> base = inForce_;
+    std::shared_ptr<const planner::WalkingPattern> drop = std::move(disposal_);  // freed here
     lock.unlock();
+    drop.reset();
     std::shared_ptr<const planner::WalkingPattern> next;
     std::vector<planner::Step> steps;
     std::exception_ptr error;
@@ -75,7 +77,7 @@ void OnlinePlanner::work() {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     lock.lock();
-    result_ = std::move(next);  // frees the plan the last pick-up replaced, here
+    result_ = std::move(next);
     resultSteps_ = std::move(steps);
     resultIsPlan_ = result_ != nullptr;
     error_ = error;
@@ -104,6 +106,8 @@ bool OnlinePlanner::pickUp(double t) {
     return false;
   }
   std::swap(inForce_, result_);
+  disposal_ = std::move(retired_);
+  retired_ = std::move(result_);
   steps_.swap(resultSteps_);
   ++count_;
   const std::vector<double>& starts = inForce_->feet().stepTimes;

@@ -156,10 +156,13 @@ int snapshot(const std::vector<std::string>& args) {
                                   sim::overlayPlan(in.scenario, in.robot, pattern, modeName(in.options.collocation)));
   loop.until = a.time;
   planner::PatternSample last;
+  planner::Polygon lastSupport;  // the sample's polygon lives in a plan that ends with the run
   double lastTime = 0.0;
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
     last = *r.plan;
+    if (last.supportPolygon) lastSupport = *last.supportPolygon;
+    last.supportPolygon = &lastSupport;
     lastTime = r.t;
   };
   const sim::RunSummary r = sim::runScenario(in.scenario, in.robot, in.options, simulation, loop, in.replan);

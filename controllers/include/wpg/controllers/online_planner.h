@@ -77,8 +77,11 @@ class OnlinePlanner {
   State state_ = State::kIdle;
   bool quit_ = false;
   Request request_;
-  std::shared_ptr<const planner::WalkingPattern> inForce_, result_;  // result_: next, then the replaced
-  std::vector<planner::Step> steps_, resultSteps_;                   // of inForce_, of result_
+  std::shared_ptr<const planner::WalkingPattern> inForce_, result_;  // in force, the next
+  // The plan replaced at the last pick-up (the SIK may still read its samples in that tick), and
+  // the one before, handed to the WPG's thread to free.
+  std::shared_ptr<const planner::WalkingPattern> retired_, disposal_;
+  std::vector<planner::Step> steps_, resultSteps_;  // of inForce_, of result_
   bool resultIsPlan_ = false;
   std::vector<double> wallTimes_;
   std::exception_ptr error_;
