@@ -318,6 +318,83 @@ sim::SensorModelParameters loadSensorParameters(const std::string& path) {
 
 namespace {
 
+/// A vector of three finite numbers, each within +-limit [unit].
+Eigen::Vector3d boundedVector(const Field& f, const std::string& unit, double limit) {
+  const auto v = f.numbers(3, unit);
+  for (double x : v) {
+    if (std::abs(x) > limit) f.fail("expected three numbers within +-" + std::to_string(limit) + " [" + unit + "]");
+  }
+  return {v[0], v[1], v[2]};
+}
+
+/// disturbances: {pushes, ft_dropouts, imu_bias_steps, friction_patches}, each a list (all optional).
+sim::Disturbances parseDisturbanceSection(const Field& f) {
+  f.onlyKeys({"pushes", "ft_dropouts", "imu_bias_steps", "friction_patches"});
+  sim::Disturbances d;
+  if (f.has("pushes")) {
+    for (const Field& p : f["pushes"].items()) {
+      p.onlyKeys({"t", "duration", "body", "force"});
+      sim::Push push;
+      push.time = p["t"].number("s", 0.0, 1e4);
+      push.duration = p["duration"].number("s", 0.001, 10.0);
+      push.body = p["body"].text();
+      push.force = boundedVector(p["force"], "N", 5000.0);
+      d.pushes.push_back(push);
+    }
+  }
+  if (f.has("ft_dropouts")) {
+    for (const Field& p : f["ft_dropouts"].items()) {
+      p.onlyKeys({"t", "duration", "foot"});
+      sim::FtDropout drop;
+      drop.time = p["t"].number("s", 0.0, 1e4);
+      drop.duration = p["duration"].number("s", 0.001, 100.0);
+      drop.foot = p["foot"].choice({"left", "right"}) == "left" ? 0 : 1;
+      d.dropouts.push_back(drop);
+    }
+  }
+  if (f.has("imu_bias_steps")) {
+    for (const Field& p : f["imu_bias_steps"].items()) {
+      p.onlyKeys({"t", "gyro", "attitude"});
+      sim::ImuBiasStep bias;
+      bias.time = p["t"].number("s", 0.0, 1e4);
+      if (p.has("gyro")) bias.gyro = boundedVector(p["gyro"], "rad/s", 1.0);
+      if (p.has("attitude")) bias.attitude = boundedVector(p["attitude"], "rad", 0.5);
+      if (!p.has("gyro") && !p.has("attitude")) p.fail("expected gyro [rad/s] or attitude [rad] (or both)");
+      d.biases.push_back(bias);
+    }
+  }
+  if (f.has("friction_patches")) {
+    std::set<std::string> names;
+    for (const Field& p : f["friction_patches"].items()) {
+      p.onlyKeys({"name", "center", "size", "friction"});
+      sim::FrictionPatch patch;
+      patch.name = p["name"].text();
+      if (!names.insert(patch.name).second) p["name"].fail("a second patch named '" + patch.name + "'");
+      const auto c = p["center"].numbers(2, "m");
+      const auto z = p["size"].numbers(2, "m");
+      if (!(z[0] > 0.0 && z[1] > 0.0)) p["size"].fail("expected two positive extents [m]");
+      patch.center = {c[0], c[1]};
+      patch.size = {z[0], z[1]};
+      patch.friction = p["friction"].number("1", 0.01, 2.0);
+      d.patches.push_back(patch);
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+sim::Disturbances parseDisturbances(const std::string& text, const std::string& source) {
+  const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
+  return top.has("disturbances") ? parseDisturbanceSection(top["disturbances"]) : sim::Disturbances{};
+}
+
+sim::Disturbances loadDisturbances(const std::string& scenarioPath) {
+  return parseDisturbances(detail::readFile(scenarioPath), scenarioPath);
+}
+
+namespace {
+
 /// One step of a foothold sequence, checked against the robot's reach from the feet at `left`,
 /// `right` (updated to after the step).
 planner::Step parseStep(const Field& f, FootPose& left, FootPose& right, const planner::RobotParameters& robot) {
@@ -408,8 +485,8 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
                                 const planner::RobotParameters& robot) {
   const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
   top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
-                "final_double_support", "torso", "start", "steps", "terrain", "expect", "events", "command",
-                "horizon"});
+                "final_double_support", "torso", "start", "steps", "terrain", "expect", "events", "command", "horizon",
+                "disturbances"});
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
@@ -449,6 +526,8 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
     s.horizon = static_cast<int>(h);
   }
   if (top.has("events")) s.events = stepEvents(top["events"], s, robot);
+  // The disturbances are the simulation's (loadDisturbances); checked here as part of the file.
+  if (top.has("disturbances")) parseDisturbanceSection(top["disturbances"]);
 
   if (top.has("terrain")) {
     for (const Field& f : top["terrain"].items()) {

@@ -52,6 +52,9 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
   ActuatorDelay actuators(options.sensors.actuatorDelay,
                           Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu));
   RunMetrics metrics(simulation, pattern, p.controller.stabilizer.minLoad);
+  DisturbanceSchedule disturbances(options.disturbances, simulation);
+  bool started = false;  // the controller has ticked: its plan time is the last tick's
+  double fallPlanTime = 0.0;
 
   const planner::WalkingPattern* plan = &pattern;
   auto stopTime = [&] { return options.until >= 0.0 ? options.until : plan->endTime() + p.holdTime; };
@@ -62,6 +65,8 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
   // (MuJoCo evaluates them at the start of a step: they show the state one time step old, which
   // is the loop's one tick of I/O latency), the controller answers, the targets go out.
   while (true) {
+    if (started) disturbances.apply(controller.planTime() + controller.period(), simulation, sensors);
+    started = true;
     for (int k = 0; k < substeps; ++k) simulation.step();
     const controllers::SensorReadings& readings = sensors.read(simulation);
     const controllers::JointCommands& commands = controller.step(readings);
@@ -76,10 +81,12 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
       metrics.replanned(*plan);
     }
     metrics.record(t, controller.sample(), controller, simulation);
+    disturbances.record(t, metrics.torsoError(), simulation);
     if (options.onStep) {
       options.onStep({t, &controller.sample(), &controller.targets(), &controller, &readings, &simulation, stopTime()});
     }
     fall = simulation.checkFall(p.fall);
+    if (fall.fallen()) fallPlanTime = t;
     if (fall.fallen() || t >= stopTime() - 1e-9) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -90,6 +97,7 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
   if (fall.fallen()) summary.fall.time = std::max(0.0, fall.time - simStart - settle);
   summary.realTimeFactor = (simulation.time() - simStart) / wall;
   summary.plannedTime = plan->endTime();
+  summary.disturbances = disturbances.outcomes(fall, fallPlanTime);
   if (wpg) addReplanning(*wpg, summary);
   return summary;
 }

@@ -78,6 +78,7 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
                pitch = std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
   s_.maxTorsoRollError = std::max(s_.maxTorsoRollError, roll);
   s_.maxTorsoPitchError = std::max(s_.maxTorsoPitchError, pitch);
+  torsoError_ = std::max(roll, pitch);
   for (const SteppingWindow& w : windows_) {
     if (t < w.start || t >= w.end) continue;
     if (w.rise > 0.01) s_.maxTorsoErrorUp = std::max(s_.maxTorsoErrorUp, std::max(roll, pitch));

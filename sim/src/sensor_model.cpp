@@ -117,9 +117,9 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
   gyroBias_ += std::sqrt(dt) * noisy3(p_.gyroBiasWalk);
   yawDrift_ += dt * (truth * gyroBias_).z();
   r.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yawDrift_, Eigen::Vector3d::UnitZ())) * truth *
-                      rotation(noisy3(p_.attitudeNoise));
+                      rotation(noisy3(p_.attitudeNoise)) * rotation(faults_.attitudeBias);
   r.imu.orientation.normalize();
-  r.imu.gyro += gyroBias_ + noisy3(p_.gyroNoise);
+  r.imu.gyro += gyroBias_ + faults_.gyroBias + noisy3(p_.gyroNoise);
   r.imu.accelerometer += noisy3(p_.accelerometerNoise);
   // F/T: noise, then the sensor's first-order low-pass (cut-off ftCutoff).
   const double alpha = p_.ftCutoff > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * p_.ftCutoff * dt) : 1.0;
@@ -129,8 +129,8 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
     if (!filtered_) forceFilter_[f] = force, torqueFilter_[f] = torque;
     forceFilter_[f] += alpha * (force - forceFilter_[f]);
     torqueFilter_[f] += alpha * (torque - torqueFilter_[f]);
-    r.feet[f].force = forceFilter_[f];
-    r.feet[f].torque = torqueFilter_[f];
+    r.feet[f].force = faults_.ftDropout[f] ? Eigen::Vector3d::Zero() : forceFilter_[f];
+    r.feet[f].torque = faults_.ftDropout[f] ? Eigen::Vector3d::Zero() : torqueFilter_[f];
   }
   filtered_ = true;
 }

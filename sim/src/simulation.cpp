@@ -30,7 +30,7 @@ const char* sideName(planner::Side side) { return side == planner::Side::kLeft ?
 }  // namespace
 
 std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
-                         const WorldPlacement& placement) {
+                         const WorldPlacement& placement, const std::vector<FrictionPatch>& patches) {
   const std::string tag = "<worldbody>";
   const auto at = robotXml.find(tag);
   if (at == std::string::npos) throw SimulationError("composeWorld: the robot model has no <worldbody>");
@@ -49,6 +49,14 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
           << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
           << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
           << " friction=\"1 0.02 0.001\" solmix=\"0\" rgba=\"0.55 0.6 0.7 1\"/></body>";
+  }
+  for (const auto& patch : patches) {
+    const Eigen::Vector2d c = yaw * patch.center + placement.offset;
+    const double h = 0.5 * FrictionPatch::kThickness;
+    world << "\n    <geom name=\"patch_" << patch.name << "\" type=\"box\" pos=\"" << c.x() << " " << c.y() << " " << h
+          << "\" euler=\"0 0 " << placement.yaw << "\" size=\"" << 0.5 * patch.size.x() << " " << 0.5 * patch.size.y()
+          << " " << h << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"1\" friction=\"" << patch.friction
+          << " 0.02 0.001\" solmix=\"0\" rgba=\"0.6 0.8 0.95 1\"/>";
   }
   // Looks only (rendering): a sky and a floor with a 0.5 m checker, so that motion shows in videos.
   const std::string assets =
@@ -76,11 +84,12 @@ RobotStart robotStart(const planner::Scenario& scenario) {
 }
 
 Simulation::Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-                       const WorldPlacement& placement, const std::optional<RobotStart>& start)
+                       const WorldPlacement& placement, const std::optional<RobotStart>& start,
+                       const std::vector<FrictionPatch>& patches)
     : modelPath_(modelPath),
       placement_(placement),
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
-  const std::string xml = composeWorld(readText(modelPath), terrain, placement);
+  const std::string xml = composeWorld(readText(modelPath), terrain, placement, patches);
   // Load from memory through a virtual file system (large: on the heap).
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

@@ -268,15 +268,19 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   const auto& [name, mode] = GetParam();
   const planner::RobotParameters robot = lola();
   const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
-  const ClosedLoopOptions options = shippedOptions(true);
+  ClosedLoopOptions options = shippedOptions(true);
+  options.disturbances = config::loadDisturbances(kRoot + "/scenarios/" + name + ".yaml");
   planner::PlannerOptions planning;
   planning.collocation = mode;
-  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
+  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario), options.disturbances.patches);
   // Planned once, or with the WPG online for the scenarios with events, a command or a horizon.
   const RunSummary r = runScenario(scenario, robot, planning, sim, options, false);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, r.plannedTime + options.parameters.holdTime, 0.01) << "s";
   EXPECT_EQ(r.replanning, planner::needsReplanning(scenario));
+  for (const DisturbanceOutcome& d : r.disturbances) {  // each met and recovered from
+    EXPECT_TRUE(d.happened && d.recovered) << name << ": " << d.what;
+  }
 
   // Every shipped scenario states all its bounds.
   const auto& e = scenario.expectations;
@@ -310,7 +314,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps", "platform_12_5cm",
                                          "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                          "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
-                                         "command_walk"),
+                                         "command_walk", "push_recovery"),
                        ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
     scenarioTestName);
 
@@ -405,7 +409,8 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
                                         "leaning_curve",
                                         "events_shorten_stop",
                                         "events_unannounced_box",
-                                        "command_walk"};
+                                        "command_walk",
+                                        "push_recovery"};
   EXPECT_EQ(files, tested);
 }
 

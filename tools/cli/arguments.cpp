@@ -225,6 +225,7 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
                           : config::loadSensorParameters(a.sensors);
     if (!a.modelError.empty()) in.modelError = config::loadModelError(a.modelError);
     in.loop.controllerModel = nominalModelPath();
+    in.loop.disturbances = config::loadDisturbances(a.scenario);
     in.elasticJoints = a.elasticJoints;
   }
   return in;
@@ -232,7 +233,8 @@ Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
 
 std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in) {
   auto simulation = std::make_unique<sim::Simulation>(simulatedModelPath(in.elasticJoints), in.scenario.terrain,
-                                                      sim::WorldPlacement{}, sim::robotStart(in.scenario));
+                                                      sim::WorldPlacement{}, sim::robotStart(in.scenario),
+                                                      in.loop.disturbances.patches);
   if (!in.modelError.empty()) simulation->applyModelError(in.modelError);
   return simulation;
 }

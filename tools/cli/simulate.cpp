@@ -36,6 +36,17 @@ void printReplanning(const sim::RunSummary& r, const controllers::ReplanningPara
   std::printf("\n");
 }
 
+void printDisturbance(const sim::DisturbanceOutcome& d) {
+  if (!d.happened) {
+    std::printf("disturbance       %s: not reached (the run ended first)\n", d.what.c_str());
+  } else if (d.recovered) {
+    std::printf("disturbance       %s at %.2f s: recovered (largest torso error %.2f deg in the %.0f s after)\n",
+                d.what.c_str(), d.time, d.peakTorsoError * kDegrees, sim::DisturbanceSchedule::kWindow);
+  } else {
+    std::printf("disturbance       %s at %.2f s: FELL %.2f s after it\n", d.what.c_str(), d.time, d.fellAfter);
+  }
+}
+
 }  // namespace
 
 int simulate(const std::vector<std::string>& args) {
@@ -98,6 +109,7 @@ int simulate(const std::vector<std::string>& args) {
     std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
   }
   if (r.replanning) printReplanning(r, loop.parameters.controller.replanning, scenario.horizon);
+  for (const sim::DisturbanceOutcome& d : r.disturbances) printDisturbance(d);
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (true torso vs plan)\n",
               r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
   std::printf(

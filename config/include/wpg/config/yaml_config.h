@@ -31,6 +31,18 @@ planner::Scenario loadScenario(const std::string& path, const planner::RobotPara
 planner::Scenario parseScenario(const std::string& text, const std::string& source,
                                 const planner::RobotParameters& robot);
 
+/// The `disturbances:` section of a scenario file (none without it): pushes, F/T dropouts, IMU
+/// bias steps and friction patches (sim/parameters.h), e.g.
+///   disturbances:
+///     pushes: [{t: 3.0, duration: 0.1, body: torso, force: [0, 80, 0]}]
+///     ft_dropouts: [{t: 4.0, duration: 0.2, foot: left}]
+///     imu_bias_steps: [{t: 5.0, gyro: [0, 0, 0.01], attitude: [0.01, 0, 0]}]
+///     friction_patches: [{name: ice, center: [1.0, 0.0], size: [0.6, 1.0], friction: 0.2}]
+/// Throws ConfigError. (The bodies are checked against the model when the run starts.)
+sim::Disturbances loadDisturbances(const std::string& scenarioPath);
+/// The same from text; `source` names it in messages.
+sim::Disturbances parseDisturbances(const std::string& text, const std::string& source);
+
 /// Reads models/<robot>/controller.yaml (format "wpg-controller 1"): the gains and limits of the
 /// IK, the stabiliser and the estimator, the closed loop's timing and the fall criteria. Throws
 /// ConfigError.

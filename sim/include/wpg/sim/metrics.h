@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/disturbances.h"
 #include "wpg/sim/simulation.h"
 
 namespace wpg::controllers {
@@ -57,11 +58,12 @@ struct RunSummary {
   double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;
   double maxFootYawTorque = 0.0;  ///< largest |yaw torque| at a loaded foot [N m]
   ErrorStatistics comEstimation, baseEstimation;
-  bool replanning = false;                     ///< the WPG replanned online; then:
-  int replans = 0;                             ///< plans that came into force
-  int missedReplans = 0;                       ///< asynchronous plans dropped because their splice had passed
-  double replanMedian = 0.0, replanMax = 0.0;  ///< the WPG's wall-clock time per replan [s]
-  double plannedTime = 0.0;                    ///< the end of the plan finally in force [s]
+  bool replanning = false;                       ///< the WPG replanned online; then:
+  int replans = 0;                               ///< plans that came into force
+  int missedReplans = 0;                         ///< asynchronous plans dropped because their splice had passed
+  double replanMedian = 0.0, replanMax = 0.0;    ///< the WPG's wall-clock time per replan [s]
+  double plannedTime = 0.0;                      ///< the end of the plan finally in force [s]
+  std::vector<DisturbanceOutcome> disturbances;  ///< the scenario's, in their order (disturbances.h)
 };
 
 /// Accumulates the metrics of one run, a control tick at a time (plan time >= 0).
@@ -74,6 +76,8 @@ class RunMetrics {
               const Simulation& simulation);
   /// A replan came into force: the stepping windows are those of `pattern` (the same before its splice).
   void replanned(const planner::WalkingPattern& pattern) { windows_ = steppingWindows(pattern); }
+  /// max(|roll|, |pitch|) of the torso error at the last record [rad].
+  double torsoError() const { return torsoError_; }
   /// The summary so far; `fall`, the times and the real-time factor are the caller's.
   RunSummary summary() const;
 
@@ -85,6 +89,7 @@ class RunMetrics {
   double zmpSquares_ = 0.0, desiredSquares_ = 0.0, comSquares_ = 0.0, baseSquares_ = 0.0;
   long zmpSamples_ = 0, samples_ = 0;
   bool plannedContact_[2] = {true, true};
+  double torsoError_ = 0.0;
 };
 
 /// "torso too low", ...

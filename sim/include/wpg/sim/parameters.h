@@ -79,6 +79,49 @@ struct ModelError {
   bool empty() const { return bodies.empty() && jointStiffnessScale == 1.0; }
 };
 
+/// What a scenario's `disturbances:` section does to the simulated robot while it walks (the
+/// planner and the controller know none of it). Times are plan times.
+///
+/// | struct        | field    | unit  | meaning                                                    |
+/// |---------------|----------|-------|------------------------------------------------------------|
+/// | Push          | time     | s     | start                                                      |
+/// |               | duration | s     | the force acts this long                                   |
+/// |               | body     | -     | MJCF body it acts on, at its CoM                           |
+/// |               | force    | N     | in the scenario's frame                                    |
+/// | FtDropout     | time, duration | s | a foot's F/T sensor reads zero force and torque         |
+/// | ImuBiasStep   | time     | s     | from then on the IMU reads biased                          |
+/// |               | gyro     | rad/s | added to the gyro                                          |
+/// |               | attitude | rad   | rotation vector added to the attitude output (IMU frame)   |
+/// | FrictionPatch | center, size | m | a 2 mm sheet on the floor, axis-aligned, horizontal extents |
+/// |               | friction | 1     | its sliding friction (the floor's: 1), taken over the sole's |
+struct Push {
+  double time = 0.0, duration = 0.0;
+  std::string body;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+struct FtDropout {
+  double time = 0.0, duration = 0.0;
+  int foot = 0;  ///< 0 left, 1 right
+};
+struct ImuBiasStep {
+  double time = 0.0;
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();
+};
+struct FrictionPatch {
+  std::string name;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero(), size = Eigen::Vector2d::Zero();
+  double friction = 1.0;
+  static constexpr double kThickness = 0.002;  ///< [m]
+};
+struct Disturbances {
+  std::vector<Push> pushes;
+  std::vector<FtDropout> dropouts;
+  std::vector<ImuBiasStep> biases;
+  std::vector<FrictionPatch> patches;
+  bool empty() const { return pushes.empty() && dropouts.empty() && biases.empty() && patches.empty(); }
+};
+
 /// What models/lola/controller.yaml configures: the controller's parameters and the host's.
 ///
 /// | field    | unit | meaning                                   |

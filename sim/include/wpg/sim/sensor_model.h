@@ -8,6 +8,7 @@
 // joints carry absolute angle sensors at the output besides the motor encoders). Seeded: the same
 // seed gives the same readings. Parameters: SensorModelParameters (parameters.h).
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -40,6 +41,14 @@ class SensorModel {
   /// (the first ones until then).
   const controllers::SensorReadings& read(const Simulation& simulation);
 
+  /// Faults from now on (disturbances.h): a foot's F/T reads zero; the IMU reads biased.
+  struct Faults {
+    std::array<bool, 2> ftDropout = {false, false};          ///< left, right
+    Eigen::Vector3d gyroBias = Eigen::Vector3d::Zero();      ///< [rad/s]
+    Eigen::Vector3d attitudeBias = Eigen::Vector3d::Zero();  ///< [rad], rotation vector, IMU frame
+  };
+  void setFaults(const Faults& faults) { faults_ = faults; }
+
   /// Noise-free readings of the sensors now, for tests.
   controllers::SensorReadings ideal(const Simulation& simulation) const;
 
@@ -48,6 +57,7 @@ class SensorModel {
   void measure(const Simulation& simulation, controllers::SensorReadings& out);
 
   SensorModelParameters p_;
+  Faults faults_;
   GaussianNoise noise_;
   std::vector<int> jointPos_, jointVel_;    // per actuator: its joint's encoder
   std::vector<int> springPos_, springVel_;  // and its spring's deflection (-1: rigid joint)

@@ -64,8 +64,10 @@ RobotStart robotStart(const planner::Scenario& scenario);
 
 /// The robot's MJCF with a floor and the terrain boxes (a world body "terrain_<name>" each, placed
 /// by `placement`) added to its worldbody. Throws SimulationError when the text has no <worldbody>.
+/// `patches`: friction patches (parameters.h), each a geom "patch_<name>" 2 mm thick on the floor
+/// whose contact parameters win over the soles' (MuJoCo's geom priority).
 std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
-                         const WorldPlacement& placement = {});
+                         const WorldPlacement& placement = {}, const std::vector<FrictionPatch>& patches = {});
 
 /// Ground contact of one foot's segments.
 struct FootContact {
@@ -89,7 +91,8 @@ class Simulation {
   /// Throws SimulationError for a missing or malformed file, a model without the keyframe, or
   /// terrain that intersects the robot at the start.
   Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-             const WorldPlacement& placement = {}, const std::optional<RobotStart>& start = std::nullopt);
+             const WorldPlacement& placement = {}, const std::optional<RobotStart>& start = std::nullopt,
+             const std::vector<FrictionPatch>& patches = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
