@@ -169,9 +169,10 @@ TEST(DisturbancesYaml, ParsesAndNamesBadFields) {
   expectError("  ft_dropouts: [{t: 1, duration: 0.1, foot: middle}]\n", "foot");
   expectError("  imu_bias_steps: [{t: 1}]\n", "gyro [rad/s] or attitude");
   expectError("  winds: []\n", "unknown field 'winds'");
-  expectError("  friction_patches: [{name: a, center: [0, 0], size: [1, 1], friction: 0.2}, "
-              "{name: a, center: [1, 0], size: [1, 1], friction: 0.2}]\n",
-              "a second patch named 'a'");
+  expectError(
+      "  friction_patches: [{name: a, center: [0, 0], size: [1, 1], friction: 0.2}, "
+      "{name: a, center: [1, 0], size: [1, 1], friction: 0.2}]\n",
+      "a second patch named 'a'");
 }
 
 }  // namespace

@@ -17,12 +17,12 @@ namespace wpg::sim {
 
 /// What one disturbance did to the run.
 struct DisturbanceOutcome {
-  std::string what;              ///< e.g. "push on torso, (0, 80, 0) N for 0.10 s"
-  double time = 0.0;             ///< its start [s], plan time (a patch: when a sole first stood on it)
-  bool happened = true;          ///< false: the run ended before it (or never stood on the patch)
-  bool recovered = false;        ///< no fall after it
-  double fellAfter = 0.0;        ///< [s] from its start, when it did not recover
-  double peakTorsoError = 0.0;   ///< max(|roll|, |pitch|) error in the 2 s after its start [rad]
+  std::string what;             ///< e.g. "push on torso, (0, 80, 0) N for 0.10 s"
+  double time = 0.0;            ///< its start [s], plan time (a patch: when a sole first stood on it)
+  bool happened = true;         ///< false: the run ended before it (or never stood on the patch)
+  bool recovered = false;       ///< no fall after it
+  double fellAfter = 0.0;       ///< [s] from its start, when it did not recover
+  double peakTorsoError = 0.0;  ///< max(|roll|, |pitch|) error in the 2 s after its start [rad]
 };
 
 class DisturbanceSchedule {
