@@ -44,7 +44,8 @@ if(WPG_BUILD_BENCHMARKS)
 endif()
 
 if(WPG_BUILD_TESTS)
-  wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp scenarios/shipped_scenarios_test.cpp
+  wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp config/sweep_test.cpp
+            scenarios/shipped_scenarios_test.cpp
             LIBS wpg::config wpg::controllers)
 endif()
 
@@ -55,6 +56,8 @@ if(WPG_BUILD_TESTS)
   set_tests_properties(cli.render PROPERTIES LABELS "cli;render" TIMEOUT 300)
   add_test(NAME cli.compare COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.replanning COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replanning_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.replanning PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})

@@ -108,6 +108,8 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
         throw UsageError{"--horizon: expected a whole number of steps >= 2"};
       }
       a.horizon = static_cast<int>(n);
+    } else if (arg == "--summary") {
+      a.summary = value();
     } else if (arg == "--replan") {
       a.replan = true;
     } else if (arg == "--ablation") {

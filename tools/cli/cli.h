@@ -58,6 +58,7 @@ struct PlanArguments {
   bool ablation = false;  ///< compare --ablation: the 2 x 2 x 2 table of the previous method's pieces
   int repeat = 1;
   std::string log;
+  std::string summary;  ///< sim --summary FILE: the run's metrics as a CSV header and row
   double until = -1.0;
   // Rendering (sim, snapshot).
   std::string video, frames, out;
@@ -167,10 +168,16 @@ class SimLog {
   int every_, steps_ = 0;
 };
 
+/// A run's metrics (metrics.h) as one CSV row, in the columns of kSummaryCsvHeader (report's
+/// summary.csv, sim --summary, the sweeps' results.csv).
+extern const char* const kSummaryCsvHeader;
+std::string summaryCsvRow(const sim::RunSummary& r);
+
 int plan(const std::vector<std::string>& args);
 int simulate(const std::vector<std::string>& args);
 int snapshot(const std::vector<std::string>& args);
 int compare(const std::vector<std::string>& args);
 int report(const std::vector<std::string>& args);
+int sweep(const std::vector<std::string>& args);
 
 }  // namespace wpg::cli

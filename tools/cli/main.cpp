@@ -17,7 +17,7 @@ const char* const kUsage =
     "                [--vertical limits|stretched] [--horizon N] [--csv FILE] [--dt S] [--repeat N]\n"
     "                [--robot FILE]\n"
     "       wpg sim <scenario.yaml> [--collocation quintic|cubic] [--zmp-ends ...] [--vertical ...]\n"
-    "                [--replan] [--horizon N] [--log FILE] [--until S]\n"
+    "                [--replan] [--horizon N] [--log FILE] [--summary FILE] [--until S]\n"
     "                [--robot FILE]\n"
     "                [--controller FILE] [--sensors ideal|lola|FILE] [--model-error FILE]\n"
     "                [--joints elastic|rigid]\n"
@@ -25,6 +25,7 @@ const char* const kUsage =
     "       wpg snapshot <scenario.yaml> --time S --out FILE.png [--collocation ...] [render options]\n"
     "       wpg compare <scenario.yaml> [--ablation] [--robot FILE] [--controller FILE] [--sensors ...]\n"
     "       wpg report <scenario.yaml> --out DIR [--robot FILE] [--controller FILE] [--sensors ...]\n"
+    "       wpg sweep <sweep.yaml> --out DIR [--jobs N] [--shard i/K]    wpg sweep --collect DIR\n"
     "  --collocation  Stage 4 method (default: the scenario's, else quintic)\n"
     "  --zmp-ends E   (plan, sim) corrected (default: Stage 4 moves the ZMP near the ends so that the\n"
     "                 plan is consistent with its model, and refines its knots) or as-planned (the\n"
@@ -54,11 +55,14 @@ const char* const kUsage =
     "                 models/lola/lola_elastic.xml) or rigid (models/lola/lola.xml); the\n"
     "                 controller's model is always the rigid, nominal one\n"
     "  --log FILE     (sim) write every control step as CSV\n"
+    "  --summary FILE (sim) write the run's metrics as CSV (a header and one row)\n"
     "  --until S      (sim) stop at plan time S seconds\n"
     "  --video FILE   (sim) render the run headless (OSMesa) into an H.264 MP4 (needs ffmpeg)\n"
     "  --frames DIR   (sim) render the run into DIR/frame_000000.png, ... (DIR new or empty)\n"
     "  --time S, --out FILE.png  (snapshot) render the closed loop at plan time S into a PNG\n"
     "  --out DIR      (report) HTML report with the paper's figures (needs python3-matplotlib)\n"
+    "  --jobs N       (sweep) runs at a time, one wpg sim process each (default: all cores)\n"
+    "  --shard i/K    (sweep) only the runs i, i + K, ...; --collect DIR merges them into results.csv\n"
     "render options:\n"
     "  --fps F        frames per second of --video / --frames (default 30)\n"
     "  --width W --height H  frame size in pixels (default 1280 x 720)\n"
@@ -114,6 +118,7 @@ int main(int argc, char** argv) {
     if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
     if (args[0] == "snapshot") return snapshot({args.begin() + 1, args.end()});
     if (args[0] == "report") return report({args.begin() + 1, args.end()});
+    if (args[0] == "sweep") return sweep({args.begin() + 1, args.end()});
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const Interrupted&) {
     std::fprintf(stderr, "wpg: interrupted; nothing half-written is left behind\n");

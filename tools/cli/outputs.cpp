@@ -126,4 +126,22 @@ void SimLog::record(const sim::StepRecord& r) {
   out_ << "\n";
 }
 
+const char* const kSummaryCsvHeader =
+    "fell,fall_time[s],fall_reason,max_roll[deg],max_pitch[deg],max_up[deg],max_down[deg],zmp_rms[mm],"
+    "zmp_rms_desired[mm],knee_reserve[rad],ankle_reserve[rad],landing[mm],com_estimation_rms[mm],"
+    "com_estimation_max[mm],base_estimation_rms[mm],base_estimation_max[mm],real_time_factor";
+
+std::string summaryCsvRow(const sim::RunSummary& r) {
+  std::ostringstream out;
+  out << std::setprecision(6) << (r.fall.fallen() ? "yes" : "no") << ","
+      << (r.fall.fallen() ? std::to_string(r.fall.time) : std::string("-")) << ","
+      << (r.fall.fallen() ? fallText(r.fall.reason) : "none") << "," << r.maxTorsoRollError * kDegrees << ","
+      << r.maxTorsoPitchError * kDegrees << "," << r.maxTorsoErrorUp * kDegrees << "," << r.maxTorsoErrorDown * kDegrees
+      << "," << r.zmpTrackingRms * 1e3 << "," << r.zmpTrackingRmsDesired * 1e3 << "," << r.minKneeReserve << ","
+      << r.minAnkleReserve << "," << r.maxLandingError * 1e3 << "," << r.comEstimation.rms * 1e3 << ","
+      << r.comEstimation.max * 1e3 << "," << r.baseEstimation.rms * 1e3 << "," << r.baseEstimation.max * 1e3 << ","
+      << r.realTimeFactor;
+  return out.str();
+}
+
 }  // namespace wpg::cli

@@ -84,21 +84,8 @@ void planAndRun(ReportRun& run, const Inputs& in) {
 
 /// The metrics of both runs (metrics.h), the numbers the report's tables and Fig. 10 show.
 void writeSummary(std::ostream& out, const ReportRun (&runs)[2]) {
-  out << std::setprecision(6)
-      << "mode,fell,fall_time[s],fall_reason,max_roll[deg],max_pitch[deg],max_up[deg],max_down[deg],zmp_rms[mm],"
-         "zmp_rms_desired[mm],knee_reserve[rad],ankle_reserve[rad],landing[mm],com_estimation_rms[mm],"
-         "com_estimation_max[mm],base_estimation_rms[mm],base_estimation_max[mm],real_time_factor\n";
-  for (const ReportRun& run : runs) {
-    const sim::RunSummary& r = run.summary;
-    out << run.name << "," << (r.fall.fallen() ? "yes" : "no") << ","
-        << (r.fall.fallen() ? std::to_string(r.fall.time) : std::string("-")) << ","
-        << (r.fall.fallen() ? fallText(r.fall.reason) : "none") << "," << r.maxTorsoRollError * kDegrees << ","
-        << r.maxTorsoPitchError * kDegrees << "," << r.maxTorsoErrorUp * kDegrees << ","
-        << r.maxTorsoErrorDown * kDegrees << "," << r.zmpTrackingRms * 1e3 << "," << r.zmpTrackingRmsDesired * 1e3
-        << "," << r.minKneeReserve << "," << r.minAnkleReserve << "," << r.maxLandingError * 1e3 << ","
-        << r.comEstimation.rms * 1e3 << "," << r.comEstimation.max * 1e3 << "," << r.baseEstimation.rms * 1e3 << ","
-        << r.baseEstimation.max * 1e3 << "," << r.realTimeFactor << "\n";
-  }
+  out << "mode," << kSummaryCsvHeader << "\n";
+  for (const ReportRun& run : runs) out << run.name << "," << summaryCsvRow(run.summary) << "\n";
 }
 
 void writeSteps(std::ostream& out, const planner::Scenario& scenario, const planner::WalkingPattern& pattern) {

@@ -51,9 +51,9 @@ void printDisturbance(const sim::DisturbanceOutcome& d) {
 
 int simulate(const std::vector<std::string>& args) {
   const PlanArguments a = parsePlanArguments(args);
-  a.allowOnly("sim", with(kRenderOptions,
-                          {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot", "--controller",
-                           "--sensors", "--model-error", "--joints", "--video", "--frames", "--horizon", "--replan"}));
+  a.allowOnly("sim", with(kRenderOptions, {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot",
+                                           "--controller", "--sensors", "--model-error", "--joints", "--video",
+                                           "--frames", "--horizon", "--replan", "--summary"}));
   if (a.renderOptionGiven && a.video.empty() && a.frames.empty()) {
     throw UsageError{"render options (--fps, --width, --camera, ...) need --video or --frames"};
   }
@@ -69,6 +69,7 @@ int simulate(const std::vector<std::string>& args) {
   sim::ClosedLoopOptions loop = in.loop;
   loop.until = a.until;
   if (!a.log.empty()) sim::checkWritable(a.log);
+  if (!a.summary.empty()) sim::checkWritable(a.summary);
 
   // Rendering: only with --video or --frames (otherwise no GL context exists). Outputs are
   // checked (ffmpeg, writable paths, buffer size) before the run starts.
@@ -126,6 +127,12 @@ int simulate(const std::vector<std::string>& args) {
       "max |foot yaw torque| %.1f N m\n",
       r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
   std::printf("real-time factor  %.1f%s\n", r.realTimeFactor, renderer ? " (rendering included)" : "");
+  if (!a.summary.empty()) {
+    writeAtomically(a.summary, [&](std::ostream& out) {
+      out << kSummaryCsvHeader << "\n" << summaryCsvRow(r) << "\n";
+    });
+    std::printf("summary           %s\n", a.summary.c_str());
+  }
   if (!a.log.empty()) {
     writeAtomically(a.log, [&](std::ostream& out) { out << log->text(); });
     std::printf("log               %s\n", a.log.c_str());

@@ -1,0 +1,184 @@
+#include "wpg/config/sweep.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "yaml_reader.h"
+
+namespace wpg::config {
+namespace {
+
+using detail::Field;
+
+std::string scalar(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string resolved(const std::string& path, const std::string& directory) {
+  return std::filesystem::path(path).is_absolute() ? path : (std::filesystem::path(directory) / path).string();
+}
+
+std::vector<std::string> axisValues(const Field& f) {
+  std::vector<std::string> values;
+  int kinds = f.has("values") + f.has("range") + f.has("random");
+  if (kinds != 1) f.fail("expected exactly one of values (a list), range or random");
+  if (f.has("values")) {
+    for (const Field& v : f["values"].items()) values.push_back(v.text());
+  } else if (f.has("range")) {
+    const Field r = f["range"];
+    r.onlyKeys({"from", "to", "count"});
+    const double from = r["from"].number("1"), to = r["to"].number("1");
+    const double count = r["count"].number("1", 2.0, 100000.0);
+    if (count != std::floor(count)) r["count"].fail("expected a whole number >= 2");
+    for (int i = 0; i < static_cast<int>(count); ++i) values.push_back(scalar(from + (to - from) * i / (count - 1.0)));
+  } else {
+    const Field r = f["random"];
+    r.onlyKeys({"min", "max", "count", "seed"});
+    const double lo = r["min"].number("1"), hi = r["max"].number("1");
+    if (!(hi > lo)) r["max"].fail("must exceed min");
+    const double count = r["count"].number("1", 1.0, 100000.0), seed = r["seed"].number("1", 0.0, 4294967295.0);
+    if (count != std::floor(count)) r["count"].fail("expected a whole number >= 1");
+    if (seed != std::floor(seed)) r["seed"].fail("expected a whole number");
+    std::mt19937_64 engine(static_cast<std::uint64_t>(seed));
+    for (int i = 0; i < static_cast<int>(count); ++i) {
+      // Uniform in [lo, hi) from the engine's 53 high bits (the same numbers on every library).
+      const double u = static_cast<double>(engine() >> 11) * 0x1.0p-53;
+      values.push_back(scalar(lo + (hi - lo) * u));
+    }
+  }
+  if (values.empty()) f.fail("expected at least one value");
+  return values;
+}
+
+/// The node at `path` (keys and [i]) of `root`; nullopt-like invalid node when it does not exist.
+YAML::Node nodeAt(YAML::Node root, const std::string& path, std::string& problem) {
+  YAML::Node node = root;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') ++i;
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) return problem = "an unclosed '['", YAML::Node();
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+        return problem = "'[" + digits + "]' is no index", YAML::Node();
+      }
+      const std::size_t index = std::stoul(digits);
+      if (!node.IsSequence() || index >= node.size()) {
+        return problem = "no item " + digits + " at '" + path.substr(0, i) + "'", YAML::Node();
+      }
+      node.reset(node[index]);
+      i = close + 1;
+    } else {
+      const std::size_t end = path.find_first_of(".[", i);
+      const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      if (key.empty() || !node.IsMap() || !node[key]) {
+        return problem =
+                   "no field '" + key + "' at '" + (i == 0 ? std::string("(top level)") : path.substr(0, i)) + "'",
+               YAML::Node();
+      }
+      node.reset(node[key]);
+      i = end == std::string::npos ? path.size() : end;
+    }
+  }
+  if (!node.IsScalar()) return problem = "it is not a single value", YAML::Node();
+  return node;
+}
+
+}  // namespace
+
+std::size_t Sweep::runs() const {
+  std::size_t n = 1;
+  for (const SweepAxis& a : axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::string> Sweep::point(std::size_t i) const {
+  std::vector<std::string> values(axes.size());
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    values[a] = axes[a].values[i % axes[a].values.size()];
+    i /= axes[a].values.size();
+  }
+  return values;
+}
+
+std::string withValue(const std::string& text, const std::string& path, const std::string& value,
+                      const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source + ": YAML syntax error: " + e.msg);
+  }
+  std::string problem;
+  YAML::Node node = nodeAt(root, path, problem);
+  if (!problem.empty()) throw ConfigError(source + ": " + path + ": cannot set it: " + problem);
+  node = value;
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+Sweep parseSweep(const std::string& text, const std::string& source, const std::string& directory) {
+  const Field top = detail::parseDocument(text, source, "wpg-sweep 1");
+  top.onlyKeys(
+      {"format", "name", "description", "scenario", "controller", "sensors", "model_error", "joints", "until", "axes"});
+  Sweep s;
+  s.source = source;
+  s.name = top["name"].text();
+  s.scenario = resolved(top["scenario"].text(), directory);
+  if (top.has("controller")) s.controller = resolved(top["controller"].text(), directory);
+  if (top.has("sensors")) {
+    const std::string sensors = top["sensors"].text();
+    s.sensors = sensors == "lola" || sensors == "ideal" ? sensors : resolved(sensors, directory);
+  }
+  if (top.has("model_error")) s.modelError = resolved(top["model_error"].text(), directory);
+  if (top.has("joints")) s.joints = top["joints"].choice({"elastic", "rigid"});
+  if (top.has("until")) s.until = top["until"].number("s", 0.0, 1e4);
+  std::vector<std::string> names;
+  for (const Field& f : top["axes"].items()) {
+    SweepAxis axis;
+    axis.name = f["name"].text();
+    for (const std::string& n : names) {
+      if (n == axis.name) f["name"].fail("a second axis named '" + axis.name + "'");
+    }
+    names.push_back(axis.name);
+    if (f.has("collocation")) {
+      f.onlyKeys({"name", "collocation"});
+      for (const Field& v : f["collocation"].items()) axis.values.push_back(v.choice({"cubic", "quintic"}));
+      if (axis.values.empty()) f["collocation"].fail("expected at least one of cubic, quintic");
+    } else {
+      f.onlyKeys({"name", "file", "path", "values", "range", "random"});
+      axis.file = f["file"].choice({"scenario", "controller", "sensors", "model_error"});
+      axis.path = f["path"].text();
+      axis.values = axisValues(f);
+      const std::string& target = axis.file == "scenario"      ? s.scenario
+                                  : axis.file == "controller"  ? s.controller
+                                  : axis.file == "model_error" ? s.modelError
+                                                               : s.sensors;
+      if (axis.file == "model_error" && target.empty()) f["file"].fail("the sweep names no model_error file");
+      if (axis.file == "sensors" && (target.empty() || target == "lola" || target == "ideal")) {
+        f["file"].fail("the sweep's sensors must be a file for an axis on it");
+      }
+      if (!target.empty()) {  // the path exists in the file (the shipped controller: checked when run)
+        try {
+          withValue(detail::readFile(target), axis.path, axis.values.front(), target);
+        } catch (const ConfigError& e) {
+          f["path"].fail(e.what());
+        }
+      }
+    }
+    s.axes.push_back(axis);
+  }
+  if (s.axes.empty()) top["axes"].fail("expected at least one axis");
+  return s;
+}
+
+Sweep loadSweep(const std::string& path) {
+  return parseSweep(detail::readFile(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace wpg::config

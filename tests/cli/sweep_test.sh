@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# `wpg sweep` end to end on a small sweep (2 modes x 2 pushes, 0.8 s of walking each): one row per
+# run in results.csv, each the metrics `wpg sim` prints for that run's files; resuming redoes only
+# the missing run; two shards merged by --collect give the same rows; a run that cannot start is
+# one failed row; another sweep in the same directory is refused.
+set -u
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
+cat >"$work/small.yaml" <<YAML
+format: wpg-sweep 1
+name: small
+scenario: $root/sweeps/base/push_flat.yaml
+sensors: ideal
+until: 0.8
+axes:
+  - {name: mode, collocation: [cubic, quintic]}
+  - {name: push_y, file: scenario, path: "disturbances.pushes[0].force[1]", values: [0, 40]}
+YAML
+sed 's/until: 0.8/until: 0.6/' "$work/small.yaml" >"$work/other.yaml"
+
+"$wpg" sweep "$work/small.yaml" --out "$work/out" --jobs 2 >"$work/log" 2>&1
+check "sweep exits 0" test $? -eq 0
+cat "$work/log"
+check "progress lines with ETA" grep -q '4/4 runs done (0 fell, 0 failed).*ETA' "$work/log"
+check "results.csv: a header and four rows" test "$(wc -l <"$work/out/results.csv")" -eq 5
+check "results.csv: run, axes, status, metrics" \
+  grep -q '^run,mode,push_y,status,fell,fall_time\[s\]' "$work/out/results.csv"
+check "results.csv: all ok" test "$(grep -c ',ok,no,' "$work/out/results.csv")" -eq 4
+check "survival summary per mode" grep -q '^survived          push_y, quintic:  0 1/1  40 1/1' "$work/log"
+
+# Run 3 (quintic, 40 N) is the metrics wpg sim gives for its files (deterministic runs; the last
+# column, the real-time factor, is wall-clock time and left out of every comparison).
+"$wpg" sim "$work/out/runs/000003/scenario.yaml" --sensors ideal --collocation quintic --until 0.8 \
+  --summary "$work/direct.csv" >/dev/null 2>&1
+check "a row is wpg sim's summary of that run" \
+  test "$(sed -n 5p "$work/out/results.csv" | cut -d, -f5-20)" = "$(sed -n 2p "$work/direct.csv" | cut -d, -f1-16)"
+
+# Resume: a run without its summary is redone, the others are kept.
+cp "$work/out/results.csv" "$work/first.csv"
+rm "$work/out/runs/000001/summary.csv"
+"$wpg" sweep "$work/small.yaml" --out "$work/out" >"$work/log2" 2>&1
+check "resume exits 0" test $? -eq 0
+check "resume: one run to do" grep -q '4 runs, 1 to do' "$work/log2"
+check "resume: the same results" test "$(cut -d, -f1-20 "$work/first.csv")" = "$(cut -d, -f1-20 "$work/out/results.csv")"
+
+# Shards: 0/2 and 1/2 into one directory, merged by --collect.
+"$wpg" sweep "$work/small.yaml" --out "$work/sharded" --shard 0/2 >/dev/null 2>&1
+check "shard 0/2 exits 0" test $? -eq 0
+check "shard 0/2 did its half" test "$(ls "$work/sharded/runs" | wc -l)" -eq 2
+"$wpg" sweep "$work/small.yaml" --out "$work/sharded" --shard 1/2 >/dev/null 2>&1
+"$wpg" sweep --collect "$work/sharded" >"$work/collect" 2>&1
+check "collect exits 0" test $? -eq 0
+check "collected rows = the local run's" \
+  test "$(cut -d, -f1-20 "$work/sharded/results.csv")" = "$(cut -d, -f1-20 "$work/first.csv")"
+
+# A run that cannot start (a negative step duration) is a failed row; the sweep exits 1.
+sed 's|values: \[0, 40\]|values: [0, 40]}\n  - {name: dur, file: scenario, path: "steps[0].duration", values: [0.8, -1]|' \
+  "$work/small.yaml" >"$work/bad.yaml"
+"$wpg" sweep "$work/bad.yaml" --out "$work/bad" >"$work/badlog" 2>&1
+check "failed runs: exit 1" test $? -eq 1
+check "failed runs: four failed rows" test "$(grep -c ',failed' "$work/bad/results.csv")" -eq 4
+check "failed runs: the reason kept" grep -q 'exit 2' "$work/bad/runs/000001/status"
+
+"$wpg" sweep "$work/other.yaml" --out "$work/out" >"$work/out2" 2>&1
+check "another sweep in the same directory: exit 2" test $? -eq 2
+check "another sweep: named" grep -q 'holds another sweep' "$work/out2"
+"$wpg" sweep "$work/small.yaml" >"$work/out3" 2>&1
+check "no --out: exit 2" test $? -eq 2
+[ "$failures" -eq 0 ]

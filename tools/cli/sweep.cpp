@@ -1,0 +1,318 @@
+// wpg sweep: many closed-loop runs of one scenario over axes of values (config/sweep.h), one
+// `wpg sim` process per run, on all cores; resumable; results.csv and a survival summary.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli.h"
+#include "wpg/config/sweep.h"
+
+namespace wpg::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct SweepArguments {
+  std::string sweep, out, collect;
+  int jobs = 0;  // 0: all cores
+  std::size_t shard = 0, shards = 1;
+};
+
+SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
+  SweepArguments a;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError{arg + ": missing value"};
+      return args[++i];
+    };
+    if (arg == "--out") {
+      a.out = value();
+    } else if (arg == "--collect") {
+      a.collect = value();
+    } else if (arg == "--jobs") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
+        throw UsageError{"--jobs: expected a number >= 1, got '" + v + "'"};
+      a.jobs = static_cast<int>(n);
+    } else if (arg == "--shard") {
+      const std::string v = value();
+      unsigned long i0 = 0, k = 0;
+      char slash = 0;
+      std::istringstream in(v);
+      if (!(in >> i0 >> slash >> k) || slash != '/' || k < 1 || i0 >= k || !in.eof()) {
+        throw UsageError{"--shard: expected i/K with 0 <= i < K, got '" + v + "'"};
+      }
+      a.shard = i0, a.shards = k;
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError{"sweep: unknown option " + arg};
+    } else if (a.sweep.empty()) {
+      a.sweep = arg;
+    } else {
+      throw UsageError{"sweep: one sweep file, got a second: " + arg};
+    }
+  }
+  if (a.collect.empty() == a.sweep.empty()) throw UsageError{"sweep: expected SWEEP.yaml --out DIR, or --collect DIR"};
+  if (!a.sweep.empty() && a.out.empty()) throw UsageError{"sweep: --out DIR is required"};
+  return a;
+}
+
+std::string runDirectory(const std::string& out, std::size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "runs/%06zu", i);
+  return (fs::path(out) / name).string();
+}
+
+/// The files of run i (the axes' values set in copies of the sweep's files) and its wpg sim arguments.
+std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const std::string& dir) {
+  fs::create_directories(dir);
+  const std::vector<std::string> point = s.point(i);
+  std::map<std::string, std::string> files = {{"scenario", s.scenario}};
+  if (!s.controller.empty()) files["controller"] = s.controller;
+  if (!s.modelError.empty()) files["model_error"] = s.modelError;
+  if (!s.sensors.empty() && s.sensors != "lola" && s.sensors != "ideal") files["sensors"] = s.sensors;
+  std::map<std::string, std::string> text;
+  for (const config::SweepAxis& a : s.axes) {
+    if (!a.file.empty() && !files.count(a.file)) {  // an axis on a default file: the project's own
+      files[a.file] =
+          std::string(WPG_SOURCE_DIR) + "/models/lola/" + (a.file == "controller" ? "controller.yaml" : "sensors.yaml");
+    }
+  }
+  for (const auto& [kind, path] : files) text[kind] = readText(path);
+  std::string collocation;
+  for (std::size_t k = 0; k < s.axes.size(); ++k) {
+    const config::SweepAxis& a = s.axes[k];
+    if (a.file.empty()) {
+      collocation = point[k];
+    } else {
+      text[a.file] = config::withValue(text[a.file], a.path, point[k], files[a.file]);
+    }
+  }
+  std::vector<std::string> args = {"sim"};
+  for (const auto& [kind, body] : text) {
+    const std::string path = (fs::path(dir) / (kind + ".yaml")).string();
+    writeAtomically(path, [&](std::ostream& o) { o << body; });
+    if (kind == "scenario") {
+      args.insert(args.begin() + 1, path);
+    } else {
+      args.insert(args.end(), {kind == "model_error" ? "--model-error" : "--" + kind, path});
+    }
+  }
+  if (s.sensors == "ideal" || s.sensors == "lola") args.insert(args.end(), {"--sensors", s.sensors});
+  if (!collocation.empty()) args.insert(args.end(), {"--collocation", collocation});
+  args.insert(args.end(), {"--joints", s.joints, "--summary", (fs::path(dir) / "summary.csv").string()});
+  if (s.until >= 0.0) args.insert(args.end(), {"--until", std::to_string(s.until)});
+  return args;
+}
+
+/// Starts `wpg` with `args`, its output to dir/log.txt. Returns the child's pid.
+pid_t launch(const std::vector<std::string>& args, const std::string& dir) {
+  const std::string log = (fs::path(dir) / "log.txt").string();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw wpg::Error("sweep: fork failed");
+  if (pid == 0) {
+    std::FILE* out = std::freopen(log.c_str(), "w", stdout);
+    if (!out || ::dup2(::fileno(stdout), 2) < 0) ::_exit(127);
+    std::vector<char*> argv;
+    std::string self = "/proc/self/exe";
+    argv.push_back(self.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv("/proc/self/exe", argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+/// A run's status from its directory: done (summary.csv; "ok" or "fell"), "failed ..." (status
+/// file), or "" (not run).
+std::string statusOf(const std::string& dir) {
+  const std::string summary = readText((fs::path(dir) / "summary.csv").string());
+  if (!summary.empty()) return summary.find("\nyes,") != std::string::npos ? "fell" : "ok";
+  const std::string status = readText((fs::path(dir) / "status").string());
+  return status;
+}
+
+std::string clock(double seconds) {
+  char text[32];
+  const long s = static_cast<long>(seconds + 0.5);
+  std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  return text;
+}
+
+/// Runs `todo` with `jobs` processes at a time; progress after every run. Interrupted: the
+/// children are stopped, their runs left undone (a later sweep redoes them).
+void runAll(const config::Sweep& s, const std::string& out, const std::vector<std::size_t>& todo, int jobs,
+            std::size_t total, std::size_t already) {
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0, done = already, fell = 0, failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto stopAll = [&] {
+    for (const auto& [pid, i] : running) ::kill(pid, SIGTERM);
+    for (const auto& [pid, i] : running) ::waitpid(pid, nullptr, 0);
+    running.clear();
+  };
+  try {
+    while (next < todo.size() || !running.empty()) {
+      stopIfInterrupted();
+      while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+        const std::size_t i = todo[next++];
+        const std::string dir = runDirectory(out, i);
+        running[launch(prepareRun(s, i, dir), dir)] = i;
+      }
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid <= 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
+      const std::size_t i = running.at(pid);
+      running.erase(pid);
+      const std::string dir = runDirectory(out, i);
+      const bool normal = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
+      if (!normal || statusOf(dir).empty()) {
+        std::ostringstream why;
+        why << "failed ("
+            << (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
+                                  : "signal " + std::to_string(WTERMSIG(status)))
+            << ", see log.txt)";
+        if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) continue;  // stopped
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 130) continue;  // interrupted
+        writeAtomically((fs::path(dir) / "status").string(), [&](std::ostream& o) { o << why.str(); });
+        ++failed;
+      } else if (statusOf(dir) == "fell") {
+        ++fell;
+      }
+      ++done;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const std::size_t ran = done - already;
+      const double eta = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total - done) : 0.0;
+      std::printf("sweep             %zu/%zu runs done (%zu fell, %zu failed), %s elapsed, ETA %s\n", done, total, fell,
+                  failed, clock(elapsed).c_str(), clock(eta).c_str());
+      std::fflush(stdout);
+    }
+  } catch (...) {
+    stopAll();
+    throw;
+  }
+}
+
+/// DIR/results.csv from every run's directory, and the survival per axis value (per collocation mode).
+int collect(const config::Sweep& s, const std::string& out) {
+  std::ostringstream csv;
+  csv << "run";
+  for (const config::SweepAxis& a : s.axes) csv << "," << a.name;
+  csv << ",status," << kSummaryCsvHeader << "\n";
+  std::size_t missing = 0, failed = 0;
+  // survival[axis][mode][value] = (survived, runs)
+  std::map<std::string, std::map<std::string, std::map<std::string, std::pair<int, int>>>> survival;
+  std::size_t modeAxis = s.axes.size();
+  for (std::size_t k = 0; k < s.axes.size(); ++k) {
+    if (s.axes[k].file.empty()) modeAxis = k;
+  }
+  for (std::size_t i = 0; i < s.runs(); ++i) {
+    const std::string dir = runDirectory(out, i);
+    const std::vector<std::string> point = s.point(i);
+    const std::string status = statusOf(dir);
+    csv << i;
+    for (const std::string& v : point) csv << "," << v;
+    if (status == "ok" || status == "fell") {
+      const std::string summary = readText((fs::path(dir) / "summary.csv").string());
+      std::string row = summary.substr(summary.find('\n') + 1);
+      while (!row.empty() && row.back() == '\n') row.pop_back();
+      csv << "," << status << "," << row << "\n";
+      const std::string mode = modeAxis < point.size() ? point[modeAxis] : "all";
+      for (std::size_t k = 0; k < s.axes.size(); ++k) {
+        if (k == modeAxis) continue;
+        auto& cell = survival[s.axes[k].name][mode][point[k]];
+        cell.first += status == "ok";
+        cell.second += 1;
+      }
+    } else {
+      csv << "," << (status.empty() ? "missing" : "failed") << "\n";
+      ++(status.empty() ? missing : failed);
+    }
+  }
+  writeAtomically((fs::path(out) / "results.csv").string(), [&](std::ostream& o) { o << csv.str(); });
+  std::printf("results           %s/results.csv (%zu runs, %zu failed, %zu not run)\n", out.c_str(), s.runs(), failed,
+              missing);
+  for (const config::SweepAxis& a : s.axes) {
+    if (!survival.count(a.name)) continue;
+    for (const auto& [mode, cells] : survival[a.name]) {
+      std::printf("survived          %s, %s:", a.name.c_str(), mode.c_str());
+      for (const std::string& v : a.values) {
+        const auto it = cells.find(v);
+        if (it != cells.end()) std::printf("  %s %d/%d", v.c_str(), it->second.first, it->second.second);
+      }
+      std::printf("\n");
+    }
+  }
+  return missing > 0 || failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int sweep(const std::vector<std::string>& args) {
+  const SweepArguments a = parseSweepArguments(args);
+  const std::string out = a.collect.empty() ? a.out : a.collect;
+  const std::string copy = (fs::path(out) / "sweep.yaml").string();
+  if (!a.collect.empty()) {
+    if (!fs::exists(copy)) throw UsageError{"sweep --collect: " + out + " holds no sweep (no sweep.yaml)"};
+    // The copy's relative paths were made absolute when it was written.
+    return collect(config::loadSweep(copy), out);
+  }
+  const config::Sweep s = config::loadSweep(a.sweep);
+  // The directory: new, or the same sweep's (resumed). The copy names the files absolutely.
+  fs::create_directories(out);
+  const std::string text = readText(a.sweep);
+  const std::string stamp = (fs::path(out) / "sweep.source").string();
+  if (fs::exists(stamp) && readText(stamp) != text) {
+    throw UsageError{"sweep: " + out + " holds another sweep (its sweep.yaml differs); choose another --out"};
+  }
+  if (!fs::exists(stamp)) {
+    writeAtomically(stamp, [&](std::ostream& o) { o << text; });
+    // A copy that loads from DIR: the base files by absolute path.
+    std::string absolute = text;
+    absolute = config::withValue(absolute, "scenario", s.scenario, a.sweep);
+    if (!s.controller.empty()) absolute = config::withValue(absolute, "controller", s.controller, a.sweep);
+    if (!s.modelError.empty()) absolute = config::withValue(absolute, "model_error", s.modelError, a.sweep);
+    if (!s.sensors.empty()) absolute = config::withValue(absolute, "sensors", s.sensors, a.sweep);
+    writeAtomically(copy, [&](std::ostream& o) { o << absolute; });
+  }
+  std::vector<std::size_t> todo;
+  std::size_t mine = 0;
+  for (std::size_t i = a.shard; i < s.runs(); i += a.shards) {
+    ++mine;
+    if (statusOf(runDirectory(out, i)).empty()) todo.push_back(i);
+  }
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("sweep             %s: %zu runs%s, %zu to do, %d at a time\n", s.name.c_str(), mine,
+              a.shards > 1 ? (" (shard " + std::to_string(a.shard) + "/" + std::to_string(a.shards) + ")").c_str() : "",
+              todo.size(), jobs);
+  std::fflush(stdout);
+  runAll(s, out, todo, jobs, mine, mine - todo.size());
+  if (a.shards > 1) return 0;  // the shards are merged by --collect
+  return collect(s, out);
+}
+
+}  // namespace wpg::cli
