@@ -26,6 +26,8 @@ check "results.csv: run, axes, status, metrics" \
   grep -q '^run,mode,push_y,status,fell,fall_time\[s\]' "$work/out/results.csv"
 check "results.csv: all ok" test "$(grep -c ',ok,no,' "$work/out/results.csv")" -eq 4
 check "survival summary per mode" grep -q '^survived          push_y, quintic:  0 1/1  40 1/1' "$work/log"
+check "survival plot" test -s "$work/out/survival.png"
+check "no fall map with one numeric axis" test ! -e "$work/out/fall_map.png"
 
 # Run 3 (quintic, 40 N) is the metrics wpg sim gives for its files (deterministic runs; the last
 # column, the real-time factor, is wall-clock time and left out of every comparison).

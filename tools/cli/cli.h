@@ -173,6 +173,12 @@ class SimLog {
 extern const char* const kSummaryCsvHeader;
 std::string summaryCsvRow(const sim::RunSummary& r);
 
+/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3, else
+/// python3 on PATH.
+std::string pythonForPlots();
+/// Runs a shell command, returns its exit status and its combined output.
+int runCommand(const std::string& command, std::string& output);
+
 int plan(const std::vector<std::string>& args);
 int simulate(const std::vector<std::string>& args);
 int snapshot(const std::vector<std::string>& args);

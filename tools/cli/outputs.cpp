@@ -144,4 +144,25 @@ std::string summaryCsvRow(const sim::RunSummary& r) {
   return out.str();
 }
 
+/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
+/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
+std::string pythonForPlots() {
+  if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
+  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  const std::string onPath = sim::findOnPath("python3");
+  if (onPath.empty()) throw wpg::Error("no python3 found (tools/setup installs python3-matplotlib)");
+  return onPath;
+}
+
+/// Runs a shell command, returns its exit status and its combined output.
+int runCommand(const std::string& command, std::string& output) {
+  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 }  // namespace wpg::cli

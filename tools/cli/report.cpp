@@ -26,27 +26,6 @@
 namespace wpg::cli {
 namespace {
 
-/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
-/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
-std::string reportPython() {
-  if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
-  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
-  const std::string onPath = sim::findOnPath("python3");
-  if (onPath.empty()) throw wpg::Error("report: no python3 found (tools/setup installs python3-matplotlib)");
-  return onPath;
-}
-
-/// Runs a shell command, returns its exit status and its combined output.
-int runCommand(const std::string& command, std::string& output) {
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 /// One collocation mode's plan (11 times, for the runtimes) and closed-loop run.
 struct ReportRun {
   const char* name;
@@ -168,7 +147,7 @@ int report(const std::vector<std::string>& args) {
   a.allowOnly("report", {"--out", "--robot", "--controller", "--sensors", "--model-error", "--joints"});
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   const std::string temporary = sim::stagingDirectoryFor(a.out);
-  const std::string python = reportPython();
+  const std::string python = pythonForPlots();
   const std::string script = std::string(WPG_SOURCE_DIR) + "/tools/report/make_report.py";
   std::string output;
   if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {

@@ -16,6 +16,7 @@
 
 #include "cli.h"
 #include "wpg/config/sweep.h"
+#include "wpg/sim/video.h"
 
 namespace wpg::cli {
 namespace {
@@ -217,6 +218,21 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
   }
 }
 
+/// DIR/survival.png and DIR/fall_map.png from results.csv (tools/sweep/plots.py, matplotlib).
+void plot(const config::Sweep& s, const std::string& out, std::size_t modeAxis) {
+  std::string command = sim::shellQuoted(pythonForPlots()) + " " +
+                        sim::shellQuoted(std::string(WPG_SOURCE_DIR) + "/tools/sweep/plots.py") + " " +
+                        sim::shellQuoted(out) + " " +
+                        (modeAxis < s.axes.size() ? sim::shellQuoted(s.axes[modeAxis].name) : "-");
+  for (std::size_t k = 0; k < s.axes.size(); ++k) {
+    if (k != modeAxis) command += " " + sim::shellQuoted(s.axes[k].name);
+  }
+  std::string output;
+  if (runCommand(command, output) != 0) throw wpg::Error("sweep: making the plots failed:\n" + output);
+  std::printf("plots             %s/survival.png%s\n", out.c_str(),
+              s.axes.size() - (modeAxis < s.axes.size()) >= 2 ? (", " + out + "/fall_map.png").c_str() : "");
+}
+
 /// DIR/results.csv from every run's directory, and the survival per axis value (per collocation mode).
 int collect(const config::Sweep& s, const std::string& out) {
   std::ostringstream csv;
@@ -256,6 +272,7 @@ int collect(const config::Sweep& s, const std::string& out) {
   writeAtomically((fs::path(out) / "results.csv").string(), [&](std::ostream& o) { o << csv.str(); });
   std::printf("results           %s/results.csv (%zu runs, %zu failed, %zu not run)\n", out.c_str(), s.runs(), failed,
               missing);
+  plot(s, out, modeAxis);
   for (const config::SweepAxis& a : s.axes) {
     if (!survival.count(a.name)) continue;
     for (const auto& [mode, cells] : survival[a.name]) {
