@@ -34,6 +34,8 @@ struct SweepArguments {
   std::string sweep, out, collect;
   int jobs = 0;  // 0: all cores
   std::size_t shard = 0, shards = 1;
+  bool slurm = false;
+  std::size_t tasks = 0;  // --tasks K with --slurm (0: one per run)
 };
 
 SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
@@ -55,6 +57,15 @@ SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
       if (v.empty() || *end != '\0' || n < 1 || n > 1024)
         throw UsageError{"--jobs: expected a number >= 1, got '" + v + "'"};
       a.jobs = static_cast<int>(n);
+    } else if (arg == "--slurm") {
+      a.slurm = true;
+    } else if (arg == "--tasks") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 100000)
+        throw UsageError{"--tasks: expected a number >= 1, got '" + v + "'"};
+      a.tasks = static_cast<std::size_t>(n);
     } else if (arg == "--shard") {
       const std::string v = value();
       unsigned long i0 = 0, k = 0;
@@ -74,6 +85,8 @@ SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
   }
   if (a.collect.empty() == a.sweep.empty()) throw UsageError{"sweep: expected SWEEP.yaml --out DIR, or --collect DIR"};
   if (!a.sweep.empty() && a.out.empty()) throw UsageError{"sweep: --out DIR is required"};
+  if (a.slurm && a.shards > 1) throw UsageError{"sweep: --slurm makes the shards itself; no --shard with it"};
+  if (a.tasks > 0 && !a.slurm) throw UsageError{"sweep: --tasks goes with --slurm"};
   return a;
 }
 
@@ -287,35 +300,63 @@ int collect(const config::Sweep& s, const std::string& out) {
   return missing > 0 || failed > 0 ? 1 : 0;
 }
 
+/// DIR holds this sweep: a new DIR gets DIR/sweep.yaml, the sweep with its files' paths made
+/// absolute (what --collect and the Slurm tasks load); an existing DIR must hold the same.
+void claimDirectory(const config::Sweep& s, const std::string& sweepPath, const std::string& out) {
+  std::string absolute = config::withValue(readText(sweepPath), "scenario", s.scenario, sweepPath);
+  if (!s.controller.empty()) absolute = config::withValue(absolute, "controller", s.controller, sweepPath);
+  if (!s.modelError.empty()) absolute = config::withValue(absolute, "model_error", s.modelError, sweepPath);
+  if (!s.sensors.empty()) absolute = config::withValue(absolute, "sensors", s.sensors, sweepPath);
+  fs::create_directories(out);
+  const std::string copy = (fs::path(out) / "sweep.yaml").string();
+  if (fs::exists(copy)) {
+    if (readText(copy) != absolute) {
+      throw UsageError{"sweep: " + out + " holds another sweep (its sweep.yaml differs); choose another --out"};
+    }
+    return;
+  }
+  writeAtomically(copy, [&](std::ostream& o) { o << absolute; });
+}
+
+/// Submits the sweep to Slurm as a job array of `tasks` tasks (default: one per run, at most
+/// 1000), task i running `wpg sweep DIR/sweep.yaml --out DIR --shard i/tasks --jobs 1`; DIR must be
+/// on a file system the nodes share.
+int submit(const config::Sweep& s, const std::string& out, std::size_t tasks) {
+  const std::string sbatch = sim::findOnPath("sbatch");
+  if (sbatch.empty()) throw wpg::Error("sweep --slurm: no sbatch on PATH (tools/setup --cluster installs Slurm)");
+  const std::size_t k = tasks > 0 ? tasks : std::min<std::size_t>(s.runs(), 1000);
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const std::string dir = fs::absolute(out).string();
+  fs::create_directories(fs::path(dir) / "slurm");
+  const std::string task = sim::shellQuoted(self) + " sweep " + sim::shellQuoted(dir + "/sweep.yaml") + " --out " +
+                           sim::shellQuoted(dir) + " --shard \"$SLURM_ARRAY_TASK_ID/" + std::to_string(k) +
+                           "\" --jobs 1";
+  const std::string command = sim::shellQuoted(sbatch) + " --parsable --job-name " + sim::shellQuoted("wpg-" + s.name) +
+                              " --array=0-" + std::to_string(k - 1) + " --cpus-per-task=1 -o " +
+                              sim::shellQuoted(dir + "/slurm/task_%a.txt") + " --wrap " + sim::shellQuoted(task);
+  std::string output;
+  if (runCommand(command, output) != 0) throw wpg::Error("sweep --slurm: sbatch failed:\n" + output);
+  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+  std::printf(
+      "sweep             %s: %zu runs in %zu Slurm tasks, job %s; when it is done:\n"
+      "                  wpg sweep --collect %s\n",
+      s.name.c_str(), s.runs(), k, output.c_str(), dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int sweep(const std::vector<std::string>& args) {
   const SweepArguments a = parseSweepArguments(args);
   const std::string out = a.collect.empty() ? a.out : a.collect;
-  const std::string copy = (fs::path(out) / "sweep.yaml").string();
   if (!a.collect.empty()) {
+    const std::string copy = (fs::path(out) / "sweep.yaml").string();
     if (!fs::exists(copy)) throw UsageError{"sweep --collect: " + out + " holds no sweep (no sweep.yaml)"};
-    // The copy's relative paths were made absolute when it was written.
     return collect(config::loadSweep(copy), out);
   }
   const config::Sweep s = config::loadSweep(a.sweep);
-  // The directory: new, or the same sweep's (resumed). The copy names the files absolutely.
-  fs::create_directories(out);
-  const std::string text = readText(a.sweep);
-  const std::string stamp = (fs::path(out) / "sweep.source").string();
-  if (fs::exists(stamp) && readText(stamp) != text) {
-    throw UsageError{"sweep: " + out + " holds another sweep (its sweep.yaml differs); choose another --out"};
-  }
-  if (!fs::exists(stamp)) {
-    writeAtomically(stamp, [&](std::ostream& o) { o << text; });
-    // A copy that loads from DIR: the base files by absolute path.
-    std::string absolute = text;
-    absolute = config::withValue(absolute, "scenario", s.scenario, a.sweep);
-    if (!s.controller.empty()) absolute = config::withValue(absolute, "controller", s.controller, a.sweep);
-    if (!s.modelError.empty()) absolute = config::withValue(absolute, "model_error", s.modelError, a.sweep);
-    if (!s.sensors.empty()) absolute = config::withValue(absolute, "sensors", s.sensors, a.sweep);
-    writeAtomically(copy, [&](std::ostream& o) { o << absolute; });
-  }
+  claimDirectory(s, a.sweep, out);
+  if (a.slurm) return submit(s, out, a.tasks);
   std::vector<std::size_t> todo;
   std::size_t mine = 0;
   for (std::size_t i = a.shard; i < s.runs(); i += a.shards) {
