@@ -53,42 +53,47 @@ std::vector<std::string> axisValues(const Field& f) {
   return values;
 }
 
-/// The node at `path` (keys and [i]) of `root`; nullopt-like invalid node when it does not exist.
-YAML::Node nodeAt(YAML::Node root, const std::string& path, std::string& problem) {
-  YAML::Node node = root;
-  std::size_t i = 0;
-  while (i < path.size()) {
-    if (path[i] == '.') ++i;
-    if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      if (close == std::string::npos) return problem = "an unclosed '['", YAML::Node();
-      const std::string digits = path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
-        return problem = "'[" + digits + "]' is no index", YAML::Node();
-      }
-      const std::size_t index = std::stoul(digits);
-      if (!node.IsSequence() || index >= node.size()) {
-        return problem = "no item " + digits + " at '" + path.substr(0, i) + "'", YAML::Node();
-      }
-      node.reset(node[index]);
-      i = close + 1;
-    } else {
-      const std::size_t end = path.find_first_of(".[", i);
-      const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
-      if (key.empty() || !node.IsMap() || !node[key]) {
-        return problem =
-                   "no field '" + key + "' at '" + (i == 0 ? std::string("(top level)") : path.substr(0, i)) + "'",
-               YAML::Node();
-      }
-      node.reset(node[key]);
-      i = end == std::string::npos ? path.size() : end;
-    }
+/// The scalar nodes at `path` from position `at` on (map keys, [i], and [*] for every item);
+/// `problem` says why there are none.
+void nodesAt(YAML::Node node, const std::string& path, std::size_t at, std::vector<YAML::Node>& out,
+             std::string& problem) {
+  std::size_t i = at;
+  if (i < path.size() && path[i] == '.') ++i;
+  if (i >= path.size()) {
+    if (!node.IsScalar())
+      problem = "'" + path + "' is not a single value";
+    else
+      out.push_back(node);
+    return;
   }
-  if (!node.IsScalar()) return problem = "it is not a single value", YAML::Node();
-  return node;
+  const std::string where = i == 0 ? std::string("(top level)") : path.substr(0, i);
+  if (path[i] == '[') {
+    const std::size_t close = path.find(']', i);
+    if (close == std::string::npos) return void(problem = "an unclosed '['");
+    const std::string digits = path.substr(i + 1, close - i - 1);
+    if (!node.IsSequence()) return void(problem = "no list at '" + where + "'");
+    if (digits == "*") {
+      for (std::size_t k = 0; k < node.size(); ++k) nodesAt(node[k], path, close + 1, out, problem);
+      return;
+    }
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+      return void(problem = "'[" + digits + "]' is no index");
+    }
+    const std::size_t index = std::stoul(digits);
+    if (index >= node.size()) return void(problem = "no item " + digits + " at '" + where + "'");
+    return nodesAt(node[index], path, close + 1, out, problem);
+  }
+  const std::size_t end = path.find_first_of(".[", i);
+  const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+  if (key.empty() || !node.IsMap() || !node[key]) return void(problem = "no field '" + key + "' at '" + where + "'");
+  nodesAt(node[key], path, end == std::string::npos ? path.size() : end, out, problem);
 }
 
 }  // namespace
+
+std::string SweepAxis::valueFor(std::size_t p, const std::string& value) const {
+  return factors[p] == 1.0 ? value : scalar(std::stod(value) * factors[p]);
+}
 
 std::size_t Sweep::runs() const {
   std::size_t n = 1;
@@ -114,9 +119,12 @@ std::string withValue(const std::string& text, const std::string& path, const st
     throw ConfigError(source + ": YAML syntax error: " + e.msg);
   }
   std::string problem;
-  YAML::Node node = nodeAt(root, path, problem);
-  if (!problem.empty()) throw ConfigError(source + ": " + path + ": cannot set it: " + problem);
-  node = value;
+  std::vector<YAML::Node> nodes;
+  nodesAt(root, path, 0, nodes, problem);
+  if (!problem.empty() || nodes.empty()) {
+    throw ConfigError(source + ": " + path + ": cannot set it: " + (problem.empty() ? "an empty list" : problem));
+  }
+  for (YAML::Node& node : nodes) node = value;
   YAML::Emitter out;
   out << root;
   return std::string(out.c_str()) + "\n";
@@ -151,10 +159,33 @@ Sweep parseSweep(const std::string& text, const std::string& source, const std::
       for (const Field& v : f["collocation"].items()) axis.values.push_back(v.choice({"cubic", "quintic"}));
       if (axis.values.empty()) f["collocation"].fail("expected at least one of cubic, quintic");
     } else {
-      f.onlyKeys({"name", "file", "path", "values", "range", "random"});
+      f.onlyKeys({"name", "file", "path", "paths", "values", "range", "random"});
       axis.file = f["file"].choice({"scenario", "controller", "sensors", "model_error"});
-      axis.path = f["path"].text();
+      if (f.has("path") == f.has("paths")) f.fail("expected path (one value) or paths (path: factor, ...)");
+      if (f.has("path")) {
+        axis.paths = {f["path"].text()};
+        axis.factors = {1.0};
+      } else {
+        const Field paths = f["paths"];
+        if (!paths.node().IsMap() || paths.node().size() == 0) paths.fail("expected path: factor, ...");
+        for (const auto& entry : paths.node()) {
+          const std::string path = entry.first.as<std::string>();
+          axis.paths.push_back(path);
+          axis.factors.push_back(paths[path].number("1"));
+        }
+      }
       axis.values = axisValues(f);
+      for (std::size_t p = 0; p < axis.paths.size(); ++p) {
+        for (const std::string& v : axis.values) {
+          if (axis.factors[p] != 1.0) {
+            try {
+              (void)std::stod(v);
+            } catch (const std::exception&) {
+              f.fail("the value '" + v + "' is no number, but " + axis.paths[p] + " scales it");
+            }
+          }
+        }
+      }
       const std::string& target = axis.file == "scenario"      ? s.scenario
                                   : axis.file == "controller"  ? s.controller
                                   : axis.file == "model_error" ? s.modelError
@@ -163,11 +194,13 @@ Sweep parseSweep(const std::string& text, const std::string& source, const std::
       if (axis.file == "sensors" && (target.empty() || target == "lola" || target == "ideal")) {
         f["file"].fail("the sweep's sensors must be a file for an axis on it");
       }
-      if (!target.empty()) {  // the path exists in the file (the shipped controller: checked when run)
-        try {
-          withValue(detail::readFile(target), axis.path, axis.values.front(), target);
-        } catch (const ConfigError& e) {
-          f["path"].fail(e.what());
+      if (!target.empty()) {  // the paths exist in the file (the shipped controller: checked when run)
+        for (std::size_t p = 0; p < axis.paths.size(); ++p) {
+          try {
+            withValue(detail::readFile(target), axis.paths[p], axis.values.front(), target);
+          } catch (const ConfigError& e) {
+            f[f.has("path") ? "path" : "paths"].fail(e.what());
+          }
         }
       }
     }

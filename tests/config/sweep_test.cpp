@@ -65,6 +65,22 @@ TEST(SweepYaml, WithValueSetsOneScalar) {
   }
 }
 
+// [*] sets every item of a list; `paths` scales the value per path (a platform's height).
+TEST(SweepYaml, WildcardsAndScaledPaths) {
+  EXPECT_EQ(withValue("s: [{d: 1}, {d: 2}]\n", "s[*].d", "0.7", "f"),
+            withValue("s: [{d: 0.7}, {d: 0.7}]\n", "s[0].d", "0.7", "f"));
+  const Sweep s =
+      parseSweep(sweepText("  - {name: h, file: scenario, paths: {'steps[4].x': 2.0, 'steps[*].duration': 1}, "
+                           "values: [0.5, 1.25]}\n"),
+                 "s.yaml", kRoot);
+  ASSERT_EQ(s.axes[0].paths.size(), 2u);
+  EXPECT_EQ(s.axes[0].valueFor(0, "1.25"), "2.5");
+  EXPECT_EQ(s.axes[0].valueFor(1, "1.25"), "1.25");
+  expectError("  - {name: h, file: scenario, paths: {'steps[0].x': 2.0}, values: [tall]}\n", "is no number");
+  expectError("  - {name: h, file: scenario, path: step_height, paths: {step_height: 1}, values: [1]}\n",
+              "expected path (one value) or paths");
+}
+
 TEST(SweepYaml, BadAxesAreNamed) {
   expectError("  - {name: x, file: scenario, path: 'disturbances.pushes[3].t', values: [1]}\n", "no item 3");
   expectError("  - {name: x, file: robot, path: m_t, values: [1]}\n", "axes[0].file");

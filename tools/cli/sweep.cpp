@@ -118,7 +118,9 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
     if (a.file.empty()) {
       collocation = point[k];
     } else {
-      text[a.file] = config::withValue(text[a.file], a.path, point[k], files[a.file]);
+      for (std::size_t p = 0; p < a.paths.size(); ++p) {
+        text[a.file] = config::withValue(text[a.file], a.paths[p], a.valueFor(p, point[k]), files[a.file]);
+      }
     }
   }
   std::vector<std::string> args = {"sim"};

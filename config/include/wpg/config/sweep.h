@@ -9,7 +9,9 @@
 //     - {name: mode, collocation: [cubic, quintic]}
 //     - {name: push_y, file: scenario, path: disturbances.pushes[0].force[1], range: {from: 0, to: 120, count: 7}}
 //     - {name: push_t, file: scenario, path: disturbances.pushes[0].t, random: {min: 1.2, max: 2.0, count: 4, seed: 3}}
-// An axis sets one value by its path in one file (scenario, controller, sensors, model_error);
+// An axis sets one value by its path in one file (scenario, controller, sensors, model_error), or
+// several by `paths: {path: factor, ...}` (each gets value * factor: a platform's height moves the
+// box's size and centre and the footholds on it); [*] in a path is every item of a list;
 // its values are a list, a range or seeded random samples. The runs are the axes' product, the
 // last axis running fastest. Throws ConfigError naming the file, field and problem.
 
@@ -24,8 +26,11 @@ namespace wpg::config {
 struct SweepAxis {
   std::string name;
   std::string file;                 ///< scenario, controller, sensors, model_error; "" for the collocation
-  std::string path;                 ///< e.g. disturbances.pushes[0].force[1]
+  std::vector<std::string> paths;   ///< e.g. disturbances.pushes[0].force[1], steps[*].duration
+  std::vector<double> factors;      ///< per path: it gets value * factor (1: the value as it is)
   std::vector<std::string> values;  ///< YAML scalars (numbers with 17 significant digits)
+  /// What path p gets for `value`.
+  std::string valueFor(std::size_t p, const std::string& value) const;
 };
 
 struct Sweep {
@@ -48,8 +53,8 @@ Sweep loadSweep(const std::string& path);
 /// The same from text; relative paths are taken from `directory`.
 Sweep parseSweep(const std::string& text, const std::string& source, const std::string& directory);
 
-/// The YAML document `text` with the value at `path` (map keys and [index], e.g.
-/// steps[3].duration) replaced by the scalar `value`. ConfigError naming `source` and the path
+/// The YAML document `text` with the value at `path` (map keys, [index] and [*], e.g.
+/// steps[*].duration) replaced by the scalar `value`. ConfigError naming `source` and the path
 /// when it does not lead to a scalar.
 std::string withValue(const std::string& text, const std::string& path, const std::string& value,
                       const std::string& source);
