@@ -17,8 +17,12 @@ std::string scalar(double v) {
   return text;
 }
 
+/// `path` taken from `directory` (unless absolute), made absolute: the sweep's copy in its output
+/// directory and its Slurm tasks load the same files from anywhere.
 std::string resolved(const std::string& path, const std::string& directory) {
-  return std::filesystem::path(path).is_absolute() ? path : (std::filesystem::path(directory) / path).string();
+  std::filesystem::path p(path);
+  if (!p.is_absolute()) p = std::filesystem::path(directory) / p;
+  return std::filesystem::absolute(p).lexically_normal().string();
 }
 
 std::vector<std::string> axisValues(const Field& f) {

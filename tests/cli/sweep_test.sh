@@ -62,6 +62,16 @@ check "failed runs: exit 1" test $? -eq 1
 check "failed runs: four failed rows" test "$(grep -c ',failed' "$work/bad/results.csv")" -eq 4
 check "failed runs: the reason kept" grep -q 'exit 2' "$work/bad/runs/000001/status"
 
+# Relative paths (the sweep file and its scenario, from another directory): the copy in DIR names
+# them absolutely, so --collect works from anywhere.
+mkdir -p "$work/rel"
+cp "$root/sweeps/base/push_flat.yaml" "$work/rel/base.yaml"
+sed -e "s|scenario: .*|scenario: base.yaml|" -e 's|values: \[0, 40\]|values: [0]|' "$work/small.yaml" >"$work/rel/small.yaml"
+(cd "$work" && "$wpg" sweep rel/small.yaml --out relout >/dev/null 2>&1)
+check "relative paths: the sweep exits 0" test $? -eq 0
+(cd / && "$wpg" sweep --collect "$work/relout" >/dev/null 2>&1)
+check "relative paths: --collect from elsewhere" test $? -eq 0
+
 "$wpg" sweep "$work/other.yaml" --out "$work/out" >"$work/out2" 2>&1
 check "another sweep in the same directory: exit 2" test $? -eq 2
 check "another sweep: named" grep -q 'holds another sweep' "$work/out2"
