@@ -180,9 +180,12 @@ std::string clock(double seconds) {
 /// children are stopped, their runs left undone (a later sweep redoes them).
 void runAll(const config::Sweep& s, const std::string& out, const std::vector<std::size_t>& todo, int jobs,
             std::size_t total, std::size_t already) {
+  using Clock = std::chrono::steady_clock;
   std::map<pid_t, std::size_t> running;
+  std::map<pid_t, Clock::time_point> started;
+  double inRuns = 0.0;  // the runs' own wall-clock time, summed [s]
   std::size_t next = 0, done = already, fell = 0, failed = 0;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   auto stopAll = [&] {
     for (const auto& [pid, i] : running) ::kill(pid, SIGTERM);
     for (const auto& [pid, i] : running) ::waitpid(pid, nullptr, 0);
@@ -194,16 +197,21 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
       while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
         const std::size_t i = todo[next++];
         const std::string dir = runDirectory(out, i);
-        running[launch(prepareRun(s, i, dir), dir)] = i;
+        const Clock::time_point t0 = Clock::now();
+        const pid_t pid = launch(prepareRun(s, i, dir), dir);
+        running[pid] = i;
+        started[pid] = t0;  // the run's own time includes writing its files
       }
       int status = 0;
       const pid_t pid = ::waitpid(-1, &status, WNOHANG);
       if (pid <= 0) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
       const std::size_t i = running.at(pid);
       running.erase(pid);
+      inRuns += std::chrono::duration<double>(Clock::now() - started.at(pid)).count();
+      started.erase(pid);
       const std::string dir = runDirectory(out, i);
       const bool normal = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
       if (!normal || statusOf(dir).empty()) {
@@ -230,6 +238,15 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
   } catch (...) {
     stopAll();
     throw;
+  }
+  // The sweep's own cost: the time its jobs' slots were not running a run, per run.
+  const std::size_t ran = done - already;
+  if (ran > 0) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double slots = static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(jobs), ran)) * elapsed;
+    const double perRun = std::max(0.0, slots - inRuns) / static_cast<double>(ran);
+    std::printf("sweep             %zu runs of %.2f s each (mean), %.1f ms per run outside them: %.1f %%\n", ran,
+                inRuns / static_cast<double>(ran), perRun * 1e3, 100.0 * perRun * static_cast<double>(ran) / inRuns);
   }
 }
 
