@@ -27,6 +27,7 @@ check "results.csv: run, axes, status, metrics" \
 check "results.csv: all ok" test "$(grep -c ',ok,no,' "$work/out/results.csv")" -eq 4
 check "survival summary per mode" grep -q '^survived          push_y, quintic:  0 1/1  40 1/1' "$work/log"
 check "survival plot" test -s "$work/out/survival.png"
+check "margin per mode" grep -q "^margin            push_y, quintic: survived from <= 0 (the sweep's end) to >= 40" "$work/log"
 check "no fall map with one numeric axis" test ! -e "$work/out/fall_map.png"
 
 # Run 3 (quintic, 40 N) is the metrics wpg sim gives for its files (deterministic runs; the last
@@ -43,6 +44,23 @@ rm "$work/out/runs/000001/summary.csv"
 check "resume exits 0" test $? -eq 0
 check "resume: one run to do" grep -q '4 runs, 1 to do' "$work/log2"
 check "resume: the same results" test "$(cut -d, -f1-20 "$work/first.csv")" = "$(cut -d, -f1-20 "$work/out/results.csv")"
+
+# Ctrl-C in the middle: the runs in flight are stopped and left undone, the finished ones kept;
+# the same command again does only the rest.
+sed 's/until: 0.8/until: 3.0/' "$work/small.yaml" >"$work/long.yaml"
+"$wpg" sweep "$work/long.yaml" --out "$work/stopped" --jobs 1 >"$work/stoplog" 2>&1 &
+pid=$!
+for _ in $(seq 200); do [ -s "$work/stopped/runs/000000/summary.csv" ] && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+check "interrupted sweep: exit 130" test $? -eq 130
+kept="$(ls "$work"/stopped/runs/*/summary.csv 2>/dev/null | wc -l)"
+check "interrupted sweep: some runs kept, not all" test "$kept" -ge 1 -a "$kept" -lt 4
+check "interrupted sweep: no failed run recorded" test -z "$(ls "$work"/stopped/runs/*/status 2>/dev/null)"
+"$wpg" sweep "$work/long.yaml" --out "$work/stopped" --jobs 2 >"$work/stoplog2" 2>&1
+check "resumed after Ctrl-C: exit 0" test $? -eq 0
+check "resumed after Ctrl-C: only the rest to do" grep -q "4 runs, $((4 - kept)) to do" "$work/stoplog2"
+check "resumed after Ctrl-C: four ok rows" test "$(grep -c ',ok,no,' "$work/stopped/results.csv")" -eq 4
 
 # Shards: 0/2 and 1/2 into one directory, merged by --collect.
 "$wpg" sweep "$work/small.yaml" --out "$work/sharded" --shard 0/2 >/dev/null 2>&1

@@ -4,8 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -265,6 +268,43 @@ void plot(const config::Sweep& s, const std::string& out, std::size_t modeAxis) 
               s.axes.size() - (modeAxis < s.axes.size()) >= 2 ? (", " + out + "/fall_map.png").c_str() : "");
 }
 
+/// A numeric axis's margin for one mode: from the value nearest zero outwards on each side, the
+/// last value up to which every run survived ("largest survived push forward and backward").
+void printMargin(const config::SweepAxis& a, const std::string& mode,
+                 const std::map<std::string, std::pair<int, int>>& cells) {
+  std::vector<std::pair<double, bool>> points;  // value, all its runs survived
+  for (const auto& [text, count] : cells) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0') return;  // not numeric
+    points.emplace_back(v, count.first == count.second);
+  }
+  std::sort(points.begin(), points.end());
+  std::size_t origin = 0;  // the value nearest zero
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if (std::abs(points[k].first) < std::abs(points[origin].first)) origin = k;
+  }
+  if (!points[origin].second) {
+    std::printf("margin            %s, %s: a fall already at %g\n", a.name.c_str(), mode.c_str(), points[origin].first);
+    return;
+  }
+  std::size_t lo = origin, hi = origin;
+  while (lo > 0 && points[lo - 1].second) --lo;
+  while (hi + 1 < points.size() && points[hi + 1].second) ++hi;
+  auto side = [&](std::size_t last, bool up) {
+    const bool edge = up ? last + 1 == points.size() : last == 0;
+    char text[96];
+    if (edge) {
+      std::snprintf(text, sizeof text, "%s %g (the sweep's end)", up ? ">=" : "<=", points[last].first);
+    } else {
+      std::snprintf(text, sizeof text, "%g (a fall at %g)", points[last].first, points[up ? last + 1 : last - 1].first);
+    }
+    return std::string(text);
+  };
+  std::printf("margin            %s, %s: survived from %s to %s\n", a.name.c_str(), mode.c_str(),
+              side(lo, false).c_str(), side(hi, true).c_str());
+}
+
 /// DIR/results.csv from every run's directory, and the survival per axis value (per collocation mode).
 int collect(const config::Sweep& s, const std::string& out) {
   std::ostringstream csv;
@@ -314,6 +354,7 @@ int collect(const config::Sweep& s, const std::string& out) {
         if (it != cells.end()) std::printf("  %s %d/%d", v.c_str(), it->second.first, it->second.second);
       }
       std::printf("\n");
+      printMargin(a, mode, cells);
     }
   }
   return missing > 0 || failed > 0 ? 1 : 0;
