@@ -75,4 +75,15 @@ check "sim bad --until: exit code 2" test $? -eq 2
 check "unwritable csv: exit code 2" test $? -eq 2
 check "unwritable csv: message" grep -q "cannot open for writing" "$work/out"
 
+# --version, COMMAND --help, and the exit codes the usage text documents.
+"$wpg" --version >"$work/out" 2>&1
+check "--version: exit 0" test $? -eq 0
+check "--version: wpg and MuJoCo's" grep -qE '^wpg [0-9]+\.[0-9]+\.[0-9]+ \(MuJoCo 2\.2\.2\)$' "$work/out"
+for command in plan sim compare snapshot report sweep; do
+  "$wpg" "$command" --help >"$work/out" 2>&1
+  check "$command --help: exit 0 and the usage" test $? -eq 0 -a -n "$(grep '^usage: wpg plan' "$work/out")"
+done
+"$wpg" --help >"$work/out" 2>&1
+check "the usage lists the exit codes" grep -q '^exit codes: 0 done; 1 the robot fell' "$work/out"
+
 [ "$failures" -eq 0 ]

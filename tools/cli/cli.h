@@ -20,6 +20,7 @@
 namespace wpg::cli {
 
 constexpr int kBadInput = 2;
+constexpr int kInternalError = 3;  ///< a std::exception that is no wpg::Error
 constexpr double kDegrees = 180.0 / M_PI;
 
 /// Bad command-line input: printed with the usage, exit code 2.

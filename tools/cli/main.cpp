@@ -3,8 +3,12 @@
 
 #include <malloc.h>
 
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -74,7 +78,10 @@ const char* const kUsage =
     "  --overlays L   comma list of footholds,zmp_path,zmp,measured_zmp,com,support,text\n"
     "                 (default: all; none: no overlays)\n"
     "  --offscreen WxH  off-screen buffer size when the frame exceeds the model's\n"
-    "sim, snapshot and compare exit with 1 when the robot falls.\n";
+    "  --version      the version of wpg and of MuJoCo; wpg COMMAND --help: this text\n"
+    "exit codes: 0 done; 1 the robot fell (sim, snapshot, compare) or runs failed (sweep);\n"
+    "2 bad input or a failed output (a message names the file, field and problem); 3 internal error;\n"
+    "130 interrupted (SIGINT, SIGTERM; nothing half-written is left).\n";
 
 namespace {
 volatile std::sig_atomic_t stopRequested = 0;
@@ -116,6 +123,16 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, args.empty() ? stderr : stdout);
       return args.empty() ? kBadInput : 0;
     }
+    if (args[0] == "--version") {
+      std::printf("wpg %s (MuJoCo %s)\n", WPG_VERSION, mj_versionString());
+      return 0;
+    }
+    const std::set<std::string> commands = {"plan", "sim", "compare", "snapshot", "report", "sweep"};
+    if (commands.count(args[0]) &&
+        std::any_of(args.begin() + 1, args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; })) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
     if (args[0] == "plan") return plan({args.begin() + 1, args.end()});
     if (args[0] == "sim") return simulate({args.begin() + 1, args.end()});
     if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
@@ -132,5 +149,8 @@ int main(int argc, char** argv) {
   } catch (const wpg::Error& e) {
     std::fprintf(stderr, "wpg: %s\n", e.what());
     return kBadInput;
+  } catch (const std::exception& e) {  // a bug, or the system (out of memory, ...)
+    std::fprintf(stderr, "wpg: internal error: %s\n", e.what());
+    return kInternalError;
   }
 }
