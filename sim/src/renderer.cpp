@@ -1,5 +1,7 @@
 #include "wpg/sim/renderer.h"
 
+#include "wpg/sim/video.h"
+
 #include <GL/osmesa.h>
 #include <stb/stb_image_write.h>
 
@@ -306,7 +308,7 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgb, in
     throw RenderError(path + ": pixel buffer does not match " + std::to_string(width) + " x " + std::to_string(height) +
                       " RGB");
   }
-  const std::string temporary = path + ".partial";
+  const std::string temporary = path + kPartialSuffix;
   if (!stbi_write_png(temporary.c_str(), width, height, 3, rgb.data(), width * 3)) {
     std::remove(temporary.c_str());
     throw RenderError(path + ": cannot write the PNG file (" + std::strerror(errno) + ")");

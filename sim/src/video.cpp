@@ -34,7 +34,7 @@ void checkWritable(const std::string& path) {
     throw RenderError(path + ": cannot write here: the directory '" + dir.string() + "' does not exist");
   }
   if (fs::is_directory(target, error)) throw RenderError(path + ": is a directory, expected a file name");
-  const std::string probe = path + ".partial";
+  const std::string probe = path + kPartialSuffix;
   std::ofstream out(probe, std::ios::binary);
   if (!out) throw RenderError(path + ": cannot write here (" + std::strerror(errno) + ")");
   out.close();
@@ -54,7 +54,7 @@ std::string stagingDirectoryFor(const std::string& directory) {
   }
   std::string trimmed = directory;
   while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-  const std::string staging = trimmed + ".partial";
+  const std::string staging = trimmed + kPartialSuffix;
   checkWritable(staging);
   return staging;
 }
@@ -93,7 +93,7 @@ std::string lastLines(const std::string& file, int count) {
 }  // namespace
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps)
-    : path_(path), temporary_(path + ".partial"), log_(path + ".ffmpeg-log"), width_(width), height_(height) {
+    : path_(path), temporary_(path + kPartialSuffix), log_(path + ".ffmpeg-log"), width_(width), height_(height) {
   const std::string ffmpeg = findOnPath("ffmpeg");
   if (ffmpeg.empty()) {
     throw RenderError(path + ": ffmpeg is not on PATH; install Debian's package ffmpeg (tools/setup does)");

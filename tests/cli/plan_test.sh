@@ -14,7 +14,7 @@ check "says where the model ZMP is against the support polygon" grep -qE "model 
 check "writes the csv header with units" grep -q "^t\[s\],phase,stance,left_x\[m\]" "$work/flat.csv"
 rows=$(($(wc -l <"$work/flat.csv") - 1))
 check "csv has one row per 0.02 s (0.3 s weight shift + 9 s -> 466 rows, got $rows)" test "$rows" -eq 466
-check "no temporary file left" test ! -e "$work/flat.csv.tmp"
+check "no temporary file left" test ! -e "$work/flat.csv.partial"
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
 check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"
 # The paper's Stage 4 (no boundary corrections) is inconsistent at the ends, the default is not.
@@ -41,7 +41,7 @@ bad() {  # bad NAME TEXT SCENARIO-FILE [ARGS...]
   local rc=$?
   check "$name: exit code 2 (got $rc)" test $rc -eq 2
   check "$name: message names the problem" grep -qF -- "$text" "$work/out"
-  check "$name: no output written" test ! -e "$work/bad.csv" -a ! -e "$work/bad.csv.tmp"
+  check "$name: no output written" test ! -e "$work/bad.csv" -a ! -e "$work/bad.csv.partial"
 }
 scenario() { sed "$1" "$root/scenarios/flat_10_steps.yaml" >"$work/$2.yaml"; echo "$work/$2.yaml"; }
 

@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
+#include "wpg/planner/online_input.h"
 #include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/closed_loop.h"
 #include "wpg/sim/renderer.h"
+#include "wpg/sim/video.h"
 
 namespace wpg::cli {
 
@@ -133,7 +135,7 @@ inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
 /// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
 template <class Write>
 void writeAtomically(const std::string& path, Write&& write) {
-  const std::string temporary = path + ".tmp";
+  const std::string temporary = path + sim::kPartialSuffix;
   {
     std::ofstream out(temporary);
     if (!out) throw config::ConfigError(path + ": cannot open for writing");

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "cli.h"
-#include "wpg/sim/video.h"
 
 namespace wpg::cli {
 

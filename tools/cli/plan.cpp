@@ -20,8 +20,6 @@
 #include <vector>
 
 #include "cli.h"
-#include "wpg/planner/online_input.h"
-#include "wpg/sim/video.h"
 
 namespace wpg::cli {
 namespace {

@@ -19,7 +19,6 @@
 
 #include "cli.h"
 #include "wpg/config/sweep.h"
-#include "wpg/sim/video.h"
 
 namespace wpg::cli {
 namespace {

@@ -106,7 +106,7 @@ def main(argv):
     stem = os.path.splitext(os.path.basename(scenario))[0]
     csv_path = os.path.join(out, stem + "_stiffness.csv")
     png_path = os.path.join(out, stem + "_stiffness.png")
-    with open(csv_path + ".tmp", "w", newline="") as f:
+    with open(csv_path + ".partial", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["joints", "stiffness_scale", "knee_stiffness[N m/rad]", "up_cubic[deg]", "up_quintic[deg]",
                     "down_cubic[deg]", "down_quintic[deg]", "fell_cubic", "fell_quintic"])
@@ -134,9 +134,9 @@ def main(argv):
     axes[0].legend(fontsize=8)
     fig.suptitle(os.path.basename(scenario) + ": closed loop, LOLA's sensors, series-elastic legs")
     fig.tight_layout()
-    fig.savefig(png_path + ".tmp.png", dpi=100)
-    os.replace(csv_path + ".tmp", csv_path)
-    os.replace(png_path + ".tmp.png", png_path)
+    fig.savefig(png_path + ".partial.png", dpi=100)
+    os.replace(csv_path + ".partial", csv_path)
+    os.replace(png_path + ".partial.png", png_path)
     print(f"wrote {csv_path} and {png_path}")
 
 

@@ -12,6 +12,10 @@
 
 namespace wpg::sim {
 
+/// The suffix of every output under construction (files and directories): "out.csv.partial"
+/// becomes "out.csv" when it is complete; one suffix for the whole project.
+inline constexpr const char* kPartialSuffix = ".partial";
+
 /// The full path of `program` on PATH, or "" if there is none.
 std::string findOnPath(const std::string& program);
 
