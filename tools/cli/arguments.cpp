@@ -75,8 +75,8 @@ std::set<std::string> with(std::set<std::string> a, const std::set<std::string>&
   return a;
 }
 
-PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
-  PlanArguments a;
+CommandArguments parseCommandArguments(const std::vector<std::string>& args) {
+  CommandArguments a;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     auto value = [&]() -> const std::string& {
@@ -205,7 +205,7 @@ PlanArguments parsePlanArguments(const std::vector<std::string>& args) {
 }
 
 /// The robot and the scenario; the controller file too when the command runs the closed loop.
-Inputs loadInputs(const PlanArguments& a, bool closedLoop) {
+Inputs loadInputs(const CommandArguments& a, bool closedLoop) {
   Inputs in;
   in.robot = config::loadRobotParameters(a.robot);
   in.scenario = config::loadScenario(a.scenario, in.robot);

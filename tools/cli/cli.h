@@ -42,7 +42,7 @@ void installStopHandlers();
 void stopIfInterrupted();
 
 /// Every option of every command, parsed once; each command accepts only its own (allowOnly).
-struct PlanArguments {
+struct CommandArguments {
   std::string scenario;
   std::string robot = std::string(WPG_SOURCE_DIR) + "/models/lola/robot.yaml";
   std::string controller = std::string(WPG_SOURCE_DIR) + "/models/lola/controller.yaml";
@@ -85,7 +85,7 @@ extern const std::set<std::string> kRenderOptions;
 std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b);
 
 /// The options and the scenario of any command; UsageError for a bad one.
-PlanArguments parsePlanArguments(const std::vector<std::string>& args);
+CommandArguments parseCommandArguments(const std::vector<std::string>& args);
 
 /// The robot, the scenario and the planner options a command works on.
 struct Inputs {
@@ -102,7 +102,7 @@ struct Inputs {
 std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in);
 
 /// The robot and the scenario; the controller file too when the command runs the closed loop.
-Inputs loadInputs(const PlanArguments& a, bool closedLoop = true);
+Inputs loadInputs(const CommandArguments& a, bool closedLoop = true);
 
 /// LOLA's nominal MJCF model, rigid joints (models/lola/lola.xml): what the controller believes.
 inline std::string nominalModelPath() { return std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml"; }

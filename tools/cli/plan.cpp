@@ -62,7 +62,7 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
 }  // namespace
 
 int plan(const std::vector<std::string>& args) {
-  const PlanArguments a = parsePlanArguments(args);
+  const CommandArguments a = parseCommandArguments(args);
   a.allowOnly("plan",
               {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot", "--horizon"});
   const Inputs in = loadInputs(a, false);

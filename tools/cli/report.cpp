@@ -142,7 +142,7 @@ void writeReportData(const std::string& data, const Inputs& in, const ReportRun 
 /// DIR/index.html. Everything is made in DIR.partial and renamed to DIR at the end.
 int report(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
-  const PlanArguments a = parsePlanArguments(args);
+  const CommandArguments a = parseCommandArguments(args);
   a.allowOnly("report", {"--out", "--robot", "--controller", "--sensors", "--model-error", "--joints"});
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   const std::string temporary = sim::stagingDirectoryFor(a.out);
@@ -247,7 +247,7 @@ int ablation(const Inputs& in, const std::string& sensors) {
 /// Paper Figs. 10 and 11: both collocation modes on one scenario, from the runs' metrics; with
 /// --ablation the 2 x 2 x 2 table of the previous method's pieces.
 int compare(const std::vector<std::string>& args) {
-  const PlanArguments a = parsePlanArguments(args);
+  const CommandArguments a = parseCommandArguments(args);
   a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error", "--joints", "--ablation"});
   const Inputs in = loadInputs(a);
   if (a.ablation) return ablation(in, a.sensors);

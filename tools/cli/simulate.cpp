@@ -48,7 +48,7 @@ void printDisturbance(const sim::DisturbanceOutcome& d) {
 }  // namespace
 
 int simulate(const std::vector<std::string>& args) {
-  const PlanArguments a = parsePlanArguments(args);
+  const CommandArguments a = parseCommandArguments(args);
   a.allowOnly("sim", with(kRenderOptions, {"--collocation", "--zmp-ends", "--vertical", "--log", "--until", "--robot",
                                            "--controller", "--sensors", "--model-error", "--joints", "--video",
                                            "--frames", "--horizon", "--replan", "--summary"}));
@@ -150,7 +150,7 @@ int simulate(const std::vector<std::string>& args) {
 
 /// One rendered frame of the closed loop at a chosen plan time.
 int snapshot(const std::vector<std::string>& args) {
-  const PlanArguments a = parsePlanArguments(args);
+  const CommandArguments a = parseCommandArguments(args);
   a.allowOnly("snapshot", with(kRenderOptions, {"--collocation", "--time", "--out", "--robot", "--controller",
                                                 "--sensors", "--model-error", "--joints", "--horizon", "--replan"}));
   if (a.out.empty()) throw UsageError{"snapshot: --out FILE.png is required"};
