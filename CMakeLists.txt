@@ -14,6 +14,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WPG_WERROR "Treat compiler warnings as errors" OFF)
 option(WPG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WPG_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+option(WPG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (tools/test --sanitize)" OFF)
+if(WPG_SANITIZE)
+  # Every target, the project's and the tests'; a UB report stops the program (the tests fail).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings for the project's own targets only.
 add_library(wpg_warnings INTERFACE)

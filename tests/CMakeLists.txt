@@ -77,8 +77,11 @@ if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             controllers/replanning_closed_loop_test.cpp
             LIBS wpg::sim wpg::config)
-  wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp
-            LIBS wpg::sim wpg::config)
+  # It replaces malloc to count allocations, which a sanitizer's own malloc does not allow.
+  if(NOT WPG_SANITIZE)
+    wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp
+              LIBS wpg::sim wpg::config)
+  endif()
   # The controller on its own, on synthetic readings: no simulation linked.
   wpg_gtest(wpg_controllers_tests LABEL controllers SOURCES controllers/control_laws_test.cpp
             controllers/state_estimator_test.cpp LIBS wpg::controllers)
