@@ -79,9 +79,8 @@ void OnlinePlanner::work() {
     lock.lock();
     result_ = std::move(next);
     resultSteps_ = std::move(steps);
-    resultIsPlan_ = result_ != nullptr;
     error_ = error;
-    if (resultIsPlan_) wallTimes_.push_back(wall);
+    if (result_) wallTimes_.push_back(wall);
     state_ = State::kDone;
     wake_.notify_all();
   }
@@ -100,7 +99,7 @@ bool OnlinePlanner::pickUp(double t) {
   }
   state_ = State::kIdle;
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  if (!resultIsPlan_) return false;
+  if (!result_) return false;                                         // nothing to replan from that boundary
   if (result_->feet().stepTimes[request_.k] <= t + kTimeTolerance) {  // too late: the splice has passed
     ++missed_;
     return false;

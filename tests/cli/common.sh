@@ -10,3 +10,18 @@ check() {
   local name="$1"; shift
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
 }
+
+# small_sweep FILE NAME: a sweep of 2 collocation modes x 2 sideways pushes (0 and 40 N), 0.8 s of
+# walking each with ideal sensors (the sweep and the cluster tests).
+small_sweep() {
+  cat >"$1" <<YAML
+format: wpg-sweep 1
+name: $2
+scenario: $root/sweeps/base/push_flat.yaml
+sensors: ideal
+until: 0.8
+axes:
+  - {name: mode, collocation: [cubic, quintic]}
+  - {name: push_y, file: scenario, path: "disturbances.pushes[0].force[1]", values: [0, 40]}
+YAML
+}

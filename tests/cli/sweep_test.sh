@@ -5,16 +5,7 @@
 # one failed row; another sweep in the same directory is refused.
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
-cat >"$work/small.yaml" <<YAML
-format: wpg-sweep 1
-name: small
-scenario: $root/sweeps/base/push_flat.yaml
-sensors: ideal
-until: 0.8
-axes:
-  - {name: mode, collocation: [cubic, quintic]}
-  - {name: push_y, file: scenario, path: "disturbances.pushes[0].force[1]", values: [0, 40]}
-YAML
+small_sweep "$work/small.yaml" small
 sed 's/until: 0.8/until: 0.6/' "$work/small.yaml" >"$work/other.yaml"
 
 "$wpg" sweep "$work/small.yaml" --out "$work/out" --jobs 2 >"$work/log" 2>&1

@@ -9,16 +9,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../cli/common.sh" "$1" "$2"
 cluster="$work/cluster"
 trap '"$root/tools/cluster/local-slurm" stop "$cluster" >/dev/null 2>&1; rm -rf "$work"' EXIT
 
-cat >"$work/small.yaml" <<YAML
-format: wpg-sweep 1
-name: cluster_check
-scenario: $root/sweeps/base/push_flat.yaml
-sensors: ideal
-until: 0.8
-axes:
-  - {name: mode, collocation: [cubic, quintic]}
-  - {name: push_y, file: scenario, path: "disturbances.pushes[0].force[1]", values: [0, 40]}
-YAML
+small_sweep "$work/small.yaml" cluster_check
 
 "$root/tools/cluster/local-slurm" start "$cluster" >"$work/start" 2>&1
 check "a one-node Slurm starts" test $? -eq 0

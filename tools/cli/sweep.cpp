@@ -40,6 +40,16 @@ struct SweepArguments {
   std::size_t tasks = 0;  // --tasks K with --slurm (0: one per run)
 };
 
+/// A whole number in [1, max] given to `option`; UsageError otherwise.
+long wholeNumber(const std::string& option, const std::string& text, long max) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 1 || n > max) {
+    throw UsageError{option + ": expected a number in [1, " + std::to_string(max) + "], got '" + text + "'"};
+  }
+  return n;
+}
+
 SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
   SweepArguments a;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -53,21 +63,11 @@ SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
     } else if (arg == "--collect") {
       a.collect = value();
     } else if (arg == "--jobs") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
-        throw UsageError{"--jobs: expected a number >= 1, got '" + v + "'"};
-      a.jobs = static_cast<int>(n);
+      a.jobs = static_cast<int>(wholeNumber(arg, value(), 1024));
     } else if (arg == "--slurm") {
       a.slurm = true;
     } else if (arg == "--tasks") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 100000)
-        throw UsageError{"--tasks: expected a number >= 1, got '" + v + "'"};
-      a.tasks = static_cast<std::size_t>(n);
+      a.tasks = static_cast<std::size_t>(wholeNumber(arg, value(), 100000));
     } else if (arg == "--shard") {
       const std::string v = value();
       unsigned long i0 = 0, k = 0;

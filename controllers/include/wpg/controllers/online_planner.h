@@ -82,7 +82,6 @@ class OnlinePlanner {
   // the one before, handed to the WPG's thread to free.
   std::shared_ptr<const planner::WalkingPattern> retired_, disposal_;
   std::vector<planner::Step> steps_, resultSteps_;  // of inForce_, of result_
-  bool resultIsPlan_ = false;
   std::vector<double> wallTimes_;
   std::exception_ptr error_;
 
