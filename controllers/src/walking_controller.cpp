@@ -64,7 +64,7 @@ void WalkingController::start(const SensorReadings& r) {
   const Eigen::Vector3d mid = 0.5 * (first_.left.motion.position + first_.right.motion.position);
   const double yaw = 0.5 * (yawOf(first_.left.orientation) + yawOf(first_.right.orientation));
   const EstimatedState& s = estimator_.initialise(r, mid, yaw);
-  ik_ = std::make_unique<ResolvedRateIk>(model_.get(), estimator_.configuration(), parameters_.ik);
+  ik_ = std::make_unique<ResolvedRateIk>(model_, estimator_.configuration(), parameters_.ik);
   start_ = IkTargets();
   start_.leftFoot.position = s.feet[0].sole;
   start_.rightFoot.position = s.feet[1].sole;

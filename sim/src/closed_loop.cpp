@@ -40,13 +40,14 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
   const ClosedLoopParameters& p = options.parameters;
   controllers::WalkingController controller(controllerModelPath(options, simulation), pattern, robot, p.controller);
   if (wpg && std::abs(wpg->controlPeriod() - controller.period()) > 1e-12) {
-    throw SimulationError("runClosedLoop: the online planner's control period " + std::to_string(wpg->controlPeriod()) +
-                          " s is not the controller's " + std::to_string(controller.period()) + " s");
+    throw InvalidArgumentError("runClosedLoop: the online planner's control period " +
+                               std::to_string(wpg->controlPeriod()) + " s is not the controller's " +
+                               std::to_string(controller.period()) + " s");
   }
   const int substeps = static_cast<int>(std::lround(controller.period() / simulation.timestep()));
   if (substeps < 1 || std::abs(substeps * simulation.timestep() - controller.period()) > 1e-12) {
-    throw SimulationError("runClosedLoop: the control period " + std::to_string(controller.period()) +
-                          " s is not a multiple of the simulation's time step");
+    throw InputError("runClosedLoop: the control period " + std::to_string(controller.period()) +
+                     " s is not a multiple of the simulation's time step");
   }
   SensorModel sensors(simulation, options.sensors);
   ActuatorDelay actuators(options.sensors.actuatorDelay,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "wpg/controllers/robot_model.h"
+
 namespace wpg::sim {
 namespace {
 
@@ -20,8 +22,8 @@ DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const
     : d_(disturbances) {
   const mjModel& m = simulation.model();
   for (const Push& p : d_.pushes) {
-    const int id = mj_name2id(&m, mjOBJ_BODY, p.body.c_str());
-    if (id <= 0) throw SimulationError("disturbances: a push on '" + p.body + "', which is no body of the robot");
+    const int id = controllers::modelId(m, "disturbances: pushes: " + simulation.modelPath(), mjOBJ_BODY, p.body);
+    if (id == 0) throw InputError("disturbances: pushes: the world body is no body of the robot");
     pushBodies_.push_back(id);
     char text[160];
     std::snprintf(text, sizeof text, "push on %s, %s for %.2f s", p.body.c_str(), vector(p.force, "N").c_str(),
@@ -38,9 +40,8 @@ DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const
         {"IMU bias step, gyro " + vector(b.gyro, "rad/s") + ", attitude " + vector(b.attitude, "rad"), b.time, false});
   }
   for (const FrictionPatch& p : d_.patches) {
-    const int id = mj_name2id(&m, mjOBJ_GEOM, ("patch_" + p.name).c_str());
-    if (id < 0) throw SimulationError("disturbances: the friction patch '" + p.name + "' is not in the world");
-    patchGeoms_.push_back(id);
+    patchGeoms_.push_back(controllers::modelId(
+        m, "disturbances: friction patches: the world of " + simulation.modelPath(), mjOBJ_GEOM, "patch_" + p.name));
     char text[128];
     std::snprintf(text, sizeof text, "friction patch %s (friction %g)", p.name.c_str(), p.friction);
     outcomes_.push_back({text, 0.0, false});

@@ -65,7 +65,7 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   if (w < 16 || h < 16 || w > kMaxFrameSide || h > kMaxFrameSide) {
     std::ostringstream s;
     s << "frame size " << w << " x " << h << " px: each side must be in [16, " << kMaxFrameSide << "]";
-    throw RenderError(s.str());
+    throw InputError(s.str());
   }
   // The off-screen buffer: the model's, or the one asked for, which must hold the frame.
   const bool raised = settings.offscreenWidth > 0 || settings.offscreenHeight > 0;
@@ -81,24 +81,24 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
       s << " of the model (<visual><global offwidth offheight>); raise it from the command line with --offscreen " << w
         << "x" << h;
     }
-    throw RenderError(s.str());
+    throw InputError(s.str());
   }
   if (bufferW > kMaxFrameSide || bufferH > kMaxFrameSide) {
-    throw RenderError("off-screen buffer sides must be at most " + std::to_string(kMaxFrameSide) + " px");
+    throw InputError("off-screen buffer sides must be at most " + std::to_string(kMaxFrameSide) + " px");
   }
 
   // OSMesa context, current on this thread, with a window buffer of the frame's size.
   Gl& gl = *gl_;
   gl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
-  if (!gl.context) throw RenderError("OSMesa: cannot create an off-screen GL context");
+  if (!gl.context) throw IoError("OSMesa: cannot create an off-screen GL context");
   gl.windowBuffer.resize(static_cast<std::size_t>(w) * h * 4);
   if (!OSMesaMakeCurrent(gl.context, gl.windowBuffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-    throw RenderError("OSMesa: cannot make the off-screen GL context current");
+    throw IoError("OSMesa: cannot make the off-screen GL context current");
   }
 
   // MuJoCo's rendering state on a copy of the model with the buffer size and quality asked for.
   gl.model = mj_copyModel(nullptr, &m);
-  if (!gl.model) throw RenderError("cannot copy the model for rendering");
+  if (!gl.model) throw InternalError("cannot copy the model for rendering");
   gl.model->vis.global.offwidth = bufferW;
   gl.model->vis.global.offheight = bufferH;
   const bool good = settings.quality == RenderQuality::kGood;
@@ -114,8 +114,8 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   mjr_makeContext(gl.model, &gl.context2d, w >= 1000 ? mjFONTSCALE_150 : mjFONTSCALE_100);
   gl.contextMade = true;
   if (gl.context2d.offWidth < w || gl.context2d.offHeight < h) {
-    throw RenderError("MuJoCo made an off-screen buffer of " + std::to_string(gl.context2d.offWidth) + " x " +
-                      std::to_string(gl.context2d.offHeight) + " px, smaller than the frame");
+    throw IoError("MuJoCo made an off-screen buffer of " + std::to_string(gl.context2d.offWidth) + " x " +
+                  std::to_string(gl.context2d.offHeight) + " px, smaller than the frame");
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &gl.context2d);
   gl.scene.flags[mjRND_SHADOW] = good ? 1 : 0;
@@ -265,7 +265,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& si
                                                             const planner::PatternSample* sample, double planTime) {
   Gl& gl = *gl_;
   if (!OSMesaMakeCurrent(gl.context, gl.windowBuffer.data(), GL_UNSIGNED_BYTE, settings_.width, settings_.height)) {
-    throw RenderError("OSMesa: cannot make the off-screen GL context current");
+    throw IoError("OSMesa: cannot make the off-screen GL context current");
   }
   // The simulation's state on the renderer's own data, with everything derived from it.
   const mjModel& m = simulation.model();
@@ -305,19 +305,19 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& si
 
 void writePng(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height) {
   if (rgb.size() != static_cast<std::size_t>(width) * height * 3) {
-    throw RenderError(path + ": pixel buffer does not match " + std::to_string(width) + " x " + std::to_string(height) +
-                      " RGB");
+    throw InvalidArgumentError(path + ": pixel buffer does not match " + std::to_string(width) + " x " +
+                               std::to_string(height) + " RGB");
   }
   const std::string temporary = path + kPartialSuffix;
   if (!stbi_write_png(temporary.c_str(), width, height, 3, rgb.data(), width * 3)) {
     std::remove(temporary.c_str());
-    throw RenderError(path + ": cannot write the PNG file (" + std::strerror(errno) + ")");
+    throw IoError(path + ": cannot write the PNG file (" + std::strerror(errno) + ")");
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) {
     std::remove(temporary.c_str());
-    throw RenderError(path + ": cannot rename the finished PNG into place (" + error.message() + ")");
+    throw IoError(path + ": cannot rename the finished PNG into place (" + error.message() + ")");
   }
 }
 

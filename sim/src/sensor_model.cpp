@@ -35,30 +35,26 @@ double GaussianNoise::next() {
 
 SensorModel::SensorModel(const Simulation& s, const SensorModelParameters& parameters)
     : p_(parameters), noise_(parameters.seed) {
-  if (p_.sensorDelay < 0 || p_.actuatorDelay < 0) throw SimulationError("SensorModel: negative delay");
+  if (p_.sensorDelay < 0 || p_.actuatorDelay < 0) throw InvalidArgumentError("SensorModel: negative delay");
   const mjModel& m = s.model();
-  try {
-    for (int a = 0; a < m.nu; ++a) {
-      const char* name = mj_id2name(&m, mjOBJ_ACTUATOR, a);
-      if (!name) throw SimulationError("actuator " + std::to_string(a) + " has no name");
-      jointPos_.push_back(s.sensor(std::string(name) + "_pos"));
-      jointVel_.push_back(s.sensor(std::string(name) + "_vel"));
-      // A series-elastic joint: the encoder is on the link side, past the spring.
-      const bool elastic = s.springOf(m.actuator_trnid[2 * a]) >= 0;
-      springPos_.push_back(elastic ? s.sensor(std::string(name) + "_spring_pos") : -1);
-      springVel_.push_back(elastic ? s.sensor(std::string(name) + "_spring_vel") : -1);
-    }
-    imuOrientation_ = s.sensor("imu_orientation");
-    imuGyro_ = s.sensor("imu_gyro");
-    imuAccelerometer_ = s.sensor("imu_accelerometer");
-    for (int f = 0; f < 2; ++f) {
-      const std::string side = f == 0 ? "left" : "right";
-      force_[f] = s.sensor(side + "_ankle_force");
-      torque_[f] = s.sensor(side + "_ankle_torque");
-      for (int c = 0; c < 4; ++c) switches_[f][c] = s.sensor(side + "_switch_" + controllers::kSoleCornerNames[c]);
-    }
-  } catch (const SimulationError& e) {
-    throw SimulationError(s.modelPath() + ": sensor model: " + e.what());
+  for (int a = 0; a < m.nu; ++a) {
+    const char* name = mj_id2name(&m, mjOBJ_ACTUATOR, a);
+    if (!name) throw InputError(s.modelPath() + ": actuator " + std::to_string(a) + " has no name");
+    jointPos_.push_back(s.sensor(std::string(name) + "_pos"));
+    jointVel_.push_back(s.sensor(std::string(name) + "_vel"));
+    // A series-elastic joint: the encoder is on the link side, past the spring.
+    const bool elastic = s.springOf(m.actuator_trnid[2 * a]) >= 0;
+    springPos_.push_back(elastic ? s.sensor(std::string(name) + "_spring_pos") : -1);
+    springVel_.push_back(elastic ? s.sensor(std::string(name) + "_spring_vel") : -1);
+  }
+  imuOrientation_ = s.sensor("imu_orientation");
+  imuGyro_ = s.sensor("imu_gyro");
+  imuAccelerometer_ = s.sensor("imu_accelerometer");
+  for (int f = 0; f < 2; ++f) {
+    const std::string side = f == 0 ? "left" : "right";
+    force_[f] = s.sensor(side + "_ankle_force");
+    torque_[f] = s.sensor(side + "_ankle_torque");
+    for (int c = 0; c < 4; ++c) switches_[f][c] = s.sensor(side + "_switch_" + controllers::kSoleCornerNames[c]);
   }
   controllers::SensorReadings empty;
   empty.q.resize(m.nu);

@@ -8,12 +8,14 @@
 #include <memory>
 #include <sstream>
 
+#include "wpg/controllers/robot_model.h"
+
 namespace wpg::sim {
 namespace {
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimulationError(path + ": cannot open the robot model");
+  if (!in) throw InputError(path + ": cannot open the robot model");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -33,7 +35,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
                          const WorldPlacement& placement, const std::vector<FrictionPatch>& patches) {
   const std::string tag = "<worldbody>";
   const auto at = robotXml.find(tag);
-  if (at == std::string::npos) throw SimulationError("composeWorld: the robot model has no <worldbody>");
+  if (at == std::string::npos) throw InputError("composeWorld: the robot model has no <worldbody>");
   std::ostringstream world;
   world.precision(9);
   world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>"
@@ -95,27 +97,23 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   mj_defaultVFS(vfs.get());
   const char* name = "wpg_world.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    throw SimulationError(modelPath + ": cannot stage the world model in memory");
+    throw InternalError(modelPath + ": cannot stage the world model in memory");
   }
   const int file = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
   model_.reset(mj_loadXML(name, vfs.get(), error, sizeof(error)));
   mj_deleteVFS(vfs.get());
-  if (!model_) throw SimulationError(modelPath + ": " + error);
+  if (!model_) throw InputError(modelPath + ": " + error);
   data_.reset(mj_makeData(model_.get()));
 
-  const int home = mj_name2id(model_.get(), mjOBJ_KEY, "home");
-  if (home < 0) {
-    throw SimulationError(modelPath + ": the model has no keyframe named 'home'");
-  }
+  const int home = controllers::modelId(*model_, modelPath, mjOBJ_KEY, "home");
   mj_resetDataKeyframe(model_.get(), data_.get(), home);
   mj_forward(model_.get(), data_.get());
 
-  rootBody_ = mj_name2id(model_.get(), mjOBJ_BODY, "pelvis");
-  if (rootBody_ < 0 || model_->body_jntadr[rootBody_] < 0 ||
-      model_->jnt_type[model_->body_jntadr[rootBody_]] != mjJNT_FREE) {
-    throw SimulationError(modelPath + ": the model has no body 'pelvis' with a free joint");
+  rootBody_ = controllers::modelId(*model_, modelPath, mjOBJ_BODY, "pelvis");
+  if (model_->body_jntadr[rootBody_] < 0 || model_->jnt_type[model_->body_jntadr[rootBody_]] != mjJNT_FREE) {
+    throw InputError(modelPath + ": the model's body 'pelvis' has no free joint");
   }
   // The robot placed with the world.
   {
@@ -129,45 +127,38 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     mj_forward(model_.get(), data_.get());
   }
 
+  // A joint "X_spring" is the spring of joint X, which must exist.
   springs_.assign(model_->njnt, -1);
+  const std::string suffix = "_spring";
   for (int j = 0; j < model_->njnt; ++j) {
     const char* jointName = mj_id2name(model_.get(), mjOBJ_JOINT, j);
-    if (!jointName) continue;
-    springs_[j] = mj_name2id(model_.get(), mjOBJ_JOINT, (std::string(jointName) + "_spring").c_str());
+    const std::string name = jointName ? jointName : "";
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      springs_[joint(name.substr(0, name.size() - suffix.size()))] = j;
   }
 
-  try {
-    feet_[0].soleSite = site("left_sole_site");
-    feet_[1].soleSite = site("right_sole_site");
-  } catch (const SimulationError& e) {
-    throw SimulationError(modelPath + ": " + e.what());
-  }
+  feet_[0].soleSite = site("left_sole_site");
+  feet_[1].soleSite = site("right_sole_site");
   if (start) placeRobot(*start);
 
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
       const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
-      const int id = mj_name2id(model_.get(), mjOBJ_GEOM, geom.c_str());
-      if (id < 0) throw SimulationError(modelPath + ": the model has no foot geom '" + geom + "'");
-      footGeoms_[s][segment].push_back(id);
+      footGeoms_[s][segment].push_back(controllers::modelId(*model_, modelPath, mjOBJ_GEOM, geom));
     }
   }
-  try {
-    for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-      const std::string prefix = sideName(side);
-      FootIds& f = feet_[side == planner::Side::kLeft ? 0 : 1];
-      f.force = sensor(prefix + "_ankle_force");
-      f.torque = sensor(prefix + "_ankle_torque");
-      f.sensorSite = model_->sensor_objid[f.force];
-      f.body = model_->site_bodyid[f.sensorSite];
-      f.soleSite = site(prefix + "_sole_site");
-    }
-    imuOrientation_ = sensor("imu_orientation");
-    imuGyro_ = sensor("imu_gyro");
-    imuAccelerometer_ = sensor("imu_accelerometer");
-  } catch (const SimulationError& e) {
-    throw SimulationError(modelPath + ": " + e.what());
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    const std::string prefix = sideName(side);
+    FootIds& f = feet_[side == planner::Side::kLeft ? 0 : 1];
+    f.force = sensor(prefix + "_ankle_force");
+    f.torque = sensor(prefix + "_ankle_torque");
+    f.sensorSite = model_->sensor_objid[f.force];
+    f.body = model_->site_bodyid[f.sensorSite];
+    f.soleSite = site(prefix + "_sole_site");
   }
+  imuOrientation_ = sensor("imu_orientation");
+  imuGyro_ = sensor("imu_gyro");
+  imuAccelerometer_ = sensor("imu_accelerometer");
 
   // Terrain must not intersect the robot in its start pose.
   for (int i = 0; i < data_->ncon; ++i) {
@@ -177,7 +168,7 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
       const char* geomName = mj_id2name(model_.get(), mjOBJ_GEOM, worldGeom);
       const std::string message = modelPath + ": '" + (geomName ? geomName : "?") +
                                   "' intersects the robot in its start pose by " + std::to_string(-c.dist) + " m";
-      throw SimulationError(message);
+      throw InputError(message);
     }
   }
 }
@@ -187,38 +178,52 @@ Simulation::~Simulation() = default;
 void Simulation::step() {
   sensorTime_ = data_->time;
   mj_step(model_.get(), data_.get());
+  checkPhysics();
+}
+
+void Simulation::checkPhysics() const {
+  // MuJoCo resets the state when it meets a bad number and drops contacts or constraints that do
+  // not fit its buffers; either makes the rest of the run meaningless.
+  struct Failure {
+    mjtWarning warning;
+    const char* what;
+  };
+  static constexpr Failure kFailures[] = {{mjWARN_BADQPOS, "a bad number in the positions"},
+                                          {mjWARN_BADQVEL, "a bad number in the velocities"},
+                                          {mjWARN_BADQACC, "a bad number in the accelerations"},
+                                          {mjWARN_BADCTRL, "a bad number in the controls"},
+                                          {mjWARN_CONTACTFULL, "too many contacts"},
+                                          {mjWARN_CNSTRFULL, "too many constraints"}};
+  for (const Failure& f : kFailures) {
+    if (data_->warning[f.warning].number > 0) {
+      throw SimulationError(modelPath_ + ": the physics failed in the step from t = " + std::to_string(sensorTime_) +
+                            " s (" + f.what + "; MuJoCo reset the state)");
+    }
+  }
 }
 
 void Simulation::setTargets(const Eigen::VectorXd& targets) {
   if (targets.size() != model_->nu) {
-    throw SimulationError("setTargets: " + std::to_string(targets.size()) + " targets for " +
-                          std::to_string(model_->nu) + " actuators");
+    throw InvalidArgumentError("setTargets: " + std::to_string(targets.size()) + " targets for " +
+                               std::to_string(model_->nu) + " actuators");
   }
   for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets[i];
 }
 
 int Simulation::actuator(const std::string& name) const {
-  const int id = mj_name2id(model_.get(), mjOBJ_ACTUATOR, name.c_str());
-  if (id < 0) throw SimulationError("unknown actuator '" + name + "'");
-  return id;
+  return controllers::modelId(*model_, modelPath_, mjOBJ_ACTUATOR, name);
 }
 
 int Simulation::joint(const std::string& name) const {
-  const int id = mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str());
-  if (id < 0) throw SimulationError("unknown joint '" + name + "'");
-  return id;
+  return controllers::modelId(*model_, modelPath_, mjOBJ_JOINT, name);
 }
 
 int Simulation::sensor(const std::string& name) const {
-  const int id = mj_name2id(model_.get(), mjOBJ_SENSOR, name.c_str());
-  if (id < 0) throw SimulationError("unknown sensor '" + name + "'");
-  return id;
+  return controllers::modelId(*model_, modelPath_, mjOBJ_SENSOR, name);
 }
 
 int Simulation::site(const std::string& name) const {
-  const int id = mj_name2id(model_.get(), mjOBJ_SITE, name.c_str());
-  if (id < 0) throw SimulationError("unknown site '" + name + "'");
-  return id;
+  return controllers::modelId(*model_, modelPath_, mjOBJ_SITE, name);
 }
 
 Eigen::Vector3d Simulation::toScenario(const mjtNum* world) const {
@@ -238,8 +243,7 @@ Eigen::Vector3d Simulation::soleCenter(planner::Side side) const {
 
 void Simulation::applyModelError(const ModelError& error) {
   for (const BodyError& e : error.bodies) {
-    const int b = mj_name2id(model_.get(), mjOBJ_BODY, e.body.c_str());
-    if (b < 0) throw SimulationError(error.source + ": the model " + modelPath_ + " has no body '" + e.body + "'");
+    const int b = controllers::modelId(*model_, error.source + ": " + modelPath_, mjOBJ_BODY, e.body);
     model_->body_mass[b] *= e.massScale;
     for (int i = 0; i < 3; ++i) {
       model_->body_inertia[3 * b + i] *= e.massScale;
@@ -248,8 +252,8 @@ void Simulation::applyModelError(const ModelError& error) {
   }
   if (error.jointStiffnessScale != 1.0) {
     if (!elastic()) {
-      throw SimulationError(error.source + ": joint_stiffness_scale: the model " + modelPath_ +
-                            " has no series-elastic joints (rigid joints simulated)");
+      throw InputError(error.source + ": joint_stiffness_scale: the model " + modelPath_ +
+                       " has no series-elastic joints (rigid joints simulated)");
     }
     for (int j = 0; j < model_->njnt; ++j) model_->jnt_stiffness[j] *= error.jointStiffnessScale;
   }
@@ -262,7 +266,7 @@ void Simulation::applyModelError(const ModelError& error) {
 }
 
 void Simulation::setTimestep(double dt) {
-  if (!(dt > 0.0)) throw SimulationError(modelPath_ + ": time step " + std::to_string(dt) + " s, expected > 0");
+  if (!(dt > 0.0)) throw InvalidArgumentError(modelPath_ + ": time step " + std::to_string(dt) + " s, expected > 0");
   model_->opt.timestep = dt;
 }
 
@@ -377,7 +381,7 @@ void Simulation::placeRobot(const RobotStart& start) {
 void Simulation::translateRobot(const Eigen::Vector3d& offset) {
   const int root = model_->body_jntadr[rootBody_];
   if (root < 0 || model_->jnt_type[root] != mjJNT_FREE)
-    throw SimulationError("translateRobot: the root has no free joint");
+    throw InternalError("translateRobot: the root has no free joint");
   const Eigen::Vector3d world = rotateToWorld(offset);
   for (int i = 0; i < 3; ++i) data_->qpos[model_->jnt_qposadr[root] + i] += world[i];
   mj_forward(model_.get(), data_.get());
@@ -385,8 +389,7 @@ void Simulation::translateRobot(const Eigen::Vector3d& offset) {
 }
 
 void Simulation::setExternalForce(const std::string& body, const Eigen::Vector3d& force) {
-  const int id = mj_name2id(model_.get(), mjOBJ_BODY, body.c_str());
-  if (id < 0) throw SimulationError("unknown body '" + body + "'");
+  const int id = controllers::modelId(*model_, modelPath_, mjOBJ_BODY, body);
   const Eigen::Vector3d world = rotateToWorld(force);
   for (int i = 0; i < 3; ++i) {
     data_->xfrc_applied[6 * id + i] = world[i];

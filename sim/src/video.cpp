@@ -31,12 +31,12 @@ void checkWritable(const std::string& path) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code error;
   if (!fs::is_directory(dir, error)) {
-    throw RenderError(path + ": cannot write here: the directory '" + dir.string() + "' does not exist");
+    throw InputError(path + ": cannot write here: the directory '" + dir.string() + "' does not exist");
   }
-  if (fs::is_directory(target, error)) throw RenderError(path + ": is a directory, expected a file name");
+  if (fs::is_directory(target, error)) throw InputError(path + ": is a directory, expected a file name");
   const std::string probe = path + kPartialSuffix;
   std::ofstream out(probe, std::ios::binary);
-  if (!out) throw RenderError(path + ": cannot write here (" + std::strerror(errno) + ")");
+  if (!out) throw IoError(path + ": cannot write here (" + std::strerror(errno) + ")");
   out.close();
   std::remove(probe.c_str());
 }
@@ -50,7 +50,7 @@ std::string shellQuoted(const std::string& s) {
 std::string stagingDirectoryFor(const std::string& directory) {
   std::error_code error;
   if (fs::exists(directory, error) && !(fs::is_directory(directory, error) && fs::is_empty(directory, error))) {
-    throw RenderError(directory + ": exists and is not an empty directory");
+    throw InputError(directory + ": exists and is not an empty directory");
   }
   std::string trimmed = directory;
   while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
@@ -63,7 +63,7 @@ void createStagingDirectory(const std::string& staging) {
   std::error_code error;
   fs::remove_all(staging, error);
   if (!fs::create_directory(staging, error)) {
-    throw RenderError(staging + ": cannot create the directory (" + error.message() + ")");
+    throw IoError(staging + ": cannot create the directory (" + error.message() + ")");
   }
 }
 
@@ -72,7 +72,7 @@ void commitStagingDirectory(const std::string& staging, const std::string& direc
   if (fs::is_directory(directory, error)) fs::remove(directory, error);  // empty: stagingDirectoryFor checked
   fs::rename(staging, directory, error);
   if (error) {
-    throw RenderError(directory + ": cannot rename " + staging + " into place (" + error.message() + ")");
+    throw IoError(directory + ": cannot rename " + staging + " into place (" + error.message() + ")");
   }
 }
 
@@ -93,15 +93,19 @@ std::string lastLines(const std::string& file, int count) {
 }  // namespace
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps)
-    : path_(path), temporary_(path + kPartialSuffix), log_(path + ".ffmpeg-log"), width_(width), height_(height) {
+    : path_(path),
+      temporary_(path + kPartialSuffix),
+      log_(path + ".ffmpeg-log" + kPartialSuffix),
+      width_(width),
+      height_(height) {
   const std::string ffmpeg = findOnPath("ffmpeg");
   if (ffmpeg.empty()) {
-    throw RenderError(path + ": ffmpeg is not on PATH; install Debian's package ffmpeg (tools/setup does)");
+    throw InputError(path + ": ffmpeg is not on PATH; install Debian's package ffmpeg (tools/setup does)");
   }
-  if (!(fps > 0.0 && fps <= 240.0)) throw RenderError(path + ": frame rate must be in (0, 240] frames/s");
+  if (!(fps > 0.0 && fps <= 240.0)) throw InputError(path + ": frame rate must be in (0, 240] frames/s");
   if (width % 2 != 0 || height % 2 != 0) {
-    throw RenderError(path + ": H.264 (yuv420p) needs an even frame width and height, got " + std::to_string(width) +
-                      " x " + std::to_string(height));
+    throw InputError(path + ": H.264 (yuv420p) needs an even frame width and height, got " + std::to_string(width) +
+                     " x " + std::to_string(height));
   }
   checkWritable(path);
   std::ostringstream command;
@@ -110,7 +114,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
           << " -i - -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p -movflags +faststart"
           << " -f mp4 " << shellQuoted(temporary_) << " 2> " << shellQuoted(log_);
   pipe_ = ::popen(command.str().c_str(), "w");
-  if (!pipe_) throw RenderError(path + ": cannot start ffmpeg (" + std::strerror(errno) + ")");
+  if (!pipe_) throw IoError(path + ": cannot start ffmpeg (" + std::strerror(errno) + ")");
 }
 
 VideoEncoder::~VideoEncoder() {
@@ -122,30 +126,35 @@ VideoEncoder::~VideoEncoder() {
 }
 
 void VideoEncoder::write(const std::vector<unsigned char>& rgb) {
-  if (!pipe_) throw RenderError(path_ + ": the video is already finished");
+  if (!pipe_) throw InternalError(path_ + ": the video is already finished");
   if (rgb.size() != static_cast<std::size_t>(width_) * height_ * 3) {
-    throw RenderError(path_ + ": frame does not match " + std::to_string(width_) + " x " + std::to_string(height_));
+    throw InvalidArgumentError(path_ + ": frame does not match " + std::to_string(width_) + " x " +
+                               std::to_string(height_));
   }
   if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) {
-    throw RenderError(path_ + ": ffmpeg stopped taking frames:" + lastLines(log_, 5));
+    throw IoError(path_ + ": ffmpeg stopped taking frames:" + lastLines(log_, 5));
   }
   ++frames_;
 }
 
 void VideoEncoder::finish() {
-  if (!pipe_) throw RenderError(path_ + ": the video is already finished");
+  if (!pipe_) throw InternalError(path_ + ": the video is already finished");
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  // At -loglevel error ffmpeg logs only errors, and some (a failed trailer: a full disk) leave its
+  // exit status 0 and the file truncated: any line in the log is a failure.
+  std::error_code logError;
+  const bool logged = fs::exists(log_, logError) && fs::file_size(log_, logError) > 0;
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || logged) {
     const std::string why = lastLines(log_, 5);
     std::remove(temporary_.c_str());
-    throw RenderError(path_ + ": ffmpeg failed:" + why);
+    throw IoError(path_ + ": ffmpeg failed:" + why);
   }
   std::error_code error;
   fs::rename(temporary_, path_, error);
   if (error) {
     std::remove(temporary_.c_str());
-    throw RenderError(path_ + ": cannot rename the finished video into place (" + error.message() + ")");
+    throw IoError(path_ + ": cannot rename the finished video into place (" + error.message() + ")");
   }
 }
 

@@ -73,7 +73,7 @@ check "sim bad --until: exit code 2" test $? -eq 2
 
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --csv "$work/no/such/dir/out.csv" >"$work/out" 2>&1
 check "unwritable csv: exit code 2" test $? -eq 2
-check "unwritable csv: message" grep -q "cannot open for writing" "$work/out"
+check "unwritable csv: message" grep -q "out.csv: cannot write here: the directory .* does not exist" "$work/out"
 
 # --version, COMMAND --help, and the exit codes the usage text documents.
 "$wpg" --version >"$work/out" 2>&1

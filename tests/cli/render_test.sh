@@ -14,7 +14,7 @@ check "video summary line" grep -q "video             $work/one_second.mp4 (30 f
 probe=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height,codec_name \
   -of csv=p=0 "$work/one_second.mp4" 2>&1)
 check "ffprobe decodes h264 320x240 with 30 frames (got '$probe')" test "$probe" = "h264,320,240,30"
-check "no temporary video left" test ! -e "$work/one_second.mp4.partial" -a ! -e "$work/one_second.mp4.ffmpeg-log"
+check "no temporary video left" test ! -e "$work/one_second.mp4.partial" -a ! -e "$work/one_second.mp4.ffmpeg-log.partial"
 
 # Frames: 0.5 s at 10 frames/s.
 "$wpg" sim "$flat" --until 0.5 --frames "$work/frames" --fps 10 --width 160 --height 120 --camera side >"$work/out" 2>&1

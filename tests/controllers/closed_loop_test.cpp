@@ -62,7 +62,7 @@ TEST(ResolvedRateIk, TracksThePlanKinematically) {
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(start.get().qpos, model.get().nq);
   const int l = model.id(mjOBJ_SITE, "left_sole_site"), r = model.id(mjOBJ_SITE, "right_sole_site");
   for (int i = 0; i < 2; ++i) q[i] -= 0.5 * (start.get().site_xpos[3 * l + i] + start.get().site_xpos[3 * r + i]);
-  controllers::ResolvedRateIk ik(model.get(), q, {});
+  controllers::ResolvedRateIk ik(model, q, {});
   auto targetsAt = [&](double t, bool moving) {
     controllers::IkTargets x = controllers::plannedTargets(pattern.sample(t), moving);
     x.torso = Eigen::Quaterniond::Identity();

@@ -41,7 +41,7 @@ TEST(DisturbanceSchedule, PushesActInTheirWindowOnly) {
   EXPECT_EQ(force().norm(), 0.0);
   Disturbances bad;
   bad.pushes = {{1.0, 0.1, "tail", Eigen::Vector3d::UnitX()}};
-  EXPECT_THROW(DisturbanceSchedule(bad, sim), SimulationError);
+  EXPECT_THROW(DisturbanceSchedule(bad, sim), InputError);
 }
 
 // An F/T dropout zeroes that foot's force and torque; an IMU bias step adds to the gyro and turns

@@ -160,10 +160,15 @@ TEST(ElasticJoints, TheModeAnalysisPredictsTheSimulation) {
     std::vector<int> springs;
     for (const std::string& name : legJoints(true)) springs.push_back(m.jnt_qposadr[s.springOf(s.joint(name))]);
     for (int q : springs) d.qpos[q] += 1e-4;
-    for (int k = 0; k < 200; ++k) s.step();
+    bool diverged = false;  // MuJoCo met a bad number: step() throws
+    try {
+      for (int k = 0; k < 200; ++k) s.step();
+    } catch (const SimulationError&) {
+      diverged = true;
+    }
     double largest = 0.0;
     for (int q : springs) largest = std::max(largest, std::isfinite(d.qpos[q]) ? std::abs(d.qpos[q]) : 1e9);
-    const bool grew = largest > 0.01 || d.warning[mjWARN_BADQACC].number > 0;
+    const bool grew = diverged || largest > 0.01;
     EXPECT_EQ(radius > 1.0, grew) << "stiffness x" << scale << ": step radius " << radius << ", deflection " << largest;
     if (radius <= 1.0) {
       EXPECT_LT(largest, 1e-4) << "rad";

@@ -110,7 +110,7 @@ TEST(OffscreenRenderer, FrameLargerThanTheBufferIsAClearError) {
   try {
     OffscreenRenderer renderer(sim, settings, originPlan());
     FAIL() << "no error";
-  } catch (const RenderError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--offscreen"), std::string::npos) << e.what();
   }
   settings.offscreenWidth = settings.width;

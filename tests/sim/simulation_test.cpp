@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -187,33 +188,63 @@ TEST(World, AModelErrorChangesTheSimulatedRobot) {
   try {
     changed.applyModelError(error);
     FAIL();
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("no body 'no_such_body'"), std::string::npos) << e.what();
   }
 }
 
 TEST(World, ClearErrors) {
-  EXPECT_THROW(Simulation(kRoot + "/models/lola/missing.xml", {}), SimulationError);
+  EXPECT_THROW(Simulation(kRoot + "/models/lola/missing.xml", {}), InputError);
   const std::string broken = ::testing::TempDir() + "/broken.xml";
   std::ofstream(broken) << "<mujoco><worldbody><body></worldbody></mujoco>";
   try {
     Simulation s(broken, {});
     FAIL();
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("broken.xml"), std::string::npos) << e.what();
   }
   planner::TerrainBox inTheWay{"block", Eigen::Vector3d(0.0, 0.1, 0.05), Eigen::Vector3d(0.5, 0.3, 0.1)};
   try {
     Simulation s(kModel, {inTheWay});
     FAIL();
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("terrain_block' intersects the robot"), std::string::npos) << e.what();
   }
   Simulation s(kModel, {});
-  EXPECT_THROW(s.joint("left_wrist"), SimulationError);
-  EXPECT_THROW(s.sensor("left_knee_torque"), SimulationError);
-  EXPECT_THROW(s.setTargets(Eigen::VectorXd::Zero(3)), SimulationError);
+  // The one lookup of names (controllers::modelId): the model's file and the name, whoever asks.
+  for (const auto& lookup : std::vector<std::function<void()>>{
+           [&] { s.joint("left_wrist"); }, [&] { s.sensor("left_knee_torque"); }, [&] { s.site("nose"); },
+           [&] { s.setExternalForce("tail", Eigen::Vector3d::Zero()); }}) {
+    try {
+      lookup();
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(kModel + ": the model has no ", 0), 0u) << what;
+      EXPECT_TRUE(what.find("'left_wrist'") != std::string::npos ||
+                  what.find("'left_knee_torque'") != std::string::npos || what.find("'nose'") != std::string::npos ||
+                  what.find("'tail'") != std::string::npos)
+          << what;
+    }
+  }
+  EXPECT_THROW(s.setTargets(Eigen::VectorXd::Zero(3)), InvalidArgumentError);
+}
+
+TEST(World, PhysicsThatFailsIsASimulationError) {
+  // A push beyond any physics (1e30 N): MuJoCo finds a huge acceleration and resets the state;
+  // the step says so instead of going on from the reset.
+  Simulation s(kModel, {});
+  for (int k = 0; k < 5; ++k) s.step();
+  s.setExternalForce("torso", {1e30, 0.0, 0.0});
+  try {
+    s.step();
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("the physics failed in the step from t = 0.005"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("accelerations"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Standing, HoldsTheHomePoseForFiveSeconds) {
@@ -296,7 +327,7 @@ TEST(World, TheRobotStartsOnTerrainWithAnyYaw) {
   WorldPlacement placement;
   placement.offset = {-3.0, 1.0};
   placement.yaw = 0.4;
-  EXPECT_THROW(Simulation(kModel, {box}, placement), SimulationError) << "the home pose is inside the box";
+  EXPECT_THROW(Simulation(kModel, {box}, placement), InputError) << "the home pose is inside the box";
   std::unique_ptr<Simulation> placed;
   try {
     placed =
@@ -325,7 +356,7 @@ TEST(Falls, APushIsDetectedWithItsReasonAndTime) {
   EXPECT_GT(fall.time, 0.0);
   EXPECT_LT(fall.time, 3.0);
   EXPECT_FALSE(fall.detail.empty());
-  EXPECT_THROW(s.setExternalForce("tail", Eigen::Vector3d::Zero()), SimulationError);
+  EXPECT_THROW(s.setExternalForce("tail", Eigen::Vector3d::Zero()), InputError);
 }
 
 TEST(Standing, IsDeterministic) {

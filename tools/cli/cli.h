@@ -1,7 +1,6 @@
 #pragma once
 // Shared by the commands of the wpg command line (tools/cli/): arguments, the inputs they name,
-// and the outputs several commands write. Exit codes: 0 success, 1 the robot fell (sim,
-// snapshot), 2 bad input (the message names the file, line and field or the option).
+// and the outputs several commands write.
 
 #include <array>
 #include <cmath>
@@ -21,8 +20,15 @@
 
 namespace wpg::cli {
 
-constexpr int kBadInput = 2;
-constexpr int kInternalError = 3;  ///< a std::exception that is no wpg::Error
+// Exit codes (README, `wpg --help`): 0 done, 1 the robot fell, then one per kind of error
+// (planner/error.h), 130 interrupted.
+constexpr int kFell = 1;
+constexpr int kRunsFailed = 1;        ///< sweep: a run failed or is missing
+constexpr int kBadInput = 2;          ///< wpg::InputError, UsageError
+constexpr int kInternalError = 3;     ///< wpg::InternalError or any other std::exception
+constexpr int kIoError = 4;           ///< wpg::IoError
+constexpr int kSimulationFailed = 5;  ///< wpg::SimulationError
+constexpr int kInterrupted = 130;
 constexpr double kDegrees = 180.0 / M_PI;
 
 /// Bad command-line input: printed with the usage, exit code 2.
@@ -35,11 +41,13 @@ extern const char* const kUsage;
 /// SIGINT or SIGTERM arrived: thrown from the closed loop's step callbacks (stopIfInterrupted),
 /// so that the outputs' destructors remove what is half written; exit code 130.
 struct Interrupted {};
-/// Catches SIGINT and SIGTERM (they only set a flag) and ignores SIGPIPE (a dead ffmpeg is then a
-/// write error with a message, not a silent death).
+/// Catches SIGINT and SIGTERM (they only set a flag) and ignores SIGPIPE and SIGXFSZ (a dead
+/// ffmpeg, or a file beyond the size limit, is then a write error with a message, not a silent
+/// death).
 void installStopHandlers();
 /// Throws Interrupted once a stop was requested.
 void stopIfInterrupted();
+bool stopRequested();
 
 /// Every option of every command, parsed once; each command accepts only its own (allowOnly).
 struct CommandArguments {
@@ -138,16 +146,16 @@ void writeAtomically(const std::string& path, Write&& write) {
   const std::string temporary = path + sim::kPartialSuffix;
   {
     std::ofstream out(temporary);
-    if (!out) throw config::ConfigError(path + ": cannot open for writing");
+    if (!out) throw wpg::IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
     write(out);
     if (!out) {
       std::remove(temporary.c_str());
-      throw config::ConfigError(path + ": error while writing");
+      throw wpg::IoError(path + ": error while writing (" + std::strerror(errno) + ")");
     }
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
-    throw config::ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
+    throw wpg::IoError(path + ": cannot write (" + std::strerror(errno) + ")");
   }
 }
 
@@ -179,7 +187,9 @@ std::string summaryCsvRow(const sim::RunSummary& r);
 /// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3, else
 /// python3 on PATH.
 std::string pythonForPlots();
-/// Runs a shell command, returns its exit status and its combined output.
+/// Runs a shell command in its own process group, returns its exit status and its combined
+/// output. A stop (SIGINT, SIGTERM) ends the command and throws Interrupted; IoError when it
+/// cannot be started.
 int runCommand(const std::string& command, std::string& output);
 
 int plan(const std::vector<std::string>& args);

@@ -80,22 +80,26 @@ const char* const kUsage =
     "  --offscreen WxH  off-screen buffer size when the frame exceeds the model's\n"
     "  --version      the version of wpg and of MuJoCo; wpg COMMAND --help: this text\n"
     "exit codes: 0 done; 1 the robot fell (sim, snapshot, compare) or runs failed (sweep);\n"
-    "2 bad input or a failed output (a message names the file, field and problem); 3 internal error;\n"
-    "130 interrupted (SIGINT, SIGTERM; nothing half-written is left).\n";
+    "2 bad input (a message names the file, field and problem); 3 internal error (a bug);\n"
+    "4 I/O failed (disk full, directory gone, ffmpeg or python died); 5 the simulation failed\n"
+    "(MuJoCo met a bad number); 130 interrupted (SIGINT, SIGTERM). Nothing half-written is left.\n";
 
 namespace {
-volatile std::sig_atomic_t stopRequested = 0;
-extern "C" void requestStop(int) { stopRequested = 1; }
+volatile std::sig_atomic_t stopFlag = 0;
+extern "C" void requestStop(int) { stopFlag = 1; }
 }  // namespace
 
 void installStopHandlers() {
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
+bool stopRequested() { return stopFlag != 0; }
+
 void stopIfInterrupted() {
-  if (stopRequested) throw Interrupted{};
+  if (stopRequested()) throw Interrupted{};
 }
 
 }  // namespace wpg::cli
@@ -111,6 +115,10 @@ void keepFreedMemory() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
+/// MuJoCo's warnings go to standard error, not to stdout and a MUJOCO_LOG.TXT in the working
+/// directory; the ones that end a run come back as a SimulationError.
+extern "C" void mujocoWarning(const char* text) { std::fprintf(stderr, "wpg: MuJoCo: %s\n", text); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,6 +126,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   installStopHandlers();
   keepFreedMemory();
+  mju_user_warning = mujocoWarning;
   try {
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::fputs(kUsage, args.empty() ? stderr : stdout);
@@ -142,14 +151,20 @@ int main(int argc, char** argv) {
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const Interrupted&) {
     std::fprintf(stderr, "wpg: interrupted; nothing half-written is left behind\n");
-    return 130;
+    return kInterrupted;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "wpg: %s\n%s", e.message.c_str(), kUsage);
     return kBadInput;
-  } catch (const wpg::Error& e) {
+  } catch (const wpg::InputError& e) {
     std::fprintf(stderr, "wpg: %s\n", e.what());
     return kBadInput;
-  } catch (const std::exception& e) {  // a bug, or the system (out of memory, ...)
+  } catch (const wpg::IoError& e) {
+    std::fprintf(stderr, "wpg: %s\n", e.what());
+    return kIoError;
+  } catch (const wpg::SimulationError& e) {
+    std::fprintf(stderr, "wpg: simulation failed: %s\n", e.what());
+    return kSimulationFailed;
+  } catch (const std::exception& e) {  // a bug (InternalError, ...), or the system (out of memory)
     std::fprintf(stderr, "wpg: internal error: %s\n", e.what());
     return kInternalError;
   }

@@ -1,11 +1,13 @@
 // Outputs several commands write: the plan and the closed loop's log as CSV.
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -149,18 +151,45 @@ std::string pythonForPlots() {
   if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
   if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
   const std::string onPath = sim::findOnPath("python3");
-  if (onPath.empty()) throw wpg::Error("no python3 found (tools/setup installs python3-matplotlib)");
+  if (onPath.empty()) throw wpg::InputError("no python3 found (tools/setup installs python3-matplotlib)");
   return onPath;
 }
 
 /// Runs a shell command, returns its exit status and its combined output.
 int runCommand(const std::string& command, std::string& output) {
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
+  int pipeEnds[2];
+  if (::pipe(pipeEnds) != 0) throw wpg::IoError("cannot run '" + command + "': pipe: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
+    throw wpg::IoError("cannot run '" + command + "': fork: " + std::strerror(errno));
+  }
+  if (pid == 0) {  // the child: its own process group, so that a stop reaches all of it
+    ::setpgid(0, 0);
+    ::dup2(pipeEnds[1], STDOUT_FILENO);
+    ::dup2(pipeEnds[1], STDERR_FILENO);
+    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  ::close(pipeEnds[1]);
   char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = ::pclose(pipe);
+  for (;;) {
+    pollfd readable{pipeEnds[0], POLLIN, 0};
+    const int ready = ::poll(&readable, 1, 100);
+    if (stopRequested()) break;
+    if (ready <= 0) continue;  // a time-out, or EINTR from the stop signal
+    const ssize_t n = ::read(pipeEnds[0], buffer, sizeof buffer);
+    if (n <= 0) break;  // the command closed its output
+    output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipeEnds[0]);
+  if (stopRequested()) ::kill(-pid, SIGTERM);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  stopIfInterrupted();
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -66,6 +66,7 @@ int plan(const std::vector<std::string>& args) {
   a.allowOnly("plan",
               {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot", "--horizon"});
   const Inputs in = loadInputs(a, false);
+  if (!a.csv.empty()) sim::checkWritable(a.csv);  // before the work: a bad path is bad input
   const planner::RobotParameters& robot = in.robot;
   // The plan before the walk: with a horizon or a command, its first steps only (replans: wpg sim).
   const planner::Scenario scenario = planner::initialInput(in.scenario, robot);

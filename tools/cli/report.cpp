@@ -150,8 +150,8 @@ int report(const std::vector<std::string>& args) {
   const std::string script = std::string(WPG_SOURCE_DIR) + "/tools/report/make_report.py";
   std::string output;
   if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
-    throw wpg::Error("report: " + python +
-                     " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup does)");
+    throw wpg::InputError("report: " + python +
+                          " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup does)");
   }
   const Inputs in = loadInputs(a);
   if (in.replan) {
@@ -172,8 +172,9 @@ int report(const std::vector<std::string>& args) {
     output.clear();
     if (runCommand(sim::shellQuoted(python) + " " + sim::shellQuoted(script) + " " + sim::shellQuoted(temporary),
                    output) != 0) {
-      throw wpg::Error("report: making the figures failed:\n" + output);
+      throw wpg::IoError("report: making the figures failed:\n" + output);
     }
+    stopIfInterrupted();  // a stop before the rename leaves no report
     sim::commitStagingDirectory(temporary, a.out);
   } catch (...) {
     fs::remove_all(temporary, error);
@@ -239,7 +240,7 @@ int ablation(const Inputs& in, const std::string& sensors) {
     }
   }
   std::printf("  (the paper's previous method: cubic, stretched, 2 steps; its new one: quintic, limits, whole walk)\n");
-  return anyFell ? 1 : 0;
+  return anyFell ? kFell : 0;
 }
 
 }  // namespace
@@ -290,7 +291,7 @@ int compare(const std::vector<std::string>& args) {
               q.zmpTrackingRms * 1e3);
   std::printf("  CoM estimation RMS               %8.1f mm   %8.1f mm\n", c.comEstimation.rms * 1e3,
               q.comEstimation.rms * 1e3);
-  return rows[0].summary.fall.fallen() || rows[1].summary.fall.fallen() ? 1 : 0;
+  return rows[0].summary.fall.fallen() || rows[1].summary.fall.fallen() ? kFell : 0;
 }
 
 }  // namespace wpg::cli

@@ -145,7 +145,7 @@ int simulate(const std::vector<std::string>& args) {
     std::printf("frames            %s/frame_*.png (%d frames, %d x %d px)\n", a.frames.c_str(), frames->frames(),
                 a.render.width, a.render.height);
   }
-  return r.fall.fallen() ? 1 : 0;
+  return r.fall.fallen() ? kFell : 0;
 }
 
 /// One rendered frame of the closed loop at a chosen plan time.
@@ -193,7 +193,7 @@ int snapshot(const std::vector<std::string>& args) {
   if (r.fall.fallen()) {
     std::printf("snapshot          %s at %.3f s: the robot FELL at %.3f s (%s)\n", a.out.c_str(), lastTime, r.fall.time,
                 fallText(r.fall.reason));
-    return 1;
+    return kFell;
   }
   std::printf("snapshot          %s (%d x %d px, %s at %.3f s)\n", a.out.c_str(), renderer.width(), renderer.height(),
               in.scenario.name.c_str(), lastTime);

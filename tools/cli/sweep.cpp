@@ -146,7 +146,7 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
 pid_t launch(const std::vector<std::string>& args, const std::string& dir) {
   const std::string log = (fs::path(dir) / "log.txt").string();
   const pid_t pid = ::fork();
-  if (pid < 0) throw wpg::Error("sweep: fork failed");
+  if (pid < 0) throw wpg::IoError("sweep: fork failed");
   if (pid == 0) {
     std::FILE* out = std::freopen(log.c_str(), "w", stdout);
     if (!out || ::dup2(::fileno(stdout), 2) < 0) ::_exit(127);
@@ -262,7 +262,7 @@ void plot(const config::Sweep& s, const std::string& out, std::size_t modeAxis) 
     if (k != modeAxis) command += " " + sim::shellQuoted(s.axes[k].name);
   }
   std::string output;
-  if (runCommand(command, output) != 0) throw wpg::Error("sweep: making the plots failed:\n" + output);
+  if (runCommand(command, output) != 0) throw wpg::IoError("sweep: making the plots failed:\n" + output);
   std::printf("plots             %s/survival.png%s\n", out.c_str(),
               s.axes.size() - (modeAxis < s.axes.size()) >= 2 ? (", " + out + "/fall_map.png").c_str() : "");
 }
@@ -356,7 +356,7 @@ int collect(const config::Sweep& s, const std::string& out) {
       printMargin(a, mode, cells);
     }
   }
-  return missing > 0 || failed > 0 ? 1 : 0;
+  return missing > 0 || failed > 0 ? kRunsFailed : 0;
 }
 
 /// DIR holds this sweep: a new DIR gets DIR/sweep.yaml, the sweep with its files' paths made
@@ -382,7 +382,7 @@ void claimDirectory(const config::Sweep& s, const std::string& sweepPath, const 
 /// on a file system the nodes share.
 int submit(const config::Sweep& s, const std::string& out, std::size_t tasks) {
   const std::string sbatch = sim::findOnPath("sbatch");
-  if (sbatch.empty()) throw wpg::Error("sweep --slurm: no sbatch on PATH (tools/setup --cluster installs Slurm)");
+  if (sbatch.empty()) throw wpg::InputError("sweep --slurm: no sbatch on PATH (tools/setup --cluster installs Slurm)");
   const std::size_t k = tasks > 0 ? tasks : std::min<std::size_t>(s.runs(), 1000);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::string dir = fs::absolute(out).string();
@@ -394,7 +394,7 @@ int submit(const config::Sweep& s, const std::string& out, std::size_t tasks) {
                               " --array=0-" + std::to_string(k - 1) + " --cpus-per-task=1 -o " +
                               sim::shellQuoted(dir + "/slurm/task_%a.txt") + " --wrap " + sim::shellQuoted(task);
   std::string output;
-  if (runCommand(command, output) != 0) throw wpg::Error("sweep --slurm: sbatch failed:\n" + output);
+  if (runCommand(command, output) != 0) throw wpg::IoError("sweep --slurm: sbatch failed:\n" + output);
   while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
   std::printf(
       "sweep             %s: %zu runs in %zu Slurm tasks, job %s; when it is done:\n"

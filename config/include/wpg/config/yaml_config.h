@@ -14,9 +14,9 @@
 namespace wpg::config {
 
 /// A configuration file that cannot be used.
-class ConfigError : public wpg::Error {
+class ConfigError : public wpg::InputError {
  public:
-  explicit ConfigError(const std::string& what) : wpg::Error(what) {}
+  explicit ConfigError(const std::string& what) : wpg::InputError(what) {}
 };
 
 /// Reads models/<robot>/robot.yaml (format "wpg-robot 1"). Throws ConfigError.

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "wpg/controllers/parameters.h"
+#include "wpg/controllers/robot_model.h"
 
 namespace wpg::controllers {
 
@@ -51,7 +52,7 @@ class ResolvedRateIk {
  public:
   /// Starts from the configuration qpos (model.nq values, e.g. the estimated state); the
   /// posture task pulls towards it.
-  ResolvedRateIk(const mjModel& model, const Eigen::VectorXd& qpos, const IkParameters& parameters);
+  ResolvedRateIk(const RobotModel& robot, const Eigen::VectorXd& qpos, const IkParameters& parameters);
   ~ResolvedRateIk();
   ResolvedRateIk(const ResolvedRateIk&) = delete;
   ResolvedRateIk& operator=(const ResolvedRateIk&) = delete;
@@ -78,7 +79,7 @@ class ResolvedRateIk {
 
  private:
   const mjModel& model_;
-  mjData* data_;
+  ModelData data_;
   IkParameters parameters_;
   int leftSole_, rightSole_, leftFoot_, rightFoot_, torso_, root_;
   int leftToeQ_, rightToeQ_, leftToeV_, rightToeV_;

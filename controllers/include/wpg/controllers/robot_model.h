@@ -9,15 +9,20 @@
 
 namespace wpg::controllers {
 
+/// The id of the element `name` of kind `type` (body, joint, site, ...) in `model`; `modelName`
+/// (its file) is named in the error. The one lookup of names in a model, with one policy: a missing
+/// name is a wpg::InputError "<modelName>: the model has no <kind> '<name>'".
+int modelId(const mjModel& model, const std::string& modelName, mjtObj type, const std::string& name);
+
 /// An mjModel loaded from an MJCF file, owned.
 class RobotModel {
  public:
-  /// Throws wpg::InvalidArgumentError naming the file for a missing or malformed model.
+  /// Throws wpg::InputError naming the file for a missing or malformed model.
   explicit RobotModel(const std::string& path);
   const mjModel& get() const { return *model_; }
   const std::string& path() const { return path_; }
-  /// The id of a named element; wpg::InvalidArgumentError naming the model and the name if absent.
-  int id(mjtObj type, const std::string& name) const;
+  /// modelId in this model.
+  int id(mjtObj type, const std::string& name) const { return modelId(*model_, path_, type, name); }
 
  private:
   std::string path_;

@@ -29,7 +29,7 @@ class DisturbanceSchedule {
  public:
   static constexpr double kWindow = 2.0;  ///< [s] after a disturbance's start, for its torso error
 
-  /// Checks the pushes' bodies and the patches against `simulation` (SimulationError naming them).
+  /// Checks the pushes' bodies and the patches against `simulation` (InputError naming the model and them).
   DisturbanceSchedule(const Disturbances& disturbances, const Simulation& simulation);
 
   /// Before the physics steps of the tick at plan time t: the forces and the faults in force then.

@@ -28,11 +28,8 @@
 
 namespace wpg::sim {
 
-/// Rendering cannot be set up or a frame cannot be made or written.
-class RenderError : public wpg::Error {
- public:
-  explicit RenderError(const std::string& what) : wpg::Error(what) {}
-};
+// Rendering's errors: InputError for settings that cannot work (frame size, buffer), IoError when
+// the GL context or a file fails.
 
 enum class CameraView { kTrack, kSide, kFront, kIso };
 enum class RenderQuality { kFast, kGood };
@@ -68,7 +65,7 @@ struct OverlayPlan {
 OverlayPlan overlayPlan(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                         const planner::WalkingPattern& pattern, const std::string& collocation);
 
-/// Renders frames of one simulation. Throws RenderError if the frame does not fit the off-screen
+/// Renders frames of one simulation. Throws InputError if the frame does not fit the off-screen
 /// buffer (the message says how to raise it) or no OSMesa context can be made.
 class OffscreenRenderer {
  public:
@@ -101,7 +98,7 @@ class OffscreenRenderer {
   double lineWidth_ = 2.0;  // px
 };
 
-/// Writes RGB pixels as a PNG file, through a temporary name renamed at the end. RenderError on failure.
+/// Writes RGB pixels as a PNG file, through a temporary name renamed at the end. IoError on failure.
 void writePng(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
 
 }  // namespace wpg::sim

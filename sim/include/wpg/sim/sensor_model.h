@@ -33,7 +33,7 @@ class GaussianNoise {
 
 class SensorModel {
  public:
-  /// Looks up the sensors of `simulation`'s model (SimulationError naming a missing one).
+  /// Looks up the sensors of `simulation`'s model (InputError naming the model and a missing one).
   SensorModel(const Simulation& simulation, const SensorModelParameters& parameters);
 
   /// Reads the sensors now (time stamp: the time their values describe, Simulation::sensorTime)

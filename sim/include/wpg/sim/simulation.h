@@ -35,12 +35,12 @@
 
 namespace wpg::sim {
 
-/// A model or world that cannot be used (missing file, MJCF error, unknown names, terrain in the
-/// way of the start pose).
-class SimulationError : public wpg::Error {
- public:
-  explicit SimulationError(const std::string& what) : wpg::Error(what) {}
-};
+// A model or world that cannot be used (missing file, MJCF error, unknown names, terrain in the way
+// of the start pose) is an InputError; physics that fail while running is a SimulationError.
+using wpg::InputError;
+using wpg::InternalError;
+using wpg::InvalidArgumentError;
+using wpg::SimulationError;
 
 using controllers::ImuReading;
 using controllers::Wrench;
@@ -63,7 +63,7 @@ struct RobotStart {
 RobotStart robotStart(const planner::Scenario& scenario);
 
 /// The robot's MJCF with a floor and the terrain boxes (a world body "terrain_<name>" each, placed
-/// by `placement`) added to its worldbody. Throws SimulationError when the text has no <worldbody>.
+/// by `placement`) added to its worldbody. Throws InputError when the text has no <worldbody>.
 /// `patches`: friction patches (parameters.h), each a geom "patch_<name>" 2 mm thick on the floor
 /// whose contact parameters win over the soles' (MuJoCo's geom priority).
 std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
@@ -88,8 +88,8 @@ class Simulation {
  public:
   /// Loads the robot model at `modelPath` in a world with floor and `terrain`, in the model's
   /// "home" keyframe, standing at `start` if given (on terrain too; else where the model puts it).
-  /// Throws SimulationError for a missing or malformed file, a model without the keyframe, or
-  /// terrain that intersects the robot at the start.
+  /// Throws InputError for a missing or malformed file, a model without the keyframe, a part or
+  /// a sensor the project needs, or terrain that intersects the robot at the start.
   Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
              const WorldPlacement& placement = {}, const std::optional<RobotStart>& start = std::nullopt,
              const std::vector<FrictionPatch>& patches = {});
@@ -104,9 +104,10 @@ class Simulation {
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
 
-  /// Advances by one time step.
+  /// Advances by one time step. SimulationError when MuJoCo met a bad number (and reset the state)
+  /// or ran out of room for contacts or constraints.
   void step();
-  /// Changes the time step to dt [s] (> 0, else SimulationError), e.g. to check convergence.
+  /// Changes the time step to dt [s] (> 0, else InvalidArgumentError), e.g. to check convergence.
   void setTimestep(double dt);
   /// The time the MJCF sensors' values describe [s]: MuJoCo computes them at the start of a step,
   /// so after a step they show the state one time step ago (after mj_forward: now).
@@ -114,8 +115,8 @@ class Simulation {
 
   /// Position targets of the actuators, in the model's actuator order [rad].
   void setTargets(const Eigen::VectorXd& targets);
-  /// Index of the actuator, joint, sensor or site of that name; SimulationError naming the model
-  /// and the name if there is none.
+  /// Index of the actuator, joint, sensor or site of that name (controllers::modelId: InputError
+  /// naming the model and the name if there is none).
   int actuator(const std::string& name) const;
   int joint(const std::string& name) const;
   int sensor(const std::string& name) const;
@@ -155,7 +156,7 @@ class Simulation {
 
   /// Makes the simulated robot differ from its nominal model: each body's mass and inertia
   /// scaled, its CoM moved (MuJoCo's derived constants recomputed, the state kept). Call before
-  /// running. SimulationError naming the file and the body for a body the model does not have.
+  /// running. InputError naming the file and the body for a body the model does not have.
   void applyModelError(const ModelError& error);
 
   /// Position [m] and orientation of the floating base (pelvis).
@@ -163,7 +164,7 @@ class Simulation {
   /// Moves the whole robot by `offset` [m] (its free joint), e.g. onto the scenario's start.
   void translateRobot(const Eigen::Vector3d& offset);
 
-  /// An external force [N] on a body's centre of mass until changed (a push); SimulationError for
+  /// An external force [N] on a body's centre of mass until changed (a push); InputError for
   /// an unknown body.
   void setExternalForce(const std::string& body, const Eigen::Vector3d& force);
 
@@ -173,6 +174,7 @@ class Simulation {
   Eigen::Vector3d soleCenter(planner::Side side) const;
 
  private:
+  void checkPhysics() const;
   bool isFootGeom(int geom) const;
   void placeRobot(const RobotStart& start);
   Eigen::Vector3d toScenario(const mjtNum* world) const;  // a point

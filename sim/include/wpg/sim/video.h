@@ -19,7 +19,7 @@ inline constexpr const char* kPartialSuffix = ".partial";
 /// The full path of `program` on PATH, or "" if there is none.
 std::string findOnPath(const std::string& program);
 
-/// Throws RenderError unless a file can be created next to `path` (its directory exists and is
+/// Throws InputError unless a file can be created next to `path` (its directory exists and is
 /// writable) — checked before a long run, not after it.
 void checkWritable(const std::string& path);
 
@@ -28,14 +28,14 @@ std::string shellQuoted(const std::string& s);
 
 /// Output directories made whole or not at all: `directory` must not exist or be empty; the
 /// contents go to the sibling staging directory DIR.partial, which is renamed to DIR at the end.
-/// stagingDirectoryFor checks (RenderError naming the problem) and returns the staging path
+/// stagingDirectoryFor checks (InputError naming the problem) and returns the staging path
 /// without creating it; createStagingDirectory makes it empty (replacing a leftover);
 /// commitStagingDirectory moves it into place.
 std::string stagingDirectoryFor(const std::string& directory);
 void createStagingDirectory(const std::string& staging);
 void commitStagingDirectory(const std::string& staging, const std::string& directory);
 
-/// H.264 MP4 (yuv420p, playable everywhere) at `fps` frames per second. Throws RenderError when
+/// H.264 MP4 (yuv420p, playable everywhere) at `fps` frames per second. Throws IoError when
 /// ffmpeg is not on PATH, the output cannot be written, or ffmpeg fails.
 class VideoEncoder {
  public:
