@@ -50,6 +50,16 @@ if(WPG_BUILD_TESTS)
 endif()
 
 if(WPG_BUILD_TESTS)
+  # Seeded mutation tests of every file format (tests/fuzz/).
+  wpg_gtest(wpg_fuzz_tests LABEL fuzz SOURCES fuzz/config_fuzz_test.cpp LIBS wpg::config wpg::planner)
+  add_executable(wpg_cli_fuzz fuzz/cli_fuzz.cpp)
+  target_include_directories(wpg_cli_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wpg_cli_fuzz PRIVATE wpg_warnings)
+  add_test(NAME fuzz.cli COMMAND wpg_cli_fuzz $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR} 40)
+  set_tests_properties(fuzz.cli PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)
+endif()
+
+if(WPG_BUILD_TESTS)
   add_test(NAME cli.plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})

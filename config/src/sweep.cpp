@@ -80,7 +80,7 @@ void nodesAt(YAML::Node node, const std::string& path, std::size_t at, std::vect
       for (std::size_t k = 0; k < node.size(); ++k) nodesAt(node[k], path, close + 1, out, problem);
       return;
     }
-    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) {
       return void(problem = "'[" + digits + "]' is no index");
     }
     const std::size_t index = std::stoul(digits);

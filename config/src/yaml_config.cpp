@@ -494,7 +494,7 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
                       ? planner::CollocationMode::kQuintic
                       : planner::CollocationMode::kCubic;
   s.stepHeight = top["step_height"].number("m", 0.0, 0.5);
-  s.finalDoubleSupport = top["final_double_support"].positive("s");
+  s.finalDoubleSupport = top["final_double_support"].number("s", 0.1, 60.0);  // standing after the last step
   if (top.has("initial_double_support")) s.initialDoubleSupport = top["initial_double_support"].number("s", 0.0, 10.0);
   if (top.has("torso")) {
     const Field torso = top["torso"];

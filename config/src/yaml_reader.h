@@ -78,6 +78,9 @@ class Field {
       fail("expected a number [" + unit + "], got '" + node_.Scalar() + "'");
     }
     if (!std::isfinite(value)) fail("expected a finite number [" + unit + "], got '" + node_.Scalar() + "'");
+    if (std::fpclassify(value) == FP_SUBNORMAL) {
+      fail("expected a number [" + unit + "], got '" + node_.Scalar() + "', too small to compute with (subnormal)");
+    }
     if (value < min || value > max) {
       std::ostringstream s;
       s << "expected a number in [" << min << ", " << max << "] [" << unit << "], got " << node_.Scalar();

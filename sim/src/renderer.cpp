@@ -1,5 +1,6 @@
 #include "wpg/sim/renderer.h"
 
+#include "wpg/controllers/robot_model.h"
 #include "wpg/sim/video.h"
 
 #include <GL/osmesa.h>
@@ -126,14 +127,13 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   const char* footBodies[] = {"left_foot", "left_toe",        "right_foot",
                               "right_toe", "left_ankle_link", "right_ankle_link"};
   for (const char* name : footBodies) {
-    const int body = mj_name2id(&m, mjOBJ_BODY, name);
-    if (body < 0) continue;
+    const int body = controllers::modelId(m, simulation.modelPath(), mjOBJ_BODY, name);
     for (int g = 0; g < m.ngeom; ++g) {
       if (m.geom_bodyid[g] == body) footGeoms_.push_back(g);
     }
   }
 
-  pelvis_ = std::max(0, mj_name2id(&m, mjOBJ_BODY, "pelvis"));  // the tracking camera's target (else the world)
+  pelvis_ = controllers::modelId(m, simulation.modelPath(), mjOBJ_BODY, "pelvis");  // the tracking camera's target
 
   // The fixed cameras frame the footholds.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;

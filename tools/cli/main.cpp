@@ -115,6 +115,23 @@ void keepFreedMemory() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
+/// Runs a command on a scenario. The planner checks its own preconditions and does not know the
+/// files its input came from: its errors (InvalidArgumentError, SingularSystemError) get the
+/// scenario's and the robot's file in front.
+int onScenario(int (*command)(const std::vector<std::string>&), const std::vector<std::string>& args) {
+  const auto inputs = [&args] {
+    const wpg::cli::CommandArguments a = wpg::cli::parseCommandArguments(args);
+    return a.scenario + " (robot " + a.robot + ")";
+  };
+  try {
+    return command(args);
+  } catch (const wpg::InvalidArgumentError& e) {
+    throw wpg::InputError(inputs() + ": " + e.what());
+  } catch (const wpg::SingularSystemError& e) {
+    throw wpg::InputError(inputs() + ": " + e.what());
+  }
+}
+
 /// MuJoCo's warnings go to standard error, not to stdout and a MUJOCO_LOG.TXT in the working
 /// directory; the ones that end a run come back as a SimulationError.
 extern "C" void mujocoWarning(const char* text) { std::fprintf(stderr, "wpg: MuJoCo: %s\n", text); }
@@ -142,12 +159,13 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (args[0] == "plan") return plan({args.begin() + 1, args.end()});
-    if (args[0] == "sim") return simulate({args.begin() + 1, args.end()});
-    if (args[0] == "compare") return compare({args.begin() + 1, args.end()});
-    if (args[0] == "snapshot") return snapshot({args.begin() + 1, args.end()});
-    if (args[0] == "report") return report({args.begin() + 1, args.end()});
-    if (args[0] == "sweep") return sweep({args.begin() + 1, args.end()});
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] == "plan") return onScenario(plan, rest);
+    if (args[0] == "sim") return onScenario(simulate, rest);
+    if (args[0] == "compare") return onScenario(compare, rest);
+    if (args[0] == "snapshot") return onScenario(snapshot, rest);
+    if (args[0] == "report") return onScenario(report, rest);
+    if (args[0] == "sweep") return sweep(rest);
     throw UsageError{"unknown command '" + args[0] + "'"};
   } catch (const Interrupted&) {
     std::fprintf(stderr, "wpg: interrupted; nothing half-written is left behind\n");
