@@ -1,5 +1,7 @@
 # Installs the already built project into WORK_DIR/prefix, then configures, builds and runs the
-# consumer project next to this file against it. Fails on the first step that fails.
+# consumer project next to this file against it. Then moves the installation out of the source
+# tree and runs the installed wpg there with the source tree hidden (installed_wpg.sh). Fails on
+# the first step that fails.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
@@ -16,3 +18,19 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/consumer -B ${WORK_DIR}/cons
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run(${WORK_DIR}/consumer/wpg_consumer)
 message(STATUS "find_package(wpg) consumer built and ran against ${prefix}")
+
+# The installed wpg: moved outside the source tree (the build and this work folder lie inside it)
+# and run in a mount namespace with an empty tmpfs over the source tree.
+string(RANDOM LENGTH 8 suffix)
+set(moved /tmp/wpg-installed-${suffix})
+file(REMOVE_RECURSE ${moved})
+file(RENAME ${prefix} ${moved})
+file(COPY ${SOURCE_DIR}/tests/package/installed_wpg.sh DESTINATION ${moved})
+execute_process(COMMAND unshare --mount sh -c "mount -t tmpfs none \"$1\" && sh \"$2\" \"$3\" \"$1\""
+                        hide ${SOURCE_DIR} ${moved}/installed_wpg.sh ${moved}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(REMOVE_RECURSE ${moved})
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the installed wpg failed without the source tree (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "${out}")

@@ -219,10 +219,9 @@ Inputs loadInputs(const CommandArguments& a, bool closedLoop) {
   }
   if (closedLoop) {
     in.loop.parameters = config::loadControllerParameters(a.controller);
-    in.loop.sensors = a.sensors == "ideal" ? sim::SensorModelParameters::ideal()
-                      : a.sensors == "lola"
-                          ? config::loadSensorParameters(std::string(WPG_SOURCE_DIR) + "/models/lola/sensors.yaml")
-                          : config::loadSensorParameters(a.sensors);
+    in.loop.sensors = a.sensors == "ideal"  ? sim::SensorModelParameters::ideal()
+                      : a.sensors == "lola" ? config::loadSensorParameters(dataPath("models/lola/sensors.yaml"))
+                                            : config::loadSensorParameters(a.sensors);
     if (!a.modelError.empty()) in.modelError = config::loadModelError(a.modelError);
     in.loop.controllerModel = nominalModelPath();
     in.loop.disturbances = config::loadDisturbances(a.scenario);

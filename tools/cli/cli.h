@@ -49,11 +49,18 @@ void installStopHandlers();
 void stopIfInterrupted();
 bool stopRequested();
 
+/// The project's data: models/, scenarios/, sweeps/ and the scripts of the report and the sweep
+/// (tools/report, tools/sweep). For the wpg in the build tree, the source tree; for any other copy
+/// (installed by cmake --install), <prefix>/share/wpg next to its <prefix>/bin, found from the
+/// executable's own path, so that an installed wpg runs without the sources.
+std::string dataDirectory();
+inline std::string dataPath(const std::string& relative) { return dataDirectory() + "/" + relative; }
+
 /// Every option of every command, parsed once; each command accepts only its own (allowOnly).
 struct CommandArguments {
   std::string scenario;
-  std::string robot = std::string(WPG_SOURCE_DIR) + "/models/lola/robot.yaml";
-  std::string controller = std::string(WPG_SOURCE_DIR) + "/models/lola/controller.yaml";
+  std::string robot = dataPath("models/lola/robot.yaml");
+  std::string controller = dataPath("models/lola/controller.yaml");
   std::string sensors = "lola";  ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
   std::string modelError;        ///< a wpg-model-error file (empty: the simulated robot is the nominal one)
   bool elasticJoints = true;     ///< --joints elastic (default) or rigid: which robot is simulated
@@ -113,11 +120,11 @@ std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in);
 Inputs loadInputs(const CommandArguments& a, bool closedLoop = true);
 
 /// LOLA's nominal MJCF model, rigid joints (models/lola/lola.xml): what the controller believes.
-inline std::string nominalModelPath() { return std::string(WPG_SOURCE_DIR) + "/models/lola/lola.xml"; }
+inline std::string nominalModelPath() { return dataPath("models/lola/lola.xml"); }
 /// The robot that is simulated: the nominal one, or with series-elastic leg joints
 /// (models/lola/lola_elastic.xml).
 inline std::string simulatedModelPath(bool elasticJoints) {
-  return elasticJoints ? std::string(WPG_SOURCE_DIR) + "/models/lola/lola_elastic.xml" : nominalModelPath();
+  return elasticJoints ? dataPath("models/lola/lola_elastic.xml") : nominalModelPath();
 }
 /// "quintic" or "cubic".
 inline const char* modeName(planner::CollocationMode mode) {

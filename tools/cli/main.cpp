@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
       return args.empty() ? kBadInput : 0;
     }
     if (args[0] == "--version") {
-      std::printf("wpg %s (MuJoCo %s)\n", WPG_VERSION, mj_versionString());
+      std::printf("wpg %s (MuJoCo %s), data in %s\n", WPG_VERSION, mj_versionString(), dataDirectory().c_str());
       return 0;
     }
     const std::set<std::string> commands = {"plan", "sim", "compare", "snapshot", "report", "sweep"};

@@ -156,6 +156,15 @@ std::string pythonForPlots() {
 }
 
 /// Runs a shell command, returns its exit status and its combined output.
+std::string dataDirectory() {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+  if (error) throw wpg::IoError("cannot find wpg's own path (/proc/self/exe): " + error.message());
+  if (fs::equivalent(self, WPG_BUILD_DIR, error)) return WPG_SOURCE_DIR;  // the build tree's wpg
+  return (self / WPG_DATA_FROM_BIN).lexically_normal().string();
+}
+
 int runCommand(const std::string& command, std::string& output) {
   int pipeEnds[2];
   if (::pipe(pipeEnds) != 0) throw wpg::IoError("cannot run '" + command + "': pipe: " + std::strerror(errno));

@@ -147,7 +147,7 @@ int report(const std::vector<std::string>& args) {
   if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   const std::string temporary = sim::stagingDirectoryFor(a.out);
   const std::string python = pythonForPlots();
-  const std::string script = std::string(WPG_SOURCE_DIR) + "/tools/report/make_report.py";
+  const std::string script = dataPath("tools/report/make_report.py");
   std::string output;
   if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
     throw wpg::InputError("report: " + python +

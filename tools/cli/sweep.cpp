@@ -110,7 +110,7 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
   for (const config::SweepAxis& a : s.axes) {
     if (!a.file.empty() && !files.count(a.file)) {  // an axis on a default file: the project's own
       files[a.file] =
-          std::string(WPG_SOURCE_DIR) + "/models/lola/" + (a.file == "controller" ? "controller.yaml" : "sensors.yaml");
+          dataPath(std::string("models/lola/") + (a.file == "controller" ? "controller.yaml" : "sensors.yaml"));
     }
   }
   for (const auto& [kind, path] : files) text[kind] = readText(path);
@@ -254,9 +254,12 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
 
 /// DIR/survival.png and DIR/fall_map.png from results.csv (tools/sweep/plots.py, matplotlib).
 void plot(const config::Sweep& s, const std::string& out, std::size_t modeAxis) {
-  std::string command = sim::shellQuoted(pythonForPlots()) + " " +
-                        sim::shellQuoted(std::string(WPG_SOURCE_DIR) + "/tools/sweep/plots.py") + " " +
-                        sim::shellQuoted(out) + " " +
+  if (s.axes.size() - (modeAxis < s.axes.size()) == 0) {
+    std::printf("plots             none (no axis but the collocation to plot over)\n");
+    return;
+  }
+  std::string command = sim::shellQuoted(pythonForPlots()) + " " + sim::shellQuoted(dataPath("tools/sweep/plots.py")) +
+                        " " + sim::shellQuoted(out) + " " +
                         (modeAxis < s.axes.size() ? sim::shellQuoted(s.axes[modeAxis].name) : "-");
   for (std::size_t k = 0; k < s.axes.size(); ++k) {
     if (k != modeAxis) command += " " + sim::shellQuoted(s.axes[k].name);
