@@ -3,7 +3,7 @@
 # metrics of a run.
 find_package(mujoco REQUIRED)
 wpg_component(sim SOURCES src/simulation.cpp src/sensor_model.cpp src/closed_loop.cpp src/metrics.cpp
-              src/disturbances.cpp
+              src/disturbances.cpp src/output_files.cpp
               PUBLIC wpg::planner wpg::controllers mujoco::mujoco)
 
 # The parameter structs of the simulated side alone (no MuJoCo), for config/.

@@ -1,5 +1,5 @@
-# The wpg command line: one file per command, shared pieces in cli.h.
-add_executable(wpg main.cpp arguments.cpp outputs.cpp plan.cpp simulate.cpp report.cpp sweep.cpp)
+# The wpg command line: one file per command, shared pieces in cli.h, the CSV files in csv_files.h.
+add_executable(wpg main.cpp arguments.cpp environment.cpp csv_files.cpp plan.cpp simulate.cpp report.cpp sweep.cpp)
 target_link_libraries(wpg PRIVATE wpg::config wpg::planner wpg::controllers wpg::render wpg_warnings)
 # Where wpg finds its data (dataDirectory in cli.h): the source tree when it runs from this build
 # folder, else share/wpg relative to its bin folder.

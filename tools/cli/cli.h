@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "csv_files.h"
 #include "wpg/config/yaml_config.h"
 #include "wpg/planner/online_input.h"
 #include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/closed_loop.h"
+#include "wpg/sim/output_files.h"
 #include "wpg/sim/renderer.h"
 #include "wpg/sim/video.h"
 
@@ -147,50 +149,9 @@ inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
 }
 
-/// Replaces `path` by what `write` puts into a temporary file, only if `write` succeeds.
-template <class Write>
-void writeAtomically(const std::string& path, Write&& write) {
-  const std::string temporary = path + sim::kPartialSuffix;
-  {
-    std::ofstream out(temporary);
-    if (!out) throw wpg::IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    write(out);
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw wpg::IoError(path + ": error while writing (" + std::strerror(errno) + ")");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw wpg::IoError(path + ": cannot write (" + std::strerror(errno) + ")");
-  }
-}
+using sim::writeAtomically;
 
-/// Writes the sampled trajectories to `path` (every dt seconds) through a temporary file renamed
-/// at the end; writePlanCsv writes the same to a stream.
-void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt);
-void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt);
-
-/// The closed loop's per-step CSV log (planned, true and estimated CoM, true and estimated base,
-/// planned, true and desired ZMP, torso roll and pitch, joint angles and targets, foot wrenches
-/// and contacts, planned and real sole positions), every
-/// `every`-th control step, with a header row of names and units.
-class SimLog {
- public:
-  SimLog(const mjModel& m, int every);
-  void record(const sim::StepRecord& r);
-  std::string text() const { return out_.str(); }
-
- private:
-  std::ostringstream out_;
-  int every_, steps_ = 0;
-};
-
-/// A run's metrics (metrics.h) as one CSV row, in the columns of kSummaryCsvHeader (report's
-/// summary.csv, sim --summary, the sweeps' results.csv).
-extern const char* const kSummaryCsvHeader;
-std::string summaryCsvRow(const sim::RunSummary& r);
-
+/// SimLog and the CSV files, one function each.
 /// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3, else
 /// python3 on PATH.
 std::string pythonForPlots();

@@ -78,7 +78,7 @@ int plan(const std::vector<std::string>& args) {
   printRuntimeTable(runs);
   printSummary(scenario, pattern, robot, options.collocation);
   if (!a.csv.empty()) {
-    writeCsv(a.csv, pattern, a.dt);
+    writePlanCsv(a.csv, pattern, a.dt);
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
   }
   return 0;

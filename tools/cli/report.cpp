@@ -30,7 +30,7 @@ struct ReportRun {
   const char* name;
   planner::CollocationMode mode;
   std::unique_ptr<planner::WalkingPattern> pattern;
-  std::string log;
+  SimLog log;
   sim::RunSummary summary;
   std::array<double, 8> stageMedians{};  ///< [ms], stages 1 ... 5 and the total, of 11 plans
 };
@@ -47,89 +47,32 @@ void planAndRun(ReportRun& run, const Inputs& in) {
   run.stageMedians = medianStageTimesMs(times);
   const std::unique_ptr<sim::Simulation> owned = simulationFor(in);
   sim::Simulation& simulation = *owned;
-  SimLog log(simulation.model(), 10);  // every 10 ms
+  run.log = SimLog(simulation.model(), 10);  // every 10 ms
   sim::ClosedLoopOptions loop = in.loop;
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
-    log.record(r);
+    run.log.record(r);
   };
   run.summary = sim::runClosedLoop(*run.pattern, in.robot, simulation, loop);
-  run.log = log.text();
   std::printf(
       "%-8s closed loop: %s\n", run.name,
       run.summary.fall.fallen() ? ("FELL at " + std::to_string(run.summary.fall.time) + " s").c_str() : "no fall");
 }
 
-/// The metrics of both runs (metrics.h), the numbers the report's tables and Fig. 10 show.
-void writeSummary(std::ostream& out, const ReportRun (&runs)[2]) {
-  out << "mode," << kSummaryCsvHeader << "\n";
-  for (const ReportRun& run : runs) out << run.name << "," << summaryCsvRow(run.summary) << "\n";
-}
-
-void writeSteps(std::ostream& out, const planner::Scenario& scenario, const planner::WalkingPattern& pattern) {
-  out << std::setprecision(9)
-      << "step,side,t_start[s],t_end[s],x[m],y[m],z[m],yaw[rad],rise[m],window_start[s],window_end[s]\n";
-  const auto& times = pattern.feet().stepTimes;
-  const std::vector<sim::SteppingWindow> windows = sim::steppingWindows(pattern);
-  for (const auto& [side, start] : {std::pair{"left", &scenario.startLeft}, std::pair{"right", &scenario.startRight}}) {
-    out << "-1," << side << ",0,0," << start->position.x() << "," << start->position.y() << "," << start->position.z()
-        << "," << start->yaw << ",0,0,0\n";
-  }
-  for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
-    const planner::Step& step = scenario.steps[i];
-    out << i << "," << (step.side == planner::Side::kLeft ? "left" : "right") << "," << times[i] << "," << times[i + 1]
-        << "," << step.target.position.x() << "," << step.target.position.y() << "," << step.target.position.z() << ","
-        << step.target.yaw << "," << windows[i].rise << "," << windows[i].start << "," << windows[i].end << "\n";
-  }
-}
-
-void writeFootControlPoints(std::ostream& out, const planner::FootMotion& feet) {
-  out << std::setprecision(9) << "foot,quantity,t[s],value\n";
-  for (const auto& [name, foot] : {std::pair{"left", &feet.left}, std::pair{"right", &feet.right}}) {
-    for (const auto& [quantity, spline] : {std::pair{"x", &foot->x}, std::pair{"y", &foot->y}, std::pair{"z", &foot->z},
-                                           std::pair{"phi_F", &foot->phi_F}, std::pair{"phi_T", &foot->phi_T}}) {
-      for (double t : spline->breakpoints())
-        out << name << "," << quantity << "," << t << "," << spline->evaluate(t) << "\n";
-    }
-  }
-}
-
-void writeTorsoLimits(std::ostream& out, const planner::TorsoHeight& h) {
-  out << std::setprecision(9) << "t[s],z_min[m],z_max[m],z_t[m],overlapping\n";
-  for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
-    out << h.controlTimes[k] << "," << h.zMin[k] << "," << h.zMax[k] << "," << h.controlValues[k] << ","
-        << (h.overlapping[k] ? 1 : 0) << "\n";
-  }
-}
-
-/// Every CSV file of DIR/data.
+/// Every CSV file of DIR/data (csv_files.h), and the scenario's name and description.
 void writeReportData(const std::string& data, const Inputs& in, const ReportRun (&runs)[2]) {
-  const planner::RobotParameters& robot = in.robot;
+  std::vector<ModeRun> modes;
   for (const ReportRun& run : runs) {
-    writeCsv(data + "plan_" + run.name + ".csv", *run.pattern, 0.01);
-    writeAtomically(data + "sim_" + run.name + ".csv", [&](std::ostream& out) { out << run.log; });
-    writeAtomically(data + "torso_limits_" + run.name + ".csv",
-                    [&](std::ostream& out) { writeTorsoLimits(out, run.pattern->torsoHeight()); });
+    writePlanCsv(data + "plan_" + run.name + ".csv", *run.pattern, 0.01);
+    writeSimLogCsv(data + "sim_" + run.name + ".csv", run.log);
+    writeTorsoLimitsCsv(data + "torso_limits_" + run.name + ".csv", run.pattern->torsoHeight());
+    modes.push_back({run.name, &run.summary, run.stageMedians});
   }
-  writeAtomically(data + "foot_control_points.csv",
-                  [&](std::ostream& out) { writeFootControlPoints(out, runs[1].pattern->feet()); });
-  writeAtomically(data + "steps.csv", [&](std::ostream& out) { writeSteps(out, in.scenario, *runs[1].pattern); });
-  writeAtomically(data + "robot.csv", [&](std::ostream& out) {
-    out << std::setprecision(9) << "quantity,value\n"
-        << "foot_length[m]," << robot.foot.length << "\nfoot_width[m]," << robot.foot.width << "\nknee_min[rad],"
-        << robot.leg.knee.min << "\nknee_max[rad]," << robot.leg.knee.max << "\nankle_min[rad]," << robot.leg.ankle.min
-        << "\nankle_max[rad]," << robot.leg.ankle.max << "\n";
-  });
-  writeAtomically(data + "summary.csv", [&](std::ostream& out) { writeSummary(out, runs); });
-  writeAtomically(data + "runtime.csv", [&](std::ostream& out) {
-    // The paper's Sec. V next to ours: this machine, this scenario, median of 11 plans.
-    out << std::setprecision(6) << "stage,paper[ms],cubic[ms],quintic[ms]\n";
-    for (int k = 0; k < 8; ++k) {
-      out << kStageNames[k] << "," << kPaperStageTimesMs[k];
-      for (const ReportRun& run : runs) out << "," << run.stageMedians[k];
-      out << "\n";
-    }
-  });
+  writeFootControlPointsCsv(data + "foot_control_points.csv", runs[1].pattern->feet());
+  writeStepsCsv(data + "steps.csv", in.scenario, *runs[1].pattern);
+  writeRobotCsv(data + "robot.csv", in.robot);
+  writeModeSummariesCsv(data + "summary.csv", modes);
+  writeRuntimeCsv(data + "runtime.csv", modes);
   writeAtomically(data + "scenario.txt", [&](std::ostream& out) {
     out << in.scenario.name << "\n" << in.scenario.description << "\n";
   });
@@ -160,8 +103,8 @@ int report(const std::vector<std::string>& args) {
                      "use wpg sim or wpg compare"};
   }
   // Plan and run both modes first: a scenario that fails to plan leaves nothing behind.
-  ReportRun runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, "", {}, {}},
-                       {"quintic", planner::CollocationMode::kQuintic, nullptr, "", {}, {}}};
+  ReportRun runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, {}, {}, {}},
+                       {"quintic", planner::CollocationMode::kQuintic, nullptr, {}, {}, {}}};
   for (ReportRun& run : runs) planAndRun(run, in);
 
   sim::createStagingDirectory(temporary);

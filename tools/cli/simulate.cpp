@@ -126,13 +126,11 @@ int simulate(const std::vector<std::string>& args) {
       r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
   std::printf("real-time factor  %.1f%s\n", r.realTimeFactor, renderer ? " (rendering included)" : "");
   if (!a.summary.empty()) {
-    writeAtomically(a.summary, [&](std::ostream& out) {
-      out << kSummaryCsvHeader << "\n" << summaryCsvRow(r) << "\n";
-    });
+    writeSummaryCsv(a.summary, r);
     std::printf("summary           %s\n", a.summary.c_str());
   }
   if (!a.log.empty()) {
-    writeAtomically(a.log, [&](std::ostream& out) { out << log->text(); });
+    writeSimLogCsv(a.log, *log);
     std::printf("log               %s\n", a.log.c_str());
   }
   if (video) {

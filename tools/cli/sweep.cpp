@@ -309,10 +309,7 @@ void printMargin(const config::SweepAxis& a, const std::string& mode,
 
 /// DIR/results.csv from every run's directory, and the survival per axis value (per collocation mode).
 int collect(const config::Sweep& s, const std::string& out) {
-  std::ostringstream csv;
-  csv << "run";
-  for (const config::SweepAxis& a : s.axes) csv << "," << a.name;
-  csv << ",status," << kSummaryCsvHeader << "\n";
+  std::vector<SweepResultRow> rows;
   std::size_t missing = 0, failed = 0;
   // survival[axis][mode][value] = (survived, runs)
   std::map<std::string, std::map<std::string, std::map<std::string, std::pair<int, int>>>> survival;
@@ -324,13 +321,11 @@ int collect(const config::Sweep& s, const std::string& out) {
     const std::string dir = runDirectory(out, i);
     const std::vector<std::string> point = s.point(i);
     const std::string status = statusOf(dir);
-    csv << i;
-    for (const std::string& v : point) csv << "," << v;
     if (status == "ok" || status == "fell") {
       const std::string summary = readText((fs::path(dir) / "summary.csv").string());
       std::string row = summary.substr(summary.find('\n') + 1);
       while (!row.empty() && row.back() == '\n') row.pop_back();
-      csv << "," << status << "," << row << "\n";
+      rows.push_back({i, point, status, row});
       const std::string mode = modeAxis < point.size() ? point[modeAxis] : "all";
       for (std::size_t k = 0; k < s.axes.size(); ++k) {
         if (k == modeAxis) continue;
@@ -339,11 +334,13 @@ int collect(const config::Sweep& s, const std::string& out) {
         cell.second += 1;
       }
     } else {
-      csv << "," << (status.empty() ? "missing" : "failed") << "\n";
+      rows.push_back({i, point, status.empty() ? "missing" : "failed", ""});
       ++(status.empty() ? missing : failed);
     }
   }
-  writeAtomically((fs::path(out) / "results.csv").string(), [&](std::ostream& o) { o << csv.str(); });
+  std::vector<std::string> axes;
+  for (const config::SweepAxis& a : s.axes) axes.push_back(a.name);
+  writeSweepResultsCsv((fs::path(out) / "results.csv").string(), axes, rows);
   std::printf("results           %s/results.csv (%zu runs, %zu failed, %zu not run)\n", out.c_str(), s.runs(), failed,
               missing);
   plot(s, out, modeAxis);

@@ -8,32 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "wpg/sim/output_files.h"
 #include "wpg/sim/renderer.h"
 
 namespace wpg::sim {
-
-/// The suffix of every output under construction (files and directories): "out.csv.partial"
-/// becomes "out.csv" when it is complete; one suffix for the whole project.
-inline constexpr const char* kPartialSuffix = ".partial";
-
-/// The full path of `program` on PATH, or "" if there is none.
-std::string findOnPath(const std::string& program);
-
-/// Throws InputError unless a file can be created next to `path` (its directory exists and is
-/// writable) — checked before a long run, not after it.
-void checkWritable(const std::string& path);
-
-/// `s` in single quotes for /bin/sh (a ' inside becomes '\'').
-std::string shellQuoted(const std::string& s);
-
-/// Output directories made whole or not at all: `directory` must not exist or be empty; the
-/// contents go to the sibling staging directory DIR.partial, which is renamed to DIR at the end.
-/// stagingDirectoryFor checks (InputError naming the problem) and returns the staging path
-/// without creating it; createStagingDirectory makes it empty (replacing a leftover);
-/// commitStagingDirectory moves it into place.
-std::string stagingDirectoryFor(const std::string& directory);
-void createStagingDirectory(const std::string& staging);
-void commitStagingDirectory(const std::string& staging, const std::string& directory);
 
 /// H.264 MP4 (yuv420p, playable everywhere) at `fps` frames per second. Throws IoError when
 /// ffmpeg is not on PATH, the output cannot be written, or ffmpeg fails.

@@ -1,36 +1,22 @@
-// Outputs several commands write: the plan and the closed loop's log as CSV.
-
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
+// The CSV files wpg writes, one function per file (csv_files.h). Each goes through
+// writeAtomically: complete under its name, or not there.
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <cmath>
 #include <iomanip>
-#include <iostream>
-#include <memory>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli.h"
+#include "wpg/sim/metrics.h"
 
 namespace wpg::cli {
 
-void writeCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
-  writeAtomically(path, [&](std::ostream& out) { writePlanCsv(out, p, dt); });
-}
+namespace {
 
 /// The trajectories every dt seconds, a header row of names and units first.
-void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt) {
+void planRows(std::ostream& out, const planner::WalkingPattern& p, double dt) {
   {
     out << std::setprecision(9);
     out << "t[s],phase,stance";
@@ -67,6 +53,12 @@ void writePlanCsv(std::ostream& out, const planner::WalkingPattern& p, double dt
       out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
     }
   }
+}
+
+}  // namespace
+
+void writePlanCsv(const std::string& path, const planner::WalkingPattern& p, double dt) {
+  writeAtomically(path, [&](std::ostream& out) { planRows(out, p, dt); });
 }
 
 SimLog::SimLog(const mjModel& m, int every) : every_(every) {
@@ -145,61 +137,97 @@ std::string summaryCsvRow(const sim::RunSummary& r) {
   return out.str();
 }
 
-/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
-/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
-std::string pythonForPlots() {
-  if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
-  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
-  const std::string onPath = sim::findOnPath("python3");
-  if (onPath.empty()) throw wpg::InputError("no python3 found (tools/setup installs python3-matplotlib)");
-  return onPath;
+void writeSimLogCsv(const std::string& path, const SimLog& log) {
+  writeAtomically(path, [&](std::ostream& out) { out << log.text(); });
 }
 
-/// Runs a shell command, returns its exit status and its combined output.
-std::string dataDirectory() {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
-  if (error) throw wpg::IoError("cannot find wpg's own path (/proc/self/exe): " + error.message());
-  if (fs::equivalent(self, WPG_BUILD_DIR, error)) return WPG_SOURCE_DIR;  // the build tree's wpg
-  return (self / WPG_DATA_FROM_BIN).lexically_normal().string();
+void writeSummaryCsv(const std::string& path, const sim::RunSummary& r) {
+  writeAtomically(path, [&](std::ostream& out) { out << kSummaryCsvHeader << "\n" << summaryCsvRow(r) << "\n"; });
 }
 
-int runCommand(const std::string& command, std::string& output) {
-  int pipeEnds[2];
-  if (::pipe(pipeEnds) != 0) throw wpg::IoError("cannot run '" + command + "': pipe: " + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
-    throw wpg::IoError("cannot run '" + command + "': fork: " + std::strerror(errno));
+void writeModeSummariesCsv(const std::string& path, const std::vector<ModeRun>& modes) {
+  writeAtomically(path, [&](std::ostream& out) {
+    out << "mode," << kSummaryCsvHeader << "\n";
+    for (const ModeRun& m : modes) out << m.name << "," << summaryCsvRow(*m.summary) << "\n";
+  });
+}
+
+void writeRuntimeCsv(const std::string& path, const std::vector<ModeRun>& modes) {
+  writeAtomically(path, [&](std::ostream& out) {
+    out << std::setprecision(6) << "stage,paper[ms]";
+    for (const ModeRun& m : modes) out << "," << m.name << "[ms]";
+    out << "\n";
+    for (int k = 0; k < 8; ++k) {
+      out << kStageNames[k] << "," << kPaperStageTimesMs[k];
+      for (const ModeRun& m : modes) out << "," << m.stageMedians[k];
+      out << "\n";
+    }
+  });
+}
+
+void writeRobotCsv(const std::string& path, const planner::RobotParameters& robot) {
+  writeAtomically(path, [&](std::ostream& out) {
+    out << std::setprecision(9) << "quantity,value\n"
+        << "foot_length[m]," << robot.foot.length << "\nfoot_width[m]," << robot.foot.width << "\nknee_min[rad],"
+        << robot.leg.knee.min << "\nknee_max[rad]," << robot.leg.knee.max << "\nankle_min[rad]," << robot.leg.ankle.min
+        << "\nankle_max[rad]," << robot.leg.ankle.max << "\n";
+  });
+}
+
+void writeStepsCsv(const std::string& path, const planner::Scenario& scenario, const planner::WalkingPattern& pattern) {
+  std::ostringstream out;
+  out << std::setprecision(9)
+      << "step,side,t_start[s],t_end[s],x[m],y[m],z[m],yaw[rad],rise[m],window_start[s],window_end[s]\n";
+  const auto& times = pattern.feet().stepTimes;
+  const std::vector<sim::SteppingWindow> windows = sim::steppingWindows(pattern);
+  for (const auto& [side, start] : {std::pair{"left", &scenario.startLeft}, std::pair{"right", &scenario.startRight}}) {
+    out << "-1," << side << ",0,0," << start->position.x() << "," << start->position.y() << "," << start->position.z()
+        << "," << start->yaw << ",0,0,0\n";
   }
-  if (pid == 0) {  // the child: its own process group, so that a stop reaches all of it
-    ::setpgid(0, 0);
-    ::dup2(pipeEnds[1], STDOUT_FILENO);
-    ::dup2(pipeEnds[1], STDERR_FILENO);
-    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
+  for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
+    const planner::Step& step = scenario.steps[i];
+    out << i << "," << (step.side == planner::Side::kLeft ? "left" : "right") << "," << times[i] << "," << times[i + 1]
+        << "," << step.target.position.x() << "," << step.target.position.y() << "," << step.target.position.z() << ","
+        << step.target.yaw << "," << windows[i].rise << "," << windows[i].start << "," << windows[i].end << "\n";
   }
-  ::setpgid(pid, pid);
-  ::close(pipeEnds[1]);
-  char buffer[4096];
-  for (;;) {
-    pollfd readable{pipeEnds[0], POLLIN, 0};
-    const int ready = ::poll(&readable, 1, 100);
-    if (stopRequested()) break;
-    if (ready <= 0) continue;  // a time-out, or EINTR from the stop signal
-    const ssize_t n = ::read(pipeEnds[0], buffer, sizeof buffer);
-    if (n <= 0) break;  // the command closed its output
-    output.append(buffer, static_cast<std::size_t>(n));
+  writeAtomically(path, [&](std::ostream& o) { o << out.str(); });
+}
+
+void writeFootControlPointsCsv(const std::string& path, const planner::FootMotion& feet) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "foot,quantity,t[s],value\n";
+  for (const auto& [name, foot] : {std::pair{"left", &feet.left}, std::pair{"right", &feet.right}}) {
+    for (const auto& [quantity, spline] : {std::pair{"x", &foot->x}, std::pair{"y", &foot->y}, std::pair{"z", &foot->z},
+                                           std::pair{"phi_F", &foot->phi_F}, std::pair{"phi_T", &foot->phi_T}}) {
+      for (double t : spline->breakpoints())
+        out << name << "," << quantity << "," << t << "," << spline->evaluate(t) << "\n";
+    }
   }
-  ::close(pipeEnds[0]);
-  if (stopRequested()) ::kill(-pid, SIGTERM);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  writeAtomically(path, [&](std::ostream& o) { o << out.str(); });
+}
+
+void writeTorsoLimitsCsv(const std::string& path, const planner::TorsoHeight& h) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "t[s],z_min[m],z_max[m],z_t[m],overlapping\n";
+  for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
+    out << h.controlTimes[k] << "," << h.zMin[k] << "," << h.zMax[k] << "," << h.controlValues[k] << ","
+        << (h.overlapping[k] ? 1 : 0) << "\n";
   }
-  stopIfInterrupted();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  writeAtomically(path, [&](std::ostream& o) { o << out.str(); });
+}
+
+void writeSweepResultsCsv(const std::string& path, const std::vector<std::string>& axes,
+                          const std::vector<SweepResultRow>& rows) {
+  writeAtomically(path, [&](std::ostream& out) {
+    out << "run";
+    for (const std::string& a : axes) out << "," << a;
+    out << ",status," << kSummaryCsvHeader << "\n";
+    for (const SweepResultRow& r : rows) {
+      out << r.run;
+      for (const std::string& v : r.point) out << "," << v;
+      out << "," << r.status << (r.summaryRow.empty() ? "" : ",") << r.summaryRow << "\n";
+    }
+  });
 }
 
 }  // namespace wpg::cli

@@ -1,0 +1,86 @@
+// What wpg takes from its surroundings: its data directory, the Python for the plots, and other
+// programs run to completion.
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+
+namespace wpg::cli {
+
+/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
+/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
+std::string pythonForPlots() {
+  if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
+  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  const std::string onPath = sim::findOnPath("python3");
+  if (onPath.empty()) throw wpg::InputError("no python3 found (tools/setup installs python3-matplotlib)");
+  return onPath;
+}
+
+/// Runs a shell command, returns its exit status and its combined output.
+std::string dataDirectory() {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+  if (error) throw wpg::IoError("cannot find wpg's own path (/proc/self/exe): " + error.message());
+  if (fs::equivalent(self, WPG_BUILD_DIR, error)) return WPG_SOURCE_DIR;  // the build tree's wpg
+  return (self / WPG_DATA_FROM_BIN).lexically_normal().string();
+}
+
+int runCommand(const std::string& command, std::string& output) {
+  int pipeEnds[2];
+  if (::pipe(pipeEnds) != 0) throw wpg::IoError("cannot run '" + command + "': pipe: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
+    throw wpg::IoError("cannot run '" + command + "': fork: " + std::strerror(errno));
+  }
+  if (pid == 0) {  // the child: its own process group, so that a stop reaches all of it
+    ::setpgid(0, 0);
+    ::dup2(pipeEnds[1], STDOUT_FILENO);
+    ::dup2(pipeEnds[1], STDERR_FILENO);
+    ::close(pipeEnds[0]), ::close(pipeEnds[1]);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  ::close(pipeEnds[1]);
+  char buffer[4096];
+  for (;;) {
+    pollfd readable{pipeEnds[0], POLLIN, 0};
+    const int ready = ::poll(&readable, 1, 100);
+    if (stopRequested()) break;
+    if (ready <= 0) continue;  // a time-out, or EINTR from the stop signal
+    const ssize_t n = ::read(pipeEnds[0], buffer, sizeof buffer);
+    if (n <= 0) break;  // the command closed its output
+    output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipeEnds[0]);
+  if (stopRequested()) ::kill(-pid, SIGTERM);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  stopIfInterrupted();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace wpg::cli
