@@ -83,7 +83,7 @@ endif()
 
 if(WPG_BUILD_TESTS)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp sim/sensor_model_test.cpp sim/elastic_joints_test.cpp
-          sim/disturbances_test.cpp
+          sim/disturbances_test.cpp sim/output_files_test.cpp
           LIBS wpg::sim wpg::config)
   wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp

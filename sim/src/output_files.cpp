@@ -48,7 +48,13 @@ void writeAtomically(const std::string& path, const std::function<void(std::ostr
   {
     std::ofstream out(temporary);
     if (!out) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    write(out);
+    try {
+      write(out);
+    } catch (...) {  // the writer failed: nothing of it stays
+      out.close();
+      std::remove(temporary.c_str());
+      throw;
+    }
     out.flush();
     if (!out) {
       const std::string why = std::strerror(errno);
