@@ -3,7 +3,7 @@
 // process with a time limit. Every run must end by exiting (no signal: no crash), within 60 s (no
 // hang), with an exit code the command may give (plan: 0 or 2; sim: 0, 1 fell, 2, or 5 when the
 // physics of a valid but absurd robot fail), a message that names the mutated file when it
-// exits 2, and nothing left in the output directory when it fails.
+// exits 2, and nothing left in the output directory (also its working directory) when it fails.
 //
 //   wpg_cli_fuzz WPG ROOT [RUNS_PER_FORMAT]
 
@@ -44,10 +44,13 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-/// Runs `argv` with stdout and stderr into `log`, killed after `limit`.
-Outcome run(const std::vector<std::string>& argv, const std::string& log, std::chrono::seconds limit) {
+/// Runs `argv` in the directory `cwd` (relative outputs land there) with stdout and stderr into
+/// `log`, killed after `limit`.
+Outcome run(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log,
+            std::chrono::seconds limit) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    if (::chdir(cwd.c_str()) != 0) ::_exit(125);
     std::FILE* out = std::freopen(log.c_str(), "w", stdout);
     if (!out || ::dup2(STDOUT_FILENO, STDERR_FILENO) < 0) ::_exit(126);
     std::vector<char*> args;
@@ -92,7 +95,7 @@ struct Fuzzer {
              const std::string& input, const std::string& out) {
     fs::remove_all(out);
     fs::create_directories(out);
-    const Outcome o = run(argv, work + "/log.txt", std::chrono::seconds(60));
+    const Outcome o = run(argv, out, work + "/log.txt", std::chrono::seconds(60));
     ++runs;
     if (o.timedOut) return fail("hang (killed after 60 s)", argv, o, input);
     if (!o.exited) return fail("killed by signal " + std::to_string(o.code), argv, o, input);
