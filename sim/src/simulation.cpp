@@ -137,10 +137,6 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
       springs_[joint(name.substr(0, name.size() - suffix.size()))] = j;
   }
 
-  feet_[0].soleSite = site("left_sole_site");
-  feet_[1].soleSite = site("right_sole_site");
-  if (start) placeRobot(*start);
-
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
       const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
@@ -159,6 +155,7 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   imuOrientation_ = sensor("imu_orientation");
   imuGyro_ = sensor("imu_gyro");
   imuAccelerometer_ = sensor("imu_accelerometer");
+  if (start) placeRobot(*start);  // on the sole sites found above
 
   // Terrain must not intersect the robot in its start pose.
   for (int i = 0; i < data_->ncon; ++i) {

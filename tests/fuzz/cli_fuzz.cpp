@@ -30,19 +30,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using wpg::fuzz::readFile;
+
 struct Outcome {
   bool exited = false;
   int code = -1;  ///< the exit code, or the signal
   bool timedOut = false;
   std::string output;
 };
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Runs `argv` in the directory `cwd` (relative outputs land there) with stdout and stderr into
 /// `log`, killed after `limit`.

@@ -27,13 +27,6 @@ namespace {
 const std::string kRoot = WPG_SOURCE_DIR;
 constexpr const char* kSource = "fuzzed.yaml";
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> filesIn(const std::string& directory) {
   std::vector<std::string> out;
   for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/" + directory)) {

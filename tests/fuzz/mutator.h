@@ -6,11 +6,21 @@
 
 #include <array>
 #include <cctype>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace wpg::fuzz {
+
+/// The whole text of a file (an original to mutate, or what a run printed).
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 class YamlMutator {
  public:

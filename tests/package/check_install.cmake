@@ -25,8 +25,8 @@ string(RANDOM LENGTH 8 suffix)
 set(moved /tmp/wpg-installed-${suffix})
 file(REMOVE_RECURSE ${moved})
 file(RENAME ${prefix} ${moved})
-file(COPY ${SOURCE_DIR}/tests/package/installed_wpg.sh DESTINATION ${moved})
-execute_process(COMMAND unshare --mount sh -c "mount -t tmpfs none \"$1\" && sh \"$2\" \"$3\" \"$1\""
+file(COPY ${SOURCE_DIR}/tests/package/installed_wpg.sh ${SOURCE_DIR}/tests/cli/common.sh DESTINATION ${moved})
+execute_process(COMMAND unshare --mount sh -c "mount -t tmpfs none \"$1\" && bash \"$2\" \"$3\" \"$1\""
                         hide ${SOURCE_DIR} ${moved}/installed_wpg.sh ${moved}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(REMOVE_RECURSE ${moved})

@@ -17,41 +17,39 @@ namespace {
 
 /// The trajectories every dt seconds, a header row of names and units first.
 void planRows(std::ostream& out, const planner::WalkingPattern& p, double dt) {
-  {
-    out << std::setprecision(9);
-    out << "t[s],phase,stance";
-    for (const char* name : {"left", "right"}) {
-      for (const char* q : {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]",
-                            "qw", "qx", "qy", "qz", "phi_F[rad]", "phi_T[rad]", "contact"}) {
-        out << "," << name << "_" << q;
+  out << std::setprecision(9);
+  out << "t[s],phase,stance";
+  for (const char* name : {"left", "right"}) {
+    for (const char* q : {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]",
+                          "qw", "qx", "qy", "qz", "phi_F[rad]", "phi_T[rad]", "contact"}) {
+      out << "," << name << "_" << q;
+    }
+  }
+  for (const char* name : {"rmt", "com"}) {
+    for (const char* q :
+         {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]"}) {
+      out << "," << name << "_" << q;
+    }
+  }
+  out << ",zmp_x[m],zmp_y[m],zmp_z[m]\n";
+  const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
+  for (long k = 0; k <= steps; ++k) {
+    const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
+    out << s.t << "," << (s.doubleSupport ? "DS" : "SS") << ","
+        << (s.stance == planner::Side::kLeft ? "left" : "right");
+    for (const planner::FootSample* f : {&s.left, &s.right}) {
+      for (const Eigen::Vector3d* v : {&f->motion.position, &f->motion.velocity, &f->motion.acceleration}) {
+        out << "," << v->x() << "," << v->y() << "," << v->z();
+      }
+      out << "," << f->orientation.w() << "," << f->orientation.x() << "," << f->orientation.y() << ","
+          << f->orientation.z() << "," << f->phi_F << "," << f->phi_T << "," << f->inContact;
+    }
+    for (const planner::PointMotion* m : {&s.rmt, &s.com}) {
+      for (const Eigen::Vector3d* v : {&m->position, &m->velocity, &m->acceleration}) {
+        out << "," << v->x() << "," << v->y() << "," << v->z();
       }
     }
-    for (const char* name : {"rmt", "com"}) {
-      for (const char* q :
-           {"x[m]", "y[m]", "z[m]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ax[m/s2]", "ay[m/s2]", "az[m/s2]"}) {
-        out << "," << name << "_" << q;
-      }
-    }
-    out << ",zmp_x[m],zmp_y[m],zmp_z[m]\n";
-    const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
-    for (long k = 0; k <= steps; ++k) {
-      const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
-      out << s.t << "," << (s.doubleSupport ? "DS" : "SS") << ","
-          << (s.stance == planner::Side::kLeft ? "left" : "right");
-      for (const planner::FootSample* f : {&s.left, &s.right}) {
-        for (const Eigen::Vector3d* v : {&f->motion.position, &f->motion.velocity, &f->motion.acceleration}) {
-          out << "," << v->x() << "," << v->y() << "," << v->z();
-        }
-        out << "," << f->orientation.w() << "," << f->orientation.x() << "," << f->orientation.y() << ","
-            << f->orientation.z() << "," << f->phi_F << "," << f->phi_T << "," << f->inContact;
-      }
-      for (const planner::PointMotion* m : {&s.rmt, &s.com}) {
-        for (const Eigen::Vector3d* v : {&m->position, &m->velocity, &m->acceleration}) {
-          out << "," << v->x() << "," << v->y() << "," << v->z();
-        }
-      }
-      out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
-    }
+    out << "," << s.zmp.x() << "," << s.zmp.y() << "," << s.zmp.z() << "\n";
   }
 }
 

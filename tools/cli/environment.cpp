@@ -5,22 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <array>
 #include <cerrno>
 #include <csignal>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <memory>
-#include <set>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "cli.h"
 
@@ -36,14 +26,22 @@ std::string pythonForPlots() {
   return onPath;
 }
 
-/// Runs a shell command, returns its exit status and its combined output.
-std::string dataDirectory() {
+namespace {
+
+std::string locateDataDirectory() {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
   if (error) throw wpg::IoError("cannot find wpg's own path (/proc/self/exe): " + error.message());
   if (fs::equivalent(self, WPG_BUILD_DIR, error)) return WPG_SOURCE_DIR;  // the build tree's wpg
   return (self / WPG_DATA_FROM_BIN).lexically_normal().string();
+}
+
+}  // namespace
+
+std::string dataDirectory() {
+  static const std::string directory = locateDataDirectory();  // where the executable lies: fixed for the process
+  return directory;
 }
 
 int runCommand(const std::string& command, std::string& output) {

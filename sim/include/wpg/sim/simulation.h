@@ -36,11 +36,8 @@
 namespace wpg::sim {
 
 // A model or world that cannot be used (missing file, MJCF error, unknown names, terrain in the way
-// of the start pose) is an InputError; physics that fail while running is a SimulationError.
-using wpg::InputError;
-using wpg::InternalError;
-using wpg::InvalidArgumentError;
-using wpg::SimulationError;
+// of the start pose) is a wpg::InputError; physics that fail while running is a wpg::SimulationError
+// (wpg/planner/error.h).
 
 using controllers::ImuReading;
 using controllers::Wrench;
