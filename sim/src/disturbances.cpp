@@ -50,7 +50,7 @@ DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const
 
 void DisturbanceSchedule::apply(double t, Simulation& simulation, SensorModel& sensors) {
   if (pushing_) {
-    for (const Push& p : d_.pushes) simulation.setExternalForce(p.body, Eigen::Vector3d::Zero());
+    for (int body : pushBodies_) simulation.setExternalForce(body, Eigen::Vector3d::Zero());
   }
   pushing_ = false;
   for (std::size_t i = 0; i < d_.pushes.size(); ++i) {
@@ -61,7 +61,7 @@ void DisturbanceSchedule::apply(double t, Simulation& simulation, SensorModel& s
         sum += d_.pushes[j].force;
       }
     }
-    simulation.setExternalForce(d_.pushes[i].body, sum);
+    simulation.setExternalForce(pushBodies_[i], sum);
     pushing_ = true;
   }
   SensorModel::Faults faults;

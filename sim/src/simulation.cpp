@@ -386,7 +386,13 @@ void Simulation::translateRobot(const Eigen::Vector3d& offset) {
 }
 
 void Simulation::setExternalForce(const std::string& body, const Eigen::Vector3d& force) {
-  const int id = controllers::modelId(*model_, modelPath_, mjOBJ_BODY, body);
+  setExternalForce(controllers::modelId(*model_, modelPath_, mjOBJ_BODY, body), force);
+}
+
+void Simulation::setExternalForce(int id, const Eigen::Vector3d& force) {
+  if (id < 0 || id >= model_->nbody) {
+    throw InvalidArgumentError("setExternalForce: body " + std::to_string(id) + " of " + std::to_string(model_->nbody));
+  }
   const Eigen::Vector3d world = rotateToWorld(force);
   for (int i = 0; i < 3; ++i) {
     data_->xfrc_applied[6 * id + i] = world[i];

@@ -357,6 +357,8 @@ TEST(Falls, APushIsDetectedWithItsReasonAndTime) {
   EXPECT_LT(fall.time, 3.0);
   EXPECT_FALSE(fall.detail.empty());
   EXPECT_THROW(s.setExternalForce("tail", Eigen::Vector3d::Zero()), InputError);
+  EXPECT_THROW(s.setExternalForce(-1, Eigen::Vector3d::Zero()), InvalidArgumentError);
+  EXPECT_THROW(s.setExternalForce(s.model().nbody, Eigen::Vector3d::Zero()), InvalidArgumentError);
 }
 
 TEST(Standing, IsDeterministic) {

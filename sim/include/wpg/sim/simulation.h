@@ -164,6 +164,8 @@ class Simulation {
   /// An external force [N] on a body's centre of mass until changed (a push); InputError for
   /// an unknown body.
   void setExternalForce(const std::string& body, const Eigen::Vector3d& force);
+  /// The same on the body with this id (no name lookup: for the control loop).
+  void setExternalForce(int body, const Eigen::Vector3d& force);
 
   /// World position of a site [m].
   Eigen::Vector3d sitePosition(const std::string& name) const;
