@@ -30,6 +30,7 @@ include(CMakePackageConfigHelpers)
 include(cmake/WpgComponent.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/WpgMuJoCo.cmake)
 
 add_subdirectory(planner)
 add_subdirectory(controllers)

@@ -1,7 +1,6 @@
 # wpg::sim — the simulated robot: the MuJoCo world of a scenario, its sensors through the sensor
 # model, the closed loop that hosts the controller (controllers/ does not depend on this), the
 # metrics of a run.
-find_package(mujoco REQUIRED)
 wpg_component(sim SOURCES src/simulation.cpp src/sensor_model.cpp src/closed_loop.cpp src/metrics.cpp
               src/disturbances.cpp src/output_files.cpp
               PUBLIC wpg::planner wpg::controllers mujoco::mujoco)
@@ -15,11 +14,14 @@ target_include_directories(wpg_sim_parameters INTERFACE
 target_link_libraries(wpg_sim_parameters INTERFACE wpg::controller_parameters)
 install(TARGETS wpg_sim_parameters EXPORT wpgTargets)
 
-# wpg::render — headless off-screen rendering (OSMesa) of a simulation, PNG frames and videos.
-# Separate from wpg::sim so that a simulation without rendering never touches GL.
-find_library(WPG_OSMESA_LIBRARY OSMesa REQUIRED)
+# wpg::render — headless off-screen rendering (EGL or OSMesa) of a simulation, PNG frames and videos.
+# Separate from wpg::sim so that a simulation without rendering never touches GL. The GL backends
+# are loaded at run time (gl_context.h): only their headers are needed here, and neither library
+# is linked, so the exported package names no library of this machine. stb_image_write is
+# compiled in from its header (png_writer.cpp).
 find_path(WPG_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
-find_library(WPG_STB_LIBRARY stb REQUIRED)
+find_path(WPG_EGL_INCLUDE EGL/egl.h REQUIRED)
 find_path(WPG_STB_INCLUDE stb/stb_image_write.h REQUIRED)
-wpg_component(render SOURCES src/renderer.cpp src/video.cpp PUBLIC wpg::sim PRIVATE ${WPG_OSMESA_LIBRARY} ${WPG_STB_LIBRARY})
-target_include_directories(wpg_render PRIVATE ${WPG_OSMESA_INCLUDE} ${WPG_STB_INCLUDE})
+wpg_component(render SOURCES src/renderer.cpp src/gl_context.cpp src/png_writer.cpp src/video.cpp
+              PUBLIC wpg::sim PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(wpg_render PRIVATE ${WPG_OSMESA_INCLUDE} ${WPG_EGL_INCLUDE} ${WPG_STB_INCLUDE})

@@ -1,6 +1,10 @@
 #include "wpg/controllers/robot_model.h"
 
+#include <dlfcn.h>
+
 #include "wpg/planner/error.h"
+
+static_assert(mjVERSION_HEADER == WPG_MUJOCO_VERSION_NUMBER, "the MuJoCo headers are not the pinned version");
 
 namespace wpg::controllers {
 namespace {
@@ -36,7 +40,23 @@ int modelId(const mjModel& model, const std::string& modelName, mjtObj type, con
   return i;
 }
 
+std::string mujocoVersionName(int number) {
+  return std::to_string(number / 1000000) + "." + std::to_string(number / 1000 % 1000) + "." +
+         std::to_string(number % 1000);
+}
+
+int builtMujocoVersion() { return mjVERSION_HEADER; }
+
+void requireLoadedMujoco() {
+  if (mj_version() == mjVERSION_HEADER) return;
+  Dl_info library{};
+  const bool known = dladdr(reinterpret_cast<void*>(&mj_version), &library) != 0 && library.dli_fname;
+  throw wpg::InternalError("wpg was built on MuJoCo " + mujocoVersionName(mjVERSION_HEADER) + " but loaded MuJoCo " +
+                           mujocoVersionName(mj_version()) + " (" + (known ? library.dli_fname : "?") + ")");
+}
+
 RobotModel::RobotModel(const std::string& path) : path_(path), model_(nullptr, mj_deleteModel) {
+  requireLoadedMujoco();
   char error[1024] = "";
   model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
   if (!model_) throw wpg::InputError(path + ": cannot load the controller's robot model: " + error);

@@ -3,7 +3,6 @@
 #include "wpg/controllers/robot_model.h"
 #include "wpg/sim/video.h"
 
-#include <GL/osmesa.h>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -40,8 +39,7 @@ OverlayPlan overlayPlan(const planner::Scenario& scenario, const planner::RobotP
 }
 
 struct OffscreenRenderer::Gl {
-  OSMesaContext context = nullptr;
-  std::vector<unsigned char> windowBuffer;  // OSMesa's default framebuffer (MuJoCo draws off-screen)
+  std::unique_ptr<GlContext> context;  // MuJoCo draws into its off-screen framebuffer in it
   mjModel* model = nullptr;                 // copy with the off-screen buffer size asked for
   mjData* data = nullptr;                   // the simulation's state, copied per frame
   mjvScene scene;
@@ -55,7 +53,6 @@ struct OffscreenRenderer::Gl {
     if (sceneMade) mjv_freeScene(&scene);
     if (data) mj_deleteData(data);
     if (model) mj_deleteModel(model);
-    if (context) OSMesaDestroyContext(context);
   }
 };
 
@@ -88,14 +85,10 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
     throw InputError("off-screen buffer sides must be at most " + std::to_string(kMaxFrameSide) + " px");
   }
 
-  // OSMesa context, current on this thread, with a window buffer of the frame's size.
+  // A headless GL context of the backend asked for (or the default), current on this thread.
   Gl& gl = *gl_;
-  gl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
-  if (!gl.context) throw IoError("OSMesa: cannot create an off-screen GL context");
-  gl.windowBuffer.resize(static_cast<std::size_t>(w) * h * 4);
-  if (!OSMesaMakeCurrent(gl.context, gl.windowBuffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-    throw IoError("OSMesa: cannot make the off-screen GL context current");
-  }
+  glChoice_ = chooseGlBackend(settings.gl);
+  gl.context = std::make_unique<GlContext>(glChoice_.backend, w, h);
 
   // MuJoCo's rendering state on a copy of the model with the buffer size and quality asked for.
   gl.model = mj_copyModel(nullptr, &m);
@@ -202,7 +195,8 @@ void addSegment(mjvScene& scene, const Eigen::Vector3d& a, const Eigen::Vector3d
                 const float rgba[4]) {
   const mjtNum zero[3] = {0, 0, 0};
   mjvGeom* g = addGeom(scene, mjGEOM_LINE, zero, zero, nullptr, rgba);
-  if (g) mjv_makeConnector(g, mjGEOM_LINE, pixels, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  const mjtNum from[3] = {a.x(), a.y(), a.z()}, to[3] = {b.x(), b.y(), b.z()};
+  if (g) mjv_connector(g, mjGEOM_LINE, pixels, from, to);
 }
 
 void addSphere(mjvScene& scene, const Eigen::Vector3d& p, double radius, const float rgba[4]) {
@@ -264,9 +258,7 @@ void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner:
 const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& simulation,
                                                             const planner::PatternSample* sample, double planTime) {
   Gl& gl = *gl_;
-  if (!OSMesaMakeCurrent(gl.context, gl.windowBuffer.data(), GL_UNSIGNED_BYTE, settings_.width, settings_.height)) {
-    throw IoError("OSMesa: cannot make the off-screen GL context current");
-  }
+  gl.context->makeCurrent();
   // The simulation's state on the renderer's own data, with everything derived from it.
   const mjModel& m = simulation.model();
   const mjData& d = simulation.data();

@@ -91,16 +91,16 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
     : modelPath_(modelPath),
       placement_(placement),
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
+  controllers::requireLoadedMujoco();
   const std::string xml = composeWorld(readText(modelPath), terrain, placement, patches);
   // Load from memory through a virtual file system (large: on the heap).
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "wpg_world.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(vfs.get());
     throw InternalError(modelPath + ": cannot stage the world model in memory");
   }
-  const int file = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
   model_.reset(mj_loadXML(name, vfs.get(), error, sizeof(error)));
   mj_deleteVFS(vfs.get());
@@ -161,7 +161,7 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     if (c.dist < -0.002) {
-      const int worldGeom = model_->body_rootid[model_->geom_bodyid[c.geom1]] == rootBody_ ? c.geom2 : c.geom1;
+      const int worldGeom = model_->body_rootid[model_->geom_bodyid[c.geom[0]]] == rootBody_ ? c.geom[1] : c.geom[0];
       const char* geomName = mj_id2name(model_.get(), mjOBJ_GEOM, worldGeom);
       const std::string message = modelPath + ": '" + (geomName ? geomName : "?") +
                                   "' intersects the robot in its start pose by " + std::to_string(-c.dist) + " m";
@@ -315,7 +315,7 @@ FootContact Simulation::contact(planner::Side side) const {
     if (k.dist > 0.0) continue;  // within the margin, not touching
     for (int segment = 0; segment < 2; ++segment) {
       for (int id : footGeoms_[s][segment]) {
-        if (k.geom1 == id || k.geom2 == id) (segment == 0 ? c.heel : c.toe) = true;
+        if (k.geom[0] == id || k.geom[1] == id) (segment == 0 ? c.heel : c.toe) = true;
       }
     }
   }
@@ -343,13 +343,13 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& k = data_->contact[i];
-    if (!isFootGeom(k.geom1) && !isFootGeom(k.geom2)) continue;
+    if (!isFootGeom(k.geom[0]) && !isFootGeom(k.geom[1])) continue;
     mjtNum local[6];
     mj_contactForce(model_.get(), data_.get(), i, local);
     // The contact frame's rows are its axes (normal first); the force acts on geom2 along +normal.
     const Eigen::Matrix3d axes = frame(k.frame);
     Eigen::Vector3d f = rotateToScenario(axes.transpose() * Eigen::Vector3d(local[0], local[1], local[2]));
-    if (isFootGeom(k.geom1)) f = -f;  // the force on the foot
+    if (isFootGeom(k.geom[0])) f = -f;  // the force on the foot
     const Eigen::Vector3d p = toScenario(k.pos);
     force += f;
     moment += p.cross(f);
@@ -419,7 +419,7 @@ FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& k = data_->contact[i];
     if (k.dist > 0.0) continue;
-    for (int geom : {k.geom1, k.geom2}) {
+    for (int geom : {k.geom[0], k.geom[1]}) {
       const bool robot = model_->body_rootid[model_->geom_bodyid[geom]] == rootBody_;
       if (robot && !isFootGeom(geom)) {
         const char* body = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[geom]);

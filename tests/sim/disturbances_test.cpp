@@ -84,8 +84,8 @@ TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
   int onPatch = 0;
   for (int c = 0; c < sim.data().ncon; ++c) {
     const mjContact& contact = sim.data().contact[c];
-    EXPECT_TRUE(contact.geom1 == geom || contact.geom2 == geom) << "a contact off the patch";
-    if (contact.geom1 == geom || contact.geom2 == geom) {
+    EXPECT_TRUE(contact.geom[0] == geom || contact.geom[1] == geom) << "a contact off the patch";
+    if (contact.geom[0] == geom || contact.geom[1] == geom) {
       EXPECT_NEAR(contact.friction[0], 0.3, 1e-12);
       ++onPatch;
     }

@@ -99,7 +99,7 @@ struct JointModes {
 std::vector<JointModes> jointModes(const Simulation& s) {
   const mjModel& m = s.model();
   std::vector<mjtNum> dense(static_cast<std::size_t>(m.nv * m.nv));
-  mj_fullM(&m, dense.data(), s.data().qM);
+  mj_fullM(&m, &s.data(), dense.data());
   const Eigen::MatrixXd M = Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(dense.data(), m.nv, m.nv);
   const Eigen::MatrixXd Minv = M.inverse();
   std::vector<JointModes> modes;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "wpg/controllers/robot_model.h"
 
 namespace wpg::cli {
 
@@ -145,12 +146,15 @@ int main(int argc, char** argv) {
   keepFreedMemory();
   mju_user_warning = mujocoWarning;
   try {
+    wpg::controllers::requireLoadedMujoco();
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::fputs(kUsage, args.empty() ? stderr : stdout);
       return args.empty() ? kBadInput : 0;
     }
     if (args[0] == "--version") {
-      std::printf("wpg %s (MuJoCo %s), data in %s\n", WPG_VERSION, mj_versionString(), dataDirectory().c_str());
+      std::printf("wpg %s (MuJoCo %s, built on %s), data in %s\n", WPG_VERSION, mj_versionString(),
+                  wpg::controllers::mujocoVersionName(wpg::controllers::builtMujocoVersion()).c_str(),
+                  dataDirectory().c_str());
       return 0;
     }
     const std::set<std::string> commands = {"plan", "sim", "compare", "snapshot", "report", "sweep"};

@@ -14,6 +14,17 @@ namespace wpg::controllers {
 /// name is a wpg::InputError "<modelName>: the model has no <kind> '<name>'".
 int modelId(const mjModel& model, const std::string& modelName, mjtObj type, const std::string& name);
 
+/// "X.Y.Z" of a MuJoCo version number X * 10^6 + Y * 10^3 + Z (mjVERSION_HEADER, mj_version()).
+std::string mujocoVersionName(int number);
+
+/// The MuJoCo wpg was built on: the version pinned in tools/python-requirements.txt, which is the
+/// headers' mjVERSION_HEADER (CMake checks that).
+int builtMujocoVersion();
+
+/// Checks that the MuJoCo library loaded into this process (mj_version()) is the one wpg was built
+/// on; throws wpg::InternalError naming both versions and the loaded library's file otherwise.
+void requireLoadedMujoco();
+
 /// An mjModel loaded from an MJCF file, owned.
 class RobotModel {
  public:

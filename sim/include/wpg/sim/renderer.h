@@ -1,6 +1,7 @@
 #pragma once
-// Headless off-screen rendering of a simulation with MuJoCo's renderer in an OSMesa context (no X
-// server, no GPU): RGB frames of the robot, its world and the walking pattern's overlays.
+// Headless off-screen rendering of a simulation with MuJoCo's renderer in an EGL or OSMesa context
+// (gl_context.h; no X server, no GPU needed): RGB frames of the robot, its world and the walking
+// pattern's overlays.
 //
 // Only the objects of this header create a GL context; a simulation without one pays nothing.
 //
@@ -13,10 +14,13 @@
 // | quality          | -    | fast: no shadows, no multisampling; good: shadows, 4x MSAA,      |
 // |                  |      | reflections (several times slower in software)                   |
 // | overlays         | -    | which of the walking pattern's overlays are drawn                 |
+// | gl               | -    | egl or osmesa; unset: $WPG_GL, else EGL where it works, else      |
+// |                  |      | OSMesa (chooseGlBackend)                                          |
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +28,7 @@
 #include "wpg/planner/robot_parameters.h"
 #include "wpg/planner/scenario.h"
 #include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/gl_context.h"
 #include "wpg/sim/simulation.h"
 
 namespace wpg::sim {
@@ -51,6 +56,7 @@ struct RenderSettings {
   CameraView camera = CameraView::kTrack;
   RenderQuality quality = RenderQuality::kFast;
   Overlays overlays;
+  std::optional<GlBackend> gl;
 };
 
 /// What the overlays show that does not change during a run.
@@ -66,7 +72,8 @@ OverlayPlan overlayPlan(const planner::Scenario& scenario, const planner::RobotP
                         const planner::WalkingPattern& pattern, const std::string& collocation);
 
 /// Renders frames of one simulation. Throws InputError if the frame does not fit the off-screen
-/// buffer (the message says how to raise it) or no OSMesa context can be made.
+/// buffer (the message says how to raise it) or the GL backend's library is missing, IoError if it
+/// cannot make a context.
 class OffscreenRenderer {
  public:
   OffscreenRenderer(const Simulation& simulation, const RenderSettings& settings, OverlayPlan plan);
@@ -81,13 +88,16 @@ class OffscreenRenderer {
 
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
+  /// The GL backend rendering, and why it was chosen.
+  const GlChoice& glChoice() const { return glChoice_; }
 
  private:
-  struct Gl;  // the OSMesa context and MuJoCo's rendering state
+  struct Gl;  // the GL context and MuJoCo's rendering state
   void addOverlays(const Simulation& simulation, const planner::PatternSample* sample);
   void placeCamera(const Simulation& simulation);
 
   RenderSettings settings_;
+  GlChoice glChoice_;
   OverlayPlan plan_;
   std::unique_ptr<Gl> gl_;
   std::vector<unsigned char> upsideDown_, pixels_;
