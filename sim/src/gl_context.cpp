@@ -127,10 +127,22 @@ void GlContext::Impl::makeEgl() {
   egl = std::make_unique<Egl>(library);
   display = egl->display();
   if (display == EGL_NO_DISPLAY) throw IoError("GL backend egl: no EGL device and no surfaceless display");
-  const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                               EGL_RED_SIZE,     8,               EGL_GREEN_SIZE,      8,
-                               EGL_BLUE_SIZE,    8,               EGL_ALPHA_SIZE,      8,
-                               EGL_DEPTH_SIZE,   24,              EGL_STENCIL_SIZE,    8,
+  const EGLint attributes[] = {EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
+                               EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_DEPTH_SIZE,
+                               24,
+                               EGL_STENCIL_SIZE,
+                               8,
                                EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
@@ -174,7 +186,8 @@ void GlContext::makeCurrent() {
       backend_ == GlBackend::kEgl
           ? g.egl->makeCurrent(g.display, EGL_NO_SURFACE, EGL_NO_SURFACE, g.eglContext) == EGL_TRUE
           : g.osmesaMakeCurrent(g.osmesa, g.windowBuffer.data(), GL_UNSIGNED_BYTE, g.width, g.height) == GL_TRUE;
-  if (!current) throw IoError(std::string("GL backend ") + glBackendName(backend_) + ": cannot make the context current");
+  if (!current)
+    throw IoError(std::string("GL backend ") + glBackendName(backend_) + ": cannot make the context current");
 }
 
 GlChoice chooseGlBackend(const std::optional<GlBackend>& asked) {

@@ -40,8 +40,8 @@ OverlayPlan overlayPlan(const planner::Scenario& scenario, const planner::RobotP
 
 struct OffscreenRenderer::Gl {
   std::unique_ptr<GlContext> context;  // MuJoCo draws into its off-screen framebuffer in it
-  mjModel* model = nullptr;                 // copy with the off-screen buffer size asked for
-  mjData* data = nullptr;                   // the simulation's state, copied per frame
+  mjModel* model = nullptr;            // copy with the off-screen buffer size asked for
+  mjData* data = nullptr;              // the simulation's state, copied per frame
   mjvScene scene;
   mjvCamera camera;
   mjvOption option;
