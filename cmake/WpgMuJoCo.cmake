@@ -98,3 +98,15 @@ if(NOT wpg_mujoco_imported)
 endif()
 set(WPG_MUJOCO_LIBRARY "${wpg_mujoco_imported}")
 message(STATUS "MuJoCo ${WPG_MUJOCO_VERSION} from ${WPG_MUJOCO_SOURCE}: ${WPG_MUJOCO_LIBRARY}")
+
+# The relocatable install carries its MuJoCo: the library under its SONAME beside wpg's libraries
+# (the installed wpg finds it through the rpath $ORIGIN/../lib) and the headers (for consumers of
+# wpg::sim, whose headers include mujoco.h); wpgConfig.cmake makes mujoco::mujoco of them.
+get_filename_component(wpg_mujoco_real ${WPG_MUJOCO_LIBRARY} REALPATH)
+execute_process(COMMAND objdump -p ${wpg_mujoco_real} OUTPUT_VARIABLE wpg_mujoco_dynamic)
+if(NOT wpg_mujoco_dynamic MATCHES "SONAME +([^\n ]+)")
+  message(FATAL_ERROR "${wpg_mujoco_real}: no SONAME")
+endif()
+set(WPG_MUJOCO_SONAME ${CMAKE_MATCH_1})
+install(FILES ${wpg_mujoco_real} DESTINATION ${CMAKE_INSTALL_LIBDIR} RENAME ${WPG_MUJOCO_SONAME})
+install(DIRECTORY ${WPG_MUJOCO_INCLUDE_DIR}/mujoco DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

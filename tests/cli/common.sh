@@ -1,8 +1,10 @@
 # Shared by the CLI end-to-end tests: a scratch directory removed on exit, and check NAME
 # CONDITION... which prints ok/FAIL and counts failures. Sourced with the wpg binary and the
-# project root as $1 and $2.
+# project root as $1 and $2; $python is the Python with matplotlib.
 wpg="$1"
 root="$2"
+# The Python with the project's PyPI packages (matplotlib, numpy): WPG_PYTHON, else the .venv.
+python="${WPG_PYTHON:-$root/.venv/bin/python}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0

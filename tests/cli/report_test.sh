@@ -4,7 +4,6 @@
 # log, a non-empty output directory) gives a clear error, exit code 2 and no half-written report.
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
-python=/usr/bin/python3
 
 "$wpg" report "$root/scenarios/flat_10_steps.yaml" --out "$work/report" >"$work/out" 2>&1
 check "report exits 0" test $? -eq 0

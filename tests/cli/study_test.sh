@@ -7,7 +7,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 study="$root/tools/study/stiffness.py"
 platform="$root/scenarios/platform_12_5cm.yaml"
 
-/usr/bin/python3 "$study" "$wpg" "$work" "$platform" --scales 1,2 >"$work/out" 2>&1
+"$python" "$study" "$wpg" "$work" "$platform" --scales 1,2 >"$work/out" 2>&1
 check "study exits 0" test $? -eq 0
 cat "$work/out"
 csv="$work/platform_12_5cm_stiffness.csv"
@@ -20,11 +20,11 @@ check "CSV: stiffer joints, another error" \
 check "figure written" test -s "$work/platform_12_5cm_stiffness.png"
 
 mkdir "$work/empty"
-/usr/bin/python3 "$study" "$wpg" "$work/empty" "$platform" --scales 1,x >"$work/out" 2>&1
+"$python" "$study" "$wpg" "$work/empty" "$platform" --scales 1,x >"$work/out" 2>&1
 check "bad --scales: exit 2" test $? -eq 2
 check "bad --scales: named" grep -q "scales" "$work/out"
 check "bad --scales: nothing written" test -z "$(ls "$work/empty")"
-/usr/bin/python3 "$study" "$wpg" "$work/none" "$platform" >"$work/out" 2>&1
+"$python" "$study" "$wpg" "$work/none" "$platform" >"$work/out" 2>&1
 check "missing output directory: exit 2" test $? -eq 2
 
 [ "$failures" -eq 0 ]

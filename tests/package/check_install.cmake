@@ -13,6 +13,18 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# The exported package names no absolute path of the build machine: not the source or build tree,
+# not the virtual environment, not a system library.
+file(GLOB exported ${prefix}/lib/cmake/wpg/*.cmake)
+foreach(file ${exported})
+  file(READ ${file} text)
+  foreach(forbidden ${SOURCE_DIR} ${BUILD_DIR} /usr/lib /usr/include /usr/local)
+    string(FIND "${text}" "${forbidden}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${file} names the build machine's path ${forbidden}")
+    endif()
+  endforeach()
+endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/consumer -B ${WORK_DIR}/consumer
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
@@ -26,7 +38,14 @@ set(moved /tmp/wpg-installed-${suffix})
 file(REMOVE_RECURSE ${moved})
 file(RENAME ${prefix} ${moved})
 file(COPY ${SOURCE_DIR}/tests/package/installed_wpg.sh ${SOURCE_DIR}/tests/cli/common.sh DESTINATION ${moved})
-execute_process(COMMAND unshare --mount sh -c "mount -t tmpfs none \"$1\" && bash \"$2\" \"$3\" \"$1\""
+# A Python for the figures outside the source tree and its .venv: the pinned packages marked 'plots'
+# (no MuJoCo: the installed wpg must carry its own), from pip's cache when tools/setup filled it.
+file(STRINGS ${SOURCE_DIR}/tools/python-requirements.txt plots REGEX "# plots$")
+list(TRANSFORM plots REPLACE " *# plots$" "")
+run(/usr/bin/python3 -m venv ${moved}/python)
+run(${moved}/python/bin/python -m pip install -q --disable-pip-version-check --no-deps ${plots})
+execute_process(COMMAND ${CMAKE_COMMAND} -E env WPG_PYTHON=${moved}/python/bin/python
+                        unshare --mount sh -c "mount -t tmpfs none \"$1\" && bash \"$2\" \"$3\" \"$1\""
                         hide ${SOURCE_DIR} ${moved}/installed_wpg.sh ${moved}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(REMOVE_RECURSE ${moved})

@@ -6,7 +6,12 @@ target_link_libraries(wpg PRIVATE wpg::config wpg::planner wpg::controllers wpg:
 set(WPG_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/wpg)
 file(RELATIVE_PATH data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${WPG_DATA_DESTINATION})
 target_compile_definitions(wpg PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WPG_VERSION="${PROJECT_VERSION}"
-                                       WPG_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}" WPG_DATA_FROM_BIN="${data_from_bin}")
+                                       WPG_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}" WPG_DATA_FROM_BIN="${data_from_bin}"
+                                       WPG_VENV_PYTHON="${WPG_MUJOCO_PYTHON}")
+# The installed wpg loads the MuJoCo installed beside it (cmake/WpgMuJoCo.cmake), wherever the
+# prefix is moved.
+file(RELATIVE_PATH lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(wpg PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_bin}")
 install(TARGETS wpg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/sweeps
         DESTINATION ${WPG_DATA_DESTINATION})

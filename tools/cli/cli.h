@@ -152,8 +152,8 @@ inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
 using sim::writeAtomically;
 
 /// SimLog and the CSV files, one function each.
-/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3, else
-/// python3 on PATH.
+/// The Python interpreter with matplotlib: $WPG_PYTHON, else the project's .venv wpg was built with,
+/// else python3 on PATH.
 std::string pythonForPlots();
 /// Runs a shell command in its own process group, returns its exit status and its combined
 /// output. A stop (SIGINT, SIGTERM) ends the command and throws Interrupted; IoError when it

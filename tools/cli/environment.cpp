@@ -16,13 +16,16 @@
 
 namespace wpg::cli {
 
-/// The Python interpreter with Debian's matplotlib: $WPG_PYTHON, else /usr/bin/python3 (Debian's
-/// python3-matplotlib installs for it, not for other interpreters on PATH), else python3 on PATH.
+/// The Python interpreter with matplotlib: $WPG_PYTHON, else the project's virtual environment that
+/// wpg was built with (.venv/bin/python, filled by tools/setup from tools/python-requirements.txt),
+/// else python3 on PATH.
 std::string pythonForPlots() {
   if (const char* p = std::getenv("WPG_PYTHON"); p && *p) return p;
-  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  if (::access(WPG_VENV_PYTHON, X_OK) == 0) return WPG_VENV_PYTHON;
   const std::string onPath = sim::findOnPath("python3");
-  if (onPath.empty()) throw wpg::InputError("no python3 found (tools/setup installs python3-matplotlib)");
+  if (onPath.empty()) {
+    throw wpg::InputError("no Python for the plots: set WPG_PYTHON to one with matplotlib (tools/setup makes .venv)");
+  }
   return onPath;
 }
 

@@ -66,7 +66,7 @@ const char* const kUsage =
     "  --video FILE   (sim) render the run headless (OSMesa) into an H.264 MP4 (needs ffmpeg)\n"
     "  --frames DIR   (sim) render the run into DIR/frame_000000.png, ... (DIR new or empty)\n"
     "  --time S, --out FILE.png  (snapshot) render the closed loop at plan time S into a PNG\n"
-    "  --out DIR      (report) HTML report with the paper's figures (needs python3-matplotlib)\n"
+    "  --out DIR      (report) HTML report with the paper's figures (needs matplotlib: .venv, or WPG_PYTHON)\n"
     "  --jobs N       (sweep) runs at a time, one wpg sim process each (default: all cores)\n"
     "  --shard i/K    (sweep) only the runs i, i + K, ...; --collect DIR merges them into results.csv\n"
     "  --slurm        (sweep) submit as a Slurm job array (sbatch), task i running shard i/K; DIR\n"

@@ -87,7 +87,7 @@ int report(const std::vector<std::string>& args) {
   std::string output;
   if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
     throw wpg::InputError("report: " + python +
-                          " cannot import matplotlib; install Debian's python3-matplotlib (tools/setup does)");
+                          " cannot import matplotlib; set WPG_PYTHON to a Python with matplotlib (tools/setup fills .venv with it)");
   }
   const Inputs in = loadInputs(a);
   if (in.replan) {

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """How the torso error of the closed loop responds to the joint stiffness, cubic against quintic.
 
 Runs `wpg compare` on a scenario (default: the platform) with the compliant robot (--joints

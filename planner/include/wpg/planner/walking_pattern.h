@@ -66,7 +66,7 @@ struct PointMotion {
 
 struct FootSample {
   PointMotion motion;              ///< reference point (sole centre)
-  Eigen::Quaterniond orientation;  ///< heel segment
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< heel segment
   double phi_F = 0.0;              ///< toe-segment inclination [rad]
   double phi_T = 0.0;              ///< toe-joint angle [rad]
   bool inContact = false;          ///< planned ground contact
