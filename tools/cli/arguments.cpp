@@ -68,8 +68,8 @@ double parseNumber(const std::string& option, const std::string& text) {
 
 }  // namespace
 
-const std::set<std::string> kRenderOptions = {"--fps",     "--width",    "--height",   "--camera",
-                                              "--quality", "--overlays", "--offscreen"};
+const std::set<std::string> kRenderOptions = {"--fps",     "--width",    "--height",    "--camera",
+                                              "--quality", "--overlays", "--offscreen", "--gl"};
 std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b) {
   a.insert(b.begin(), b.end());
   return a;
@@ -191,6 +191,9 @@ CommandArguments parseCommandArguments(const std::vector<std::string>& args) {
       a.renderOptionGiven = true;
     } else if (arg == "--overlays") {
       a.render.overlays = parseOverlays(value());
+      a.renderOptionGiven = true;
+    } else if (arg == "--gl") {
+      a.render.gl = sim::parseGlBackend(value(), "--gl");
       a.renderOptionGiven = true;
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};

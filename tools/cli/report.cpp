@@ -86,8 +86,9 @@ int report(const std::vector<std::string>& args) {
   const std::string script = dataPath("tools/report/make_report.py");
   std::string output;
   if (runCommand(sim::shellQuoted(python) + " -c 'import matplotlib'", output) != 0) {
-    throw wpg::InputError("report: " + python +
-                          " cannot import matplotlib; set WPG_PYTHON to a Python with matplotlib (tools/setup fills .venv with it)");
+    throw wpg::InputError(
+        "report: " + python +
+        " cannot import matplotlib; set WPG_PYTHON to a Python with matplotlib (tools/setup fills .venv with it)");
   }
   const Inputs in = loadInputs(a);
   if (in.replan) {

@@ -45,6 +45,11 @@ void printDisturbance(const sim::DisturbanceOutcome& d) {
   }
 }
 
+/// The GL backend rendering, and why (the --gl option, WPG_GL, or the default).
+void printGlChoice(const sim::GlChoice& choice) {
+  std::printf("rendering         GL backend %s (%s)\n", sim::glBackendName(choice.backend), choice.reason.c_str());
+}
+
 }  // namespace
 
 int simulate(const std::vector<std::string>& args) {
@@ -78,6 +83,7 @@ int simulate(const std::vector<std::string>& args) {
   if (!a.video.empty() || !a.frames.empty()) {
     renderer = std::make_unique<sim::OffscreenRenderer>(simulation, a.render,
                                                         sim::overlayPlan(scenario, robot, pattern, mode));
+    printGlChoice(renderer->glChoice());
     if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, a.render.width, a.render.height, a.fps);
     if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, a.render.width, a.render.height);
   }
@@ -169,6 +175,7 @@ int snapshot(const std::vector<std::string>& args) {
   sim::Simulation& simulation = *owned;
   sim::OffscreenRenderer renderer(simulation, a.render,
                                   sim::overlayPlan(in.scenario, in.robot, pattern, modeName(in.options.collocation)));
+  printGlChoice(renderer.glChoice());
   loop.until = a.time;
   planner::PatternSample last;
   planner::Polygon lastSupport;  // the sample's polygon lives in a plan that ends with the run

@@ -65,11 +65,11 @@ struct PointMotion {
 };
 
 struct FootSample {
-  PointMotion motion;              ///< reference point (sole centre)
+  PointMotion motion;                                               ///< reference point (sole centre)
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< heel segment
-  double phi_F = 0.0;              ///< toe-segment inclination [rad]
-  double phi_T = 0.0;              ///< toe-joint angle [rad]
-  bool inContact = false;          ///< planned ground contact
+  double phi_F = 0.0;                                               ///< toe-segment inclination [rad]
+  double phi_T = 0.0;                                               ///< toe-joint angle [rad]
+  bool inContact = false;                                           ///< planned ground contact
 };
 
 /// The ideal task-space trajectories at one instant.
