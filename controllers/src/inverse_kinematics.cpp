@@ -63,8 +63,8 @@ ResolvedRateIk::ResolvedRateIk(const RobotModel& robot, const Eigen::VectorXd& q
 ResolvedRateIk::~ResolvedRateIk() = default;
 
 void ResolvedRateIk::step(const IkTargets& t, double dt) {
-  RowMatrix& J = J_;
-  RowMatrix &jp = jp_, &jr = jr_;
+  RowMatrix<kTasks>& J = J_;
+  RowMatrix<3>&jp = jp_, &jr = jr_;
   auto& xdot = xdot_;
 
   // Feet: position of the sole centre and orientation of the heel body.
@@ -100,7 +100,7 @@ void ResolvedRateIk::step(const IkTargets& t, double dt) {
   // Damped least squares and the posture gradient in the null space.
   // (noalias products write straight into the workspace: no temporaries on the heap.)
   const double lambda2 = parameters_.damping * parameters_.damping;
-  JJt_.noalias() = J * J.transpose();
+  JJt_.noalias() = J.lazyProduct(J.transpose());  // coefficient-wise: 18 x 18 dots of nv
   JJt_.diagonal().array() += lambda2;
   solver_.compute(JJt_);
   projected_ = solver_.solve(xdot);

@@ -8,9 +8,7 @@
 #include "wpg/planner/online_input.h"
 
 namespace wpg::sim {
-namespace {
 
-/// Mid-sole of the robot onto the plan's mid-foot (horizontally).
 void placeOnPlanStart(const planner::WalkingPattern& pattern, Simulation& simulation) {
   const planner::PatternSample first = pattern.sample(0.0);
   const Eigen::Vector3d robot =
@@ -18,6 +16,8 @@ void placeOnPlanStart(const planner::WalkingPattern& pattern, Simulation& simula
   const Eigen::Vector3d plan = 0.5 * (first.left.motion.position + first.right.motion.position);
   simulation.translateRobot(Eigen::Vector3d(plan.x() - robot.x(), plan.y() - robot.y(), 0.0));
 }
+
+namespace {
 
 std::string controllerModelPath(const ClosedLoopOptions& options, const Simulation& simulation) {
   return options.controllerModel.empty() ? simulation.modelPath() : options.controllerModel;

@@ -267,6 +267,15 @@ void Simulation::setTimestep(double dt) {
   model_->opt.timestep = dt;
 }
 
+void Simulation::setIntegrator(int integrator) {
+  if (integrator != mjINT_EULER && integrator != mjINT_RK4 && integrator != mjINT_IMPLICIT &&
+      integrator != mjINT_IMPLICITFAST) {
+    throw InvalidArgumentError(modelPath_ + ": integrator " + std::to_string(integrator) +
+                               ", expected Euler, RK4, implicit or implicitfast");
+  }
+  model_->opt.integrator = integrator;
+}
+
 double Simulation::linkAngle(int joint) const {
   const double motor = data_->qpos[model_->jnt_qposadr[joint]];
   const int spring = springs_[joint];

@@ -6,11 +6,17 @@
 //    (elastic=1, models/lola/lola_elastic.xml, what `wpg` simulates by default) or the rigid one;
 //    the time includes loading the model;
 //  - the same run rendered headless into an MP4 (issue 6) at 30 frames/s, 640 x 480, in both
-//    quality settings (counter "frames"; the time is the whole run's wall-clock time).
+//    quality settings (counter "frames"; the time is the whole run's wall-clock time);
+//  - the compliant robot's platform run per integrator (Euler, RK4, implicitfast) and physics time
+//    step (1, 0.5 ms): speed and what the run gives (fell, largest torso error, ZMP RMS);
+//  - the closed loop against the bare physics of the same run: the controls the closed loop sent,
+//    replayed through mj_step alone from the same start (counter "loop_over_physics"), with MuJoCo's
+//    own timers splitting one tick's physics (counters "*_us", microseconds per tick).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "wpg/config/yaml_config.h"
 #include "wpg/planner/walking_pattern.h"
@@ -59,6 +65,115 @@ void BM_ClosedLoopPlatform(benchmark::State& state) {
   }
   state.counters["rtf"] = simulated / wall;
 }
+// Loads the shipped robot, the platform scenario and the controller with LOLA's sensor model.
+struct PlatformRun {
+  std::string root = WPG_SOURCE_DIR;
+  wpg::planner::RobotParameters robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
+  wpg::planner::Scenario scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  wpg::planner::WalkingPattern pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
+  wpg::sim::ClosedLoopOptions options;
+  std::string elastic = root + "/models/lola/lola_elastic.xml";
+  PlatformRun() {
+    options.parameters = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
+    options.sensors = wpg::config::loadSensorParameters(root + "/models/lola/sensors.yaml");
+    options.controllerModel = root + "/models/lola/lola.xml";
+  }
+};
+
+void BM_ElasticIntegrators(benchmark::State& state) {
+  PlatformRun run;
+  const int integrator = static_cast<int>(state.range(0));
+  const double step = 1e-6 * static_cast<double>(state.range(1));
+  double simulated = 0.0, wall = 0.0;
+  wpg::sim::RunSummary summary;
+  for (auto _ : state) {
+    wpg::sim::Simulation sim(run.elastic, run.scenario.terrain);
+    sim.setIntegrator(integrator);
+    sim.setTimestep(step);
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      summary = wpg::sim::runClosedLoop(run.pattern, run.robot, sim, run.options);
+    } catch (const wpg::SimulationError& e) {
+      state.SkipWithError(e.what());  // unstable: MuJoCo met a bad number
+      return;
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += sim.time();
+  }
+  state.counters["rtf"] = simulated / wall;
+  state.counters["fell"] = summary.fall.fallen() ? 1 : 0;
+  state.counters["torso_deg"] = std::max(summary.maxTorsoRollError, summary.maxTorsoPitchError) * 180.0 / M_PI;
+  state.counters["zmp_mm"] = 1e3 * summary.zmpTrackingRms;
+}
+// mjtIntegrator: 0 Euler, 1 RK4, 3 implicitfast.
+BENCHMARK(BM_ElasticIntegrators)
+    ->ArgNames({"integrator", "step_us"})
+    ->ArgsProduct({{0, 1, 3}, {1000, 500}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3);
+
+// MuJoCo's timers (mjData.timer) count only with a clock installed.
+mjtNum wallClockMicroseconds() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void BM_ClosedLoopOverPhysics(benchmark::State& state) {
+  PlatformRun run;
+  const std::string model = state.range(0) == 1 ? run.elastic : run.root + "/models/lola/lola.xml";
+  double loopWall = 0.0, physicsWall = 0.0;
+  int ticks = 0;
+  bool identical = true;
+  mjtNum timers[mjNTIMER] = {};
+  for (auto _ : state) {
+    // The closed loop, with the controls it sends recorded: at each tick, before the controller
+    // answers, ctrl holds the targets the tick's physics steps ran with.
+    std::vector<Eigen::VectorXd> controls;
+    wpg::sim::Simulation loop(model, run.scenario.terrain);
+    wpg::sim::ClosedLoopOptions options = run.options;
+    options.onTick = [&](const wpg::controllers::SensorReadings&, const wpg::controllers::JointCommands&) {
+      controls.push_back(Eigen::Map<const Eigen::VectorXd>(loop.data().ctrl, loop.model().nu));
+    };
+    controls.reserve(20000);
+    auto start = std::chrono::steady_clock::now();
+    wpg::sim::runClosedLoop(run.pattern, run.robot, loop, options);
+    loopWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The same controls through mj_step alone, from the same start, timed by MuJoCo too.
+    wpg::sim::Simulation physics(model, run.scenario.terrain);
+    wpg::sim::placeOnPlanStart(run.pattern, physics);
+    const mjData& d = physics.data();
+    mjcb_time = wallClockMicroseconds;
+    start = std::chrono::steady_clock::now();
+    for (const Eigen::VectorXd& u : controls) {
+      physics.setTargets(u);
+      physics.step();
+    }
+    physicsWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mjcb_time = nullptr;
+    for (int i = 0; i < mjNTIMER; ++i) timers[i] += d.timer[i].duration;
+    ticks += static_cast<int>(controls.size());
+    for (int i = 0; i < loop.model().nq; ++i) identical = identical && loop.data().qpos[i] == d.qpos[i];
+  }
+  if (!identical) state.SkipWithError("the replay did not reproduce the closed loop's motion");
+  state.counters["loop_over_physics"] = loopWall / physicsWall;
+  state.counters["rtf_loop"] = ticks * 1e-3 / loopWall;
+  state.counters["rtf_physics"] = ticks * 1e-3 / physicsWall;
+  const double perTick = 1.0 / ticks;
+  state.counters["step_us"] = timers[mjTIMER_STEP] * perTick;
+  state.counters["collision_us"] = timers[mjTIMER_POS_COLLISION] * perTick;
+  state.counters["constraint_us"] = timers[mjTIMER_CONSTRAINT] * perTick;
+  state.counters["velocity_passive_us"] = timers[mjTIMER_VELOCITY] * perTick;
+  state.counters["position_other_us"] = (timers[mjTIMER_POSITION] - timers[mjTIMER_POS_COLLISION]) * perTick;
+  state.counters["loop_us"] = 1e6 * loopWall * perTick;
+}
+BENCHMARK(BM_ClosedLoopOverPhysics)
+    ->ArgName("elastic")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3);
+
 void BM_RenderPlatformVideo(benchmark::State& state) {
   const std::string root = WPG_SOURCE_DIR;
   const auto robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");

@@ -86,9 +86,12 @@ class ResolvedRateIk {
   Eigen::VectorXd home_;  // qpos of the start
 
   // Workspace of step(), sized once, so the control loop does not allocate.
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // Task rows fixed at compile time, so that J J^T and its factor are small fixed-size products.
   static constexpr int kTasks = 18;
-  RowMatrix J_, jp_, jr_;
+  template <int Rows>
+  using RowMatrix = Eigen::Matrix<double, Rows, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMatrix<kTasks> J_;
+  RowMatrix<3> jp_, jr_;
   Eigen::Matrix<double, kTasks, 1> xdot_, projected_;
   Eigen::Matrix<double, kTasks, kTasks> JJt_;
   Eigen::LDLT<Eigen::Matrix<double, kTasks, kTasks>> solver_;

@@ -45,8 +45,12 @@ struct ClosedLoopOptions {
   std::function<void(const controllers::SensorReadings&, const controllers::JointCommands&)> onTick;
 };
 
+/// Moves the robot horizontally so that the midpoint of its soles is over the midpoint of the
+/// plan's first footholds (what runClosedLoop does first).
+void placeOnPlanStart(const planner::WalkingPattern& pattern, Simulation& simulation);
+
 /// Runs `pattern` on `simulation`: the robot is first moved (horizontally) so that its feet stand
-/// where the plan starts. Returns the run's metrics.
+/// where the plan starts (placeOnPlanStart). Returns the run's metrics.
 RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
                          Simulation& simulation, const ClosedLoopOptions& options);
 

@@ -106,6 +106,9 @@ class Simulation {
   void step();
   /// Changes the time step to dt [s] (> 0, else InvalidArgumentError), e.g. to check convergence.
   void setTimestep(double dt);
+  /// Changes the integrator (mjINT_EULER, mjINT_RK4, mjINT_IMPLICIT, mjINT_IMPLICITFAST), e.g. to
+  /// compare them; InvalidArgumentError for another value.
+  void setIntegrator(int integrator);
   /// The time the MJCF sensors' values describe [s]: MuJoCo computes them at the start of a step,
   /// so after a step they show the state one time step ago (after mj_forward: now).
   double sensorTime() const { return sensorTime_; }
