@@ -137,6 +137,11 @@ def write(elastic, filename):
     global ELASTIC
     ELASTIC = elastic
     springs = [f"{side}_{j}_spring" for side in ("left", "right") for j in SPRING] if elastic else []
+    # The compliant robot is integrated implicitly in velocity, Coriolis and centripetal terms
+    # included: with Euler (and implicitfast, which gives the same here) the largest torso error
+    # of the platform moves by 0.10 deg from 1 to 0.5 ms, with implicit by 0.01 deg (README). The
+    # rigid robot gives the same with both, so it keeps the cheaper Euler.
+    integrator = "implicit" if elastic else "Euler"
     sensed = names + springs
     elastic_defaults = f'''    <default class="elastic_leg">
       <joint damping="100" armature="0.2"/>
@@ -169,7 +174,11 @@ def write(elastic, filename):
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler" cone="elliptic"/>
+  <option timestep="0.001" integrator="{integrator}" cone="elliptic">
+    <!-- One robot is one constraint island: finding islands (MuJoCo 3.3.6+) costs 3-4 % a step and
+         changes nothing here (bit-identical runs). -->
+    <flag island="disable"/>
+  </option>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>

@@ -6,7 +6,11 @@
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler" cone="elliptic"/>
+  <option timestep="0.001" integrator="Euler" cone="elliptic">
+    <!-- One robot is one constraint island: finding islands (MuJoCo 3.3.6+) costs 3-4 % a step and
+         changes nothing here (bit-identical runs). -->
+    <flag island="disable"/>
+  </option>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>
