@@ -3,7 +3,7 @@
 <mujoco model="lola scene">
   <include file="lola.xml"/>
   <worldbody>
-    <light name="sun" pos="0 0 5" dir="0 0 -1" directional="true"/>
+    <light name="sun" pos="0 0 5" dir="0 0 -1" type="directional"/>
     <geom name="floor" type="plane" size="0 0 0.05" contype="0" conaffinity="1" condim="3" friction="1 0.02 0.001"/>
   </worldbody>
 </mujoco>

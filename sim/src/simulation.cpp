@@ -38,7 +38,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
   if (at == std::string::npos) throw InputError("composeWorld: the robot model has no <worldbody>");
   std::ostringstream world;
   world.precision(9);
-  world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" directional=\"true\"/>"
+  world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" type=\"directional\"/>"
         << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
         << " friction=\"1 0.02 0.001\" solmix=\"0\" material=\"wpg_floor\"/>";
   const Eigen::Rotation2Dd yaw(placement.yaw);

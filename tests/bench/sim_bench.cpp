@@ -138,21 +138,28 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
     auto start = std::chrono::steady_clock::now();
     wpg::sim::runClosedLoop(run.pattern, run.robot, loop, options);
     loopWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The same controls through mj_step alone, from the same start, timed by MuJoCo too.
-    wpg::sim::Simulation physics(model, run.scenario.terrain);
-    wpg::sim::placeOnPlanStart(run.pattern, physics);
-    const mjData& d = physics.data();
-    mjcb_time = wallClockMicroseconds;
-    start = std::chrono::steady_clock::now();
-    for (const Eigen::VectorXd& u : controls) {
-      physics.setTargets(u);
-      physics.step();
+    // The same controls through mj_step alone from the same start: once untimed (the ratio), once
+    // with MuJoCo's timers on (where a step's time goes; the clock calls cost a little).
+    for (const bool timed : {false, true}) {
+      wpg::sim::Simulation physics(model, run.scenario.terrain);
+      wpg::sim::placeOnPlanStart(run.pattern, physics);
+      mjcb_time = timed ? wallClockMicroseconds : nullptr;
+      start = std::chrono::steady_clock::now();
+      for (const Eigen::VectorXd& u : controls) {
+        physics.setTargets(u);
+        physics.step();
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      mjcb_time = nullptr;
+      const mjData& d = physics.data();
+      if (timed) {
+        for (int i = 0; i < mjNTIMER; ++i) timers[i] += d.timer[i].duration;
+      } else {
+        physicsWall += wall;
+      }
+      for (int i = 0; i < loop.model().nq; ++i) identical = identical && loop.data().qpos[i] == d.qpos[i];
     }
-    physicsWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    mjcb_time = nullptr;
-    for (int i = 0; i < mjNTIMER; ++i) timers[i] += d.timer[i].duration;
     ticks += static_cast<int>(controls.size());
-    for (int i = 0; i < loop.model().nq; ++i) identical = identical && loop.data().qpos[i] == d.qpos[i];
   }
   if (!identical) state.SkipWithError("the replay did not reproduce the closed loop's motion");
   state.counters["loop_over_physics"] = loopWall / physicsWall;
@@ -163,6 +170,7 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
   state.counters["collision_us"] = timers[mjTIMER_POS_COLLISION] * perTick;
   state.counters["constraint_us"] = timers[mjTIMER_CONSTRAINT] * perTick;
   state.counters["velocity_passive_us"] = timers[mjTIMER_VELOCITY] * perTick;
+  state.counters["advance_us"] = timers[mjTIMER_ADVANCE] * perTick;  // the integrator
   state.counters["position_other_us"] = (timers[mjTIMER_POSITION] - timers[mjTIMER_POS_COLLISION]) * perTick;
   state.counters["loop_us"] = 1e6 * loopWall * perTick;
 }

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Every shipped scenario closed loop in both collocation modes: the README's scenario table.
+
+usage: scenario_table.py WPG [--joints elastic|rigid] [--jobs N]
+
+Runs `WPG sim SCENARIO --collocation quintic|cubic --joints J --summary FILE` for every file in
+scenarios/ (LOLA's sensors, the shipped controller) and prints one Markdown row per scenario:
+the largest torso error, the ZMP tracking RMS and the largest landing error (quintic / cubic), the
+knee and ankle reserves (quintic), the CoM estimation RMS (quintic / cubic) and its maximum
+(quintic). A run that falls is marked FELL with its time. Exit 1 if any run fell.
+"""
+import argparse
+import concurrent.futures
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def run(wpg, scenario, mode, joints, out):
+    summary = os.path.join(out, f"{os.path.basename(scenario)}_{mode}.csv")
+    done = subprocess.run([wpg, "sim", scenario, "--collocation", mode, "--joints", joints, "--summary", summary],
+                          capture_output=True, text=True)
+    if done.returncode not in (0, 1):
+        sys.exit(f"{scenario} ({mode}): wpg exited {done.returncode}: {done.stderr.strip()}")
+    with open(summary, newline="") as f:
+        return next(csv.DictReader(f))
+
+
+def row(name, q, c):
+    def both(key, digits=1):
+        return " / ".join(f"{float(r[key]):.{digits}f}" if r["fell"] == "0" else f"FELL {float(r['fall_time[s]']):.1f} s"
+                          for r in (q, c))
+    for r in (q, c):
+        r["torso"] = max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"]))
+    return (f"| {name} | {both('torso', digits=2)} | {both('zmp_rms[mm]')} | {both('landing[mm]')} | "
+            f"{float(q['knee_reserve[rad]']):.2f} / {float(q['ankle_reserve[rad]']):.3f} | "
+            f"{both('com_estimation_rms[mm]')} ({float(q['com_estimation_max[mm]']):.1f}) |")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("wpg")
+    parser.add_argument("--joints", choices=("elastic", "rigid"), default="elastic")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    a = parser.parse_args()
+    directory = os.path.join(ROOT, "scenarios")
+    scenarios = sorted(os.path.join(directory, f) for f in os.listdir(directory) if f.endswith(".yaml"))
+    with tempfile.TemporaryDirectory() as out, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        jobs = {(s, m): pool.submit(run, a.wpg, s, m, a.joints, out) for s in scenarios for m in ("quintic", "cubic")}
+        results = {k: j.result() for k, j in jobs.items()}
+    print("| scenario | max torso error [deg] | ZMP RMS [mm] | landing [mm] | knee / ankle reserve [rad] (quintic) "
+          "| CoM estimation RMS [mm] (max, quintic) |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for s in scenarios:
+        print(row(os.path.basename(s)[:-5], results[(s, "quintic")], results[(s, "cubic")]))
+    return 1 if any(r["fell"] != "0" for r in results.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
