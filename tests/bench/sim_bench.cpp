@@ -105,10 +105,10 @@ void BM_ElasticIntegrators(benchmark::State& state) {
   state.counters["torso_deg"] = std::max(summary.maxTorsoRollError, summary.maxTorsoPitchError) * 180.0 / M_PI;
   state.counters["zmp_mm"] = 1e3 * summary.zmpTrackingRms;
 }
-// mjtIntegrator: 0 Euler, 1 RK4, 3 implicitfast.
+// mjtIntegrator: 0 Euler, 1 RK4, 2 implicit, 3 implicitfast.
 BENCHMARK(BM_ElasticIntegrators)
     ->ArgNames({"integrator", "step_us"})
-    ->ArgsProduct({{0, 1, 3}, {1000, 500}})
+    ->ArgsProduct({{0, 1, 2, 3}, {1000, 500}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(3);
