@@ -30,9 +30,13 @@ def run(wpg, scenario, mode, joints, out):
         return next(csv.DictReader(f))
 
 
+def fell(r):
+    return r["fell"] == "yes"
+
+
 def row(name, q, c):
     def both(key, digits=1):
-        return " / ".join(f"{float(r[key]):.{digits}f}" if r["fell"] == "0" else f"FELL {float(r['fall_time[s]']):.1f} s"
+        return " / ".join(f"FELL {float(r['fall_time[s]']):.1f} s" if fell(r) else f"{float(r[key]):.{digits}f}"
                           for r in (q, c))
     for r in (q, c):
         r["torso"] = max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"]))
@@ -57,7 +61,7 @@ def main():
     print("| --- | --- | --- | --- | --- | --- |")
     for s in scenarios:
         print(row(os.path.basename(s)[:-5], results[(s, "quintic")], results[(s, "cubic")]))
-    return 1 if any(r["fell"] != "0" for r in results.values()) else 0
+    return 1 if any(fell(r) for r in results.values()) else 0
 
 
 if __name__ == "__main__":
