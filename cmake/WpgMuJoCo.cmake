@@ -58,7 +58,9 @@ set(WPG_MUJOCO_PYTHON "${PROJECT_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH
 
 find_package(mujoco CONFIG QUIET)
 if(mujoco_FOUND)
-  wpg_mujoco_require("${mujoco_VERSION}" "CMake package ${mujoco_DIR}")
+  # (Another MuJoCo package installed, e.g. Debian's libmujoco-dev: -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON
+  # skips it.)
+  wpg_mujoco_require("${mujoco_VERSION}" "CMake package ${mujoco_DIR}; -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON skips it")
   set(WPG_MUJOCO_SOURCE "the CMake package ${mujoco_DIR}")
 elseif(MUJOCO_DIR)
   file(GLOB libraries ${MUJOCO_DIR}/lib/libmujoco.so.*)

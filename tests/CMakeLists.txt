@@ -37,6 +37,13 @@ if(WPG_BUILD_TESTS)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
   set_tests_properties(package.find_package_consumer PROPERTIES LABELS package TIMEOUT 300)
+
+  # Where CMake finds MuJoCo, and that it takes the pinned version only (cmake/WpgMuJoCo.cmake).
+  add_test(NAME package.mujoco_discovery
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mujoco_discovery
+                   -DWHEEL_INCLUDE=${WPG_MUJOCO_INCLUDE_DIR} -DWHEEL_LIBRARY=${WPG_MUJOCO_LIBRARY}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/mujoco_discovery.cmake)
+  set_tests_properties(package.mujoco_discovery PROPERTIES LABELS package TIMEOUT 300)
 endif()
 
 if(WPG_BUILD_BENCHMARKS)
