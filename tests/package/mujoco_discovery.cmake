@@ -65,7 +65,7 @@ cmake_package(${WORK_DIR}/package ${pinned})
 configure(package EXPECT_OK "MuJoCo ${pinned} from the CMake package ${WORK_DIR}/package" -Dmujoco_DIR=${WORK_DIR}/package
           -DMUJOCO_DIR=${WORK_DIR}/tarball_3_17 ${nothing})
 cmake_package(${WORK_DIR}/package_2_2_2 2.2.2)
-configure(package_other EXPECT_ERROR "MuJoCo 2.2.2 found (CMake package ${WORK_DIR}/package_2_2_2)"
+configure(package_other EXPECT_ERROR "MuJoCo 2.2.2 found (CMake package ${WORK_DIR}/package_2_2_2; -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON skips it)"
           -Dmujoco_DIR=${WORK_DIR}/package_2_2_2 ${nothing})
 
 configure(nothing EXPECT_ERROR "MuJoCo ${pinned} not found" ${nothing})
