@@ -59,7 +59,6 @@ GlBackend parseGlBackend(const std::string& text, const std::string& where) {
 struct Egl {
   decltype(&eglGetProcAddress) getProcAddress;
   decltype(&eglInitialize) initialize;
-  decltype(&eglTerminate) terminate;
   decltype(&eglChooseConfig) chooseConfig;
   decltype(&eglBindAPI) bindApi;
   decltype(&eglCreateContext) createContext;
@@ -70,7 +69,6 @@ struct Egl {
   explicit Egl(void* library)
       : getProcAddress(symbol<decltype(getProcAddress)>(library, "eglGetProcAddress", GlBackend::kEgl)),
         initialize(symbol<decltype(initialize)>(library, "eglInitialize", GlBackend::kEgl)),
-        terminate(symbol<decltype(terminate)>(library, "eglTerminate", GlBackend::kEgl)),
         chooseConfig(symbol<decltype(chooseConfig)>(library, "eglChooseConfig", GlBackend::kEgl)),
         bindApi(symbol<decltype(bindApi)>(library, "eglBindAPI", GlBackend::kEgl)),
         createContext(symbol<decltype(createContext)>(library, "eglCreateContext", GlBackend::kEgl)),
@@ -117,9 +115,10 @@ struct GlContext::Impl {
       egl->makeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       egl->destroyContext(display, eglContext);
     }
-    if (egl && display != EGL_NO_DISPLAY) egl->terminate(display);
     if (osmesa) osmesaDestroy(osmesa);
-    // The library stays loaded: MuJoCo keeps the GL function pointers it took from it.
+    // The library stays loaded and the EGL display initialised (no eglTerminate, which unloads
+    // Mesa's driver): MuJoCo keeps the GL function pointers it took at its first context for the
+    // whole process.
   }
 };
 
