@@ -322,8 +322,8 @@ INSTANTIATE_TEST_SUITE_P(
 // on the platform (quintic, LOLA's sensors, the controller at 1 kHz either way) with the physics
 // at 1 ms and at 0.5 ms. The largest torso error moves by less than 0.1 deg (cubic and quintic
 // differ by 0.3 deg there, and the stiffness study resolves 0.1 deg). The ZMP tracking RMS is
-// not converged at 1 ms (flat 19.7 / 18.5 mm, platform 27.3 / 26.1 mm at 1 / 0.5 ms on
-// 2026-12-16); recorded here, reported in the README.
+// not converged at 1 ms (flat 19.7 / 18.5 mm, platform 27.3 / 26.0 mm at 1 / 0.5 ms on
+// 2026-12-18, MuJoCo 4.0.1); recorded here, reported in the README.
 TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
   const planner::RobotParameters robot = lola();
   for (const char* name : {"flat_10_steps", "platform_12_5cm"}) {

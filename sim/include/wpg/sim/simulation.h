@@ -6,17 +6,19 @@
 // (sensor_model.h). Everything else here is ground truth, for metrics, logs and rendering;
 // it is given in the scenario's frame (see WorldPlacement).
 //
-// Time step: the model's, 1 ms with MuJoCo's semi-implicit Euler (damping implicit, stiffness
-// explicit). Rigid model (lola.xml): stiff position servos (kp = 10^4 N m/rad on the legs) stay
-// stable because the joints carry armature (0.2 kg m^2, the reflected rotor inertia) and damping
+// Time step: the model's, 1 ms. Rigid model (lola.xml): MuJoCo's semi-implicit Euler (damping
+// implicit, stiffness explicit); stiff position servos (kp = 10^4 N m/rad on the legs) stay stable
+// because the joints carry armature (0.2 kg m^2, the reflected rotor inertia) and damping
 // (100 N m s/rad): the fastest joint time constant, armature / damping = 2 ms, and the contact
 // time constant (12 ms, the sole pads') are at least twice the step. Elastic model
-// (lola_elastic.xml): each leg joint has two modes, 34-60 Hz (the leg on servo and spring) and
-// 96-211 Hz (the link against the spring, the foot's ankle joints the fastest); the slow ones
-// get 17-29 samples per period, the fast ones 5-10 and are held by the spring's implicit damping:
-// one step shrinks every mode (spectral radius <= 0.94, tests/sim/elastic_joints_test.cpp), at
-// 4 ms one grows. Against 0.25 ms, the knee is off by 0.24 mrad at 1 ms and 0.08 mrad at 0.5 ms.
-// The implicit integrator would also make the stiffness implicit but costs 1.7x per step.
+// (lola_elastic.xml): MuJoCo's implicit integrator (the velocity derivatives of damping and of the
+// Coriolis terms implicit, stiffness explicit, as in Euler); with Euler the platform's torso
+// verdict moved by 0.10 deg from 1 to 0.5 ms (docs/mujoco.md). Each leg joint has two modes,
+// 34-60 Hz (the leg on servo and spring) and 96-211 Hz (the link against the spring, the foot's
+// ankle joints the fastest); the slow ones get 17-29 samples per period, the fast ones 5-10 and
+// are held by the spring's implicit damping: one step shrinks every mode (spectral radius
+// <= 0.94, tests/sim/elastic_joints_test.cpp), at 4 ms one grows. Against 0.25 ms, the knee was off
+// by 0.24 mrad at 1 ms and 0.08 mrad at 0.5 ms (MuJoCo 2.2.2, Euler; not re-measured).
 
 #include <mujoco/mujoco.h>
 
