@@ -5,6 +5,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -35,6 +36,20 @@ void* load(GlBackend backend, bool global) {
                      ", or choose the other backend with --gl or WPG_GL");
   }
   return handle;
+}
+
+/// MuJoCo binds its GL functions once per process, to the backend of the first context it renders
+/// in: the process's one piece of GL state, mirrored here so that a second backend is a clear
+/// error instead of calls into the wrong library. -1: none yet.
+std::atomic<int> processBackend{-1};
+
+void claimProcessBackend(GlBackend backend) {
+  int none = -1;
+  const int wanted = static_cast<int>(backend);
+  if (processBackend.compare_exchange_strong(none, wanted) || none == wanted) return;
+  throw InputError(std::string("GL backend ") + glBackendName(backend) + ": this process already renders with " +
+                   glBackendName(static_cast<GlBackend>(none)) +
+                   " (MuJoCo binds its GL functions once per process; render with one backend a process)");
 }
 
 template <typename Function>
@@ -168,6 +183,7 @@ GlContext::GlContext(GlBackend backend, int width, int height, bool probe)
     : backend_(backend), impl_(std::make_unique<Impl>()) {
   impl_->width = width;
   impl_->height = height;
+  if (!probe) claimProcessBackend(backend);
   impl_->library = load(backend, !probe);
   if (backend == GlBackend::kEgl) {
     impl_->makeEgl();
@@ -192,6 +208,9 @@ void GlContext::makeCurrent() {
 GlChoice chooseGlBackend(const std::optional<GlBackend>& asked) {
   if (asked) return {*asked, "--gl"};
   if (const char* env = std::getenv("WPG_GL"); env && *env) return {parseGlBackend(env, "WPG_GL"), "WPG_GL"};
+  if (const int used = processBackend.load(); used >= 0) {
+    return {static_cast<GlBackend>(used), "default: the backend this process already renders with"};
+  }
   try {
     GlContext probe(GlBackend::kEgl, 16, 16, true);
     return {GlBackend::kEgl, "default: EGL works here"};

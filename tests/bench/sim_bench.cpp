@@ -6,7 +6,8 @@
 //    (elastic=1, models/lola/lola_elastic.xml, what `wpg` simulates by default) or the rigid one;
 //    the time includes loading the model;
 //  - the same run rendered headless into an MP4 (issue 6) at 30 frames/s, 640 x 480, in both
-//    quality settings (counter "frames"; the time is the whole run's wall-clock time);
+//    quality settings and with either GL backend (counter "frames"; the time is the whole run's
+//    wall-clock time);
 //  - the compliant robot's platform run per integrator (Euler, RK4, implicitfast) and physics time
 //    step (1, 0.5 ms): speed and what the run gives (fell, largest torso error, ZMP RMS);
 //  - the closed loop against the bare physics of the same run: the controls the closed loop sent,
@@ -15,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -193,13 +195,22 @@ void BM_RenderPlatformVideo(benchmark::State& state) {
   settings.width = 640;
   settings.height = 480;
   settings.quality = state.range(0) == 0 ? wpg::sim::RenderQuality::kFast : wpg::sim::RenderQuality::kGood;
+  settings.gl = state.range(1) == 0 ? wpg::sim::GlBackend::kEgl : wpg::sim::GlBackend::kOsmesa;
   const double fps = 30.0;
   const std::string path = "/tmp/wpg_bench_platform.mp4";
   int frames = 0;
   for (auto _ : state) {
     const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
     wpg::sim::Simulation sim(root + "/models/lola/lola.xml", scenario.terrain);
-    wpg::sim::OffscreenRenderer renderer(sim, settings, wpg::sim::overlayPlan(scenario, robot, pattern, "quintic"));
+    std::unique_ptr<wpg::sim::OffscreenRenderer> made;
+    try {
+      made = std::make_unique<wpg::sim::OffscreenRenderer>(sim, settings,
+                                                           wpg::sim::overlayPlan(scenario, robot, pattern, "quintic"));
+    } catch (const wpg::InputError& e) {  // the other backend already renders in this process
+      state.SkipWithError(e.what());
+      return;
+    }
+    wpg::sim::OffscreenRenderer& renderer = *made;
     wpg::sim::VideoEncoder video(path, settings.width, settings.height, fps);
     const double end = pattern.endTime() + options.parameters.holdTime;
     options.onStep = [&](const wpg::sim::StepRecord& r) {
@@ -214,10 +225,11 @@ void BM_RenderPlatformVideo(benchmark::State& state) {
   std::remove(path.c_str());
   state.counters["frames"] = frames;
 }
+// One process renders with one GL backend (MuJoCo binds its GL functions once): run the osmesa
+// cases in a process of their own, --benchmark_filter='RenderPlatformVideo/good:./osmesa:1'.
 BENCHMARK(BM_RenderPlatformVideo)
-    ->ArgName("good")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"good", "osmesa"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Repetitions(1);

@@ -1,5 +1,6 @@
-// Headless rendering in the test suite (OSMesa, no display): the frame has the asked size, is not
-// blank, shows the robot where it stands, and is the same every time.
+// Headless rendering in the test suite (the default GL backend, no display): the frame has the
+// asked size, is not blank, shows the robot where it stands, and is the same every time; a process
+// renders with one backend. (Both backends against each other: tests/cli/gl_backends_test.sh.)
 #include "wpg/sim/renderer.h"
 
 #include <gtest/gtest.h>
@@ -118,6 +119,27 @@ TEST(OffscreenRenderer, FrameLargerThanTheBufferIsAClearError) {
   settings.height = 64;
   OffscreenRenderer raised(sim, settings, originPlan());
   EXPECT_EQ(raised.render(sim, nullptr, 0.0).size(), static_cast<std::size_t>(settings.width) * 64 * 3);
+}
+
+// MuJoCo binds its GL functions to the first backend a process renders with: asking for the other
+// one afterwards is a clear error, not calls into the wrong library.
+TEST(OffscreenRenderer, TheOtherBackendInTheSameProcessIsAClearError) {
+  Simulation sim(kModel, {});
+  OffscreenRenderer first(sim, sideView(), originPlan());
+  const GlBackend used = first.glChoice().backend;
+  RenderSettings other = sideView();
+  other.gl = used == GlBackend::kEgl ? GlBackend::kOsmesa : GlBackend::kEgl;
+  try {
+    OffscreenRenderer second(sim, other, originPlan());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::string("already renders with ") + glBackendName(used)), std::string::npos)
+        << e.what();
+  }
+  RenderSettings same = sideView();
+  same.gl = used;
+  OffscreenRenderer third(sim, same, originPlan());  // the same backend again is fine
+  EXPECT_EQ(third.render(sim, nullptr, 0.0).size(), static_cast<std::size_t>(kWidth) * kHeight * 3);
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ struct GlChoice {
   std::string reason;
 };
 
-/// `asked` if given, else $WPG_GL if set, else EGL if a context can be made, else OSMesa.
+/// `asked` if given, else $WPG_GL if set, else the backend this process already renders with, else
+/// EGL if a context can be made, else OSMesa.
 GlChoice chooseGlBackend(const std::optional<GlBackend>& asked);
 
 /// A current, headless GL context (RAII). MuJoCo draws into its own off-screen framebuffer; the
@@ -40,7 +41,8 @@ GlChoice chooseGlBackend(const std::optional<GlBackend>& asked);
 class GlContext {
  public:
   /// Throws InputError when the backend's library is missing (naming the Debian package that
-  /// brings it) and IoError when it cannot make a context. `probe`: only to see whether the
+  /// brings it) or the process already renders with the other backend, and IoError when it cannot
+  /// make a context. `probe`: only to see whether the
   /// backend works, not for MuJoCo to render with (its library is kept out of the process's
   /// global symbols).
   GlContext(GlBackend backend, int width, int height, bool probe = false);
