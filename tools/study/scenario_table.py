@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Every shipped scenario closed loop in both collocation modes: the README's scenario table.
 
-usage: scenario_table.py WPG [--joints elastic|rigid] [--jobs N]
+usage: scenario_table.py WPG [--joints elastic|rigid] [--jobs N] [--only NAME,...]
 
 Runs `WPG sim SCENARIO --collocation quintic|cubic --joints J --summary FILE` for every file in
 scenarios/ (LOLA's sensors, the shipped controller) and prints one Markdown row per scenario:
 the largest torso error, the ZMP tracking RMS and the largest landing error (quintic / cubic), the
 knee and ankle reserves (quintic), the CoM estimation RMS (quintic / cubic) and its maximum
-(quintic). A run that falls is marked FELL with its time. Exit 1 if any run fell.
+(quintic). A run that falls is marked FELL with its time. Exit 1 if any run fell, 2 for bad
+arguments (an unknown scenario in --only among them).
 """
 import argparse
 import concurrent.futures
@@ -50,9 +51,16 @@ def main():
     parser.add_argument("wpg")
     parser.add_argument("--joints", choices=("elastic", "rigid"), default="elastic")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    parser.add_argument("--only", help="comma list of scenario names (default: every file in scenarios/)")
     a = parser.parse_args()
     directory = os.path.join(ROOT, "scenarios")
     scenarios = sorted(os.path.join(directory, f) for f in os.listdir(directory) if f.endswith(".yaml"))
+    if a.only:
+        names = a.only.split(",")
+        unknown = [n for n in names if os.path.join(directory, n + ".yaml") not in scenarios]
+        if unknown:
+            parser.error(f"--only: no scenario {', '.join(unknown)} in {directory}")
+        scenarios = [os.path.join(directory, n + ".yaml") for n in names]
     with tempfile.TemporaryDirectory() as out, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         jobs = {(s, m): pool.submit(run, a.wpg, s, m, a.joints, out) for s in scenarios for m in ("quintic", "cubic")}
         results = {k: j.result() for k, j in jobs.items()}
