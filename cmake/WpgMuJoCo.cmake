@@ -2,8 +2,8 @@
 # tools/python-requirements.txt, as the target mujoco::mujoco. Looked for in this order:
 #   1. an installed MuJoCo CMake package (a source build's lib/cmake/mujoco/mujocoConfig.cmake);
 #   2. MUJOCO_DIR, a folder laid out as the release tarball (include/mujoco/mujoco.h, lib/libmujoco.so*);
-#   3. the `mujoco` Python package of WPG_MUJOCO_PYTHON (default: the project's .venv/bin/python,
-#      filled by tools/setup): the wheel's headers and libmujoco.so.<version>.
+#   3. the `mujoco` Python package of WPG_MUJOCO_PYTHON (default: the project's .venv/bin/python, or
+#      $WPG_VENV/bin/python; filled by tools/setup): the wheel's headers and libmujoco.so.<version>.
 # Whatever is found must be the pinned version: another one is a configure error naming both.
 # Sets WPG_MUJOCO_VERSION ("4.0.1"), WPG_MUJOCO_VERSION_NUMBER (mjVERSION_HEADER, 4000001),
 # WPG_MUJOCO_LIBRARY (the shared library's file) and WPG_MUJOCO_INCLUDE_DIR.
@@ -53,7 +53,13 @@ function(wpg_mujoco_import include_dir library where)
 endfunction()
 
 set(MUJOCO_DIR "" CACHE PATH "A MuJoCo release folder (include/, lib/) to build against")
-set(WPG_MUJOCO_PYTHON "${PROJECT_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH
+# The project's virtual environment: .venv, or $WPG_VENV as for tools/setup.
+if(DEFINED ENV{WPG_VENV} AND NOT "$ENV{WPG_VENV}" STREQUAL "")
+  set(wpg_venv "$ENV{WPG_VENV}")
+else()
+  set(wpg_venv "${PROJECT_SOURCE_DIR}/.venv")
+endif()
+set(WPG_MUJOCO_PYTHON "${wpg_venv}/bin/python" CACHE FILEPATH
     "The Python interpreter whose mujoco package (the wheel) wpg builds against")
 
 find_package(mujoco CONFIG QUIET)

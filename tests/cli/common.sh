@@ -3,8 +3,9 @@
 # project root as $1 and $2; $python is the Python with matplotlib.
 wpg="$1"
 root="$2"
-# The Python with the project's PyPI packages (matplotlib, numpy): WPG_PYTHON, else the .venv.
-python="${WPG_PYTHON:-$root/.venv/bin/python}"
+# The Python with the project's PyPI packages (matplotlib, numpy): WPG_PYTHON, else the venv
+# (WPG_VENV or .venv, as tools/setup makes it).
+python="${WPG_PYTHON:-${WPG_VENV:-$root/.venv}/bin/python}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
