@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -93,17 +92,15 @@ Simulation::Simulation(const std::string& modelPath, const std::vector<planner::
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
   controllers::requireLoadedMujoco();
   const std::string xml = composeWorld(readText(modelPath), terrain, placement, patches);
-  // Load from memory through a virtual file system (large: on the heap).
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
+  // Load from memory through a virtual file system.
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
   const char* name = "wpg_world.xml";
-  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw InternalError(modelPath + ": cannot stage the world model in memory");
-  }
+  const bool staged = mj_addBufferVFS(&vfs, name, xml.data(), static_cast<int>(xml.size())) == 0;
   char error[1024] = "";
-  model_.reset(mj_loadXML(name, vfs.get(), error, sizeof(error)));
-  mj_deleteVFS(vfs.get());
+  if (staged) model_.reset(mj_loadXML(name, &vfs, error, sizeof(error)));
+  mj_deleteVFS(&vfs);
+  if (!staged) throw InternalError(modelPath + ": cannot stage the world model in memory");
   if (!model_) throw InputError(modelPath + ": " + error);
   data_.reset(mj_makeData(model_.get()));
 

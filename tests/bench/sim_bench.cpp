@@ -125,6 +125,7 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
   const std::string model = state.range(0) == 1 ? run.elastic : run.root + "/models/lola/lola.xml";
   double loopWall = 0.0, physicsWall = 0.0;
   int ticks = 0;
+  double tick = 0.0;  // [s], the physics time step (one step a tick)
   bool identical = true;
   mjtNum timers[mjNTIMER] = {};
   for (auto _ : state) {
@@ -162,11 +163,12 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
       for (int i = 0; i < loop.model().nq; ++i) identical = identical && loop.data().qpos[i] == d.qpos[i];
     }
     ticks += static_cast<int>(controls.size());
+    tick = loop.timestep();
   }
   if (!identical) state.SkipWithError("the replay did not reproduce the closed loop's motion");
   state.counters["loop_over_physics"] = loopWall / physicsWall;
-  state.counters["rtf_loop"] = ticks * 1e-3 / loopWall;
-  state.counters["rtf_physics"] = ticks * 1e-3 / physicsWall;
+  state.counters["rtf_loop"] = ticks * tick / loopWall;
+  state.counters["rtf_physics"] = ticks * tick / physicsWall;
   const double perTick = 1.0 / ticks;
   state.counters["step_us"] = timers[mjTIMER_STEP] * perTick;
   state.counters["collision_us"] = timers[mjTIMER_POS_COLLISION] * perTick;
