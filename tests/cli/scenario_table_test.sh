@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/study/scenario_table.py (the README's scenario tables) end to end on one scenario: a header,
+# tools/study/scenario_table.py (the scenario tables of docs/results.md) end to end on one scenario: a header,
 # a separator and one row of six cells whose torso error and ZMP RMS are those of `wpg sim`
 # in each mode; an unknown scenario exits 2.
 set -u

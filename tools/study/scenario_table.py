@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Every shipped scenario closed loop in both collocation modes: the README's scenario table.
+"""Every shipped scenario closed loop in both collocation modes: the scenario table of docs/results.md.
 
 usage: scenario_table.py WPG [--joints elastic|rigid] [--jobs N] [--only NAME,...]
 
