@@ -9,6 +9,18 @@ python="${WPG_PYTHON:-${WPG_VENV:-$root/.venv}/bin/python}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
+# bad_input NAME TEXT OUTPUT COMMAND...: COMMAND exits 2, says TEXT and writes nothing at OUTPUT*.
+bad_input() {
+  local name="$1" text="$2" output="$3"; shift 3
+  "$@" >"$work/out" 2>&1
+  local rc=$?
+  check "$name: exit code 2 (got $rc)" test $rc -eq 2
+  check "$name: message names the problem" grep -qF -- "$text" "$work/out"
+  check "$name: nothing written" sh -c "! ls -d '$output'* >/dev/null 2>&1"
+}
+# The MuJoCo version pinned in tools/python-requirements.txt (empty where that file is not, as for
+# an installed wpg's data).
+mujoco_pinned=$(sed -n 's/^mujoco==//p' "$root/tools/python-requirements.txt" 2>/dev/null || true)
 check() {
   local name="$1"; shift
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi

@@ -33,17 +33,9 @@ sys.exit(0 if a.shape == b.shape and (d > 2).mean() <= 0.001 else 1)
 PY
 check "EGL and OSMesa frames agree: $(cat "$work/diff")" test $? -eq 0
 
-bad() {  # bad NAME EXPECTED_MESSAGE OUTPUT COMMAND...
-  local name="$1" expected="$2" output="$3"; shift 3
-  "$@" >"$work/out" 2>&1
-  local rc=$?
-  check "$name: exit 2 (got $rc)" test "$rc" -eq 2
-  check "$name: says '$expected'" grep -qF -- "$expected" "$work/out"
-  check "$name: nothing written" sh -c "! ls '$output'* >/dev/null 2>&1"
-}
-bad "unknown backend" "--gl: unknown GL backend 'vulkan' (expected egl or osmesa)" "$work/x.png" \
+bad_input "unknown backend" "--gl: unknown GL backend 'vulkan' (expected egl or osmesa)" "$work/x.png" \
   "$wpg" "${shot[@]}" --out "$work/x.png" --gl vulkan
-bad "unknown WPG_GL" "WPG_GL: unknown GL backend 'glx' (expected egl or osmesa)" "$work/y.png" \
+bad_input "unknown WPG_GL" "WPG_GL: unknown GL backend 'glx' (expected egl or osmesa)" "$work/y.png" \
   env WPG_GL=glx "$wpg" "${shot[@]}" --out "$work/y.png"
 
 # A backend whose library is missing.
@@ -52,10 +44,10 @@ hidden() {  # hidden LIBRARY COMMAND...: COMMAND with LIBRARY (a SONAME) unloada
   shift
   unshare --mount sh -c 'mount --bind /dev/null "$0" && exec "$@"' "$file" "$@"
 }
-bad "OSMesa missing" "GL backend osmesa: cannot load libOSMesa.so.8" "$work/o.png" \
+bad_input "OSMesa missing" "GL backend osmesa: cannot load libOSMesa.so.8" "$work/o.png" \
   hidden libOSMesa.so.8 "$wpg" "${shot[@]}" --out "$work/o.png" --gl osmesa
 check "OSMesa missing: names the package" grep -qF "install Debian's libosmesa6" "$work/out"
-bad "EGL missing" "GL backend egl: cannot load libEGL.so.1" "$work/e.png" \
+bad_input "EGL missing" "GL backend egl: cannot load libEGL.so.1" "$work/e.png" \
   hidden libEGL.so.1 "$wpg" "${shot[@]}" --out "$work/e.png" --gl egl
 check "EGL missing: names the packages" grep -qF "install Debian's libegl1 and libegl-mesa0" "$work/out"
 # Without EGL the default falls back to OSMesa, and says why.

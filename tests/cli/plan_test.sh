@@ -78,9 +78,8 @@ check "unwritable csv: message" grep -q "out.csv: cannot write here: the directo
 # --version, COMMAND --help, and the exit codes the usage text documents.
 "$wpg" --version >"$work/out" 2>&1
 check "--version: exit 0" test $? -eq 0
-mujoco=$(sed -n 's/^mujoco==//p' "$root/tools/python-requirements.txt")
-check "--version: wpg and MuJoCo's (loaded, built on; the pinned $mujoco)" \
-  grep -qE "^wpg [0-9]+\.[0-9]+\.[0-9]+ \(MuJoCo ${mujoco//./\\.}, built on ${mujoco//./\\.}\), data in " "$work/out"
+check "--version: wpg and MuJoCo's (loaded, built on; the pinned $mujoco_pinned)" \
+  grep -qE "^wpg [0-9]+\.[0-9]+\.[0-9]+ \(MuJoCo ${mujoco_pinned//./\\.}, built on ${mujoco_pinned//./\\.}\), data in " "$work/out"
 check "--version: the build tree's wpg takes the source tree's data" grep -qF "data in $root" "$work/out"
 for command in plan sim compare snapshot report sweep; do
   "$wpg" "$command" --help >"$work/out" 2>&1

@@ -31,31 +31,23 @@ size=$(ffprobe -v error -show_entries stream=width,height -of csv=p=0 "$work/sna
 check "snapshot is a 200x100 PNG (got '$size')" test "$size" = "200,100"
 
 # Bad input: exit 2, the message, nothing written.
-bad() {  # bad NAME TEXT OUTPUT COMMAND...
-  local name="$1" text="$2" output="$3"; shift 3
-  "$@" >"$work/out" 2>&1
-  local rc=$?
-  check "$name: exit code 2 (got $rc)" test $rc -eq 2
-  check "$name: message names the problem" grep -qF -- "$text" "$work/out"
-  check "$name: nothing written" sh -c "! ls -d '$output'* >/dev/null 2>&1"
-}
-bad "no ffmpeg on PATH" "ffmpeg is not on PATH" "$work/nopath.mp4" \
+bad_input "no ffmpeg on PATH" "ffmpeg is not on PATH" "$work/nopath.mp4" \
   env PATH=/nonexistent "$wpg" sim "$flat" --until 0.2 --video "$work/nopath.mp4"
-bad "unwritable video path" "does not exist" "$work/no/such/dir/v.mp4" \
+bad_input "unwritable video path" "does not exist" "$work/no/such/dir/v.mp4" \
   "$wpg" sim "$flat" --until 0.2 --video "$work/no/such/dir/v.mp4"
-bad "frame over the off-screen buffer" "raise it from the command line with --offscreen 4000x3000" "$work/big.mp4" \
+bad_input "frame over the off-screen buffer" "raise it from the command line with --offscreen 4000x3000" "$work/big.mp4" \
   "$wpg" sim "$flat" --until 0.2 --video "$work/big.mp4" --width 4000 --height 3000
-bad "odd frame size for H.264" "even frame width and height" "$work/odd.mp4" \
+bad_input "odd frame size for H.264" "even frame width and height" "$work/odd.mp4" \
   "$wpg" sim "$flat" --until 0.2 --video "$work/odd.mp4" --width 321 --height 240
-bad "bad camera" "--camera: expected track, side, front or iso" "$work/cam.mp4" \
+bad_input "bad camera" "--camera: expected track, side, front or iso" "$work/cam.mp4" \
   "$wpg" sim "$flat" --until 0.2 --video "$work/cam.mp4" --camera top
-bad "bad overlay" "--overlays: unknown overlay 'zmpp'" "$work/ov.mp4" \
+bad_input "bad overlay" "--overlays: unknown overlay 'zmpp'" "$work/ov.mp4" \
   "$wpg" sim "$flat" --until 0.2 --video "$work/ov.mp4" --overlays zmp,zmpp
-bad "render option without output" "need --video or --frames" "$work/none" \
+bad_input "render option without output" "need --video or --frames" "$work/none" \
   "$wpg" sim "$flat" --until 0.2 --width 640
-bad "snapshot after the end" "is after the run's end" "$work/late.png" \
+bad_input "snapshot after the end" "is after the run's end" "$work/late.png" \
   "$wpg" snapshot "$flat" --time 99 --out "$work/late.png"
-bad "snapshot unwritable" "does not exist" "$work/no/such/snap.png" \
+bad_input "snapshot unwritable" "does not exist" "$work/no/such/snap.png" \
   "$wpg" snapshot "$flat" --time 0.1 --out "$work/no/such/snap.png"
 
 # Interrupted (SIGTERM) in the middle of a video: exit 130, nothing half-written left.
