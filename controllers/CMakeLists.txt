@@ -14,4 +14,4 @@ add_library(wpg::controller_parameters ALIAS wpg_controller_parameters)
 set_target_properties(wpg_controller_parameters PROPERTIES EXPORT_NAME controller_parameters)
 target_include_directories(wpg_controller_parameters INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-install(TARGETS wpg_controller_parameters EXPORT wpgTargets)
+install(TARGETS wpg_controller_parameters EXPORT wpg_configTargets)

@@ -13,4 +13,4 @@ wpg_component(planner
     src/walking_pattern.cpp
     src/replanning.cpp
     src/online_input.cpp
-  PUBLIC Eigen3::Eigen)
+  PUBLIC wpg::base Eigen3::Eigen)

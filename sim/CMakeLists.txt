@@ -12,16 +12,18 @@ set_target_properties(wpg_sim_parameters PROPERTIES EXPORT_NAME sim_parameters)
 target_include_directories(wpg_sim_parameters INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wpg_sim_parameters INTERFACE wpg::controller_parameters)
-install(TARGETS wpg_sim_parameters EXPORT wpgTargets)
+install(TARGETS wpg_sim_parameters EXPORT wpg_configTargets)
 
-# wpg::render — headless off-screen rendering (EGL or OSMesa) of a simulation, PNG frames and videos.
-# Separate from wpg::sim so that a simulation without rendering never touches GL. The GL backends
-# are loaded at run time (gl_context.h): only their headers are needed here, and neither library
-# is linked, so the exported package names no library of this machine. stb_image_write is
-# compiled in from its header (png_writer.cpp).
-find_path(WPG_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
-find_path(WPG_EGL_INCLUDE EGL/egl.h REQUIRED)
-find_path(WPG_STB_INCLUDE stb/stb_image_write.h REQUIRED)
-wpg_component(render SOURCES src/renderer.cpp src/gl_context.cpp src/png_writer.cpp src/video.cpp
-              PUBLIC wpg::sim PRIVATE ${CMAKE_DL_LIBS})
-target_include_directories(wpg_render PRIVATE ${WPG_OSMESA_INCLUDE} ${WPG_EGL_INCLUDE} ${WPG_STB_INCLUDE})
+if(WPG_BUILD_RENDER)
+  # wpg::render — headless off-screen rendering (EGL or OSMesa) of a simulation, PNG frames and videos.
+  # Separate from wpg::sim so that a simulation without rendering never touches GL. The GL backends
+  # are loaded at run time (gl_context.h): only their headers are needed here, and neither library
+  # is linked, so the exported package names no library of this machine. stb_image_write is
+  # compiled in from its header (png_writer.cpp).
+  find_path(WPG_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
+  find_path(WPG_EGL_INCLUDE EGL/egl.h REQUIRED)
+  find_path(WPG_STB_INCLUDE stb/stb_image_write.h REQUIRED)
+  wpg_component(render SOURCES src/renderer.cpp src/gl_context.cpp src/png_writer.cpp src/video.cpp
+                PUBLIC wpg::sim PRIVATE ${CMAKE_DL_LIBS})
+  target_include_directories(wpg_render PRIVATE ${WPG_OSMESA_INCLUDE} ${WPG_EGL_INCLUDE} ${WPG_STB_INCLUDE})
+endif()

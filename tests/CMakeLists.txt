@@ -29,6 +29,23 @@ if(WPG_BUILD_TESTS)
     planner/online_input_test.cpp
     planner/walking_pattern_test.cpp)
 
+endif()
+
+if(WPG_BUILD_TESTS)
+  # The planner alone, built, installed and used with Eigen only (MuJoCo, yaml-cpp, ... hidden).
+  if(WPG_MUJOCO_PYTHON)
+    get_filename_component(venv_dir ${WPG_MUJOCO_PYTHON} DIRECTORY)
+    get_filename_component(venv_dir ${venv_dir} DIRECTORY)
+  else()
+    set(venv_dir ${PROJECT_SOURCE_DIR}/.venv)
+  endif()
+  add_test(NAME package.planner_only
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/planner_only.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/planner_only ${venv_dir})
+  set_tests_properties(package.planner_only PROPERTIES LABELS package TIMEOUT 600)
+endif()
+
+if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   # Install the project to a scratch prefix and build a consumer with find_package(wpg).
   add_test(NAME package.find_package_consumer
            COMMAND ${CMAKE_COMMAND}
@@ -50,13 +67,13 @@ if(WPG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-if(WPG_BUILD_TESTS)
+if(WPG_BUILD_TESTS AND WPG_BUILD_CONFIG)
   wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp config/sweep_test.cpp
             scenarios/shipped_scenarios_test.cpp
             LIBS wpg::config wpg::controllers)
 endif()
 
-if(WPG_BUILD_TESTS)
+if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   # Seeded mutation tests of every file format (tests/fuzz/).
   wpg_gtest(wpg_fuzz_tests LABEL fuzz SOURCES fuzz/config_fuzz_test.cpp LIBS wpg::config wpg::planner)
   add_executable(wpg_cli_fuzz fuzz/cli_fuzz.cpp)
@@ -66,7 +83,7 @@ if(WPG_BUILD_TESTS)
   set_tests_properties(fuzz.cli PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)
 endif()
 
-if(WPG_BUILD_TESTS)
+if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   add_test(NAME cli.plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
@@ -96,11 +113,13 @@ if(WPG_BUILD_TESTS)
 endif()
 
 
-if(WPG_BUILD_TESTS)
+if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp sim/sensor_model_test.cpp sim/elastic_joints_test.cpp
           sim/disturbances_test.cpp sim/output_files_test.cpp
           LIBS wpg::sim wpg::config)
-  wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
+  if(WPG_BUILD_RENDER)
+    wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
+  endif()
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             controllers/replanning_closed_loop_test.cpp
             LIBS wpg::sim wpg::config)

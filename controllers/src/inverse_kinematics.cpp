@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::controllers {
 namespace {

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <utility>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/online_input.h"
 #include "wpg/planner/replanning.h"
 

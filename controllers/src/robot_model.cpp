@@ -2,7 +2,7 @@
 
 #include <dlfcn.h>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 static_assert(mjVERSION_HEADER == WPG_MUJOCO_VERSION_NUMBER, "the MuJoCo headers are not the pinned version");
 

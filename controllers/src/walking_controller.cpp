@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::controllers {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <optional>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/spline_interpolation.h"
 #include "wpg/planner/torso_orientation.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "spline_equations.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 

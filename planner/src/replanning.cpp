@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "pipeline.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

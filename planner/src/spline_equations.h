@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner::detail {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/torso_orientation.h"
 
 namespace wpg::planner {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "pipeline.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

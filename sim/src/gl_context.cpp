@@ -10,7 +10,7 @@
 #include <cstring>
 #include <vector>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::sim {
 namespace {

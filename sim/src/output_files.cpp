@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::sim {
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::controllers {
 namespace {

@@ -29,7 +29,14 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/consumer -B ${WORK_DIR}/cons
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run(${WORK_DIR}/consumer/wpg_consumer)
+run(${WORK_DIR}/consumer/wpg_full_consumer)
 message(STATUS "find_package(wpg) consumer built and ran against ${prefix}")
+# The planner component of the full package needs Eigen alone: yaml-cpp is out of CMake's reach.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/consumer -B ${WORK_DIR}/planner_consumer
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DPLANNER_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/planner_consumer)
+run(${WORK_DIR}/planner_consumer/wpg_consumer)
+message(STATUS "find_package(wpg COMPONENTS planner) consumer built and ran without yaml-cpp")
 
 # The installed wpg: moved outside the source tree (the build and this work folder lie inside it)
 # and run in a mount namespace with an empty tmpfs over the source tree.

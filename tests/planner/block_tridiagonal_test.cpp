@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

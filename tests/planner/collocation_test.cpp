@@ -6,7 +6,7 @@
 #include <string>
 
 #include "planner/spline_checks.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

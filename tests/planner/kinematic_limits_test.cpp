@@ -7,7 +7,7 @@
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "planner/scenario_fixtures.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

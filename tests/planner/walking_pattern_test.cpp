@@ -1,5 +1,5 @@
 #include "wpg/planner/walking_pattern.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 #include <gtest/gtest.h>
 

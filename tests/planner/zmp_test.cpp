@@ -7,7 +7,7 @@
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/foot_motion.h"
 
 namespace wpg::planner {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::sim {
 namespace {

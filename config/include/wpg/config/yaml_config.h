@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/robot_parameters.h"
 #include "wpg/planner/scenario.h"
 #include "wpg/sim/parameters.h"

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 

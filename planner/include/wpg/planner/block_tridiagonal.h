@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "wpg/planner/banded_lu.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 
 namespace wpg::planner {
 

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/robot_parameters.h"
 #include "wpg/planner/scenario.h"
 #include "wpg/planner/walking_pattern.h"

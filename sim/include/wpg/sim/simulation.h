@@ -31,7 +31,7 @@
 
 #include "wpg/controllers/estimated_state.h"
 #include "wpg/controllers/sensor_readings.h"
-#include "wpg/planner/error.h"
+#include "wpg/error.h"
 #include "wpg/planner/scenario.h"
 #include "wpg/sim/parameters.h"
 
@@ -39,7 +39,7 @@ namespace wpg::sim {
 
 // A model or world that cannot be used (missing file, MJCF error, unknown names, terrain in the way
 // of the start pose) is a wpg::InputError; physics that fail while running is a wpg::SimulationError
-// (wpg/planner/error.h).
+// (wpg/error.h).
 
 using controllers::ImuReading;
 using controllers::Wrench;

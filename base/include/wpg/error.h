@@ -1,7 +1,8 @@
 #pragma once
-// The errors the project throws on purpose, one type per kind of failure. Every message names what
-// failed (the file, field or option, the precondition) and the problem. The command line maps each
-// kind to its exit code (tools/cli/cli.h): input 2, internal 3, I/O 4, simulation 5.
+// wpg::base: the errors the project throws on purpose, one type per kind of failure, shared by every
+// layer (planner, controllers, config, sim, the command line). Every message names what failed (the
+// file, field or option, the precondition) and the problem. The command line maps each kind to its
+// exit code (tools/cli/cli.h): input 2, internal 3, I/O 4, simulation 5.
 
 #include <stdexcept>
 #include <string>
