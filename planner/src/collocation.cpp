@@ -7,9 +7,9 @@
 #include <string>
 
 #include "spline_equations.h"
+#include "wpg/error.h"
 #include "wpg/planner/banded_lu.h"
 #include "wpg/planner/block_tridiagonal.h"
-#include "wpg/error.h"
 
 namespace wpg::planner {
 namespace {

@@ -27,8 +27,8 @@
 #include <limits>
 #include <vector>
 
-#include "wpg/planner/banded_lu.h"
 #include "wpg/error.h"
+#include "wpg/planner/banded_lu.h"
 
 namespace wpg::planner {
 
