@@ -382,19 +382,6 @@ sim::Disturbances parseDisturbanceSection(const Field& f) {
   return d;
 }
 
-}  // namespace
-
-sim::Disturbances parseDisturbances(const std::string& text, const std::string& source) {
-  const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
-  return top.has("disturbances") ? parseDisturbanceSection(top["disturbances"]) : sim::Disturbances{};
-}
-
-sim::Disturbances loadDisturbances(const std::string& scenarioPath) {
-  return parseDisturbances(detail::readFile(scenarioPath), scenarioPath);
-}
-
-namespace {
-
 /// One step of a foothold sequence, checked against the robot's reach from the feet at `left`,
 /// `right` (updated to after the step).
 planner::Step parseStep(const Field& f, FootPose& left, FootPose& right, const planner::RobotParameters& robot) {
@@ -481,12 +468,33 @@ planner::CommandMode commandMode(const Field& f, const planner::RobotParameters&
 
 }  // namespace
 
-planner::Scenario parseScenario(const std::string& text, const std::string& source,
-                                const planner::RobotParameters& robot) {
-  const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
-  top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
-                "final_double_support", "torso", "start", "steps", "terrain", "expect", "events", "command", "horizon",
-                "disturbances"});
+namespace {
+
+/// The terrain boxes, as the planner believes them (`center`) or as they are (`center + error`).
+std::vector<planner::TerrainBox> terrainBoxes(const Field& top, bool asTheyAre) {
+  std::vector<planner::TerrainBox> terrain;
+  if (!top.has("terrain")) return terrain;
+  for (const Field& f : top["terrain"].items()) {
+    f.onlyKeys({"name", "center", "size", "error"});
+    planner::TerrainBox box;
+    box.name = f["name"].text();
+    const auto c = f["center"].numbers(3, "m");
+    const auto z = f["size"].numbers(3, "m");
+    for (int i = 0; i < 3; ++i) {
+      if (!(z[i] > 0.0)) f["size"].fail("expected three positive extents [m]");
+    }
+    box.center = {c[0], c[1], c[2]};
+    box.size = {z[0], z[1], z[2]};
+    if (asTheyAre && f.has("error")) box.center += smallOffset(f["error"]);
+    if (!asTheyAre && f.has("error")) smallOffset(f["error"]);  // checked with the rest of the file
+    terrain.push_back(box);
+  }
+  return terrain;
+}
+
+/// The planner's part of a scenario file: footholds, timing, lean, events, command, horizon and
+/// the terrain as the plan believes it.
+planner::Scenario planPart(const Field& top, const planner::RobotParameters& robot) {
   planner::Scenario s;
   s.name = top["name"].text();
   s.description = top.has("description") ? top["description"].text() : "";
@@ -526,44 +534,41 @@ planner::Scenario parseScenario(const std::string& text, const std::string& sour
     s.horizon = static_cast<int>(h);
   }
   if (top.has("events")) s.events = stepEvents(top["events"], s, robot);
-  // The disturbances are the simulation's (loadDisturbances); checked here as part of the file.
-  if (top.has("disturbances")) parseDisturbanceSection(top["disturbances"]);
-
-  if (top.has("terrain")) {
-    for (const Field& f : top["terrain"].items()) {
-      f.onlyKeys({"name", "center", "size", "error"});
-      planner::TerrainBox box;
-      box.name = f["name"].text();
-      const auto c = f["center"].numbers(3, "m");
-      const auto z = f["size"].numbers(3, "m");
-      for (int i = 0; i < 3; ++i) {
-        if (!(z[i] > 0.0)) f["size"].fail("expected three positive extents [m]");
-      }
-      box.center = {c[0], c[1], c[2]};
-      box.size = {z[0], z[1], z[2]};
-      if (f.has("error")) box.error = smallOffset(f["error"]);
-      s.terrain.push_back(box);
-    }
-  }
-  if (top.has("expect")) {
-    // Bounds on a closed-loop run (checked by the closed_loop tests, in both collocation modes).
-    const Field expect = top["expect"];
-    const std::map<std::string, std::string> units = {{"max_torso_error_deg", "deg"},
-                                                      {"max_landing_error_mm", "mm"},
-                                                      {"max_zmp_tracking_rms_mm", "mm"},
-                                                      {"min_knee_reserve_rad", "rad"},
-                                                      {"min_ankle_reserve_rad", "rad"}};
-    std::set<std::string> known;
-    for (const auto& [key, unit] : units) known.insert(key);
-    expect.onlyKeys(known);
-    for (const auto& [key, unit] : units) {
-      if (expect.has(key)) s.expectations[key] = expect[key].number(unit, 0.0);
-    }
-  }
+  s.terrain = terrainBoxes(top, false);
   return s;
 }
 
-planner::Scenario loadScenario(const std::string& path, const planner::RobotParameters& robot) {
+/// The `expect:` section: bounds on a closed-loop run (checked by the closed_loop tests, in both
+/// collocation modes).
+Expectations expectations(const Field& top) {
+  Expectations bounds;
+  if (!top.has("expect")) return bounds;
+  const Field expect = top["expect"];
+  std::set<std::string> known;
+  for (const auto& [key, unit] : kExpectationUnits) known.insert(key);
+  expect.onlyKeys(known);
+  for (const auto& [key, unit] : kExpectationUnits) {
+    if (expect.has(key)) bounds[key] = expect[key].number(unit, 0.0);
+  }
+  return bounds;
+}
+
+}  // namespace
+
+ScenarioFile parseScenario(const std::string& text, const std::string& source, const planner::RobotParameters& robot) {
+  const Field top = detail::parseDocument(text, source, "wpg-scenario 1");
+  top.onlyKeys({"format", "name", "description", "collocation", "step_height", "initial_double_support",
+                "final_double_support", "torso", "start", "steps", "terrain", "expect", "events", "command", "horizon",
+                "disturbances"});
+  ScenarioFile file;
+  file.plan = planPart(top, robot);
+  file.world.terrain = terrainBoxes(top, true);
+  if (top.has("disturbances")) file.world.disturbances = parseDisturbanceSection(top["disturbances"]);
+  file.expect = expectations(top);
+  return file;
+}
+
+ScenarioFile loadScenario(const std::string& path, const planner::RobotParameters& robot) {
   return parseScenario(detail::readFile(path), path, robot);
 }
 

@@ -53,7 +53,7 @@ RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanne
   ActuatorDelay actuators(options.sensors.actuatorDelay,
                           Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu));
   RunMetrics metrics(simulation, pattern, p.controller.stabilizer.minLoad);
-  DisturbanceSchedule disturbances(options.disturbances, simulation);
+  DisturbanceSchedule disturbances(simulation.world().disturbances, simulation);
   bool started = false;  // the controller has ticked: its plan time is the last tick's
   double fallPlanTime = 0.0;
 

@@ -30,34 +30,32 @@ const char* sideName(planner::Side side) { return side == planner::Side::kLeft ?
 
 }  // namespace
 
-std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
-                         const WorldPlacement& placement, const std::vector<FrictionPatch>& patches) {
+std::string composeWorld(const std::string& robotXml, const World& world, const WorldPlacement& placement) {
   const std::string tag = "<worldbody>";
   const auto at = robotXml.find(tag);
   if (at == std::string::npos) throw InputError("composeWorld: the robot model has no <worldbody>");
-  std::ostringstream world;
-  world.precision(9);
-  world << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" type=\"directional\"/>"
-        << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-        << " friction=\"1 0.02 0.001\" solmix=\"0\" material=\"wpg_floor\"/>";
+  std::ostringstream xmlWorld;
+  xmlWorld.precision(9);
+  xmlWorld << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" type=\"directional\"/>"
+           << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
+           << " friction=\"1 0.02 0.001\" solmix=\"0\" material=\"wpg_floor\"/>";
   const Eigen::Rotation2Dd yaw(placement.yaw);
-  for (const auto& box : terrain) {
-    // Where the box really is: center + error (the plan knows only center).
-    const Eigen::Vector3d real = box.center + box.error;
-    const Eigen::Vector2d c = yaw * real.head<2>() + placement.offset;
-    world << "\n    <body name=\"terrain_" << box.name << "\" pos=\"" << c.x() << " " << c.y() << " " << real.z()
-          << "\" euler=\"0 0 " << placement.yaw << "\">"
-          << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
-          << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-          << " friction=\"1 0.02 0.001\" solmix=\"0\" rgba=\"0.55 0.6 0.7 1\"/></body>";
+  for (const auto& box : world.terrain) {
+    const Eigen::Vector2d c = yaw * box.center.head<2>() + placement.offset;
+    xmlWorld << "\n    <body name=\"terrain_" << box.name << "\" pos=\"" << c.x() << " " << c.y() << " "
+             << box.center.z() << "\" euler=\"0 0 " << placement.yaw << "\">"
+             << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
+             << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
+             << " friction=\"1 0.02 0.001\" solmix=\"0\" rgba=\"0.55 0.6 0.7 1\"/></body>";
   }
-  for (const auto& patch : patches) {
+  for (const auto& patch : world.disturbances.patches) {
     const Eigen::Vector2d c = yaw * patch.center + placement.offset;
     const double h = 0.5 * FrictionPatch::kThickness;
-    world << "\n    <geom name=\"patch_" << patch.name << "\" type=\"box\" pos=\"" << c.x() << " " << c.y() << " " << h
-          << "\" euler=\"0 0 " << placement.yaw << "\" size=\"" << 0.5 * patch.size.x() << " " << 0.5 * patch.size.y()
-          << " " << h << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"1\" friction=\"" << patch.friction
-          << " 0.02 0.001\" solmix=\"0\" rgba=\"0.6 0.8 0.95 1\"/>";
+    xmlWorld << "\n    <geom name=\"patch_" << patch.name << "\" type=\"box\" pos=\"" << c.x() << " " << c.y() << " "
+             << h << "\" euler=\"0 0 " << placement.yaw << "\" size=\"" << 0.5 * patch.size.x() << " "
+             << 0.5 * patch.size.y() << " " << h
+             << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"1\" friction=\"" << patch.friction
+             << " 0.02 0.001\" solmix=\"0\" rgba=\"0.6 0.8 0.95 1\"/>";
   }
   // Looks only (rendering): a sky and a floor with a 0.5 m checker, so that motion shows in videos.
   const std::string assets =
@@ -67,7 +65,7 @@ std::string composeWorld(const std::string& robotXml, const std::vector<planner:
       "    <material name=\"wpg_floor\" texture=\"wpg_checker\" texrepeat=\"2 2\" texuniform=\"true\"/>\n  </asset>\n "
       " ";
   std::string xml = robotXml;
-  xml.insert(at + tag.size(), world.str());
+  xml.insert(at + tag.size(), xmlWorld.str());
   xml.insert(at, assets);
   return xml;
 }
@@ -84,14 +82,14 @@ RobotStart robotStart(const planner::Scenario& scenario) {
   return start;
 }
 
-Simulation::Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-                       const WorldPlacement& placement, const std::optional<RobotStart>& start,
-                       const std::vector<FrictionPatch>& patches)
+Simulation::Simulation(const std::string& modelPath, const World& world, const WorldPlacement& placement,
+                       const std::optional<RobotStart>& start)
     : modelPath_(modelPath),
+      world_(world),
       placement_(placement),
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
   controllers::requireLoadedMujoco();
-  const std::string xml = composeWorld(readText(modelPath), terrain, placement, patches);
+  const std::string xml = composeWorld(readText(modelPath), world, placement);
   // Load from memory through a virtual file system.
   mjVFS vfs;
   mj_defaultVFS(&vfs);

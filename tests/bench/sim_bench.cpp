@@ -47,7 +47,8 @@ BENCHMARK(BM_StandingRealTimeFactor)->Unit(benchmark::kMillisecond);
 void BM_ClosedLoopPlatform(benchmark::State& state) {
   const std::string root = WPG_SOURCE_DIR;
   const auto robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
-  const auto scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  const wpg::config::ScenarioFile file = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  const wpg::planner::Scenario& scenario = file.plan;
   wpg::sim::ClosedLoopOptions options;
   options.parameters = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
   if (state.range(0) == 0) options.parameters.controller.ik.armMomentumGain = 0.0;
@@ -59,7 +60,7 @@ void BM_ClosedLoopPlatform(benchmark::State& state) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
-    wpg::sim::Simulation sim(simulatedModel, scenario.terrain);
+    wpg::sim::Simulation sim(simulatedModel, file.world);
     const auto summary = wpg::sim::runClosedLoop(pattern, robot, sim, options);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     simulated += sim.time();
@@ -71,7 +72,8 @@ void BM_ClosedLoopPlatform(benchmark::State& state) {
 struct PlatformRun {
   std::string root = WPG_SOURCE_DIR;
   wpg::planner::RobotParameters robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
-  wpg::planner::Scenario scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  wpg::config::ScenarioFile file = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  wpg::planner::Scenario scenario = file.plan;
   wpg::planner::WalkingPattern pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
   wpg::sim::ClosedLoopOptions options;
   std::string elastic = root + "/models/lola/lola_elastic.xml";
@@ -89,7 +91,7 @@ void BM_ElasticIntegrators(benchmark::State& state) {
   double simulated = 0.0, wall = 0.0;
   wpg::sim::RunSummary summary;
   for (auto _ : state) {
-    wpg::sim::Simulation sim(run.elastic, run.scenario.terrain);
+    wpg::sim::Simulation sim(run.elastic, run.file.world);
     sim.setIntegrator(integrator);
     sim.setTimestep(step);
     const auto start = std::chrono::steady_clock::now();
@@ -132,7 +134,7 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
     // The closed loop, with the controls it sends recorded: at each tick, before the controller
     // answers, ctrl holds the targets the tick's physics steps ran with.
     std::vector<Eigen::VectorXd> controls;
-    wpg::sim::Simulation loop(model, run.scenario.terrain);
+    wpg::sim::Simulation loop(model, run.file.world);
     wpg::sim::ClosedLoopOptions options = run.options;
     options.onTick = [&](const wpg::controllers::SensorReadings&, const wpg::controllers::JointCommands&) {
       controls.push_back(Eigen::Map<const Eigen::VectorXd>(loop.data().ctrl, loop.model().nu));
@@ -144,7 +146,7 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
     // The same controls through mj_step alone from the same start: once untimed (the ratio), once
     // with MuJoCo's timers on (where a step's time goes; the clock calls cost a little).
     for (const bool timed : {false, true}) {
-      wpg::sim::Simulation physics(model, run.scenario.terrain);
+      wpg::sim::Simulation physics(model, run.file.world);
       wpg::sim::placeOnPlanStart(run.pattern, physics);
       mjcb_time = timed ? wallClockMicroseconds : nullptr;
       start = std::chrono::steady_clock::now();
@@ -189,7 +191,8 @@ BENCHMARK(BM_ClosedLoopOverPhysics)
 void BM_RenderPlatformVideo(benchmark::State& state) {
   const std::string root = WPG_SOURCE_DIR;
   const auto robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
-  const auto scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  const wpg::config::ScenarioFile file = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+  const wpg::planner::Scenario& scenario = file.plan;
   wpg::sim::ClosedLoopOptions options;
   options.parameters = wpg::config::loadControllerParameters(root + "/models/lola/controller.yaml");
   options.sensors = wpg::config::loadSensorParameters(root + "/models/lola/sensors.yaml");
@@ -203,7 +206,7 @@ void BM_RenderPlatformVideo(benchmark::State& state) {
   int frames = 0;
   for (auto _ : state) {
     const auto pattern = wpg::planner::planWalkingPattern(scenario, robot, {});
-    wpg::sim::Simulation sim(root + "/models/lola/lola.xml", scenario.terrain);
+    wpg::sim::Simulation sim(root + "/models/lola/lola.xml", file.world);
     std::unique_ptr<wpg::sim::OffscreenRenderer> made;
     try {
       made = std::make_unique<wpg::sim::OffscreenRenderer>(sim, settings,

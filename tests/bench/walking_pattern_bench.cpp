@@ -35,7 +35,7 @@ struct Platform {
   explicit Platform(CollocationMode mode) {
     const std::string root = WPG_SOURCE_DIR;
     robot = wpg::config::loadRobotParameters(root + "/models/lola/robot.yaml");
-    scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot);
+    scenario = wpg::config::loadScenario(root + "/scenarios/platform_12_5cm.yaml", robot).plan;
     feet = planFootMotion(scenario, robot);
     zmp = planZmp(scenario, feet, robot);
     z_des = planTorsoHeight(scenario, feet, robot);

@@ -26,6 +26,14 @@ check() {
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
 }
 
+# csv_value FILE COLUMN [KEY VALUE]: the value in COLUMN (a header name) of the first row of the CSV
+# FILE, or of the first row whose KEY column holds VALUE.
+csv_value() {
+  awk -F, -v col="$2" -v key="${3:-}" -v want="${4:-}" '
+    NR == 1 { for (i = 1; i <= NF; i++) at[$i] = i; next }
+    key == "" || $at[key] == want { print $at[col]; exit }' "$1"
+}
+
 # small_sweep FILE NAME: a sweep of 2 collocation modes x 2 sideways pushes (0 and 40 N), 0.8 s of
 # walking each with ideal sensors (the sweep and the cluster tests).
 small_sweep() {

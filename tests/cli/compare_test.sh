@@ -7,49 +7,54 @@ set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 platform="$root/scenarios/platform_12_5cm.yaml"
 
-"$wpg" compare "$platform" >"$work/compare" 2>&1
+"$wpg" compare "$platform" --csv "$work/compare.csv" >"$work/compare" 2>&1
 check "compare exits 0 (no fall)" test $? -eq 0
-cat "$work/compare"
-row() { grep "$1" "$work/compare" | awk -v c="$2" '{print $c}'; }
+cat "$work/compare" "$work/compare.csv"
+check "compare --csv: a row per mode" test "$(($(wc -l <"$work/compare.csv") - 1))" -eq 2
+value() { csv_value "$work/compare.csv" "$2" method "$1"; }
 for kind in up down; do
-  check "stepping $kind: both modes non-zero" awk -v a="$(row "stepping $kind" 6)" -v b="$(row "stepping $kind" 8)" \
-    'BEGIN { exit !(a > 0 && b > 0) }'
+  check "stepping $kind: both modes non-zero" awk -v a="$(value cubic "max_$kind[deg]")" \
+    -v b="$(value quintic "max_$kind[deg]")" 'BEGIN { exit !(a > 0 && b > 0) }'
 done
+check "compare --csv: the seed of LOLA's sensor file" test "$(value cubic seed)" = \
+  "$(sed -n 's/^seed: *\([0-9]*\).*/\1/p' "$root/models/lola/sensors.yaml")"
 
-# The same numbers as wpg sim, mode by mode (knee and ankle reserves, ZMP tracking).
+# The same metrics as wpg sim --summary, mode by mode (one metrics module, deterministic runs).
 for mode in cubic quintic; do
-  "$wpg" sim "$platform" --collocation "$mode" >"$work/sim_$mode" 2>&1
+  "$wpg" sim "$platform" --collocation "$mode" --summary "$work/sim_$mode.csv" >"$work/sim_$mode" 2>&1
   check "sim $mode exits 0" test $? -eq 0
+  for column in "max_up[deg]" "max_down[deg]" "knee_reserve[rad]" "ankle_reserve[rad]" "zmp_rms[mm]" "landing[mm]"; do
+    check "$column: compare = sim ($mode)" test "$(value "$mode" "$column")" = \
+      "$(csv_value "$work/sim_$mode.csv" "$column")"
+  done
 done
-sim_knee() { grep '^reserves' "$work/sim_$1" | sed 's/.*knee \([0-9.]*\) rad.*/\1/'; }
-sim_zmp() { grep '^ZMP tracking' "$work/sim_$1" | sed 's/.*RMS \([0-9.]*\) mm.*/\1/'; }
-check "knee reserve: compare = sim (cubic)" test "$(row 'knee reserve' 3)" = "$(sim_knee cubic)"
-check "knee reserve: compare = sim (quintic)" test "$(row 'knee reserve' 5)" = "$(sim_knee quintic)"
-check "ZMP tracking: compare = sim (cubic)" test "$(row 'ZMP tracking' 4)" = "$(sim_zmp cubic)"
-check "ZMP tracking: compare = sim (quintic)" test "$(row 'ZMP tracking' 6)" = "$(sim_zmp quintic)"
+# The printed table is made from the same rows.
+check "the printed knee reserve is the CSV's (cubic)" \
+  grep -qE "knee reserve +$(printf '%.3f' "$(value cubic 'knee_reserve[rad]')") rad" "$work/compare"
 
 # --ablation: the 2 x 2 x 2 table, eight rows; its new-method row (quintic, limits, whole walk)
 # and its cubic row are the runs above (one metrics module, deterministic runs).
-"$wpg" compare "$platform" --ablation >"$work/ablation" 2>&1
+"$wpg" compare "$platform" --ablation --csv "$work/ablation.csv" >"$work/ablation" 2>&1
 check "ablation exits 0 (no fall)" test $? -eq 0
 cat "$work/ablation"
-check "ablation: eight combinations" test "$(grep -cE '^  (cubic|quintic) +(stretched|limits) ' "$work/ablation")" -eq 8
-ablation_row() { grep -E "^  $1 +$2 +$3" "$work/ablation"; }
+check "ablation: eight combinations" test "$(($(wc -l <"$work/ablation.csv") - 1))" -eq 8
+ablation() { csv_value "$work/ablation.csv" "$2" method "$1"; }
 check "ablation: quintic/limits/whole walk torso up = compare's" \
-  test "$(ablation_row quintic limits 'whole walk' | awk '{print $5}')" = "$(row 'stepping up' 8)"
+  test "$(ablation quintic/limits/whole-walk 'max_up[deg]')" = "$(value quintic 'max_up[deg]')"
 check "ablation: cubic/limits/whole walk knee = compare's" \
-  test "$(ablation_row cubic limits 'whole walk' | awk '{print $9}')" = "$(row 'knee reserve' 3)"
+  test "$(ablation cubic/limits/whole-walk 'knee_reserve[rad]')" = "$(value cubic 'knee_reserve[rad]')"
 check "ablation: the horizon of 2 replans (other numbers)" \
-  test "$(ablation_row quintic limits '2 steps' | awk '{print $5}')" != "$(ablation_row quintic limits 'whole walk' | awk '{print $5}')"
+  test "$(ablation quintic/limits/2-steps 'max_up[deg]')" != "$(ablation quintic/limits/whole-walk 'max_up[deg]')"
+check "ablation: the horizon column" test "$(ablation cubic/stretched/2-steps 'horizon[steps]')" = 2
 
 "$wpg" compare "$platform" --sensors ideal >"$work/ideal" 2>&1
 check "ideal sensors: exit 0" test $? -eq 0
 check "ideal sensors: says so" grep -q "sensors ideal" "$work/ideal"
 
-"$wpg" compare "$platform" --joints rigid >"$work/rigid" 2>&1
+"$wpg" compare "$platform" --joints rigid --csv "$work/rigid.csv" >"$work/rigid" 2>&1
 check "rigid joints: exit 0" test $? -eq 0
 check "rigid joints: other torso errors than the elastic robot" \
-  test "$(grep 'stepping up' "$work/rigid")" != "$(grep 'stepping up' "$work/compare")"
+  test "$(csv_value "$work/rigid.csv" 'max_up[deg]' method quintic)" != "$(value quintic 'max_up[deg]')"
 printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0.5\n' >"$work/soft.yaml"
 "$wpg" sim "$platform" --model-error "$work/soft.yaml" --until 3 >"$work/out" 2>&1
 check "softer joints: sim runs" test $? -eq 0

@@ -54,12 +54,15 @@ bad "out of reach" "out of leg reach" "$(scenario 's/x: 0.45, y: 0.10/x: 1.45, y
 bad "feet overlap" "the feet overlap" "$(scenario 's/x: 0.45, y: 0.10/x: 0.15, y: -0.02/' bad_overlap)"
 bad "crossing" "would cross the stance foot" "$(scenario 's/x: 0.45, y: 0.10/x: 0.45, y: -0.30/' bad_cross)"
 bad "syntax" "YAML syntax error" "$(scenario 's/^start:/start: [/' bad_syntax)"
-bad "unknown option" "unknown option '--fast'" "$root/scenarios/flat_10_steps.yaml" --fast
+bad "unknown option" "was not expected: --fast" "$root/scenarios/flat_10_steps.yaml" --fast
 bad "bad mode" "expected quintic or cubic" "$root/scenarios/flat_10_steps.yaml" --collocation linear
 bad "bad zmp ends" "--zmp-ends: expected corrected or as-planned, got 'sideways'" "$root/scenarios/flat_10_steps.yaml" --zmp-ends sideways
 bad "bad vertical" "--vertical: expected limits or stretched, got 'up'" "$root/scenarios/flat_10_steps.yaml" --vertical up
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
-bad "option of another command" "plan: option --video does not apply here" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
+bad "option of another command" "were not expected: x.mp4 --video" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
+"$wpg" plan --collocation cubic >"$work/out" 2>&1
+check "no scenario: exit code 2" test $? -eq 2
+check "no scenario: named" grep -q "scenario is required" "$work/out"
 # wpg sim: closed loop with a log, and its bad input.
 "$wpg" sim "$root/scenarios/flat_10_steps.yaml" --until 1.5 --log "$work/sim.csv" >"$work/out" 2>&1
 check "sim exits 0 without a fall" test $? -eq 0
@@ -81,9 +84,15 @@ check "--version: exit 0" test $? -eq 0
 check "--version: wpg and MuJoCo's (loaded, built on; the pinned $mujoco_pinned)" \
   grep -qE "^wpg [0-9]+\.[0-9]+\.[0-9]+ \(MuJoCo ${mujoco_pinned//./\\.}, built on ${mujoco_pinned//./\\.}\), data in " "$work/out"
 check "--version: the build tree's wpg takes the source tree's data" grep -qF "data in $root" "$work/out"
+# Each command's help is made from its declarations: its usage line, its options, the exit codes.
 for command in plan sim compare snapshot report sweep; do
   "$wpg" "$command" --help >"$work/out" 2>&1
-  check "$command --help: exit 0 and the usage" test $? -eq 0 -a -n "$(grep '^usage: wpg plan' "$work/out")"
+  check "$command --help: exit 0 and the usage" test $? -eq 0 -a -n "$(grep "^usage: wpg $command" "$work/out")"
+  check "$command --help: the exit codes" grep -q '^exit codes: 0 done' "$work/out"
+done
+"$wpg" plan --help >"$work/out" 2>&1
+for option in --collocation --zmp-ends --vertical --horizon --csv --dt --repeat --robot; do
+  check "plan --help lists $option" grep -qE "^ +$option " "$work/out"
 done
 "$wpg" --help >"$work/out" 2>&1
 check "the usage lists the exit codes" grep -q '^exit codes: 0 done; 1 the robot fell' "$work/out"

@@ -29,7 +29,7 @@ TEST(RobotYaml, ShippedLolaParameters) {
 }
 
 TEST(ScenarioYaml, ShippedFlatScenario) {
-  const auto s = loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", lola());
+  const auto s = loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", lola()).plan;
   EXPECT_EQ(s.name, "flat_10_steps");
   ASSERT_EQ(s.steps.size(), 10u);
   EXPECT_EQ(s.steps[0].side, planner::Side::kRight);
@@ -75,20 +75,25 @@ void expectError(const std::string& from, const std::string& to, const std::vect
 }
 
 TEST(ScenarioYaml, TheGoodTextParses) {
-  const auto s = parseScenario(kGood, "good.yaml", lola());
-  ASSERT_EQ(s.terrain.size(), 1u);
-  EXPECT_EQ(s.terrain[0].top(), 0.125);
-  EXPECT_EQ(s.terrain[0].error, Eigen::Vector3d::Zero()) << "no error given: where the plan thinks";
-  EXPECT_EQ(s.expectations.at("max_torso_error_deg"), 2.5);
+  const ScenarioFile file = parseScenario(kGood, "good.yaml", lola());
+  ASSERT_EQ(file.plan.terrain.size(), 1u);
+  EXPECT_EQ(file.plan.terrain[0].top(), 0.125);
+  ASSERT_EQ(file.world.terrain.size(), 1u);
+  EXPECT_EQ(file.world.terrain[0].center, file.plan.terrain[0].center) << "no error given: where the plan thinks";
+  EXPECT_TRUE(file.world.disturbances.empty());
+  EXPECT_EQ(file.expect.at("max_torso_error_deg"), 2.5);
+  EXPECT_EQ(file.expect.size(), 1u);
 }
 
 TEST(ScenarioYaml, ATerrainBoxMayBeElsewhereThanPlanned) {
   std::string text = kGood;
   const std::string box = "size: [0.6, 1.0, 0.125]}";
   text.replace(text.find(box), box.size(), "size: [0.6, 1.0, 0.125], error: [0.01, 0.0, -0.02]}");
-  const auto s = parseScenario(text, "good.yaml", lola());
-  EXPECT_EQ(s.terrain[0].error, Eigen::Vector3d(0.01, 0.0, -0.02));
-  EXPECT_EQ(s.terrain[0].top(), 0.125) << "the planner's top is the nominal one";
+  const ScenarioFile file = parseScenario(text, "good.yaml", lola());
+  EXPECT_EQ(file.world.terrain[0].center - file.plan.terrain[0].center, Eigen::Vector3d(0.01, 0.0, -0.02))
+      << "the world's box is moved by the error";
+  EXPECT_EQ(file.plan.terrain[0].top(), 0.125) << "the planner's top is the nominal one";
+  EXPECT_NEAR(file.world.terrain[0].top(), 0.105, 1e-12) << "m";
   expectError(box, "size: [0.6, 1.0, 0.125], error: [0.0, 0.02]}", {"terrain[0].error", "3 numbers"});
   expectError(box, "size: [0.6, 1.0, 0.125], error: [0.0, 0.0, 0.9]}", {"terrain[0].error", "0.5 m"});
 }
@@ -100,7 +105,7 @@ TEST(ScenarioYaml, EventsHorizonAndCommand) {
       "events:\n  - {name: longer, t: 0.5, from_step: 1, steps: [{side: left, x: 0.7, y: 0.1, duration: 0.8}]}\n";
   std::string text = kGood;
   text.replace(text.find(at), at.size(), event + "horizon: 3\nterrain:");
-  const auto s = parseScenario(text, "good.yaml", lola());
+  const auto s = parseScenario(text, "good.yaml", lola()).plan;
   ASSERT_EQ(s.events.size(), 1u);
   EXPECT_EQ(s.events[0].fromStep, 1u);
   EXPECT_EQ(s.events[0].steps[0].target.position.x(), 0.7);
@@ -126,7 +131,7 @@ TEST(ScenarioYaml, EventsHorizonAndCommand) {
       "    - {t: 3.0, vx: 0.0, vy: 0.0, omega: 0.0}\n";
   text = kGood;
   text.replace(text.find(steps), steps.size(), command);
-  const auto c = parseScenario(text, "good.yaml", lola());
+  const auto c = parseScenario(text, "good.yaml", lola()).plan;
   EXPECT_TRUE(c.steps.empty());
   ASSERT_EQ(c.command.commands.size(), 2u);
   EXPECT_EQ(c.command.commands[0].vx, 0.2);
@@ -138,13 +143,14 @@ TEST(ScenarioYaml, EventsHorizonAndCommand) {
 }
 
 TEST(ScenarioYaml, TheTorsoLeanAndTheWeightShift) {
-  EXPECT_TRUE(parseScenario(kGood, "good.yaml", lola()).torsoLean.upright()) << "upright unless asked";
-  EXPECT_EQ(parseScenario(kGood, "good.yaml", lola()).initialDoubleSupport, planner::Scenario{}.initialDoubleSupport);
+  EXPECT_TRUE(parseScenario(kGood, "good.yaml", lola()).plan.torsoLean.upright()) << "upright unless asked";
+  EXPECT_EQ(parseScenario(kGood, "good.yaml", lola()).plan.initialDoubleSupport,
+            planner::Scenario{}.initialDoubleSupport);
   std::string text = kGood;
   const std::string at = "step_height: 0.03";
   text.replace(text.find(at), at.size(),
                "step_height: 0.03\ntorso: {pitch: 0.1, roll: -0.05}\ninitial_double_support: 0.5");
-  const auto s = parseScenario(text, "good.yaml", lola());
+  const auto s = parseScenario(text, "good.yaml", lola()).plan;
   EXPECT_EQ(s.torsoLean.pitch, 0.1);
   EXPECT_EQ(s.torsoLean.roll, -0.05);
   EXPECT_EQ(s.initialDoubleSupport, 0.5);

@@ -52,7 +52,8 @@ steps:
 // The IK alone (its own configuration, no physics) follows the flat-walking plan.
 TEST(ResolvedRateIk, TracksThePlanKinematically) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
   controllers::RobotModel model(kModel);
   controllers::ModelData start(model.get());
@@ -87,7 +88,7 @@ TEST(ResolvedRateIk, TracksThePlanKinematically) {
 // Closed loop, no stabiliser: one step in place completes without a fall.
 TEST(ClosedLoop, OneStepInPlaceDoesNotFall) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::parseScenario(kStepInPlace, "test.yaml", robot);
+  const planner::Scenario scenario = config::parseScenario(kStepInPlace, "test.yaml", robot).plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
   Simulation sim(kModel, {});
   ClosedLoopOptions options;
@@ -105,9 +106,9 @@ struct Recording {
   std::vector<Eigen::VectorXd> commands;
 };
 
-Recording record(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
-                 const std::vector<planner::TerrainBox>& terrain, const WorldPlacement& placement, double until) {
-  Simulation sim(kModel, terrain, placement);
+Recording record(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot, const World& world,
+                 const WorldPlacement& placement, double until) {
+  Simulation sim(kModel, world, placement);
   ClosedLoopOptions options = shippedOptions(true);
   options.until = until;
   Recording out;
@@ -125,9 +126,10 @@ Recording record(const planner::WalkingPattern& pattern, const planner::RobotPar
 // constant (what a turned world changes in the readings) gives the same commands up to rounding.
 TEST(Boundary, RecordedReadingsReplayBitForBitAndAYawedWorldGivesTheSameCommands) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
-  const Recording run = record(pattern, robot, scenario.terrain, {}, 4.0);
+  const Recording run = record(pattern, robot, file.world, {}, 4.0);
   ASSERT_GT(run.readings.size(), 5000u);  // settling (1.5 s) and 4 s of walking at 1 kHz
   const controllers::ControllerParameters parameters = shippedOptions(true).parameters.controller;
 
@@ -161,13 +163,14 @@ TEST(Boundary, RecordedReadingsReplayBitForBitAndAYawedWorldGivesTheSameCommands
 // world is (an absolute yaw of 0.7 rad, a position 3.6 m away) would differ by tenths of a radian.
 TEST(Boundary, AShiftedAndYawedWorldGivesTheSameCommands) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
-  const Recording here = record(pattern, robot, scenario.terrain, {}, 1.0);
+  const Recording here = record(pattern, robot, file.world, {}, 1.0);
   WorldPlacement away;
   away.offset = {3.0, -2.0};
   away.yaw = 0.7;
-  const Recording there = record(pattern, robot, scenario.terrain, away, 1.0);
+  const Recording there = record(pattern, robot, file.world, away, 1.0);
   ASSERT_EQ(here.commands.size(), there.commands.size());
   const std::size_t settling = 1500;
   ASSERT_GT(here.commands.size(), settling + 900);
@@ -189,14 +192,15 @@ TEST(Boundary, AShiftedAndYawedWorldGivesTheSameCommands) {
 // (tolerance: half of it), while the nominal robot's is within 1 cm; the heavier robot still walks.
 TEST(ModelError, TheControllerSeesItsNominalModelNotTheSimulatedOne) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
   ModelError heavy;  // 24 -> 27 kg, CoM 2.67 cm forward
   heavy.source = "test";
   heavy.bodies.push_back({"torso", 27.0 / 24.0, Eigen::Vector3d(0.0267, 0.0, 0.0)});
   const double expected = std::hypot(27.0 * 0.0267 / 63.0, 3.0 * 0.35 / 63.0);
   for (const bool changed : {false, true}) {
-    Simulation sim(kModel, scenario.terrain);
+    Simulation sim(kModel, file.world);
     if (changed) sim.applyModelError(heavy);
     ClosedLoopOptions options = shippedOptions(true);
     options.controllerModel = kModel;  // the nominal file, whatever the simulation was changed to
@@ -219,11 +223,12 @@ class TerrainErrorClosedLoop : public ::testing::TestWithParam<std::tuple<double
 TEST_P(TerrainErrorClosedLoop, ThePlatformTwoCentimetresOffStillWalks) {
   const auto& [dz, mode] = GetParam();
   const planner::RobotParameters robot = lola();
-  planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
-  ASSERT_EQ(scenario.terrain.size(), 1u);
-  scenario.terrain[0].error = {0.0, 0.0, dz};
+  config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
+  ASSERT_EQ(file.world.terrain.size(), 1u);
+  file.world.terrain[0].center.z() += dz;  // the world's box, not the plan's
   const planner::WalkingPattern pattern = plan(scenario, robot, mode);
-  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
+  Simulation sim(kElasticModel, file.world, {}, robotStart(scenario));
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
   EXPECT_NEAR(r.simulatedTime, pattern.endTime() + 1.0, 0.01) << "s";
@@ -243,9 +248,10 @@ class ModelErrorClosedLoop : public ::testing::TestWithParam<std::tuple<std::str
 TEST_P(ModelErrorClosedLoop, AHeavierForwardTorsoStillWalks) {
   const auto& [name, mode] = GetParam();
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = plan(scenario, robot, mode);
-  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
+  Simulation sim(kElasticModel, file.world, {}, robotStart(scenario));
   sim.applyModelError(config::loadModelError(kRoot + "/models/lola/model_errors/heavy_torso.yaml"));
   const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
   EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -267,12 +273,12 @@ class ShippedScenarioClosedLoop : public ::testing::TestWithParam<std::tuple<std
 TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   const auto& [name, mode] = GetParam();
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   ClosedLoopOptions options = shippedOptions(true);
-  options.disturbances = config::loadDisturbances(kRoot + "/scenarios/" + name + ".yaml");
   planner::PlannerOptions planning;
   planning.collocation = mode;
-  Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario), options.disturbances.patches);
+  Simulation sim(kElasticModel, file.world, {}, robotStart(scenario));
   // Planned once, or with the WPG online for the scenarios with events, a command or a horizon.
   const RunSummary r = runScenario(scenario, robot, planning, sim, options, false);
   ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -283,7 +289,7 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   }
 
   // Every shipped scenario states all its bounds.
-  const auto& e = scenario.expectations;
+  const auto& e = file.expect;
   for (const char* key : {"max_torso_error_deg", "max_landing_error_mm", "max_zmp_tracking_rms_mm",
                           "min_knee_reserve_rad", "min_ankle_reserve_rad"}) {
     ASSERT_TRUE(e.count(key)) << name << " has no expectation " << key;
@@ -327,11 +333,12 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
   const planner::RobotParameters robot = lola();
   for (const char* name : {"flat_10_steps", "platform_12_5cm"}) {
-    const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+    const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+    const planner::Scenario& scenario = file.plan;
     const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
     RunSummary r[2];
     for (int k = 0; k < 2; ++k) {
-      Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
+      Simulation sim(kElasticModel, file.world, {}, robotStart(scenario));
       if (k == 1) sim.setTimestep(0.0005);
       r[k] = runClosedLoop(pattern, robot, sim, shippedOptions(true));
       ASSERT_FALSE(r[k].fall.fallen()) << name << (k ? " at 0.5 ms" : " at 1 ms");
@@ -351,16 +358,17 @@ TEST(ElasticClosedLoop, HalvingThePhysicsStepKeepsTheVerdicts) {
 // the scenario's bounds on torso error and ZMP tracking.
 TEST(RigidJointsClosedLoop, ThePlatformWalks) {
   const planner::RobotParameters robot = lola();
-  const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
     const planner::WalkingPattern pattern = plan(scenario, robot, mode);
-    Simulation sim(kModel, scenario.terrain, {}, robotStart(scenario));
+    Simulation sim(kModel, file.world, {}, robotStart(scenario));
     ASSERT_FALSE(sim.elastic());
     const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
     EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     EXPECT_LE(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI,
-              scenario.expectations.at("max_torso_error_deg"));
-    EXPECT_LE(r.zmpTrackingRms * 1e3, scenario.expectations.at("max_zmp_tracking_rms_mm"));
+              file.expect.at("max_torso_error_deg"));
+    EXPECT_LE(r.zmpTrackingRms * 1e3, file.expect.at("max_zmp_tracking_rms_mm"));
   }
 }
 
@@ -380,9 +388,10 @@ TEST(ShippedScenarioClosedLoop, SurvivesPerturbedGains) {
     }
     options.sensors.seed = 100 + draw;
     for (const char* name : {"platform_12_5cm", "stairs_up_down"}) {
-      const planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+      const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+      const planner::Scenario& scenario = file.plan;
       const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
-      Simulation sim(kElasticModel, scenario.terrain, {}, robotStart(scenario));
+      Simulation sim(kElasticModel, file.world, {}, robotStart(scenario));
       const RunSummary r = runClosedLoop(pattern, robot, sim, options);
       EXPECT_FALSE(r.fall.fallen()) << name << ", draw " << draw << ": " << r.fall.detail << " at " << r.fall.time
                                     << " s";

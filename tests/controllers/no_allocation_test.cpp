@@ -27,7 +27,8 @@ namespace {
 TEST(ControllerTick, DoesNotAllocate) {
   const std::string root = WPG_SOURCE_DIR;
   const planner::RobotParameters robot = config::loadRobotParameters(root + "/models/lola/robot.yaml");
-  const planner::Scenario scenario = config::loadScenario(root + "/scenarios/flat_10_steps.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(root + "/scenarios/flat_10_steps.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   const planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, {});
   sim::Simulation sim(root + "/models/lola/lola.xml", {});
   sim::SensorModel sensors(sim, config::loadSensorParameters(root + "/models/lola/sensors.yaml"));
@@ -52,7 +53,8 @@ TEST(ControllerTick, DoesNotAllocate) {
 TEST(OnlinePlannerUpdate, DoesNotAllocateOnTheSiksThread) {
   const std::string root = WPG_SOURCE_DIR;
   const planner::RobotParameters robot = config::loadRobotParameters(root + "/models/lola/robot.yaml");
-  const planner::Scenario scenario = config::loadScenario(root + "/scenarios/events_shorten_stop.yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(root + "/scenarios/events_shorten_stop.yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   OnlinePlanner wpg(scenario, robot, {}, {}, 0.001);
   long ticks = 0, changes = 0;
   allocations = 0;

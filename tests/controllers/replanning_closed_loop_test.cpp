@@ -23,10 +23,11 @@ struct Fixture {
     options.controllerModel = kRoot + "/models/lola/lola.xml";
   }
   planner::Scenario scenario(const std::string& name) const {
-    return config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+    return config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot).plan;
   }
+  /// (The replanning scenarios have no terrain errors and no disturbances: the planned terrain is the world's.)
   RunSummary run(const planner::Scenario& s, bool replan, const ClosedLoopOptions& o) const {
-    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", s.terrain, {}, robotStart(s));
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
     return runScenario(s, robot, {}, sim, o, replan);
   }
 };

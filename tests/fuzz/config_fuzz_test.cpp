@@ -89,8 +89,7 @@ const planner::RobotParameters& lola() {
 
 /// What `wpg plan` does with a scenario: parse it, then plan its first horizon.
 void planScenario(const std::string& text, const planner::RobotParameters& robot) {
-  const planner::Scenario s = config::parseScenario(text, kSource, robot);
-  config::parseDisturbances(text, kSource);
+  const planner::Scenario s = config::parseScenario(text, kSource, robot).plan;
   planner::PlannerOptions options;
   options.collocation = s.collocation;
   planner::planWalkingPattern(planner::initialInput(s, robot), robot, options);

@@ -25,7 +25,8 @@ planner::RobotParameters lola() { return config::loadRobotParameters(kRoot + "/m
 /// deterministic pick-up, no robot).
 planner::WalkingPattern planScenario(const std::string& name, CollocationMode mode) {
   const auto robot = lola();
-  const auto scenario = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", robot);
+  const planner::Scenario& scenario = file.plan;
   planner::PlannerOptions options;
   options.collocation = mode;
   if (!planner::needsReplanning(scenario)) return planner::planWalkingPattern(scenario, robot, options);

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "wpg/config/yaml_config.h"
@@ -75,7 +77,9 @@ TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
   FrictionPatch ice{"ice", Eigen::Vector2d(0.5, 0.0), Eigen::Vector2d(1.0, 1.0), 0.3};
   RobotStart start;
   start.midSole = Eigen::Vector3d(0.5, 0.0, FrictionPatch::kThickness);
-  Simulation sim(kElastic, {}, {}, start, {ice});
+  World world;
+  world.disturbances.patches = {ice};
+  Simulation sim(kElastic, world, {}, start);
   const int geom = mj_name2id(&sim.model(), mjOBJ_GEOM, "patch_ice");
   ASSERT_GE(geom, 0);
   EXPECT_EQ(sim.model().geom_priority[geom], 1);
@@ -95,7 +99,8 @@ TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
 
 struct Loop {
   planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
-  planner::Scenario scenario = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  planner::Scenario scenario = file.plan;
   ClosedLoopOptions options;
   Loop() {
     options.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
@@ -105,8 +110,7 @@ struct Loop {
   }
   RunSummary run(const Disturbances& d) {
     ClosedLoopOptions o = options;
-    o.disturbances = d;
-    Simulation sim(kElastic, scenario.terrain, {}, robotStart(scenario), d.patches);
+    Simulation sim(kElastic, World{file.world.terrain, d}, {}, robotStart(scenario));
     return runScenario(scenario, robot, {}, sim, o, false);
   }
 };
@@ -146,7 +150,8 @@ TEST(DisturbedClosedLoop, ReportsWhetherTheRobotRecovered) {
 
 // The scenario file's section: what parses, and errors naming the field.
 TEST(DisturbancesYaml, ParsesAndNamesBadFields) {
-  const sim::Disturbances d = config::loadDisturbances(kRoot + "/scenarios/push_recovery.yaml");
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  const sim::Disturbances d = config::loadScenario(kRoot + "/scenarios/push_recovery.yaml", robot).world.disturbances;
   ASSERT_EQ(d.pushes.size(), 1u);
   EXPECT_EQ(d.pushes[0].body, "torso");
   EXPECT_EQ(d.pushes[0].force.y(), 50.0);
@@ -154,11 +159,12 @@ TEST(DisturbancesYaml, ParsesAndNamesBadFields) {
   EXPECT_EQ(d.dropouts[0].foot, 0);
   ASSERT_EQ(d.patches.size(), 1u);
   EXPECT_EQ(d.patches[0].friction, 0.3);
-  EXPECT_TRUE(config::loadDisturbances(kRoot + "/scenarios/flat_10_steps.yaml").empty());
-  const std::string head = "format: wpg-scenario 1\nname: x\ndisturbances:\n";
+  EXPECT_TRUE(config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot).world.disturbances.empty());
+  std::ifstream flat(kRoot + "/scenarios/flat_10_steps.yaml");
+  const std::string head = std::string(std::istreambuf_iterator<char>(flat), {}) + "disturbances:\n";
   auto expectError = [&](const std::string& section, const std::string& fragment) {
     try {
-      config::parseDisturbances(head + section, "d.yaml");
+      config::parseScenario(head + section, "d.yaml", robot);
       FAIL() << "no error for " << section;
     } catch (const config::ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

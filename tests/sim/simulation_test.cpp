@@ -143,20 +143,21 @@ TEST(LolaModel, TheViewerSceneLoads) {
 
 TEST(World, PlatformScenarioContainsThePlatform) {
   const auto robot = lola();
-  const auto scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
-  Simulation s(kModel, scenario.terrain);
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  Simulation s(kModel, file.world);
   const int box = mj_name2id(&s.model(), mjOBJ_GEOM, "terrain_platform");
   ASSERT_GE(box, 0);
   EXPECT_NEAR(s.data().geom_xpos[3 * box], 1.8, 1e-12);
   EXPECT_NEAR(s.data().geom_xpos[3 * box + 2] + s.model().geom_size[3 * box + 2], 0.125, 1e-12) << "top";
 }
 
-// A terrain box with an error is where center + error says, not where the plan thinks.
+// A terrain box of the world is where the world says (config::ScenarioFile applies a box's
+// `error:` there, not in the plan).
 TEST(World, ATerrainErrorMovesTheBox) {
   const auto robot = lola();
-  auto scenario = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
-  scenario.terrain[0].error = {0.03, -0.01, 0.02};
-  Simulation s(kModel, scenario.terrain);
+  config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", robot);
+  file.world.terrain[0].center += Eigen::Vector3d(0.03, -0.01, 0.02);
+  Simulation s(kModel, file.world);
   const int box = mj_name2id(&s.model(), mjOBJ_GEOM, "terrain_platform");
   EXPECT_NEAR(s.data().geom_xpos[3 * box], 1.83, 1e-12);
   EXPECT_NEAR(s.data().geom_xpos[3 * box + 1], -0.01, 1e-12);
@@ -206,7 +207,7 @@ TEST(World, ClearErrors) {
   }
   planner::TerrainBox inTheWay{"block", Eigen::Vector3d(0.0, 0.1, 0.05), Eigen::Vector3d(0.5, 0.3, 0.1)};
   try {
-    Simulation s(kModel, {inTheWay});
+    Simulation s(kModel, World{{inTheWay}, {}});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("terrain_block' intersects the robot"), std::string::npos) << e.what();
@@ -287,7 +288,7 @@ TEST(Standing, TheSolePadsSetTheContact) {
   box.name = "block";
   box.center = {1.0, 0.0, 0.05};
   box.size = {0.2, 0.2, 0.1};
-  Simulation s(kModel, {box});
+  Simulation s(kModel, World{{box}, {}});
   for (int k = 0; k < 500; ++k) s.step();
   const mjModel& m = s.model();
   const int sole = mj_name2id(&m, mjOBJ_GEOM, "left_heel_geom");
@@ -327,11 +328,10 @@ TEST(World, TheRobotStartsOnTerrainWithAnyYaw) {
   WorldPlacement placement;
   placement.offset = {-3.0, 1.0};
   placement.yaw = 0.4;
-  EXPECT_THROW(Simulation(kModel, {box}, placement), InputError) << "the home pose is inside the box";
+  EXPECT_THROW(Simulation(kModel, World{{box}, {}}, placement), InputError) << "the home pose is inside the box";
   std::unique_ptr<Simulation> placed;
   try {
-    placed =
-        std::make_unique<Simulation>(kModel, std::vector<planner::TerrainBox>{box}, placement, robotStart(scenario));
+    placed = std::make_unique<Simulation>(kModel, World{{box}, {}}, placement, robotStart(scenario));
   } catch (const SimulationError& e) {
     FAIL() << e.what();
   }
@@ -343,7 +343,7 @@ TEST(World, TheRobotStartsOnTerrainWithAnyYaw) {
   planner::TerrainBox small = box;
   small.center = {1.0, 2.0, 0.0625};
   small.size = {1.0, 1.0, 0.125};
-  EXPECT_NO_THROW(Simulation(kModel, {small}, placement, robotStart(scenario)));
+  EXPECT_NO_THROW(Simulation(kModel, World{{small}, {}}, placement, robotStart(scenario)));
 }
 
 TEST(Falls, APushIsDetectedWithItsReasonAndTime) {

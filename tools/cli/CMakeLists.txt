@@ -1,5 +1,9 @@
 # The wpg command line: one file per command, shared pieces in cli.h, the CSV files in csv_files.h.
-add_executable(wpg main.cpp arguments.cpp environment.cpp csv_files.cpp plan.cpp simulate.cpp report.cpp sweep.cpp)
+add_executable(wpg main.cpp options.cpp environment.cpp csv_files.cpp plan.cpp sim.cpp snapshot.cpp compare.cpp
+                   report.cpp sweep.cpp)
+# CLI11 (Debian libcli11-dev), headers only: the options and the help text.
+find_path(WPG_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
+target_include_directories(wpg PRIVATE ${WPG_CLI11_INCLUDE})
 target_link_libraries(wpg PRIVATE wpg::config wpg::planner wpg::controllers wpg::render wpg_warnings)
 # Where wpg finds its data (dataDirectory in cli.h): the source tree when it runs from this build
 # folder, else share/wpg relative to its bin folder.

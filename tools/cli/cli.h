@@ -1,11 +1,15 @@
 #pragma once
-// Shared by the commands of the wpg command line (tools/cli/): arguments, the inputs they name,
-// and the outputs several commands write.
+// Shared by the commands of the wpg command line (tools/cli/, one file per command): the option
+// groups (options.cpp), the inputs they name, and the outputs several commands write.
+
+#include <CLI/CLI.hpp>
 
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,23 +26,24 @@
 
 namespace wpg::cli {
 
-// Exit codes (README, `wpg --help`): 0 done, 1 the robot fell, then one per kind of error
-// (planner/error.h), 130 interrupted.
+// Exit codes (docs/cli.md, `wpg --help`): 0 done, 1 the robot fell, then one per kind of error
+// (wpg/error.h), 130 interrupted.
 constexpr int kFell = 1;
 constexpr int kRunsFailed = 1;        ///< sweep: a run failed or is missing
-constexpr int kBadInput = 2;          ///< wpg::InputError, UsageError
+constexpr int kBadInput = 2;          ///< wpg::InputError, UsageError, a command line CLI11 refuses
 constexpr int kInternalError = 3;     ///< wpg::InternalError or any other std::exception
 constexpr int kIoError = 4;           ///< wpg::IoError
 constexpr int kSimulationFailed = 5;  ///< wpg::SimulationError
 constexpr int kInterrupted = 130;
 constexpr double kDegrees = 180.0 / M_PI;
+/// The exit codes as `wpg --help` and every `wpg COMMAND --help` list them.
+extern const char* const kExitCodes;
 
-/// Bad command-line input: printed with the usage, exit code 2.
+/// A command line that parses but asks for something impossible (a missing --out, a time after
+/// the run's end): printed with a pointer to the command's help, exit code 2.
 struct UsageError {
   std::string message;
 };
-
-extern const char* const kUsage;
 
 /// SIGINT or SIGTERM arrived: thrown from the closed loop's step callbacks (stopIfInterrupted),
 /// so that the outputs' destructors remove what is half written; exit code 130.
@@ -58,56 +63,74 @@ bool stopRequested();
 std::string dataDirectory();
 inline std::string dataPath(const std::string& relative) { return dataDirectory() + "/" + relative; }
 
-/// Every option of every command, parsed once; each command accepts only its own (allowOnly).
-struct CommandArguments {
+// The options, each declared once (options.cpp) in the group of the commands that share it.
+
+/// <scenario.yaml> and --robot: every command but sweep.
+struct ScenarioArguments {
   std::string scenario;
   std::string robot = dataPath("models/lola/robot.yaml");
+};
+void addScenarioArguments(CLI::App& command, ScenarioArguments& a);
+
+/// How the planner plans: --collocation, --zmp-ends, --vertical, --horizon (plan, sim, snapshot).
+struct PlannerArguments {
+  std::optional<planner::CollocationMode> collocation;  ///< none: the scenario's
+  bool zmpEndsAsPlanned = false;                        ///< Stage 4 without the boundary corrections
+  planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
+  int horizon = 0;  ///< steps per plan (0: the scenario's)
+};
+void addPlannerArguments(CLI::App& command, PlannerArguments& a);
+
+/// The closed loop's robot: --controller, --sensors, --model-error, --joints (sim, snapshot,
+/// compare, report).
+struct RobotArguments {
   std::string controller = dataPath("models/lola/controller.yaml");
   std::string sensors = "lola";  ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
-  std::string modelError;        ///< a wpg-model-error file (empty: the simulated robot is the nominal one)
-  bool elasticJoints = true;     ///< --joints elastic (default) or rigid: which robot is simulated
-  std::string csv;
-  bool collocationGiven = false;
-  planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
-  bool zmpEndsAsPlanned = false;  ///< --zmp-ends as-planned: Stage 4 without the boundary corrections
-  /// --vertical limits (default: the exact kinematic limits) or stretched (the previous method's bound)
-  planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
-  double dt = 0.01;
-  int horizon = -1;       ///< --horizon N (>= 2; -1: the scenario's)
-  bool replan = false;    ///< --replan: the WPG online even when the scenario does not need it
-  bool ablation = false;  ///< compare --ablation: the 2 x 2 x 2 table of the previous method's pieces
-  int repeat = 1;
-  std::string log;
-  std::string summary;  ///< sim --summary FILE: the run's metrics as a CSV header and row
-  double until = -1.0;
-  // Rendering (sim, snapshot).
-  std::string video, frames, out;
-  double fps = 30.0;
-  double time = -1.0;  ///< snapshot time [s]
-  sim::RenderSettings render;
-  bool renderOptionGiven = false;
-  std::set<std::string> given;  ///< the options on the command line
-
-  /// UsageError unless every given option is one `command` takes.
-  void allowOnly(const char* command, const std::set<std::string>& allowed) const {
-    for (const std::string& option : given) {
-      if (!allowed.count(option))
-        throw UsageError{std::string(command) + ": option " + option + " does not apply here"};
-    }
-  }
+  std::string modelError;        ///< a wpg-model-error file (empty: the nominal robot)
+  bool elasticJoints = true;     ///< --joints elastic (default) or rigid
 };
+void addRobotArguments(CLI::App& command, RobotArguments& a);
+/// --replan (sim, snapshot).
+void addReplanArgument(CLI::App& command, bool& replan);
 
-/// The render options (--fps, --width, ...), and a union of option sets.
-extern const std::set<std::string> kRenderOptions;
-std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b);
+/// The render options (sim, snapshot): --fps, --width, --height, --camera, --quality, --overlays,
+/// --offscreen, --gl.
+struct RenderArguments {
+  sim::RenderSettings render;
+  double fps = 30.0;
+  CLI::Option_group* group = nullptr;  ///< its options, to tell whether any was given
+  bool given() const { return group && group->count_all() > 0; }
+};
+void addRenderArguments(CLI::App& command, RenderArguments& a);
 
-/// The options and the scenario of any command; UsageError for a bad one.
-CommandArguments parseCommandArguments(const std::vector<std::string>& args);
+/// A check for a number option: finite, > 0 (low = kPositive) or >= 0 (low = 0), at most `high`;
+/// the error names the unit, e.g. "--dt: expected a number > 0 [s], got 'soon'".
+inline constexpr double kPositive = 1e-300;
+CLI::Validator number(double low, double high, const std::string& unit);
+inline CLI::Validator positive(const std::string& unit) { return number(kPositive, HUGE_VAL, unit); }
+inline CLI::Validator nonNegative(const std::string& unit) { return number(0.0, HUGE_VAL, unit); }
+
+/// A command: its CLI11 subcommand and what runs it once the command line is parsed.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+  const ScenarioArguments* scenario = nullptr;  ///< named in the planner's errors (main.cpp)
+};
+/// A subcommand of `wpg` with its one-line description and the exit codes in its help.
+CLI::App* addCommand(CLI::App& wpg, const std::string& name, const std::string& description);
+
+Command addPlanCommand(CLI::App& wpg);
+Command addSimCommand(CLI::App& wpg);
+Command addSnapshotCommand(CLI::App& wpg);
+Command addCompareCommand(CLI::App& wpg);
+Command addReportCommand(CLI::App& wpg);
+Command addSweepCommand(CLI::App& wpg);
 
 /// The robot, the scenario and the planner options a command works on.
 struct Inputs {
   planner::RobotParameters robot;
-  planner::Scenario scenario;
+  planner::Scenario scenario;  ///< the scenario file's plan part
+  sim::World world;            ///< ... and its world: the terrain as it is, the disturbances
   planner::PlannerOptions options;
   sim::ClosedLoopOptions loop;  ///< from the controller and the sensor files
   sim::ModelError modelError;   ///< from --model-error (no bodies: none)
@@ -118,8 +141,10 @@ struct Inputs {
 /// The simulated robot in the scenario's world, with the model error applied.
 std::unique_ptr<sim::Simulation> simulationFor(const Inputs& in);
 
-/// The robot and the scenario; the controller file too when the command runs the closed loop.
-Inputs loadInputs(const CommandArguments& a, bool closedLoop = true);
+/// The robot and the scenario, with the planner's choices if given; the controller, sensor and
+/// model-error files too when the command runs the closed loop (`robot` given).
+Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, const RobotArguments* robot,
+                  bool replan = false);
 
 /// LOLA's nominal MJCF model, rigid joints (models/lola/lola.xml): what the controller believes.
 inline std::string nominalModelPath() { return dataPath("models/lola/lola.xml"); }
@@ -160,11 +185,7 @@ std::string pythonForPlots();
 /// cannot be started.
 int runCommand(const std::string& command, std::string& output);
 
-int plan(const std::vector<std::string>& args);
-int simulate(const std::vector<std::string>& args);
-int snapshot(const std::vector<std::string>& args);
-int compare(const std::vector<std::string>& args);
-int report(const std::vector<std::string>& args);
-int sweep(const std::vector<std::string>& args);
+/// The GL backend rendering, and why (the --gl option, WPG_GL, or the default).
+void printGlChoice(const sim::GlChoice& choice);
 
 }  // namespace wpg::cli

@@ -59,13 +59,17 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
   }
 }
 
-}  // namespace
+/// The options of `wpg plan` beside the scenario's and the planner's.
+struct PlanArguments {
+  ScenarioArguments scenario;
+  PlannerArguments planner;
+  std::string csv;
+  double dt = 0.01;
+  int repeat = 1;
+};
 
-int plan(const std::vector<std::string>& args) {
-  const CommandArguments a = parseCommandArguments(args);
-  a.allowOnly("plan",
-              {"--collocation", "--zmp-ends", "--vertical", "--csv", "--dt", "--repeat", "--robot", "--horizon"});
-  const Inputs in = loadInputs(a, false);
+int plan(const PlanArguments& a) {
+  const Inputs in = loadInputs(a.scenario, &a.planner, nullptr);
   if (!a.csv.empty()) sim::checkWritable(a.csv);  // before the work: a bad path is bad input
   const planner::RobotParameters& robot = in.robot;
   // The plan before the walk: with a horizon or a command, its first steps only (replans: wpg sim).
@@ -82,6 +86,23 @@ int plan(const std::vector<std::string>& args) {
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
   }
   return 0;
+}
+
+}  // namespace
+
+Command addPlanCommand(CLI::App& wpg) {
+  auto a = std::make_shared<PlanArguments>();
+  CLI::App* app = addCommand(
+      wpg, "plan", "Plan a scenario (the paper's Stages 1-5): the runtime per stage, the plan's consistency, its CSV");
+  addScenarioArguments(*app, a->scenario);
+  addPlannerArguments(*app, a->planner);
+  app->add_option("--csv", a->csv, "write the trajectories sampled every --dt seconds")->type_name("FILE");
+  app->add_option("--dt", a->dt, "the CSV's time step [s]")->check(positive("s"))->capture_default_str();
+  app->add_option("--repeat", a->repeat, "plan N times, report the median time of each stage")
+      ->type_name("N")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  return {app, [a] { return plan(*a); }, &a->scenario};
 }
 
 }  // namespace wpg::cli

@@ -1,15 +1,10 @@
-// wpg report and wpg compare: both collocation modes on one scenario.
+// wpg report: the plan and the closed-loop runs of both collocation modes on one scenario, the
+// paper's figures and an HTML page.
 
-#include <algorithm>
 #include <array>
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,16 +66,18 @@ void writeReportData(const std::string& data, const Inputs& in, const ReportRun 
   });
 }
 
-}  // namespace
-
 /// A report of one scenario: the plan and the closed-loop runs of both collocation modes as CSV
 /// (DIR/data), the paper's figures made from them by tools/report/make_report.py (matplotlib) and
 /// DIR/index.html. Everything is made in DIR.partial and renamed to DIR at the end.
-int report(const std::vector<std::string>& args) {
+/// The options of `wpg report`.
+struct ReportArguments {
+  ScenarioArguments scenario;
+  RobotArguments robot;
+  std::string out;  ///< the report's directory
+};
+
+int report(const ReportArguments& a) {
   namespace fs = std::filesystem;
-  const CommandArguments a = parseCommandArguments(args);
-  a.allowOnly("report", {"--out", "--robot", "--controller", "--sensors", "--model-error", "--joints"});
-  if (a.out.empty()) throw UsageError{"report: --out DIR is required"};
   const std::string temporary = sim::stagingDirectoryFor(a.out);
   const std::string python = pythonForPlots();
   const std::string script = dataPath("tools/report/make_report.py");
@@ -90,9 +87,9 @@ int report(const std::vector<std::string>& args) {
         "report: " + python +
         " cannot import matplotlib; set WPG_PYTHON to a Python with matplotlib (tools/setup fills .venv with it)");
   }
-  const Inputs in = loadInputs(a);
+  const Inputs in = loadInputs(a.scenario, nullptr, &a.robot);
   if (in.replan) {
-    throw UsageError{"report: " + a.scenario +
+    throw UsageError{"report: " + a.scenario.scenario +
                      " replans while walking (events, a command or a horizon); the report covers walks planned once: "
                      "use wpg sim or wpg compare"};
   }
@@ -100,7 +97,6 @@ int report(const std::vector<std::string>& args) {
   ReportRun runs[2] = {{"cubic", planner::CollocationMode::kCubic, nullptr, {}, {}, {}},
                        {"quintic", planner::CollocationMode::kQuintic, nullptr, {}, {}, {}}};
   for (ReportRun& run : runs) planAndRun(run, in);
-
   sim::createStagingDirectory(temporary);
   std::error_code error;
   try {
@@ -119,116 +115,22 @@ int report(const std::vector<std::string>& args) {
   }
   std::printf("report            %s/index.html (figures: %s/*.png, data: %s/data/*.csv)\n", a.out.c_str(),
               a.out.c_str(), a.out.c_str());
-  return 0;
-}
-
-namespace {
-
-/// Largest jump of the lateral CoM jerk at a breakpoint [m/s^3] (Fig. 8's quintic property).
-double lateralJerkJump(const planner::WalkingPattern& pattern) {
-  const planner::PiecewisePolynomial& y = pattern.com(1);
-  double jump = 0.0;
-  for (std::size_t k = 1; k < y.segmentCount(); ++k) {
-    const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
-    jump = std::max(jump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
-  }
-  return jump;
-}
-
-/// One closed-loop run of `scenario` with these planner options (online when it needs replanning).
-sim::RunSummary runOnce(const Inputs& in, const planner::Scenario& scenario, const planner::PlannerOptions& options,
-                        std::optional<planner::WalkingPattern>* walked = nullptr) {
-  Inputs run = in;
-  run.scenario = scenario;
-  const std::unique_ptr<sim::Simulation> owned = simulationFor(run);
-  sim::ClosedLoopOptions loop = in.loop;
-  loop.onStep = [&](const sim::StepRecord&) { stopIfInterrupted(); };
-  return sim::runScenario(scenario, in.robot, options, *owned, loop, in.replan, walked);
-}
-
-/// The previous method's three pieces switched one by one (issue 14): collocation x vertical
-/// bound x horizon, closed loop, one line per combination.
-int ablation(const Inputs& in, const std::string& sensors) {
-  std::printf("ablation %s (sensors %s): collocation x vertical bound x horizon, closed loop\n",
-              in.scenario.name.c_str(), sensors.c_str());
-  std::printf("  collocation  vertical   horizon     torso up   torso down   knee reserve  ankle reserve  result\n");
-  bool anyFell = false;
-  for (const int horizon : {2, 0}) {
-    for (const auto vertical : {planner::VerticalBounds::kStretched, planner::VerticalBounds::kLimits}) {
-      for (const auto mode : {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic}) {
-        planner::PlannerOptions options = in.options;
-        options.collocation = mode;
-        options.vertical = vertical;
-        planner::Scenario scenario = in.scenario;
-        scenario.horizon = horizon;
-        const sim::RunSummary r = runOnce(in, scenario, options);
-        anyFell = anyFell || r.fall.fallen();
-        char result[96];
-        if (r.fall.fallen()) {
-          std::snprintf(result, sizeof result, "FELL at %.2f s (%s)", r.fall.time, fallText(r.fall.reason));
-        } else {
-          std::snprintf(result, sizeof result, "no fall");
-        }
-        std::printf("  %-11s  %-9s  %-10s %6.2f deg   %6.2f deg   %8.3f rad   %8.3f rad    %s\n", modeName(mode),
-                    vertical == planner::VerticalBounds::kLimits ? "limits" : "stretched",
-                    horizon > 0 ? "2 steps" : "whole walk", r.maxTorsoErrorUp * kDegrees,
-                    r.maxTorsoErrorDown * kDegrees, r.minKneeReserve, r.minAnkleReserve, result);
-      }
-    }
-  }
-  std::printf("  (the paper's previous method: cubic, stretched, 2 steps; its new one: quintic, limits, whole walk)\n");
-  return anyFell ? kFell : 0;
+  return runs[0].summary.fall.fallen() || runs[1].summary.fall.fallen() ? kFell : 0;  // the report shows the fall
 }
 
 }  // namespace
 
-/// Paper Figs. 10 and 11: both collocation modes on one scenario, from the runs' metrics; with
-/// --ablation the 2 x 2 x 2 table of the previous method's pieces.
-int compare(const std::vector<std::string>& args) {
-  const CommandArguments a = parseCommandArguments(args);
-  a.allowOnly("compare", {"--robot", "--controller", "--sensors", "--model-error", "--joints", "--ablation"});
-  const Inputs in = loadInputs(a);
-  if (a.ablation) return ablation(in, a.sensors);
-  struct Row {
-    sim::RunSummary summary;
-    double jerkJump = 0.0;
-  } rows[2];
-  const planner::CollocationMode modes[2] = {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic};
-  for (int i = 0; i < 2; ++i) {
-    planner::PlannerOptions options = in.options;
-    options.collocation = modes[i];
-    std::optional<planner::WalkingPattern> walked;
-    rows[i].summary = runOnce(in, in.scenario, options, &walked);
-    rows[i].jerkJump = lateralJerkJump(*walked);
-  }
-  auto reduction = [](double previous, double proposed) {
-    return previous > 0.0 ? 100.0 * (proposed - previous) / previous : 0.0;
-  };
-  const sim::RunSummary &c = rows[0].summary, &q = rows[1].summary;
-  std::printf("scenario %s (sensors %s)            cubic (old)   quintic (new)   change\n", in.scenario.name.c_str(),
-              a.sensors.c_str());
-  for (int i = 0; i < 2; ++i) {
-    if (rows[i].summary.fall.fallen()) {
-      std::printf("  %s FELL at %.2f s (%s): the numbers below cover the run until then\n",
-                  i == 0 ? "cubic" : "quintic", rows[i].summary.fall.time, fallText(rows[i].summary.fall.reason));
-    }
-  }
-  std::printf("  max |torso error| stepping up    %8.2f deg  %8.2f deg    %+6.0f %%  (paper: -44 %%)\n",
-              c.maxTorsoErrorUp * kDegrees, q.maxTorsoErrorUp * kDegrees,
-              reduction(c.maxTorsoErrorUp, q.maxTorsoErrorUp));
-  std::printf("  max |torso error| stepping down  %8.2f deg  %8.2f deg    %+6.0f %%  (paper: -42 %%)\n",
-              c.maxTorsoErrorDown * kDegrees, q.maxTorsoErrorDown * kDegrees,
-              reduction(c.maxTorsoErrorDown, q.maxTorsoErrorDown));
-  std::printf("  lateral CoM jerk, largest jump   %8.2f m/s3 %8.2f m/s3\n", rows[0].jerkJump, rows[1].jerkJump);
-  std::printf("  knee reserve                     %8.3f rad  %8.3f rad    %+6.0f %%  (paper: +54 %%)\n",
-              c.minKneeReserve, q.minKneeReserve, reduction(c.minKneeReserve, q.minKneeReserve));
-  std::printf("  ankle reserve                    %8.3f rad  %8.3f rad    %+6.0f %%  (paper: +222 %%)\n",
-              c.minAnkleReserve, q.minAnkleReserve, reduction(c.minAnkleReserve, q.minAnkleReserve));
-  std::printf("  ZMP tracking RMS                 %8.1f mm   %8.1f mm\n", c.zmpTrackingRms * 1e3,
-              q.zmpTrackingRms * 1e3);
-  std::printf("  CoM estimation RMS               %8.1f mm   %8.1f mm\n", c.comEstimation.rms * 1e3,
-              q.comEstimation.rms * 1e3);
-  return rows[0].summary.fall.fallen() || rows[1].summary.fall.fallen() ? kFell : 0;
+Command addReportCommand(CLI::App& wpg) {
+  auto a = std::make_shared<ReportArguments>();
+  CLI::App* app = addCommand(wpg, "report",
+                             "An HTML report of a scenario with the paper's figures, both collocation modes "
+                             "(needs matplotlib: .venv, or WPG_PYTHON)");
+  addScenarioArguments(*app, a->scenario);
+  app->add_option("--out", a->out, "the report's directory (DIR/index.html, DIR/*.png, DIR/data/*.csv)")
+      ->type_name("DIR")
+      ->required();
+  addRobotArguments(*app, a->robot);
+  return {app, [a] { return report(*a); }, &a->scenario};
 }
 
 }  // namespace wpg::cli

@@ -32,6 +32,7 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
+/// The options of `wpg sweep`.
 struct SweepArguments {
   std::string sweep, out, collect;
   int jobs = 0;  // 0: all cores
@@ -40,56 +41,15 @@ struct SweepArguments {
   std::size_t tasks = 0;  // --tasks K with --slurm (0: one per run)
 };
 
-/// A whole number in [1, max] given to `option`; UsageError otherwise.
-long wholeNumber(const std::string& option, const std::string& text, long max) {
-  char* end = nullptr;
-  const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < 1 || n > max) {
-    throw UsageError{option + ": expected a number in [1, " + std::to_string(max) + "], got '" + text + "'"};
+/// "i/K" with 0 <= i < K: the shard's number and the number of shards.
+std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
+  unsigned long i = 0, k = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> i >> slash >> k) || slash != '/' || k < 1 || i >= k || !in.eof()) {
+    throw CLI::ValidationError("--shard", "expected i/K with 0 <= i < K, got '" + text + "'");
   }
-  return n;
-}
-
-SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
-  SweepArguments a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError{arg + ": missing value"};
-      return args[++i];
-    };
-    if (arg == "--out") {
-      a.out = value();
-    } else if (arg == "--collect") {
-      a.collect = value();
-    } else if (arg == "--jobs") {
-      a.jobs = static_cast<int>(wholeNumber(arg, value(), 1024));
-    } else if (arg == "--slurm") {
-      a.slurm = true;
-    } else if (arg == "--tasks") {
-      a.tasks = static_cast<std::size_t>(wholeNumber(arg, value(), 100000));
-    } else if (arg == "--shard") {
-      const std::string v = value();
-      unsigned long i0 = 0, k = 0;
-      char slash = 0;
-      std::istringstream in(v);
-      if (!(in >> i0 >> slash >> k) || slash != '/' || k < 1 || i0 >= k || !in.eof()) {
-        throw UsageError{"--shard: expected i/K with 0 <= i < K, got '" + v + "'"};
-      }
-      a.shard = i0, a.shards = k;
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw UsageError{"sweep: unknown option " + arg};
-    } else if (a.sweep.empty()) {
-      a.sweep = arg;
-    } else {
-      throw UsageError{"sweep: one sweep file, got a second: " + arg};
-    }
-  }
-  if (a.collect.empty() == a.sweep.empty()) throw UsageError{"sweep: expected SWEEP.yaml --out DIR, or --collect DIR"};
-  if (!a.sweep.empty() && a.out.empty()) throw UsageError{"sweep: --out DIR is required"};
-  if (a.slurm && a.shards > 1) throw UsageError{"sweep: --slurm makes the shards itself; no --shard with it"};
-  if (a.tasks > 0 && !a.slurm) throw UsageError{"sweep: --tasks goes with --slurm"};
-  return a;
+  return {i, k};
 }
 
 std::string runDirectory(const std::string& out, std::size_t i) {
@@ -178,31 +138,48 @@ std::string clock(double seconds) {
   return text;
 }
 
+/// A finished run's verdict from its exit status and its directory: "" (stopped, to be redone),
+/// "failed" (written to dir/status), "fell" or "ok".
+std::string verdict(int status, const std::string& dir) {
+  const bool normal = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
+  if (normal && !statusOf(dir).empty()) return statusOf(dir);
+  if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return "";  // stopped
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 130) return "";                                     // interrupted
+  std::ostringstream why;
+  why << "failed ("
+      << (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
+                            : "signal " + std::to_string(WTERMSIG(status)))
+      << ", see log.txt)";
+  writeAtomically((fs::path(dir) / "status").string(), [&](std::ostream& o) { o << why.str(); });
+  return "failed";
+}
+
+/// The sweep's own cost: the time its jobs' slots were not running a run, per run.
+void printOverhead(std::size_t ran, int jobs, double elapsed, double inRuns) {
+  if (ran == 0) return;
+  const double slots = static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(jobs), ran)) * elapsed;
+  const double perRun = std::max(0.0, slots - inRuns) / static_cast<double>(ran);
+  std::printf("sweep             %zu runs of %.2f s each (mean), %.1f ms per run outside them: %.1f %%\n", ran,
+              inRuns / static_cast<double>(ran), perRun * 1e3, 100.0 * perRun * static_cast<double>(ran) / inRuns);
+}
+
 /// Runs `todo` with `jobs` processes at a time; progress after every run. Interrupted: the
 /// children are stopped, their runs left undone (a later sweep redoes them).
 void runAll(const config::Sweep& s, const std::string& out, const std::vector<std::size_t>& todo, int jobs,
             std::size_t total, std::size_t already) {
   using Clock = std::chrono::steady_clock;
-  std::map<pid_t, std::size_t> running;
-  std::map<pid_t, Clock::time_point> started;
-  double inRuns = 0.0;  // the runs' own wall-clock time, summed [s]
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // run, started
+  double inRuns = 0.0;                                                 // the runs' own wall-clock time, summed [s]
   std::size_t next = 0, done = already, fell = 0, failed = 0;
   const auto start = Clock::now();
-  auto stopAll = [&] {
-    for (const auto& [pid, i] : running) ::kill(pid, SIGTERM);
-    for (const auto& [pid, i] : running) ::waitpid(pid, nullptr, 0);
-    running.clear();
-  };
+  auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   try {
     while (next < todo.size() || !running.empty()) {
       stopIfInterrupted();
       while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
         const std::size_t i = todo[next++];
-        const std::string dir = runDirectory(out, i);
-        const Clock::time_point t0 = Clock::now();
-        const pid_t pid = launch(prepareRun(s, i, dir), dir);
-        running[pid] = i;
-        started[pid] = t0;  // the run's own time includes writing its files
+        const Clock::time_point t0 = Clock::now();  // the run's own time includes writing its files
+        running[launch(prepareRun(s, i, runDirectory(out, i)), runDirectory(out, i))] = {i, t0};
       }
       int status = 0;
       const pid_t pid = ::waitpid(-1, &status, WNOHANG);
@@ -210,27 +187,15 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
-      const std::size_t i = running.at(pid);
+      const auto [i, t0] = running.at(pid);
       running.erase(pid);
-      inRuns += std::chrono::duration<double>(Clock::now() - started.at(pid)).count();
-      started.erase(pid);
-      const std::string dir = runDirectory(out, i);
-      const bool normal = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
-      if (!normal || statusOf(dir).empty()) {
-        std::ostringstream why;
-        why << "failed ("
-            << (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                                  : "signal " + std::to_string(WTERMSIG(status)))
-            << ", see log.txt)";
-        if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) continue;  // stopped
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 130) continue;  // interrupted
-        writeAtomically((fs::path(dir) / "status").string(), [&](std::ostream& o) { o << why.str(); });
-        ++failed;
-      } else if (statusOf(dir) == "fell") {
-        ++fell;
-      }
+      inRuns += seconds(Clock::now() - t0);
+      const std::string result = verdict(status, runDirectory(out, i));
+      if (result.empty()) continue;
+      failed += result == "failed";
+      fell += result == "fell";
       ++done;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double elapsed = seconds(Clock::now() - start);
       const std::size_t ran = done - already;
       const double eta = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total - done) : 0.0;
       std::printf("sweep             %zu/%zu runs done (%zu fell, %zu failed), %s elapsed, ETA %s\n", done, total, fell,
@@ -238,18 +203,11 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
       std::fflush(stdout);
     }
   } catch (...) {
-    stopAll();
+    for (const auto& [pid, run] : running) ::kill(pid, SIGTERM);
+    for (const auto& [pid, run] : running) ::waitpid(pid, nullptr, 0);
     throw;
   }
-  // The sweep's own cost: the time its jobs' slots were not running a run, per run.
-  const std::size_t ran = done - already;
-  if (ran > 0) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const double slots = static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(jobs), ran)) * elapsed;
-    const double perRun = std::max(0.0, slots - inRuns) / static_cast<double>(ran);
-    std::printf("sweep             %zu runs of %.2f s each (mean), %.1f ms per run outside them: %.1f %%\n", ran,
-                inRuns / static_cast<double>(ran), perRun * 1e3, 100.0 * perRun * static_cast<double>(ran) / inRuns);
-  }
+  printOverhead(done - already, jobs, seconds(Clock::now() - start), inRuns);
 }
 
 /// DIR/survival.png and DIR/fall_map.png from results.csv (tools/sweep/plots.py, matplotlib).
@@ -405,8 +363,9 @@ int submit(const config::Sweep& s, const std::string& out, std::size_t tasks) {
 
 }  // namespace
 
-int sweep(const std::vector<std::string>& args) {
-  const SweepArguments a = parseSweepArguments(args);
+int sweep(const SweepArguments& a) {
+  if (a.collect.empty() == a.sweep.empty()) throw UsageError{"sweep: expected SWEEP.yaml --out DIR, or --collect DIR"};
+  if (!a.sweep.empty() && a.out.empty()) throw UsageError{"sweep: --out DIR is required"};
   const std::string out = a.collect.empty() ? a.out : a.collect;
   if (!a.collect.empty()) {
     const std::string copy = (fs::path(out) / "sweep.yaml").string();
@@ -430,6 +389,36 @@ int sweep(const std::vector<std::string>& args) {
   runAll(s, out, todo, jobs, mine, mine - todo.size());
   if (a.shards > 1) return 0;  // the shards are merged by --collect
   return collect(s, out);
+}
+
+Command addSweepCommand(CLI::App& wpg) {
+  auto a = std::make_shared<SweepArguments>();
+  CLI::App* app = addCommand(wpg, "sweep",
+                             "Many closed-loop runs of one scenario over axes of values (docs/sweeps.md), on all "
+                             "cores or as a Slurm job array; resumable");
+  CLI::Option* file = app->add_option("sweep", a->sweep, "the sweep file, format wpg-sweep 1")->type_name("SWEEP.yaml");
+  CLI::Option* out =
+      app->add_option("--out", a->out, "the sweep's directory (runs/, results.csv, plots)")->type_name("DIR");
+  app->add_option("--collect", a->collect, "merge the runs of DIR (shards, Slurm tasks) into DIR/results.csv")
+      ->type_name("DIR")
+      ->excludes(file)
+      ->excludes(out);
+  app->add_option("--jobs", a->jobs, "runs at a time, one wpg sim process each (default: all cores)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 1024));
+  CLI::Option* shard = app->add_option_function<std::string>(
+                              "--shard", [a](const std::string& t) { std::tie(a->shard, a->shards) = parseShard(t); },
+                              "only the runs i, i + K, ...; --collect DIR merges the shards")
+                           ->type_name("i/K");
+  CLI::Option* slurm = app->add_flag("--slurm", a->slurm,
+                                     "submit as a Slurm job array (sbatch), task i running shard i/K; DIR on a file "
+                                     "system the nodes share")
+                           ->excludes(shard);
+  app->add_option("--tasks", a->tasks, "the Slurm tasks (default: one per run, at most 1000)")
+      ->type_name("K")
+      ->check(CLI::Range(1, 100000))
+      ->needs(slurm);
+  return {app, [a] { return sweep(*a); }, nullptr};
 }
 
 }  // namespace wpg::cli

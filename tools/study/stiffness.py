@@ -38,7 +38,7 @@ def knee_stiffness(root):
     return float(m.group(1))
 
 DEFAULT_SCALES = (0.33, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
-ROWS = {"up": "max |torso error| stepping up", "down": "max |torso error| stepping down"}
+ROWS = ("up", "down")  # the columns max_up[deg], max_down[deg] of `wpg compare --csv`
 
 
 def fail(message):
@@ -47,19 +47,23 @@ def fail(message):
 
 
 def compare(wpg, scenario, extra):
-    """The cubic and quintic max torso errors [deg] stepping up and down, from `wpg compare`."""
-    run = subprocess.run([wpg, "compare", scenario] + extra, capture_output=True, text=True)
-    if run.returncode not in (0, 1):
-        fail(f"wpg compare {' '.join(extra)} failed ({run.returncode}): {run.stderr.strip()}")
-    values = {"fell": {mode: re.search(r"^\s*" + mode + r" FELL at", run.stdout, re.M) is not None
-                       for mode in ("cubic", "quintic")}}
+    """The cubic and quintic max torso errors [deg] stepping up and down, and whether each fell,
+    from the rows of `wpg compare --csv`."""
+    with tempfile.TemporaryDirectory() as scratch:
+        table = os.path.join(scratch, "compare.csv")
+        run = subprocess.run([wpg, "compare", scenario, "--csv", table] + extra, capture_output=True, text=True)
+        if run.returncode not in (0, 1) or not os.path.exists(table):
+            fail(f"wpg compare {' '.join(extra)} failed ({run.returncode}): {run.stderr.strip()}")
+        with open(table, newline="") as f:
+            rows = {row["method"]: row for row in csv.DictReader(f)}
+    if set(rows) != {"cubic", "quintic"}:
+        fail(f"wpg compare {' '.join(extra)}: rows {sorted(rows)}, expected cubic and quintic")
+    modes = ("cubic", "quintic")
+    values = {"fell": {mode: rows[mode]["fell"] == "yes" for mode in modes}}
     if run.returncode == 1 and not any(values["fell"].values()):
         fail(f"wpg compare {' '.join(extra)}: exit 1 but no run says it fell")
-    for key, label in ROWS.items():
-        m = re.search(re.escape(label) + r"\s+([-0-9.]+) deg\s+([-0-9.]+) deg", run.stdout)
-        if not m:
-            fail(f"wpg compare {' '.join(extra)}: no line '{label}' in its output")
-        values[key] = (float(m.group(1)), float(m.group(2)))
+    for key in ROWS:
+        values[key] = tuple(float(rows[mode][f"max_{key}[deg]"]) for mode in modes)
     return values
 
 

@@ -1,9 +1,10 @@
 #pragma once
-// The one place where configuration files become the planner's structs. Every file is strict:
+// The one place where configuration files become the parameter structs of the other layers. Every file is strict:
 // unknown or missing fields, wrong types, NaN or out-of-range values are errors naming the file,
 // the line and the field, e.g.
 //   scenarios/flat.yaml:14:5: steps[2].duration: expected a number > 0 [s], got -0.8
 
+#include <map>
 #include <string>
 
 #include "wpg/error.h"
@@ -24,24 +25,40 @@ planner::RobotParameters loadRobotParameters(const std::string& path);
 /// The same from text; `source` names it in messages.
 planner::RobotParameters parseRobotParameters(const std::string& text, const std::string& source);
 
-/// Reads a scenario (format "wpg-scenario 1") and checks it against the robot: feet that overlap
-/// or cross, footholds beyond the reach in robot.yaml. Throws ConfigError.
-planner::Scenario loadScenario(const std::string& path, const planner::RobotParameters& robot);
-/// The same from text; `source` names it in messages.
-planner::Scenario parseScenario(const std::string& text, const std::string& source,
-                                const planner::RobotParameters& robot);
+/// The bounds a closed-loop run of a scenario must keep (its `expect:` section), by name; the
+/// tests check them in both collocation modes. The names and their units: kExpectationUnits.
+using Expectations = std::map<std::string, double>;
+inline const std::map<std::string, std::string> kExpectationUnits = {{"max_torso_error_deg", "deg"},
+                                                                     {"max_landing_error_mm", "mm"},
+                                                                     {"max_zmp_tracking_rms_mm", "mm"},
+                                                                     {"min_knee_reserve_rad", "rad"},
+                                                                     {"min_ankle_reserve_rad", "rad"}};
 
-/// The `disturbances:` section of a scenario file (none without it): pushes, F/T dropouts, IMU
-/// bias steps and friction patches (sim/parameters.h), e.g.
+/// One scenario file, split by who reads it (docs/scenarios.md):
+///
+/// | part   | reader         | what                                                                  |
+/// |--------|----------------|-----------------------------------------------------------------------|
+/// | plan   | the planner    | start, footholds, durations, lean, events, command, horizon; terrain as the plan
+/// believes it | | world  | the simulation | terrain where it really is (`error:` applied), disturbances: pushes, F/T
+/// dropouts, IMU bias steps, friction patches | | expect | the tests      | bounds on a closed-loop run |
+struct ScenarioFile {
+  planner::Scenario plan;
+  sim::World world;
+  Expectations expect;
+};
+
+/// Reads a scenario (format "wpg-scenario 1"), all of it, and checks it against the robot: feet
+/// that overlap or cross, footholds beyond the reach in robot.yaml. Its `disturbances:` section
+/// (none without it), e.g.
 ///   disturbances:
 ///     pushes: [{t: 3.0, duration: 0.1, body: torso, force: [0, 80, 0]}]
 ///     ft_dropouts: [{t: 4.0, duration: 0.2, foot: left}]
 ///     imu_bias_steps: [{t: 5.0, gyro: [0, 0, 0.01], attitude: [0.01, 0, 0]}]
 ///     friction_patches: [{name: ice, center: [1.0, 0.0], size: [0.6, 1.0], friction: 0.2}]
-/// Throws ConfigError. (The bodies are checked against the model when the run starts.)
-sim::Disturbances loadDisturbances(const std::string& scenarioPath);
+/// (the bodies are checked against the model when the run starts). Throws ConfigError.
+ScenarioFile loadScenario(const std::string& path, const planner::RobotParameters& robot);
 /// The same from text; `source` names it in messages.
-sim::Disturbances parseDisturbances(const std::string& text, const std::string& source);
+ScenarioFile parseScenario(const std::string& text, const std::string& source, const planner::RobotParameters& robot);
 
 /// Reads models/<robot>/controller.yaml (format "wpg-controller 1"): the gains and limits of the
 /// IK, the stabiliser and the estimator, the closed loop's timing and the fall criteria. Throws

@@ -1,10 +1,10 @@
 #pragma once
-// A walking scenario: where the feet start, the foothold sequence, and the world around it;
-// loaded from scenarios/*.yaml by wpg::config.
+// A walking scenario as the planner sees it: where the feet start, the foothold sequence, the
+// terrain as the plan believes it; loaded from scenarios/*.yaml by wpg::config (the file's world
+// and test bounds go to the simulation and the tests: config::ScenarioFile).
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -29,14 +29,12 @@ struct Step {
   double duration = 0.0;  ///< T_step [s]
 };
 
-/// An axis-aligned box of terrain (a platform, a stair) [m].
+/// An axis-aligned box of terrain (a platform, a stair) [m]. The planner's boxes are where the plan
+/// believes them; the simulation's (sim::World) are where they are.
 struct TerrainBox {
   std::string name;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full extents along x, y, z
-  /// Where the box really is, relative to `center` [m]: the simulation places it at
-  /// center + error, the planner knows only `center` (terrain the plan gets wrong).
-  Eigen::Vector3d error = Eigen::Vector3d::Zero();
 
   double top() const { return center.z() + 0.5 * size.z(); }
 };
@@ -105,10 +103,6 @@ struct Scenario {
   /// Receding horizon: every plan holds at most this many steps from the replanning step on,
   /// and ends standing (0: the whole walk). 2 is the paper's previous method.
   int horizon = 0;
-  /// Optional bounds the closed-loop tests check, by name: max_torso_error_deg,
-  /// max_landing_error_mm, max_zmp_tracking_rms_mm, min_knee_reserve_rad, min_ankle_reserve_rad.
-  /// The planner ignores them.
-  std::map<std::string, double> expectations;
 };
 
 }  // namespace wpg::planner

@@ -35,8 +35,6 @@ struct StepRecord {
 struct ClosedLoopOptions {
   ClosedLoopParameters parameters;  ///< controller, hold time, fall criteria
   SensorModelParameters sensors;    ///< default: ideal
-  /// Pushes and sensor faults (the world's friction patches belong to the Simulation); default none.
-  Disturbances disturbances;
   /// The controller's nominal model (MJCF); empty: the file the simulation was loaded from.
   std::string controllerModel;
   double until = -1.0;                            ///< stop at this plan time [s] (negative: the plan's end + holdTime)

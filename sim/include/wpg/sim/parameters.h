@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wpg/controllers/parameters.h"
+#include "wpg/planner/scenario.h"
 
 namespace wpg::sim {
 
@@ -120,6 +121,17 @@ struct Disturbances {
   std::vector<ImuBiasStep> biases;
   std::vector<FrictionPatch> patches;
   bool empty() const { return pushes.empty() && dropouts.empty() && biases.empty() && patches.empty(); }
+};
+
+/// The world a run happens in, as it is (the planner's view of it is planner::Scenario::terrain).
+///
+/// | field        | unit | meaning                                                              |
+/// |--------------|------|----------------------------------------------------------------------|
+/// | terrain      | m    | boxes where they really are: the planned ones moved by their `error:` |
+/// | disturbances | -    | pushes, F/T dropouts, IMU bias steps, friction patches               |
+struct World {
+  std::vector<planner::TerrainBox> terrain;
+  Disturbances disturbances;
 };
 
 /// What models/lola/controller.yaml configures: the controller's parameters and the host's.

@@ -61,12 +61,11 @@ struct RobotStart {
 /// A scenario's start: the midpoint of the start footholds, and the mean of their yaws.
 RobotStart robotStart(const planner::Scenario& scenario);
 
-/// The robot's MJCF with a floor and the terrain boxes (a world body "terrain_<name>" each, placed
-/// by `placement`) added to its worldbody. Throws InputError when the text has no <worldbody>.
-/// `patches`: friction patches (parameters.h), each a geom "patch_<name>" 2 mm thick on the floor
-/// whose contact parameters win over the soles' (MuJoCo's geom priority).
-std::string composeWorld(const std::string& robotXml, const std::vector<planner::TerrainBox>& terrain,
-                         const WorldPlacement& placement = {}, const std::vector<FrictionPatch>& patches = {});
+/// The robot's MJCF with a floor, the world's terrain boxes (a world body "terrain_<name>" each,
+/// placed by `placement`) and its friction patches (each a geom "patch_<name>" 2 mm thick on the
+/// floor whose contact parameters win over the soles', MuJoCo's geom priority) added to its
+/// worldbody. Throws InputError when the text has no <worldbody>.
+std::string composeWorld(const std::string& robotXml, const World& world, const WorldPlacement& placement = {});
 
 /// Ground contact of one foot's segments.
 struct FootContact {
@@ -85,13 +84,13 @@ struct FallStatus {
 
 class Simulation {
  public:
-  /// Loads the robot model at `modelPath` in a world with floor and `terrain`, in the model's
-  /// "home" keyframe, standing at `start` if given (on terrain too; else where the model puts it).
-  /// Throws InputError for a missing or malformed file, a model without the keyframe, a part or
-  /// a sensor the project needs, or terrain that intersects the robot at the start.
-  Simulation(const std::string& modelPath, const std::vector<planner::TerrainBox>& terrain,
-             const WorldPlacement& placement = {}, const std::optional<RobotStart>& start = std::nullopt,
-             const std::vector<FrictionPatch>& patches = {});
+  /// Loads the robot model at `modelPath` in `world` (a floor, the terrain as it is, the friction
+  /// patches), in the model's "home" keyframe, standing at `start` if given (on terrain too; else
+  /// where the model puts it). Throws InputError for a missing or malformed file, a model without
+  /// the keyframe, a part or a sensor the project needs, or terrain that intersects the robot at
+  /// the start.
+  Simulation(const std::string& modelPath, const World& world, const WorldPlacement& placement = {},
+             const std::optional<RobotStart>& start = std::nullopt);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -99,6 +98,8 @@ class Simulation {
   const mjModel& model() const { return *model_; }
   const std::string& modelPath() const { return modelPath_; }
   const WorldPlacement& placement() const { return placement_; }
+  /// The world it was loaded in; the closed loop applies its disturbances (pushes, sensor faults).
+  const World& world() const { return world_; }
   const mjData& data() const { return *data_; }
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
@@ -193,6 +194,7 @@ class Simulation {
   const FootIds& foot(planner::Side side) const { return feet_[side == planner::Side::kLeft ? 0 : 1]; }
 
   std::string modelPath_;
+  World world_;
   WorldPlacement placement_;
   Eigen::Matrix3d yaw_ = Eigen::Matrix3d::Identity();  // rotation of the placement
   struct ModelDeleter {
