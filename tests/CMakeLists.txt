@@ -108,6 +108,12 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(cli.faults PROPERTIES LABELS "cli;render;report" TIMEOUT 300)
   add_test(NAME cli.scenario_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_table_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.scenario_table PROPERTIES LABELS "cli;report" TIMEOUT 300)
+  # The docs name only options, scenario keys, files and links that exist (and the check itself works).
+  add_test(NAME docs.references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py
+                                        ${PROJECT_SOURCE_DIR} $<TARGET_FILE:wpg>)
+  add_test(NAME docs.references_self_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py
+                                                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:wpg> --self-test)
+  set_tests_properties(docs.references docs.references_self_test PROPERTIES LABELS docs TIMEOUT 60)
   add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.study PROPERTIES LABELS "cli;report" TIMEOUT 300)
 endif()

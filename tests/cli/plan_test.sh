@@ -78,6 +78,14 @@ check "sim bad --until: exit code 2" test $? -eq 2
 check "unwritable csv: exit code 2" test $? -eq 2
 check "unwritable csv: message" grep -q "out.csv: cannot write here: the directory .* does not exist" "$work/out"
 
+# The scenario outlines of the README and docs/scenarios.md are scenarios wpg plans.
+for doc in README.md docs/scenarios.md; do
+  awk '/^```yaml/ { f = 1; next } /^```/ { if (f) exit } f' "$root/$doc" >"$work/outline.yaml"
+  check "$doc: its scenario outline is one" grep -q '^format: wpg-scenario 1' "$work/outline.yaml"
+  "$wpg" plan "$work/outline.yaml" >"$work/out" 2>&1
+  check "$doc: its scenario outline plans (exit 0)" test $? -eq 0
+done
+
 # --version, COMMAND --help, and the exit codes the usage text documents.
 "$wpg" --version >"$work/out" 2>&1
 check "--version: exit 0" test $? -eq 0
