@@ -18,20 +18,21 @@ check "no temporary file left" test ! -e "$work/flat.csv.partial"
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
 check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"
 # The paper's Stage 4 (no boundary corrections) is inconsistent at the ends, the default is not.
-maxDeviation() { sed -n 's/^model ZMP         max \([0-9.]*\) mm.*/\1/p' "$work/out"; }
-"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" >"$work/out" 2>&1
-corrected=$(maxDeviation)
-"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --zmp-ends as-planned >"$work/out" 2>&1
-asPlanned=$(maxDeviation)
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --summary "$work/corrected.csv" >"$work/out" 2>&1
+corrected=$(csv_value "$work/corrected.csv" "model_zmp_max[mm]")
+check "plan --summary: the printed maximum is the CSV's" \
+  grep -q "^model ZMP         max $(printf '%.1f' "$corrected") mm" "$work/out"
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --zmp-ends as-planned --summary "$work/as_planned.csv" >"$work/out" 2>&1
+asPlanned=$(csv_value "$work/as_planned.csv" "model_zmp_max[mm]")
 check "--zmp-ends: corrected within 25 mm ($corrected), as-planned beyond 100 mm ($asPlanned)" \
   awk -v c="$corrected" -v a="$asPlanned" 'BEGIN { exit !(c != "" && a != "" && c <= 25 && a > 100) }'
 # The previous method's vertical bound (the stretched knee, no lower limit) never overlaps; the
 # exact limits do at a few control points of the platform.
-"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical limits >"$work/out" 2>&1
-check "--vertical limits: the limits overlap somewhere" grep -qE "limits overlap at [1-9][0-9]* of 180 control points" "$work/out"
-"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical stretched >"$work/out" 2>&1
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical limits --summary "$work/limits.csv" >"$work/out" 2>&1
+check "--vertical limits: the limits overlap somewhere" test "$(csv_value "$work/limits.csv" limits_overlapping)" -gt 0
+"$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --vertical stretched --summary "$work/stretched.csv" >"$work/out" 2>&1
 check "--vertical stretched: plans" test $? -eq 0
-check "--vertical stretched: no lower limit, nothing overlaps" grep -q "limits overlap at 0 of 180 control points" "$work/out"
+check "--vertical stretched: no lower limit, nothing overlaps" test "$(csv_value "$work/stretched.csv" limits_overlapping)" -eq 0
 
 # Bad input: expect exit 2, a message with the given text, and no csv.
 bad() {  # bad NAME TEXT SCENARIO-FILE [ARGS...]
@@ -60,6 +61,9 @@ bad "bad zmp ends" "--zmp-ends: expected corrected or as-planned, got 'sideways'
 bad "bad vertical" "--vertical: expected limits or stretched, got 'up'" "$root/scenarios/flat_10_steps.yaml" --vertical up
 bad "bad dt" "--dt: expected a number" "$root/scenarios/flat_10_steps.yaml" --dt soon
 bad "option of another command" "were not expected: x.mp4 --video" "$root/scenarios/flat_10_steps.yaml" --video x.mp4
+timeout 30 "$wpg" sim "$root/scenarios/flat_10_steps.yaml" --time x --time "" --summary y >"$work/out" 2>&1
+check "an empty argument: exit code 2 at once (CLI11 2.1.2 looped on this one)" test $? -eq 2
+check "an empty argument: named" grep -q 'argument 6 is empty' "$work/out"
 "$wpg" plan --collocation cubic >"$work/out" 2>&1
 check "no scenario: exit code 2" test $? -eq 2
 check "no scenario: named" grep -q "scenario is required" "$work/out"

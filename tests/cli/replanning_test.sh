@@ -6,12 +6,12 @@ set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 flat="$root/scenarios/flat_10_steps.yaml"
 
-"$wpg" sim "$root/scenarios/events_shorten_stop.yaml" >"$work/events" 2>&1
+"$wpg" sim "$root/scenarios/events_shorten_stop.yaml" --summary "$work/events.csv" >"$work/events" 2>&1
 check "events: exit 0 (no fall)" test $? -eq 0
 cat "$work/events"
 check "events: a replanning line with count, median and max" \
   grep -qE '^replanning +[0-9]+ replans, WPG median [0-9.]+ ms, max [0-9.]+ ms' "$work/events"
-check "events: more than five replans" test "$(awk '/^replanning/ {print $2}' "$work/events")" -gt 5
+check "events: more than five replans" test "$(csv_value "$work/events.csv" replans)" -gt 5
 check "events: the walk stops early (6.10 s planned)" grep -q '6.10 s planned' "$work/events"
 
 "$wpg" sim "$flat" --until 2 >"$work/once" 2>&1

@@ -90,8 +90,9 @@ TEST(ScenarioYaml, ATerrainBoxMayBeElsewhereThanPlanned) {
   const std::string box = "size: [0.6, 1.0, 0.125]}";
   text.replace(text.find(box), box.size(), "size: [0.6, 1.0, 0.125], error: [0.01, 0.0, -0.02]}");
   const ScenarioFile file = parseScenario(text, "good.yaml", lola());
-  EXPECT_EQ(file.world.terrain[0].center - file.plan.terrain[0].center, Eigen::Vector3d(0.01, 0.0, -0.02))
-      << "the world's box is moved by the error";
+  EXPECT_LT((file.world.terrain[0].center - file.plan.terrain[0].center - Eigen::Vector3d(0.01, 0.0, -0.02)).norm(),
+            1e-15)
+      << "m: the world's box is moved by the error";
   EXPECT_EQ(file.plan.terrain[0].top(), 0.125) << "the planner's top is the nominal one";
   EXPECT_NEAR(file.world.terrain[0].top(), 0.105, 1e-12) << "m";
   expectError(box, "size: [0.6, 1.0, 0.125], error: [0.0, 0.02]}", {"terrain[0].error", "3 numbers"});

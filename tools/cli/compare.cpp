@@ -27,7 +27,7 @@ struct CompareArguments {
 struct CompareRow {
   std::string method;  ///< "cubic", "quintic"; --ablation: "collocation/vertical/horizon"
   planner::PlannerOptions options;
-  int horizon = 0;  ///< steps per plan (0: the whole walk)
+  int horizon = 0;         ///< steps per plan (0: the whole walk)
   std::uint64_t seed = 0;  ///< the sensor noise's
   sim::RunSummary summary;
   double jerkJump = 0.0;  ///< largest jump of the lateral CoM jerk at a breakpoint [m/s^3]
@@ -77,9 +77,13 @@ std::vector<CompareRow> methods(const Inputs& in, bool ablation) {
   for (const int horizon : {2, 0}) {
     for (const auto vertical : {planner::VerticalBounds::kStretched, planner::VerticalBounds::kLimits}) {
       for (const auto mode : modes) {
-        CompareRow row{std::string(modeName(mode)) + "/" + verticalName(vertical) + "/" +
-                           (horizon > 0 ? "2-steps" : "whole-walk"),
-                       in.options, horizon, 0, {}, 0.0};
+        CompareRow row{
+            std::string(modeName(mode)) + "/" + verticalName(vertical) + "/" + (horizon > 0 ? "2-steps" : "whole-walk"),
+            in.options,
+            horizon,
+            0,
+            {},
+            0.0};
         row.options.collocation = mode;
         row.options.vertical = vertical;
         rows.push_back(row);
@@ -173,8 +177,8 @@ int compare(const CompareArguments& a) {
 
 Command addCompareCommand(CLI::App& wpg) {
   auto a = std::make_shared<CompareArguments>();
-  CLI::App* app = addCommand(wpg, "compare",
-                             "Cubic against quintic collocation on one scenario, closed loop (the paper's Figs. 10, 11)");
+  CLI::App* app = addCommand(
+      wpg, "compare", "Cubic against quintic collocation on one scenario, closed loop (the paper's Figs. 10, 11)");
   addScenarioArguments(*app, a->scenario);
   addRobotArguments(*app, a->robot);
   app->add_flag("--ablation", a->ablation,

@@ -120,7 +120,7 @@ void SimLog::record(const sim::StepRecord& r) {
 const char* const kSummaryCsvHeader =
     "fell,fall_time[s],fall_reason,max_roll[deg],max_pitch[deg],max_up[deg],max_down[deg],zmp_rms[mm],"
     "zmp_rms_desired[mm],knee_reserve[rad],ankle_reserve[rad],landing[mm],com_estimation_rms[mm],"
-    "com_estimation_max[mm],base_estimation_rms[mm],base_estimation_max[mm],real_time_factor";
+    "com_estimation_max[mm],base_estimation_rms[mm],base_estimation_max[mm],real_time_factor,replans";
 
 std::string summaryCsvRow(const sim::RunSummary& r) {
   std::ostringstream out;
@@ -131,12 +131,28 @@ std::string summaryCsvRow(const sim::RunSummary& r) {
       << "," << r.zmpTrackingRms * 1e3 << "," << r.zmpTrackingRmsDesired * 1e3 << "," << r.minKneeReserve << ","
       << r.minAnkleReserve << "," << r.maxLandingError * 1e3 << "," << r.comEstimation.rms * 1e3 << ","
       << r.comEstimation.max * 1e3 << "," << r.baseEstimation.rms * 1e3 << "," << r.baseEstimation.max * 1e3 << ","
-      << r.realTimeFactor;
+      << r.realTimeFactor << "," << r.replans;
   return out.str();
 }
 
 void writeSimLogCsv(const std::string& path, const SimLog& log) {
   writeAtomically(path, [&](std::ostream& out) { out << log.text(); });
+}
+
+void writePlanSummaryCsv(const std::string& path, const planner::WalkingPattern& p, const planner::ModelZmpCheck& z,
+                         const std::array<double, 8>& stageMedians) {
+  int overlapping = 0;
+  for (bool o : p.torsoHeight().overlapping) overlapping += o;
+  writeAtomically(path, [&](std::ostream& out) {
+    out << "end_time[s],knots,residual_rms_x[N m],residual_rms_y[N m],min_limit_distance[m],limits_overlapping,"
+           "control_points,model_zmp_max[mm],model_zmp_max_time[s],model_zmp_rms[mm],model_zmp_max_inside[mm],"
+           "model_zmp_rms_inside[mm],model_zmp_leaves_support,plan_time[ms]\n";
+    out << std::setprecision(6) << p.endTime() << "," << p.horizontal().knots.size() << ","
+        << p.horizontal().residualRmsX << "," << p.horizontal().residualRmsY << "," << p.minimumLimitDistance() << ","
+        << overlapping << "," << p.torsoHeight().controlTimes.size() << "," << z.maxDeviation * 1e3 << ","
+        << z.timeOfMax << "," << z.rms * 1e3 << "," << z.maxInside * 1e3 << "," << z.rmsInside * 1e3 << ","
+        << (z.leavesSupport ? "yes" : "no") << "," << stageMedians[7] << "\n";
+  });
 }
 
 void writeSummaryCsv(const std::string& path, const sim::RunSummary& r) {

@@ -41,6 +41,10 @@ void writeSimLogCsv(const std::string& path, const SimLog& log);
 /// summary.csv, sim --summary, the sweeps' results.csv).
 extern const char* const kSummaryCsvHeader;
 std::string summaryCsvRow(const sim::RunSummary& r);
+/// plan --summary: how the plan is consistent with its model and its limits (the numbers `wpg plan`
+/// prints), a header and one row; plan_time is the median total of the --repeat plans [ms].
+void writePlanSummaryCsv(const std::string& path, const planner::WalkingPattern& p, const planner::ModelZmpCheck& z,
+                         const std::array<double, 8>& stageMedians);
 /// sim --summary: the header and the run's row.
 void writeSummaryCsv(const std::string& path, const sim::RunSummary& r);
 

@@ -102,12 +102,19 @@ extern "C" void mujocoWarning(const char* text) { std::fprintf(stderr, "wpg: MuJ
 
 int main(int argc, char** argv) {
   using namespace wpg::cli;
-  installStopHandlers();
   keepFreedMemory();
   mju_user_warning = mujocoWarning;
   CommandLine line;
   try {
     wpg::controllers::requireLoadedMujoco();
+    // No option takes an empty value, and CLI11 2.1.2 can loop forever on one (e.g. `wpg sim
+    // SCENARIO --time x --time "" --summary y`): refused before it parses.
+    for (int i = 1; i < argc; ++i) {
+      if (argv[i][0] == '\0') {
+        std::fprintf(stderr, "wpg: argument %d is empty (\"\"): no option of wpg takes an empty value\n", i);
+        return kBadInput;
+      }
+    }
     try {
       line.wpg.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help, --version
@@ -116,6 +123,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "wpg: %s\n(wpg --help, wpg COMMAND --help: the commands and their options)\n", e.what());
       return kBadInput;
     }
+    installStopHandlers();  // from here on a stop removes what is half written (parsing stops as usual)
     return run(line.parsed());
   } catch (const Interrupted&) {
     std::fprintf(stderr, "wpg: interrupted; nothing half-written is left behind\n");

@@ -28,8 +28,9 @@ namespace {
 /// An option taking one of `choices`' names; `set` gets the value of the name given. Any other
 /// name is an error listing the choices.
 template <typename T>
-CLI::Option* addChoice(CLI::App& command, const std::string& name, const std::vector<std::pair<std::string, T>>& choices,
-                       std::function<void(T)> set, const std::string& help) {
+CLI::Option* addChoice(CLI::App& command, const std::string& name,
+                       const std::vector<std::pair<std::string, T>>& choices, std::function<void(T)> set,
+                       const std::string& help) {
   std::string names, list;
   for (std::size_t i = 0; i < choices.size(); ++i) {
     names += (i ? "|" : "") + choices[i].first;
@@ -47,9 +48,12 @@ CLI::Option* addChoice(CLI::App& command, const std::string& name, const std::ve
 /// "footholds,zmp,..." -> the overlays switched on.
 sim::Overlays parseOverlays(const std::string& list) {
   const std::vector<std::pair<std::string, bool sim::Overlays::*>> names = {
-      {"footholds", &sim::Overlays::footholds},  {"zmp_path", &sim::Overlays::zmpPath},
-      {"zmp", &sim::Overlays::plannedZmp},       {"measured_zmp", &sim::Overlays::measuredZmp},
-      {"com", &sim::Overlays::comProjection},    {"support", &sim::Overlays::supportPolygon},
+      {"footholds", &sim::Overlays::footholds},
+      {"zmp_path", &sim::Overlays::zmpPath},
+      {"zmp", &sim::Overlays::plannedZmp},
+      {"measured_zmp", &sim::Overlays::measuredZmp},
+      {"com", &sim::Overlays::comProjection},
+      {"support", &sim::Overlays::supportPolygon},
       {"text", &sim::Overlays::text}};
   sim::Overlays o;
   if (list == "all") return o;
@@ -82,7 +86,8 @@ std::pair<int, int> parsePixelSize(const std::string& text) {
 }  // namespace
 
 CLI::Validator number(double low, double high, const std::string& unit) {
-  const std::string range = std::isinf(high) ? (low == 0.0 ? ">= 0" : "> 0") : "in (0, " + CLI::detail::to_string(high) + "]";
+  const std::string range =
+      std::isinf(high) ? (low == 0.0 ? ">= 0" : "> 0") : "in (0, " + CLI::detail::to_string(high) + "]";
   auto check = [=](std::string& text) -> std::string {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
@@ -99,7 +104,8 @@ CLI::App* addCommand(CLI::App& wpg, const std::string& name, const std::string& 
 }
 
 void addScenarioArguments(CLI::App& command, ScenarioArguments& a) {
-  command.add_option("scenario", a.scenario, "the scenario file (docs/scenarios.md), e.g. scenarios/flat_10_steps.yaml")
+  command
+      .add_option("scenario", a.scenario, "the scenario file (docs/scenarios.md), e.g. scenarios/flat_10_steps.yaml")
       ->required()
       ->type_name("SCENARIO.yaml");
   command.add_option("--robot", a.robot, "robot parameters, format wpg-robot 1")
@@ -121,9 +127,10 @@ void addPlannerArguments(CLI::App& command, PlannerArguments& a) {
       [&a](VerticalBounds v) { a.vertical = v; },
       "Stage 3.2's bounds: limits (default: the exact knee, ankle and hip limits) or stretched (the previous "
       "method: below the fully stretched knee only)");
-  command.add_option("--horizon", a.horizon,
-                     "a receding horizon: every plan holds N >= 2 steps and ends standing (the previous method: 2; "
-                     "default: the scenario's); plan: the first of them")
+  command
+      .add_option("--horizon", a.horizon,
+                  "a receding horizon: every plan holds N >= 2 steps and ends standing (the previous method: 2; "
+                  "default: the scenario's); plan: the first of them")
       ->type_name("N")
       ->check(CLI::Range(2, 1000));
 }
@@ -132,14 +139,16 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
   command.add_option("--controller", a.controller, "gains and limits of the SIK layer, format wpg-controller 1")
       ->type_name("FILE")
       ->default_str("models/lola/controller.yaml of this project");
-  command.add_option("--sensors", a.sensors,
-                     "what the controller reads: lola (default, models/lola/sensors.yaml: noise, bias, quantisation, "
-                     "filter, delay), ideal (none of them) or a wpg-sensors file")
+  command
+      .add_option("--sensors", a.sensors,
+                  "what the controller reads: lola (default, models/lola/sensors.yaml: noise, bias, quantisation, "
+                  "filter, delay), ideal (none of them) or a wpg-sensors file")
       ->type_name("ideal|lola|FILE")
       ->check(CLI::Validator([](std::string& s) { return s.empty() ? "expected ideal, lola or a file" : ""; }, ""));
-  command.add_option("--model-error", a.modelError,
-                     "a wpg-model-error file: the simulated robot's bodies differ from the nominal model (mass scale, "
-                     "CoM offset, joint_stiffness_scale); the planner and the controller keep the nominal one")
+  command
+      .add_option("--model-error", a.modelError,
+                  "a wpg-model-error file: the simulated robot's bodies differ from the nominal model (mass scale, "
+                  "CoM offset, joint_stiffness_scale); the planner and the controller keep the nominal one")
       ->type_name("FILE");
   addChoice<bool>(
       command, "--joints", {{"elastic", true}, {"rigid", false}}, [&a](bool e) { a.elasticJoints = e; },
@@ -157,14 +166,18 @@ void addRenderArguments(CLI::App& command, RenderArguments& a) {
   CLI::Option_group* g = command.add_option_group("render options", "how --video, --frames and snapshot render");
   a.group = g;
   sim::RenderSettings& r = a.render;
-  g->add_option("--fps", a.fps, "frames per second of --video and --frames")->check(number(kPositive, 240.0, "1/s"))
+  g->add_option("--fps", a.fps, "frames per second of --video and --frames")
+      ->check(number(kPositive, 240.0, "1/s"))
       ->capture_default_str();
   g->add_option("--width", r.width, "frame width [px]")->check(CLI::Range(16, 8192))->capture_default_str();
   g->add_option("--height", r.height, "frame height [px]")->check(CLI::Range(16, 8192))->capture_default_str();
   using sim::CameraView;
   addChoice<CameraView>(
       *g, "--camera",
-      {{"track", CameraView::kTrack}, {"side", CameraView::kSide}, {"front", CameraView::kFront}, {"iso", CameraView::kIso}},
+      {{"track", CameraView::kTrack},
+       {"side", CameraView::kSide},
+       {"front", CameraView::kFront},
+       {"iso", CameraView::kIso}},
       [&r](CameraView c) { r.camera = c; }, "track (follows the robot, default), side, front or iso");
   addChoice<sim::RenderQuality>(
       *g, "--quality", {{"fast", sim::RenderQuality::kFast}, {"good", sim::RenderQuality::kGood}},
@@ -175,7 +188,8 @@ void addRenderArguments(CLI::App& command, RenderArguments& a) {
        "comma list of footholds, zmp_path, zmp, measured_zmp, com, support, text; all (default) or none")
       ->type_name("LIST");
   g->add_option_function<std::string>(
-       "--offscreen", [&r](const std::string& size) { std::tie(r.offscreenWidth, r.offscreenHeight) = parsePixelSize(size); },
+       "--offscreen",
+       [&r](const std::string& size) { std::tie(r.offscreenWidth, r.offscreenHeight) = parsePixelSize(size); },
        "off-screen buffer size when the frame exceeds the model's")
       ->type_name("WxH");
   g->add_option_function<std::string>(

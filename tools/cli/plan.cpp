@@ -34,7 +34,7 @@ void printRuntimeTable(const std::vector<planner::StageTimes>& runs) {
   std::printf("\n");
 }
 
-void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, const planner::RobotParameters& robot,
+void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, const planner::ModelZmpCheck& z,
                   planner::CollocationMode mode) {
   int overlapping = 0;
   for (bool o : p.torsoHeight().overlapping) overlapping += o;
@@ -47,7 +47,6 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
   const Eigen::Vector2d c0 = p.horizontal().zmpStartShift * 1e3, cn = p.horizontal().zmpEndShift * 1e3;
   std::printf("ZMP at the ends   moved by up to (%.1f, %.1f) mm at the start, (%.1f, %.1f) mm at the end (Stage 4)\n",
               c0.x(), c0.y(), cn.x(), cn.y());
-  const planner::ModelZmpCheck z = planner::checkModelZmp(p, robot, 0.001);
   std::printf(
       "model ZMP         max %.1f mm from the planned ZMP at %.3f s, RMS %.1f mm; without the first and "
       "last 0.1 s max %.1f mm, RMS %.1f mm (eq. 4, three masses, every 1 ms)\n",
@@ -63,7 +62,7 @@ void printSummary(const planner::Scenario& s, const planner::WalkingPattern& p, 
 struct PlanArguments {
   ScenarioArguments scenario;
   PlannerArguments planner;
-  std::string csv;
+  std::string csv, summary;
   double dt = 0.01;
   int repeat = 1;
 };
@@ -71,6 +70,7 @@ struct PlanArguments {
 int plan(const PlanArguments& a) {
   const Inputs in = loadInputs(a.scenario, &a.planner, nullptr);
   if (!a.csv.empty()) sim::checkWritable(a.csv);  // before the work: a bad path is bad input
+  if (!a.summary.empty()) sim::checkWritable(a.summary);
   const planner::RobotParameters& robot = in.robot;
   // The plan before the walk: with a horizon or a command, its first steps only (replans: wpg sim).
   const planner::Scenario scenario = planner::initialInput(in.scenario, robot);
@@ -80,7 +80,12 @@ int plan(const PlanArguments& a) {
   runs.push_back(pattern.stageTimes());
   for (int i = 1; i < a.repeat; ++i) runs.push_back(planner::planWalkingPattern(scenario, robot, options).stageTimes());
   printRuntimeTable(runs);
-  printSummary(scenario, pattern, robot, options.collocation);
+  const planner::ModelZmpCheck z = planner::checkModelZmp(pattern, robot, 0.001);
+  printSummary(scenario, pattern, z, options.collocation);
+  if (!a.summary.empty()) {
+    writePlanSummaryCsv(a.summary, pattern, z, medianStageTimesMs(runs));
+    std::printf("summary           %s\n", a.summary.c_str());
+  }
   if (!a.csv.empty()) {
     writePlanCsv(a.csv, pattern, a.dt);
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
@@ -97,6 +102,8 @@ Command addPlanCommand(CLI::App& wpg) {
   addScenarioArguments(*app, a->scenario);
   addPlannerArguments(*app, a->planner);
   app->add_option("--csv", a->csv, "write the trajectories sampled every --dt seconds")->type_name("FILE");
+  app->add_option("--summary", a->summary, "write the plan's consistency and limits as CSV (a header and one row)")
+      ->type_name("FILE");
   app->add_option("--dt", a->dt, "the CSV's time step [s]")->check(positive("s"))->capture_default_str();
   app->add_option("--repeat", a->repeat, "plan N times, report the median time of each stage")
       ->type_name("N")

@@ -155,7 +155,8 @@ int simulate(const SimArguments& a) {
 
 Command addSimCommand(CLI::App& wpg) {
   auto a = std::make_shared<SimArguments>();
-  CLI::App* app = addCommand(wpg, "sim", "Walk a scenario closed-loop in MuJoCo: the result, the metrics, a log, a video");
+  CLI::App* app =
+      addCommand(wpg, "sim", "Walk a scenario closed-loop in MuJoCo: the result, the metrics, a log, a video");
   addScenarioArguments(*app, a->scenario);
   addPlannerArguments(*app, a->planner);
   addRobotArguments(*app, a->robot);
