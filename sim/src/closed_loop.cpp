@@ -33,81 +33,140 @@ void addReplanning(const controllers::OnlinePlanner& wpg, RunSummary& summary) {
   summary.replanMax = r.max;
 }
 
-/// The loop of runClosedLoop, with the plan fixed (wpg null) or replanned online.
-RunSummary run(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg,
-               const planner::RobotParameters& robot, Simulation& simulation, const ClosedLoopOptions& options) {
-  placeOnPlanStart(pattern, simulation);
-  const ClosedLoopParameters& p = options.parameters;
-  controllers::WalkingController controller(controllerModelPath(options, simulation), pattern, robot, p.controller);
-  if (wpg && std::abs(wpg->controlPeriod() - controller.period()) > 1e-12) {
-    throw InvalidArgumentError("runClosedLoop: the online planner's control period " +
-                               std::to_string(wpg->controlPeriod()) + " s is not the controller's " +
-                               std::to_string(controller.period()) + " s");
-  }
-  const int substeps = static_cast<int>(std::lround(controller.period() / simulation.timestep()));
-  if (substeps < 1 || std::abs(substeps * simulation.timestep() - controller.period()) > 1e-12) {
-    throw InputError("runClosedLoop: the control period " + std::to_string(controller.period()) +
+/// The loop's period in physics steps; InputError unless the control period is a multiple of the time step.
+int substepsOf(double period, const Simulation& simulation) {
+  const int substeps = static_cast<int>(std::lround(period / simulation.timestep()));
+  if (substeps < 1 || std::abs(substeps * simulation.timestep() - period) > 1e-12) {
+    throw InputError("runClosedLoop: the control period " + std::to_string(period) +
                      " s is not a multiple of the simulation's time step");
   }
-  SensorModel sensors(simulation, options.sensors);
-  ActuatorDelay actuators(options.sensors.actuatorDelay,
-                          Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu));
-  RunMetrics metrics(simulation, pattern, p.controller.stabilizer.minLoad);
-  DisturbanceSchedule disturbances(simulation.world().disturbances, simulation);
-  bool started = false;  // the controller has ticked: its plan time is the last tick's
-  double fallPlanTime = 0.0;
-
-  const planner::WalkingPattern* plan = &pattern;
-  auto stopTime = [&] { return options.until >= 0.0 ? options.until : plan->endTime() + p.holdTime; };
-  const auto wallStart = std::chrono::steady_clock::now();
-  const double simStart = simulation.time();
-  FallStatus fall;
-  // A tick: the physics steps (the servos hold the targets they have), the sensors are read
-  // (MuJoCo evaluates them at the start of a step: they show the state one time step old, which
-  // is the loop's one tick of I/O latency), the controller answers, the targets go out.
-  while (true) {
-    if (started) disturbances.apply(controller.planTime() + controller.period(), simulation, sensors);
-    started = true;
-    for (int k = 0; k < substeps; ++k) simulation.step();
-    const controllers::SensorReadings& readings = sensors.read(simulation);
-    const controllers::JointCommands& commands = controller.step(readings);
-    if (options.onTick) options.onTick(readings, commands);
-    simulation.setTargets(actuators.pass(commands.position));
-
-    const double t = controller.planTime();
-    if (t < -1e-9) continue;
-    if (wpg && wpg->update(t)) {  // in force from the next tick
-      plan = &wpg->pattern();
-      controller.replacePattern(*plan);
-      metrics.replanned(*plan);
-    }
-    metrics.record(t, controller.sample(), controller, simulation);
-    disturbances.record(t, metrics.torsoError(), simulation);
-    if (options.onStep) {
-      options.onStep({t, &controller.sample(), &controller.targets(), &controller, &readings, &simulation, stopTime()});
-    }
-    fall = simulation.checkFall(p.fall);
-    if (fall.fallen()) fallPlanTime = t;
-    if (fall.fallen() || t >= stopTime() - 1e-9) break;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  RunSummary summary = metrics.summary();
-  summary.fall = fall;
-  const double settle = p.controller.settleTime;
-  summary.simulatedTime = std::max(0.0, simulation.time() - simStart - settle);
-  if (fall.fallen()) summary.fall.time = std::max(0.0, fall.time - simStart - settle);
-  summary.realTimeFactor = (simulation.time() - simStart) / wall;
-  summary.plannedTime = plan->endTime();
-  summary.disturbances = disturbances.outcomes(fall, fallPlanTime);
-  if (wpg) addReplanning(*wpg, summary);
-  return summary;
+  return substeps;
 }
 
 }  // namespace
 
+struct ClosedLoop::State {
+  State(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg, const planner::RobotParameters& robot,
+        Simulation& simulation, const ClosedLoopOptions& options)
+      : options(options),
+        simulation((placeOnPlanStart(pattern, simulation), simulation)),
+        wpg(wpg),
+        controller(controllerModelPath(options, simulation), pattern, robot, options.parameters.controller),
+        substeps(substepsOf(controller.period(), simulation)),
+        sensors(simulation, options.sensors),
+        actuators(options.sensors.actuatorDelay,
+                  Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu)),
+        metrics(simulation, pattern, options.parameters.controller.stabilizer.minLoad),
+        disturbances(simulation.world().disturbances, simulation),
+        plan(&pattern),
+        simStart(simulation.time()) {
+    if (wpg && std::abs(wpg->controlPeriod() - controller.period()) > 1e-12) {
+      throw InvalidArgumentError("runClosedLoop: the online planner's control period " +
+                                 std::to_string(wpg->controlPeriod()) + " s is not the controller's " +
+                                 std::to_string(controller.period()) + " s");
+    }
+  }
+  double stopTime() const {
+    return options.until >= 0.0 ? options.until : plan->endTime() + options.parameters.holdTime;
+  }
+
+  const ClosedLoopOptions& options;
+  Simulation& simulation;
+  controllers::OnlinePlanner* wpg;
+  controllers::WalkingController controller;
+  int substeps;
+  SensorModel sensors;
+  ActuatorDelay actuators;
+  RunMetrics metrics;
+  DisturbanceSchedule disturbances;
+  const planner::WalkingPattern* plan;
+  const controllers::SensorReadings* readings = nullptr;
+  const controllers::JointCommands* commands = nullptr;
+  bool started = false;  // the controller has ticked: its plan time is the last tick's
+  bool ended = false;
+  double fallPlanTime = 0.0;
+  FallStatus fall;
+  double simStart;
+  double wall = 0.0;  // [s] spent in ticks
+};
+
+ClosedLoop::ClosedLoop(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg,
+                       const planner::RobotParameters& robot, Simulation& simulation, const ClosedLoopOptions& options)
+    : s_(std::make_unique<State>(pattern, wpg, robot, simulation, options)) {}
+
+ClosedLoop::~ClosedLoop() = default;
+
+bool ClosedLoop::tick() {
+  State& s = *s_;
+  if (s.ended) return false;
+  const auto wallStart = std::chrono::steady_clock::now();
+  if (s.started) s.disturbances.apply(s.controller.planTime() + s.controller.period(), s.simulation, s.sensors);
+  s.started = true;
+  for (int k = 0; k < s.substeps; ++k) s.simulation.step();
+  s.readings = &s.sensors.read(s.simulation);
+  s.commands = &s.controller.step(*s.readings);
+  if (s.options.onTick) s.options.onTick(*s.readings, *s.commands);
+  s.simulation.setTargets(s.actuators.pass(s.commands->position));
+  const double t = s.controller.planTime();
+  if (t >= -1e-9) {
+    if (s.wpg && s.wpg->update(t)) {  // in force from the next tick
+      s.plan = &s.wpg->pattern();
+      s.controller.replacePattern(*s.plan);
+      s.metrics.replanned(*s.plan);
+    }
+    s.metrics.record(t, s.controller.sample(), s.controller, s.simulation);
+    s.disturbances.record(t, s.metrics.torsoError(), s.simulation);
+    if (s.options.onStep) {
+      s.options.onStep(
+          {t, &s.controller.sample(), &s.controller.targets(), &s.controller, s.readings, &s.simulation, s.stopTime()});
+    }
+    s.fall = s.simulation.checkFall(s.options.parameters.fall);
+    if (s.fall.fallen()) s.fallPlanTime = t;
+    s.ended = s.fall.fallen() || t >= s.stopTime() - 1e-9;
+  }
+  s.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return !s.ended;
+}
+
+bool ClosedLoop::ended() const { return s_->ended; }
+double ClosedLoop::planTime() const { return s_->controller.planTime(); }
+const planner::WalkingPattern& ClosedLoop::pattern() const { return *s_->plan; }
+
+const controllers::SensorReadings& ClosedLoop::readings() const {
+  if (!s_->readings) throw InvalidArgumentError("ClosedLoop::readings: no tick yet");
+  return *s_->readings;
+}
+
+const controllers::JointCommands& ClosedLoop::commands() const {
+  if (!s_->commands) throw InvalidArgumentError("ClosedLoop::commands: no tick yet");
+  return *s_->commands;
+}
+
+void ClosedLoop::push(const std::string& body, const Eigen::Vector3d& force, double duration) {
+  const double next = s_->controller.planTime() + s_->controller.period();
+  s_->disturbances.addPush({next, duration, body, force}, s_->simulation);
+}
+
+RunSummary ClosedLoop::summary() const {
+  const State& s = *s_;
+  RunSummary summary = s.metrics.summary();
+  summary.fall = s.fall;
+  const double settle = s.options.parameters.controller.settleTime;
+  summary.simulatedTime = std::max(0.0, s.simulation.time() - s.simStart - settle);
+  if (s.fall.fallen()) summary.fall.time = std::max(0.0, s.fall.time - s.simStart - settle);
+  summary.realTimeFactor = s.wall > 0.0 ? (s.simulation.time() - s.simStart) / s.wall : 0.0;
+  summary.plannedTime = s.plan->endTime();
+  summary.disturbances = s.disturbances.outcomes(s.fall, s.fallPlanTime);
+  if (s.wpg) addReplanning(*s.wpg, summary);
+  return summary;
+}
+
 RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
                          Simulation& simulation, const ClosedLoopOptions& options) {
-  return run(pattern, nullptr, robot, simulation, options);
+  ClosedLoop loop(pattern, nullptr, robot, simulation, options);
+  while (loop.tick()) {
+  }
+  return loop.summary();
 }
 
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
@@ -128,7 +187,10 @@ RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotPa
 
 RunSummary runClosedLoop(controllers::OnlinePlanner& wpg, const planner::RobotParameters& robot, Simulation& simulation,
                          const ClosedLoopOptions& options) {
-  return run(wpg.pattern(), &wpg, robot, simulation, options);
+  ClosedLoop loop(wpg.pattern(), &wpg, robot, simulation, options);
+  while (loop.tick()) {
+  }
+  return loop.summary();
 }
 
 }  // namespace wpg::sim

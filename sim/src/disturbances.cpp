@@ -18,18 +18,11 @@ std::string vector(const Eigen::Vector3d& v, const char* unit) {
 
 }  // namespace
 
-DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const Simulation& simulation)
-    : d_(disturbances) {
+DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const Simulation& simulation) {
   const mjModel& m = simulation.model();
-  for (const Push& p : d_.pushes) {
-    const int id = controllers::modelId(m, "disturbances: pushes: " + simulation.modelPath(), mjOBJ_BODY, p.body);
-    if (id == 0) throw InputError("disturbances: pushes: the world body is no body of the robot");
-    pushBodies_.push_back(id);
-    char text[160];
-    std::snprintf(text, sizeof text, "push on %s, %s for %.2f s", p.body.c_str(), vector(p.force, "N").c_str(),
-                  p.duration);
-    outcomes_.push_back({text, p.time, false});
-  }
+  d_.dropouts = disturbances.dropouts;
+  d_.biases = disturbances.biases;
+  d_.patches = disturbances.patches;
   for (const FtDropout& f : d_.dropouts) {
     char text[96];
     std::snprintf(text, sizeof text, "%s F/T dropout for %.2f s", f.foot == 0 ? "left" : "right", f.duration);
@@ -46,6 +39,20 @@ DisturbanceSchedule::DisturbanceSchedule(const Disturbances& disturbances, const
     std::snprintf(text, sizeof text, "friction patch %s (friction %g)", p.name.c_str(), p.friction);
     outcomes_.push_back({text, 0.0, false});
   }
+  for (const Push& p : disturbances.pushes) addPush(p, simulation);
+}
+
+void DisturbanceSchedule::addPush(const Push& p, const Simulation& simulation) {
+  const int id =
+      controllers::modelId(simulation.model(), "disturbances: pushes: " + simulation.modelPath(), mjOBJ_BODY, p.body);
+  if (id == 0) throw InputError("disturbances: pushes: the world body is no body of the robot");
+  char text[160];
+  std::snprintf(text, sizeof text, "push on %s, %s for %.2f s", p.body.c_str(), vector(p.force, "N").c_str(),
+                p.duration);
+  // The outcomes are in the order pushes, dropouts, biases, patches.
+  outcomes_.insert(outcomes_.begin() + static_cast<std::ptrdiff_t>(d_.pushes.size()), {text, p.time, false});
+  d_.pushes.push_back(p);
+  pushBodies_.push_back(id);
 }
 
 void DisturbanceSchedule::apply(double t, Simulation& simulation, SensorModel& sensors) {

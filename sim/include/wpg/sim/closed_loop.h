@@ -9,6 +9,7 @@
 // subtree_com) describe the same instant as the readings.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -46,6 +47,43 @@ struct ClosedLoopOptions {
 /// Moves the robot horizontally so that the midpoint of its soles is over the midpoint of the
 /// plan's first footholds (what runClosedLoop does first).
 void placeOnPlanStart(const planner::WalkingPattern& pattern, Simulation& simulation);
+
+/// The closed loop one control tick at a time (runClosedLoop runs one to its end). A tick: the
+/// disturbances in force, the physics sub-steps (the servos hold the targets they have), the
+/// sensors (MuJoCo evaluates them at the start of a step: they show the state one time step old,
+/// the loop's one tick of I/O latency), the controller's answer, the targets out; from plan time 0
+/// on also the replanning, the metrics and the fall check.
+class ClosedLoop {
+ public:
+  /// Places the robot on the plan's start (placeOnPlanStart) and makes the controller. `wpg`, if
+  /// not null, replans online (`pattern` is then wpg->pattern()); it, `simulation` and `options`
+  /// must outlive the loop. InputError when the control period is no multiple of the time step.
+  ClosedLoop(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg,
+             const planner::RobotParameters& robot, Simulation& simulation, const ClosedLoopOptions& options);
+  ~ClosedLoop();
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  /// One control tick (settling included, before plan time 0). False once the run has ended: the
+  /// robot fell, or the plan time reached the stop time (ClosedLoopOptions::until, else the end of
+  /// the plan in force + holdTime); then a tick does nothing.
+  bool tick();
+  bool ended() const;
+  /// The controller's plan time [s] (negative while it settles).
+  double planTime() const;
+  const controllers::SensorReadings& readings() const;  ///< of the last tick
+  const controllers::JointCommands& commands() const;   ///< of the last tick
+  const planner::WalkingPattern& pattern() const;       ///< in force
+  /// A push on `body` of `force` [N] in the scenario's frame, at its CoM, for `duration` [s] from
+  /// the next tick on; reported with the scenario's disturbances. InputError for an unknown body.
+  void push(const std::string& body, const Eigen::Vector3d& force, double duration);
+  /// The run's metrics so far (all of them once it has ended).
+  RunSummary summary() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 /// Runs `pattern` on `simulation`: the robot is first moved (horizontally) so that its feet stand
 /// where the plan starts (placeOnPlanStart). Returns the run's metrics.

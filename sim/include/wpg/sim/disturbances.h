@@ -32,6 +32,9 @@ class DisturbanceSchedule {
   /// Checks the pushes' bodies and the patches against `simulation` (InputError naming the model and them).
   DisturbanceSchedule(const Disturbances& disturbances, const Simulation& simulation);
 
+  /// One more push, e.g. from Python while the robot walks (InputError naming an unknown body);
+  /// its outcome comes after the other pushes'.
+  void addPush(const Push& push, const Simulation& simulation);
   /// Before the physics steps of the tick at plan time t: the forces and the faults in force then.
   void apply(double t, Simulation& simulation, SensorModel& sensors);
   /// After the tick at plan time t: the true torso error [rad]; the patches' first contact.
