@@ -66,6 +66,24 @@ Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& rob
   return moment / force;
 }
 
+std::vector<std::pair<std::string, double>> planDiagnostics(const WalkingPattern& p, const ModelZmpCheck& z) {
+  int overlapping = 0;
+  for (bool o : p.torsoHeight().overlapping) overlapping += o;
+  return {{"end_time[s]", p.endTime()},
+          {"knots", static_cast<double>(p.horizontal().knots.size())},
+          {"residual_rms_x[N m]", p.horizontal().residualRmsX},
+          {"residual_rms_y[N m]", p.horizontal().residualRmsY},
+          {"min_limit_distance[m]", p.minimumLimitDistance()},
+          {"limits_overlapping", static_cast<double>(overlapping)},
+          {"control_points", static_cast<double>(p.torsoHeight().controlTimes.size())},
+          {"model_zmp_max[mm]", z.maxDeviation * 1e3},
+          {"model_zmp_max_time[s]", z.timeOfMax},
+          {"model_zmp_rms[mm]", z.rms * 1e3},
+          {"model_zmp_max_inside[mm]", z.maxInside * 1e3},
+          {"model_zmp_rms_inside[mm]", z.rmsInside * 1e3},
+          {"model_zmp_leaves_support", z.leavesSupport ? 1.0 : 0.0}};
+}
+
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt) {
   if (!(dt > 0.0)) throw InvalidArgumentError("checkModelZmp: dt = " + std::to_string(dt) + " s, expected > 0");
   ModelZmpCheck c;

@@ -1,5 +1,9 @@
 #include "wpg/sim/metrics.h"
 
+#include <sstream>
+
+#include <iomanip>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -109,6 +113,34 @@ RunSummary RunMetrics::summary() const {
   s.comEstimation.rms = rms(comSquares_, samples_);
   s.baseEstimation.rms = rms(baseSquares_, samples_);
   return s;
+}
+
+std::vector<SummaryField> summaryFields(const RunSummary& r) {
+  constexpr double kDegrees = 180.0 / M_PI;
+  const bool fell = r.fall.fallen();
+  auto number = [](double v) {
+    std::ostringstream out;
+    out << std::setprecision(6) << v;
+    return out.str();
+  };
+  return {{"fell", fell ? "yes" : "no"},
+          {"fall_time[s]", fell ? std::to_string(r.fall.time) : "-"},
+          {"fall_reason", fallText(r.fall.reason)},
+          {"max_roll[deg]", number(r.maxTorsoRollError * kDegrees)},
+          {"max_pitch[deg]", number(r.maxTorsoPitchError * kDegrees)},
+          {"max_up[deg]", number(r.maxTorsoErrorUp * kDegrees)},
+          {"max_down[deg]", number(r.maxTorsoErrorDown * kDegrees)},
+          {"zmp_rms[mm]", number(r.zmpTrackingRms * 1e3)},
+          {"zmp_rms_desired[mm]", number(r.zmpTrackingRmsDesired * 1e3)},
+          {"knee_reserve[rad]", number(r.minKneeReserve)},
+          {"ankle_reserve[rad]", number(r.minAnkleReserve)},
+          {"landing[mm]", number(r.maxLandingError * 1e3)},
+          {"com_estimation_rms[mm]", number(r.comEstimation.rms * 1e3)},
+          {"com_estimation_max[mm]", number(r.comEstimation.max * 1e3)},
+          {"base_estimation_rms[mm]", number(r.baseEstimation.rms * 1e3)},
+          {"base_estimation_max[mm]", number(r.baseEstimation.max * 1e3)},
+          {"real_time_factor", number(r.realTimeFactor)},
+          {"replans", std::to_string(r.replans)}};
 }
 
 const char* fallText(FallReason reason) {

@@ -93,10 +93,10 @@ std::vector<CompareRow> methods(const Inputs& in, bool ablation) {
   return rows;
 }
 
-/// --csv FILE: a row per run, its method and every metric (kSummaryCsvHeader's columns).
+/// --csv FILE: a row per run, its method and every metric (summaryCsvHeader()'s columns).
 void writeCompareCsv(const std::string& path, const std::vector<CompareRow>& rows) {
   writeAtomically(path, [&](std::ostream& out) {
-    out << "method,collocation,vertical,horizon[steps],seed," << kSummaryCsvHeader << ",lateral_jerk_jump[m/s3]\n";
+    out << "method,collocation,vertical,horizon[steps],seed," << summaryCsvHeader() << ",lateral_jerk_jump[m/s3]\n";
     for (const CompareRow& r : rows) {
       out << r.method << "," << modeName(r.options.collocation) << "," << verticalName(r.options.vertical) << ","
           << r.horizon << "," << r.seed << "," << summaryCsvRow(r.summary) << "," << r.jerkJump << "\n";

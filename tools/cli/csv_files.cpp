@@ -117,22 +117,17 @@ void SimLog::record(const sim::StepRecord& r) {
   out_ << "\n";
 }
 
-const char* const kSummaryCsvHeader =
-    "fell,fall_time[s],fall_reason,max_roll[deg],max_pitch[deg],max_up[deg],max_down[deg],zmp_rms[mm],"
-    "zmp_rms_desired[mm],knee_reserve[rad],ankle_reserve[rad],landing[mm],com_estimation_rms[mm],"
-    "com_estimation_max[mm],base_estimation_rms[mm],base_estimation_max[mm],real_time_factor,replans";
+std::string summaryCsvHeader() {
+  std::string header;
+  for (const sim::SummaryField& f : sim::summaryFields(sim::RunSummary{}))
+    header += (header.empty() ? "" : ",") + f.name;
+  return header;
+}
 
 std::string summaryCsvRow(const sim::RunSummary& r) {
-  std::ostringstream out;
-  out << std::setprecision(6) << (r.fall.fallen() ? "yes" : "no") << ","
-      << (r.fall.fallen() ? std::to_string(r.fall.time) : std::string("-")) << ","
-      << (r.fall.fallen() ? fallText(r.fall.reason) : "none") << "," << r.maxTorsoRollError * kDegrees << ","
-      << r.maxTorsoPitchError * kDegrees << "," << r.maxTorsoErrorUp * kDegrees << "," << r.maxTorsoErrorDown * kDegrees
-      << "," << r.zmpTrackingRms * 1e3 << "," << r.zmpTrackingRmsDesired * 1e3 << "," << r.minKneeReserve << ","
-      << r.minAnkleReserve << "," << r.maxLandingError * 1e3 << "," << r.comEstimation.rms * 1e3 << ","
-      << r.comEstimation.max * 1e3 << "," << r.baseEstimation.rms * 1e3 << "," << r.baseEstimation.max * 1e3 << ","
-      << r.realTimeFactor << "," << r.replans;
-  return out.str();
+  std::string row;
+  for (const sim::SummaryField& f : sim::summaryFields(r)) row += (row.empty() ? "" : ",") + f.value;
+  return row;
 }
 
 void writeSimLogCsv(const std::string& path, const SimLog& log) {
@@ -141,27 +136,22 @@ void writeSimLogCsv(const std::string& path, const SimLog& log) {
 
 void writePlanSummaryCsv(const std::string& path, const planner::WalkingPattern& p, const planner::ModelZmpCheck& z,
                          const std::array<double, 8>& stageMedians) {
-  int overlapping = 0;
-  for (bool o : p.torsoHeight().overlapping) overlapping += o;
+  const std::vector<std::pair<std::string, double>> fields = planner::planDiagnostics(p, z);
   writeAtomically(path, [&](std::ostream& out) {
-    out << "end_time[s],knots,residual_rms_x[N m],residual_rms_y[N m],min_limit_distance[m],limits_overlapping,"
-           "control_points,model_zmp_max[mm],model_zmp_max_time[s],model_zmp_rms[mm],model_zmp_max_inside[mm],"
-           "model_zmp_rms_inside[mm],model_zmp_leaves_support,plan_time[ms]\n";
-    out << std::setprecision(6) << p.endTime() << "," << p.horizontal().knots.size() << ","
-        << p.horizontal().residualRmsX << "," << p.horizontal().residualRmsY << "," << p.minimumLimitDistance() << ","
-        << overlapping << "," << p.torsoHeight().controlTimes.size() << "," << z.maxDeviation * 1e3 << ","
-        << z.timeOfMax << "," << z.rms * 1e3 << "," << z.maxInside * 1e3 << "," << z.rmsInside * 1e3 << ","
-        << (z.leavesSupport ? "yes" : "no") << "," << stageMedians[7] << "\n";
+    for (const auto& [name, value] : fields) out << name << ",";
+    out << "plan_time[ms]\n" << std::setprecision(6);
+    for (const auto& [name, value] : fields) out << value << ",";
+    out << stageMedians[7] << "\n";
   });
 }
 
 void writeSummaryCsv(const std::string& path, const sim::RunSummary& r) {
-  writeAtomically(path, [&](std::ostream& out) { out << kSummaryCsvHeader << "\n" << summaryCsvRow(r) << "\n"; });
+  writeAtomically(path, [&](std::ostream& out) { out << summaryCsvHeader() << "\n" << summaryCsvRow(r) << "\n"; });
 }
 
 void writeModeSummariesCsv(const std::string& path, const std::vector<ModeRun>& modes) {
   writeAtomically(path, [&](std::ostream& out) {
-    out << "mode," << kSummaryCsvHeader << "\n";
+    out << "mode," << summaryCsvHeader() << "\n";
     for (const ModeRun& m : modes) out << m.name << "," << summaryCsvRow(*m.summary) << "\n";
   });
 }
@@ -235,7 +225,7 @@ void writeSweepResultsCsv(const std::string& path, const std::vector<std::string
   writeAtomically(path, [&](std::ostream& out) {
     out << "run";
     for (const std::string& a : axes) out << "," << a;
-    out << ",status," << kSummaryCsvHeader << "\n";
+    out << ",status," << summaryCsvHeader() << "\n";
     for (const SweepResultRow& r : rows) {
       out << r.run;
       for (const std::string& v : r.point) out << "," << v;

@@ -37,9 +37,9 @@ class SimLog {
 /// sim --log, report data/sim_MODE.csv.
 void writeSimLogCsv(const std::string& path, const SimLog& log);
 
-/// A run's metrics (metrics.h) as one CSV row, in the columns of kSummaryCsvHeader (report's
+/// A run's metrics (metrics.h) as one CSV row, in the columns of summaryCsvHeader() (report's
 /// summary.csv, sim --summary, the sweeps' results.csv).
-extern const char* const kSummaryCsvHeader;
+std::string summaryCsvHeader();
 std::string summaryCsvRow(const sim::RunSummary& r);
 /// plan --summary: how the plan is consistent with its model and its limits (the numbers `wpg plan`
 /// prints), a header and one row; plan_time is the median total of the --repeat plans [ms].

@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "wpg/planner/foot_motion.h"
@@ -143,6 +145,12 @@ class WalkingPattern {
 
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
+
+/// The plan's consistency with its model and its limits by name with unit, in the order `wpg plan
+/// --summary` writes them (Python's Plan.diagnostics): end_time[s], knots, the eq. (5) residual
+/// RMS, the z_t limits' least distance and overlaps, and `check`'s model-ZMP deviations [mm]
+/// (model_zmp_leaves_support 1 or 0).
+std::vector<std::pair<std::string, double>> planDiagnostics(const WalkingPattern& pattern, const ModelZmpCheck& check);
 
 /// Stages 1, 2, 3.1, 4.1, 3.2, 4.2, 5 (Fig. 3), each timed.
 WalkingPattern planWalkingPattern(const Scenario& scenario, const RobotParameters& robot,

@@ -95,4 +95,14 @@ class RunMetrics {
 /// "torso too low", ...
 const char* fallText(FallReason reason);
 
+/// One metric of a run as every output names it: `wpg sim --summary`, the sweeps' results.csv,
+/// the report's summary.csv, `wpg compare --csv` and Python's Run.summary.
+struct SummaryField {
+  std::string name;   ///< with its unit, e.g. "max_roll[deg]"
+  std::string value;  ///< as written: a number (6 significant digits), yes/no, a fall reason, "-"
+};
+/// The run's metrics in their order: fell, fall_time[s], fall_reason, max_roll[deg], ...,
+/// real_time_factor, replans.
+std::vector<SummaryField> summaryFields(const RunSummary& r);
+
 }  // namespace wpg::sim
