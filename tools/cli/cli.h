@@ -176,7 +176,7 @@ inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
 
 using sim::writeAtomically;
 
-/// SimLog and the CSV files, one function each.
+/// The CSV files (csv_files.h), one function each.
 /// The Python interpreter with matplotlib: $WPG_PYTHON, else the project's .venv wpg was built with,
 /// else python3 on PATH.
 std::string pythonForPlots();

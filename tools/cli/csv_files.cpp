@@ -59,64 +59,6 @@ void writePlanCsv(const std::string& path, const planner::WalkingPattern& p, dou
   writeAtomically(path, [&](std::ostream& out) { planRows(out, p, dt); });
 }
 
-SimLog::SimLog(const mjModel& m, int every) : every_(every) {
-  out_ << std::setprecision(7);
-  out_ << "t[s],com_plan_x[m],com_plan_y[m],com_plan_z[m],com_x[m],com_y[m],com_z[m],com_est_x[m],com_est_y[m],"
-          "com_est_z[m],base_x[m],base_y[m],base_z[m],base_est_x[m],base_est_y[m],base_est_z[m],zmp_plan_x[m],"
-          "zmp_plan_y[m],zmp_x[m],zmp_y[m],zmp_desired_x[m],zmp_desired_y[m],torso_roll[rad],torso_pitch[rad]";
-  for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "[rad]";
-  for (int i = 0; i < m.nu; ++i) out_ << "," << mj_id2name(&m, mjOBJ_ACTUATOR, i) << "_target[rad]";
-  for (const char* side : {"left", "right"}) {
-    for (const char* q : {"fx[N]", "fy[N]", "fz[N]", "tx[Nm]", "ty[Nm]", "tz[Nm]", "heel_contact", "toe_contact",
-                          "switches", "contact_est", "anchored_est"}) {
-      out_ << "," << side << "_" << q;
-    }
-  }
-  for (const char* side : {"left", "right"}) {
-    for (const char* q :
-         {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
-      out_ << "," << side << "_" << q;
-    }
-  }
-  out_ << "\n";
-}
-
-void SimLog::record(const sim::StepRecord& r) {
-  if (steps_++ % every_ != 0) return;
-  const sim::Simulation& s = *r.simulation;
-  const mjModel& mm = s.model();
-  const controllers::EstimatedState& x = r.controller->estimate();
-  const auto zmp = s.measuredZmp(r.plan->zmp.z());
-  const Eigen::Vector2d tilt = rollPitch(s.imu().orientation);
-  out_ << r.t;
-  for (const Eigen::Vector3d& v : {r.plan->com.position, s.centerOfMass(), x.com, s.basePosition(), x.basePosition}) {
-    out_ << "," << v.x() << "," << v.y() << "," << v.z();
-  }
-  const Eigen::Vector2d& desired = r.controller->stabilizer().desiredZmp();
-  out_ << "," << r.plan->zmp.x() << "," << r.plan->zmp.y() << "," << (zmp ? zmp->x() : NAN) << ","
-       << (zmp ? zmp->y() : NAN) << "," << desired.x() << "," << desired.y() << "," << tilt.x() << "," << tilt.y();
-  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.linkAngle(mm.actuator_trnid[2 * i]);
-  for (int i = 0; i < mm.nu; ++i) out_ << "," << s.data().ctrl[i];
-  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-    const sim::Wrench w = s.footWrench(side);
-    const sim::FootContact c = s.contact(side);
-    out_ << "," << w.force.x() << "," << w.force.y() << "," << w.force.z() << "," << w.torque.x() << "," << w.torque.y()
-         << "," << w.torque.z() << "," << c.heel << "," << c.toe;
-    // The switches as bits (heel left 1, heel right 2, toe left 4, toe right 8), as the controller read them.
-    const controllers::FootState& e = x.feet[side == planner::Side::kLeft ? 0 : 1];
-    int bits = 0;
-    for (int k = 0; k < 4; ++k) bits |= e.switches[k] ? 1 << k : 0;
-    out_ << "," << bits << "," << e.contact << "," << e.anchored;
-  }
-  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
-    const Eigen::Vector3d& planned = (side == planner::Side::kLeft ? r.plan->left : r.plan->right).motion.position;
-    const Eigen::Vector3d real = s.soleCenter(side);
-    out_ << "," << planned.x() << "," << planned.y() << "," << planned.z() << "," << real.x() << "," << real.y() << ","
-         << real.z();
-  }
-  out_ << "\n";
-}
-
 std::string summaryCsvHeader() {
   std::string header;
   for (const sim::SummaryField& f : sim::summaryFields(sim::RunSummary{}))
@@ -130,8 +72,8 @@ std::string summaryCsvRow(const sim::RunSummary& r) {
   return row;
 }
 
-void writeSimLogCsv(const std::string& path, const SimLog& log) {
-  writeAtomically(path, [&](std::ostream& out) { out << log.text(); });
+void writeSimLogCsv(const std::string& path, const sim::RunLog& log) {
+  writeAtomically(path, [&](std::ostream& out) { log.writeCsv(out); });
 }
 
 void writePlanSummaryCsv(const std::string& path, const planner::WalkingPattern& p, const planner::ModelZmpCheck& z,

@@ -11,6 +11,7 @@
 
 #include "wpg/planner/walking_pattern.h"
 #include "wpg/sim/closed_loop.h"
+#include "wpg/sim/run_log.h"
 
 namespace wpg::cli {
 
@@ -18,24 +19,8 @@ namespace wpg::cli {
 /// CoM: position, velocity, acceleration; foot angles and contact; ZMP).
 void writePlanCsv(const std::string& path, const planner::WalkingPattern& p, double dt);
 
-/// The closed loop's per-step CSV log (planned, true and estimated CoM, true and estimated base,
-/// planned, true and desired ZMP, torso roll and pitch, joint angles and targets, foot wrenches
-/// and contacts, planned and real sole positions), every
-/// `every`-th control step, with a header row of names and units.
-class SimLog {
- public:
-  SimLog() = default;
-  SimLog(const mjModel& m, int every);
-  void record(const sim::StepRecord& r);
-  std::string text() const { return out_.str(); }
-
- private:
-  std::ostringstream out_;
-  int every_ = 1, steps_ = 0;
-};
-
 /// sim --log, report data/sim_MODE.csv.
-void writeSimLogCsv(const std::string& path, const SimLog& log);
+void writeSimLogCsv(const std::string& path, const sim::RunLog& log);
 
 /// A run's metrics (metrics.h) as one CSV row, in the columns of summaryCsvHeader() (report's
 /// summary.csv, sim --summary, the sweeps' results.csv).

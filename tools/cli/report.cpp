@@ -18,7 +18,7 @@ struct ReportRun {
   const char* name;
   planner::CollocationMode mode;
   std::unique_ptr<planner::WalkingPattern> pattern;
-  SimLog log;
+  sim::RunLog log;
   sim::RunSummary summary;
   std::array<double, 8> stageMedians{};  ///< [ms], stages 1 ... 5 and the total, of 11 plans
 };
@@ -35,7 +35,7 @@ void planAndRun(ReportRun& run, const Inputs& in) {
   run.stageMedians = medianStageTimesMs(times);
   const std::unique_ptr<sim::Simulation> owned = simulationFor(in);
   sim::Simulation& simulation = *owned;
-  run.log = SimLog(simulation.model(), 10);  // every 10 ms
+  run.log = sim::RunLog(simulation.model(), 10);  // every 10 ms
   sim::ClosedLoopOptions loop = in.loop;
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();

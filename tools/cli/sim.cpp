@@ -102,7 +102,7 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
 }
 
 /// The run's files, each renamed into place whole: --summary, --log, --video, --frames.
-void finishOutputs(const SimArguments& a, const sim::RunSummary& r, const SimLog* log, Renderings& renderings) {
+void finishOutputs(const SimArguments& a, const sim::RunSummary& r, const sim::RunLog* log, Renderings& renderings) {
   const sim::RenderSettings& s = a.render.render;
   if (!a.summary.empty()) {
     writeSummaryCsv(a.summary, r);
@@ -138,8 +138,8 @@ int simulate(const SimArguments& a) {
   if (!a.log.empty()) sim::checkWritable(a.log);
   if (!a.summary.empty()) sim::checkWritable(a.summary);
   Renderings renderings(a, in, pattern, *simulation);
-  std::unique_ptr<SimLog> log;
-  if (!a.log.empty()) log = std::make_unique<SimLog>(simulation->model(), 1);
+  std::unique_ptr<sim::RunLog> log;
+  if (!a.log.empty()) log = std::make_unique<sim::RunLog>(simulation->model(), 1);
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
     renderings.step(r);
