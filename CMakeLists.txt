@@ -17,6 +17,7 @@ option(WPG_WERROR "Treat compiler warnings as errors" OFF)
 option(WPG_BUILD_SIM "Build the controller (SIK), the MuJoCo simulation and config/ (needs MuJoCo, yaml-cpp)" ON)
 option(WPG_BUILD_RENDER "Build headless rendering, wpg::render (needs WPG_BUILD_SIM; EGL, OSMesa, stb headers)" ON)
 option(WPG_BUILD_CLI "Build the wpg command (needs WPG_BUILD_SIM and WPG_BUILD_RENDER; CLI11)" ON)
+option(WPG_BUILD_PYTHON "Build the Python package's extension wpg._wpg (needs WPG_BUILD_SIM; pybind11; pip install . sets it)" OFF)
 option(WPG_BUILD_TESTS "Build the GoogleTest suites of the components built" ON)
 option(WPG_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench of the components built" ON)
 if(WPG_BUILD_RENDER AND NOT WPG_BUILD_SIM)
@@ -26,6 +27,18 @@ endif()
 if(WPG_BUILD_CLI AND NOT (WPG_BUILD_SIM AND WPG_BUILD_RENDER))
   message(FATAL_ERROR "WPG_BUILD_CLI=ON needs WPG_BUILD_SIM=ON and WPG_BUILD_RENDER=ON (wpg simulates and "
                       "renders); set them, or -DWPG_BUILD_CLI=OFF")
+endif()
+if(WPG_BUILD_PYTHON AND NOT WPG_BUILD_SIM)
+  message(FATAL_ERROR "WPG_BUILD_PYTHON=ON needs WPG_BUILD_SIM=ON (the package simulates)")
+endif()
+# Position-independent code everywhere: the same objects serve the executables and the Python
+# extension (and a compiler cache gives the second build for free).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# A compiler cache when there is one: the package's build (pip install ., its own build folder)
+# and the build tree then compile each object once.
+find_program(WPG_CCACHE ccache)
+if(WPG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${WPG_CCACHE})
 endif()
 # config/ (yaml-cpp) turns files into the parameter structs of the others: built with the simulator
 # or the command line, the two that read files.
@@ -68,6 +81,9 @@ if(WPG_BUILD_RENDER)
 endif()
 if(WPG_BUILD_CLI)
   add_subdirectory(tools/cli)
+endif()
+if(WPG_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 message(STATUS "wpg: building ${WPG_COMPONENTS}; the wpg command: ${WPG_BUILD_CLI}; tests: ${WPG_BUILD_TESTS}; "
                "benchmarks: ${WPG_BUILD_BENCHMARKS}")

@@ -59,7 +59,12 @@ if(DEFINED ENV{WPG_VENV} AND NOT "$ENV{WPG_VENV}" STREQUAL "")
 else()
   set(wpg_venv "${PROJECT_SOURCE_DIR}/.venv")
 endif()
-set(WPG_MUJOCO_PYTHON "${wpg_venv}/bin/python" CACHE FILEPATH
+if(SKBUILD AND Python_EXECUTABLE)
+  set(wpg_venv_python "${Python_EXECUTABLE}")  # pip install .: the interpreter it builds for
+else()
+  set(wpg_venv_python "${wpg_venv}/bin/python")
+endif()
+set(WPG_MUJOCO_PYTHON "${wpg_venv_python}" CACHE FILEPATH
     "The Python interpreter whose mujoco package (the wheel) wpg builds against")
 
 find_package(mujoco CONFIG QUIET)

@@ -138,3 +138,14 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   wpg_gtest(wpg_controllers_tests LABEL controllers SOURCES controllers/control_laws_test.cpp
             controllers/state_estimator_test.cpp LIBS wpg::controllers)
 endif()
+
+if(WPG_BUILD_TESTS AND WPG_BUILD_PYTHON)
+  # The Python API (pytest) on the build tree's package, against the CLI of the same tree.
+  add_test(NAME python.api COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.api PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;WPG_CLI=$<TARGET_FILE:wpg>;WPG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # pip wheel . into a fresh virtual environment.
+  add_test(NAME python.wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/wheel_test.sh ${PROJECT_SOURCE_DIR}
+                                     ${Python_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/python_wheel)
+  set_tests_properties(python.wheel PROPERTIES LABELS "python;package" TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

@@ -35,7 +35,8 @@ RunLog::RunLog(const mjModel& m, int every) : every_(every) {
     }
   }
   for (const char* side : {"left", "right"}) {
-    for (const char* q : {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
+    for (const char* q :
+         {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
       columns_.push_back(std::string(side) + "_" + q);
     }
   }

@@ -22,9 +22,9 @@ namespace wpg::sim {
 /// | ACTUATOR, ACTUATOR_target | rad | each joint's link angle and target |
 /// | SIDE_fx ... SIDE_tz | N, N m | each foot's F/T wrench |
 /// | SIDE_heel_contact, SIDE_toe_contact | - | true ground contact of the foot's segments (0, 1) |
-/// | SIDE_switches | - | the contact switches as the controller read them, bits heel left 1, heel right 2, toe left 4, toe right 8 |
-/// | SIDE_contact_est, SIDE_anchored_est | - | the estimator's contact and anchor flags (0, 1) |
-/// | SIDE_sole_plan, SIDE_sole | m | planned and true sole centre |
+/// | SIDE_switches | - | the contact switches as the controller read them, bits heel left 1, heel right 2, toe left 4,
+/// toe right 8 | | SIDE_contact_est, SIDE_anchored_est | - | the estimator's contact and anchor flags (0, 1) | |
+/// SIDE_sole_plan, SIDE_sole | m | planned and true sole centre |
 class RunLog {
  public:
   RunLog() = default;

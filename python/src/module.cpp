@@ -1,0 +1,330 @@
+// wpg._wpg: the C++ core for Python (pybind11). Thin: the Python package (python/wpg) gives it
+// its names, defaults and docstrings with units; numbers cross as numpy arrays and dicts.
+
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/controllers/online_planner.h"
+#include "wpg/error.h"
+#include "wpg/planner/online_input.h"
+#include "wpg/planner/walking_pattern.h"
+#include "wpg/sim/closed_loop.h"
+#include "wpg/sim/run_log.h"
+
+namespace py = pybind11;
+using namespace wpg;
+
+namespace {
+
+/// A scenario file and the robot it was checked against.
+struct Scenario {
+  planner::RobotParameters robot;
+  config::ScenarioFile file;
+  std::string source;
+};
+
+/// How to plan: the CLI's --collocation, --zmp-ends, --vertical, --horizon.
+planner::PlannerOptions plannerOptions(const Scenario& s, const std::string& collocation, const std::string& zmpEnds,
+                                       const std::string& vertical) {
+  planner::PlannerOptions o;
+  o.collocation = collocation.empty() ? s.file.plan.collocation
+                  : collocation == "quintic" ? planner::CollocationMode::kQuintic
+                  : collocation == "cubic"   ? planner::CollocationMode::kCubic
+                                             : throw InputError("collocation: expected quintic or cubic, got '" + collocation + "'");
+  if (zmpEnds != "corrected" && zmpEnds != "as-planned")
+    throw InputError("zmp_ends: expected corrected or as-planned, got '" + zmpEnds + "'");
+  if (zmpEnds == "as-planned") {
+    o.zmpEnds = planner::ZmpEnds::kAsPlanned;
+    o.refineAbove = std::numeric_limits<double>::infinity();
+  }
+  if (vertical != "limits" && vertical != "stretched")
+    throw InputError("vertical: expected limits or stretched, got '" + vertical + "'");
+  o.vertical = vertical == "limits" ? planner::VerticalBounds::kLimits : planner::VerticalBounds::kStretched;
+  return o;
+}
+
+planner::Scenario withHorizon(const Scenario& s, int horizon) {
+  planner::Scenario plan = s.file.plan;
+  if (horizon < 0 || horizon == 1) throw InputError("horizon: expected 0 (the scenario's) or >= 2 steps");
+  if (horizon > 0) plan.horizon = horizon;
+  return plan;
+}
+
+/// An (N, 3) array of one vector per sample.
+py::array_t<double> rows3(const std::vector<Eigen::Vector3d>& v) {
+  py::array_t<double> a({static_cast<py::ssize_t>(v.size()), py::ssize_t{3}});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (int k = 0; k < 3; ++k) r(i, k) = v[i][k];
+  }
+  return a;
+}
+
+/// The planned trajectories every dt [s] from 0 to the end, as named arrays.
+py::dict arrays(const planner::WalkingPattern& p, double dt) {
+  if (!(dt > 0.0)) throw InputError("arrays: dt must be > 0 s");
+  const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
+  std::vector<double> t, phase, stance, leftContact, rightContact;
+  std::vector<Eigen::Vector3d> v[12];
+  const char* names[12] = {"left_foot", "right_foot", "rmt", "rmt_velocity", "rmt_acceleration", "com",
+                           "com_velocity", "com_acceleration", "zmp", "torso", "left_foot_velocity",
+                           "right_foot_velocity"};
+  for (long k = 0; k <= steps; ++k) {
+    const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
+    t.push_back(s.t);
+    phase.push_back(s.doubleSupport ? 1.0 : 0.0);
+    stance.push_back(s.stance == planner::Side::kLeft ? 0.0 : 1.0);
+    leftContact.push_back(s.left.inContact), rightContact.push_back(s.right.inContact);
+    const Eigen::Vector3d ypr = s.torsoOrientation.toRotationMatrix().eulerAngles(2, 1, 0);
+    const Eigen::Vector3d values[12] = {s.left.motion.position, s.right.motion.position, s.rmt.position,
+                                        s.rmt.velocity,         s.rmt.acceleration,      s.com.position,
+                                        s.com.velocity,         s.com.acceleration,      s.zmp,
+                                        Eigen::Vector3d(ypr[2], ypr[1], ypr[0]), s.left.motion.velocity,
+                                        s.right.motion.velocity};
+    for (int i = 0; i < 12; ++i) v[i].push_back(values[i]);
+  }
+  py::dict d;
+  d["t"] = py::array_t<double>(t.size(), t.data());
+  d["phase"] = py::array_t<double>(phase.size(), phase.data());
+  d["stance"] = py::array_t<double>(stance.size(), stance.data());
+  d["left_contact"] = py::array_t<double>(leftContact.size(), leftContact.data());
+  d["right_contact"] = py::array_t<double>(rightContact.size(), rightContact.data());
+  for (int i = 0; i < 12; ++i) d[names[i]] = rows3(v[i]);
+  return d;
+}
+
+py::dict stageTimes(const planner::StageTimes& t) {
+  py::dict d;
+  d["foot_motion"] = t.footMotion, d["zmp"] = t.zmp, d["torso_height_desired"] = t.torsoHeightDesired;
+  d["provisional_collocation"] = t.provisionalCollocation, d["torso_height_limits"] = t.torsoHeightLimits;
+  d["collocation"] = t.collocation, d["com"] = t.com, d["total"] = t.total();
+  return d;
+}
+
+py::dict sampleDict(const planner::PatternSample& s) {
+  py::dict d;
+  d["t"] = s.t, d["left_foot"] = s.left.motion.position, d["right_foot"] = s.right.motion.position;
+  d["rmt"] = s.rmt.position, d["com"] = s.com.position, d["zmp"] = s.zmp;
+  d["double_support"] = s.doubleSupport, d["stance"] = s.stance == planner::Side::kLeft ? "left" : "right";
+  return d;
+}
+
+/// A plan and what it was planned for.
+struct Plan {
+  std::shared_ptr<planner::WalkingPattern> pattern;
+  planner::RobotParameters robot;
+};
+
+Plan plan(const Scenario& s, const std::string& collocation, const std::string& zmpEnds, const std::string& vertical,
+          int horizon) {
+  const planner::Scenario input = planner::initialInput(withHorizon(s, horizon), s.robot);
+  try {
+    return {std::make_shared<planner::WalkingPattern>(
+                planner::planWalkingPattern(input, s.robot, plannerOptions(s, collocation, zmpEnds, vertical))),
+            s.robot};
+  } catch (const InvalidArgumentError& e) {
+    throw InputError(s.source + ": " + e.what());
+  } catch (const SingularSystemError& e) {
+    throw InputError(s.source + ": " + e.what());
+  }
+}
+
+py::dict diagnostics(const Plan& p) {
+  py::dict d;
+  for (const auto& [name, value] : planner::planDiagnostics(*p.pattern, planner::checkModelZmp(*p.pattern, p.robot, 0.001)))
+    d[py::str(name)] = value;
+  return d;
+}
+
+/// What the closed loop runs with: the CLI's --controller, --sensors, --model-error, --joints, --replan.
+struct LoopSetup {
+  std::string model, controllerModel, controller, sensors, modelError;
+  bool replan = false;
+  double until = -1.0;
+};
+
+sim::ClosedLoopOptions loopOptions(const LoopSetup& l) {
+  sim::ClosedLoopOptions o;
+  o.parameters = config::loadControllerParameters(l.controller);
+  o.sensors = l.sensors == "ideal" ? sim::SensorModelParameters::ideal() : config::loadSensorParameters(l.sensors);
+  o.controllerModel = l.controllerModel;
+  o.until = l.until;
+  return o;
+}
+
+/// The closed loop of a scenario, tick by tick, with everything it needs owned here.
+class Run {
+ public:
+  Run(const Scenario& s, const LoopSetup& l, const std::string& collocation, const std::string& zmpEnds,
+      const std::string& vertical, int horizon, int logEvery)
+      : scenario_(withHorizon(s, horizon)), robot_(s.robot), options_(loopOptions(l)) {
+    simulation_ = std::make_unique<sim::Simulation>(l.model, s.file.world, sim::WorldPlacement{}, sim::robotStart(scenario_));
+    if (!l.modelError.empty()) simulation_->applyModelError(config::loadModelError(l.modelError));
+    const planner::PlannerOptions po = plannerOptions(s, collocation, zmpEnds, vertical);
+    if (logEvery > 0) {
+      log_ = sim::RunLog(simulation_->model(), logEvery);
+      options_.onStep = [this](const sim::StepRecord& r) { log_.record(r); };
+    }
+    if (l.replan || planner::needsReplanning(scenario_)) {
+      wpg_ = std::make_unique<controllers::OnlinePlanner>(scenario_, robot_, po, options_.parameters.controller.replanning,
+                                                          simulation_->timestep());
+      loop_ = std::make_unique<sim::ClosedLoop>(wpg_->pattern(), wpg_.get(), robot_, *simulation_, options_);
+    } else {
+      pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario_, robot_, po));
+      loop_ = std::make_unique<sim::ClosedLoop>(*pattern_, nullptr, robot_, *simulation_, options_);
+    }
+  }
+  bool step(long n) {
+    for (long i = 0; i < n && loop_->tick(); ++i) {
+    }
+    return !loop_->ended();
+  }
+  bool run() {
+    while (loop_->tick()) {
+    }
+    return false;
+  }
+  sim::ClosedLoop& loop() { return *loop_; }
+  sim::Simulation& simulation() { return *simulation_; }
+  const sim::RunLog& log() const { return log_; }
+
+ private:
+  planner::Scenario scenario_;
+  planner::RobotParameters robot_;
+  sim::ClosedLoopOptions options_;
+  std::unique_ptr<sim::Simulation> simulation_;
+  std::unique_ptr<planner::WalkingPattern> pattern_;
+  std::unique_ptr<controllers::OnlinePlanner> wpg_;
+  std::unique_ptr<sim::ClosedLoop> loop_;
+  sim::RunLog log_;
+};
+
+py::dict summaryDict(const sim::RunSummary& r) {
+  py::dict d;
+  for (const sim::SummaryField& f : sim::summaryFields(r)) d[py::str(f.name)] = f.value;
+  return d;
+}
+
+py::list events(const sim::RunSummary& r) {
+  py::list out;
+  for (const sim::DisturbanceOutcome& o : r.disturbances) {
+    py::dict d;
+    d["what"] = o.what, d["time"] = o.time, d["happened"] = o.happened, d["recovered"] = o.recovered;
+    d["fell_after"] = o.fellAfter, d["peak_torso_error"] = o.peakTorsoError;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict result(const sim::RunSummary& r) {
+  py::dict d;
+  d["fell"] = r.fall.fallen(), d["fall_time"] = r.fall.time, d["fall_reason"] = sim::fallText(r.fall.reason);
+  d["fall_detail"] = r.fall.detail, d["simulated_time"] = r.simulatedTime, d["planned_time"] = r.plannedTime;
+  d["replans"] = r.replans;
+  return d;
+}
+
+py::tuple logTable(const sim::RunLog& log) {
+  py::array_t<double> values({static_cast<py::ssize_t>(log.rows()), static_cast<py::ssize_t>(log.columns().size())});
+  std::copy(log.values().begin(), log.values().end(), values.mutable_data());
+  return py::make_tuple(log.columns(), values);
+}
+
+py::dict readingsDict(const controllers::SensorReadings& r) {
+  py::dict d;
+  d["t"] = r.t, d["q"] = r.q, d["qdot"] = r.qdot;
+  d["imu_orientation"] = Eigen::Vector4d(r.imu.orientation.w(), r.imu.orientation.x(), r.imu.orientation.y(),
+                                         r.imu.orientation.z());
+  d["gyro"] = r.imu.gyro, d["accelerometer"] = r.imu.accelerometer;
+  d["left_force"] = r.feet[0].force, d["left_torque"] = r.feet[0].torque;
+  d["right_force"] = r.feet[1].force, d["right_torque"] = r.feet[1].torque;
+  return d;
+}
+
+/// A writable numpy view of `n` doubles of MuJoCo's data, alive as long as `owner`.
+py::array_t<double> view(double* data, py::ssize_t n, py::handle owner) { return py::array_t<double>({n}, {sizeof(double)}, data, owner); }
+
+}  // namespace
+
+PYBIND11_MODULE(_wpg, m) {
+  m.doc() = "The C++ core of wpg; use the package wpg.";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<IoError>(m, "IoError", PyExc_OSError);
+  py::register_exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  m.attr("mujoco_version") = mjVERSION_HEADER;
+  m.attr("source_dir") = WPG_SOURCE_DIR;  // the data of a build tree's package
+
+  py::class_<Scenario>(m, "Scenario")
+      .def_property_readonly("name", [](const Scenario& s) { return s.file.plan.name; })
+      .def_property_readonly("description", [](const Scenario& s) { return s.file.plan.description; })
+      .def_property_readonly("steps", [](const Scenario& s) { return s.file.plan.steps.size(); })
+      .def_property_readonly("source", [](const Scenario& s) { return s.source; })
+      .def_property_readonly("expect", [](const Scenario& s) { return s.file.expect; })
+      .def_property_readonly("replans", [](const Scenario& s) { return planner::needsReplanning(s.file.plan); });
+  m.def("parse_scenario", [](const std::string& text, const std::string& source, const std::string& robot) {
+    Scenario s{config::loadRobotParameters(robot), {}, source};
+    s.file = config::parseScenario(text, source, s.robot);
+    return s;
+  });
+
+  py::class_<Plan>(m, "Plan")
+      .def_property_readonly("end_time", [](const Plan& p) { return p.pattern->endTime(); })
+      .def("sample", [](const Plan& p, double t) { return sampleDict(p.pattern->sample(t)); })
+      .def("arrays", [](const Plan& p, double dt) { return arrays(*p.pattern, dt); })
+      .def_property_readonly("stage_times", [](const Plan& p) { return stageTimes(p.pattern->stageTimes()); })
+      .def_property_readonly("diagnostics", &diagnostics);
+  m.def("plan", &plan);
+
+  py::class_<LoopSetup>(m, "LoopSetup")
+      .def(py::init<std::string, std::string, std::string, std::string, std::string, bool, double>());
+
+  py::class_<Run>(m, "Run")
+      .def(py::init<const Scenario&, const LoopSetup&, std::string, std::string, std::string, int, int>())
+      .def("step", &Run::step, py::call_guard<py::gil_scoped_release>())
+      .def("run", &Run::run, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("ended", [](Run& r) { return r.loop().ended(); })
+      .def_property_readonly("plan_time", [](Run& r) { return r.loop().planTime(); })
+      .def_property_readonly("time", [](Run& r) { return r.simulation().time(); })
+      .def_property_readonly("summary", [](Run& r) { return summaryDict(r.loop().summary()); })
+      .def_property_readonly("result", [](Run& r) { return result(r.loop().summary()); })
+      .def_property_readonly("events", [](Run& r) { return events(r.loop().summary()); })
+      .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
+      .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
+      .def_property_readonly("commands", [](Run& r) { return Eigen::VectorXd(r.loop().commands().position); })
+      .def("push", [](Run& r, const std::string& body, const Eigen::Vector3d& force, double duration) {
+        r.loop().push(body, force, duration);
+      })
+      // A copy of the simulated model for mujoco.MjModel._from_model_ptr, which takes ownership of it.
+      .def("copy_model", [](Run& r) { return reinterpret_cast<std::uintptr_t>(mj_copyModel(nullptr, &r.simulation().model())); })
+      .def_property_readonly("qpos", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().qpos, r.simulation().model().nq, self);
+      })
+      .def_property_readonly("qvel", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().qvel, r.simulation().model().nv, self);
+      })
+      .def_property_readonly("ctrl", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().ctrl, r.simulation().model().nu, self);
+      })
+      .def_property_readonly("xfrc_applied", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().xfrc_applied, 6 * r.simulation().model().nbody, self);
+      })
+      .def_property_readonly("act", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().act, r.simulation().model().na, self);
+      });
+}

@@ -1,0 +1,148 @@
+"""The Python API against the CLI it shares its core with: the same plans, runs, logs and errors."""
+import csv
+import math
+import os
+import re
+
+import mujoco
+import numpy as np
+import pytest
+
+import wpg
+from conftest import ROOT, scenario
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_plan_arrays_equal_the_cli_csv(cli, tmp_path):
+    """plan(...).arrays(0.01) holds the trajectories `wpg plan --csv` writes (9 digits there)."""
+    assert cli("plan", scenario("platform_12_5cm"), "--collocation", "cubic", "--csv", tmp_path / "p.csv").returncode == 0
+    header, rows = read_csv(tmp_path / "p.csv")
+    column = lambda name: np.array([float(r[header.index(name)]) for r in rows])
+    arrays = wpg.plan(wpg.load_scenario(scenario("platform_12_5cm")), collocation="cubic").arrays(0.01)
+    assert arrays["com"].shape == (len(rows), 3) and arrays["t"].shape == (len(rows),)
+    for key, prefix in (("com", "com_"), ("rmt", "rmt_"), ("left_foot", "left_"), ("right_foot", "right_")):
+        for k, axis in enumerate("xyz"):
+            np.testing.assert_allclose(arrays[key][:, k], column(prefix + axis + "[m]"), rtol=1e-8, atol=1e-9)
+    np.testing.assert_allclose(arrays["zmp"][:, :2], np.c_[column("zmp_x[m]"), column("zmp_y[m]")], atol=1e-9)
+    ds = np.array([r[header.index("phase")] == "DS" for r in rows], dtype=float)
+    np.testing.assert_array_equal(arrays["phase"], ds)
+
+
+def test_plan_diagnostics_and_timings_are_wpg_plans(cli, tmp_path):
+    assert cli("plan", scenario("platform_12_5cm"), "--summary", tmp_path / "s.csv").returncode == 0
+    header, rows = read_csv(tmp_path / "s.csv")
+    p = wpg.plan(wpg.load_scenario(scenario("platform_12_5cm")))
+    for name, text in zip(header, rows[0]):
+        if name != "plan_time[ms]":
+            assert p.diagnostics[name] == pytest.approx(float(text), rel=1e-5), name
+    assert p.diagnostics["model_zmp_max[mm]"] <= 25.0  # the plan is consistent with its model
+    times = p.stage_times
+    assert times["total"] == pytest.approx(sum(v for k, v in times.items() if k != "total"), rel=1e-9)
+    sample = p.sample(1.0)
+    np.testing.assert_allclose(sample["com"], p.arrays(0.5)["com"][2], atol=1e-12)
+
+
+def test_simulate_gives_wpg_sims_summary_and_log(cli, tmp_path):
+    """The same names and values as `wpg sim --summary`, and the log of `wpg sim --log` (7 digits)."""
+    until = 1.5
+    done = cli("sim", scenario("push_recovery"), "--until", until, "--summary", tmp_path / "s.csv", "--log",
+               tmp_path / "l.csv")
+    assert done.returncode == 0, done.stderr
+    header, rows = read_csv(tmp_path / "s.csv")
+    run = wpg.simulate(wpg.load_scenario(scenario("push_recovery")), until=until)
+    assert list(run.summary) == header
+    for name, text in zip(header, rows[0]):
+        if name != "real_time_factor":
+            expected = {"yes": True, "no": False, "-": None}.get(text, text)
+            value = run.summary[name]
+            assert (value == float(expected)) if isinstance(value, float) else (value == expected), name
+    assert not run.fell
+    log_header, log_rows = read_csv(tmp_path / "l.csv")
+    assert run.log["t"].shape == (len(log_rows),)
+    values = np.array(log_rows, dtype=float)
+    np.testing.assert_allclose(run.log["com"], values[:, [log_header.index("com_" + a + "[m]") for a in "xyz"]],
+                               rtol=1e-6, atol=1e-9)
+    assert run.log_units["com"] == "m" and run.log["torso_pitch"].shape == run.log["t"].shape
+    assert [e["what"].split(",")[0] for e in run.events][:1] == ["push on torso"]
+
+
+def test_runs_are_deterministic():
+    s = wpg.load_scenario(scenario("flat_10_steps"))
+    a, b = (wpg.simulate(s, until=1.0, log_every=10) for _ in range(2))
+    assert {k: v for k, v in a.summary.items() if k != "real_time_factor"} == \
+           {k: v for k, v in b.summary.items() if k != "real_time_factor"}
+    np.testing.assert_array_equal(a.log["com"], b.log["com"])
+
+
+def test_bad_input_raises_input_error_naming_file_and_field(tmp_path):
+    text = open(scenario("flat_10_steps")).read().replace("duration: 0.8", "duration: soon", 1)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    with pytest.raises(wpg.InputError, match=r"bad\.yaml:\d+:\d+: steps\[0\]\.duration"):
+        wpg.load_scenario(bad)
+    assert issubclass(wpg.InputError, ValueError)
+    with pytest.raises(wpg.InputError, match=r"<dict>.*step_height"):
+        wpg.load_scenario({"format": "wpg-scenario 1", "name": "x"})
+    with pytest.raises(wpg.InputError, match="nowhere.yaml: cannot read"):
+        wpg.load_scenario(tmp_path / "nowhere.yaml")
+    s = wpg.load_scenario(scenario("flat_10_steps"))
+    with pytest.raises(wpg.InputError, match="collocation: expected quintic or cubic, got 'linear'"):
+        wpg.plan(s, collocation="linear")
+    with pytest.raises(wpg.InputError, match="joints: expected elastic or rigid"):
+        wpg.simulate(s, joints="soft")
+
+
+def test_a_scenario_from_a_dict_plans_as_the_file_does():
+    d = {"format": "wpg-scenario 1", "name": "two", "step_height": 0.03, "final_double_support": 1.0,
+         "start": {"left": {"x": 0.0, "y": 0.1}, "right": {"x": 0.0, "y": -0.1}},
+         "steps": [{"side": "right", "x": 0.3, "y": -0.1, "duration": 0.8},
+                   {"side": "left", "x": 0.3, "y": 0.1, "duration": 0.8}]}
+    s = wpg.load_scenario(d)
+    assert s.name == "two" and s.steps == 2 and s.source == "<dict>"
+    assert wpg.plan(s).end_time == pytest.approx(0.3 + 1.6 + 1.0, abs=1e-9)
+
+
+def test_the_simulation_steps_pushes_and_mirrors_mujoco():
+    s = wpg.load_scenario(scenario("flat_10_steps"))
+    calm, pushed = wpg.Simulation(s, sensors="ideal"), wpg.Simulation(s, sensors="ideal")
+    assert isinstance(calm.model, mujoco.MjModel) and isinstance(calm.data, mujoco.MjData)
+    for sim in (calm, pushed):
+        sim.step(2000)  # 1.5 s of settling, then into the first step's single support
+    pushed.push("torso", [0.0, 80.0, 0.0], 0.1)  # 8 N s sideways
+    for sim in (calm, pushed):
+        assert sim.step(700)
+    assert pushed.summary["max_roll[deg]"] > 1.5 * calm.summary["max_roll[deg]"]
+    torso = mujoco.mj_name2id(calm.model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+    assert not np.allclose(calm.data.xpos[torso], pushed.data.xpos[torso], atol=1e-3), "the mirror follows"
+    assert calm.readings["q"].shape == (calm.model.nu,) and calm.commands.shape == (calm.model.nu,)
+    # A force written into data.xfrc_applied (as MuJoCo's viewer does with the mouse) reaches the robot.
+    viewer = wpg.Simulation(s, sensors="ideal")
+    viewer.step(2000)
+    viewer.data.xfrc_applied[torso, :3] = [0.0, 80.0, 0.0]
+    viewer.step(100)
+    viewer.data.xfrc_applied[:] = 0.0
+    viewer.step(600)
+    assert viewer.summary["max_roll[deg]"] > 1.5 * calm.summary["max_roll[deg]"]
+
+
+def test_load_sweep_reads_results_csv(tmp_path):
+    (tmp_path / "results.csv").write_text("run,mode,status,fell,max_pitch[deg]\n0,cubic,ok,no,1.5\n1,quintic,fell,yes,-\n")
+    table = wpg.load_sweep(tmp_path)
+    np.testing.assert_array_equal(table["run"], [0.0, 1.0])
+    assert table["mode"] == ["cubic", "quintic"] and math.isnan(table["max_pitch[deg]"][1])
+    with pytest.raises(wpg.InputError, match="results.csv: cannot read"):
+        wpg.load_sweep(tmp_path / "none")
+
+
+def test_the_package_pins_are_the_projects():
+    """pyproject.toml's pins are those of tools/python-requirements.txt, the project's one place."""
+    pins = dict(re.findall(r"^([A-Za-z0-9_.-]+)==([0-9][^ #\n]*)", open(os.path.join(ROOT, "tools", "python-requirements.txt")).read(), re.M))
+    pyproject = open(os.path.join(ROOT, "pyproject.toml")).read()
+    for name, version in re.findall(r'"([A-Za-z0-9_.-]+)==([^"]+)"', pyproject):
+        assert pins.get(name) == version, name
+    assert wpg._wpg.mujoco_version == int(mujoco.mj_version())
