@@ -28,17 +28,19 @@ def arguments(argv):
     return a
 
 
-def run(a, viewer_module=None):
-    """Opens the viewer on the run; returns the run's summary when the run ends or the window closes."""
+def run(a, on_frame=None):
+    """Opens the viewer on the run; returns the run's summary when the run ends, the window closes
+    or `on_frame(viewer, simulation)`, called before every frame, returns False (for tests)."""
     import mujoco.viewer
 
-    viewer_module = viewer_module or mujoco.viewer
     sim = wpg.Simulation(wpg.load_scenario(a.scenario), collocation=a.collocation, joints=a.joints,
                          sensors=a.sensors, until=a.until)
     period = 0.001  # one control tick [s]
-    with viewer_module.launch_passive(sim.model, sim.data) as viewer:
+    with mujoco.viewer.launch_passive(sim.model, sim.data) as viewer:
         start, ticks = time.monotonic(), 0
         while viewer.is_running() and not sim.ended:
+            if on_frame is not None and on_frame(viewer, sim) is False:
+                break
             behind = (time.monotonic() - start) * a.speed / period - ticks
             n = max(1, min(int(behind), 50))
             with viewer.lock():
