@@ -6,7 +6,7 @@ usage: check_references.py ROOT WPG [--self-test]
 
 Options: `wpg COMMAND --help` lists each command's (the help is made from the declarations);
 a span starting with `wpg` or `tools/wpg COMMAND` must use that command's, one starting with a
-project script (`tools/test --cluster`) an option that script's text contains, one starting with
+project script (`tools/test --cluster`, `wpg-view`) an option that script's text contains, one starting with
 another program (cmake, ctest, pip, ...) is not checked; a bare `--name` must be some command's
 or some script's under tools/. Keys: what the config parser (config/src/*.cpp) reads or accepts.
 Paths: relative to the root or the doc, or the end of a file git tracks (or of its configure_file
@@ -79,6 +79,9 @@ class Checker:
         self.dirs |= {d.rsplit("/", k)[0] for d in list(self.dirs) for k in range(1, d.count("/") + 1)}
         scripts = [f for f in self.files if f.startswith("tools/") and not f.endswith((".cpp", ".h"))]
         self.script_text = {f: open(os.path.join(root, f), errors="replace").read() for f in scripts}
+        view = os.path.join(root, "python", "wpg", "view.py")  # the console script wpg-view
+        if os.path.exists(view):
+            self.script_text["wpg-view"] = open(view).read()
         self.problems = []
 
     def exists(self, path, doc):
