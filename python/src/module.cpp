@@ -38,10 +38,11 @@ struct Scenario {
 planner::PlannerOptions plannerOptions(const Scenario& s, const std::string& collocation, const std::string& zmpEnds,
                                        const std::string& vertical) {
   planner::PlannerOptions o;
-  o.collocation = collocation.empty() ? s.file.plan.collocation
+  o.collocation = collocation.empty()        ? s.file.plan.collocation
                   : collocation == "quintic" ? planner::CollocationMode::kQuintic
-                  : collocation == "cubic"   ? planner::CollocationMode::kCubic
-                                             : throw InputError("collocation: expected quintic or cubic, got '" + collocation + "'");
+                  : collocation == "cubic"
+                      ? planner::CollocationMode::kCubic
+                      : throw InputError("collocation: expected quintic or cubic, got '" + collocation + "'");
   if (zmpEnds != "corrected" && zmpEnds != "as-planned")
     throw InputError("zmp_ends: expected corrected or as-planned, got '" + zmpEnds + "'");
   if (zmpEnds == "as-planned") {
@@ -77,9 +78,9 @@ py::dict arrays(const planner::WalkingPattern& p, double dt) {
   const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
   std::vector<double> t, phase, stance, leftContact, rightContact;
   std::vector<Eigen::Vector3d> v[12];
-  const char* names[12] = {"left_foot", "right_foot", "rmt", "rmt_velocity", "rmt_acceleration", "com",
-                           "com_velocity", "com_acceleration", "zmp", "torso", "left_foot_velocity",
-                           "right_foot_velocity"};
+  const char* names[12] = {
+      "left_foot",    "right_foot",       "rmt", "rmt_velocity", "rmt_acceleration",   "com",
+      "com_velocity", "com_acceleration", "zmp", "torso",        "left_foot_velocity", "right_foot_velocity"};
   for (long k = 0; k <= steps; ++k) {
     const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
     t.push_back(s.t);
@@ -87,10 +88,17 @@ py::dict arrays(const planner::WalkingPattern& p, double dt) {
     stance.push_back(s.stance == planner::Side::kLeft ? 0.0 : 1.0);
     leftContact.push_back(s.left.inContact), rightContact.push_back(s.right.inContact);
     const Eigen::Vector3d ypr = s.torsoOrientation.toRotationMatrix().eulerAngles(2, 1, 0);
-    const Eigen::Vector3d values[12] = {s.left.motion.position, s.right.motion.position, s.rmt.position,
-                                        s.rmt.velocity,         s.rmt.acceleration,      s.com.position,
-                                        s.com.velocity,         s.com.acceleration,      s.zmp,
-                                        Eigen::Vector3d(ypr[2], ypr[1], ypr[0]), s.left.motion.velocity,
+    const Eigen::Vector3d values[12] = {s.left.motion.position,
+                                        s.right.motion.position,
+                                        s.rmt.position,
+                                        s.rmt.velocity,
+                                        s.rmt.acceleration,
+                                        s.com.position,
+                                        s.com.velocity,
+                                        s.com.acceleration,
+                                        s.zmp,
+                                        Eigen::Vector3d(ypr[2], ypr[1], ypr[0]),
+                                        s.left.motion.velocity,
                                         s.right.motion.velocity};
     for (int i = 0; i < 12; ++i) v[i].push_back(values[i]);
   }
@@ -142,7 +150,8 @@ Plan plan(const Scenario& s, const std::string& collocation, const std::string& 
 
 py::dict diagnostics(const Plan& p) {
   py::dict d;
-  for (const auto& [name, value] : planner::planDiagnostics(*p.pattern, planner::checkModelZmp(*p.pattern, p.robot, 0.001)))
+  for (const auto& [name, value] :
+       planner::planDiagnostics(*p.pattern, planner::checkModelZmp(*p.pattern, p.robot, 0.001)))
     d[py::str(name)] = value;
   return d;
 }
@@ -169,7 +178,8 @@ class Run {
   Run(const Scenario& s, const LoopSetup& l, const std::string& collocation, const std::string& zmpEnds,
       const std::string& vertical, int horizon, int logEvery)
       : scenario_(withHorizon(s, horizon)), robot_(s.robot), options_(loopOptions(l)) {
-    simulation_ = std::make_unique<sim::Simulation>(l.model, s.file.world, sim::WorldPlacement{}, sim::robotStart(scenario_));
+    simulation_ =
+        std::make_unique<sim::Simulation>(l.model, s.file.world, sim::WorldPlacement{}, sim::robotStart(scenario_));
     if (!l.modelError.empty()) simulation_->applyModelError(config::loadModelError(l.modelError));
     const planner::PlannerOptions po = plannerOptions(s, collocation, zmpEnds, vertical);
     if (logEvery > 0) {
@@ -177,8 +187,8 @@ class Run {
       options_.onStep = [this](const sim::StepRecord& r) { log_.record(r); };
     }
     if (l.replan || planner::needsReplanning(scenario_)) {
-      wpg_ = std::make_unique<controllers::OnlinePlanner>(scenario_, robot_, po, options_.parameters.controller.replanning,
-                                                          simulation_->timestep());
+      wpg_ = std::make_unique<controllers::OnlinePlanner>(
+          scenario_, robot_, po, options_.parameters.controller.replanning, simulation_->timestep());
       loop_ = std::make_unique<sim::ClosedLoop>(wpg_->pattern(), wpg_.get(), robot_, *simulation_, options_);
     } else {
       pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario_, robot_, po));
@@ -244,8 +254,8 @@ py::tuple logTable(const sim::RunLog& log) {
 py::dict readingsDict(const controllers::SensorReadings& r) {
   py::dict d;
   d["t"] = r.t, d["q"] = r.q, d["qdot"] = r.qdot;
-  d["imu_orientation"] = Eigen::Vector4d(r.imu.orientation.w(), r.imu.orientation.x(), r.imu.orientation.y(),
-                                         r.imu.orientation.z());
+  d["imu_orientation"] =
+      Eigen::Vector4d(r.imu.orientation.w(), r.imu.orientation.x(), r.imu.orientation.y(), r.imu.orientation.z());
   d["gyro"] = r.imu.gyro, d["accelerometer"] = r.imu.accelerometer;
   d["left_force"] = r.feet[0].force, d["left_torque"] = r.feet[0].torque;
   d["right_force"] = r.feet[1].force, d["right_torque"] = r.feet[1].torque;
@@ -253,7 +263,55 @@ py::dict readingsDict(const controllers::SensorReadings& r) {
 }
 
 /// A writable numpy view of `n` doubles of MuJoCo's data, alive as long as `owner`.
-py::array_t<double> view(double* data, py::ssize_t n, py::handle owner) { return py::array_t<double>({n}, {sizeof(double)}, data, owner); }
+py::array_t<double> view(double* data, py::ssize_t n, py::handle owner) {
+  return py::array_t<double>({n}, {sizeof(double)}, data, owner);
+}
+
+/// wpg._wpg.Run: the closed loop tick by tick, its outcome, and MuJoCo's state as numpy views.
+void bindRun(py::module_& m) {
+  py::class_<Run>(m, "Run")
+      .def(py::init<const Scenario&, const LoopSetup&, std::string, std::string, std::string, int, int>())
+      .def("step", &Run::step, py::call_guard<py::gil_scoped_release>())
+      .def("run", &Run::run, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("ended", [](Run& r) { return r.loop().ended(); })
+      .def_property_readonly("plan_time", [](Run& r) { return r.loop().planTime(); })
+      .def_property_readonly("time", [](Run& r) { return r.simulation().time(); })
+      .def_property_readonly("summary", [](Run& r) { return summaryDict(r.loop().summary()); })
+      .def_property_readonly("result", [](Run& r) { return result(r.loop().summary()); })
+      .def_property_readonly("events", [](Run& r) { return events(r.loop().summary()); })
+      .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
+      .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
+      .def_property_readonly("commands", [](Run& r) { return Eigen::VectorXd(r.loop().commands().position); })
+      .def("push", [](Run& r, const std::string& body, const Eigen::Vector3d& force,
+                      double duration) { r.loop().push(body, force, duration); })
+      // A copy of the simulated model for mujoco.MjModel._from_model_ptr, which takes ownership of it.
+      .def("copy_model",
+           [](Run& r) { return reinterpret_cast<std::uintptr_t>(mj_copyModel(nullptr, &r.simulation().model())); })
+      .def_property_readonly("qpos",
+                             [](py::object self) {
+                               Run& r = self.cast<Run&>();
+                               return view(r.simulation().data().qpos, r.simulation().model().nq, self);
+                             })
+      .def_property_readonly("qvel",
+                             [](py::object self) {
+                               Run& r = self.cast<Run&>();
+                               return view(r.simulation().data().qvel, r.simulation().model().nv, self);
+                             })
+      .def_property_readonly("ctrl",
+                             [](py::object self) {
+                               Run& r = self.cast<Run&>();
+                               return view(r.simulation().data().ctrl, r.simulation().model().nu, self);
+                             })
+      .def_property_readonly("xfrc_applied",
+                             [](py::object self) {
+                               Run& r = self.cast<Run&>();
+                               return view(r.simulation().data().xfrc_applied, 6 * r.simulation().model().nbody, self);
+                             })
+      .def_property_readonly("act", [](py::object self) {
+        Run& r = self.cast<Run&>();
+        return view(r.simulation().data().act, r.simulation().model().na, self);
+      });
+}
 
 }  // namespace
 
@@ -289,42 +347,5 @@ PYBIND11_MODULE(_wpg, m) {
   py::class_<LoopSetup>(m, "LoopSetup")
       .def(py::init<std::string, std::string, std::string, std::string, std::string, bool, double>());
 
-  py::class_<Run>(m, "Run")
-      .def(py::init<const Scenario&, const LoopSetup&, std::string, std::string, std::string, int, int>())
-      .def("step", &Run::step, py::call_guard<py::gil_scoped_release>())
-      .def("run", &Run::run, py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("ended", [](Run& r) { return r.loop().ended(); })
-      .def_property_readonly("plan_time", [](Run& r) { return r.loop().planTime(); })
-      .def_property_readonly("time", [](Run& r) { return r.simulation().time(); })
-      .def_property_readonly("summary", [](Run& r) { return summaryDict(r.loop().summary()); })
-      .def_property_readonly("result", [](Run& r) { return result(r.loop().summary()); })
-      .def_property_readonly("events", [](Run& r) { return events(r.loop().summary()); })
-      .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
-      .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
-      .def_property_readonly("commands", [](Run& r) { return Eigen::VectorXd(r.loop().commands().position); })
-      .def("push", [](Run& r, const std::string& body, const Eigen::Vector3d& force, double duration) {
-        r.loop().push(body, force, duration);
-      })
-      // A copy of the simulated model for mujoco.MjModel._from_model_ptr, which takes ownership of it.
-      .def("copy_model", [](Run& r) { return reinterpret_cast<std::uintptr_t>(mj_copyModel(nullptr, &r.simulation().model())); })
-      .def_property_readonly("qpos", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().qpos, r.simulation().model().nq, self);
-      })
-      .def_property_readonly("qvel", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().qvel, r.simulation().model().nv, self);
-      })
-      .def_property_readonly("ctrl", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().ctrl, r.simulation().model().nu, self);
-      })
-      .def_property_readonly("xfrc_applied", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().xfrc_applied, 6 * r.simulation().model().nbody, self);
-      })
-      .def_property_readonly("act", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().act, r.simulation().model().na, self);
-      });
+  bindRun(m);
 }
