@@ -470,9 +470,10 @@ planner::CommandMode commandMode(const Field& f, const planner::RobotParameters&
 
 namespace {
 
-/// The terrain boxes, as the planner believes them (`center`) or as they are (`center + error`).
-std::vector<planner::TerrainBox> terrainBoxes(const Field& top, bool asTheyAre) {
-  std::vector<planner::TerrainBox> terrain;
+/// The terrain boxes as the planner believes them (`center`), and each box's `error` (where it
+/// really is: center + error).
+std::vector<std::pair<planner::TerrainBox, Eigen::Vector3d>> terrainBoxes(const Field& top) {
+  std::vector<std::pair<planner::TerrainBox, Eigen::Vector3d>> terrain;
   if (!top.has("terrain")) return terrain;
   for (const Field& f : top["terrain"].items()) {
     f.onlyKeys({"name", "center", "size", "error"});
@@ -485,15 +486,13 @@ std::vector<planner::TerrainBox> terrainBoxes(const Field& top, bool asTheyAre) 
     }
     box.center = {c[0], c[1], c[2]};
     box.size = {z[0], z[1], z[2]};
-    if (asTheyAre && f.has("error")) box.center += smallOffset(f["error"]);
-    if (!asTheyAre && f.has("error")) smallOffset(f["error"]);  // checked with the rest of the file
-    terrain.push_back(box);
+    terrain.emplace_back(box, f.has("error") ? smallOffset(f["error"]) : Eigen::Vector3d::Zero());
   }
   return terrain;
 }
 
-/// The planner's part of a scenario file: footholds, timing, lean, events, command, horizon and
-/// the terrain as the plan believes it.
+/// The planner's part of a scenario file but its terrain: footholds, timing, lean, events,
+/// command, horizon.
 planner::Scenario planPart(const Field& top, const planner::RobotParameters& robot) {
   planner::Scenario s;
   s.name = top["name"].text();
@@ -534,7 +533,6 @@ planner::Scenario planPart(const Field& top, const planner::RobotParameters& rob
     s.horizon = static_cast<int>(h);
   }
   if (top.has("events")) s.events = stepEvents(top["events"], s, robot);
-  s.terrain = terrainBoxes(top, false);
   return s;
 }
 
@@ -562,7 +560,11 @@ ScenarioFile parseScenario(const std::string& text, const std::string& source, c
                 "disturbances"});
   ScenarioFile file;
   file.plan = planPart(top, robot);
-  file.world.terrain = terrainBoxes(top, true);
+  for (auto [box, error] : terrainBoxes(top)) {
+    file.plan.terrain.push_back(box);
+    box.center += error;
+    file.world.terrain.push_back(box);
+  }
   if (top.has("disturbances")) file.world.disturbances = parseDisturbanceSection(top["disturbances"]);
   file.expect = expectations(top);
   return file;

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
-#include "wpg/controllers/online_planner.h"
 #include "wpg/error.h"
 #include "wpg/planner/online_input.h"
 #include "wpg/planner/walking_pattern.h"
@@ -34,21 +33,19 @@ struct Scenario {
   std::string source;
 };
 
-/// How to plan: the CLI's --collocation, --zmp-ends, --vertical, --horizon.
+/// How to plan: the CLI's --collocation (empty: the scenario's), --zmp-ends, --vertical.
 planner::PlannerOptions plannerOptions(const Scenario& s, const std::string& collocation, const std::string& zmpEnds,
                                        const std::string& vertical) {
   planner::PlannerOptions o;
-  o.collocation = collocation.empty()        ? s.file.plan.collocation
-                  : collocation == "quintic" ? planner::CollocationMode::kQuintic
-                  : collocation == "cubic"
-                      ? planner::CollocationMode::kCubic
-                      : throw InputError("collocation: expected quintic or cubic, got '" + collocation + "'");
+  o.collocation = s.file.plan.collocation;
+  if (collocation == "quintic" || collocation == "cubic") {
+    o.collocation = collocation == "quintic" ? planner::CollocationMode::kQuintic : planner::CollocationMode::kCubic;
+  } else if (!collocation.empty()) {
+    throw InputError("collocation: expected quintic or cubic, got '" + collocation + "'");
+  }
   if (zmpEnds != "corrected" && zmpEnds != "as-planned")
     throw InputError("zmp_ends: expected corrected or as-planned, got '" + zmpEnds + "'");
-  if (zmpEnds == "as-planned") {
-    o.zmpEnds = planner::ZmpEnds::kAsPlanned;
-    o.refineAbove = std::numeric_limits<double>::infinity();
-  }
+  if (zmpEnds == "as-planned") o.useZmpAsPlanned();
   if (vertical != "limits" && vertical != "stretched")
     throw InputError("vertical: expected limits or stretched, got '" + vertical + "'");
   o.vertical = vertical == "limits" ? planner::VerticalBounds::kLimits : planner::VerticalBounds::kStretched;
@@ -172,52 +169,38 @@ sim::ClosedLoopOptions loopOptions(const LoopSetup& l) {
   return o;
 }
 
-/// The closed loop of a scenario, tick by tick, with everything it needs owned here.
+/// The closed loop of a scenario, tick by tick (sim::ScenarioLoop), with its world and log owned here.
 class Run {
  public:
   Run(const Scenario& s, const LoopSetup& l, const std::string& collocation, const std::string& zmpEnds,
       const std::string& vertical, int horizon, int logEvery)
-      : scenario_(withHorizon(s, horizon)), robot_(s.robot), options_(loopOptions(l)) {
+      : scenario_(withHorizon(s, horizon)), options_(loopOptions(l)) {
     simulation_ =
         std::make_unique<sim::Simulation>(l.model, s.file.world, sim::WorldPlacement{}, sim::robotStart(scenario_));
     if (!l.modelError.empty()) simulation_->applyModelError(config::loadModelError(l.modelError));
-    const planner::PlannerOptions po = plannerOptions(s, collocation, zmpEnds, vertical);
     if (logEvery > 0) {
       log_ = sim::RunLog(simulation_->model(), logEvery);
       options_.onStep = [this](const sim::StepRecord& r) { log_.record(r); };
     }
-    if (l.replan || planner::needsReplanning(scenario_)) {
-      wpg_ = std::make_unique<controllers::OnlinePlanner>(
-          scenario_, robot_, po, options_.parameters.controller.replanning, simulation_->timestep());
-      loop_ = std::make_unique<sim::ClosedLoop>(wpg_->pattern(), wpg_.get(), robot_, *simulation_, options_);
-    } else {
-      pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario_, robot_, po));
-      loop_ = std::make_unique<sim::ClosedLoop>(*pattern_, nullptr, robot_, *simulation_, options_);
-    }
+    run_ = std::make_unique<sim::ScenarioLoop>(scenario_, s.robot, plannerOptions(s, collocation, zmpEnds, vertical),
+                                               *simulation_, options_, l.replan);
   }
+  /// n ticks (all of them: n < 0); false once the run has ended.
   bool step(long n) {
-    for (long i = 0; i < n && loop_->tick(); ++i) {
+    for (long i = 0; (n < 0 || i < n) && loop().tick(); ++i) {
     }
-    return !loop_->ended();
+    return !loop().ended();
   }
-  bool run() {
-    while (loop_->tick()) {
-    }
-    return false;
-  }
-  sim::ClosedLoop& loop() { return *loop_; }
+  sim::ClosedLoop& loop() { return run_->loop(); }
   sim::Simulation& simulation() { return *simulation_; }
   const sim::RunLog& log() const { return log_; }
 
  private:
   planner::Scenario scenario_;
-  planner::RobotParameters robot_;
   sim::ClosedLoopOptions options_;
   std::unique_ptr<sim::Simulation> simulation_;
-  std::unique_ptr<planner::WalkingPattern> pattern_;
-  std::unique_ptr<controllers::OnlinePlanner> wpg_;
-  std::unique_ptr<sim::ClosedLoop> loop_;
   sim::RunLog log_;
+  std::unique_ptr<sim::ScenarioLoop> run_;
 };
 
 py::dict summaryDict(const sim::RunSummary& r) {
@@ -262,9 +245,15 @@ py::dict readingsDict(const controllers::SensorReadings& r) {
   return d;
 }
 
-/// A writable numpy view of `n` doubles of MuJoCo's data, alive as long as `owner`.
-py::array_t<double> view(double* data, py::ssize_t n, py::handle owner) {
-  return py::array_t<double>({n}, {sizeof(double)}, data, owner);
+/// A property giving a writable numpy view of one of the simulation's mjData arrays (`size(model)`
+/// numbers long), alive as long as the Run.
+template <typename Size>
+auto dataView(Size size, mjtNum* mjData::*array) {
+  return [size, array](py::object self) {
+    sim::Simulation& s = self.cast<Run&>().simulation();
+    const py::ssize_t n = size(s.model());
+    return py::array_t<double>({n}, {py::ssize_t{sizeof(double)}}, s.data().*array, self);
+  };
 }
 
 /// wpg._wpg.Run: the closed loop tick by tick, its outcome, and MuJoCo's state as numpy views.
@@ -272,13 +261,16 @@ void bindRun(py::module_& m) {
   py::class_<Run>(m, "Run")
       .def(py::init<const Scenario&, const LoopSetup&, std::string, std::string, std::string, int, int>())
       .def("step", &Run::step, py::call_guard<py::gil_scoped_release>())
-      .def("run", &Run::run, py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("ended", [](Run& r) { return r.loop().ended(); })
       .def_property_readonly("plan_time", [](Run& r) { return r.loop().planTime(); })
       .def_property_readonly("time", [](Run& r) { return r.simulation().time(); })
       .def_property_readonly("summary", [](Run& r) { return summaryDict(r.loop().summary()); })
-      .def_property_readonly("result", [](Run& r) { return result(r.loop().summary()); })
-      .def_property_readonly("events", [](Run& r) { return events(r.loop().summary()); })
+      // The summary, the result and the events of one sim::RunSummary.
+      .def("outcome",
+           [](Run& r) {
+             const sim::RunSummary summary = r.loop().summary();
+             return py::make_tuple(summaryDict(summary), result(summary), events(summary));
+           })
       .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
       .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
       .def_property_readonly("commands", [](Run& r) { return Eigen::VectorXd(r.loop().commands().position); })
@@ -287,30 +279,12 @@ void bindRun(py::module_& m) {
       // A copy of the simulated model for mujoco.MjModel._from_model_ptr, which takes ownership of it.
       .def("copy_model",
            [](Run& r) { return reinterpret_cast<std::uintptr_t>(mj_copyModel(nullptr, &r.simulation().model())); })
-      .def_property_readonly("qpos",
-                             [](py::object self) {
-                               Run& r = self.cast<Run&>();
-                               return view(r.simulation().data().qpos, r.simulation().model().nq, self);
-                             })
-      .def_property_readonly("qvel",
-                             [](py::object self) {
-                               Run& r = self.cast<Run&>();
-                               return view(r.simulation().data().qvel, r.simulation().model().nv, self);
-                             })
-      .def_property_readonly("ctrl",
-                             [](py::object self) {
-                               Run& r = self.cast<Run&>();
-                               return view(r.simulation().data().ctrl, r.simulation().model().nu, self);
-                             })
+      .def_property_readonly("qpos", dataView([](const mjModel& m) { return m.nq; }, &mjData::qpos))
+      .def_property_readonly("qvel", dataView([](const mjModel& m) { return m.nv; }, &mjData::qvel))
+      .def_property_readonly("ctrl", dataView([](const mjModel& m) { return m.nu; }, &mjData::ctrl))
+      .def_property_readonly("act", dataView([](const mjModel& m) { return m.na; }, &mjData::act))
       .def_property_readonly("xfrc_applied",
-                             [](py::object self) {
-                               Run& r = self.cast<Run&>();
-                               return view(r.simulation().data().xfrc_applied, 6 * r.simulation().model().nbody, self);
-                             })
-      .def_property_readonly("act", [](py::object self) {
-        Run& r = self.cast<Run&>();
-        return view(r.simulation().data().act, r.simulation().model().na, self);
-      });
+                             dataView([](const mjModel& m) { return 6 * m.nbody; }, &mjData::xfrc_applied));
 }
 
 }  // namespace

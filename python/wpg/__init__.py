@@ -87,15 +87,18 @@ def plan(scenario, collocation=None, zmp_ends="corrected", vertical="limits", ho
     return _wpg.plan(scenario, collocation or "", zmp_ends, vertical, horizon)
 
 
-def _setup(sensors, joints, controller, model_error, replan, until):
+def _run(scenario, collocation=None, zmp_ends="corrected", vertical="limits", horizon=0, sensors="lola",
+         joints="elastic", controller=None, model_error=None, replan=False, until=None, log_every=1):
+    """The C++ closed loop of `scenario` with the options of `wpg sim` (simulate's, Simulation's)."""
     models = data_path("models/lola")
     if joints not in ("elastic", "rigid"):
         raise InputError("joints: expected elastic or rigid, got '%s'" % joints)
     model = os.path.join(models, "lola_elastic.xml" if joints == "elastic" else "lola.xml")
     sensor_file = {"lola": os.path.join(models, "sensors.yaml"), "ideal": "ideal"}.get(sensors, sensors)
-    return _wpg.LoopSetup(model, os.path.join(models, "lola.xml"), controller or os.path.join(models, "controller.yaml"),
-                          os.fspath(sensor_file), os.fspath(model_error or ""), bool(replan),
-                          -1.0 if until is None else float(until))
+    setup = _wpg.LoopSetup(model, os.path.join(models, "lola.xml"),
+                           os.fspath(controller or os.path.join(models, "controller.yaml")), os.fspath(sensor_file),
+                           os.fspath(model_error or ""), bool(replan), -1.0 if until is None else float(until))
+    return _wpg.Run(scenario, setup, collocation or "", zmp_ends, vertical, horizon, log_every)
 
 
 def _log_dict(columns, values):
@@ -121,9 +124,8 @@ class Run:
     without units; .log_units gives them)."""
 
     def __init__(self, core):
-        self.summary = {k: _value(v) for k, v in core.summary.items()}
-        self.result = core.result
-        self.events = core.events
+        summary, self.result, self.events = core.outcome()
+        self.summary = {k: _value(v) for k, v in summary.items()}
         columns, values = core.log_table
         self.log = _log_dict(columns, values)
         units = {c.split("[")[0]: (c.split("[")[1][:-1] if "[" in c else "") for c in columns}
@@ -153,9 +155,9 @@ def simulate(scenario, collocation=None, zmp_ends="corrected", vertical="limits"
     "rigid"; controller, model_error: files; replan: the WPG online; until: stop at this plan time
     [s]; log_every: record every n-th control step (0: no log). Returns a Run.
     """
-    core = _wpg.Run(scenario, _setup(sensors, joints, controller, model_error, replan, until), collocation or "",
-                    zmp_ends, vertical, horizon, log_every)
-    core.run()
+    core = _run(scenario, collocation, zmp_ends, vertical, horizon, sensors, joints, controller, model_error, replan,
+                until, log_every)
+    core.step(-1)
     return Run(core)
 
 
@@ -170,15 +172,10 @@ class Simulation:
     """
 
     def __init__(self, scenario, **options):
+        """`options`: those of simulate() (log_every default 0 here: no log)."""
         import mujoco
 
-        log_every = options.pop("log_every", 0)
-        keys = ("collocation", "zmp_ends", "vertical", "horizon")
-        planning = {k: options.pop(k) for k in keys if k in options}
-        self._core = _wpg.Run(scenario, _setup(**{**dict(sensors="lola", joints="elastic", controller=None,
-                                                        model_error=None, replan=False, until=None), **options}),
-                              planning.get("collocation") or "", planning.get("zmp_ends", "corrected"),
-                              planning.get("vertical", "limits"), planning.get("horizon", 0), log_every)
+        self._core = _run(scenario, **{"log_every": 0, **options})
         self.model = mujoco.MjModel._from_model_ptr(self._core.copy_model())
         self.data = mujoco.MjData(self.model)
         self._mujoco = mujoco

@@ -87,7 +87,9 @@ struct ClosedLoop::State {
   double fallPlanTime = 0.0;
   FallStatus fall;
   double simStart;
-  double wall = 0.0;  // [s] spent in ticks
+  // The run's wall-clock span, from its first tick to its end (or now): two clock reads a run,
+  // none per tick.
+  std::chrono::steady_clock::time_point wallStart, wallEnd;
 };
 
 ClosedLoop::ClosedLoop(const planner::WalkingPattern& pattern, controllers::OnlinePlanner* wpg,
@@ -99,7 +101,7 @@ ClosedLoop::~ClosedLoop() = default;
 bool ClosedLoop::tick() {
   State& s = *s_;
   if (s.ended) return false;
-  const auto wallStart = std::chrono::steady_clock::now();
+  if (!s.started) s.wallStart = std::chrono::steady_clock::now();
   if (s.started) s.disturbances.apply(s.controller.planTime() + s.controller.period(), s.simulation, s.sensors);
   s.started = true;
   for (int k = 0; k < s.substeps; ++k) s.simulation.step();
@@ -123,8 +125,8 @@ bool ClosedLoop::tick() {
     s.fall = s.simulation.checkFall(s.options.parameters.fall);
     if (s.fall.fallen()) s.fallPlanTime = t;
     s.ended = s.fall.fallen() || t >= s.stopTime() - 1e-9;
+    if (s.ended) s.wallEnd = std::chrono::steady_clock::now();
   }
-  s.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return !s.ended;
 }
 
@@ -154,7 +156,9 @@ RunSummary ClosedLoop::summary() const {
   const double settle = s.options.parameters.controller.settleTime;
   summary.simulatedTime = std::max(0.0, s.simulation.time() - s.simStart - settle);
   if (s.fall.fallen()) summary.fall.time = std::max(0.0, s.fall.time - s.simStart - settle);
-  summary.realTimeFactor = s.wall > 0.0 ? (s.simulation.time() - s.simStart) / s.wall : 0.0;
+  const double wall =
+      std::chrono::duration<double>((s.ended ? s.wallEnd : std::chrono::steady_clock::now()) - s.wallStart).count();
+  summary.realTimeFactor = s.started && wall > 0.0 ? (s.simulation.time() - s.simStart) / wall : 0.0;
   summary.plannedTime = s.plan->endTime();
   summary.disturbances = s.disturbances.outcomes(s.fall, s.fallPlanTime);
   if (s.wpg) addReplanning(*s.wpg, summary);
@@ -169,20 +173,28 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
   return loop.summary();
 }
 
+ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::RobotParameters& robot,
+                           const planner::PlannerOptions& planning, Simulation& simulation,
+                           const ClosedLoopOptions& options, bool replan) {
+  if (!replan && !planner::needsReplanning(scenario)) {
+    pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, planning));
+    loop_ = std::make_unique<ClosedLoop>(*pattern_, nullptr, robot, simulation, options);
+    return;
+  }
+  wpg_ = std::make_unique<controllers::OnlinePlanner>(
+      scenario, robot, planning, options.parameters.controller.replanning,
+      controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep);
+  loop_ = std::make_unique<ClosedLoop>(wpg_->pattern(), wpg_.get(), robot, simulation, options);
+}
+
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                        const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
                        bool replan, std::optional<planner::WalkingPattern>* walked) {
-  if (!replan && !planner::needsReplanning(scenario)) {
-    planner::WalkingPattern pattern = planner::planWalkingPattern(scenario, robot, options);
-    const RunSummary r = runClosedLoop(pattern, robot, simulation, loop);
-    if (walked) walked->emplace(std::move(pattern));
-    return r;
+  ScenarioLoop run(scenario, robot, options, simulation, loop, replan);
+  while (run.loop().tick()) {
   }
-  controllers::OnlinePlanner wpg(scenario, robot, options, loop.parameters.controller.replanning,
-                                 controllers::RobotModel(controllerModelPath(loop, simulation)).get().opt.timestep);
-  const RunSummary r = runClosedLoop(wpg, robot, simulation, loop);
-  if (walked) walked->emplace(wpg.pattern());
-  return r;
+  if (walked) walked->emplace(run.pattern());
+  return run.loop().summary();
 }
 
 RunSummary runClosedLoop(controllers::OnlinePlanner& wpg, const planner::RobotParameters& robot, Simulation& simulation,

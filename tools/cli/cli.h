@@ -168,11 +168,6 @@ inline constexpr double kPaperStageTimesMs[8] = {0.251, 0.203, 0.027, 1.309, 1.2
 std::array<double, 8> medianStageTimesMs(const std::vector<planner::StageTimes>& runs);
 
 using sim::fallText;
-/// Torso roll and pitch [rad] from the IMU quaternion.
-inline Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
-}
 
 using sim::writeAtomically;
 

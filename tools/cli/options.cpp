@@ -210,10 +210,7 @@ Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, c
     if (planner->collocation) in.options.collocation = *planner->collocation;
     in.options.vertical = planner->vertical;
     if (planner->horizon > 0) in.scenario.horizon = planner->horizon;
-    if (planner->zmpEndsAsPlanned) {  // the paper's Stage 4: Stage 2's ZMP as it is, no refinement
-      in.options.zmpEnds = planner::ZmpEnds::kAsPlanned;
-      in.options.refineAbove = std::numeric_limits<double>::infinity();
-    }
+    if (planner->zmpEndsAsPlanned) in.options.useZmpAsPlanned();
   }
   in.replan = replan || planner::needsReplanning(in.scenario);
   if (robot) {

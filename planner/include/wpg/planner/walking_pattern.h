@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,12 @@ struct PlannerOptions {
   ZmpEnds zmpEnds = ZmpEnds::kCorrected;
   double refineAbove = 0.01;
   VerticalBounds vertical = VerticalBounds::kLimits;
+  /// The paper's Stage 4 (`--zmp-ends as-planned`): Stage 2's ZMP as it is, no boundary
+  /// corrections and no knot refinement.
+  void useZmpAsPlanned() {
+    zmpEnds = ZmpEnds::kAsPlanned;
+    refineAbove = std::numeric_limits<double>::infinity();
+  }
 };
 
 /// Wall-clock time of each stage of one plan [s], in the paper's order.

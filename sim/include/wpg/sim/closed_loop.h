@@ -85,6 +85,25 @@ class ClosedLoop {
   std::unique_ptr<State> s_;
 };
 
+/// `scenario`'s closed loop, tick by tick: planned once before the walk, or with the WPG online
+/// when `replan` or the scenario needs it (planner::needsReplanning). Owns the plan or the online
+/// planner; `simulation` and `options` must outlive it. runScenario runs one to its end.
+class ScenarioLoop {
+ public:
+  ScenarioLoop(const planner::Scenario& scenario, const planner::RobotParameters& robot,
+               const planner::PlannerOptions& planning, Simulation& simulation, const ClosedLoopOptions& options,
+               bool replan);
+  ClosedLoop& loop() { return *loop_; }
+  const ClosedLoop& loop() const { return *loop_; }
+  /// The plan in force (the last replan's when it replans).
+  const planner::WalkingPattern& pattern() const { return loop_->pattern(); }
+
+ private:
+  std::unique_ptr<planner::WalkingPattern> pattern_;
+  std::unique_ptr<controllers::OnlinePlanner> wpg_;
+  std::unique_ptr<ClosedLoop> loop_;
+};
+
 /// Runs `pattern` on `simulation`: the robot is first moved (horizontally) so that its feet stand
 /// where the plan starts (placeOnPlanStart). Returns the run's metrics.
 RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::RobotParameters& robot,
