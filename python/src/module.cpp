@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -158,12 +159,14 @@ struct LoopSetup {
   std::string model, controllerModel, controller, sensors, modelError;
   bool replan = false;
   double until = -1.0;
+  long long seed = -1;  ///< the sensor noise's (negative: the sensors file's)
 };
 
 sim::ClosedLoopOptions loopOptions(const LoopSetup& l) {
   sim::ClosedLoopOptions o;
   o.parameters = config::loadControllerParameters(l.controller);
   o.sensors = l.sensors == "ideal" ? sim::SensorModelParameters::ideal() : config::loadSensorParameters(l.sensors);
+  if (l.seed >= 0) o.sensors.seed = static_cast<std::uint64_t>(l.seed);
   o.controllerModel = l.controllerModel;
   o.until = l.until;
   return o;
@@ -174,7 +177,7 @@ class Run {
  public:
   Run(const Scenario& s, const LoopSetup& l, const std::string& collocation, const std::string& zmpEnds,
       const std::string& vertical, int horizon, int logEvery)
-      : scenario_(withHorizon(s, horizon)), options_(loopOptions(l)) {
+      : scenario_(withHorizon(s, horizon)), robot_(s.robot), options_(loopOptions(l)) {
     simulation_ =
         std::make_unique<sim::Simulation>(l.model, s.file.world, sim::WorldPlacement{}, sim::robotStart(scenario_));
     if (!l.modelError.empty()) simulation_->applyModelError(config::loadModelError(l.modelError));
@@ -194,9 +197,12 @@ class Run {
   sim::ClosedLoop& loop() { return run_->loop(); }
   sim::Simulation& simulation() { return *simulation_; }
   const sim::RunLog& log() const { return log_; }
+  /// A copy of the plan in force (it changes when the WPG replans).
+  Plan plan() const { return {std::make_shared<planner::WalkingPattern>(run_->pattern()), robot_}; }
 
  private:
   planner::Scenario scenario_;
+  planner::RobotParameters robot_;
   sim::ClosedLoopOptions options_;
   std::unique_ptr<sim::Simulation> simulation_;
   sim::RunLog log_;
@@ -245,6 +251,18 @@ py::dict readingsDict(const controllers::SensorReadings& r) {
   return d;
 }
 
+/// The ZMP [m] of the last tick: planned (3 numbers), measured from the true contact forces at the
+/// planned ZMP's height and the stabiliser's desired one (x, y; the measured one NaN without load).
+py::dict zmpDict(Run& r) {
+  const planner::PatternSample& planned = r.loop().controller().sample();
+  const auto measured = r.simulation().measuredZmp(planned.zmp.z());
+  py::dict d;
+  d["planned"] = planned.zmp;
+  d["measured"] = measured ? Eigen::Vector2d(*measured) : Eigen::Vector2d::Constant(NAN);
+  d["desired"] = Eigen::Vector2d(r.loop().controller().stabilizer().desiredZmp());
+  return d;
+}
+
 /// A property giving a writable numpy view of one of the simulation's mjData arrays (`size(model)`
 /// numbers long), alive as long as the Run.
 template <typename Size>
@@ -273,6 +291,8 @@ void bindRun(py::module_& m) {
            })
       .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
       .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
+      .def_property_readonly("zmp", &zmpDict)
+      .def("plan", &Run::plan)
       .def_property_readonly("commands", [](Run& r) { return Eigen::VectorXd(r.loop().commands().position); })
       .def("push", [](Run& r, const std::string& body, const Eigen::Vector3d& force,
                       double duration) { r.loop().push(body, force, duration); })
@@ -319,7 +339,7 @@ PYBIND11_MODULE(_wpg, m) {
   m.def("plan", &plan);
 
   py::class_<LoopSetup>(m, "LoopSetup")
-      .def(py::init<std::string, std::string, std::string, std::string, std::string, bool, double>());
+      .def(py::init<std::string, std::string, std::string, std::string, std::string, bool, double, long long>());
 
   bindRun(m);
 }

@@ -88,16 +88,19 @@ def plan(scenario, collocation=None, zmp_ends="corrected", vertical="limits", ho
 
 
 def _run(scenario, collocation=None, zmp_ends="corrected", vertical="limits", horizon=0, sensors="lola",
-         joints="elastic", controller=None, model_error=None, replan=False, until=None, log_every=1):
+         joints="elastic", controller=None, model_error=None, replan=False, until=None, log_every=1, seed=None):
     """The C++ closed loop of `scenario` with the options of `wpg sim` (simulate's, Simulation's)."""
     models = data_path("models/lola")
     if joints not in ("elastic", "rigid"):
         raise InputError("joints: expected elastic or rigid, got '%s'" % joints)
     model = os.path.join(models, "lola_elastic.xml" if joints == "elastic" else "lola.xml")
+    if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0):
+        raise InputError("seed: expected a whole number >= 0, got %r" % (seed,))
     sensor_file = {"lola": os.path.join(models, "sensors.yaml"), "ideal": "ideal"}.get(sensors, sensors)
     setup = _wpg.LoopSetup(model, os.path.join(models, "lola.xml"),
                            os.fspath(controller or os.path.join(models, "controller.yaml")), os.fspath(sensor_file),
-                           os.fspath(model_error or ""), bool(replan), -1.0 if until is None else float(until))
+                           os.fspath(model_error or ""), bool(replan), -1.0 if until is None else float(until),
+                           -1 if seed is None else int(seed))
     return _wpg.Run(scenario, setup, collocation or "", zmp_ends, vertical, horizon, log_every)
 
 
@@ -148,22 +151,24 @@ def _value(text):
 
 
 def simulate(scenario, collocation=None, zmp_ends="corrected", vertical="limits", horizon=0, sensors="lola",
-             joints="elastic", controller=None, model_error=None, replan=False, until=None, log_every=1):
+             joints="elastic", controller=None, model_error=None, replan=False, until=None, log_every=1, seed=None):
     """`scenario` closed loop in MuJoCo, headless, as `wpg sim` runs it (the same options).
 
     sensors: "lola", "ideal" or a wpg-sensors file; joints: "elastic" (the compliant robot) or
     "rigid"; controller, model_error: files; replan: the WPG online; until: stop at this plan time
-    [s]; log_every: record every n-th control step (0: no log). Returns a Run.
+    [s]; log_every: record every n-th control step (0: no log); seed: the sensor noise's (None:
+    the sensors file's seed). Returns a Run.
     """
     core = _run(scenario, collocation, zmp_ends, vertical, horizon, sensors, joints, controller, model_error, replan,
-                until, log_every)
+                until, log_every, seed)
     core.step(-1)
     return Run(core)
 
 
 class Simulation:
     """The closed loop tick by tick: .step(n), .time and .plan_time [s], .readings (what the
-    controller read) and .commands (joint targets [rad]), .push(body, force, duration), .summary.
+    controller read), .commands (joint targets [rad]), .zmp, .plan(), .push(body, force, duration),
+    .summary.
 
     .model and .data are a mujoco.MjModel (a copy of the simulated model, made once) and a
     mujoco.MjData mirrored from the simulation at every .sync() (and after every .step()), so that
@@ -207,6 +212,12 @@ class Simulation:
     ended = property(lambda self: self._core.ended)
     readings = property(lambda self: self._core.readings, doc="the controller's last readings")
     commands = property(lambda self: self._core.commands, doc="the last joint targets [rad]")
+    zmp = property(lambda self: self._core.zmp, doc="the last tick's ZMP [m]: 'planned' (x, y, z), 'measured' "
+                   "from the contact forces and 'desired' by the stabiliser (x, y; measured NaN without load)")
+
+    def plan(self):
+        """A copy of the plan in force (a Plan; it changes when the WPG replans online)."""
+        return self._core.plan()
 
     @property
     def summary(self):

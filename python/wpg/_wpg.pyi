@@ -31,7 +31,7 @@ def plan(scenario: Scenario, collocation: str, zmp_ends: str, vertical: str, hor
 
 class LoopSetup:
     def __init__(self, model: str, controller_model: str, controller: str, sensors: str, model_error: str,
-                 replan: bool, until: float) -> None: ...
+                 replan: bool, until: float, seed: int) -> None: ...
 
 class Run:
     ended: bool
@@ -41,6 +41,7 @@ class Run:
     log_table: Tuple[List[str], np.ndarray]
     readings: Dict[str, Any]
     commands: np.ndarray
+    zmp: Dict[str, np.ndarray]
     qpos: np.ndarray
     qvel: np.ndarray
     act: np.ndarray
@@ -52,3 +53,4 @@ class Run:
     def outcome(self) -> Tuple[Dict[str, str], Dict[str, Any], List[Dict[str, Any]]]: ...
     def push(self, body: str, force: np.ndarray, duration: float) -> None: ...
     def copy_model(self) -> int: ...
+    def plan(self) -> Plan: ...

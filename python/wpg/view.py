@@ -2,14 +2,17 @@
 
     wpg-view scenarios/platform_12_5cm.yaml [--speed 0.5] [--joints rigid] [--sensors ideal]
 
-The run goes at `--speed` times real time; space pauses and resumes, the right arrow steps while
-paused (MuJoCo's viewer keys). A mouse perturbation (double-click a body, Ctrl + right drag) pushes
+The run goes at `--speed` times real time; space pauses and resumes, the right arrow steps one
+control tick (1 ms) while paused. The scene shows the plan's footholds and ZMP path and the ZMP
+now (planned green, measured red, desired white). A mouse perturbation (double-click a body, Ctrl + right drag) pushes
 the simulated robot: the viewer writes its force into data.xfrc_applied, which reaches the
 simulation at the next tick. Closing the window ends the run. Exit code 2 for bad input.
 """
 import argparse
 import sys
 import time
+
+import numpy as np
 
 import wpg
 
@@ -28,28 +31,117 @@ def arguments(argv):
     return a
 
 
-def run(a, on_frame=None):
+KEY_SPACE, KEY_RIGHT = 32, 262  # GLFW's key codes, as MuJoCo's viewer passes them to key_callback
+
+
+class Controls:
+    """The keys: space pauses and resumes, the right arrow steps one tick while paused."""
+
+    def __init__(self):
+        self.paused, self.single_steps = False, 0
+
+    def key(self, keycode):
+        if keycode == KEY_SPACE:
+            self.paused = not self.paused
+        elif keycode == KEY_RIGHT and self.paused:
+            self.single_steps += 1
+
+
+def footholds(arrays):
+    """The plan's footholds: (position [m], side) at the middle of every contact phase of a foot."""
+    out = []
+    for side in ("left", "right"):
+        contact = arrays[side + "_contact"] > 0.5
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], contact.astype(int), [0]))))
+        for begin, end in zip(edges[::2], edges[1::2]):
+            out.append((arrays[side + "_foot"][(begin + end - 1) // 2], side))
+    return out
+
+
+class Overlay:
+    """The plan drawn into the viewer's user scene: footholds (discs, left blue, right orange), the
+    planned ZMP path (a line), and every frame the ZMP now: planned (green), measured from the
+    contact forces (red) and the stabiliser's desired one (white)."""
+
+    RGBA = {"left": (0.2, 0.4, 1.0, 0.6), "right": (1.0, 0.5, 0.1, 0.6), "path": (0.1, 0.8, 0.2, 1.0),
+            "planned": (0.1, 0.8, 0.2, 1.0), "measured": (1.0, 0.1, 0.1, 1.0), "desired": (1.0, 1.0, 1.0, 1.0)}
+
+    def __init__(self, scene):
+        self.scene, self.fixed, self.plan_replans = scene, 0, None
+
+    def draw_plan(self, plan):
+        import mujoco
+
+        arrays = plan.arrays(0.02)
+        self.scene.ngeom = 0
+        for position, side in footholds(arrays):
+            self._geom(mujoco.mjtGeom.mjGEOM_CYLINDER, [0.05, 0.05, 0.002], position + [0, 0, 0.002], side)
+        zmp = arrays["zmp"]
+        for a, b in zip(zmp[:-1], zmp[1:]):
+            if self.scene.ngeom < self.scene.maxgeom - 3:
+                mujoco.mjv_connector(self._next("path"), mujoco.mjtGeom.mjGEOM_LINE, 3.0, a + [0, 0, 0.003],
+                                     b + [0, 0, 0.003])
+        self.fixed = self.scene.ngeom
+
+    def draw_now(self, zmp):
+        import mujoco
+
+        self.scene.ngeom = self.fixed
+        z = zmp["planned"][2] + 0.005
+        for name, radius in (("planned", 0.015), ("measured", 0.015), ("desired", 0.008)):
+            if np.all(np.isfinite(zmp[name][:2])):
+                self._geom(mujoco.mjtGeom.mjGEOM_SPHERE, [radius, 0, 0], [zmp[name][0], zmp[name][1], z], name)
+
+    def update(self, sim):
+        replans = sim.summary.get("replans")
+        if replans != self.plan_replans:
+            self.draw_plan(sim.plan())
+            self.plan_replans = replans
+        self.draw_now(sim.zmp)
+
+    def _next(self, colour):
+        geom = self.scene.geoms[self.scene.ngeom]
+        self.scene.ngeom += 1
+        geom.rgba[:] = self.RGBA[colour]
+        return geom
+
+    def _geom(self, kind, size, position, colour):
+        import mujoco
+
+        mujoco.mjv_initGeom(self._next(colour), kind, np.asarray(size, float), np.asarray(position, float),
+                            np.eye(3).ravel(), np.asarray(self.RGBA[colour], np.float32))
+
+
+def run(a, on_frame=None, controls=None):
     """Opens the viewer on the run; returns the run's summary when the run ends, the window closes
-    or `on_frame(viewer, simulation)`, called before every frame, returns False (for tests)."""
+    or `on_frame(viewer, simulation)`, called before every frame, returns False. `controls` (a
+    Controls) receives the viewer's keys; tests press keys through it."""
     import mujoco.viewer
 
     sim = wpg.Simulation(wpg.load_scenario(a.scenario), collocation=a.collocation, joints=a.joints,
                          sensors=a.sensors, until=a.until)
+    controls = controls or Controls()
     period = 0.001  # one control tick [s]
-    with mujoco.viewer.launch_passive(sim.model, sim.data) as viewer:
-        start, ticks = time.monotonic(), 0
+    with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=controls.key) as viewer:
+        overlay = Overlay(viewer.user_scn)
+        clock = time.monotonic()  # the wall-clock time of simulated tick 0 at --speed, moved on by pauses
+        ticks = 0
         while viewer.is_running() and not sim.ended:
             if on_frame is not None and on_frame(viewer, sim) is False:
                 break
-            behind = (time.monotonic() - start) * a.speed / period - ticks
-            n = max(1, min(int(behind), 50))
+            if controls.paused:
+                n, controls.single_steps = controls.single_steps, 0
+                clock = time.monotonic() - ticks * period / a.speed
+            else:
+                n = max(1, min(int((time.monotonic() - clock) * a.speed / period) - ticks, 50))
             with viewer.lock():
-                sim.step(n)
+                if n:
+                    sim.step(n)
+                overlay.update(sim)
             ticks += n
             viewer.sync()
-            ahead = (ticks * period / a.speed) - (time.monotonic() - start)
-            if ahead > 0:
-                time.sleep(ahead)
+            ahead = (ticks * period / a.speed) - (time.monotonic() - clock)
+            time.sleep(ahead if ahead > 0 else (0.01 if controls.paused else 0))
     return sim.summary
 
 

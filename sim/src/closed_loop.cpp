@@ -134,6 +134,8 @@ bool ClosedLoop::ended() const { return s_->ended; }
 double ClosedLoop::planTime() const { return s_->controller.planTime(); }
 const planner::WalkingPattern& ClosedLoop::pattern() const { return *s_->plan; }
 
+const controllers::WalkingController& ClosedLoop::controller() const { return s_->controller; }
+
 const controllers::SensorReadings& ClosedLoop::readings() const {
   if (!s_->readings) throw InvalidArgumentError("ClosedLoop::readings: no tick yet");
   return *s_->readings;

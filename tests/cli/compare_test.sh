@@ -19,6 +19,22 @@ done
 check "compare --csv: the seed of LOLA's sensor file" test "$(value cubic seed)" = \
   "$(sed -n 's/^seed: *\([0-9]*\).*/\1/p' "$root/models/lola/sensors.yaml")"
 
+# --seed replaces the sensor file's seed: recorded, other noise (other numbers), the same seed the
+# same numbers; anything but a whole number >= 0 is a usage error.
+"$wpg" compare "$platform" --seed 7 --csv "$work/seed7.csv" >/dev/null 2>&1
+check "compare --seed 7 exits 0" test $? -eq 0
+check "compare --csv: seed 7 recorded" test "$(csv_value "$work/seed7.csv" seed method quintic)" = 7
+check "another seed, another ZMP RMS" test "$(csv_value "$work/seed7.csv" "zmp_rms[mm]" method quintic)" != \
+  "$(value quintic "zmp_rms[mm]")"
+"$wpg" sim "$platform" --seed 7 --summary "$work/sim_seed7.csv" >/dev/null 2>&1
+check "sim --seed 7: compare's numbers" test "$(csv_value "$work/sim_seed7.csv" "zmp_rms[mm]")" = \
+  "$(csv_value "$work/seed7.csv" "zmp_rms[mm]" method quintic)"
+for bad in -1 1.5 x; do
+  "$wpg" sim "$platform" --seed "$bad" >"$work/bad_seed" 2>&1
+  check "sim --seed $bad: exit 2" test $? -eq 2
+  check "sim --seed $bad: the message" grep -q -- "--seed" "$work/bad_seed"
+done
+
 # The same metrics as wpg sim --summary, mode by mode (one metrics module, deterministic runs).
 for mode in cubic quintic; do
   "$wpg" sim "$platform" --collocation "$mode" --summary "$work/sim_$mode.csv" >"$work/sim_$mode" 2>&1

@@ -146,3 +146,29 @@ def test_the_package_pins_are_the_projects():
     for name, version in re.findall(r'"([A-Za-z0-9_.-]+)==([^"]+)"', pyproject):
         assert pins.get(name) == version, name
     assert wpg._wpg.mujoco_version == int(mujoco.mj_version())
+
+
+def test_the_seed_is_the_clis(cli, tmp_path):
+    """seed= is `wpg sim --seed`: the same numbers for the same seed, others for another."""
+    s = wpg.load_scenario(scenario("flat_10_steps"))
+    done = cli("sim", scenario("flat_10_steps"), "--until", 0.5, "--seed", 3, "--summary", tmp_path / "s.csv")
+    assert done.returncode == 0, done.stderr
+    header, rows = read_csv(tmp_path / "s.csv")
+    three, four = (wpg.simulate(s, until=0.5, log_every=0, seed=k) for k in (3, 4))
+    assert three.summary["zmp_rms[mm]"] == float(rows[0][header.index("zmp_rms[mm]")])
+    assert four.summary["zmp_rms[mm]"] != three.summary["zmp_rms[mm]"]
+    for bad in (-1, 1.5, "2", True):
+        with pytest.raises(wpg.InputError, match="seed: expected a whole number >= 0"):
+            wpg.simulate(s, until=0.1, seed=bad)
+
+
+def test_the_simulation_gives_the_zmp_now_and_the_plan_in_force():
+    s = wpg.load_scenario(scenario("flat_10_steps"))
+    sim = wpg.Simulation(s, sensors="ideal")
+    sim.step(1800)  # 0.3 s into the plan: double support, the ZMP moving to the first stance foot
+    planned = wpg.plan(s).sample(sim.plan_time)["zmp"]
+    np.testing.assert_allclose(sim.zmp["planned"], planned, atol=1e-12)
+    # Measured from the contact forces: within the stabiliser's reach of the plan (5 cm), not NaN.
+    assert np.linalg.norm(sim.zmp["measured"] - planned[:2]) < 0.05, sim.zmp
+    assert np.linalg.norm(sim.zmp["desired"] - planned[:2]) < 0.05, sim.zmp
+    assert sim.plan().end_time == pytest.approx(wpg.plan(s).end_time, abs=1e-12)

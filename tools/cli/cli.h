@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -88,6 +89,7 @@ struct RobotArguments {
   std::string sensors = "lola";  ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
   std::string modelError;        ///< a wpg-model-error file (empty: the nominal robot)
   bool elasticJoints = true;     ///< --joints elastic (default) or rigid
+  std::optional<std::uint64_t> seed;  ///< --seed: the sensor noise's (default: the sensors file's)
 };
 void addRobotArguments(CLI::App& command, RobotArguments& a);
 /// --replan (sim, snapshot).

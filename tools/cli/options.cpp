@@ -146,6 +146,16 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
       ->type_name("ideal|lola|FILE")
       ->check(CLI::Validator([](std::string& s) { return s.empty() ? "expected ideal, lola or a file" : ""; }, ""));
   command
+      .add_option_function<std::uint64_t>(
+          "--seed", [&a](std::uint64_t seed) { a.seed = seed; },
+          "the sensor noise's seed, a whole number >= 0 (default: the sensors file's seed:)")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos ? "" : "expected a whole number >= 0, got " + s;
+          },
+          ""))
+      ->type_name("N");
+  command
       .add_option("--model-error", a.modelError,
                   "a wpg-model-error file: the simulated robot's bodies differ from the nominal model (mass scale, "
                   "CoM offset, joint_stiffness_scale); the planner and the controller keep the nominal one")
@@ -218,6 +228,7 @@ Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, c
     in.loop.sensors = robot->sensors == "ideal"  ? sim::SensorModelParameters::ideal()
                       : robot->sensors == "lola" ? config::loadSensorParameters(dataPath("models/lola/sensors.yaml"))
                                                  : config::loadSensorParameters(robot->sensors);
+    if (robot->seed) in.loop.sensors.seed = *robot->seed;
     if (!robot->modelError.empty()) in.modelError = config::loadModelError(robot->modelError);
     in.loop.controllerModel = nominalModelPath();
     in.elasticJoints = robot->elasticJoints;

@@ -75,3 +75,34 @@ def test_a_perturbation_pushes_the_robot_and_the_viewer_exits_on_request():
                         until=4.0, log_every=0)
     assert pushed["max_roll[deg]"] > 1.5 * calm.summary["max_roll[deg]"], (pushed["max_roll[deg]"],
                                                                           calm.summary["max_roll[deg]"])
+
+
+def test_the_plan_is_drawn_and_space_pauses_and_the_arrow_steps():
+    scenario = wpg.load_scenario(os.path.join(ROOT, "scenarios", "flat_10_steps.yaml"))
+    args = wpg.view.arguments([scenario.source, "--speed", "2", "--sensors", "ideal"])
+    controls = wpg.view.Controls()
+    seen = {"paused_at": None, "times": [], "geoms": 0}
+
+    def frame(viewer, sim):
+        seen["geoms"] = max(seen["geoms"], viewer.user_scn.ngeom)
+        if seen["paused_at"] is None and sim.plan_time > 1.0:
+            controls.key(wpg.view.KEY_SPACE)  # what GLFW passes for the space bar
+            seen["paused_at"] = sim.plan_time
+        elif seen["paused_at"] is not None:
+            seen["times"].append(sim.plan_time)
+            if len(seen["times"]) == 20:  # twenty frames paused: three steps with the right arrow
+                for _ in range(3):
+                    controls.key(wpg.view.KEY_RIGHT)
+        return len(seen["times"]) < 40
+
+    wpg.view.run(args, on_frame=frame, controls=controls)
+    times = np.array(seen["times"])
+    # The first frame after the key may still show the ticks stepped before it; then it stands.
+    assert np.ptp(times[1:20]) == 0.0, times[:20]
+    assert abs(times[-1] - times[19] - 0.003) < 1e-9, (times[19], times[-1])
+    # Footholds: a disc per contact phase of each foot (the two start feet and the scenario's
+    # steps), the ZMP path a segment per 20 ms of the plan, the ZMP now up to three spheres.
+    plan = wpg.plan(scenario)
+    discs = 2 + scenario.steps
+    segments = int(plan.end_time / 0.02 + 1e-9)
+    assert discs + segments <= seen["geoms"] <= discs + segments + 3, (seen["geoms"], discs, segments)

@@ -74,6 +74,8 @@ class ClosedLoop {
   const controllers::SensorReadings& readings() const;  ///< of the last tick
   const controllers::JointCommands& commands() const;   ///< of the last tick
   const planner::WalkingPattern& pattern() const;       ///< in force
+  /// The controller: its estimate, the stabiliser's measured and desired ZMP, the planned sample.
+  const controllers::WalkingController& controller() const;
   /// A push on `body` of `force` [N] in the scenario's frame, at its CoM, for `duration` [s] from
   /// the next tick on; reported with the scenario's disturbances. InputError for an unknown body.
   void push(const std::string& body, const Eigen::Vector3d& force, double duration);
