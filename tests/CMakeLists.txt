@@ -146,6 +146,10 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_PYTHON)
   set_tests_properties(python.api PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;WPG_CLI=$<TARGET_FILE:wpg>;WPG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # wpg-view in MuJoCo's viewer on a virtual X display (Xvfb, GLX on Mesa's llvmpipe).
+  add_test(NAME python.examples COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/python/test_examples.py)
+  set_tests_properties(python.examples PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WPG_CLI=$<TARGET_FILE:wpg>;WPG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   add_test(NAME python.viewer COMMAND xvfb-run -a -s "-screen 0 1280x720x24" ${Python_EXECUTABLE} -m pytest -q
                                       -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/viewer)
   set_tests_properties(python.viewer PROPERTIES LABELS python TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT

@@ -66,6 +66,16 @@ Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& rob
   return moment / force;
 }
 
+double lateralJerkJump(const WalkingPattern& pattern) {
+  const PiecewisePolynomial& y = pattern.com(1);
+  double jump = 0.0;
+  for (std::size_t k = 1; k < y.segmentCount(); ++k) {
+    const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
+    jump = std::max(jump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
+  }
+  return jump;
+}
+
 std::vector<std::pair<std::string, double>> planDiagnostics(const WalkingPattern& p, const ModelZmpCheck& z) {
   int overlapping = 0;
   for (bool o : p.torsoHeight().overlapping) overlapping += o;
@@ -81,7 +91,8 @@ std::vector<std::pair<std::string, double>> planDiagnostics(const WalkingPattern
           {"model_zmp_rms[mm]", z.rms * 1e3},
           {"model_zmp_max_inside[mm]", z.maxInside * 1e3},
           {"model_zmp_rms_inside[mm]", z.rmsInside * 1e3},
-          {"model_zmp_leaves_support", z.leavesSupport ? 1.0 : 0.0}};
+          {"model_zmp_leaves_support", z.leavesSupport ? 1.0 : 0.0},
+          {"lateral_jerk_jump[m/s3]", lateralJerkJump(p)}};
 }
 
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt) {

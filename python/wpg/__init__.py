@@ -22,7 +22,7 @@ import numpy as np
 from . import _wpg
 
 __all__ = ["InputError", "IoError", "SimulationError", "Scenario", "Plan", "Run", "Simulation", "load_scenario",
-           "plan", "simulate", "load_sweep", "data_path"]
+           "plan", "footholds", "simulate", "load_sweep", "data_path"]
 
 InputError = _wpg.InputError  #: bad input (a ValueError): the message names the file, the field and the problem
 IoError = _wpg.IoError  #: reading or writing failed on the system's side (an OSError)
@@ -85,6 +85,18 @@ def plan(scenario, collocation=None, zmp_ends="corrected", vertical="limits", ho
     and .diagnostics (the names of `wpg plan --summary`).
     """
     return _wpg.plan(scenario, collocation or "", zmp_ends, vertical, horizon)
+
+
+def footholds(arrays):
+    """The footholds of a plan's arrays (Plan.arrays): a list of (position (3,) [m], "left" or
+    "right"), a foot's position at the middle of each of its contact phases, in time order per foot."""
+    out = []
+    for side in ("left", "right"):
+        contact = np.asarray(arrays[side + "_contact"]) > 0.5
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], contact.astype(int), [0]))))
+        for begin, end in zip(edges[::2], edges[1::2]):
+            out.append((arrays[side + "_foot"][(begin + end - 1) // 2], side))
+    return out
 
 
 def _run(scenario, collocation=None, zmp_ends="corrected", vertical="limits", horizon=0, sensors="lola",

@@ -1,6 +1,6 @@
 # Type stubs of the package wpg (python/wpg/__init__.py).
 import os
-from typing import Any, Dict, List, Optional, Union
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 import mujoco
 import numpy as np
@@ -21,6 +21,8 @@ class Run:
     log_units: Dict[str, str]
     @property
     def fell(self) -> bool: ...
+
+def footholds(arrays: Dict[str, np.ndarray]) -> List[Tuple[np.ndarray, str]]: ...
 
 def simulate(scenario: Scenario, collocation: Optional[str] = ..., zmp_ends: str = ..., vertical: str = ...,
              horizon: int = ..., sensors: str = ..., joints: str = ..., controller: Optional[str] = ...,

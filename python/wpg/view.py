@@ -47,17 +47,6 @@ class Controls:
             self.single_steps += 1
 
 
-def footholds(arrays):
-    """The plan's footholds: (position [m], side) at the middle of every contact phase of a foot."""
-    out = []
-    for side in ("left", "right"):
-        contact = arrays[side + "_contact"] > 0.5
-        edges = np.flatnonzero(np.diff(np.concatenate(([0], contact.astype(int), [0]))))
-        for begin, end in zip(edges[::2], edges[1::2]):
-            out.append((arrays[side + "_foot"][(begin + end - 1) // 2], side))
-    return out
-
-
 class Overlay:
     """The plan drawn into the viewer's user scene: footholds (discs, left blue, right orange), the
     planned ZMP path (a line), and every frame the ZMP now: planned (green), measured from the
@@ -74,7 +63,7 @@ class Overlay:
 
         arrays = plan.arrays(0.02)
         self.scene.ngeom = 0
-        for position, side in footholds(arrays):
+        for position, side in wpg.footholds(arrays):
             self._geom(mujoco.mjtGeom.mjGEOM_CYLINDER, [0.05, 0.05, 0.002], position + [0, 0, 0.002], side)
         zmp = arrays["zmp"]
         for a, b in zip(zmp[:-1], zmp[1:]):

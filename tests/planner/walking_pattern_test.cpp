@@ -203,6 +203,33 @@ TEST(ModelZmp, TheCheckOfAPlan) {
   EXPECT_THROW(checkModelZmp(p, robot, 0.0), InvalidArgumentError);
 }
 
+// The jerk jump is the difference of the one-sided third derivatives at each breakpoint, here from
+// finite differences of the sampled CoM acceleration (h = 1 us: truncation h * snap < 1e-3 m/s^3);
+// cubic collocation's jerk jumps, quintic's less (Fig. 8, right).
+TEST(LateralJerkJump, IsTheLargestJerkDiscontinuityAndQuinticsIsSmaller) {
+  const RobotParameters robot = testing::lolaParameters();
+  const Scenario scenario = testing::randomScenario(4, 6);
+  double jumps[2] = {0.0, 0.0};
+  for (CollocationMode mode : {CollocationMode::kCubic, CollocationMode::kQuintic}) {
+    PlannerOptions o;
+    o.collocation = mode;
+    const WalkingPattern p = planWalkingPattern(scenario, robot, o);
+    const double h = 1e-6;
+    double largest = 0.0;
+    const std::vector<double>& t = p.com(1).breakpoints();
+    for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+      const double a = p.sample(t[k]).com.acceleration.y();
+      const double left = (a - p.sample(t[k] - h).com.acceleration.y()) / h;
+      const double right = (p.sample(t[k] + h).com.acceleration.y() - a) / h;
+      largest = std::max(largest, std::abs(right - left));
+    }
+    EXPECT_NEAR(lateralJerkJump(p), largest, 1e-3) << "m/s^3";
+    jumps[mode == CollocationMode::kQuintic] = lateralJerkJump(p);
+  }
+  EXPECT_GT(jumps[0], 0.1) << "m/s^3: cubic's jerk jumps";
+  EXPECT_LT(jumps[1], 0.5 * jumps[0]) << "quintic's at least halves it";
+}
+
 // Why the weight shift: with the paper's timing (the first step's 0.2 T_step of double support
 // right after standing) a consistent start of flat_10_steps' walk (0.3 m steps of 0.8 s) needs a
 // ZMP excursion beyond the soles, which the check reports; with the default weight shift it stays

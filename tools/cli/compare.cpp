@@ -33,17 +33,6 @@ struct CompareRow {
   double jerkJump = 0.0;  ///< largest jump of the lateral CoM jerk at a breakpoint [m/s^3]
 };
 
-/// Largest jump of the lateral CoM jerk at a breakpoint [m/s^3] (Fig. 8's quintic property).
-double lateralJerkJump(const planner::WalkingPattern& pattern) {
-  const planner::PiecewisePolynomial& y = pattern.com(1);
-  double jump = 0.0;
-  for (std::size_t k = 1; k < y.segmentCount(); ++k) {
-    const double h = y.breakpoints()[k] - y.breakpoints()[k - 1];
-    jump = std::max(jump, std::abs(y.segment(k - 1).evaluate(h, 3) - y.segment(k).evaluate(0.0, 3)));
-  }
-  return jump;
-}
-
 const char* verticalName(planner::VerticalBounds v) {
   return v == planner::VerticalBounds::kLimits ? "limits" : "stretched";
 }
@@ -57,7 +46,7 @@ void run(CompareRow& row, const Inputs& in) {
   loop.onStep = [&](const sim::StepRecord&) { stopIfInterrupted(); };
   std::optional<planner::WalkingPattern> walked;
   row.summary = sim::runScenario(one.scenario, in.robot, row.options, *simulation, loop, in.replan, &walked);
-  row.jerkJump = lateralJerkJump(*walked);
+  row.jerkJump = planner::lateralJerkJump(*walked);
   row.seed = in.loop.sensors.seed;
 }
 

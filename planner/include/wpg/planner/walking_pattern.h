@@ -153,10 +153,14 @@ class WalkingPattern {
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
 
+/// The largest jump of the lateral CoM jerk d^3 y_CoM/dt^3 at a breakpoint of its spline [m/s^3]:
+/// zero for C4-smooth quintic collocation between foot-motion control points, not for cubic (Fig. 8).
+double lateralJerkJump(const WalkingPattern& pattern);
+
 /// The plan's consistency with its model and its limits by name with unit, in the order `wpg plan
 /// --summary` writes them (Python's Plan.diagnostics): end_time[s], knots, the eq. (5) residual
-/// RMS, the z_t limits' least distance and overlaps, and `check`'s model-ZMP deviations [mm]
-/// (model_zmp_leaves_support 1 or 0).
+/// RMS, the z_t limits' least distance and overlaps, `check`'s model-ZMP deviations [mm]
+/// (model_zmp_leaves_support 1 or 0) and lateral_jerk_jump[m/s3].
 std::vector<std::pair<std::string, double>> planDiagnostics(const WalkingPattern& pattern, const ModelZmpCheck& check);
 
 /// Stages 1, 2, 3.1, 4.1, 3.2, 4.2, 5 (Fig. 3), each timed.
