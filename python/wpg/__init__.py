@@ -183,8 +183,9 @@ class Simulation:
     .summary.
 
     .model and .data are a mujoco.MjModel (a copy of the simulated model, made once) and a
-    mujoco.MjData mirrored from the simulation at every .sync() (and after every .step()), so that
-    mujoco.Renderer and mujoco.viewer work on them. Forces a viewer writes into data.xfrc_applied
+    mujoco.MjData mirrored from the simulation after every .step() (its state and kinematics; call
+    .sync(full=True) for forces, contacts and sensors), so that mujoco.Renderer and mujoco.viewer
+    work on them. Forces a viewer writes into data.xfrc_applied
     reach the simulated robot at the next step.
     """
 
@@ -196,7 +197,7 @@ class Simulation:
         self.model = mujoco.MjModel._from_model_ptr(self._core.copy_model())
         self.data = mujoco.MjData(self.model)
         self._mujoco = mujoco
-        self.sync()
+        self.sync(full=True)
 
     def step(self, n=1):
         """n control ticks (1 ms each); False once the run has ended (a fall, or its end)."""
@@ -205,15 +206,26 @@ class Simulation:
         self.sync()
         return going
 
-    def sync(self):
-        """Copies the simulation's state into .data (qpos, qvel, act, ctrl, time) and runs mj_forward."""
+    def sync(self, full=False):
+        """Copies the simulation's state into .data (qpos, qvel, act, ctrl, time) and computes its
+        kinematics (mj_kinematics, mj_comPos, mj_camlight: what mujoco.Renderer and mujoco.viewer
+        draw from, 4 us); full=True runs mj_forward instead (forces, contacts, sensors: 70 us on the
+        elastic robot)."""
         self.data.qpos[:] = self._core.qpos
         self.data.qvel[:] = self._core.qvel
         if self.model.na:
             self.data.act[:] = self._core.act
         self.data.ctrl[:] = self._core.ctrl
         self.data.time = self._core.time
-        self._mujoco.mj_forward(self.model, self.data)
+        mj = self._mujoco
+        if full:
+            mj.mj_forward(self.model, self.data)
+            return
+        mj.mj_kinematics(self.model, self.data)
+        mj.mj_comPos(self.model, self.data)
+        mj.mj_camlight(self.model, self.data)
+        if self.model.ntendon:
+            mj.mj_tendon(self.model, self.data)
 
     def push(self, body, force, duration):
         """A push on `body` of `force` (3 numbers [N], the scenario's frame) for `duration` [s]."""

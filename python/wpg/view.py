@@ -10,6 +10,7 @@ simulation at the next tick. Closing the window ends the run. Exit code 2 for ba
 """
 import argparse
 import sys
+import threading
 import time
 
 import numpy as np
@@ -68,8 +69,8 @@ class Overlay:
         zmp = arrays["zmp"]
         for a, b in zip(zmp[:-1], zmp[1:]):
             if self.scene.ngeom < self.scene.maxgeom - 3:
-                mujoco.mjv_connector(self._next("path"), mujoco.mjtGeom.mjGEOM_LINE, 3.0, a + [0, 0, 0.003],
-                                     b + [0, 0, 0.003])
+                geom = self._geom(mujoco.mjtGeom.mjGEOM_LINE, [0, 0, 0], [0, 0, 0], "path")
+                mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, 3.0, a + [0, 0, 0.003], b + [0, 0, 0.003])
         self.fixed = self.scene.ngeom
 
     def draw_now(self, zmp):
@@ -88,17 +89,39 @@ class Overlay:
             self.plan_replans = replans
         self.draw_now(sim.zmp)
 
-    def _next(self, colour):
-        geom = self.scene.geoms[self.scene.ngeom]
-        self.scene.ngeom += 1
-        geom.rgba[:] = self.RGBA[colour]
-        return geom
-
     def _geom(self, kind, size, position, colour):
+        """The scene's next geom, every field set (mjv_initGeom: the scene's memory holds old geoms)."""
         import mujoco
 
-        mujoco.mjv_initGeom(self._next(colour), kind, np.asarray(size, float), np.asarray(position, float),
-                            np.eye(3).ravel(), np.asarray(self.RGBA[colour], np.float32))
+        geom = self.scene.geoms[self.scene.ngeom]
+        self.scene.ngeom += 1
+        mujoco.mjv_initGeom(geom, kind, np.asarray(size, float), np.asarray(position, float), np.eye(3).ravel(),
+                            np.asarray(self.RGBA[colour], np.float32))
+        return geom
+
+
+def loop(viewer, sim, speed, period, controls, on_frame):
+    """Steps `sim` at `speed` times real time and draws the overlay until the run ends, the window
+    closes or on_frame returns False."""
+    overlay = Overlay(viewer.user_scn)
+    clock = time.monotonic()  # the wall-clock time of simulated tick 0 at `speed`, moved on by pauses
+    ticks = 0
+    while viewer.is_running() and not sim.ended:
+        if on_frame is not None and on_frame(viewer, sim) is False:
+            break
+        if controls.paused:
+            n, controls.single_steps = controls.single_steps, 0
+            clock = time.monotonic() - ticks * period / speed
+        else:
+            n = max(1, min(int((time.monotonic() - clock) * speed / period) - ticks, 50))
+        with viewer.lock():
+            if n:
+                sim.step(n)
+            overlay.update(sim)
+        ticks += n
+        viewer.sync()
+        ahead = (ticks * period / speed) - (time.monotonic() - clock)
+        time.sleep(ahead if ahead > 0 else (0.01 if controls.paused else 0))
 
 
 def run(a, on_frame=None, controls=None):
@@ -111,26 +134,19 @@ def run(a, on_frame=None, controls=None):
                          sensors=a.sensors, until=a.until)
     controls = controls or Controls()
     period = 0.001  # one control tick [s]
-    with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=controls.key) as viewer:
-        overlay = Overlay(viewer.user_scn)
-        clock = time.monotonic()  # the wall-clock time of simulated tick 0 at --speed, moved on by pauses
-        ticks = 0
-        while viewer.is_running() and not sim.ended:
-            if on_frame is not None and on_frame(viewer, sim) is False:
-                break
-            if controls.paused:
-                n, controls.single_steps = controls.single_steps, 0
-                clock = time.monotonic() - ticks * period / a.speed
-            else:
-                n = max(1, min(int((time.monotonic() - clock) * a.speed / period) - ticks, 50))
-            with viewer.lock():
-                if n:
-                    sim.step(n)
-                overlay.update(sim)
-            ticks += n
-            viewer.sync()
-            ahead = (ticks * period / a.speed) - (time.monotonic() - clock)
-            time.sleep(ahead if ahead > 0 else (0.01 if controls.paused else 0))
+    before = set(threading.enumerate())
+    viewer = mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=controls.key)
+    ui_threads = set(threading.enumerate()) - before
+    try:
+        loop(viewer, sim, a.speed, period, controls, on_frame)
+    finally:
+        # The viewer's thread reads the overlay (viewer.user_scn) until it ends: close it and wait for
+        # it, so that the scene is not freed under it.
+        with viewer.lock():
+            viewer.user_scn.ngeom = 0
+        viewer.close()
+        for thread in ui_threads:
+            thread.join(timeout=10.0)
     return sim.summary
 
 
