@@ -274,6 +274,36 @@ auto dataView(Size size, mjtNum* mjData::*array) {
   };
 }
 
+/// Mirrors the simulation into `mirror` (an mjData of a copy of its model, from mujoco.MjData's
+/// address): first the forces a viewer wrote into mirror->xfrc_applied go to the simulation, then n
+/// ticks, then qpos, qvel, act, ctrl and time come back and the mirror's kinematics are computed
+/// (mj_kinematics, mj_comPos, mj_camlight; `full`: mj_forward). False once the run has ended.
+bool stepMirrored(Run& r, long n, std::uintptr_t modelAddress, std::uintptr_t dataAddress, bool full) {
+  const mjModel* m = reinterpret_cast<const mjModel*>(modelAddress);
+  mjData* mirror = reinterpret_cast<mjData*>(dataAddress);
+  sim::Simulation& s = r.simulation();
+  const mjModel& sm = s.model();
+  if (m->nq != sm.nq || m->nv != sm.nv || m->na != sm.na || m->nu != sm.nu || m->nbody != sm.nbody)
+    throw InputError("Simulation: the mirrored model's sizes are not the simulated model's");
+  mju_copy(s.data().xfrc_applied, mirror->xfrc_applied, 6 * sm.nbody);
+  bool going = true;
+  {
+    py::gil_scoped_release unlocked;
+    going = r.step(n);
+  }
+  const mjData& d = s.data();
+  mju_copy(mirror->qpos, d.qpos, sm.nq), mju_copy(mirror->qvel, d.qvel, sm.nv);
+  mju_copy(mirror->act, d.act, sm.na), mju_copy(mirror->ctrl, d.ctrl, sm.nu);
+  mirror->time = d.time;
+  if (full) {
+    mj_forward(m, mirror);
+  } else {
+    mj_kinematics(m, mirror), mj_comPos(m, mirror), mj_camlight(m, mirror);
+    if (m->ntendon) mj_tendon(m, mirror);
+  }
+  return going;
+}
+
 /// wpg._wpg.Run: the closed loop tick by tick, its outcome, and MuJoCo's state as numpy views.
 void bindRun(py::module_& m) {
   py::class_<Run>(m, "Run")
@@ -297,6 +327,7 @@ void bindRun(py::module_& m) {
       .def("push", [](Run& r, const std::string& body, const Eigen::Vector3d& force,
                       double duration) { r.loop().push(body, force, duration); })
       // A copy of the simulated model for mujoco.MjModel._from_model_ptr, which takes ownership of it.
+      .def("step_mirrored", &stepMirrored)
       .def("copy_model",
            [](Run& r) { return reinterpret_cast<std::uintptr_t>(mj_copyModel(nullptr, &r.simulation().model())); })
       .def_property_readonly("qpos", dataView([](const mjModel& m) { return m.nq; }, &mjData::qpos))

@@ -196,36 +196,19 @@ class Simulation:
         self._core = _run(scenario, **{"log_every": 0, **options})
         self.model = mujoco.MjModel._from_model_ptr(self._core.copy_model())
         self.data = mujoco.MjData(self.model)
-        self._mujoco = mujoco
         self.sync(full=True)
 
     def step(self, n=1):
         """n control ticks (1 ms each); False once the run has ended (a fall, or its end)."""
-        self._core.xfrc_applied[:] = self.data.xfrc_applied.ravel()
-        going = self._core.step(int(n))
-        self.sync()
-        return going
+        return self._core.step_mirrored(int(n), self.model._address, self.data._address, False)
 
     def sync(self, full=False):
         """Copies the simulation's state into .data (qpos, qvel, act, ctrl, time) and computes its
         kinematics (mj_kinematics, mj_comPos, mj_camlight: what mujoco.Renderer and mujoco.viewer
         draw from, 4 us); full=True runs mj_forward instead (forces, contacts, sensors: 70 us on the
-        elastic robot)."""
-        self.data.qpos[:] = self._core.qpos
-        self.data.qvel[:] = self._core.qvel
-        if self.model.na:
-            self.data.act[:] = self._core.act
-        self.data.ctrl[:] = self._core.ctrl
-        self.data.time = self._core.time
-        mj = self._mujoco
-        if full:
-            mj.mj_forward(self.model, self.data)
-            return
-        mj.mj_kinematics(self.model, self.data)
-        mj.mj_comPos(self.model, self.data)
-        mj.mj_camlight(self.model, self.data)
-        if self.model.ntendon:
-            mj.mj_tendon(self.model, self.data)
+        elastic robot). .step() does the former itself; forces in data.xfrc_applied go the other
+        way, into the simulation, at every step."""
+        self._core.step_mirrored(0, self.model._address, self.data._address, bool(full))
 
     def push(self, body, force, duration):
         """A push on `body` of `force` (3 numbers [N], the scenario's frame) for `duration` [s]."""
