@@ -77,7 +77,7 @@ def test_a_perturbation_pushes_the_robot_and_the_viewer_exits_on_request():
                                                                           calm.summary["max_roll[deg]"])
 
 
-def test_the_plan_is_drawn_and_space_pauses_and_the_arrow_steps():
+def test_the_plan_is_drawn_space_pauses_the_arrow_steps_and_closing_ends_the_run():
     scenario = wpg.load_scenario(os.path.join(ROOT, "scenarios", "flat_10_steps.yaml"))
     args = wpg.view.arguments([scenario.source, "--speed", "2", "--sensors", "ideal"])
     controls = wpg.view.Controls()
@@ -93,9 +93,12 @@ def test_the_plan_is_drawn_and_space_pauses_and_the_arrow_steps():
             if len(seen["times"]) == 20:  # twenty frames paused: three steps with the right arrow
                 for _ in range(3):
                     controls.key(wpg.view.KEY_RIGHT)
-        return len(seen["times"]) < 40
+        if len(seen["times"]) == 40:
+            viewer.close()  # what closing the window does: the run ends cleanly, its summary returned
+        return True
 
-    wpg.view.run(args, on_frame=frame, controls=controls)
+    summary = wpg.view.run(args, on_frame=frame, controls=controls)
+    assert not summary["fell"] and len(seen["times"]) == 40
     times = np.array(seen["times"])
     # The first frame after the key may still show the ticks stepped before it; then it stands.
     assert np.ptp(times[1:20]) == 0.0, times[:20]
