@@ -71,6 +71,14 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CONFIG)
   wpg_gtest(wpg_config_tests LABEL config SOURCES config/yaml_config_test.cpp config/sweep_test.cpp
             scenarios/shipped_scenarios_test.cpp
             LIBS wpg::config wpg::controllers)
+  # Seeded random walks over stepping stones (tests/property/): the generator's test, and the
+  # planner's property over them as a program (wpg_plan_random_walks; not a test while the planner
+  # fails it, issue 27).
+  wpg_gtest(wpg_property_tests LABEL config SOURCES property/random_walks_test.cpp LIBS wpg::config wpg::planner)
+  add_executable(wpg_plan_random_walks property/plan_random_walks.cpp)
+  target_include_directories(wpg_plan_random_walks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(wpg_plan_random_walks PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(wpg_plan_random_walks PRIVATE wpg::config wpg::planner wpg_warnings)
 endif()
 
 if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -45,6 +47,8 @@ std::size_t WalkingPattern::phaseAt(double t) const {
   return it == feet_.phases.end() ? feet_.phases.size() - 1 : static_cast<std::size_t>(it - feet_.phases.begin());
 }
 
+int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
+
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
   const PointMotion* bodies[3] = {&sample.rmt, &sample.left.motion, &sample.right.motion};
   const double masses[3] = {robot.torsoMass, robot.footMass, robot.footMass};
@@ -64,6 +68,53 @@ Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& rob
   const Eigen::Vector3d L = torsoMomentRate(rotation, robot.torsoInertia);
   moment += Eigen::Vector2d(-L.y(), L.x());
   return moment / force;
+}
+
+namespace {
+
+std::string number(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+/// The control point where z_t is farthest beyond z_t,min or z_t,max (Stage 3.2's limits without
+/// their safety distances; 1 um of tolerance), if any: where the two cross, no torso height fits.
+void torsoHeightViolations(const WalkingPattern& p, std::vector<PlanViolation>& out) {
+  const TorsoHeight& h = p.torsoHeight();
+  double worst = 1e-6;
+  std::optional<std::size_t> at;
+  for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
+    const double z = h.z_t.evaluate(h.controlTimes[k]), beyond = std::max(h.zMin[k] - z, z - h.zMax[k]);
+    if (beyond > worst) worst = beyond, at = k;
+  }
+  if (!at) return;
+  const std::size_t k = *at;
+  const double z = h.z_t.evaluate(h.controlTimes[k]);
+  const std::string what =
+      h.zMin[k] > h.zMax[k]
+          ? "the torso-height limits cross (z_t,min " + number(h.zMin[k], 4) + " m above z_t,max " +
+                number(h.zMax[k], 4) + " m): no torso height fits both legs"
+          : "z_t = " + number(z, 4) + " m is " + number(worst * 1e3, 1) + " mm " +
+                (z < h.zMin[k] ? "below z_t,min " + number(h.zMin[k], 4) : "above z_t,max " + number(h.zMax[k], 4)) +
+                " m (Stage 3.2's limits)";
+  out.push_back({h.controlTimes[k], p.stepAt(h.controlTimes[k]), what});
+}
+
+}  // namespace
+
+std::vector<PlanViolation> planViolations(const WalkingPattern& p, const ModelZmpCheck& z) {
+  std::vector<PlanViolation> out;
+  if (z.maxDeviation > kModelZmpTolerance) {
+    out.push_back({z.timeOfMax, p.stepAt(z.timeOfMax),
+                   "the model ZMP is " + number(z.maxDeviation * 1e3, 1) + " mm from the planned ZMP, beyond " +
+                       number(kModelZmpTolerance * 1e3, 0) + " mm"});
+  }
+  if (z.leavesSupport) {
+    out.push_back({z.firstOutside, p.stepAt(z.firstOutside), "the model ZMP leaves the support polygon"});
+  }
+  torsoHeightViolations(p, out);
+  return out;
 }
 
 double lateralJerkJump(const WalkingPattern& pattern) {

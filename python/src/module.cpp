@@ -154,6 +154,19 @@ py::dict diagnostics(const Plan& p) {
   return d;
 }
 
+/// The limits and consistency conditions the plan breaks (planner::planViolations), as wpg plan
+/// reports them (its exit code 6).
+py::list violations(const Plan& p) {
+  py::list out;
+  for (const planner::PlanViolation& v :
+       planner::planViolations(*p.pattern, planner::checkModelZmp(*p.pattern, p.robot, 0.001))) {
+    py::dict d;
+    d["time"] = v.time, d["step"] = v.step, d["what"] = v.what;
+    out.append(d);
+  }
+  return out;
+}
+
 /// What the closed loop runs with: the CLI's --controller, --sensors, --model-error, --joints, --replan.
 struct LoopSetup {
   std::string model, controllerModel, controller, sensors, modelError;
@@ -366,7 +379,8 @@ PYBIND11_MODULE(_wpg, m) {
       .def("sample", [](const Plan& p, double t) { return sampleDict(p.pattern->sample(t)); })
       .def("arrays", [](const Plan& p, double dt) { return arrays(*p.pattern, dt); })
       .def_property_readonly("stage_times", [](const Plan& p) { return stageTimes(p.pattern->stageTimes()); })
-      .def_property_readonly("diagnostics", &diagnostics);
+      .def_property_readonly("diagnostics", &diagnostics)
+      .def_property_readonly("violations", &violations);
   m.def("plan", &plan);
 
   py::class_<LoopSetup>(m, "LoopSetup")

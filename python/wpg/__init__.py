@@ -81,8 +81,9 @@ def plan(scenario, collocation=None, zmp_ends="corrected", vertical="limits", ho
     horizon: steps per plan (0: the scenario's). With a horizon or a command, the first plan.
     Returns a Plan: .sample(t) (t [s]), .arrays(dt) (dt [s]: a dict of numpy arrays, (N,) or
     (N, 3): t, phase (1 double support), stance (0 left, 1 right), left_foot, right_foot, rmt, com,
-    zmp [m], their velocities and accelerations, torso (roll, pitch, yaw) [rad]), .stage_times [s]
-    and .diagnostics (the names of `wpg plan --summary`).
+    zmp [m], their velocities and accelerations, torso (roll, pitch, yaw) [rad]), .stage_times [s],
+    .diagnostics (the names of `wpg plan --summary`) and .violations (the limits and consistency
+    conditions it breaks, each {time [s], step, what}: those for which `wpg plan` exits 6).
     """
     return _wpg.plan(scenario, collocation or "", zmp_ends, vertical, horizon)
 

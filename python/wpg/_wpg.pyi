@@ -24,6 +24,7 @@ class Plan:
     end_time: float
     stage_times: Dict[str, float]
     diagnostics: Dict[str, float]
+    violations: List[Dict[str, Any]]  # time [s], step (-1: the final double support), what
     def sample(self, t: float) -> Dict[str, Any]: ...
     def arrays(self, dt: float) -> Dict[str, np.ndarray]: ...
 

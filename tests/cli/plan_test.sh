@@ -17,12 +17,26 @@ check "csv has one row per 0.02 s (0.3 s weight shift + 9 s -> 466 rows, got $ro
 check "no temporary file left" test ! -e "$work/flat.csv.partial"
 "$wpg" plan "$root/scenarios/flat_10_steps.yaml" --collocation cubic >"$work/out" 2>&1
 check "cubic collocation runs" grep -q "collocation       cubic" "$work/out"
+# Every shipped scenario plans within its limits and consistent with its model, both modes (exit 0).
+for file in "$root"/scenarios/*.yaml; do
+  for mode in quintic cubic; do
+    "$wpg" plan "$file" --collocation "$mode" >"$work/out" 2>&1
+    check "$(basename "$file") $mode: exit 0, no violation" test $? -eq 0
+  done
+done
+# A walk of the random-walk property test (tests/property) whose cubic plan broke its limits: exit 6.
+"$wpg" plan "$root/tests/property/fixed/random_walk_81.yaml" --collocation cubic >"$work/out" 2>&1
+check "random_walk_81 cubic: exit 6" test $? -eq 6
+check "random_walk_81 cubic: the step and the limit named" grep -qE "random_walk_81.yaml: steps\[[0-9]+\], t = " "$work/out"
 # The paper's Stage 4 (no boundary corrections) is inconsistent at the ends, the default is not.
 "$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --summary "$work/corrected.csv" >"$work/out" 2>&1
 corrected=$(csv_value "$work/corrected.csv" "model_zmp_max[mm]")
 check "plan --summary: the printed maximum is the CSV's" \
   grep -q "^model ZMP         max $(printf '%.1f' "$corrected") mm" "$work/out"
 "$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --zmp-ends as-planned --summary "$work/as_planned.csv" >"$work/out" 2>&1
+check "--zmp-ends as-planned: the plan breaks its consistency, exit 6" test $? -eq 6
+check "--zmp-ends as-planned: the step and the limit named" \
+  grep -qE "platform_12_5cm.yaml: steps\[0\], t = 0\.[0-9]+ s: the model ZMP is [0-9.]+ mm from the planned ZMP, beyond 25 mm" "$work/out"
 asPlanned=$(csv_value "$work/as_planned.csv" "model_zmp_max[mm]")
 check "--zmp-ends: corrected within 25 mm ($corrected), as-planned beyond 100 mm ($asPlanned)" \
   awk -v c="$corrected" -v a="$asPlanned" 'BEGIN { exit !(c != "" && a != "" && c <= 25 && a > 100) }'

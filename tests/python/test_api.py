@@ -172,3 +172,15 @@ def test_the_simulation_gives_the_zmp_now_and_the_plan_in_force():
     assert np.linalg.norm(sim.zmp["measured"] - planned[:2]) < 0.05, sim.zmp
     assert np.linalg.norm(sim.zmp["desired"] - planned[:2]) < 0.05, sim.zmp
     assert sim.plan().end_time == pytest.approx(wpg.plan(s).end_time, abs=1e-12)
+
+
+def test_plan_violations_are_wpg_plans(cli):
+    """Plan.violations lists what `wpg plan` reports before it exits 6; none for a shipped scenario."""
+    assert wpg.plan(wpg.load_scenario(scenario("platform_12_5cm"))).violations == []
+    walk = os.path.join(os.path.dirname(scenario("x")), "..", "tests", "property", "fixed", "random_walk_81.yaml")
+    broken = wpg.plan(wpg.load_scenario(walk), collocation="cubic").violations
+    done = cli("plan", walk, "--collocation", "cubic")
+    assert done.returncode == 6 and broken
+    for v in broken:
+        step = "steps[%d]" % v["step"] if v["step"] >= 0 else "the final double support"
+        assert "%s, t = %.3f s: %s" % (step, v["time"], v["what"]) in done.stderr

@@ -20,7 +20,9 @@ const char* const kExitCodes =
     "exit codes: 0 done; 1 the robot fell (sim, snapshot, compare), a run failed (sweep) or the report's\n"
     "robot fell (report); 2 bad input (a message names the file, field or option and the problem);\n"
     "3 internal error (a bug); 4 I/O failed (disk full, directory gone, ffmpeg or python died);\n"
-    "5 the simulation failed (MuJoCo met a bad number); 130 interrupted (SIGINT, SIGTERM).\n"
+    "5 the simulation failed (MuJoCo met a bad number); 6 the plan breaks its own limits or consistency\n"
+    "(plan: the model ZMP beyond 25 mm or outside the support, z_t beyond its limits); 130 interrupted\n"
+    "(SIGINT, SIGTERM).\n"
     "Nothing half-written is left behind.\n";
 
 namespace {

@@ -67,6 +67,17 @@ struct PlanArguments {
   int repeat = 1;
 };
 
+/// Exit code 6 and a line per violation when the plan breaks its own limits or consistency.
+int reportViolations(const std::string& source, const std::vector<planner::PlanViolation>& violations) {
+  for (const planner::PlanViolation& v : violations) {
+    const std::string step = v.step >= 0 ? "steps[" + std::to_string(v.step) + "]" : "the final double support";
+    std::fprintf(stderr, "wpg: %s: %s, t = %.3f s: %s\n", source.c_str(), step.c_str(), v.time, v.what.c_str());
+  }
+  if (!violations.empty())
+    std::fprintf(stderr, "wpg: %s: the plan breaks its own limits or consistency (exit code 6)\n", source.c_str());
+  return violations.empty() ? 0 : 6;
+}
+
 int plan(const PlanArguments& a) {
   const Inputs in = loadInputs(a.scenario, &a.planner, nullptr);
   if (!a.csv.empty()) sim::checkWritable(a.csv);  // before the work: a bad path is bad input
@@ -90,7 +101,7 @@ int plan(const PlanArguments& a) {
     writePlanCsv(a.csv, pattern, a.dt);
     std::printf("csv               %s (every %.3f s)\n", a.csv.c_str(), a.dt);
   }
-  return 0;
+  return reportViolations(a.scenario.scenario, planner::planViolations(pattern, z));
 }
 
 }  // namespace

@@ -137,6 +137,8 @@ class WalkingPattern {
   /// Smallest distance of z_t to z_t,min or z_t,max over the control points where the limits
   /// do not overlap [m] (negative: a limit is exceeded).
   double minimumLimitDistance() const;
+  /// The step (index into the scenario's steps) under way at time t; -1 in the final double support.
+  int stepAt(double t) const;
 
  private:
   std::size_t phaseAt(double t) const;
@@ -152,6 +154,22 @@ class WalkingPattern {
 
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
+
+/// How far the model ZMP may be from the planned ZMP in a plan that is consistent with its model [m].
+constexpr double kModelZmpTolerance = 0.025;
+
+/// A limit or consistency condition a plan breaks, where.
+struct PlanViolation {
+  double time = 0.0;  ///< [s]
+  int step = -1;      ///< the step at `time` (-1: the final double support)
+  std::string what;   ///< the limit, with the numbers
+};
+
+/// The conditions `pattern` breaks: the model ZMP farther than kModelZmpTolerance from the planned
+/// ZMP (the worst time) or outside the support polygon (the first time) by `check`, z_t beyond
+/// z_t,min or z_t,max or the two crossing at a control point (the worst one). Empty: none. The
+/// paper's Stage 4 (ZmpEnds::kAsPlanned) breaks the first at its ends (planner.md).
+std::vector<PlanViolation> planViolations(const WalkingPattern& pattern, const ModelZmpCheck& check);
 
 /// The largest jump of the lateral CoM jerk d^3 y_CoM/dt^3 at a breakpoint of its spline [m/s^3]:
 /// zero for C4-smooth quintic collocation between foot-motion control points, not for cubic (Fig. 8).
