@@ -339,6 +339,40 @@ class FootReader {
 
 }  // namespace
 
+namespace {
+
+/// Limits the change of h.controlValues between neighbours to maxChange [m] keeping the ends, each
+/// point within its band: [z_t,min + safety, z_t,max - safety] (where the limits cross, the interval
+/// between them), narrowed by a forward and a backward pass to the values from which the
+/// neighbours' bands can be reached (so that a drop of the limits is anticipated). Where no value
+/// fits, the change limit wins (the violation is reported by planViolations).
+void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double>& v = h.controlValues;
+  const std::size_t n = v.size() - 1;
+  std::vector<double> lo(n + 1), hi(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double a = h.zMin[k] + safety, b = h.zMax[k] - safety;
+    lo[k] = std::min(a, b), hi[k] = std::max(a, b);
+    if (!std::isfinite(lo[k]) || !std::isfinite(hi[k])) lo[k] = -kInf, hi[k] = kInf;
+  }
+  lo[0] = hi[0] = v[0], lo[n] = hi[n] = v[n];
+  for (std::size_t k = 1; k <= n; ++k) {
+    lo[k] = std::max(lo[k], lo[k - 1] - maxChange), hi[k] = std::min(hi[k], hi[k - 1] + maxChange);
+  }
+  for (std::size_t k = n; k-- > 0;) {
+    lo[k] = std::max(lo[k], lo[k + 1] - maxChange), hi[k] = std::min(hi[k], hi[k + 1] + maxChange);
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    double low = v[k - 1] - maxChange, high = v[k - 1] + maxChange;
+    if (lo[k] <= hi[k] && std::max(low, lo[k]) <= std::min(high, hi[k])) low = std::max(low, lo[k]), high = std::min(high, hi[k]);
+    v[k] = std::clamp(v[k], low, high);
+  }
+  v[n] = std::clamp(v[n], v[n - 1] - maxChange, v[n - 1] + maxChange);
+}
+
+}  // namespace
+
 SagittalLeg sagittalLeg(const FootTrajectory& foot, double t, double x_t, double y_t, const RobotParameters& robot,
                         const Eigen::Vector3d& torsoAxis) {
   const FootState state{foot.x.evaluate(t),   foot.y.evaluate(t),     foot.z.evaluate(t),
@@ -393,16 +427,18 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     }
     result.controlValues.push_back(value);
   }
-  // The ends are the standing poses (or the given start state); then the change between
-  // neighbours is limited so that the torso never needs to fall faster than under gravity between
-  // control points.
+  // The start is the standing pose (or the given start state), the end the standing pose within
+  // the end's limits (feet at different heights may not allow z_t,des there); between them the
+  // change between neighbours is limited so that the torso never needs to fall faster than under
+  // gravity between control points, looking ahead to the limits (limitChangeWithinBands).
   result.controlValues.front() = start ? start->value : z_t_des.evaluate(0.0);
   result.controlValues.back() = z_t_des.evaluate(T);
-  const double maxChange = 0.5 * robot.gravity * dt * dt;
-  for (std::size_t k = 1; k < result.controlValues.size(); ++k) {
-    const double previous = result.controlValues[k - 1];
-    result.controlValues[k] = std::clamp(result.controlValues[k], previous - maxChange, previous + maxChange);
+  const std::size_t n = result.controlValues.size() - 1;
+  if (!result.overlapping[n]) {
+    result.controlValues.back() = std::clamp(result.controlValues.back(), result.zMin[n] + robot.torsoHeightSafety,
+                                             result.zMax[n] - robot.torsoHeightSafety);
   }
+  limitChangeWithinBands(result, robot.torsoHeightSafety, 0.5 * robot.gravity * dt * dt);
   result.z_t = interpolateQuintic(result.controlTimes, result.controlValues,
                                   start ? *start : BoundaryTriple{result.controlValues.front(), 0.0, 0.0},
                                   {result.controlValues.back(), 0.0, 0.0});

@@ -228,6 +228,42 @@ TEST(PlanTorsoHeightWithinLimits, ControlPointsRespectTheLimitsAndTheSplineIsC4)
   }
 }
 
+/// Stage 3.2's torso height for `s` with its provisional horizontal motion (quintic).
+TorsoHeight torsoHeightOf(const Scenario& s, const RobotParameters& robot) {
+  const FootMotion feet = planFootMotion(s, robot);
+  const ZmpPlan zmp = planZmp(s, feet, robot);
+  const PiecewisePolynomial z_des = planTorsoHeight(s, feet, robot);
+  const HorizontalMotion provisional = collocateHorizontal(feet, zmp, z_des, robot, CollocationMode::kQuintic, 0.2);
+  return planTorsoHeightWithinLimits(feet, provisional, z_des, robot, 0.1);
+}
+
+// Walks that end with the feet at different heights, and walks down steps whose upper limit drops
+// faster than gravity lets z_t fall between control points: every control point (the end's too)
+// within [z_t,min + safety, z_t,max - safety], the change between neighbours within g dt^2 / 2.
+// Before the look-ahead (the bands' backward pass) and the end's projection, z_t ended up to 39 mm
+// above z_t,max on such walks (issue 27's random walks).
+TEST(PlanTorsoHeightWithinLimits, UnevenEndsAndDropsStayWithinTheLimits) {
+  const RobotParameters robot = lolaParameters();
+  const double maxChange = 0.5 * robot.gravity * 0.01;
+  const std::vector<std::vector<std::pair<Side, Eigen::Vector3d>>> walks = {
+      // the last step 15 cm down beside the other foot: the end stands on uneven footholds
+      {{Side::kRight, {0.3, -0.1, 0.0}}, {Side::kLeft, {0.6, 0.1, 0.0}}, {Side::kRight, {0.6, -0.1, -0.15}}},
+      // 10 cm up with the last step, the other foot staying low
+      {{Side::kRight, {0.3, -0.1, 0.0}}, {Side::kLeft, {0.6, 0.1, 0.10}}},
+      // down two 15 cm steps in a row
+      {{Side::kRight, {0.3, -0.1, -0.15}}, {Side::kLeft, {0.6, 0.1, -0.15}}, {Side::kRight, {0.9, -0.1, -0.3}},
+       {Side::kLeft, {1.2, 0.1, -0.3}}}};
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    const TorsoHeight h = torsoHeightOf(testing::straightWalk(walks[w]), robot);
+    for (std::size_t k = 1; k < h.controlTimes.size(); ++k) {
+      ASSERT_FALSE(h.overlapping[k]) << "walk " << w << " k " << k;
+      EXPECT_LE(std::abs(h.controlValues[k] - h.controlValues[k - 1]), maxChange + 1e-15) << "walk " << w;
+      EXPECT_GE(h.controlValues[k], h.zMin[k] + robot.torsoHeightSafety - 1e-12) << "walk " << w << " k " << k;
+      EXPECT_LE(h.controlValues[k], h.zMax[k] - robot.torsoHeightSafety + 1e-12) << "walk " << w << " k " << k;
+    }
+  }
+}
+
 // The torso's inclination in a leg's plane: its pitch for a foot facing the torso's way, its roll
 // (with the sign of a pitch about the foot's y axis) for a foot turned by 90 degrees.
 TEST(SagittalLeg, TheTorsoInclinationIsTheTorsoAxisInTheLegsPlane) {
