@@ -49,6 +49,31 @@ std::size_t WalkingPattern::phaseAt(double t) const {
 
 int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
 
+namespace {
+
+/// The step under way at t (-1: the final double support).
+int stepOf(const FootMotion& feet, double t) {
+  for (const SupportPhase& p : feet.phases)
+    if (t < p.end) return p.step;
+  return feet.phases.back().step;
+}
+
+/// Refuses a walk where the legs cannot reach the footholds: z_t,min above z_t,max (without the
+/// safety distances) at a control point of Stage 3.2, no torso height fits both legs there.
+void requireReachableHeights(const TorsoHeight& h, const FootMotion& feet) {
+  for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
+    if (h.zMin[k] <= h.zMax[k]) continue;
+    const int step = stepOf(feet, h.controlTimes[k]);
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(3) << (step >= 0 ? "steps[" + std::to_string(step) + "]" : "the final double support")
+      << ", t = " << h.controlTimes[k] << " s: the legs cannot reach the footholds (Stage 3.2: z_t,min "
+      << std::setprecision(4) << h.zMin[k] << " m above z_t,max " << h.zMax[k] << " m)";
+    throw InvalidArgumentError(o.str());
+  }
+}
+
+}  // namespace
+
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
   const PointMotion* bodies[3] = {&sample.rmt, &sample.left.motion, &sample.right.motion};
   const double masses[3] = {robot.torsoMass, robot.footMass, robot.footMass};
@@ -252,6 +277,7 @@ WalkingPattern planStages(const Scenario& scenario, const RobotParameters& robot
       planTorsoHeightWithinLimits(feet, provisional, z_des, robot, options.controlPointSpacing, scenario.torsoLean,
                                   options.vertical, from ? std::optional<BoundaryTriple>(from->z_t) : std::nullopt);
   times.torsoHeightLimits = secondsSince(start);
+  requireReachableHeights(height, feet);
 
   start = Clock::now();
   HorizontalMotion horizontal =

@@ -24,10 +24,13 @@ for file in "$root"/scenarios/*.yaml; do
     check "$(basename "$file") $mode: exit 0, no violation" test $? -eq 0
   done
 done
-# A walk of the random-walk property test (tests/property) whose cubic plan broke its limits: exit 6.
+# A walk of the random-walk property (tests/property) whose legs cannot reach its second foothold
+# (the feet 0.92 m apart): refused as bad input, the step and the limit named (it planned nonsense
+# with exit 0 before).
 "$wpg" plan "$root/tests/property/fixed/random_walk_81.yaml" --collocation cubic >"$work/out" 2>&1
-check "random_walk_81 cubic: exit 6" test $? -eq 6
-check "random_walk_81 cubic: the step and the limit named" grep -qE "random_walk_81.yaml: steps\[[0-9]+\], t = " "$work/out"
+check "random_walk_81: refused, exit 2" test $? -eq 2
+check "random_walk_81: the step and the limit named" \
+  grep -qE "random_walk_81.yaml.*: steps\[1\], t = [0-9.]+ s: the legs cannot reach the footholds" "$work/out"
 # The paper's Stage 4 (no boundary corrections) is inconsistent at the ends, the default is not.
 "$wpg" plan "$root/scenarios/platform_12_5cm.yaml" --summary "$work/corrected.csv" >"$work/out" 2>&1
 corrected=$(csv_value "$work/corrected.csv" "model_zmp_max[mm]")

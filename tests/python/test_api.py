@@ -176,11 +176,14 @@ def test_the_simulation_gives_the_zmp_now_and_the_plan_in_force():
 
 def test_plan_violations_are_wpg_plans(cli):
     """Plan.violations lists what `wpg plan` reports before it exits 6; none for a shipped scenario."""
-    assert wpg.plan(wpg.load_scenario(scenario("platform_12_5cm"))).violations == []
-    walk = os.path.join(os.path.dirname(scenario("x")), "..", "tests", "property", "fixed", "random_walk_81.yaml")
-    broken = wpg.plan(wpg.load_scenario(walk), collocation="cubic").violations
-    done = cli("plan", walk, "--collocation", "cubic")
+    platform = wpg.load_scenario(scenario("platform_12_5cm"))
+    assert wpg.plan(platform).violations == []
+    broken = wpg.plan(platform, zmp_ends="as-planned").violations  # the paper's Stage 4: inconsistent ends
+    done = cli("plan", scenario("platform_12_5cm"), "--zmp-ends", "as-planned")
     assert done.returncode == 6 and broken
     for v in broken:
         step = "steps[%d]" % v["step"] if v["step"] >= 0 else "the final double support"
         assert "%s, t = %.3f s: %s" % (step, v["time"], v["what"]) in done.stderr
+    walk = os.path.join(os.path.dirname(scenario("x")), "..", "tests", "property", "fixed", "random_walk_81.yaml")
+    with pytest.raises(wpg.InputError, match=r"steps\[1\], t = [0-9.]+ s: the legs cannot reach the footholds"):
+        wpg.plan(wpg.load_scenario(walk))

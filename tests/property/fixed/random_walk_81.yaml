@@ -1,5 +1,5 @@
-# Kept by the random-walk property test (tests/property/random_walks_test.cpp, seed 81): its cubic plan
-# breaks its limits (wpg plan exits 6; issue 27).
+# Kept from the random-walk property (tests/property, seed 81): the feet end up 0.92 m apart, which
+# the legs cannot reach; refused by the planner with the step named (it planned nonsense before).
 format: wpg-scenario 1
 name: random_walk_81
 step_height: 0.07902166056
