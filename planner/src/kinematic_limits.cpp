@@ -365,7 +365,8 @@ void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
   }
   for (std::size_t k = 1; k < n; ++k) {
     double low = v[k - 1] - maxChange, high = v[k - 1] + maxChange;
-    if (lo[k] <= hi[k] && std::max(low, lo[k]) <= std::min(high, hi[k])) low = std::max(low, lo[k]), high = std::min(high, hi[k]);
+    if (lo[k] <= hi[k] && std::max(low, lo[k]) <= std::min(high, hi[k]))
+      low = std::max(low, lo[k]), high = std::min(high, hi[k]);
     v[k] = std::clamp(v[k], low, high);
   }
   v[n] = std::clamp(v[n], v[n - 1] - maxChange, v[n - 1] + maxChange);

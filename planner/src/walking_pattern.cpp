@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
-#include <sstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "pipeline.h"
@@ -65,7 +65,8 @@ void requireReachableHeights(const TorsoHeight& h, const FootMotion& feet) {
     if (h.zMin[k] <= h.zMax[k]) continue;
     const int step = stepOf(feet, h.controlTimes[k]);
     std::ostringstream o;
-    o << std::fixed << std::setprecision(3) << (step >= 0 ? "steps[" + std::to_string(step) + "]" : "the final double support")
+    o << std::fixed << std::setprecision(3)
+      << (step >= 0 ? "steps[" + std::to_string(step) + "]" : "the final double support")
       << ", t = " << h.controlTimes[k] << " s: the legs cannot reach the footholds (Stage 3.2: z_t,min "
       << std::setprecision(4) << h.zMin[k] << " m above z_t,max " << h.zMax[k] << " m)";
     throw InvalidArgumentError(o.str());

@@ -251,7 +251,9 @@ TEST(PlanTorsoHeightWithinLimits, UnevenEndsAndDropsStayWithinTheLimits) {
       // 10 cm up with the last step, the other foot staying low
       {{Side::kRight, {0.3, -0.1, 0.0}}, {Side::kLeft, {0.6, 0.1, 0.10}}},
       // down two 15 cm steps in a row
-      {{Side::kRight, {0.3, -0.1, -0.15}}, {Side::kLeft, {0.6, 0.1, -0.15}}, {Side::kRight, {0.9, -0.1, -0.3}},
+      {{Side::kRight, {0.3, -0.1, -0.15}},
+       {Side::kLeft, {0.6, 0.1, -0.15}},
+       {Side::kRight, {0.9, -0.1, -0.3}},
        {Side::kLeft, {1.2, 0.1, -0.3}}}};
   for (std::size_t w = 0; w < walks.size(); ++w) {
     const TorsoHeight h = torsoHeightOf(testing::straightWalk(walks[w]), robot);

@@ -21,9 +21,9 @@
 namespace wpg::testing {
 namespace {
 
-constexpr double kZmpTolerance = 0.025;    // model ZMP against planned [m] (issue 27)
-constexpr double kClearance = 0.01;        // over a stone's edge [m]
-constexpr double kPenetration = 0.0005;    // a sole point below the surface under it [m]
+constexpr double kZmpTolerance = 0.025;  // model ZMP against planned [m] (issue 27)
+constexpr double kClearance = 0.01;      // over a stone's edge [m]
+constexpr double kPenetration = 0.0005;  // a sole point below the surface under it [m]
 
 /// The surface height under (x, y): the highest stone there, else the ground (0) [m].
 double surface(const std::vector<Stone>& stones, const Eigen::Vector2d& p) {
@@ -68,7 +68,8 @@ std::pair<double, double> feetClearance(const planner::WalkingPattern& p, const 
         lowest = std::min(lowest, q.z()), highestSurface = std::max(highestSurface, h);
         lowestSurface = std::min(lowestSurface, h);
       }
-      if (!f->inContact && highestSurface > lowestSurface + 1e-9) clearance = std::min(clearance, lowest - highestSurface);
+      if (!f->inContact && highestSurface > lowestSurface + 1e-9)
+        clearance = std::min(clearance, lowest - highestSurface);
     }
   }
   return {clearance, penetration};
@@ -123,9 +124,9 @@ int runProperty(int n, bool keep) {
         if (!ok) {
           ++failures;
           std::cout << label << ": model ZMP " << 1e3 * z.maxDeviation << " mm at " << z.timeOfMax << " s"
-                        << (z.leavesSupport ? " (leaves the support polygon)" : "") << ", torso-height limit distance "
-                        << p.minimumLimitDistance() << " m, clearance " << clearance << " m, penetration "
-                        << penetration << " m\n";
+                    << (z.leavesSupport ? " (leaves the support polygon)" : "") << ", torso-height limit distance "
+                    << p.minimumLimitDistance() << " m, clearance " << clearance << " m, penetration " << penetration
+                    << " m\n";
           if (keep) std::ofstream(name + ".yaml") << walk.yaml();
         }
         planned += mode == planner::CollocationMode::kQuintic;

@@ -154,9 +154,7 @@ inline RandomWalk WalkGenerator::draw() {
 inline std::string RandomWalk::yaml() const {
   std::ostringstream o;
   o.precision(10);
-  auto pose = [&o](const Foothold& f) {
-    o << "x: " << f.x << ", y: " << f.y << ", z: " << f.z << ", yaw: " << f.yaw;
-  };
+  auto pose = [&o](const Foothold& f) { o << "x: " << f.x << ", y: " << f.y << ", z: " << f.z << ", yaw: " << f.yaw; };
   o << "format: wpg-scenario 1\nname: random_walk_" << seed << "\nstep_height: " << stepHeight
     << "\nfinal_double_support: " << finalDoubleSupport << "\ntorso: {pitch: " << pitch << ", roll: " << roll
     << "}\nstart:\n  left: ";

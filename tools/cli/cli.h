@@ -86,9 +86,9 @@ void addPlannerArguments(CLI::App& command, PlannerArguments& a);
 /// compare, report).
 struct RobotArguments {
   std::string controller = dataPath("models/lola/controller.yaml");
-  std::string sensors = "lola";  ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
-  std::string modelError;        ///< a wpg-model-error file (empty: the nominal robot)
-  bool elasticJoints = true;     ///< --joints elastic (default) or rigid
+  std::string sensors = "lola";       ///< ideal, lola (models/lola/sensors.yaml) or a wpg-sensors file
+  std::string modelError;             ///< a wpg-model-error file (empty: the nominal robot)
+  bool elasticJoints = true;          ///< --joints elastic (default) or rigid
   std::optional<std::uint64_t> seed;  ///< --seed: the sensor noise's (default: the sensors file's)
 };
 void addRobotArguments(CLI::App& command, RobotArguments& a);

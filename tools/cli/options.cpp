@@ -153,7 +153,9 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
           "the sensor noise's seed, a whole number >= 0 (default: the sensors file's seed:)")
       ->check(CLI::Validator(
           [](std::string& s) {
-            return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos ? "" : "expected a whole number >= 0, got " + s;
+            return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos
+                       ? ""
+                       : "expected a whole number >= 0, got " + s;
           },
           ""))
       ->type_name("N");
