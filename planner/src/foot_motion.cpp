@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "wpg/error.h"
@@ -27,6 +28,35 @@ double toeAngleForStepUp(double heightChange) { return std::max(3.0 * heightChan
 double maxToeAngle(double stepLength, double heightChange, double footLength) {
   if (heightChange < 0.0) return 0.0;
   return toeAngleForStepLength(stepLength, footLength) + toeAngleForStepUp(heightChange);
+}
+
+double highestTerrainBetween(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
+                             const FootGeometry& foot) {
+  const Eigen::Vector2d a = from.position.head<2>(), b = to.position.head<2>();
+  const double length = (b - a).norm();
+  const double heading = length > 1e-9 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : from.yaw;
+  const Eigen::Vector2d u(std::cos(heading), std::sin(heading)), n(-u.y(), u.x());
+  // The swept sole as a rectangle along u: half extents of the sole along u and n, the larger of
+  // the two footholds' (their yaws relative to the path).
+  double alongU = 0.0, alongN = 0.0;
+  for (double yaw : {from.yaw, to.yaw}) {
+    const double c = std::abs(std::cos(yaw - heading)), s = std::abs(std::sin(yaw - heading));
+    alongU = std::max(alongU, 0.5 * (c * foot.length + s * foot.width));
+    alongN = std::max(alongN, 0.5 * (s * foot.length + c * foot.width));
+  }
+  const Eigen::Vector2d centre = 0.5 * (a + b);
+  const double halfU = 0.5 * length + alongU, halfN = alongN;
+  double highest = -std::numeric_limits<double>::infinity();
+  for (const TerrainBox& box : terrain) {
+    // Separating axes of the rectangle and the axis-aligned box: x, y, u, n.
+    const Eigen::Vector2d d = box.center.head<2>() - centre, h = 0.5 * box.size.head<2>();
+    const bool apart = std::abs(d.x()) > halfU * std::abs(u.x()) + halfN * std::abs(n.x()) + h.x() ||
+                       std::abs(d.y()) > halfU * std::abs(u.y()) + halfN * std::abs(n.y()) + h.y() ||
+                       std::abs(d.dot(u)) > halfU + h.x() * std::abs(u.x()) + h.y() * std::abs(u.y()) ||
+                       std::abs(d.dot(n)) > halfN + h.x() * std::abs(n.x()) + h.y() * std::abs(n.y());
+    if (!apart) highest = std::max(highest, box.top());
+  }
+  return highest;
 }
 
 double footRotationCompensation(double maxRotation, double footLength) {
@@ -137,7 +167,10 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     h.maxFootRotation = maxFootRotation(h.stepLength);
     const double rise = to.position.z() - from.position.z();
     h.maxToeAngle = maxToeAngle(h.stepLength, rise, robot.foot.length);
-    h.maxFootHeight = maxFootHeight(from.position.z(), to.position.z(), scenario.stepHeight,
+    // A box between the footholds higher than both is cleared as the higher foothold would be.
+    const double obstacle = highestTerrainBetween(from, to, scenario.terrain, robot.foot);
+    const bool over = obstacle > std::max(from.position.z(), to.position.z()) + kEdgeRise;
+    h.maxFootHeight = maxFootHeight(over ? obstacle : from.position.z(), to.position.z(), scenario.stepHeight,
                                     footRotationCompensation(h.maxFootRotation, robot.foot.length));
     motion.heuristics.push_back(h);
 
@@ -151,9 +184,13 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     // the sole clears the edge between the two heights. Otherwise the horizontal motion ends at
     // 90 % and the foot comes down onto its foothold vertically: a real foot that touches down
     // early (a sagging leg, the heel first) then still lands where planned instead of short.
-    const double tPeak = rise > kEdgeRise ? tLiftOff + 0.4 * ss : rise < -kEdgeRise ? tLiftOff + 0.6 * ss : tMid;
-    const double tTravelStart = rise > kEdgeRise ? tLiftOff + 0.25 * ss : tLiftOff;
-    const double tTravelEnd = rise < -kEdgeRise ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
+    // Over a box higher than both footholds it rises first and travels first (25 % to 75 %).
+    const double tPeak = over                ? tMid
+                         : rise > kEdgeRise  ? tLiftOff + 0.4 * ss
+                         : rise < -kEdgeRise ? tLiftOff + 0.6 * ss
+                                             : tMid;
+    const double tTravelStart = rise > kEdgeRise || over ? tLiftOff + 0.25 * ss : tLiftOff;
+    const double tTravelEnd = rise < -kEdgeRise || over ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
 
     // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
     // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.

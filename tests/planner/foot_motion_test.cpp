@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
@@ -119,6 +120,41 @@ TEST(PlanFootMotion, SeededRandomSequencesAreC2AndMeetTheFootholds) {
     for (std::size_t k = 1; k < m.phases.size(); ++k) EXPECT_EQ(m.phases[k].start, m.phases[k - 1].end);
     EXPECT_EQ(m.phases.back().end, m.endTime);
   }
+}
+
+// A 10 cm box between two footholds on the floor (the right foot steps over it): the swing foot's
+// peak is the box's top + Delta z_step + the heel compensation, and while the sole is over the box
+// its lowest corner stays above the box by at least Delta z_step / 2 (the quintic's rise by the
+// time the travel reaches the box). Boxes beside the path are ignored. Before, the swing height
+// was the footholds' alone and the sole went through such boxes (issue 27's random walks).
+TEST(PlanFootMotion, TheSwingFootClearsABoxBetweenTheFootholds) {
+  const RobotParameters robot = lolaParameters();
+  Scenario s = testing::straightWalk({{Side::kRight, {0.6, -0.1, 0.0}}, {Side::kLeft, {0.6, 0.1, 0.0}}});
+  TerrainBox box;
+  box.center = {0.3, -0.1, 0.05}, box.size = {0.1, 0.3, 0.1};
+  TerrainBox beside;
+  beside.center = {0.3, -1.0, 0.2}, beside.size = {0.1, 0.3, 0.4};
+  s.terrain = {box, beside};
+  EXPECT_DOUBLE_EQ(highestTerrainBetween(s.startRight, s.steps[0].target, s.terrain, robot.foot), 0.1);
+  EXPECT_EQ(highestTerrainBetween(s.startRight, s.steps[0].target, {beside}, robot.foot),
+            -std::numeric_limits<double>::infinity());
+  const FootMotion m = planFootMotion(s, robot);
+  const StepHeuristics& h = m.heuristics[0];
+  EXPECT_NEAR(h.maxFootHeight, 0.1 + s.stepHeight + footRotationCompensation(h.maxFootRotation, robot.foot.length),
+              1e-12);
+  double lowestAbove = 1e9;
+  for (double t = m.phases[1].start; t < m.phases[1].end; t += 0.001) {
+    const Eigen::Vector3d p = m.right.position(t);
+    const Eigen::Matrix3d R = m.right.orientation(t).toRotationMatrix();
+    for (double u : {-0.5, 0.5}) {
+      for (double v : {-0.5, 0.5}) {
+        const Eigen::Vector3d corner = p + R * Eigen::Vector3d(u * robot.foot.length, v * robot.foot.width, 0.0);
+        if (std::abs(corner.x() - 0.3) < 0.05) lowestAbove = std::min(lowestAbove, corner.z() - 0.1);
+      }
+    }
+  }
+  EXPECT_GT(lowestAbove, 0.5 * s.stepHeight) << "m above the box";
+  EXPECT_LT(lowestAbove, 1.0) << "the sole passes over the box";
 }
 
 TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {

@@ -57,6 +57,13 @@ double footRotationCompensation(double maxRotation, double footLength);
 /// z_F,max,i = max(z_F,i, z_F,i+1) + Delta z_step + Delta z_F,comp,i [m].
 double maxFootHeight(double zFrom, double zTo, double stepHeight, double compensation);
 
+/// The highest top of the terrain boxes under the sole's path from `from` to `to` (the sole swept
+/// along the straight line between the footholds, turned by the larger of their yaws relative to
+/// it), or -infinity if none [m]. Where it is above both footholds, the swing foot clears it as it
+/// clears an edge stepping up (planFootMotion).
+double highestTerrainBetween(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
+                             const FootGeometry& foot);
+
 /// The heuristic values of one step (for diagnostics and Fig. 4).
 struct StepHeuristics {
   double stepLength = 0.0;       ///< L_step,i [m]
