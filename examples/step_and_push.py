@@ -21,16 +21,16 @@ def main(argv=None):
     while sim.plan_time < 2.0:  # into the first steps' single support
         sim.step(10)
     sim.push("torso", [0.0, a.force, 0.0], 0.1)
-    roll, offset = [], []
+    offset = []
     while sim.plan_time < 3.0 and not sim.ended:
         sim.step(1)
-        roll.append(sim.summary["max_roll[deg]"])
         zmp = sim.zmp
         offset.append(float(np.linalg.norm(zmp["measured"] - zmp["planned"][:2])))
         if a.picture and abs(sim.plan_time - 2.2) < 5e-4:
             save_picture(sim, a.picture)
     print("push %.0f N for 0.1 s at t = 2.0 s: largest torso roll %.2f deg, measured ZMP up to %.1f mm off the "
-          "plan, %s" % (a.force, roll[-1], 1000 * np.nanmax(offset), "FELL" if sim.summary["fell"] else "walks on"))
+          "plan, %s" % (a.force, sim.summary["max_roll[deg]"], 1000 * np.nanmax(offset),
+                        "FELL" if sim.summary["fell"] else "walks on"))
     return sim
 
 

@@ -41,21 +41,20 @@ WalkingPattern::WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHe
       times_(times),
       lean_(lean) {}
 
-std::size_t WalkingPattern::phaseAt(double t) const {
-  const auto it = std::upper_bound(feet_.phases.begin(), feet_.phases.end(), t,
-                                   [](double time, const SupportPhase& p) { return time < p.end; });
-  return it == feet_.phases.end() ? feet_.phases.size() - 1 : static_cast<std::size_t>(it - feet_.phases.begin());
-}
-
-int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
-
 namespace {
 
-/// The step under way at t (-1: the final double support).
-int stepOf(const FootMotion& feet, double t) {
-  for (const SupportPhase& p : feet.phases)
-    if (t < p.end) return p.step;
-  return feet.phases.back().step;
+/// The support phase under way at t (the last one from its end on).
+std::size_t phaseIndex(const FootMotion& feet, double t) {
+  const auto it = std::upper_bound(feet.phases.begin(), feet.phases.end(), t,
+                                   [](double time, const SupportPhase& p) { return time < p.end; });
+  return it == feet.phases.end() ? feet.phases.size() - 1 : static_cast<std::size_t>(it - feet.phases.begin());
+}
+
+/// `v` with `digits` decimals.
+std::string number(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
 }
 
 /// Refuses a walk where the legs cannot reach the footholds: z_t,min above z_t,max (without the
@@ -63,17 +62,22 @@ int stepOf(const FootMotion& feet, double t) {
 void requireReachableHeights(const TorsoHeight& h, const FootMotion& feet) {
   for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
     if (h.zMin[k] <= h.zMax[k]) continue;
-    const int step = stepOf(feet, h.controlTimes[k]);
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(3)
-      << (step >= 0 ? "steps[" + std::to_string(step) + "]" : "the final double support")
-      << ", t = " << h.controlTimes[k] << " s: the legs cannot reach the footholds (Stage 3.2: z_t,min "
-      << std::setprecision(4) << h.zMin[k] << " m above z_t,max " << h.zMax[k] << " m)";
-    throw InvalidArgumentError(o.str());
+    const int step = feet.phases[phaseIndex(feet, h.controlTimes[k])].step;
+    throw InvalidArgumentError(stepName(step) + ", t = " + number(h.controlTimes[k], 3) +
+                               " s: the legs cannot reach the footholds (Stage 3.2: z_t,min " + number(h.zMin[k], 4) +
+                               " m above z_t,max " + number(h.zMax[k], 4) + " m)");
   }
 }
 
 }  // namespace
+
+std::size_t WalkingPattern::phaseAt(double t) const { return phaseIndex(feet_, t); }
+
+std::string stepName(int step) {
+  return step >= 0 ? "steps[" + std::to_string(step) + "]" : "the final double support";
+}
+
+int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
 
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
   const PointMotion* bodies[3] = {&sample.rmt, &sample.left.motion, &sample.right.motion};
@@ -97,12 +101,6 @@ Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& rob
 }
 
 namespace {
-
-std::string number(double v, int digits) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
 
 /// The control point where z_t is farthest beyond z_t,min or z_t,max (Stage 3.2's limits without
 /// their safety distances; 1 um of tolerance), if any: where the two cross, no torso height fits.

@@ -5,10 +5,14 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-import pytest
+# Mesa's surfaceless EGL (tools/debian-packages.txt) for mujoco.Renderer: MuJoCo reads it when it
+# is first imported, so it is set before anything imports it.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
-import wpg
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import wpg  # noqa: E402
 
 ROOT = os.environ.get("WPG_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
 EXAMPLES = os.path.join(ROOT, "examples")
@@ -43,8 +47,7 @@ def test_compare_modes_pairs_seeds_and_gives_a_verdict(capsys):
     assert capsys.readouterr().out.count("quintic - cubic") == len(compare_modes.METRICS)
 
 
-def test_step_and_push_tilts_the_robot_and_renders_it(tmp_path, monkeypatch):
-    monkeypatch.setenv("MUJOCO_GL", "egl")  # Mesa's surfaceless EGL (tools/debian-packages.txt)
+def test_step_and_push_tilts_the_robot_and_renders_it(tmp_path):
     calm = step_and_push.main(["--force", "0"]).summary["max_roll[deg]"]
     pushed = step_and_push.main(["--force", "80", "--picture", str(tmp_path / "push.png")])
     assert not pushed.summary["fell"] and pushed.summary["max_roll[deg]"] > 1.5 * calm, calm

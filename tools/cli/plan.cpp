@@ -70,8 +70,8 @@ struct PlanArguments {
 /// Exit code 6 and a line per violation when the plan breaks its own limits or consistency.
 int reportViolations(const std::string& source, const std::vector<planner::PlanViolation>& violations) {
   for (const planner::PlanViolation& v : violations) {
-    const std::string step = v.step >= 0 ? "steps[" + std::to_string(v.step) + "]" : "the final double support";
-    std::fprintf(stderr, "wpg: %s: %s, t = %.3f s: %s\n", source.c_str(), step.c_str(), v.time, v.what.c_str());
+    std::fprintf(stderr, "wpg: %s: %s, t = %.3f s: %s\n", source.c_str(), planner::stepName(v.step).c_str(), v.time,
+                 v.what.c_str());
   }
   if (!violations.empty())
     std::fprintf(stderr, "wpg: %s: the plan breaks its own limits or consistency (exit code 6)\n", source.c_str());

@@ -158,6 +158,10 @@ ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters
 /// How far the model ZMP may be from the planned ZMP in a plan that is consistent with its model [m].
 constexpr double kModelZmpTolerance = 0.025;
 
+/// How messages name step k of a scenario: "steps[k]" (the file's field), and "the final double
+/// support" for -1.
+std::string stepName(int step);
+
 /// A limit or consistency condition a plan breaks, where.
 struct PlanViolation {
   double time = 0.0;  ///< [s]
