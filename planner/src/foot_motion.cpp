@@ -1,9 +1,12 @@
 #include "wpg/planner/foot_motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "wpg/error.h"
 
@@ -30,14 +33,14 @@ double maxToeAngle(double stepLength, double heightChange, double footLength) {
   return toeAngleForStepLength(stepLength, footLength) + toeAngleForStepUp(heightChange);
 }
 
-double highestTerrainBetween(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
-                             const FootGeometry& foot) {
+TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
+                                    const FootGeometry& foot) {
   const Eigen::Vector2d a = from.position.head<2>(), b = to.position.head<2>();
   const double length = (b - a).norm();
   const double heading = length > 1e-9 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : from.yaw;
   const Eigen::Vector2d u(std::cos(heading), std::sin(heading)), n(-u.y(), u.x());
-  // The swept sole as a rectangle along u: half extents of the sole along u and n, the larger of
-  // the two footholds' (their yaws relative to the path).
+  // The swept sole as a rectangle along u: half extents of the sole's circumscribed square turned
+  // to either foothold's yaw (the yaw turns while the foot travels), along u and n.
   double alongU = 0.0, alongN = 0.0;
   for (double yaw : {from.yaw, to.yaw}) {
     const double c = std::abs(std::cos(yaw - heading)), s = std::abs(std::sin(yaw - heading));
@@ -46,17 +49,22 @@ double highestTerrainBetween(const FootPose& from, const FootPose& to, const std
   }
   const Eigen::Vector2d centre = 0.5 * (a + b);
   const double halfU = 0.5 * length + alongU, halfN = alongN;
-  double highest = -std::numeric_limits<double>::infinity();
+  TerrainAlongSwing along;
   for (const TerrainBox& box : terrain) {
     // Separating axes of the rectangle and the axis-aligned box: x, y, u, n.
     const Eigen::Vector2d d = box.center.head<2>() - centre, h = 0.5 * box.size.head<2>();
-    const bool apart = std::abs(d.x()) > halfU * std::abs(u.x()) + halfN * std::abs(n.x()) + h.x() ||
-                       std::abs(d.y()) > halfU * std::abs(u.y()) + halfN * std::abs(n.y()) + h.y() ||
+    const double reachX = halfU * std::abs(u.x()) + halfN * std::abs(n.x());
+    const double reachY = halfU * std::abs(u.y()) + halfN * std::abs(n.y());
+    const bool apart = std::abs(d.x()) > reachX + h.x() || std::abs(d.y()) > reachY + h.y() ||
                        std::abs(d.dot(u)) > halfU + h.x() * std::abs(u.x()) + h.y() * std::abs(u.y()) ||
                        std::abs(d.dot(n)) > halfN + h.x() * std::abs(n.x()) + h.y() * std::abs(n.y());
-    if (!apart) highest = std::max(highest, box.top());
+    if (apart) continue;
+    along.highest = std::max(along.highest, box.top());
+    along.boxes.push_back(box);
+    // The rectangle inside the box's footprint: no edge of this box under the path.
+    along.edge = along.edge || std::abs(d.x()) + reachX > h.x() || std::abs(d.y()) + reachY > h.y();
   }
-  return highest;
+  return along;
 }
 
 double footRotationCompensation(double maxRotation, double footLength) {
@@ -100,6 +108,10 @@ class StationarySpline {
     return PiecewisePolynomial(times_, std::move(segments));
   }
   double lastTime() const { return times_.back(); }
+  /// Adds the other spline's control points after this one's.
+  void append(const StationarySpline& other) {
+    for (std::size_t k = 0; k < other.times_.size(); ++k) add(other.times_[k], other.values_[k]);
+  }
   double lastValue() const { return values_.back(); }
 
  private:
@@ -119,6 +131,150 @@ struct FootSplines {
 /// yaw_to expressed within pi of yaw_from, so the foot turns the short way.
 double unwrapNear(double yawFrom, double yawTo) { return yawFrom + std::remainder(yawTo - yawFrom, 2.0 * M_PI); }
 
+/// How deep the sole's lowest point lies below the reference point (sole centre) of a foot whose
+/// heel segment is pitched by phi_F - phi_T and toe segment by phi_F (R_y, positive: toes down) [m].
+double soleDepth(double phi_F, double phi_T, const FootGeometry& foot) {
+  const double heelPitch = phi_F - phi_T, joint = foot.heelLength - 0.5 * foot.length;
+  const double heelEnd = -0.5 * foot.length * std::sin(heelPitch), toeJoint = joint * std::sin(heelPitch);
+  return std::max({0.0, heelEnd, toeJoint, toeJoint + foot.toeLength() * std::sin(phi_F)});
+}
+
+/// One swing's vertical profile: the reference point's height and the sole's two angles.
+struct SwingProfile {
+  StationarySpline z, phi_F, phi_T;
+};
+
+/// The straight travel of a swing in the horizontal plane: from a to b and from yaw0 to yaw1, in
+/// the window [start, end] with a stationary quintic time scaling.
+struct Travel {
+  Eigen::Vector2d a, b;
+  double yaw0 = 0.0, yaw1 = 0.0, start = 0.0, end = 0.0;
+};
+
+/// Whether the sole at time t is at least kEdgeClearance above the highest of the boxes under it
+/// where an edge is under it (the surface differs between points of its axis-aligned bounding
+/// box); z,
+/// phi_F, phi_T: the swing's profile, scaling: the travel's time scaling on [0, 1].
+bool clearsEdges(const std::array<PiecewisePolynomial, 3>& profile, const Polynomial& scaling, const Travel& travel,
+                 const std::vector<TerrainBox>& boxes, const FootGeometry& foot, double t) {
+  constexpr double kEdgeClearance = 0.012;  // m: 1 cm over every edge, 2 mm for the sampling
+  const double f = scaling.evaluate(std::clamp((t - travel.start) / (travel.end - travel.start), 0.0, 1.0));
+  const Eigen::Vector2d p = travel.a + f * (travel.b - travel.a);
+  const double yaw = travel.yaw0 + f * (travel.yaw1 - travel.yaw0);
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  const Eigen::Vector2d half(0.5 * (c * foot.length + s * foot.width), 0.5 * (s * foot.length + c * foot.width));
+  // The surface under 5 x 3 points of the box: the highest top there, -inf off every box.
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  double highest = kNone, lowest = std::numeric_limits<double>::infinity();
+  for (double u : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+    for (double w : {-1.0, 0.0, 1.0}) {
+      const Eigen::Vector2d q = p + Eigen::Vector2d(u * half.x(), w * half.y());
+      double surface = kNone;
+      for (const TerrainBox& box : boxes) {
+        const Eigen::Vector2d d = (box.center.head<2>() - q).cwiseAbs(), h = 0.5 * box.size.head<2>();
+        if (d.x() <= h.x() && d.y() <= h.y()) surface = std::max(surface, box.top());
+      }
+      highest = std::max(highest, surface), lowest = std::min(lowest, surface);
+    }
+  }
+  const bool edge = highest > lowest + 1e-9;
+  if (!edge) return true;
+  const double depth = soleDepth(profile[1].evaluate(t), profile[2].evaluate(t), foot);
+  return profile[0].evaluate(t) - depth >= highest + kEdgeClearance;
+}
+
+/// Narrows the travel window until the sole clears every edge under it (clearsEdges, every 5 ms of
+/// [liftOff, touchDown]): a failure before the peak starts the travel later, one after it ends
+/// the travel earlier, by 2 % of the swing each time, down to a window of 20 % of the swing.
+void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<TerrainBox>& boxes, const FootGeometry& foot,
+                double liftOff, double touchDown, double tPeak) {
+  const std::array<PiecewisePolynomial, 3> profile{v.z.build(), v.phi_F.build(), v.phi_T.build()};
+  const Polynomial scaling = Polynomial::quinticHermite(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+  const double ss = touchDown - liftOff;
+  while (travel.end - travel.start > 0.2 * ss) {
+    double failed = -1.0;
+    for (double t = liftOff; t <= touchDown && failed < 0.0; t += 0.005) {
+      if (!clearsEdges(profile, scaling, travel, boxes, foot, t)) failed = t;
+    }
+    if (failed < 0.0) return;
+    (failed < tPeak ? travel.start : travel.end) += (failed < tPeak ? 0.02 : -0.02) * ss;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
+constexpr double kEdgeRise = 0.01;           // m: smaller height changes count as flat
+
+/// One step's swing, from `from` to `to`, in [tStart, tStart + T): appends its control points to
+/// the swing foot's splines and returns the step's heuristics and its liftoff time.
+std::pair<StepHeuristics, double> addSwing(FootSplines& sw, const FootPose& from, const FootPose& to, double tStart,
+                                           double T, const Scenario& scenario, const RobotParameters& robot) {
+  StepHeuristics h;
+  h.stepLength = (to.position.head<2>() - from.position.head<2>()).norm();
+  h.maxFootRotation = maxFootRotation(h.stepLength);
+  const double rise = to.position.z() - from.position.z();
+  h.maxToeAngle = maxToeAngle(h.stepLength, rise, robot.foot.length);
+  // A box between the footholds higher than both is cleared as the higher foothold would be.
+  const TerrainAlongSwing along = terrainAlongSwing(from, to, scenario.terrain, robot.foot);
+  const double top = std::max({along.highest, from.position.z(), to.position.z()});
+  const bool over = along.highest > std::max(from.position.z(), to.position.z()) + kEdgeRise;
+  h.maxFootHeight = maxFootHeight(top, to.position.z(), scenario.stepHeight,
+                                  footRotationCompensation(h.maxFootRotation, robot.foot.length));
+
+  const double tLiftOff = tStart + kDoubleSupportShare * T, ss = (1.0 - kDoubleSupportShare) * T;
+  const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = tStart + T;
+  // Onto a higher foothold the foot rises first (peak at 40 % of SS, horizontal motion from
+  // 25 %), onto a lower one it travels first (horizontal motion done at 75 %, peak at 60 %).
+  // Otherwise the horizontal motion ends at 90 % and the foot comes down onto its foothold
+  // vertically: a real foot that touches down early (a sagging leg, the heel first) then still
+  // lands where planned instead of short. Over a box higher than both footholds it rises first
+  // and travels first (25 % to 75 %). Where the path crosses an edge, the travel (and the turn)
+  // is narrowed until the sole passes every edge under it 1 cm above (clearEdges).
+  const double tPeak = over                ? tMid
+                       : rise > kEdgeRise  ? tLiftOff + 0.4 * ss
+                       : rise < -kEdgeRise ? tLiftOff + 0.6 * ss
+                                           : tMid;
+  double tTravelStart = rise > kEdgeRise || over ? tLiftOff + 0.25 * ss : tLiftOff;
+  double tTravelEnd = rise < -kEdgeRise || over ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
+
+  // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
+  // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
+  const Eigen::Vector2d toeJoint(robot.foot.heelLength - 0.5 * robot.foot.length, robot.leg.l[0]);
+  const double c = std::cos(h.maxToeAngle), s = std::sin(h.maxToeAngle);
+  const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
+  const Eigen::Vector2d lifted = toeJoint + Eigen::Vector2d(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
+  const Eigen::Vector3d liftOff =
+      from.position + Eigen::Vector3d(std::cos(from.yaw) * lifted.x(), std::sin(from.yaw) * lifted.x(), lifted.y());
+
+  // Toes up for a heel strike on an early contact, flat again when the foot starts its vertical
+  // descent (90 % of SS): turning back only at touchdown would put the heel below the ground
+  // before it (z and phi_F both approach their end values like (t_end - t)^3, phi_F on half the
+  // time scale, and L_heel phi_F,max 8 > z_F,max for LOLA's steps).
+  SwingProfile v;
+  v.z.add(tLiftOff, liftOff.z()), v.z.add(tPeak, h.maxFootHeight), v.z.add(tEnd, to.position.z());
+  v.phi_T.add(tLiftOff, -h.maxToeAngle), v.phi_T.add(tMid, 0.0), v.phi_T.add(tEnd, 0.0);
+  v.phi_F.add(tLiftOff, 0.0), v.phi_F.add(tHeelStrike, -h.maxFootRotation);
+  v.phi_F.add(tLiftOff + 0.9 * ss, 0.0), v.phi_F.add(tEnd, 0.0);
+  double tTurnStart = tLiftOff, tTurnEnd = tEnd;
+  if (along.edge) {
+    Travel travel{liftOff.head<2>(), to.position.head<2>(), from.yaw, to.yaw, tTravelStart, tTravelEnd};
+    clearEdges(travel, v, along.boxes, robot.foot, tLiftOff, tEnd, tPeak);
+    tTravelStart = tTurnStart = travel.start, tTravelEnd = tTurnEnd = travel.end;
+  }
+
+  sw.hold(tStart);
+  sw.x.add(tLiftOff, liftOff.x()), sw.y.add(tLiftOff, liftOff.y());
+  sw.x.add(tTravelStart, liftOff.x()), sw.y.add(tTravelStart, liftOff.y());
+  sw.x.add(tTravelEnd, to.position.x()), sw.y.add(tTravelEnd, to.position.y());
+  sw.x.add(tEnd, to.position.x()), sw.y.add(tEnd, to.position.y());
+  sw.z.append(v.z), sw.phi_T.append(v.phi_T), sw.phi_F.append(v.phi_F);
+  sw.yaw.add(tTurnStart, from.yaw), sw.yaw.add(tTurnEnd, to.yaw), sw.yaw.add(tEnd, to.yaw);
+  return {h, tLiftOff};
+}
+
 }  // namespace
 
 FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot) {
@@ -129,9 +285,6 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
   if (!(scenario.initialDoubleSupport >= 0.0 && std::isfinite(scenario.initialDoubleSupport))) {
     throw InvalidArgumentError("planFootMotion: the initial double support must last >= 0 s");
   }
-  constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
-  constexpr double kEdgeRise = 0.01;           // m: smaller height changes count as flat
-
   FootMotion motion;
   FootSplines splines[2];  // [left, right]
   FootPose pose[2] = {scenario.startLeft, scenario.startRight};
@@ -145,10 +298,6 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     splines[f].phi_F.add(0.0, 0.0);
     splines[f].phi_T.add(0.0, 0.0);
   }
-
-  // The toe joint relative to the reference point (sole centre), in the foot frame.
-  const Eigen::Vector2d toeJoint(robot.foot.heelLength - 0.5 * robot.foot.length, robot.leg.l[0]);
-
   double t = 0.0;
   motion.stepTimes.push_back(t);
   for (std::size_t i = 0; i < scenario.steps.size(); ++i) {
@@ -158,75 +307,12 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     }
     const int swing = step.side == Side::kLeft ? 0 : 1;
     const Side stance = step.side == Side::kLeft ? Side::kRight : Side::kLeft;
-    const FootPose from = pose[swing];
     FootPose to = step.target;
-    to.yaw = unwrapNear(from.yaw, to.yaw);
-
-    StepHeuristics h;
-    h.stepLength = (to.position.head<2>() - from.position.head<2>()).norm();
-    h.maxFootRotation = maxFootRotation(h.stepLength);
-    const double rise = to.position.z() - from.position.z();
-    h.maxToeAngle = maxToeAngle(h.stepLength, rise, robot.foot.length);
-    // A box between the footholds higher than both is cleared as the higher foothold would be.
-    const double obstacle = highestTerrainBetween(from, to, scenario.terrain, robot.foot);
-    const bool over = obstacle > std::max(from.position.z(), to.position.z()) + kEdgeRise;
-    h.maxFootHeight = maxFootHeight(over ? obstacle : from.position.z(), to.position.z(), scenario.stepHeight,
-                                    footRotationCompensation(h.maxFootRotation, robot.foot.length));
-    motion.heuristics.push_back(h);
-
+    to.yaw = unwrapNear(pose[swing].yaw, to.yaw);
     // The first step's double support begins with the initial weight shift.
-    const double T = step.duration, shift = i == 0 ? scenario.initialDoubleSupport : 0.0;
-    const double tLiftOff = t + shift + kDoubleSupportShare * T;
-    const double ss = (1.0 - kDoubleSupportShare) * T;
-    const double tMid = tLiftOff + 0.5 * ss, tHeelStrike = tLiftOff + 0.75 * ss, tEnd = t + shift + T;
-    // Onto a higher foothold the foot rises first (peak at 40 % of SS, horizontal motion from
-    // 25 %), onto a lower one it travels first (horizontal motion done at 75 %, peak at 60 %):
-    // the sole clears the edge between the two heights. Otherwise the horizontal motion ends at
-    // 90 % and the foot comes down onto its foothold vertically: a real foot that touches down
-    // early (a sagging leg, the heel first) then still lands where planned instead of short.
-    // Over a box higher than both footholds it rises first and travels first (25 % to 75 %).
-    const double tPeak = over                ? tMid
-                         : rise > kEdgeRise  ? tLiftOff + 0.4 * ss
-                         : rise < -kEdgeRise ? tLiftOff + 0.6 * ss
-                                             : tMid;
-    const double tTravelStart = rise > kEdgeRise || over ? tLiftOff + 0.25 * ss : tLiftOff;
-    const double tTravelEnd = rise < -kEdgeRise || over ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
-
-    // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
-    // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
-    const double c = std::cos(h.maxToeAngle), s = std::sin(h.maxToeAngle);
-    const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
-    const Eigen::Vector2d lifted = toeJoint + Eigen::Vector2d(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
-    const Eigen::Vector3d liftOff =
-        from.position + Eigen::Vector3d(std::cos(from.yaw) * lifted.x(), std::sin(from.yaw) * lifted.x(), lifted.y());
-
-    FootSplines& sw = splines[swing];
-    sw.hold(t);
-    sw.x.add(tLiftOff, liftOff.x());
-    sw.y.add(tLiftOff, liftOff.y());
-    sw.z.add(tLiftOff, liftOff.z());
-    sw.x.add(tTravelStart, liftOff.x());
-    sw.y.add(tTravelStart, liftOff.y());
-    sw.phi_T.add(tLiftOff, -h.maxToeAngle);
-    sw.phi_T.add(tMid, 0.0);
-    // Toes up for a heel strike on an early contact, flat again when the foot starts its vertical
-    // descent (90 % of SS): turning back only at touchdown would put the heel below the ground
-    // before it (z and phi_F both approach their end values like (t_end - t)^3, phi_F on half the
-    // time scale, and L_heel phi_F,max 8 > z_F,max for LOLA's steps).
-    const double tFlat = tLiftOff + 0.9 * ss;
-    sw.phi_F.add(tLiftOff, 0.0);
-    sw.phi_F.add(tHeelStrike, -h.maxFootRotation);
-    sw.phi_F.add(tFlat, 0.0);
-    sw.z.add(tPeak, h.maxFootHeight);
-    sw.z.add(tEnd, to.position.z());
-    sw.x.add(tTravelEnd, to.position.x());
-    sw.y.add(tTravelEnd, to.position.y());
-    sw.x.add(tEnd, to.position.x());
-    sw.y.add(tEnd, to.position.y());
-    sw.yaw.add(tLiftOff, from.yaw);
-    sw.yaw.add(tEnd, to.yaw);
-    sw.phi_T.add(tEnd, 0.0);
-
+    const double shift = i == 0 ? scenario.initialDoubleSupport : 0.0, tEnd = t + shift + step.duration;
+    const auto [h, tLiftOff] = addSwing(splines[swing], pose[swing], to, t + shift, step.duration, scenario, robot);
+    motion.heuristics.push_back(h);
     motion.phases.push_back({t, tLiftOff, true, stance, static_cast<int>(i)});
     motion.phases.push_back({tLiftOff, tEnd, false, stance, static_cast<int>(i)});
     pose[swing] = to;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "wpg/error.h"
 #include "wpg/planner/spline_interpolation.h"
@@ -341,21 +343,26 @@ class FootReader {
 
 namespace {
 
+/// The band a control point k must stay in: [z_t,min + safety, z_t,max - safety]; where the limits
+/// come closer than twice the safety, between the limits themselves; where they cross, between
+/// them [m] (-inf, inf where a limit is not finite).
+std::pair<double, double> bandOf(const TorsoHeight& h, std::size_t k, double safety) {
+  const double a = h.zMin[k] + safety, b = h.zMax[k] - safety;
+  if (!std::isfinite(a) || !std::isfinite(b))
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  if (a <= b) return {a, b};
+  return {std::min(h.zMin[k], h.zMax[k]), std::max(h.zMin[k], h.zMax[k])};
+}
+
 /// Limits the change of h.controlValues between neighbours to maxChange [m] keeping the ends, each
-/// point within its band: [z_t,min + safety, z_t,max - safety] (where the limits cross, the interval
-/// between them), narrowed by a forward and a backward pass to the values from which the
+/// point within its band (bandOf), narrowed by a forward and a backward pass to the values from which the
 /// neighbours' bands can be reached (so that a drop of the limits is anticipated). Where no value
 /// fits, the change limit wins (the violation is reported by planViolations).
 void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double>& v = h.controlValues;
   const std::size_t n = v.size() - 1;
   std::vector<double> lo(n + 1), hi(n + 1);
-  for (std::size_t k = 0; k <= n; ++k) {
-    const double a = h.zMin[k] + safety, b = h.zMax[k] - safety;
-    lo[k] = std::min(a, b), hi[k] = std::max(a, b);
-    if (!std::isfinite(lo[k]) || !std::isfinite(hi[k])) lo[k] = -kInf, hi[k] = kInf;
-  }
+  for (std::size_t k = 0; k <= n; ++k) std::tie(lo[k], hi[k]) = bandOf(h, k, safety);
   lo[0] = hi[0] = v[0], lo[n] = hi[n] = v[n];
   for (std::size_t k = 1; k <= n; ++k) {
     lo[k] = std::max(lo[k], lo[k - 1] - maxChange), hi[k] = std::min(hi[k], hi[k - 1] + maxChange);
@@ -370,6 +377,54 @@ void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
     v[k] = std::clamp(v[k], low, high);
   }
   v[n] = std::clamp(v[n], v[n - 1] - maxChange, v[n - 1] + maxChange);
+}
+
+/// The torso's vertical acceleration the control points may ask for, a share of g: their second
+/// differences stay below kMaxBendAcceleration g dt^2.
+constexpr double kMaxBendAcceleration = 0.25;
+
+/// Limits the second differences of h.controlValues to maxBend [m] (|z_k-1 - 2 z_k + z_k+1|, so that
+/// the interpolating quintic does not ring), keeping the ends and each point within its band (as
+/// bandOf) and the change between neighbours within maxChange: cyclic projections onto each bend's
+/// slab (along (1, -2, 1)), each change's slab and the bands, the first `held` points and the end
+/// held, until no bend exceeds the limit by 0.1 mm or after 100 sweeps. The bands win
+/// where both cannot hold.
+void limitBendWithinBands(TorsoHeight& h, double safety, double maxBend, double maxChange, std::size_t held) {
+  std::vector<double>& v = h.controlValues;
+  const std::size_t n = v.size() - 1;
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    double worst = 0.0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const double bend = v[k - 1] - 2.0 * v[k] + v[k + 1];
+      if (std::abs(bend) <= maxBend) continue;
+      worst = std::max(worst, std::abs(bend) - maxBend);
+      const double excess = bend - std::copysign(maxBend, bend);
+      if (k < held) continue;
+      const double w0 = k - 1 < held ? 0.0 : 1.0, w2 = k + 1 == n ? 0.0 : 1.0;
+      const double step = excess / (w0 + 4.0 + w2);
+      v[k - 1] -= w0 * step, v[k] += 2.0 * step, v[k + 1] -= w2 * step;
+      for (std::size_t j = k - 1; j <= k + 1; ++j) {
+        if (j < held || j == n) continue;
+        const auto [lo, hi] = bandOf(h, j, safety);
+        v[j] = std::clamp(v[j], lo, hi);
+      }
+    }
+    for (std::size_t k = held; k <= n; ++k) {  // and the change limit's slabs
+      const double change = v[k] - v[k - 1];
+      if (std::abs(change) <= maxChange) continue;
+      worst = std::max(worst, std::abs(change) - maxChange);
+      const double excess = change - std::copysign(maxChange, change);
+      const double w0 = k - 1 < held ? 0.0 : 1.0, w1 = k == n ? 0.0 : 1.0;
+      if (w0 + w1 == 0.0) continue;
+      v[k - 1] += w0 * excess / (w0 + w1), v[k] -= w1 * excess / (w0 + w1);
+      for (std::size_t j : {k - 1, k}) {
+        if (j < held || j == n) continue;
+        const auto [lo, hi] = bandOf(h, j, safety);
+        v[j] = std::clamp(v[j], lo, hi);
+      }
+    }
+    if (worst < 1e-4) break;
+  }
 }
 
 }  // namespace
@@ -440,6 +495,9 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
                                              result.zMax[n] - robot.torsoHeightSafety);
   }
   limitChangeWithinBands(result, robot.torsoHeightSafety, 0.5 * robot.gravity * dt * dt);
+  // (A start state's velocity fixes the second point too.)
+  limitBendWithinBands(result, robot.torsoHeightSafety, kMaxBendAcceleration * robot.gravity * dt * dt,
+                       0.5 * robot.gravity * dt * dt, start ? 2 : 1);
   result.z_t = interpolateQuintic(result.controlTimes, result.controlValues,
                                   start ? *start : BoundaryTriple{result.controlValues.front(), 0.0, 0.0},
                                   {result.controlValues.back(), 0.0, 0.0});

@@ -135,8 +135,8 @@ TEST(PlanFootMotion, TheSwingFootClearsABoxBetweenTheFootholds) {
   TerrainBox beside;
   beside.center = {0.3, -1.0, 0.2}, beside.size = {0.1, 0.3, 0.4};
   s.terrain = {box, beside};
-  EXPECT_DOUBLE_EQ(highestTerrainBetween(s.startRight, s.steps[0].target, s.terrain, robot.foot), 0.1);
-  EXPECT_EQ(highestTerrainBetween(s.startRight, s.steps[0].target, {beside}, robot.foot),
+  EXPECT_DOUBLE_EQ(terrainAlongSwing(s.startRight, s.steps[0].target, s.terrain, robot.foot).highest, 0.1);
+  EXPECT_EQ(terrainAlongSwing(s.startRight, s.steps[0].target, {beside}, robot.foot).highest,
             -std::numeric_limits<double>::infinity());
   const FootMotion m = planFootMotion(s, robot);
   const StepHeuristics& h = m.heuristics[0];

@@ -1,8 +1,10 @@
 #pragma once
 // Seeded random walks over stepping stones, as scenario files (wpg-scenario 1), for the planner's
-// property test. The generator knows nothing of the planner but the file format and the robot's
-// reach numbers it is given; it draws inside its own reach (below), checks that reach itself, and
-// in a few walks deliberately leaves it by one step, which the parser must refuse.
+// property test. The generator knows nothing of the planner but the file format, the robot's
+// reach numbers and one function of the planner's public API, the joint limits' torso heights of
+// one leg (planner::torsoHeightLimits, eqs. (1)-(3)); it draws inside its own reach (below),
+// checks that reach itself, and in a few walks deliberately leaves it by one step, which the
+// parser must refuse.
 //
 // | drawn                         | range                                   | unit |
 // |-------------------------------|-----------------------------------------|------|
@@ -14,10 +16,18 @@
 // | height change to the stance   | 0 (40 %) or -0.15 .. 0.15               | m    |
 // | swing foot's travel           | <= 0.70 (the robot's reach: 0.80)       | m    |
 // | height change of a foot       | <= 0.22 (the robot's reach: 0.25)       | m    |
+// | the legs (two poses per step) | overlap of both legs' torso heights >= 2 z_t,safety + 0.01 (stepOverlap) | m |
 // | step duration                 | 0.6 .. 1.2                              | s    |
 // | step height (Delta z_step)    | 0.03 .. 0.08                            | m    |
 // | lean (30 % of the walks)      | pitch -0.3 .. 0.3, roll -0.2 .. 0.2     | rad  |
 // | out of reach (3 % of walks)   | one step beyond the robot's reach: travel > 0.80 or rise > 0.25 | m |
+//
+// The legs' reach (stepOverlap): the torso heights that each leg's knee, ankle and hip limits
+// allow (torsoHeightLimits in the leg's sagittal plane, both soles flat, the torso leaning as the
+// walk does) overlap by the planner's safety margins and 1 cm more, in two poses of every step:
+// the double support after it (the torso 25 %, 50 % or 75 % of the way from the stance foot to the
+// new foothold), and the swing foot at its highest (Stage 1's z_F,max anywhere along its travel, the
+// torso within 0.1 m of the stance foot). A real robot cannot stand or swing where they do not.
 //
 // The lateral bound keeps the soles apart whatever the yaw change (|dyaw| <= 0.3 turns a sole's
 // corner sideways by at most 0.14 m * sin 0.3 < 0.3 |dyaw|). Every foothold stands on a stone: an
@@ -33,6 +43,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "wpg/planner/kinematic_limits.h"
+#include "wpg/planner/robot_parameters.h"
 
 namespace wpg::testing {
 
@@ -66,11 +79,62 @@ struct RandomWalk {
 struct WalkReach {
   double travel = 0.70, rise = 0.22;
   double robotTravel = 0.80, robotRise = 0.25;
+  double overlapBeyondSafety = 0.01;  ///< of the legs' torso heights in double support [m]
 };
+
+/// The overlap of the torso heights that the legs on the flat soles a and b allow (their knee,
+/// ankle and hip limits, planner::torsoHeightLimits in each leg's sagittal plane), the torso above
+/// `torso`, turned to psi and leaning by pitch and roll [m]; -1 where a leg does not reach.
+inline double legsOverlapAt(const Foothold& a, const Foothold& b, const Eigen::Vector2d& torso, double psi,
+                            double pitch, double roll, const planner::RobotParameters& robot) {
+  const Eigen::Vector3d lean(std::sin(pitch) * std::cos(roll), -std::sin(roll), std::cos(pitch) * std::cos(roll));
+  const Eigen::Vector3d axis(std::cos(psi) * lean.x() - std::sin(psi) * lean.y(),
+                             std::sin(psi) * lean.x() + std::cos(psi) * lean.y(), lean.z());
+  double zMin = -1e9, zMax = 1e9;
+  for (const Foothold* f : {&a, &b}) {
+    const Eigen::Vector2d u(std::cos(f->yaw), std::sin(f->yaw));
+    planner::SagittalLeg leg;  // the sole flat: the toe tip half a foot ahead of the sole's centre
+    leg.x_F = u.dot(Eigen::Vector2d(f->x, f->y)) + 0.5 * robot.foot.length, leg.z_F = f->z;
+    leg.phi_t = std::atan2(axis.x() * u.x() + axis.y() * u.y(), axis.z());
+    leg.x_t = u.dot(torso);
+    const planner::HeightLimits h = planner::torsoHeightLimits(leg, robot.leg);
+    if (!h.feasible) return -1.0;
+    zMin = std::max(zMin, h.zMin), zMax = std::min(zMax, h.zMax);
+  }
+  return zMax - zMin;
+}
+
+/// The least overlap (legsOverlapAt) over the two poses of a step from `own` to `f` beside
+/// `stance` [m]: the double support after it, the torso 25 %, 50 % or 75 % of the way from the
+/// stance foot to f; and the swing foot at its highest, anywhere along its travel (0, 25, 50, 75, 100 %), at the higher
+/// foothold + Delta z_step + (L_foot / 2) 0.1 L_step (Stage 1's z_F,max, the paper's rule), the
+/// torso within 0.1 m of the stance foot along its yaw.
+inline double stepOverlap(const Foothold& stance, const Foothold& own, const Foothold& f, double stepHeight,
+                          double pitch, double roll, const planner::RobotParameters& robot) {
+  double least = 1e9;
+  const Eigen::Vector2d s(stance.x, stance.y), target(f.x, f.y), from(own.x, own.y);
+  for (double share : {0.25, 0.5, 0.75}) {
+    const Eigen::Vector2d torso = (1.0 - share) * s + share * target;
+    least = std::min(least, legsOverlapAt(stance, f, torso, 0.5 * (stance.yaw + f.yaw), pitch, roll, robot));
+  }
+  Foothold peak = f;
+  const double travel = (target - from).norm();
+  peak.z = std::max(own.z, f.z) + stepHeight + 0.5 * robot.foot.length * 0.1 * travel;
+  const Eigen::Vector2d along(std::cos(stance.yaw), std::sin(stance.yaw));
+  for (double share : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    peak.x = own.x + share * (f.x - own.x), peak.y = own.y + share * (f.y - own.y);
+    peak.yaw = own.yaw + share * (f.yaw - own.yaw);
+    for (double offset : {-0.1, 0.0, 0.1}) {
+      const Eigen::Vector2d torso = s + offset * along;
+      least = std::min(least, legsOverlapAt(stance, peak, torso, 0.5 * (stance.yaw + peak.yaw), pitch, roll, robot));
+    }
+  }
+  return least;
+}
 
 class WalkGenerator {
  public:
-  explicit WalkGenerator(unsigned seed) : rng_(seed), seed_(seed) {}
+  WalkGenerator(unsigned seed, const planner::RobotParameters& robot) : rng_(seed), seed_(seed), robot_(robot) {}
   RandomWalk draw();
 
  private:
@@ -78,8 +142,13 @@ class WalkGenerator {
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
   Stone stoneUnder(const Foothold& f) const;
   std::optional<Foothold> nextFoothold(const RandomWalk& w, bool left, bool outOfReach);
+  bool legsReach(const RandomWalk& w, const Foothold& stance, const Foothold& own, const Foothold& f) const {
+    const double needed = 2.0 * robot_.torsoHeightSafety + reach_.overlapBeyondSafety;
+    return stepOverlap(stance, own, f, w.stepHeight, w.pitch, w.roll, robot_) >= needed;
+  }
   std::mt19937_64 rng_;
   unsigned seed_;
+  const planner::RobotParameters& robot_;
   WalkReach reach_;
 };
 
@@ -114,7 +183,7 @@ inline std::optional<Foothold> WalkGenerator::nextFoothold(const RandomWalk& w, 
     if (!tops.empty() && std::any_of(tops.begin(), tops.end(), [&](double t) { return t != tops[0]; })) continue;
     if (!tops.empty() && !outOfReach) f.z = tops[0];
     const double travel = std::hypot(f.x - own->x, f.y - own->y), rise = std::abs(f.z - own->z);
-    const bool within = travel <= reach_.travel && rise <= reach_.rise;
+    const bool within = travel <= reach_.travel && rise <= reach_.rise && legsReach(w, stance, *own, f);
     const bool beyond = travel > reach_.robotTravel || rise > reach_.robotRise;
     if (f.z < 0.0 || (!outOfReach && !within) || (outOfReach && (!beyond || !tops.empty()))) continue;
     return f;

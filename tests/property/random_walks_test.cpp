@@ -57,7 +57,7 @@ TEST(WalkGenerator, KeepsToItsReachAndTheParserAgrees) {
   const planner::RobotParameters robot = config::loadRobotParameters(WPG_SOURCE_DIR "/models/lola/robot.yaml");
   int beyond = 0, raisedStarts = 0, leaning = 0;
   for (unsigned seed = 1; seed <= 400; ++seed) {
-    const RandomWalk w = WalkGenerator(seed).draw();
+    const RandomWalk w = WalkGenerator(seed, robot).draw();
     checkWalk(w);
     raisedStarts += w.startLeft.z > 0.0, leaning += w.pitch != 0.0;
     try {
@@ -80,8 +80,9 @@ TEST(WalkGenerator, KeepsToItsReachAndTheParserAgrees) {
 }
 
 TEST(WalkGenerator, IsDeterministicPerSeed) {
-  EXPECT_EQ(WalkGenerator(7).draw().yaml(), WalkGenerator(7).draw().yaml());
-  EXPECT_NE(WalkGenerator(7).draw().yaml(), WalkGenerator(8).draw().yaml());
+  const planner::RobotParameters robot = config::loadRobotParameters(WPG_SOURCE_DIR "/models/lola/robot.yaml");
+  EXPECT_EQ(WalkGenerator(7, robot).draw().yaml(), WalkGenerator(7, robot).draw().yaml());
+  EXPECT_NE(WalkGenerator(7, robot).draw().yaml(), WalkGenerator(8, robot).draw().yaml());
 }
 
 }  // namespace

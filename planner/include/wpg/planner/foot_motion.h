@@ -28,6 +28,7 @@
 // most r (1 - cos(phi_T,max / 2)), 0.2 mm at 10 degrees of toe-off, 2 mm at 30 degrees.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "wpg/planner/piecewise_polynomial.h"
@@ -57,12 +58,18 @@ double footRotationCompensation(double maxRotation, double footLength);
 /// z_F,max,i = max(z_F,i, z_F,i+1) + Delta z_step + Delta z_F,comp,i [m].
 double maxFootHeight(double zFrom, double zTo, double stepHeight, double compensation);
 
-/// The highest top of the terrain boxes under the sole's path from `from` to `to` (the sole swept
-/// along the straight line between the footholds, turned by the larger of their yaws relative to
-/// it), or -infinity if none [m]. Where it is above both footholds, the swing foot clears it as it
-/// clears an edge stepping up (planFootMotion).
-double highestTerrainBetween(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
-                             const FootGeometry& foot);
+/// The terrain boxes under the sole's path from `from` to `to`: the sole swept along the straight
+/// line between the footholds, turned to either foothold's yaw.
+struct TerrainAlongSwing {
+  double highest = -std::numeric_limits<double>::infinity();  ///< the highest top, -inf if none [m]
+  bool edge = false;              ///< a box's edge lies under the path (the path is not inside every box it meets)
+  std::vector<TerrainBox> boxes;  ///< the boxes the path meets
+};
+/// Where the path crosses an edge, the swing foot travels only while its sole is 1 cm above every
+/// edge under it (planFootMotion); where the highest top is above both footholds, it is cleared as an edge stepping up
+/// (planFootMotion).
+TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
+                                    const FootGeometry& foot);
 
 /// The heuristic values of one step (for diagnostics and Fig. 4).
 struct StepHeuristics {
