@@ -72,18 +72,21 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CONFIG)
             scenarios/shipped_scenarios_test.cpp
             LIBS wpg::config wpg::controllers)
   # Seeded random walks over stepping stones (tests/property/): the generator's test, and the
-  # planner's property over them (wpg_plan_random_walks): 100 walks in every run. The 2000 walks
-  # are not a test yet: one walk (random_walk_1079) breaks |z''_t| <= g / 2 by 3 % (issue 27).
-  # Failing walks are kept as scenario files in property_failures/ of the build directory.
+  # planner's property over them (wpg_plan_random_walks): 100 walks in every run, 2000 under the
+  # label property-full (tools/test; not the sanitizer run). Failing walks are kept as scenario
+  # files in property_failures/ of the build directory.
   wpg_gtest(wpg_property_tests LABEL config SOURCES property/random_walks_test.cpp LIBS wpg::config wpg::planner)
   add_executable(wpg_plan_random_walks property/plan_random_walks.cpp)
   target_include_directories(wpg_plan_random_walks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(wpg_plan_random_walks PRIVATE WPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(wpg_plan_random_walks PRIVATE wpg::config wpg::planner wpg_warnings)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/property_failures)
-  add_test(NAME property.random_walks_100 COMMAND wpg_plan_random_walks 100 --keep
-                                                 ${CMAKE_CURRENT_BINARY_DIR}/property_failures)
+  foreach(walks 100 2000)
+    add_test(NAME property.random_walks_${walks} COMMAND wpg_plan_random_walks ${walks} --keep
+                                                        ${CMAKE_CURRENT_BINARY_DIR}/property_failures)
+  endforeach()
   set_tests_properties(property.random_walks_100 PROPERTIES LABELS property TIMEOUT 300)
+  set_tests_properties(property.random_walks_2000 PROPERTIES LABELS property-full TIMEOUT 900)
 endif()
 
 if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)

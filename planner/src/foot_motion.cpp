@@ -50,7 +50,8 @@ TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, co
   const Eigen::Vector2d centre = 0.5 * (a + b);
   const double halfU = 0.5 * length + alongU, halfN = alongN;
   TerrainAlongSwing along;
-  for (const TerrainBox& box : terrain) {
+  for (std::size_t i = 0; i < terrain.size(); ++i) {
+    const TerrainBox& box = terrain[i];
     // Separating axes of the rectangle and the axis-aligned box: x, y, u, n.
     const Eigen::Vector2d d = box.center.head<2>() - centre, h = 0.5 * box.size.head<2>();
     const double reachX = halfU * std::abs(u.x()) + halfN * std::abs(n.x());
@@ -60,7 +61,7 @@ TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, co
                        std::abs(d.dot(n)) > halfN + h.x() * std::abs(n.x()) + h.y() * std::abs(n.y());
     if (apart) continue;
     along.highest = std::max(along.highest, box.top());
-    along.boxes.push_back(box);
+    along.boxes.push_back(i);
     // The rectangle inside the box's footprint: no edge of this box under the path.
     along.edge = along.edge || std::abs(d.x()) + reachX > h.x() || std::abs(d.y()) + reachY > h.y();
   }
@@ -139,6 +140,8 @@ double soleDepth(double phi_F, double phi_T, const FootGeometry& foot) {
   return std::max({0.0, heelEnd, toeJoint, toeJoint + foot.toeLength() * std::sin(phi_F)});
 }
 
+constexpr double kEdgeClearance = 0.012;  // m: 1 cm over every edge, 2 mm for the sampling
+
 /// One swing's vertical profile: the reference point's height and the sole's two angles.
 struct SwingProfile {
   StationarySpline z, phi_F, phi_T;
@@ -151,13 +154,11 @@ struct Travel {
   double yaw0 = 0.0, yaw1 = 0.0, start = 0.0, end = 0.0;
 };
 
-/// Whether the sole at time t is at least kEdgeClearance above the highest of the boxes under it
-/// where an edge is under it (the surface differs between points of its axis-aligned bounding
-/// box); z,
-/// phi_F, phi_T: the swing's profile, scaling: the travel's time scaling on [0, 1].
-bool clearsEdges(const std::array<PiecewisePolynomial, 3>& profile, const Polynomial& scaling, const Travel& travel,
-                 const std::vector<TerrainBox>& boxes, const FootGeometry& foot, double t) {
-  constexpr double kEdgeClearance = 0.012;  // m: 1 cm over every edge, 2 mm for the sampling
+/// Whether the sole, its lowest point at height `lowestSole`, at time t clears every edge under it:
+/// at least kEdgeClearance above the highest of the boxes under it where the surface differs between
+/// points of its axis-aligned bounding box. scaling: the travel's time scaling on [0, 1].
+bool clearsEdges(double lowestSole, const Polynomial& scaling, const Travel& travel,
+                 const std::vector<const TerrainBox*>& boxes, const FootGeometry& foot, double t) {
   const double f = scaling.evaluate(std::clamp((t - travel.start) / (travel.end - travel.start), 0.0, 1.0));
   const Eigen::Vector2d p = travel.a + f * (travel.b - travel.a);
   const double yaw = travel.yaw0 + f * (travel.yaw1 - travel.yaw0);
@@ -170,32 +171,42 @@ bool clearsEdges(const std::array<PiecewisePolynomial, 3>& profile, const Polyno
     for (double w : {-1.0, 0.0, 1.0}) {
       const Eigen::Vector2d q = p + Eigen::Vector2d(u * half.x(), w * half.y());
       double surface = kNone;
-      for (const TerrainBox& box : boxes) {
-        const Eigen::Vector2d d = (box.center.head<2>() - q).cwiseAbs(), h = 0.5 * box.size.head<2>();
-        if (d.x() <= h.x() && d.y() <= h.y()) surface = std::max(surface, box.top());
+      for (const TerrainBox* box : boxes) {
+        const Eigen::Vector2d d = (box->center.head<2>() - q).cwiseAbs(), h = 0.5 * box->size.head<2>();
+        if (d.x() <= h.x() && d.y() <= h.y()) surface = std::max(surface, box->top());
       }
       highest = std::max(highest, surface), lowest = std::min(lowest, surface);
     }
   }
-  const bool edge = highest > lowest + 1e-9;
-  if (!edge) return true;
-  const double depth = soleDepth(profile[1].evaluate(t), profile[2].evaluate(t), foot);
-  return profile[0].evaluate(t) - depth >= highest + kEdgeClearance;
+  return !(highest > lowest + 1e-9) || lowestSole >= highest + kEdgeClearance;
 }
 
 /// Narrows the travel window until the sole clears every edge under it (clearsEdges, every 5 ms of
 /// [liftOff, touchDown]): a failure before the peak starts the travel later, one after it ends
-/// the travel earlier, by 2 % of the swing each time, down to a window of 20 % of the swing.
-void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<TerrainBox>& boxes, const FootGeometry& foot,
-                double liftOff, double touchDown, double tPeak) {
-  const std::array<PiecewisePolynomial, 3> profile{v.z.build(), v.phi_F.build(), v.phi_T.build()};
+/// the travel earlier, down to a window of 20 % of the swing.
+void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const TerrainBox*>& boxes,
+                const FootGeometry& foot, double liftOff, double touchDown, double tPeak) {
+  const PiecewisePolynomial z = v.z.build(), phi_F = v.phi_F.build(), phi_T = v.phi_T.build();
+  double highestTop = -std::numeric_limits<double>::infinity();
+  for (const TerrainBox* box : boxes) highestTop = std::max(highestTop, box->top());
+  // The sole's lowest point at the samples; those above every top need no look at the boxes.
+  std::vector<double> times, lowest;
+  for (double t = liftOff; t <= touchDown; t += 0.005) {
+    const double sole = z.evaluate(t) - soleDepth(phi_F.evaluate(t), phi_T.evaluate(t), foot);
+    if (sole >= highestTop + kEdgeClearance) continue;
+    times.push_back(t), lowest.push_back(sole);
+  }
   const Polynomial scaling = Polynomial::quinticHermite(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
   const double ss = touchDown - liftOff;
-  while (travel.end - travel.start > 0.2 * ss) {
-    double failed = -1.0;
-    for (double t = liftOff; t <= touchDown && failed < 0.0; t += 0.005) {
-      if (!clearsEdges(profile, scaling, travel, boxes, foot, t)) failed = t;
+  const auto firstFailure = [&](double from, double to) {
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      if (times[i] >= from && times[i] < to && !clearsEdges(lowest[i], scaling, travel, boxes, foot, times[i]))
+        return times[i];
     }
+    return -1.0;
+  };
+  while (travel.end - travel.start > 0.2 * ss) {
+    const double failed = firstFailure(liftOff, touchDown + 1e-9);
     if (failed < 0.0) return;
     (failed < tPeak ? travel.start : travel.end) += (failed < tPeak ? 0.02 : -0.02) * ss;
   }
@@ -261,7 +272,9 @@ std::pair<StepHeuristics, double> addSwing(FootSplines& sw, const FootPose& from
   double tTurnStart = tLiftOff, tTurnEnd = tEnd;
   if (along.edge) {
     Travel travel{liftOff.head<2>(), to.position.head<2>(), from.yaw, to.yaw, tTravelStart, tTravelEnd};
-    clearEdges(travel, v, along.boxes, robot.foot, tLiftOff, tEnd, tPeak);
+    std::vector<const TerrainBox*> boxes;
+    for (std::size_t k : along.boxes) boxes.push_back(&scenario.terrain[k]);
+    clearEdges(travel, v, boxes, robot.foot, tLiftOff, tEnd, tPeak);
     tTravelStart = tTurnStart = travel.start, tTravelEnd = tTurnEnd = travel.end;
   }
 

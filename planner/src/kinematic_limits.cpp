@@ -380,15 +380,15 @@ void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
 }
 
 /// The torso's vertical acceleration the control points may ask for, a share of g: their second
-/// differences stay below kMaxBendAcceleration g dt^2.
-constexpr double kMaxBendAcceleration = 0.25;
+/// differences, and the change of those between neighbours, stay below kMaxBendAcceleration g dt^2.
+constexpr double kMaxBendAcceleration = 0.3;
 
-/// Limits the second differences of h.controlValues to maxBend [m] (|z_k-1 - 2 z_k + z_k+1|, so that
-/// the interpolating quintic does not ring), keeping the ends and each point within its band (as
-/// bandOf) and the change between neighbours within maxChange: cyclic projections onto each bend's
-/// slab (along (1, -2, 1)), each change's slab and the bands, the first `held` points and the end
-/// held, until no bend exceeds the limit by 0.1 mm or after 100 sweeps. The bands win
-/// where both cannot hold.
+/// Limits the bends of h.controlValues (second differences |z_k-1 - 2 z_k + z_k+1|) and the bends'
+/// changes (third differences) to maxBend [m], so that the interpolating quintic does not ring,
+/// keeping each point within its band (bandOf) and the change between neighbours within maxChange:
+/// cyclic projections onto each constraint's slab (along (1, -2, 1), (-1, 3, -3, 1), (-1, 1)) and
+/// the bands, until nothing exceeds its limit by 0.1 mm or after 100 sweeps; the bands win where
+/// all cannot hold. The first `held` points and the end stay.
 void limitBendWithinBands(TorsoHeight& h, double safety, double maxBend, double maxChange, std::size_t held) {
   std::vector<double>& v = h.controlValues;
   const std::size_t n = v.size() - 1;
@@ -407,6 +407,22 @@ void limitBendWithinBands(TorsoHeight& h, double safety, double maxBend, double 
         if (j < held || j == n) continue;
         const auto [lo, hi] = bandOf(h, j, safety);
         v[j] = std::clamp(v[j], lo, hi);
+      }
+    }
+    for (std::size_t k = std::max<std::size_t>(held, 1); k + 2 <= n; ++k) {  // the bend's change
+      const double jolt = -v[k - 1] + 3.0 * v[k] - 3.0 * v[k + 1] + v[k + 2];
+      if (std::abs(jolt) <= maxBend) continue;
+      worst = std::max(worst, std::abs(jolt) - maxBend);
+      const double excess = jolt - std::copysign(maxBend, jolt);
+      const double c[4] = {-1.0, 3.0, -3.0, 1.0};
+      double norm = 0.0;
+      for (int j = 0; j < 4; ++j) norm += (k - 1 + j < held || k - 1 + j == n) ? 0.0 : c[j] * c[j];
+      for (int j = 0; j < 4; ++j) {
+        const std::size_t i = k - 1 + j;
+        if (i < held || i == n) continue;
+        v[i] -= excess * c[j] / norm;
+        const auto [lo, hi] = bandOf(h, i, safety);
+        v[i] = std::clamp(v[i], lo, hi);
       }
     }
     for (std::size_t k = held; k <= n; ++k) {  // and the change limit's slabs
@@ -495,9 +511,10 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
                                              result.zMax[n] - robot.torsoHeightSafety);
   }
   limitChangeWithinBands(result, robot.torsoHeightSafety, 0.5 * robot.gravity * dt * dt);
-  // (A start state's velocity fixes the second point too.)
+  // After a moving start (a replan) the first 0.3 s keep their values: the start's z'' fixes the
+  // bend there, and Stage 4 never splits the first knot interval after such a start.
   limitBendWithinBands(result, robot.torsoHeightSafety, kMaxBendAcceleration * robot.gravity * dt * dt,
-                       0.5 * robot.gravity * dt * dt, start ? 2 : 1);
+                       0.5 * robot.gravity * dt * dt, start ? 4 : 1);
   result.z_t = interpolateQuintic(result.controlTimes, result.controlValues,
                                   start ? *start : BoundaryTriple{result.controlValues.front(), 0.0, 0.0},
                                   {result.controlValues.back(), 0.0, 0.0});

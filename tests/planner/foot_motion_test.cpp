@@ -157,6 +157,46 @@ TEST(PlanFootMotion, TheSwingFootClearsABoxBetweenTheFootholds) {
   EXPECT_LT(lowestAbove, 1.0) << "the sole passes over the box";
 }
 
+// Stepping off a 10 cm stone and onto one (the stones 3 cm wider than the sole, footholds on
+// their middles, step heights 3 and 6 cm): while any corner of the sole (heel end, toe tip) is
+// beyond the stone's edge and another over it, the lowest corner is at least 1 cm above the
+// stone's top. Before (the paper's timing) the sole passed the edges 2-7 mm above them, the
+// travel starting as the foot lifted off (issue 27's random walks).
+TEST(PlanFootMotion, TheSwingSolePassesStoneEdgesOneCentimetreAbove) {
+  const RobotParameters robot = lolaParameters();
+  const double top = 0.10, halfX = 0.5 * robot.foot.length + 0.03;
+  for (double stepHeight : {0.03, 0.06}) {
+    for (bool down : {true, false}) {
+      // The stone under the start (down) or under the right foot's target at x = 0.5 (up).
+      const double stoneX = down ? 0.0 : 0.5;
+      Scenario s = testing::straightWalk({{Side::kRight, {0.5, -0.1, down ? 0.0 : top}}});
+      s.stepHeight = stepHeight;
+      if (down) s.startLeft.position.z() = s.startRight.position.z() = top;
+      TerrainBox stone;
+      stone.center = {stoneX, down ? 0.0 : -0.1, 0.5 * top}, stone.size = {2.0 * halfX, down ? 0.5 : 0.22, top};
+      s.terrain = {stone};
+      const FootMotion m = planFootMotion(s, robot);
+      double lowest = 1e9;
+      for (double t = m.phases[1].start; t < m.phases[1].end; t += 0.001) {
+        double low = 1e9;
+        int over = 0;
+        for (double u : {-0.5, 0.5}) {
+          for (double v : {-0.5, 0.5}) {
+            const Eigen::Vector3d corner =
+                m.right.position(t) +
+                m.right.orientation(t) * Eigen::Vector3d(u * robot.foot.length, v * robot.foot.width, 0.0);
+            over += std::abs(corner.x() - stoneX) <= halfX;
+            low = std::min(low, corner.z());
+          }
+        }
+        if (over > 0 && over < 4) lowest = std::min(lowest, low - top);
+      }
+      EXPECT_GE(lowest, 0.01) << (down ? "down" : "up") << ", step height " << stepHeight << " [m above the top]";
+      EXPECT_LT(lowest, 1.0) << "the sole passes the edge";
+    }
+  }
+}
+
 TEST(PlanFootMotion, ToeOffTurnsTheHeelAboutTheToeJoint) {
   // One 0.7 m step: phi_T,max = 0.141 rad; at lift-off the toe joint must be where it started.
   const RobotParameters robot = lolaParameters();

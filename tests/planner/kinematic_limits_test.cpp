@@ -266,6 +266,41 @@ TEST(PlanTorsoHeightWithinLimits, UnevenEndsAndDropsStayWithinTheLimits) {
   }
 }
 
+// Stage 3.2 does not ring stepping down: on walks down one step of 5, 10 and 15 cm and down two
+// 12.5 cm steps, the control points' bends (second differences) and their changes stay within
+// 0.3 g dt^2 (1 mm for the projections' tolerance) and |z''_t| within g / 2 every 1 ms, so that the
+// model's vertical force m (z''_t + g) stays within half the weight of it. Before the bend limit
+// the platform's z''_t swung to 7.2 m/s^2 and a random walk's to -13 m/s^2 (beyond -g: the model
+// ZMP 13 m off).
+TEST(PlanTorsoHeightWithinLimits, StepsDownDoNotRing) {
+  const RobotParameters robot = lolaParameters();
+  const double maxBend = 0.3 * robot.gravity * 0.01 + 1e-3;
+  std::vector<std::vector<std::pair<Side, Eigen::Vector3d>>> walks;
+  for (double drop : {0.05, 0.10, 0.15}) {
+    walks.push_back({{Side::kRight, {0.3, -0.1, 0.0}},
+                     {Side::kLeft, {0.6, 0.1, -drop}},
+                     {Side::kRight, {0.9, -0.1, -drop}},
+                     {Side::kLeft, {1.2, 0.1, -drop}}});
+  }
+  walks.push_back({{Side::kRight, {0.3, -0.1, -0.125}},
+                   {Side::kLeft, {0.6, 0.1, -0.125}},
+                   {Side::kRight, {0.9, -0.1, -0.25}},
+                   {Side::kLeft, {1.2, 0.1, -0.25}}});
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    const TorsoHeight h = torsoHeightOf(testing::straightWalk(walks[w]), robot);
+    const std::vector<double>& v = h.controlValues;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+      EXPECT_LE(std::abs(v[k - 1] - 2.0 * v[k] + v[k + 1]), maxBend) << "walk " << w << " k " << k;
+      if (k + 2 < v.size()) {
+        EXPECT_LE(std::abs(-v[k - 1] + 3.0 * v[k] - 3.0 * v[k + 1] + v[k + 2]), maxBend) << "walk " << w << " k " << k;
+      }
+    }
+    double most = 0.0;
+    for (double t = 0.0; t <= h.controlTimes.back(); t += 0.001) most = std::max(most, std::abs(h.z_t.evaluate(t, 2)));
+    EXPECT_LE(most, 0.5 * robot.gravity) << "walk " << w << " [m/s^2]";
+  }
+}
+
 // The torso's inclination in a leg's plane: its pitch for a foot facing the torso's way, its roll
 // (with the sign of a pitch about the foot's y axis) for a foot turned by 90 degrees.
 TEST(SagittalLeg, TheTorsoInclinationIsTheTorsoAxisInTheLegsPlane) {

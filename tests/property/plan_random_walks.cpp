@@ -6,8 +6,8 @@
 // and the limit the generator left on purpose, and at least 95 % of the walks must plan. Prints
 // the counts by property, the worst case of each and the plan time per step; --keep writes every
 // failing walk as a scenario file into DIR (move it to tests/property/fixed/ to keep it). Exit 1
-// when a walk fails. Registered as property.random_walks_100 (every run); the 2000 walks are not a
-// test yet (one walk breaks the |z''_t| bound, issue 27).
+// when a walk fails. Registered as property.random_walks_100 (every run) and
+// property.random_walks_2000 (label property-full: tools/test, not the sanitizer run).
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -62,8 +62,8 @@ double maxFootHeight(double zFrom, double zTo, double stepHeight, double compens
 /// line between the footholds, turned to either foothold's yaw.
 struct TerrainAlongSwing {
   double highest = -std::numeric_limits<double>::infinity();  ///< the highest top, -inf if none [m]
-  bool edge = false;              ///< a box's edge lies under the path (the path is not inside every box it meets)
-  std::vector<TerrainBox> boxes;  ///< the boxes the path meets
+  bool edge = false;               ///< a box's edge lies under the path (the path is not inside every box it meets)
+  std::vector<std::size_t> boxes;  ///< the boxes the path meets (indices into the terrain)
 };
 /// Where the path crosses an edge, the swing foot travels only while its sole is 1 cm above every
 /// edge under it (planFootMotion); where the highest top is above both footholds, it is cleared as an edge stepping up
