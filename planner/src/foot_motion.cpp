@@ -192,16 +192,24 @@ void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const T
   // The sole's lowest point at the samples; those above every top need no look at the boxes.
   std::vector<double> times, lowest;
   for (double t = liftOff; t <= touchDown; t += 0.005) {
-    const double sole = z.evaluate(t) - soleDepth(phi_F.evaluate(t), phi_T.evaluate(t), foot);
+    const double reference = z.evaluate(t);  // the sole is at most a foot's length below it
+    if (reference - foot.length >= highestTop + kEdgeClearance) continue;
+    const double sole = reference - soleDepth(phi_F.evaluate(t), phi_T.evaluate(t), foot);
     if (sole >= highestTop + kEdgeClearance) continue;
     times.push_back(t), lowest.push_back(sole);
   }
   const Polynomial scaling = Polynomial::quinticHermite(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
   const double ss = touchDown - liftOff;
+  // Before and after the travel the sole stands over its footholds: no edge under it there (the
+  // usual case) needs no look at those samples.
+  const bool homeClear = clearsEdges(-std::numeric_limits<double>::infinity(), scaling, travel, boxes, foot, liftOff);
+  const bool targetClear =
+      clearsEdges(-std::numeric_limits<double>::infinity(), scaling, travel, boxes, foot, touchDown);
   const auto firstFailure = [&](double from, double to) {
     for (std::size_t i = 0; i < times.size(); ++i) {
-      if (times[i] >= from && times[i] < to && !clearsEdges(lowest[i], scaling, travel, boxes, foot, times[i]))
-        return times[i];
+      const double t = times[i];
+      if (t < from || t >= to || (homeClear && t <= travel.start) || (targetClear && t >= travel.end)) continue;
+      if (!clearsEdges(lowest[i], scaling, travel, boxes, foot, t)) return t;
     }
     return -1.0;
   };
