@@ -1,4 +1,5 @@
-// The random-walk generator (random_walks.h) keeps to the reach it documents, and the scenario
+// The random-walk generator (random_walks.h) keeps to the reach it documents (travel, rise and the
+// legs' overlap in two poses of every step, recomputed here from the walk), and the scenario
 // parser agrees with it: every walk inside the reach is accepted, every walk the generator took
 // beyond the robot's reach on purpose is refused with the step and the limit named. Its stones
 // carry their footholds and never overlap at different heights. Seeded; checked from the walks'
@@ -24,7 +25,7 @@ bool carries(const Stone& s, const Foothold& f) {
   return f.x > s.low.x() && f.x < s.high.x() && f.y > s.low.y() && f.y < s.high.y() && s.top == f.z;
 }
 
-void checkWalk(const RandomWalk& w) {
+void checkWalk(const RandomWalk& w, const planner::RobotParameters& robot) {
   const WalkReach reach;
   ASSERT_GE(w.steps.size(), 1u);
   ASSERT_LE(w.steps.size(), 30u);
@@ -38,6 +39,10 @@ void checkWalk(const RandomWalk& w) {
     }
     EXPECT_LE(travel, reach.travel + 1e-12) << w.seed << " step " << i;
     EXPECT_LE(rise, reach.rise + 1e-12) << w.seed << " step " << i;
+    const Foothold& stance = i == 0 ? (f.left ? w.startRight : w.startLeft) : w.steps[i - 1];
+    EXPECT_GE(stepOverlap(stance, own, f, w.stepHeight, w.pitch, w.roll, robot),
+              2.0 * robot.torsoHeightSafety + reach.overlapBeyondSafety)
+        << w.seed << " step " << i << ": the legs do not reach";
     EXPECT_GE(f.duration, 0.6);
     EXPECT_LE(f.duration, 1.2);
     EXPECT_GE(f.z, 0.0);
@@ -58,7 +63,7 @@ TEST(WalkGenerator, KeepsToItsReachAndTheParserAgrees) {
   int beyond = 0, raisedStarts = 0, leaning = 0;
   for (unsigned seed = 1; seed <= 400; ++seed) {
     const RandomWalk w = WalkGenerator(seed, robot).draw();
-    checkWalk(w);
+    checkWalk(w, robot);
     raisedStarts += w.startLeft.z > 0.0, leaning += w.pitch != 0.0;
     try {
       const config::ScenarioFile file = config::parseScenario(w.yaml(), "walk", robot);
