@@ -109,6 +109,15 @@ class StationarySpline {
     return PiecewisePolynomial(times_, std::move(segments));
   }
   double lastTime() const { return times_.back(); }
+  /// The spline at t, with unitStep the stationary quintic from 0 to 1 on [0, 1] (each segment is
+  /// v_k + (v_k+1 - v_k) unitStep((t - t_k) / (t_k+1 - t_k))); the end values outside.
+  double evaluate(double t, const Polynomial& unitStep) const {
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+    if (k == 0) return values_.front();
+    if (k == times_.size()) return values_.back();
+    const double s = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
+    return values_[k - 1] + (values_[k] - values_[k - 1]) * unitStep.evaluate(s);
+  }
   /// Adds the other spline's control points after this one's.
   void append(const StationarySpline& other) {
     for (std::size_t k = 0; k < other.times_.size(); ++k) add(other.times_[k], other.values_[k]);
@@ -152,24 +161,40 @@ struct SwingProfile {
 struct Travel {
   Eigen::Vector2d a, b;
   double yaw0 = 0.0, yaw1 = 0.0, start = 0.0, end = 0.0;
+  double cos0 = std::cos(yaw0), sin0 = std::sin(yaw0);  ///< of yaw0, kept while the yaw stays
 };
 
-/// Whether the sole, its lowest point at height `lowestSole`, at time t clears every edge under it:
-/// at least kEdgeClearance above the highest of the boxes under it where the surface differs between
-/// points of its axis-aligned bounding box. scaling: the travel's time scaling on [0, 1].
-bool clearsEdges(double lowestSole, const Polynomial& scaling, const Travel& travel,
-                 const std::vector<const TerrainBox*>& boxes, const FootGeometry& foot, double t) {
+/// The sole's axis-aligned bounding box at time t of the travel: its centre and half extents [m].
+struct SoleBox {
+  Eigen::Vector2d centre, half;
+};
+SoleBox soleBoxAt(const Travel& travel, const Polynomial& scaling, const FootGeometry& foot, double t) {
   const double f = scaling.evaluate(std::clamp((t - travel.start) / (travel.end - travel.start), 0.0, 1.0));
-  const Eigen::Vector2d p = travel.a + f * (travel.b - travel.a);
-  const double yaw = travel.yaw0 + f * (travel.yaw1 - travel.yaw0);
-  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
-  const Eigen::Vector2d half(0.5 * (c * foot.length + s * foot.width), 0.5 * (s * foot.length + c * foot.width));
-  // The surface under 5 x 3 points of the box: the highest top there, -inf off every box.
+  double c = std::abs(travel.cos0), s = std::abs(travel.sin0);
+  if (travel.yaw1 != travel.yaw0) {
+    const double yaw = travel.yaw0 + f * (travel.yaw1 - travel.yaw0);
+    c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  }
+  return {travel.a + f * (travel.b - travel.a),
+          Eigen::Vector2d(0.5 * (c * foot.length + s * foot.width), 0.5 * (s * foot.length + c * foot.width))};
+}
+
+/// The highest top under the sole's box where an edge is under it (the surface differs between
+/// 5 x 3 points of the box), -inf where none is: a box that neither contains the sole's box nor
+/// misses it is needed for an edge.
+double topOverEdge(const SoleBox& sole, const std::vector<const TerrainBox*>& boxes) {
   constexpr double kNone = -std::numeric_limits<double>::infinity();
+  const bool partly = std::any_of(boxes.begin(), boxes.end(), [&](const TerrainBox* box) {
+    const Eigen::Vector2d d = (box->center.head<2>() - sole.centre).cwiseAbs(), h = 0.5 * box->size.head<2>();
+    const bool misses = d.x() > h.x() + sole.half.x() || d.y() > h.y() + sole.half.y();
+    const bool contains = d.x() + sole.half.x() <= h.x() && d.y() + sole.half.y() <= h.y();
+    return !misses && !contains;
+  });
+  if (!partly) return kNone;
   double highest = kNone, lowest = std::numeric_limits<double>::infinity();
   for (double u : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     for (double w : {-1.0, 0.0, 1.0}) {
-      const Eigen::Vector2d q = p + Eigen::Vector2d(u * half.x(), w * half.y());
+      const Eigen::Vector2d q = sole.centre + Eigen::Vector2d(u * sole.half.x(), w * sole.half.y());
       double surface = kNone;
       for (const TerrainBox* box : boxes) {
         const Eigen::Vector2d d = (box->center.head<2>() - q).cwiseAbs(), h = 0.5 * box->size.head<2>();
@@ -178,43 +203,33 @@ bool clearsEdges(double lowestSole, const Polynomial& scaling, const Travel& tra
       highest = std::max(highest, surface), lowest = std::min(lowest, surface);
     }
   }
-  return !(highest > lowest + 1e-9) || lowestSole >= highest + kEdgeClearance;
+  return highest > lowest + 1e-9 ? highest : kNone;
 }
 
-/// Narrows the travel window until the sole clears every edge under it (clearsEdges, every 5 ms of
-/// [liftOff, touchDown]): a failure before the peak starts the travel later, one after it ends
-/// the travel earlier, down to a window of 20 % of the swing.
+/// Narrows the travel window until the sole clears every edge under it by kEdgeClearance (every
+/// 5 ms of [liftOff, touchDown]): a failure before the peak starts the travel later, one after it
+/// ends the travel earlier, by 2 % of the swing each time, down to a window of 20 % of the swing.
 void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const TerrainBox*>& boxes,
                 const FootGeometry& foot, double liftOff, double touchDown, double tPeak) {
-  const PiecewisePolynomial z = v.z.build(), phi_F = v.phi_F.build(), phi_T = v.phi_T.build();
-  double highestTop = -std::numeric_limits<double>::infinity();
-  for (const TerrainBox* box : boxes) highestTop = std::max(highestTop, box->top());
-  // The sole's lowest point at the samples; those above every top need no look at the boxes.
-  std::vector<double> times, lowest;
-  for (double t = liftOff; t <= touchDown; t += 0.005) {
-    const double reference = z.evaluate(t);  // the sole is at most a foot's length below it
-    if (reference - foot.length >= highestTop + kEdgeClearance) continue;
-    const double sole = reference - soleDepth(phi_F.evaluate(t), phi_T.evaluate(t), foot);
-    if (sole >= highestTop + kEdgeClearance) continue;
-    times.push_back(t), lowest.push_back(sole);
-  }
   const Polynomial scaling = Polynomial::quinticHermite(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
-  const double ss = touchDown - liftOff;
-  // Before and after the travel the sole stands over its footholds: no edge under it there (the
-  // usual case) needs no look at those samples.
-  const bool homeClear = clearsEdges(-std::numeric_limits<double>::infinity(), scaling, travel, boxes, foot, liftOff);
-  const bool targetClear =
-      clearsEdges(-std::numeric_limits<double>::infinity(), scaling, travel, boxes, foot, touchDown);
-  const auto firstFailure = [&](double from, double to) {
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      const double t = times[i];
-      if (t < from || t >= to || (homeClear && t <= travel.start) || (targetClear && t >= travel.end)) continue;
-      if (!clearsEdges(lowest[i], scaling, travel, boxes, foot, t)) return t;
+  const auto lowestSole = [&](double t) {
+    return v.z.evaluate(t, scaling) - soleDepth(v.phi_F.evaluate(t, scaling), v.phi_T.evaluate(t, scaling), foot);
+  };
+  // Before and after the travel the sole stands over its footholds: where no edge is under them
+  // (the usual case), the samples there need no look.
+  const bool homeClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, liftOff), boxes));
+  const bool targetClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, touchDown), boxes));
+  const auto firstFailure = [&]() {
+    for (double t = liftOff; t <= touchDown + 1e-9; t += 0.005) {
+      if ((homeClear && t <= travel.start) || (targetClear && t >= travel.end)) continue;
+      const double top = topOverEdge(soleBoxAt(travel, scaling, foot, t), boxes);
+      if (std::isfinite(top) && lowestSole(t) < top + kEdgeClearance) return t;
     }
     return -1.0;
   };
+  const double ss = touchDown - liftOff;
   while (travel.end - travel.start > 0.2 * ss) {
-    const double failed = firstFailure(liftOff, touchDown + 1e-9);
+    const double failed = firstFailure();
     if (failed < 0.0) return;
     (failed < tPeak ? travel.start : travel.end) += (failed < tPeak ? 0.02 : -0.02) * ss;
   }
