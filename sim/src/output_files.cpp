@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "wpg/error.h"
 
@@ -67,6 +68,31 @@ void writeAtomically(const std::string& path, const std::function<void(std::ostr
     std::remove(temporary.c_str());
     throw IoError(path + ": cannot write (" + why + ")");
   }
+}
+
+PartialFile::PartialFile(std::string path) : path_(std::move(path)), out_(path_ + kPartialSuffix) {
+  if (!out_) throw IoError(path_ + ": cannot open for writing (" + std::strerror(errno) + ")");
+}
+
+PartialFile::~PartialFile() {
+  if (committed_) return;
+  out_.close();
+  std::remove((path_ + kPartialSuffix).c_str());
+}
+
+void PartialFile::check() const {
+  if (!out_) throw IoError(path_ + ": error while writing (" + std::strerror(errno) + ")");
+}
+
+void PartialFile::commit() {
+  const std::string temporary = path_ + kPartialSuffix;
+  out_.flush();
+  check();
+  out_.close();
+  if (!out_ || std::rename(temporary.c_str(), path_.c_str()) != 0) {
+    throw IoError(path_ + ": cannot write (" + std::strerror(errno) + ")");
+  }
+  committed_ = true;
 }
 
 std::string shellQuoted(const std::string& s) {

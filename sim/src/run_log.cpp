@@ -16,7 +16,7 @@ Eigen::Vector2d rollPitch(const Eigen::Quaterniond& q) {
 
 }  // namespace
 
-RunLog::RunLog(const mjModel& m, int every) : every_(every) {
+RunLog::RunLog(const mjModel& m, int every, std::ostream* sink) : sink_(sink), every_(every) {
   if (every < 1) throw InvalidArgumentError("RunLog: every " + std::to_string(every) + " < 1");
   columns_ = {"t[s]"};
   for (const char* v : {"com_plan", "com", "com_est", "base", "base_est"}) {
@@ -40,6 +40,7 @@ RunLog::RunLog(const mjModel& m, int every) : every_(every) {
       columns_.push_back(std::string(side) + "_" + q);
     }
   }
+  if (sink_) writeHeader(*sink_);
 }
 
 void RunLog::record(const StepRecord& r) {
@@ -78,16 +79,27 @@ void RunLog::record(const StepRecord& r) {
     for (int k = 0; k < 3; ++k) add(real[k]);
   }
   if (values_.size() - start != columns_.size()) throw InternalError("RunLog: a row does not fit the columns");
+  ++rows_;
+  if (!sink_) return;
+  writeRow(*sink_, values_.data() + start);
+  values_.clear();
 }
 
-void RunLog::writeCsv(std::ostream& out) const {
+void RunLog::writeRow(std::ostream& out, const double* row) const {
+  for (std::size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << row[c];
+  out << "\n";
+}
+
+void RunLog::writeHeader(std::ostream& out) const {
   out << std::setprecision(7);
   for (std::size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
   out << "\n";
-  for (std::size_t i = 0; i < rows(); ++i) {
-    for (std::size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << values_[i * columns_.size() + c];
-    out << "\n";
-  }
+}
+
+void RunLog::writeCsv(std::ostream& out) const {
+  writeHeader(out);
+  for (std::size_t i = 0; i * columns_.size() < values_.size(); ++i)
+    writeRow(out, values_.data() + i * columns_.size());
 }
 
 }  // namespace wpg::sim

@@ -53,7 +53,7 @@ sleep 1
 rm -rf "$work/gone"
 wait "$pid"
 rc=$?
-expect "sim --log, directory removed" 4 "gone/log.csv: cannot open for writing" "$work/gone"
+expect "sim --log, directory removed" 4 "gone/log.csv: cannot write" "$work/gone"
 "$wpg" sim "$platform" --sensors ideal --frames "$work/frames" --width 160 --height 120 >"$work/out" 2>&1 &
 pid=$!
 wait_for "$work/frames.partial/frame_000003.png"

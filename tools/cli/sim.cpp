@@ -102,14 +102,14 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
 }
 
 /// The run's files, each renamed into place whole: --summary, --log, --video, --frames.
-void finishOutputs(const SimArguments& a, const sim::RunSummary& r, const sim::RunLog* log, Renderings& renderings) {
+void finishOutputs(const SimArguments& a, const sim::RunSummary& r, sim::PartialFile* log, Renderings& renderings) {
   const sim::RenderSettings& s = a.render.render;
   if (!a.summary.empty()) {
     writeSummaryCsv(a.summary, r);
     std::printf("summary           %s\n", a.summary.c_str());
   }
   if (log) {
-    writeSimLogCsv(a.log, *log);
+    log->commit();
     std::printf("log               %s\n", a.log.c_str());
   }
   if (renderings.video) {
@@ -138,16 +138,21 @@ int simulate(const SimArguments& a) {
   if (!a.log.empty()) sim::checkWritable(a.log);
   if (!a.summary.empty()) sim::checkWritable(a.summary);
   Renderings renderings(a, in, pattern, *simulation);
+  // The log streams to LOG.partial as the run goes (memory independent of its length).
+  std::unique_ptr<sim::PartialFile> logFile;
   std::unique_ptr<sim::RunLog> log;
-  if (!a.log.empty()) log = std::make_unique<sim::RunLog>(simulation->model(), 1);
+  if (!a.log.empty()) {
+    logFile = std::make_unique<sim::PartialFile>(a.log);
+    log = std::make_unique<sim::RunLog>(simulation->model(), 1, &logFile->stream());
+  }
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
     renderings.step(r);
-    if (log) log->record(r);
+    if (log) log->record(r), logFile->check();
   };
   const sim::RunSummary r = sim::runScenario(in.scenario, in.robot, in.options, *simulation, loop, in.replan);
   printRun(a, in, r, renderings.renderer != nullptr);
-  finishOutputs(a, r, log.get(), renderings);
+  finishOutputs(a, r, logFile.get(), renderings);
   return r.fall.fallen() ? kFell : 0;
 }
 

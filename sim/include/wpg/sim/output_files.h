@@ -3,6 +3,7 @@
 // and directory is built under NAME.partial and renamed to NAME when complete, so a failure or an
 // interruption leaves nothing under a final name.
 
+#include <fstream>
 #include <functional>
 #include <ostream>
 #include <string>
@@ -20,6 +21,27 @@ void checkWritable(const std::string& path);
 /// Replaces `path` by what `write` puts into PATH.partial, only if `write` and the stream succeed;
 /// IoError naming `path` otherwise (a full disk, a directory gone), with the partial file removed.
 void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// A file written as it goes and made whole at the end: the stream writes PATH.partial, commit()
+/// renames it to PATH (IoError naming `path` if the stream failed, a full disk, and the partial
+/// file removed); destroyed uncommitted (an error, an interruption), it removes the partial file.
+class PartialFile {
+ public:
+  explicit PartialFile(std::string path);
+  ~PartialFile();
+  PartialFile(const PartialFile&) = delete;
+  PartialFile& operator=(const PartialFile&) = delete;
+  std::ostream& stream() { return out_; }
+  const std::string& path() const { return path_; }
+  /// IoError naming `path` if a write has failed (checked as the run goes, not only at its end).
+  void check() const;
+  void commit();
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
 
 /// Output directories made whole or not at all: `directory` must not exist or be empty; the
 /// contents go to the sibling staging directory DIR.partial, which is renamed to DIR at the end.

@@ -28,13 +28,16 @@ namespace wpg::sim {
 class RunLog {
  public:
   RunLog() = default;
-  /// The columns for model `m`'s actuators; every `every`-th control step is recorded (>= 1).
-  RunLog(const mjModel& m, int every);
+  /// The columns for model `m`'s actuators; every `every`-th control step is recorded (>= 1). With
+  /// a `sink`, the header and each row go to it as CSV (writeCsv's format) as they are recorded and
+  /// nothing is held: memory independent of the run's length; values() stays empty.
+  RunLog(const mjModel& m, int every, std::ostream* sink = nullptr);
   void record(const StepRecord& r);
 
   const std::vector<std::string>& columns() const { return columns_; }
-  std::size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
-  /// Row-major, rows() x columns().
+  /// The rows recorded (streamed ones included).
+  std::size_t rows() const { return rows_; }
+  /// Row-major, rows() x columns() (without a sink).
   const std::vector<double>& values() const { return values_; }
   /// A header row, then a row per record, 7 significant digits.
   void writeCsv(std::ostream& out) const;
@@ -42,7 +45,11 @@ class RunLog {
  private:
   std::vector<std::string> columns_;
   std::vector<double> values_;
+  std::ostream* sink_ = nullptr;
+  std::size_t rows_ = 0;
   int every_ = 1, steps_ = 0;
+  void writeHeader(std::ostream& out) const;
+  void writeRow(std::ostream& out, const double* row) const;
 };
 
 }  // namespace wpg::sim
