@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "wpg/error.h"
@@ -39,8 +38,8 @@ TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, co
   const double length = (b - a).norm();
   const double heading = length > 1e-9 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : from.yaw;
   const Eigen::Vector2d u(std::cos(heading), std::sin(heading)), n(-u.y(), u.x());
-  // The swept sole as a rectangle along u: half extents of the sole's circumscribed square turned
-  // to either foothold's yaw (the yaw turns while the foot travels), along u and n.
+  // The swept sole as a rectangle along u: the larger half extents, along u and n, of the sole
+  // turned to either foothold's yaw (the yaw turns while the foot travels).
   double alongU = 0.0, alongN = 0.0;
   for (double yaw : {from.yaw, to.yaw}) {
     const double c = std::abs(std::cos(yaw - heading)), s = std::abs(std::sin(yaw - heading));
@@ -235,12 +234,24 @@ void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const T
   }
 }
 
-}  // namespace
-
-namespace {
-
 constexpr double kDoubleSupportShare = 0.2;  // DS = 0.2 T_step (paper)
 constexpr double kEdgeRise = 0.01;           // m: smaller height changes count as flat
+
+/// Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point moves
+/// from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane. Where it is at lift-off [m].
+Eigen::Vector3d liftOffPoint(const FootPose& from, double maxToeAngle, const RobotParameters& robot) {
+  const Eigen::Vector2d toeJoint(robot.foot.heelLength - 0.5 * robot.foot.length, robot.leg.l[0]);
+  const double c = std::cos(maxToeAngle), s = std::sin(maxToeAngle);
+  const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
+  const Eigen::Vector2d lifted = toeJoint + Eigen::Vector2d(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
+  return from.position + Eigen::Vector3d(std::cos(from.yaw) * lifted.x(), std::sin(from.yaw) * lifted.x(), lifted.y());
+}
+
+std::vector<const TerrainBox*> boxesOf(const TerrainAlongSwing& along, const std::vector<TerrainBox>& terrain) {
+  std::vector<const TerrainBox*> boxes;
+  for (std::size_t k : along.boxes) boxes.push_back(&terrain[k]);
+  return boxes;
+}
 
 /// One step's swing, from `from` to `to`, in [tStart, tStart + T): appends its control points to
 /// the swing foot's splines and returns the step's heuristics and its liftoff time.
@@ -274,14 +285,7 @@ std::pair<StepHeuristics, double> addSwing(FootSplines& sw, const FootPose& from
   double tTravelStart = rise > kEdgeRise || over ? tLiftOff + 0.25 * ss : tLiftOff;
   double tTravelEnd = rise < -kEdgeRise || over ? tLiftOff + 0.75 * ss : tLiftOff + 0.9 * ss;
 
-  // Toe-off: the heel segment turns up by phi_T,max about the toe joint; the reference point
-  // moves from c to j + R_y(phi_T,max) (c - j) in the foot's sagittal plane.
-  const Eigen::Vector2d toeJoint(robot.foot.heelLength - 0.5 * robot.foot.length, robot.leg.l[0]);
-  const double c = std::cos(h.maxToeAngle), s = std::sin(h.maxToeAngle);
-  const Eigen::Vector2d r = -toeJoint;  // reference point relative to the joint (x, z)
-  const Eigen::Vector2d lifted = toeJoint + Eigen::Vector2d(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
-  const Eigen::Vector3d liftOff =
-      from.position + Eigen::Vector3d(std::cos(from.yaw) * lifted.x(), std::sin(from.yaw) * lifted.x(), lifted.y());
+  const Eigen::Vector3d liftOff = liftOffPoint(from, h.maxToeAngle, robot);
 
   // Toes up for a heel strike on an early contact, flat again when the foot starts its vertical
   // descent (90 % of SS): turning back only at touchdown would put the heel below the ground
@@ -295,9 +299,7 @@ std::pair<StepHeuristics, double> addSwing(FootSplines& sw, const FootPose& from
   double tTurnStart = tLiftOff, tTurnEnd = tEnd;
   if (along.edge) {
     Travel travel{liftOff.head<2>(), to.position.head<2>(), from.yaw, to.yaw, tTravelStart, tTravelEnd};
-    std::vector<const TerrainBox*> boxes;
-    for (std::size_t k : along.boxes) boxes.push_back(&scenario.terrain[k]);
-    clearEdges(travel, v, boxes, robot.foot, tLiftOff, tEnd, tPeak);
+    clearEdges(travel, v, boxesOf(along, scenario.terrain), robot.foot, tLiftOff, tEnd, tPeak);
     tTravelStart = tTurnStart = travel.start, tTravelEnd = tTurnEnd = travel.end;
   }
 

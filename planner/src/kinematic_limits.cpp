@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -383,63 +384,47 @@ void limitChangeWithinBands(TorsoHeight& h, double safety, double maxChange) {
 /// differences, and the change of those between neighbours, stay below kMaxBendAcceleration g dt^2.
 constexpr double kMaxBendAcceleration = 0.3;
 
+/// One sweep of projections of h.controlValues onto the slabs |sum_j c_j z_k+j| <= limit, k from
+/// held - 1 on: each violated one moves its free points (from `held` on, the end held) along c by
+/// the excess, then back into their bands (bandOf). The largest excess met [m].
+double projectOntoSlabs(TorsoHeight& h, std::initializer_list<double> c, double limit, double safety,
+                        std::size_t held) {
+  std::vector<double>& v = h.controlValues;
+  const std::size_t n = v.size() - 1, width = c.size();
+  const auto free = [&](std::size_t i) { return i >= held && i != n; };
+  double worst = 0.0;
+  for (std::size_t k = held - 1; k + width <= n + 1; ++k) {
+    double value = 0.0, norm = 0.0;
+    std::size_t j = 0;
+    for (double cj : c) value += cj * v[k + j], norm += free(k + j) ? cj * cj : 0.0, ++j;
+    if (std::abs(value) <= limit) continue;
+    worst = std::max(worst, std::abs(value) - limit);
+    if (norm == 0.0) continue;
+    const double excess = value - std::copysign(limit, value);
+    j = 0;
+    for (double cj : c) {
+      const std::size_t i = k + j++;
+      if (!free(i)) continue;
+      v[i] -= excess * cj / norm;
+      const auto [lo, hi] = bandOf(h, i, safety);
+      v[i] = std::clamp(v[i], lo, hi);
+    }
+  }
+  return worst;
+}
+
 /// Limits the bends of h.controlValues (second differences |z_k-1 - 2 z_k + z_k+1|) and the bends'
 /// changes (third differences) to maxBend [m], so that the interpolating quintic does not ring,
 /// keeping each point within its band (bandOf) and the change between neighbours within maxChange:
 /// cyclic projections onto each constraint's slab (along (1, -2, 1), (-1, 3, -3, 1), (-1, 1)) and
 /// the bands, until nothing exceeds its limit by 0.1 mm or after 100 sweeps; the bands win where
-/// all cannot hold. The first `held` points and the end stay.
+/// all cannot hold. The first `held` (>= 1) points and the end stay.
 void limitBendWithinBands(TorsoHeight& h, double safety, double maxBend, double maxChange, std::size_t held) {
-  std::vector<double>& v = h.controlValues;
-  const std::size_t n = v.size() - 1;
   for (int sweep = 0; sweep < 100; ++sweep) {
-    double worst = 0.0;
-    for (std::size_t k = 1; k < n; ++k) {
-      const double bend = v[k - 1] - 2.0 * v[k] + v[k + 1];
-      if (std::abs(bend) <= maxBend) continue;
-      worst = std::max(worst, std::abs(bend) - maxBend);
-      const double excess = bend - std::copysign(maxBend, bend);
-      if (k < held) continue;
-      const double w0 = k - 1 < held ? 0.0 : 1.0, w2 = k + 1 == n ? 0.0 : 1.0;
-      const double step = excess / (w0 + 4.0 + w2);
-      v[k - 1] -= w0 * step, v[k] += 2.0 * step, v[k + 1] -= w2 * step;
-      for (std::size_t j = k - 1; j <= k + 1; ++j) {
-        if (j < held || j == n) continue;
-        const auto [lo, hi] = bandOf(h, j, safety);
-        v[j] = std::clamp(v[j], lo, hi);
-      }
-    }
-    for (std::size_t k = std::max<std::size_t>(held, 1); k + 2 <= n; ++k) {  // the bend's change
-      const double jolt = -v[k - 1] + 3.0 * v[k] - 3.0 * v[k + 1] + v[k + 2];
-      if (std::abs(jolt) <= maxBend) continue;
-      worst = std::max(worst, std::abs(jolt) - maxBend);
-      const double excess = jolt - std::copysign(maxBend, jolt);
-      const double c[4] = {-1.0, 3.0, -3.0, 1.0};
-      double norm = 0.0;
-      for (int j = 0; j < 4; ++j) norm += (k - 1 + j < held || k - 1 + j == n) ? 0.0 : c[j] * c[j];
-      for (int j = 0; j < 4; ++j) {
-        const std::size_t i = k - 1 + j;
-        if (i < held || i == n) continue;
-        v[i] -= excess * c[j] / norm;
-        const auto [lo, hi] = bandOf(h, i, safety);
-        v[i] = std::clamp(v[i], lo, hi);
-      }
-    }
-    for (std::size_t k = held; k <= n; ++k) {  // and the change limit's slabs
-      const double change = v[k] - v[k - 1];
-      if (std::abs(change) <= maxChange) continue;
-      worst = std::max(worst, std::abs(change) - maxChange);
-      const double excess = change - std::copysign(maxChange, change);
-      const double w0 = k - 1 < held ? 0.0 : 1.0, w1 = k == n ? 0.0 : 1.0;
-      if (w0 + w1 == 0.0) continue;
-      v[k - 1] += w0 * excess / (w0 + w1), v[k] -= w1 * excess / (w0 + w1);
-      for (std::size_t j : {k - 1, k}) {
-        if (j < held || j == n) continue;
-        const auto [lo, hi] = bandOf(h, j, safety);
-        v[j] = std::clamp(v[j], lo, hi);
-      }
-    }
-    if (worst < 1e-4) break;
+    const double bends = projectOntoSlabs(h, {1.0, -2.0, 1.0}, maxBend, safety, held);
+    const double jolts = projectOntoSlabs(h, {-1.0, 3.0, -3.0, 1.0}, maxBend, safety, held);
+    const double changes = projectOntoSlabs(h, {-1.0, 1.0}, maxChange, safety, held);
+    if (std::max({bends, jolts, changes}) < 1e-4) break;
   }
 }
 

@@ -44,32 +44,6 @@ void checkWritable(const std::string& path) {
   std::remove(probe.c_str());
 }
 
-void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  const std::string temporary = path + kPartialSuffix;
-  {
-    std::ofstream out(temporary);
-    if (!out) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    try {
-      write(out);
-    } catch (...) {  // the writer failed: nothing of it stays
-      out.close();
-      std::remove(temporary.c_str());
-      throw;
-    }
-    out.flush();
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      std::remove(temporary.c_str());
-      throw IoError(path + ": error while writing (" + why + ")");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw IoError(path + ": cannot write (" + why + ")");
-  }
-}
-
 PartialFile::PartialFile(std::string path) : path_(std::move(path)), out_(path_ + kPartialSuffix) {
   if (!out_) throw IoError(path_ + ": cannot open for writing (" + std::strerror(errno) + ")");
 }
@@ -93,6 +67,12 @@ void PartialFile::commit() {
     throw IoError(path_ + ": cannot write (" + std::strerror(errno) + ")");
   }
   committed_ = true;
+}
+
+void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  PartialFile file(path);  // removes PATH.partial if write or commit throws
+  write(file.stream());
+  file.commit();
 }
 
 std::string shellQuoted(const std::string& s) {

@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """wpg sim --log streams (issue 28): the log goes to LOG.partial as the run goes, so the run's peak
 resident memory with --log stays within 10 % of the same run without it (before, the whole log was
-held until the end: 30.4 MB against 13.9 MB on flat_10_steps, 385 MB against 70 MB on a 200-step
-walk). The log is whole: a header and one row per control step (1 kHz) with as many fields, and
+held until the end: 30.4 MB against 13.9 MB on flat_10_steps; docs/results.md, "Long runs"). The log is whole: a header and one row per control step (1 kHz) with as many fields, and
 nothing is left under LOG.partial. Usage: log_memory_test.py WPG ROOT."""
 import os
 import subprocess
@@ -12,7 +11,7 @@ import tempfile
 
 def peak_rss_kib(args):
     """Runs args; its exit code and its peak resident set size [KiB] (wait4's ru_maxrss)."""
-    child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     _, status, usage = os.wait4(child.pid, 0)
     child.returncode = os.waitstatus_to_exitcode(status)
     return child.returncode, usage.ru_maxrss
@@ -39,7 +38,7 @@ def main(wpg, root):
             rows = [line.rstrip("\n").split(",") for line in f]
         whole = header[0] == "t[s]" and len(rows) > 10000 and all(len(r) == len(header) for r in rows)
         steps = [float(r[0]) for r in rows[:3]]
-        print(("ok   " if whole else "FAIL ") + "the log: a header of %d columns and %d whole rows" % (len(header), len(rows)))
+        print(("ok   " if whole else "FAIL ") + "the log: %d columns, %d whole rows" % (len(header), len(rows)))
         at_1khz = abs(steps[1] - steps[0] - 0.001) < 1e-6 and abs(steps[2] - steps[1] - 0.001) < 1e-6
         print(("ok   " if at_1khz else "FAIL ") + "a row per control step (1 ms apart)")
         failures += (not whole) + (not at_1khz)

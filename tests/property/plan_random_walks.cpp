@@ -25,12 +25,11 @@
 namespace wpg::testing {
 namespace {
 
-constexpr double kZmpTolerance = 0.025;  // model ZMP against planned [m] (issue 27)
 constexpr double kClearance = 0.01;      // over a stone's edge [m]
 constexpr double kPenetration = 0.0005;  // a sole point below the surface under it [m]
 // |z''_t| <= g / 2: the model's vertical force m (z''_t + g) stays within half the weight of it, so
-// that the ZMP (divided by it, eq. (4)) is at most twice as sensitive as standing [m/s^2].
-constexpr double kMaxTorsoAcceleration = 0.5 * 9.81;
+// that the ZMP (divided by it, eq. (4)) is at most twice as sensitive as standing [share of g].
+constexpr double kMaxTorsoAcceleration = 0.5;
 
 /// The surface height under (x, y): the highest stone there, else the ground (0) [m].
 double surface(const std::vector<Stone>& stones, const Eigen::Vector2d& p) {
@@ -65,8 +64,6 @@ struct FeetClearance {
 FeetClearance feetClearance(const planner::WalkingPattern& p, const planner::FootGeometry& g,
                             const std::vector<Stone>& stones) {
   FeetClearance c;
-  double& clearance = c.clearance;
-  double& penetration = c.penetration;
   for (double t = 0.0; t <= p.endTime(); t += 0.005) {
     const planner::PatternSample s = p.sample(t);
     for (const planner::FootSample* f : {&s.left, &s.right}) {
@@ -74,12 +71,12 @@ FeetClearance feetClearance(const planner::WalkingPattern& p, const planner::Foo
       int lowestPoint = 0, k = 0;
       for (const Eigen::Vector3d& q : solePoints(*f, g)) {
         const double h = surface(stones, q.head<2>());
-        penetration = std::max(penetration, h - q.z());
+        c.penetration = std::max(c.penetration, h - q.z());
         if (q.z() < lowest) lowest = q.z(), lowestPoint = k;
         highestSurface = std::max(highestSurface, h), lowestSurface = std::min(lowestSurface, h), ++k;
       }
-      if (!f->inContact && highestSurface > lowestSurface + 1e-9 && lowest - highestSurface < clearance) {
-        clearance = lowest - highestSurface, c.clearanceTime = t;
+      if (!f->inContact && highestSurface > lowestSurface + 1e-9 && lowest - highestSurface < c.clearance) {
+        c.clearance = lowest - highestSurface, c.clearanceTime = t;
         const auto& phases = p.feet().phases;
         const auto phase = *std::find_if(phases.begin(), phases.end(), [&](const auto& q) { return t < q.end; });
         c.where = "step " + std::to_string(p.stepAt(t)) + " at " +
@@ -122,12 +119,12 @@ struct Run {
   std::string keepDir;  ///< where failing walks are written as scenario files, or empty
   int planned = 0, refused = 0, failures = 0;
   std::vector<Tally> tallies{
-      {"model ZMP from the planned ZMP", "mm", false, 1e3 * kZmpTolerance},
+      {"model ZMP from the planned ZMP", "mm", false, 1e3 * planner::kModelZmpTolerance},
       {"model ZMP outside the support (0/1)", "", false, 0.0},
       {"torso height to its limits", "mm", true, -1e-6},
       {"swing sole over an edge", "mm", true, 1e3 * kClearance},
       {"a sole below the surface", "mm", false, 1e3 * kPenetration},
-      {"|z''_t|", "m/s2", false, kMaxTorsoAcceleration},
+      {"|z''_t|", "m/s2", false, kMaxTorsoAcceleration* robot.gravity},
   };
   std::vector<double> msPerStep;  ///< plan time per step [ms]
 

@@ -79,7 +79,7 @@ struct RandomWalk {
 struct WalkReach {
   double travel = 0.70, rise = 0.22;
   double robotTravel = 0.80, robotRise = 0.25;
-  double overlapBeyondSafety = 0.01;  ///< of the legs' torso heights in double support [m]
+  double overlapBeyondSafety = 0.01;  ///< of the legs' torso heights, beyond 2 z_t,safety [m]
 };
 
 /// The overlap of the torso heights that the legs on the flat soles a and b allow (their knee,
@@ -106,9 +106,9 @@ inline double legsOverlapAt(const Foothold& a, const Foothold& b, const Eigen::V
 
 /// The least overlap (legsOverlapAt) over the two poses of a step from `own` to `f` beside
 /// `stance` [m]: the double support after it, the torso 25 %, 50 % or 75 % of the way from the
-/// stance foot to f; and the swing foot at its highest, anywhere along its travel (0, 25, 50, 75, 100 %), at the higher
-/// foothold + Delta z_step + (L_foot / 2) 0.1 L_step (Stage 1's z_F,max, the paper's rule), the
-/// torso within 0.1 m of the stance foot along its yaw.
+/// stance foot to f; and the swing foot at its highest, anywhere along its travel (0, 25, 50, 75,
+/// 100 %), at the higher foothold + Delta z_step + (L_foot / 2) 0.1 L_step (Stage 1's z_F,max, the
+/// paper's rule), the torso within 0.1 m of the stance foot along its yaw.
 inline double stepOverlap(const Foothold& stance, const Foothold& own, const Foothold& f, double stepHeight,
                           double pitch, double roll, const planner::RobotParameters& robot) {
   double least = 1e9;

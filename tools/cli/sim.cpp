@@ -148,7 +148,10 @@ int simulate(const SimArguments& a) {
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
     renderings.step(r);
-    if (log) log->record(r), logFile->check();
+    if (log) {
+      log->record(r);
+      logFile->check();
+    }
   };
   const sim::RunSummary r = sim::runScenario(in.scenario, in.robot, in.options, *simulation, loop, in.replan);
   printRun(a, in, r, renderings.renderer != nullptr);

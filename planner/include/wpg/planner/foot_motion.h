@@ -62,12 +62,12 @@ double maxFootHeight(double zFrom, double zTo, double stepHeight, double compens
 /// line between the footholds, turned to either foothold's yaw.
 struct TerrainAlongSwing {
   double highest = -std::numeric_limits<double>::infinity();  ///< the highest top, -inf if none [m]
-  bool edge = false;               ///< a box's edge lies under the path (the path is not inside every box it meets)
+  bool edge = false;               ///< a box's edge is under the path (not inside every box it meets)
   std::vector<std::size_t> boxes;  ///< the boxes the path meets (indices into the terrain)
 };
-/// Where the path crosses an edge, the swing foot travels only while its sole is 1 cm above every
-/// edge under it (planFootMotion); where the highest top is above both footholds, it is cleared as an edge stepping up
-/// (planFootMotion).
+/// planFootMotion uses it twice: where the path crosses an edge, the swing foot travels only while
+/// its sole is 1 cm above every edge under it; where the highest top is above both footholds, the
+/// swing clears it as it clears an edge stepping up.
 TerrainAlongSwing terrainAlongSwing(const FootPose& from, const FootPose& to, const std::vector<TerrainBox>& terrain,
                                     const FootGeometry& foot);
 
