@@ -90,6 +90,11 @@ namespace {
 /// at every control point, so the spline is C2. Consecutive equal times are not allowed.
 class StationarySpline {
  public:
+  explicit StationarySpline(std::size_t capacity = 0) { reserve(capacity); }
+  void reserve(std::size_t n) {
+    times_.reserve(n);
+    values_.reserve(n);
+  }
   void add(double t, double value) {
     if (!times_.empty() && !(t > times_.back())) {
       // Same instant: the later value must agree (the trajectory holds still).
@@ -130,6 +135,9 @@ class StationarySpline {
 struct FootSplines {
   StationarySpline x, y, z, yaw, phi_F, phi_T;
 
+  void reserve(std::size_t n) {
+    for (StationarySpline* s : {&x, &y, &z, &yaw, &phi_F, &phi_T}) s->reserve(n);
+  }
   /// Holds the current values at time t (a control point equal to the last one).
   void hold(double t) {
     for (StationarySpline* s : {&x, &y, &z, &yaw, &phi_F, &phi_T}) s->add(t, s->lastValue());
@@ -152,7 +160,7 @@ constexpr double kEdgeClearance = 0.012;  // m: 1 cm over every edge, 2 mm for t
 
 /// One swing's vertical profile: the reference point's height and the sole's two angles.
 struct SwingProfile {
-  StationarySpline z, phi_F, phi_T;
+  StationarySpline z{3}, phi_F{4}, phi_T{3};
 };
 
 /// The straight travel of a swing in the horizontal plane: from a to b and from yaw0 to yaw1, in
@@ -205,6 +213,39 @@ double topOverEdge(const SoleBox& sole, const std::vector<const TerrainBox*>& bo
   return highest > lowest + 1e-9 ? highest : kNone;
 }
 
+/// The parts of the travel (as fractions f of it, 0 to 1) where a box's edge can lie under the sole's
+/// box: on some axis the distance between the centres is within the sole's largest half extent of
+/// the box's half extent. topOverEdge is -inf everywhere else.
+std::vector<std::pair<double, double>> edgeWindows(const Travel& travel, const std::vector<const TerrainBox*>& boxes,
+                                                   const FootGeometry& foot) {
+  // Half extents: exact while the yaw stays, else their bound 0.5 sqrt(L^2 + W^2).
+  const double turning = 0.5 * std::hypot(foot.length, foot.width);
+  const double c = std::abs(travel.cos0), s = std::abs(travel.sin0);
+  const Eigen::Vector2d e = travel.yaw1 != travel.yaw0 ? Eigen::Vector2d(turning, turning)
+                                                       : Eigen::Vector2d(0.5 * (c * foot.length + s * foot.width),
+                                                                         0.5 * (s * foot.length + c * foot.width));
+  const Eigen::Vector2d delta = travel.b - travel.a;
+  constexpr double kPad = 1e-9;  // m
+  std::vector<std::pair<double, double>> windows;
+  for (const TerrainBox* box : boxes) {
+    for (int k = 0; k < 2; ++k) {
+      // The distance d(f) = alpha - f beta; the window is lo <= |d| <= hi.
+      const double alpha = box->center(k) - travel.a(k), beta = delta(k);
+      const double lo = 0.5 * box->size(k) - e(k) - kPad, hi = 0.5 * box->size(k) + e(k) + kPad;
+      if (std::abs(beta) < 1e-12) {
+        if (std::abs(alpha) >= lo && std::abs(alpha) <= hi) windows.emplace_back(0.0, 1.0);
+        continue;
+      }
+      for (double sign : {1.0, -1.0}) {  // d = sign * [lo, hi]
+        const double f0 = (alpha - sign * lo) / beta, f1 = (alpha - sign * hi) / beta;
+        const double from = std::max(0.0, std::min(f0, f1)), to = std::min(1.0, std::max(f0, f1));
+        if (from <= to) windows.emplace_back(from, to);
+      }
+    }
+  }
+  return windows;
+}
+
 /// Narrows the travel window until the sole clears every edge under it by kEdgeClearance (every
 /// 5 ms of [liftOff, touchDown]): a failure before the peak starts the travel later, one after it
 /// ends the travel earlier, by 2 % of the swing each time, down to a window of 20 % of the swing.
@@ -218,9 +259,13 @@ void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const T
   // (the usual case), the samples there need no look.
   const bool homeClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, liftOff), boxes));
   const bool targetClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, touchDown), boxes));
+  const std::vector<std::pair<double, double>> windows = edgeWindows(travel, boxes, foot);
   const auto firstFailure = [&]() {
     for (double t = liftOff; t <= touchDown + 1e-9; t += 0.005) {
       if ((homeClear && t <= travel.start) || (targetClear && t >= travel.end)) continue;
+      const double f = scaling.evaluate(std::clamp((t - travel.start) / (travel.end - travel.start), 0.0, 1.0));
+      const auto inside = [f](const std::pair<double, double>& w) { return f >= w.first && f <= w.second; };
+      if (std::none_of(windows.begin(), windows.end(), inside)) continue;
       const double top = topOverEdge(soleBoxAt(travel, scaling, foot, t), boxes);
       if (std::isfinite(top) && lowestSole(t) < top + kEdgeClearance) return t;
     }
@@ -324,7 +369,8 @@ FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot
     throw InvalidArgumentError("planFootMotion: the initial double support must last >= 0 s");
   }
   FootMotion motion;
-  FootSplines splines[2];  // [left, right]
+  FootSplines splines[2];                                                   // [left, right]
+  for (FootSplines& f : splines) f.reserve(6 * scenario.steps.size() + 2);  // at most 6 points per step
   FootPose pose[2] = {scenario.startLeft, scenario.startRight};
   // Both feet's yaw in one branch (within pi of each other), so that their mean is the torso's.
   pose[0].yaw = unwrapNear(pose[1].yaw, pose[0].yaw);
