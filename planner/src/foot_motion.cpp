@@ -260,14 +260,18 @@ void clearEdges(Travel& travel, const SwingProfile& v, const std::vector<const T
   const bool homeClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, liftOff), boxes));
   const bool targetClear = !std::isfinite(topOverEdge(soleBoxAt(travel, scaling, foot, touchDown), boxes));
   const std::vector<std::pair<double, double>> windows = edgeWindows(travel, boxes, foot);
+  double highest = -std::numeric_limits<double>::infinity();  // a sole above it passes every edge
+  for (const TerrainBox* box : boxes) highest = std::max(highest, box->top());
   const auto firstFailure = [&]() {
     for (double t = liftOff; t <= touchDown + 1e-9; t += 0.005) {
       if ((homeClear && t <= travel.start) || (targetClear && t >= travel.end)) continue;
       const double f = scaling.evaluate(std::clamp((t - travel.start) / (travel.end - travel.start), 0.0, 1.0));
       const auto inside = [f](const std::pair<double, double>& w) { return f >= w.first && f <= w.second; };
       if (std::none_of(windows.begin(), windows.end(), inside)) continue;
+      const double lowest = lowestSole(t);
+      if (lowest >= highest + kEdgeClearance) continue;
       const double top = topOverEdge(soleBoxAt(travel, scaling, foot, t), boxes);
-      if (std::isfinite(top) && lowestSole(t) < top + kEdgeClearance) return t;
+      if (std::isfinite(top) && lowest < top + kEdgeClearance) return t;
     }
     return -1.0;
   };

@@ -1,8 +1,8 @@
 #include "wpg/planner/kinematic_limits.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -387,25 +387,25 @@ constexpr double kMaxBendAcceleration = 0.3;
 /// One sweep of projections of h.controlValues onto the slabs |sum_j c_j z_k+j| <= limit, k from
 /// held - 1 on: each violated one moves its free points (from `held` on, the end held) along c by
 /// the excess, then back into their bands (bandOf). The largest excess met [m].
-double projectOntoSlabs(TorsoHeight& h, std::initializer_list<double> c, double limit, double safety,
-                        std::size_t held) {
+template <std::size_t W>
+double projectOntoSlabs(TorsoHeight& h, const std::array<double, W>& c, double limit, double safety, std::size_t held) {
   std::vector<double>& v = h.controlValues;
-  const std::size_t n = v.size() - 1, width = c.size();
+  const std::size_t n = v.size() - 1;
   const auto free = [&](std::size_t i) { return i >= held && i != n; };
   double worst = 0.0;
-  for (std::size_t k = held - 1; k + width <= n + 1; ++k) {
-    double value = 0.0, norm = 0.0;
-    std::size_t j = 0;
-    for (double cj : c) value += cj * v[k + j], norm += free(k + j) ? cj * cj : 0.0, ++j;
+  for (std::size_t k = held - 1; k + W <= n + 1; ++k) {
+    double value = 0.0;
+    for (std::size_t j = 0; j < W; ++j) value += c[j] * v[k + j];
     if (std::abs(value) <= limit) continue;
     worst = std::max(worst, std::abs(value) - limit);
+    double norm = 0.0;
+    for (std::size_t j = 0; j < W; ++j) norm += free(k + j) ? c[j] * c[j] : 0.0;
     if (norm == 0.0) continue;
     const double excess = value - std::copysign(limit, value);
-    j = 0;
-    for (double cj : c) {
-      const std::size_t i = k + j++;
+    for (std::size_t j = 0; j < W; ++j) {
+      const std::size_t i = k + j;
       if (!free(i)) continue;
-      v[i] -= excess * cj / norm;
+      v[i] -= excess * c[j] / norm;
       const auto [lo, hi] = bandOf(h, i, safety);
       v[i] = std::clamp(v[i], lo, hi);
     }
@@ -421,9 +421,9 @@ double projectOntoSlabs(TorsoHeight& h, std::initializer_list<double> c, double 
 /// all cannot hold. The first `held` (>= 1) points and the end stay.
 void limitBendWithinBands(TorsoHeight& h, double safety, double maxBend, double maxChange, std::size_t held) {
   for (int sweep = 0; sweep < 100; ++sweep) {
-    const double bends = projectOntoSlabs(h, {1.0, -2.0, 1.0}, maxBend, safety, held);
-    const double jolts = projectOntoSlabs(h, {-1.0, 3.0, -3.0, 1.0}, maxBend, safety, held);
-    const double changes = projectOntoSlabs(h, {-1.0, 1.0}, maxChange, safety, held);
+    const double bends = projectOntoSlabs<3>(h, {1.0, -2.0, 1.0}, maxBend, safety, held);
+    const double jolts = projectOntoSlabs<4>(h, {-1.0, 3.0, -3.0, 1.0}, maxBend, safety, held);
+    const double changes = projectOntoSlabs<2>(h, {-1.0, 1.0}, maxChange, safety, held);
     if (std::max({bends, jolts, changes}) < 1e-4) break;
   }
 }

@@ -489,6 +489,33 @@ std::vector<double> collocationKnots(const FootMotion& feet, double dt_coll) {
 
 namespace {
 
+/// Quintic collocation: an interval beside a split one is split in two when its deviation exceeds
+/// this share of the bound. Its deviation rises once its neighbour is split (the platform:
+/// 8.3 -> 15.5 mm at 4.4 s, 7.3 -> 12.9 mm at 9.25 s), which took another round; cubic
+/// collocation's neighbours do not rise so (the platform converges in one round).
+constexpr double kNeighbourShare = 0.7;
+
+/// How many equal parts each knot interval is split into: every interval above the bound into
+/// ceil(deviation / bound) parts, 2 to 4, and in quintic mode its neighbours above kNeighbourShare
+/// of the bound into 2. After a moving start the first interval stays whole: its start triple
+/// (F, F', F'') is given but not its third derivative, and knots crowded against such a start make
+/// the quintic ring.
+std::vector<int> splitParts(const std::vector<double>& worst, double refineAbove, CollocationMode mode,
+                            bool movingStart) {
+  const std::size_t first = movingStart ? 1 : 0, n = worst.size();
+  std::vector<int> parts(n, 1);
+  for (std::size_t i = first; i < n; ++i) {
+    if (worst[i] > refineAbove) parts[i] = static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0));
+  }
+  if (mode != CollocationMode::kQuintic) return parts;
+  std::vector<int> withNeighbours = parts;
+  for (std::size_t i = first; i < n; ++i) {
+    const bool besideSplit = (i > 0 && parts[i - 1] > 1) || (i + 1 < n && parts[i + 1] > 1);
+    if (parts[i] == 1 && besideSplit && worst[i] > kNeighbourShare * refineAbove) withNeighbours[i] = 2;
+  }
+  return withNeighbours;
+}
+
 /// Splits the knot intervals whose deviation exceeds refineAbove and collocates again with the
 /// amplitudes `fixed`, at most kMaxRefinements times; the residual RMS of the last grid goes to the
 /// result.
@@ -501,17 +528,8 @@ HorizontalMotion refined(ThreeMassModel& model, const CorrectionShapes* correcti
     const std::vector<double> worst =
         round == 0 && !known.empty() ? std::move(known) : deviationPerInterval(grid, result);
     if (round == kMaxRefinements || std::isinf(refineAbove)) return result;
-    // Every interval above the bound is split into ceil(deviation / bound) parts, 2 to 4.
-    std::vector<int> parts(worst.size(), 1);
-    bool any = false;
-    // After a moving start the first interval stays whole: its start triple (F, F', F'') is given
-    // but not its third derivative, and knots crowded against such a start make the quintic ring.
-    for (std::size_t i = movingStart ? 1 : 0; i < worst.size(); ++i) {
-      if (!(worst[i] > refineAbove)) continue;
-      parts[i] = static_cast<int>(std::clamp(std::ceil(worst[i] / refineAbove), 2.0, 4.0));
-      any = true;
-    }
-    if (!any) return result;
+    const std::vector<int> parts = splitParts(worst, refineAbove, mode, movingStart);
+    if (std::all_of(parts.begin(), parts.end(), [](int p) { return p == 1; })) return result;
     grid = KnotGrid(model, corrections, grid, parts, perInterval);
     result = collocateOnGrid(grid, ends, mode, false, fixed);
   }
