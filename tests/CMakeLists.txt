@@ -146,7 +146,7 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
     wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
   endif()
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
-            controllers/replanning_closed_loop_test.cpp
+            controllers/replanning_closed_loop_test.cpp sim/metrics_test.cpp
             LIBS wpg::sim wpg::config)
   # It replaces malloc to count allocations, which a sanitizer's own malloc does not allow.
   if(NOT WPG_SANITIZE)

@@ -247,6 +247,23 @@ py::dict result(const sim::RunSummary& r) {
   return d;
 }
 
+/// The run's landings as arrays (metrics.h): time [s], side, offset (n x 2, true - planned, world)
+/// [m], step_error [m], zmp_rms_support [m].
+py::dict landingsDict(const sim::RunSummary& r) {
+  const auto n = static_cast<py::ssize_t>(r.landings.size());
+  py::array_t<double> time(n), offset({n, py::ssize_t{2}}), step(n), zmp(n);
+  py::list side;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const sim::Landing& l = r.landings[static_cast<std::size_t>(i)];
+    time.mutable_at(i) = l.time, step.mutable_at(i) = l.stepError, zmp.mutable_at(i) = l.zmpTrackingRmsSupport;
+    offset.mutable_at(i, 0) = l.offset.x(), offset.mutable_at(i, 1) = l.offset.y();
+    side.append(l.side == planner::Side::kLeft ? "left" : "right");
+  }
+  py::dict d;
+  d["time"] = time, d["side"] = side, d["offset"] = offset, d["step_error"] = step, d["zmp_rms_support"] = zmp;
+  return d;
+}
+
 py::tuple logTable(const sim::RunLog& log) {
   py::array_t<double> values({static_cast<py::ssize_t>(log.rows()), static_cast<py::ssize_t>(log.columns().size())});
   std::copy(log.values().begin(), log.values().end(), values.mutable_data());
@@ -333,6 +350,7 @@ void bindRun(py::module_& m) {
              return py::make_tuple(summaryDict(summary), result(summary), events(summary));
            })
       .def_property_readonly("log_table", [](Run& r) { return logTable(r.log()); })
+      .def_property_readonly("landings", [](Run& r) { return landingsDict(r.loop().summary()); })
       .def_property_readonly("readings", [](Run& r) { return readingsDict(r.loop().readings()); })
       .def_property_readonly("zmp", &zmpDict)
       .def("plan", &Run::plan)

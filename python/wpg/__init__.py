@@ -137,11 +137,15 @@ class Run:
     """A closed-loop run's outcome: .summary (the names and values of `wpg sim --summary`), .fell,
     .result (fall time [s], reason, simulated and planned time [s], replans), .events (the
     disturbances and what they did), .log (the 1 kHz log as arrays, names as `wpg sim --log`
-    without units; .log_units gives them)."""
+    without units; .log_units gives them), .landings (every foot planned down: "time" [s], "side",
+    "offset" (n x 2, true - planned foothold, world frame [m]: the drift), "step_error" (the step as
+    made against as planned, from the other sole [m]), "zmp_rms_support" (the drift-free ZMP
+    tracking since the previous landing [m]))."""
 
     def __init__(self, core):
         summary, self.result, self.events = core.outcome()
         self.summary = {k: _value(v) for k, v in summary.items()}
+        self.landings = core.landings
         columns, values = core.log_table
         self.log = _log_dict(columns, values)
         units = {c.split("[")[0]: (c.split("[")[1][:-1] if "[" in c else "") for c in columns}

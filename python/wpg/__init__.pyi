@@ -19,6 +19,7 @@ class Run:
     events: List[Dict[str, Any]]
     log: Dict[str, np.ndarray]
     log_units: Dict[str, str]
+    landings: Dict[str, Any]
     @property
     def fell(self) -> bool: ...
 

@@ -40,6 +40,7 @@ class Run:
     time: float
     summary: Dict[str, str]
     log_table: Tuple[List[str], np.ndarray]
+    landings: Dict[str, Any]
     readings: Dict[str, Any]
     commands: np.ndarray
     zmp: Dict[str, np.ndarray]

@@ -1,12 +1,12 @@
 #include "wpg/sim/metrics.h"
 
-#include <sstream>
-
-#include <iomanip>
-
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <optional>
+#include <sstream>
+#include <utility>
 
 #include "wpg/controllers/walking_controller.h"
 
@@ -37,6 +37,41 @@ std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& patte
   return windows;
 }
 
+Eigen::Vector2d GroundFrame::local(const Eigen::Vector2d& p) const { return Eigen::Rotation2Dd(-yaw) * (p - origin); }
+
+GroundFrame GroundFrame::midway(const GroundFrame& a, const GroundFrame& b) {
+  return {0.5 * (a.origin + b.origin),
+          std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw))};
+}
+
+namespace {
+
+/// A planned sole's frame: its centre and the heading of its heel segment's x axis.
+GroundFrame plannedSole(const planner::FootSample& foot) {
+  const Eigen::Vector3d toes = foot.orientation * Eigen::Vector3d::UnitX();
+  return {foot.motion.position.head<2>(), std::atan2(toes.y(), toes.x())};
+}
+
+GroundFrame trueSole(const Simulation& simulation, planner::Side side) {
+  return {simulation.soleCenter(side).head<2>(), simulation.soleYaw(side)};
+}
+
+/// The support's frames, planned and true, of the feet the plan has on the ground; none in flight.
+std::optional<std::pair<GroundFrame, GroundFrame>> supportFrames(const planner::PatternSample& plan,
+                                                                 const Simulation& simulation) {
+  const bool left = plan.left.inContact, right = plan.right.inContact;
+  if (left && right) {
+    return std::pair{
+        GroundFrame::midway(plannedSole(plan.left), plannedSole(plan.right)),
+        GroundFrame::midway(trueSole(simulation, planner::Side::kLeft), trueSole(simulation, planner::Side::kRight))};
+  }
+  if (!left && !right) return std::nullopt;
+  const planner::Side side = left ? planner::Side::kLeft : planner::Side::kRight;
+  return std::pair{plannedSole(left ? plan.left : plan.right), trueSole(simulation, side)};
+}
+
+}  // namespace
+
 RunMetrics::RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad)
     : windows_(steppingWindows(pattern)), minLoad_(minLoad) {
   for (const char* side : {"left", "right"}) {
@@ -60,10 +95,7 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
   for (int f = 0; f < 2; ++f) {
     const planner::Side side = f == 0 ? planner::Side::kLeft : planner::Side::kRight;
     const planner::FootSample& planned = f == 0 ? plan.left : plan.right;
-    if (planned.inContact && !plannedContact_[f]) {
-      const double error = (simulation.soleCenter(side) - planned.motion.position).head<2>().norm();
-      s_.maxLandingError = std::max(s_.maxLandingError, error);
-    }
+    if (planned.inContact && !plannedContact_[f]) recordLanding(t, f, plan, simulation);
     plannedContact_[f] = planned.inContact;
     const Wrench w = simulation.footWrench(side);
     if (w.force.z() > minLoad_) s_.maxFootYawTorque = std::max(s_.maxFootYawTorque, std::abs(w.torque.z()));
@@ -89,12 +121,7 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
     if (w.rise < -0.01) s_.maxTorsoErrorDown = std::max(s_.maxTorsoErrorDown, std::max(roll, pitch));
   }
 
-  // Tracked while the ground carries the robot (the ZMP of a bounce's few newtons is anywhere).
-  if (const auto measured = simulation.measuredZmp(plan.zmp.z(), minLoad_)) {
-    zmpSquares_ += (*measured - plan.zmp.head<2>()).squaredNorm();
-    desiredSquares_ += (*measured - controller.stabilizer().desiredZmp()).squaredNorm();
-    ++zmpSamples_;
-  }
+  recordZmp(plan, controller, simulation);
   const controllers::EstimatedState& x = controller.estimate();
   const double com = (x.com - simulation.centerOfMass()).norm(),
                base = (x.basePosition - simulation.basePosition()).norm();
@@ -105,11 +132,57 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
   ++samples_;
 }
 
+void RunMetrics::recordLanding(double t, int f, const planner::PatternSample& plan, const Simulation& simulation) {
+  const planner::Side side = f == 0 ? planner::Side::kLeft : planner::Side::kRight,
+                      other = f == 0 ? planner::Side::kRight : planner::Side::kLeft;
+  const planner::FootSample &planned = f == 0 ? plan.left : plan.right, &from = f == 0 ? plan.right : plan.left;
+  Landing l;
+  l.time = t;
+  l.side = side;
+  l.offset = simulation.soleCenter(side).head<2>() - planned.motion.position.head<2>();
+  // The step as made and as planned: the landed sole in the frame of the sole it stepped from.
+  const Eigen::Vector2d made = trueSole(simulation, other).local(simulation.soleCenter(side).head<2>());
+  const Eigen::Vector2d asPlanned = plannedSole(from).local(planned.motion.position.head<2>());
+  l.stepError = (made - asPlanned).norm();
+  l.zmpTrackingRmsSupport =
+      stepZmpSamples_ > 0 ? std::sqrt(stepSupportSquares_ / static_cast<double>(stepZmpSamples_)) : 0.0;
+  stepSupportSquares_ = 0.0;
+  stepZmpSamples_ = 0;
+  s_.landings.push_back(l);
+  s_.maxLandingError = std::max(s_.maxLandingError, l.offset.norm());
+  s_.maxStepError = std::max(s_.maxStepError, l.stepError);
+  // The drift's rate: the least-squares line d_k = a + b k through the landings so far.
+  const auto k = static_cast<double>(s_.landings.size());
+  drift_.k += k, drift_.kk += k * k, drift_.d += l.offset, drift_.kd += k * l.offset;
+  const double spread = k * drift_.kk - drift_.k * drift_.k;
+  s_.drift = l.offset.norm();
+  s_.driftPerStep =
+      spread > 0.0 ? ((k * drift_.kd - drift_.k * drift_.d) / spread).norm() : std::numeric_limits<double>::quiet_NaN();
+}
+
+void RunMetrics::recordZmp(const planner::PatternSample& plan, const controllers::WalkingController& controller,
+                           const Simulation& simulation) {
+  // Tracked while the ground carries the robot (the ZMP of a bounce's few newtons is anywhere).
+  const auto measured = simulation.measuredZmp(plan.zmp.z(), minLoad_);
+  if (!measured) return;
+  zmpSquares_ += (*measured - plan.zmp.head<2>()).squaredNorm();
+  desiredSquares_ += (*measured - controller.stabilizer().desiredZmp()).squaredNorm();
+  ++zmpSamples_;
+  if (const auto frames = supportFrames(plan, simulation)) {
+    const auto& [planned, truth] = *frames;
+    const double e = (truth.local(*measured) - planned.local(plan.zmp.head<2>())).squaredNorm();
+    supportSquares_ += e;
+    stepSupportSquares_ += e;
+    ++stepZmpSamples_;
+  }
+}
+
 RunSummary RunMetrics::summary() const {
   RunSummary s = s_;
   auto rms = [](double squares, long n) { return n > 0 ? std::sqrt(squares / static_cast<double>(n)) : 0.0; };
   s.zmpTrackingRms = rms(zmpSquares_, zmpSamples_);
   s.zmpTrackingRmsDesired = rms(desiredSquares_, zmpSamples_);
+  s.zmpTrackingRmsSupport = rms(supportSquares_, zmpSamples_);
   s.comEstimation.rms = rms(comSquares_, samples_);
   s.baseEstimation.rms = rms(baseSquares_, samples_);
   return s;
@@ -132,9 +205,13 @@ std::vector<SummaryField> summaryFields(const RunSummary& r) {
           {"max_down[deg]", number(r.maxTorsoErrorDown * kDegrees)},
           {"zmp_rms[mm]", number(r.zmpTrackingRms * 1e3)},
           {"zmp_rms_desired[mm]", number(r.zmpTrackingRmsDesired * 1e3)},
+          {"zmp_rms_support[mm]", number(r.zmpTrackingRmsSupport * 1e3)},
           {"knee_reserve[rad]", number(r.minKneeReserve)},
           {"ankle_reserve[rad]", number(r.minAnkleReserve)},
           {"landing[mm]", number(r.maxLandingError * 1e3)},
+          {"landing_step[mm]", number(r.maxStepError * 1e3)},
+          {"drift[mm]", number(r.drift * 1e3)},
+          {"drift_per_step[mm]", std::isnan(r.driftPerStep) ? "-" : number(r.driftPerStep * 1e3)},
           {"com_estimation_rms[mm]", number(r.comEstimation.rms * 1e3)},
           {"com_estimation_max[mm]", number(r.comEstimation.max * 1e3)},
           {"base_estimation_rms[mm]", number(r.baseEstimation.rms * 1e3)},

@@ -233,6 +233,11 @@ Eigen::Vector3d Simulation::soleCenter(planner::Side side) const {
   return toScenario(data_->site_xpos + 3 * foot(side).soleSite);
 }
 
+double Simulation::soleYaw(planner::Side side) const {
+  const Eigen::Vector3d toes = rotateToScenario(frame(data_->site_xmat + 9 * foot(side).soleSite).col(0));
+  return std::atan2(toes.y(), toes.x());
+}
+
 void Simulation::applyModelError(const ModelError& error) {
   for (const BodyError& e : error.bodies) {
     const int b = controllers::modelId(*model_, error.source + ": " + modelPath_, mjOBJ_BODY, e.body);

@@ -297,8 +297,8 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   constexpr double kDegrees = 180.0 / M_PI;
   EXPECT_LE(r.maxTorsoRollError * kDegrees, e.at("max_torso_error_deg")) << "roll";
   EXPECT_LE(r.maxTorsoPitchError * kDegrees, e.at("max_torso_error_deg")) << "pitch";
-  EXPECT_LE(r.maxLandingError * 1e3, e.at("max_landing_error_mm"));
-  EXPECT_LE(r.zmpTrackingRms * 1e3, e.at("max_zmp_tracking_rms_mm"));
+  EXPECT_LE(r.maxStepError * 1e3, e.at("max_landing_error_mm"));  // the drift-free metrics (metrics.h)
+  EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, e.at("max_zmp_tracking_rms_mm"));
   EXPECT_GE(r.minKneeReserve, e.at("min_knee_reserve_rad"));
   EXPECT_GE(r.minAnkleReserve, e.at("min_ankle_reserve_rad"));
   // The arms' null-space motion lowers the commanded vertical angular momentum (turning in place
@@ -368,7 +368,7 @@ TEST(RigidJointsClosedLoop, ThePlatformWalks) {
     EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     EXPECT_LE(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI,
               file.expect.at("max_torso_error_deg"));
-    EXPECT_LE(r.zmpTrackingRms * 1e3, file.expect.at("max_zmp_tracking_rms_mm"));
+    EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, file.expect.at("max_zmp_tracking_rms_mm"));
   }
 }
 

@@ -138,8 +138,11 @@ void printModes(const Inputs& in, const std::string& sensors, const std::vector<
               c.minKneeReserve, q.minKneeReserve, change(c.minKneeReserve, q.minKneeReserve));
   std::printf("  ankle reserve                    %8.3f rad  %8.3f rad    %+6.0f %%  (paper: +222 %%)\n",
               c.minAnkleReserve, q.minAnkleReserve, change(c.minAnkleReserve, q.minAnkleReserve));
-  std::printf("  ZMP tracking RMS                 %8.1f mm   %8.1f mm\n", c.zmpTrackingRms * 1e3,
+  std::printf("  ZMP tracking RMS, support frame  %8.1f mm   %8.1f mm\n", c.zmpTrackingRmsSupport * 1e3,
+              q.zmpTrackingRmsSupport * 1e3);
+  std::printf("  ZMP tracking RMS, world frame    %8.1f mm   %8.1f mm\n", c.zmpTrackingRms * 1e3,
               q.zmpTrackingRms * 1e3);
+  std::printf("  drift per step                   %8.2f mm   %8.2f mm\n", c.driftPerStep * 1e3, q.driftPerStep * 1e3);
   std::printf("  CoM estimation RMS               %8.1f mm   %8.1f mm\n", c.comEstimation.rms * 1e3,
               q.comEstimation.rms * 1e3);
 }

@@ -1,5 +1,6 @@
 // wpg sim: the closed loop in MuJoCo, headless, with its log, its summary and its renderings.
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -86,14 +87,24 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (true torso vs plan)\n",
               r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
   std::printf(
-      "ZMP tracking      RMS %.1f mm (true ZMP vs plan, world frame), %.1f mm (vs the stabiliser's desired ZMP)\n",
-      r.zmpTrackingRms * 1e3, r.zmpTrackingRmsDesired * 1e3);
+      "ZMP tracking      RMS %.1f mm in the frame of the support (drift-free), %.1f mm in the world frame, %.1f mm "
+      "(vs the stabiliser's desired ZMP)\n",
+      r.zmpTrackingRmsSupport * 1e3, r.zmpTrackingRms * 1e3, r.zmpTrackingRmsDesired * 1e3);
   std::printf("estimation        CoM RMS %.1f mm, max %.1f mm; base position RMS %.1f mm, max %.1f mm (vs truth)\n",
               r.comEstimation.rms * 1e3, r.comEstimation.max * 1e3, r.baseEstimation.rms * 1e3,
               r.baseEstimation.max * 1e3);
   std::printf("reserves          knee %.3f rad, ankle %.3f rad (least distance to a limit)\n", r.minKneeReserve,
               r.minAnkleReserve);
-  std::printf("landing           max %.1f mm from the planned foothold\n", r.maxLandingError * 1e3);
+  std::printf(
+      "landing           max %.1f mm from the step as planned (from the other sole), %.1f mm from the planned "
+      "foothold (world frame)\n",
+      r.maxStepError * 1e3, r.maxLandingError * 1e3);
+  if (std::isnan(r.driftPerStep)) {
+    std::printf("drift             %.1f mm at the only landing (true - planned foothold)\n", r.drift * 1e3);
+  } else {
+    std::printf("drift             %.1f mm at the last of %zu landings (true - planned foothold), %.2f mm per step\n",
+                r.drift * 1e3, r.landings.size(), r.driftPerStep * 1e3);
+  }
   std::printf(
       "arms              max |L_z| %.3f N m s commanded (%.3f without the arms' null-space motion), "
       "max |foot yaw torque| %.1f N m\n",

@@ -6,8 +6,17 @@
 //  - torso error: roll and pitch of planned^-1 * true torso orientation (IMU body) [rad];
 //  - ZMP tracking: RMS of |true ZMP - planned ZMP| (noise-free F/T at the true feet, with the
 //    feet's weight compensated; world frame) and of |true ZMP - the stabiliser's desired ZMP| [m];
+//    and drift-free, in the frame of the support: the true ZMP in the frame of the true soles
+//    against the planned ZMP in the frame of the planned soles, of the feet the plan has on the
+//    ground (single support: the stance sole's frame; double support: the frame midway between
+//    the soles, mean position and mean yaw) [m];
 //  - reserves: least distance of a knee and an ankle pitch to its limits (Fig. 11) [rad];
-//  - landing error: horizontal distance of a foot from its foothold when it is planned down [m];
+//  - landing error: horizontal distance of a foot from its foothold when it is planned down
+//    (world frame) [m]; and drift-free, the step as made against the step as planned: the landed
+//    sole in the frame of the foot it stepped from (the other sole, true and planned) [m];
+//  - drift: d_k = true - planned position of the k-th landed foot (world, horizontal); the total
+//    |d_n| and the rate per step |b| of the least-squares line d_k = a + b k (NaN, "-", before
+//    the second landing) [m];
 //  - estimation error: |estimated - true| of the CoM and of the base position, RMS and max [m];
 //  - stepping up / down: the largest torso error in the windows of the steps that rise or fall
 //    by more than 1 cm; a window runs from the step's lift-off to the next step's lift-off (or
@@ -38,6 +47,26 @@ struct ErrorStatistics {
   double rms = 0.0, max = 0.0;  ///< [m]
 };
 
+/// One foot planned down: when, which, and how it landed (see above).
+struct Landing {
+  double time = 0.0;  ///< [s], plan time
+  planner::Side side = planner::Side::kLeft;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< true - planned sole centre, world frame [m]
+  double stepError = 0.0;                            ///< |step as made - step as planned| [m]
+  /// RMS of the drift-free ZMP tracking since the previous landing (0 without samples) [m].
+  double zmpTrackingRmsSupport = 0.0;
+};
+
+/// A frame on the ground: origin and yaw about z.
+struct GroundFrame {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< [m]
+  double yaw = 0.0;                                  ///< [rad]
+  /// p in this frame [m].
+  Eigen::Vector2d local(const Eigen::Vector2d& p) const;
+  /// The frame midway between a and b: mean origin, mean yaw (the shorter way).
+  static GroundFrame midway(const GroundFrame& a, const GroundFrame& b);
+};
+
 struct RunSummary {
   FallStatus fall;                     ///< reason kNone: completed
   double simulatedTime = 0.0;          ///< [s], from the start of the plan
@@ -48,11 +77,16 @@ struct RunSummary {
   double maxTorsoErrorDown = 0.0;      ///< ... stepping down [rad]
   double zmpTrackingRms = 0.0;         ///< true vs planned ZMP [m]
   double zmpTrackingRmsDesired = 0.0;  ///< true vs the stabiliser's desired ZMP [m]
+  double zmpTrackingRmsSupport = 0.0;  ///< drift-free: in the frame of the support [m]
   double maxIkFootError = 0.0;         ///< [m]
   double maxIkComError = 0.0;          ///< [m]
   double minKneeReserve = 0.0;         ///< [rad]
   double minAnkleReserve = 0.0;        ///< [rad]
-  double maxLandingError = 0.0;        ///< [m]
+  double maxLandingError = 0.0;        ///< world frame [m]
+  double maxStepError = 0.0;           ///< drift-free: relative to the foot stepped from [m]
+  double drift = 0.0;                  ///< |d_n|, the last landing's [m]
+  double driftPerStep = 0.0;           ///< |b| of d_k = a + b k [m]; NaN before the second landing
+  std::vector<Landing> landings;       ///< in their order
   /// Largest vertical angular momentum about the CoM of the commanded motion, with the arms'
   /// null-space motion and as it would be without [N m s].
   double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;
@@ -82,12 +116,22 @@ class RunMetrics {
   RunSummary summary() const;
 
  private:
+  void recordLanding(double t, int f, const planner::PatternSample& plan, const Simulation& simulation);
+  void recordZmp(const planner::PatternSample& plan, const controllers::WalkingController& controller,
+                 const Simulation& simulation);
+
   std::vector<SteppingWindow> windows_;
   double minLoad_;
   std::vector<int> knees_, ankles_;  // joint ids
   RunSummary s_;
-  double zmpSquares_ = 0.0, desiredSquares_ = 0.0, comSquares_ = 0.0, baseSquares_ = 0.0;
+  double zmpSquares_ = 0.0, desiredSquares_ = 0.0, supportSquares_ = 0.0, comSquares_ = 0.0, baseSquares_ = 0.0;
   long zmpSamples_ = 0, samples_ = 0;
+  double stepSupportSquares_ = 0.0;  // since the last landing
+  long stepZmpSamples_ = 0;
+  struct {
+    double k = 0.0, kk = 0.0;                                                   // sum k, sum k^2
+    Eigen::Vector2d d = Eigen::Vector2d::Zero(), kd = Eigen::Vector2d::Zero();  // sum d_k, sum k d_k [m]
+  } drift_;
   bool plannedContact_[2] = {true, true};
   double torsoError_ = 0.0;
 };

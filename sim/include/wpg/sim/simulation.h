@@ -177,6 +177,9 @@ class Simulation {
   Eigen::Vector3d sitePosition(const std::string& name) const;
   /// World position of the centre of a foot's sole (site <side>_sole_site) [m].
   Eigen::Vector3d soleCenter(planner::Side side) const;
+  /// Heading of a foot's sole in the scenario's frame: the angle of its x axis (toes) projected
+  /// onto the ground, about z [rad].
+  double soleYaw(planner::Side side) const;
 
  private:
   void checkPhysics() const;
