@@ -71,6 +71,22 @@ def test_simulate_gives_wpg_sims_summary_and_log(cli, tmp_path):
     assert [e["what"].split(",")[0] for e in run.events][:1] == ["push on torso"]
 
 
+def test_landings_hold_the_drift_and_the_steps_as_made():
+    """Run.landings: one entry per foot planned down, in order, its offset the drift of the summary."""
+    run = wpg.simulate(wpg.load_scenario(scenario("flat_10_steps")), log_every=0)
+    landings = run.landings
+    assert landings["offset"].shape == (10, 2) and landings["time"].shape == (10,)
+    assert landings["side"] == ["right", "left"] * 5  # the scenario's steps
+    assert np.all(np.diff(landings["time"]) > 0.7)  # s: 0.8 s steps
+    assert run.summary["drift[mm]"] == pytest.approx(1e3 * np.linalg.norm(landings["offset"][-1]), rel=1e-5)
+    assert run.summary["landing_step[mm]"] == pytest.approx(1e3 * landings["step_error"].max(), rel=1e-5)
+    assert run.summary["landing[mm]"] == pytest.approx(1e3 * np.linalg.norm(landings["offset"], axis=1).max(), rel=1e-5)
+    k = np.arange(1, 11)
+    slope = np.polyfit(k, landings["offset"], 1)[0]  # [m per step], x and y
+    assert run.summary["drift_per_step[mm]"] == pytest.approx(1e3 * np.linalg.norm(slope), rel=1e-4)
+    assert np.all(landings["zmp_rms_support"][1:] > 0)
+
+
 def test_runs_are_deterministic():
     s = wpg.load_scenario(scenario("flat_10_steps"))
     a, b = (wpg.simulate(s, until=1.0, log_every=10) for _ in range(2))
