@@ -13,6 +13,16 @@ ankle_h = L['l1'] + L['l4']          # 0.10 above the sole
 # Contact switches (LOLA has four binary ones per foot): touch sensors on spheres at the sole's
 # corners, heel corners on the heel segment, toe corners on the toe. The sim thresholds them.
 switch_r = 0.02
+# The heel segment's box ends this far before the toe joint [m]. Its front edge lies l1 = 2 cm below
+# the joint's axis: a box reaching the axis drags that edge forward along the ground as the toe-off
+# begins, while the trailing foot carries most of the weight, against the toe box's rear edge, both
+# at the friction limit, and the foot slides (the straight walk's drift, issue 28; the numbers:
+# docs/results.md, "Long runs"). A real two-segment foot has this clearance so that its toe can
+# flex; with it the edge lifts off as the joint bends.
+joint_gap = 0.01
+# Friction 10x as stiff as the normal contact (MuJoCo's impratio for elliptic cones): at 1, a loaded
+# sole creeps at a tenth of its friction limit, which a rubber pad does not.
+impratio = 10
 
 # Series-elastic leg joints (lola_elastic.xml): per joint, two hinges on the same axis in the same
 # body. The first, "<name>", is the motor side: the position servo drives it, it carries the
@@ -86,7 +96,7 @@ def leg(side, s):
                   {leg_joint(side, "ankle_roll", "1 0 0", "-0.35 0.35")}
                   <site name="{side}_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="{side}_heel_geom" type="box" pos="{(heel_len/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{heel_len/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
+                  <geom name="{side}_heel_geom" type="box" pos="{((heel_len - joint_gap)/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{(heel_len - joint_gap)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
                   <site name="{side}_sole_site" pos="{(foot_len/2 - ankle_fwd):.3f} 0 {-ankle_h:.3f}" size="0.005"/>
                   <site name="{side}_switch_heel_left" pos="{-ankle_fwd:.3f} {foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
                   <site name="{side}_switch_heel_right" pos="{-ankle_fwd:.3f} {-foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
@@ -174,7 +184,7 @@ def write(elastic, filename):
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="{integrator}" cone="elliptic">
+  <option timestep="0.001" integrator="{integrator}" cone="elliptic" impratio="{impratio}">
     <!-- One robot is one constraint island: finding islands (MuJoCo 3.3.6+) costs 3-4 % a step and
          changes nothing here (bit-identical runs). -->
     <flag island="disable"/>

@@ -6,7 +6,7 @@
      0.2 + toe 0.6), everything else 54 kg, most of it in pelvis and upper body (estimates). -->
 <mujoco model="lola">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler" cone="elliptic">
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10">
     <!-- One robot is one constraint island: finding islands (MuJoCo 3.3.6+) costs 3-4 % a step and
          changes nothing here (bit-identical runs). -->
     <flag island="disable"/>
@@ -93,7 +93,7 @@
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="left_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="left_heel_geom" type="box" pos="0.028 0 -0.090" size="0.098 0.080 0.010" class="sole"/>
+                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole"/>
                   <site name="left_sole_site" pos="0.068 0 -0.100" size="0.005"/>
                   <site name="left_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="left_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
@@ -132,7 +132,7 @@
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="right_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="right_heel_geom" type="box" pos="0.028 0 -0.090" size="0.098 0.080 0.010" class="sole"/>
+                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole"/>
                   <site name="right_sole_site" pos="0.068 0 -0.100" size="0.005"/>
                   <site name="right_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="right_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>

@@ -49,12 +49,17 @@ TEST(LolaModel, JointsMassHeightAndFeet) {
   const planner::RobotParameters robot = lola();
   const double straight = (robot.leg.l[4] + robot.leg.l[5]) * (1.0 - std::cos(0.25));
   EXPECT_NEAR(top - bottom + straight, 1.80, 0.02);
-  // Soles: heel + toe boxes = L_foot, width as in robot.yaml; feet 3 kg each (m_F).
+  // Soles: the heel box from the heel end to 1 cm before the toe joint (the joint's clearance:
+  // the box's front edge lies l1 below the joint's axis and would drag along the ground in toe-off),
+  // the toe box from the joint to the tip: L_foot in all, width as in robot.yaml; feet 3 kg each (m_F).
   for (const char* side : {"left", "right"}) {
     const int heel = mj_name2id(&m, mjOBJ_GEOM, (std::string(side) + "_heel_geom").c_str());
     const int toe = mj_name2id(&m, mjOBJ_GEOM, (std::string(side) + "_toe_geom").c_str());
-    EXPECT_NEAR(2.0 * (m.geom_size[3 * heel] + m.geom_size[3 * toe]), robot.foot.length, 1e-9);
-    EXPECT_NEAR(2.0 * m.geom_size[3 * heel], robot.foot.heelLength, 1e-9);
+    constexpr double kJointClearance = 0.01;  // m
+    EXPECT_NEAR(2.0 * (m.geom_size[3 * heel] + m.geom_size[3 * toe]) + kJointClearance, robot.foot.length, 1e-9);
+    EXPECT_NEAR(2.0 * m.geom_size[3 * heel] + kJointClearance, robot.foot.heelLength, 1e-9);
+    const int toeBody = mj_name2id(&m, mjOBJ_BODY, (std::string(side) + "_toe").c_str());
+    EXPECT_NEAR(m.body_pos[3 * toeBody] - (m.geom_pos[3 * heel] + m.geom_size[3 * heel]), kJointClearance, 1e-9);
     EXPECT_NEAR(2.0 * m.geom_size[3 * heel + 1], robot.foot.width, 1e-9);
     const int ankle = mj_name2id(&m, mjOBJ_BODY, (std::string(side) + "_ankle_link").c_str());
     EXPECT_NEAR(m.body_subtreemass[ankle], robot.footMass, 1e-9) << "m_F";
@@ -309,6 +314,24 @@ TEST(Standing, TheSolePadsSetTheContact) {
   EXPECT_GT(deepest, 0.0) << "m";
   EXPECT_LT(deepest, 0.001) << "m";
   RecordProperty("sole_penetration_mm", std::to_string(deepest * 1e3));
+}
+
+// A loaded sole holds below its friction limit: standing, pushed sideways at the pelvis by 50 N
+// (each foot's tangential force about a tenth of its normal force, friction 1), for 2 s after the
+// push has settled, the soles move by less than 0.1 mm. With MuJoCo's default impratio of 1 the soft
+// friction lets them creep (issue 28: the straight walk's drift).
+TEST(Standing, ASoleBelowItsFrictionLimitDoesNotCreep) {
+  Simulation s(kModel, {});
+  for (int k = 0; k < 500; ++k) s.step();
+  s.setExternalForce("pelvis", {0.0, 50.0, 0.0});
+  for (int k = 0; k < 500; ++k) s.step();
+  const Eigen::Vector3d left = s.soleCenter(planner::Side::kLeft), right = s.soleCenter(planner::Side::kRight);
+  for (int k = 0; k < 2000; ++k) s.step();
+  ASSERT_FALSE(s.checkFall({}).fallen());
+  const double moved = std::max((s.soleCenter(planner::Side::kLeft) - left).head<2>().norm(),
+                                (s.soleCenter(planner::Side::kRight) - right).head<2>().norm());
+  EXPECT_LT(moved, 1e-4) << "m";
+  RecordProperty("sole_creep_mm", std::to_string(moved * 1e3));
 }
 
 // The robot stands where the scenario starts: on a box, turned, in a world that is itself moved
