@@ -24,7 +24,7 @@ steps:
   - {side: right, x: 1.2929, y: 1.3359, yaw: 1.67552, duration: 0.8}
 expect:                        # closed loop, both collocation modes (tests label closed_loop)
   max_torso_error_deg: 3.5     # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 30     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 80  # measured (F/T) vs planned ZMP, each in its support's frame
+  max_landing_error_mm: 9.1     # a landed foot vs the step as planned, from the other sole
+  max_zmp_tracking_rms_mm: 23.3  # measured (F/T) vs planned ZMP, each in its support's frame
   min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
   min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits

@@ -28,7 +28,7 @@ disturbances:
     - {name: ice, center: [1.05, 0.10], size: [0.4, 0.3], friction: 0.3}
 expect:                        # closed loop, both collocation modes (tests label closed_loop)
   max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 20     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 60  # measured (F/T) vs planned ZMP, each in its support's frame
+  max_landing_error_mm: 19.6     # a landed foot vs the step as planned, from the other sole
+  max_zmp_tracking_rms_mm: 42.1  # measured (F/T) vs planned ZMP, each in its support's frame
   min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
   min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits

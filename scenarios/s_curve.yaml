@@ -28,7 +28,7 @@ steps:
   - {side: right, x: 2.9726, y: 1.2235, yaw: 0.00000, duration: 0.8}
 expect:                        # closed loop, both collocation modes (tests label closed_loop)
   max_torso_error_deg: 3.5     # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 30     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 80  # measured (F/T) vs planned ZMP, each in its support's frame
+  max_landing_error_mm: 8.9     # a landed foot vs the step as planned, from the other sole
+  max_zmp_tracking_rms_mm: 24.5  # measured (F/T) vs planned ZMP, each in its support's frame
   min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
   min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits

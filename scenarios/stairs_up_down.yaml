@@ -27,7 +27,7 @@ terrain:
   - {name: tread_5, center: [2.10, 0.0, 0.050], size: [0.30, 1.0, 0.10]}
 expect:                        # closed loop, both collocation modes (tests label closed_loop)
   max_torso_error_deg: 5       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 30     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 75  # measured (F/T) vs planned ZMP, each in its support's frame
+  max_landing_error_mm: 25     # a landed foot vs the step as planned, from the other sole
+  max_zmp_tracking_rms_mm: 46.4  # measured (F/T) vs planned ZMP, each in its support's frame
   min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
   min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits

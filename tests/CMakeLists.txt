@@ -127,6 +127,8 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(cli.faults PROPERTIES LABELS "cli;render;report" TIMEOUT 300)
   add_test(NAME cli.scenario_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_table_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.scenario_table PROPERTIES LABELS "cli;report" TIMEOUT 300)
+  add_test(NAME cli.derive_bounds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/derive_bounds_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.derive_bounds PROPERTIES LABELS "cli;report" TIMEOUT 300)
   # The docs name only options, scenario keys, files and links that exist (and the check itself works).
   add_test(NAME docs.references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py
                                         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:wpg>)
@@ -148,6 +150,10 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             controllers/replanning_closed_loop_test.cpp sim/metrics_test.cpp
             LIBS wpg::sim wpg::config)
+  # 30 simulated minutes (about 4 minutes here): `tools/test --soak`; it fails today (issue 28:
+  # the online planner's plan in force keeps the whole past, and the ZMP tracking grows), so
+  # neither `tools/test` nor the sanitizer run runs it yet.
+  wpg_gtest(wpg_soak_tests LABEL soak SOURCES soak/soak_test.cpp LIBS wpg::sim wpg::config)
   # It replaces malloc to count allocations, which a sanitizer's own malloc does not allow.
   if(NOT WPG_SANITIZE)
     wpg_gtest(wpg_no_allocation_tests LABEL closed_loop SOURCES controllers/no_allocation_test.cpp

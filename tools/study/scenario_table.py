@@ -5,7 +5,7 @@ usage: scenario_table.py WPG [--joints elastic|rigid] [--jobs N] [--only NAME,..
 
 Runs `WPG sim SCENARIO --collocation quintic|cubic --joints J --summary FILE` for every file in
 scenarios/ (LOLA's sensors, the shipped controller) and prints one Markdown row per scenario:
-the largest torso error, the ZMP tracking RMS and the largest landing error (quintic / cubic), the
+the largest torso error, the drift-free ZMP tracking RMS and landing error, the drift per step (quintic / cubic), the
 knee and ankle reserves (quintic), the CoM estimation RMS (quintic / cubic) and its maximum
 (quintic). A run that falls is marked FELL with its time. Exit 1 if any run fell, 2 for bad
 arguments (an unknown scenario in --only among them).
@@ -21,10 +21,11 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run(wpg, scenario, mode, joints, out):
-    summary = os.path.join(out, f"{os.path.basename(scenario)}_{mode}.csv")
-    done = subprocess.run([wpg, "sim", scenario, "--collocation", mode, "--joints", joints, "--summary", summary],
-                          capture_output=True, text=True)
+def run(wpg, scenario, mode, joints, out, seed=None):
+    """The summary row of `WPG sim` (the sensors file's seed, or `seed`)."""
+    summary = os.path.join(out, f"{os.path.basename(scenario)}_{mode}_{seed}.csv")
+    command = [wpg, "sim", scenario, "--collocation", mode, "--joints", joints, "--summary", summary]
+    done = subprocess.run(command + (["--seed", str(seed)] if seed is not None else []), capture_output=True, text=True)
     if done.returncode not in (0, 1):
         sys.exit(f"{scenario} ({mode}): wpg exited {done.returncode}: {done.stderr.strip()}")
     with open(summary, newline="") as f:
@@ -41,7 +42,8 @@ def row(name, q, c):
                           for r in (q, c))
     for r in (q, c):
         r["torso"] = max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"]))
-    return (f"| {name} | {both('torso', digits=2)} | {both('zmp_rms[mm]')} | {both('landing[mm]')} | "
+    return (f"| {name} | {both('torso', digits=2)} | {both('zmp_rms_support[mm]')} | {both('landing_step[mm]')} | "
+            f"{both('drift_per_step[mm]', digits=2)} | "
             f"{float(q['knee_reserve[rad]']):.2f} / {float(q['ankle_reserve[rad]']):.3f} | "
             f"{both('com_estimation_rms[mm]')} ({float(q['com_estimation_max[mm]']):.1f}) |")
 
@@ -64,9 +66,9 @@ def main():
     with tempfile.TemporaryDirectory() as out, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         jobs = {(s, m): pool.submit(run, a.wpg, s, m, a.joints, out) for s in scenarios for m in ("quintic", "cubic")}
         results = {k: j.result() for k, j in jobs.items()}
-    print("| scenario | max torso error [deg] | ZMP RMS [mm] | landing [mm] | knee / ankle reserve [rad] (quintic) "
-          "| CoM estimation RMS [mm] (max, quintic) |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| scenario | max torso error [deg] | ZMP RMS, support frame [mm] | landing vs the step [mm] | drift per step [mm] "
+          "| knee / ankle reserve [rad] (quintic) | CoM estimation RMS [mm] (max, quintic) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for s in scenarios:
         print(row(os.path.basename(s)[:-5], results[(s, "quintic")], results[(s, "cubic")]))
     return 1 if any(fell(r) for r in results.values()) else 0

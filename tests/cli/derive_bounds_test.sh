@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# tools/study/derive_bounds.py (the expect: bounds by rule, docs/results.md) end to end on one
+# scenario and one key: a header, a separator and one row whose derived bound is the rule's on the
+# values the row shows (1.3 x the largest, no tighter than mean + 4 sd, rounded up to 0.1 mm) and
+# whose largest value is a run's `wpg sim --seed`; bad arguments exit 2; without --write no file
+# changes.
+set -u
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
+derive="$root/tools/study/derive_bounds.py"
+flat="$root/scenarios/flat_10_steps.yaml"
+before=$(md5sum "$flat")
+
+/usr/bin/python3 "$derive" "$wpg" --only flat_10_steps --seeds 2 --keys max_zmp_tracking_rms_mm >"$work/table" 2>&1
+check "derive exits 0" test $? -eq 0
+check "a header, a separator and one row" test "$(grep -c '^|' "$work/table")" -eq 3
+row=$(grep '^| flat_10_steps |' "$work/table")
+check "the rule on the row's values ($row)" /usr/bin/python3 - "$row" <<'PY'
+import math, re, sys
+cells = [c.strip() for c in sys.argv[1].split("|")[1:-1]]
+largest = float(cells[2].split("–")[1])
+mean, sd = (float(x) for x in re.split(r" ± ", cells[3]))
+expected = math.ceil(max(1.3 * largest, mean + 4 * sd) * 10 - 1e-6) / 10
+sys.exit(0 if abs(float(cells[5]) - expected) < 0.051 else 1)
+PY
+values=""
+for mode in quintic cubic; do
+  for seed in 1 2; do
+    "$wpg" sim "$flat" --collocation "$mode" --seed "$seed" --summary "$work/$mode$seed.csv" >/dev/null 2>&1
+    values="$values $(csv_value "$work/$mode$seed.csv" 'zmp_rms_support[mm]')"
+  done
+done
+largest=$(/usr/bin/python3 -c "import sys; print('%.3g' % max(float(v) for v in sys.argv[1:]))" $values)
+check "the largest is wpg sim's ($largest)" sh -c "echo '$row' | grep -qF -- '–$largest |'"
+check "without --write the scenario is unchanged" test "$(md5sum "$flat")" = "$before"
+/usr/bin/python3 "$derive" "$wpg" --keys max_speed >"$work/out" 2>&1
+check "an unknown key exits 2" test $? -eq 2
+check "an unknown key is named" grep -qF "max_speed" "$work/out"
+
+[ "$failures" -eq 0 ]

@@ -1,0 +1,131 @@
+// The soak test (issue 28): 30 simulated minutes of walking (laps of straight walking, curves,
+// sidesteps and stepping in place, footsteps from velocity commands, the WPG replanning online) on
+// the compliant robot, the log streaming to a temporary file. Ideal sensors: with LOLA's, the IMU's
+// yaw drift turns the estimate against the truth (metres of drift in 10 minutes), and seed 1 falls
+// at 585 s (issue 28's note; open). Requirements:
+// no fall; resident memory flat (at most 10 % above simulated minute 5's until minute 30); the
+// per-step metrics (the drift-free step error and ZMP tracking of each landing) without a trend
+// that changes them by 10 % over the run; the drift rate printed; the log complete, then deleted.
+// It fails today (2026-12-18): resident memory 23.0 MB at minute 5, 78.9 MB at minute 30 (the
+// online planner splices each replan onto the whole past plan), the ZMP tracking's trend +12.5 %;
+// `tools/test --soak` runs it, `tools/test` not until it passes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "wpg/config/yaml_config.h"
+#include "wpg/sim/closed_loop.h"
+#include "wpg/sim/output_files.h"
+#include "wpg/sim/run_log.h"
+
+namespace wpg::sim {
+namespace {
+
+const std::string kRoot = WPG_SOURCE_DIR;
+constexpr int kLogEvery = 100;  // control steps per log row: 10 Hz, 18 MB for the 30 minutes
+
+/// This process's resident memory [bytes] (/proc/self/statm).
+double residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double size = 0.0, resident = 0.0;
+  statm >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+/// The change a least-squares line through (t_k, v_k) makes over [t_0, t_n], relative to the mean of v.
+double trendShare(const std::vector<double>& t, const std::vector<double>& v) {
+  const auto n = static_cast<double>(t.size());
+  double st = 0.0, sv = 0.0, stt = 0.0, stv = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) st += t[k], sv += v[k], stt += t[k] * t[k], stv += t[k] * v[k];
+  const double slope = (n * stv - st * sv) / (n * stt - st * st);
+  return std::abs(slope * (t.back() - t.front())) / (sv / n);
+}
+
+/// The log's rows, and whether every value of every row is a finite number.
+std::pair<std::size_t, bool> readLog(const std::string& path, std::size_t columns) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header
+  std::size_t rows = 0;
+  bool finite = true;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::size_t fields = 1;
+    for (char c : line) fields += c == ',';
+    finite = finite && fields == columns && line.find("nan") == std::string::npos &&
+             line.find("inf") == std::string::npos;
+  }
+  return {rows, finite};
+}
+
+TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  const planner::Scenario s = config::loadScenario(kRoot + "/tests/soak/soak_30_minutes.yaml", robot).plan;
+  ClosedLoopOptions o;
+  o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
+  o.controllerModel = kRoot + "/models/lola/lola.xml";
+  Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
+
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("wpg_soak_" + std::to_string(getpid()) + ".csv")).string();
+  double resident[31] = {};  // [simulated minute]
+  std::size_t columns = 0, rows = 0;
+  {
+    PartialFile file(path);
+    RunLog log(sim.model(), kLogEvery, &file.stream());
+    columns = log.columns().size();
+    o.onStep = [&](const StepRecord& r) {
+      log.record(r);
+      file.check();
+      const double minute = r.t / 60.0;
+      if (minute < 31.0 && std::abs(minute - std::round(minute)) < 0.5e-3 / 60.0) {
+        resident[static_cast<int>(std::round(minute))] = residentBytes();
+      }
+    };
+    const RunSummary r = runScenario(s, robot, {}, sim, o, false);
+    rows = log.rows();
+    file.commit();
+    ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+    ASSERT_GT(r.plannedTime, 1800.0) << "s";
+
+    std::printf("soak: %.1f min simulated, %zu landings, drift %.1f mm at the end, %.3f mm per step\n",
+                r.simulatedTime / 60.0, r.landings.size(), r.drift * 1e3, r.driftPerStep * 1e3);
+    RecordProperty("drift_per_step_mm", std::to_string(r.driftPerStep * 1e3));
+    RecordProperty("drift_mm", std::to_string(r.drift * 1e3));
+
+    // The per-step metrics from minute 1 on (the first lap starts from standing).
+    std::vector<double> t, step, zmp;
+    for (const Landing& l : r.landings) {
+      if (l.time < 60.0) continue;
+      t.push_back(l.time), step.push_back(l.stepError), zmp.push_back(l.zmpTrackingRmsSupport);
+    }
+    ASSERT_GT(t.size(), 2000u);
+    const double stepTrend = trendShare(t, step), zmpTrend = trendShare(t, zmp);
+    std::printf("soak: trend over the run: step error %+.1f %%, ZMP tracking (support frame) %+.1f %%\n",
+                100.0 * stepTrend, 100.0 * zmpTrend);
+    EXPECT_LT(stepTrend, 0.10);
+    EXPECT_LT(zmpTrend, 0.10);
+  }
+
+  for (int minute : {5, 30}) ASSERT_GT(resident[minute], 0.0) << "minute " << minute << " not sampled";
+  double largest = 0.0;
+  for (int minute = 5; minute <= 30; ++minute) largest = std::max(largest, resident[minute]);
+  std::printf("soak: resident %.1f MB at minute 5, %.1f MB at 30, %.1f MB at most between\n", resident[5] / 1e6,
+              resident[30] / 1e6, largest / 1e6);
+  EXPECT_LE(largest, 1.10 * resident[5]);
+
+  const auto [logged, finite] = readLog(path, columns);
+  EXPECT_EQ(logged, rows);
+  EXPECT_GT(logged, static_cast<std::size_t>(1800.0 * 1000.0 / kLogEvery)) << "rows";
+  EXPECT_TRUE(finite) << path << ": a row with a wrong field count or a value that is not finite";
+  EXPECT_TRUE(std::filesystem::remove(path));
+}
+
+}  // namespace
+}  // namespace wpg::sim

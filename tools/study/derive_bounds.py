@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Derives the shipped scenarios' `expect:` bounds from closed-loop runs by one rule, and writes them.
+
+usage: derive_bounds.py WPG [--keys KEY,...] [--seeds N] [--jobs N] [--only NAME,...] [--write]
+
+Runs `WPG sim SCENARIO --collocation quintic|cubic --seed S --summary FILE` for every scenario in
+scenarios/ (or --only), both modes, sensor-noise seeds 1..N (default 8), and derives each bound
+over all of its runs (one `expect:` block serves both modes):
+  max_*: 1.3 x the largest value measured, but no tighter than mean + 4 standard deviations;
+  min_*: the smallest value divided by 1.3.
+Rounded outwards, to 0.1 mm or deg and 0.001 rad. Prints a Markdown table (measured range, mean,
+standard deviation, the bound now in the file and the derived one); with --write, replaces the
+values of the --keys lines in each file's `expect:` section (comments kept). Run it after an
+intended change of behaviour, never to make a failing change pass. Exit 1 if a run fell, 2 for
+bad arguments.
+"""
+import argparse
+import concurrent.futures
+import math
+import os
+import re
+import statistics
+import sys
+import tempfile
+
+from scenario_table import ROOT, fell, run
+
+# expect: key -> (the summary's column, how to get the value from a summary row, "max" or "min")
+METRICS = {
+    "max_torso_error_deg": lambda r: max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"])),
+    "max_landing_error_mm": lambda r: float(r["landing_step[mm]"]),
+    "max_zmp_tracking_rms_mm": lambda r: float(r["zmp_rms_support[mm]"]),
+    "min_knee_reserve_rad": lambda r: float(r["knee_reserve[rad]"]),
+    "min_ankle_reserve_rad": lambda r: float(r["ankle_reserve[rad]"]),
+}
+
+
+def derive(key, values):
+    """The bound for `key` from its measured values (the rule above), rounded outwards."""
+    step = 0.001 if key.endswith("_rad") else 0.1
+    if key.startswith("max_"):
+        spread = statistics.stdev(values) if len(values) > 1 else 0.0
+        bound = max(1.3 * max(values), statistics.mean(values) + 4.0 * spread)
+        return round(math.ceil(bound / step - 1e-9) * step, 3)
+    return round(math.floor(min(values) / 1.3 / step + 1e-9) * step, 3)
+
+
+def current(path, key):
+    with open(path) as f:
+        m = re.search(rf"^\s+{key}:\s*([-0-9.eE+]+)", f.read(), re.M)
+    return float(m.group(1)) if m else None
+
+
+def write(path, bounds):
+    with open(path) as f:
+        text = f.read()
+    for key, value in bounds.items():
+        text, n = re.subn(rf"^(\s+{key}:\s*)[-0-9.eE+]+", lambda m: f"{m.group(1)}{value:g}", text, flags=re.M)
+        if n != 1:
+            sys.exit(f"{path}: expect: has {n} lines '{key}:', not one")
+    with open(path + ".partial", "w") as f:
+        f.write(text)
+    os.replace(path + ".partial", path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("wpg")
+    parser.add_argument("--keys", default=",".join(METRICS), help="comma list of expect: keys (default: all)")
+    parser.add_argument("--seeds", type=int, default=8)
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    parser.add_argument("--only", help="comma list of scenario names (default: every file in scenarios/)")
+    parser.add_argument("--write", action="store_true", help="write the derived bounds into the files")
+    a = parser.parse_args()
+    keys = a.keys.split(",")
+    if any(k not in METRICS for k in keys):
+        parser.error(f"--keys: unknown key(s) {', '.join(k for k in keys if k not in METRICS)}")
+    if a.seeds < 1:
+        parser.error("--seeds must be at least 1")
+    directory = os.path.join(ROOT, "scenarios")
+    names = a.only.split(",") if a.only else sorted(f[:-5] for f in os.listdir(directory) if f.endswith(".yaml"))
+    paths = {n: os.path.join(directory, n + ".yaml") for n in names}
+    missing = [n for n, p in paths.items() if not os.path.isfile(p)]
+    if missing:
+        parser.error(f"--only: no scenario {', '.join(missing)} in {directory}")
+    runs = [(n, m, s) for n in names for m in ("quintic", "cubic") for s in range(1, a.seeds + 1)]
+    with tempfile.TemporaryDirectory() as out, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        jobs = {k: pool.submit(run, a.wpg, paths[k[0]], k[1], "elastic", out, seed=k[2]) for k in runs}
+        results = {k: j.result() for k, j in jobs.items()}
+    falls = [k for k, r in results.items() if fell(r)]
+    for n, m, s in falls:
+        print(f"{n} ({m}, seed {s}) FELL at {float(results[(n, m, s)]['fall_time[s]']):.2f} s", file=sys.stderr)
+    print(f"| scenario | bound | measured (both modes, seeds 1-{a.seeds}) | mean ± sd | in the file | derived |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for n in names:
+        bounds = {}
+        for key in keys:
+            values = [METRICS[key](results[(n, m, s)]) for m in ("quintic", "cubic") for s in range(1, a.seeds + 1)]
+            bounds[key] = derive(key, values)
+            sd = statistics.stdev(values) if len(values) > 1 else 0.0
+            print(f"| {n} | {key} | {min(values):.3g}–{max(values):.3g} | {statistics.mean(values):.3g} ± {sd:.2g} | "
+                  f"{current(paths[n], key)} | {bounds[key]:g} |")
+        if a.write and not falls:
+            write(paths[n], bounds)
+    return 1 if falls else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
