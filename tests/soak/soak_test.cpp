@@ -58,8 +58,8 @@ std::pair<std::size_t, bool> readLog(const std::string& path, std::size_t column
     ++rows;
     std::size_t fields = 1;
     for (char c : line) fields += c == ',';
-    finite = finite && fields == columns && line.find("nan") == std::string::npos &&
-             line.find("inf") == std::string::npos;
+    finite =
+        finite && fields == columns && line.find("nan") == std::string::npos && line.find("inf") == std::string::npos;
   }
   return {rows, finite};
 }
@@ -72,8 +72,8 @@ TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
   o.controllerModel = kRoot + "/models/lola/lola.xml";
   Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
 
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("wpg_soak_" + std::to_string(getpid()) + ".csv")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("wpg_soak_" + std::to_string(getpid()) + ".csv")).string();
   double resident[31] = {};  // [simulated minute]
   std::size_t columns = 0, rows = 0;
   {
