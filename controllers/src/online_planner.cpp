@@ -20,12 +20,14 @@ planner::FootPose footholdAt(const planner::FootTrajectory& foot, double t) {
 }  // namespace
 
 OnlinePlanner::OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot,
-                             planner::PlannerOptions options, ReplanningParameters parameters, double controlPeriod)
+                             planner::PlannerOptions options, ReplanningParameters parameters, double controlPeriod,
+                             bool keepThePast)
     : scenario_(std::move(scenario)),
       robot_(std::move(robot)),
       options_(options),
       parameters_(parameters),
-      dt_(controlPeriod) {
+      dt_(controlPeriod),
+      keepThePast_(keepThePast) {
   if (!(parameters_.period > 0.0) || !(parameters_.latency >= 0.0) || !(dt_ > 0.0)) {
     throw InvalidArgumentError("OnlinePlanner: period and control period must be > 0 s, latency >= 0 s");
   }
@@ -68,8 +70,11 @@ void OnlinePlanner::work() {
           planner::planningInput(scenario_, steps_, r.k, r.tau, robot_, footholdAt(base->feet().left, t_k),
                                  footholdAt(base->feet().right, t_k), t_k);
       if (in.steps.size() > r.k) {
-        next = std::make_shared<const planner::WalkingPattern>(
-            planner::replanWalkingPattern(*base, in, r.k, robot_, options_));
+        planner::WalkingPattern replanned = planner::replanWalkingPattern(*base, in, r.k, robot_, options_);
+        // From the start of the step before the one under way at the trigger (t_k is the next boundary).
+        const double keep = std::max(base->feet().stepTimes[std::max<std::size_t>(r.k, 2) - 2], replanned.startTime());
+        next = std::make_shared<const planner::WalkingPattern>(keepThePast_ ? std::move(replanned)
+                                                                            : planner::trimmedBefore(replanned, keep));
         steps = in.steps;
       }
     } catch (...) {

@@ -134,6 +134,15 @@ PiecewisePolynomial shiftedInTime(const PiecewisePolynomial& f, double dt) {
   return PiecewisePolynomial(std::move(breaks), std::move(segments));
 }
 
+PiecewisePolynomial trimmedBefore(const PiecewisePolynomial& f, double t) {
+  const std::size_t first = f.segmentIndex(t);
+  std::vector<double> breaks(f.breakpoints().begin() + static_cast<long>(first), f.breakpoints().end());
+  std::vector<Polynomial> segments;
+  segments.reserve(f.segmentCount() - first);
+  for (std::size_t i = first; i < f.segmentCount(); ++i) segments.push_back(f.segment(i));
+  return PiecewisePolynomial(std::move(breaks), std::move(segments));
+}
+
 PiecewisePolynomial spliced(const PiecewisePolynomial& before, const PiecewisePolynomial& after, double t) {
   constexpr double tol = PiecewisePolynomial::kDomainTolerance;
   if (!(std::abs(after.startTime() - t) <= tol) || !(t > before.startTime() + tol && t <= before.endTime() + tol)) {

@@ -41,6 +41,62 @@ WalkingPattern::WalkingPattern(FootMotion feet, ZmpPlan zmp, TorsoHeight torsoHe
       times_(times),
       lean_(lean) {}
 
+double WalkingPattern::startTime() const {
+  double start = 0.0;
+  const auto later = [&start](const PiecewisePolynomial& f) { start = std::max(start, f.startTime()); };
+  for (const FootTrajectory* foot : {&feet_.left, &feet_.right}) {
+    for (const PiecewisePolynomial* f : {&foot->x, &foot->y, &foot->z, &foot->yaw, &foot->phi_F, &foot->phi_T})
+      later(*f);
+  }
+  for (const PiecewisePolynomial* f :
+       {&zmp_.x, &zmp_.y, &zmp_.z, &torsoHeight_.z_t, &horizontal_.x_t, &horizontal_.y_t})
+    later(*f);
+  for (const PiecewisePolynomial& f : com_) later(f);
+  return start;
+}
+
+namespace {
+
+/// The entries of `values` from the last of `times` at or before t on (all of them if none is).
+template <class T>
+std::vector<T> fromTime(const std::vector<double>& times, const std::vector<T>& values, double t) {
+  const auto after = std::upper_bound(times.begin(), times.end(), t + PiecewisePolynomial::kDomainTolerance);
+  const long first = std::max(0L, static_cast<long>(after - times.begin()) - 1);
+  return std::vector<T>(values.begin() + first, values.end());
+}
+
+FootTrajectory trimmedFoot(const FootTrajectory& f, double t) {
+  return {trimmedBefore(f.x, t),   trimmedBefore(f.y, t),     trimmedBefore(f.z, t),
+          trimmedBefore(f.yaw, t), trimmedBefore(f.phi_F, t), trimmedBefore(f.phi_T, t)};
+}
+
+}  // namespace
+
+WalkingPattern trimmedBefore(const WalkingPattern& p, double t) {
+  if (!(t >= p.startTime() && t < p.endTime())) {
+    throw InvalidArgumentError("trimmedBefore: t = " + std::to_string(t) + " s is outside the pattern's [" +
+                               std::to_string(p.startTime()) + ", " + std::to_string(p.endTime()) + ") s");
+  }
+  FootMotion feet = p.feet();
+  feet.left = trimmedFoot(p.feet().left, t), feet.right = trimmedFoot(p.feet().right, t);
+  ZmpPlan zmp = p.zmp();
+  zmp.x = trimmedBefore(zmp.x, t), zmp.y = trimmedBefore(zmp.y, t), zmp.z = trimmedBefore(zmp.z, t);
+  const TorsoHeight& h = p.torsoHeight();
+  TorsoHeight height{trimmedBefore(h.z_t, t),
+                     fromTime(h.controlTimes, h.controlTimes, t),
+                     fromTime(h.controlTimes, h.zMin, t),
+                     fromTime(h.controlTimes, h.zMax, t),
+                     fromTime(h.controlTimes, h.controlValues, t),
+                     fromTime(h.controlTimes, h.overlapping, t)};
+  HorizontalMotion horizontal = p.horizontal();
+  horizontal.x_t = trimmedBefore(horizontal.x_t, t), horizontal.y_t = trimmedBefore(horizontal.y_t, t);
+  horizontal.knots = fromTime(horizontal.knots, horizontal.knots, t);
+  std::array<PiecewisePolynomial, 3> com{trimmedBefore(p.com(0), t), trimmedBefore(p.com(1), t),
+                                         trimmedBefore(p.com(2), t)};
+  return WalkingPattern(std::move(feet), std::move(zmp), std::move(height), std::move(horizontal), std::move(com),
+                        p.stageTimes(), p.torsoLean());
+}
+
 namespace {
 
 /// The support phase under way at t (the last one from its end on).
@@ -175,8 +231,8 @@ ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters
   ModelZmpCheck c;
   double squares = 0.0, squaresInside = 0.0;
   long n = 0, nInside = 0;
-  const double end = pattern.endTime();
-  for (long k = 0; k * dt <= end + 1e-12; ++k) {
+  const double end = pattern.endTime(), start = pattern.startTime();
+  for (long k = static_cast<long>(std::ceil(start / dt - 1e-9)); k * dt <= end + 1e-12; ++k) {
     const double t = std::min(k * dt, end);
     const PatternSample s = pattern.sample(t);
     const Eigen::Vector2d model = modelZmp(s, robot);

@@ -70,16 +70,18 @@ py::array_t<double> rows3(const std::vector<Eigen::Vector3d>& v) {
   return a;
 }
 
-/// The planned trajectories every dt [s] from 0 to the end, as named arrays.
+/// The planned trajectories every dt [s] from the start (0, or later for the online WPG's plan in
+/// force, which keeps only the recent past) to the end, as named arrays.
 py::dict arrays(const planner::WalkingPattern& p, double dt) {
   if (!(dt > 0.0)) throw InputError("arrays: dt must be > 0 s");
   const auto steps = static_cast<long>(std::floor(p.endTime() / dt + 1e-9));
+  const auto first = static_cast<long>(std::ceil(p.startTime() / dt - 1e-9));
   std::vector<double> t, phase, stance, leftContact, rightContact;
   std::vector<Eigen::Vector3d> v[12];
   const char* names[12] = {
       "left_foot",    "right_foot",       "rmt", "rmt_velocity", "rmt_acceleration",   "com",
       "com_velocity", "com_acceleration", "zmp", "torso",        "left_foot_velocity", "right_foot_velocity"};
-  for (long k = 0; k <= steps; ++k) {
+  for (long k = first; k <= steps; ++k) {
     const planner::PatternSample s = p.sample(std::min(p.endTime(), k * dt));
     t.push_back(s.t);
     phase.push_back(s.doubleSupport ? 1.0 : 0.0);
@@ -394,6 +396,7 @@ PYBIND11_MODULE(_wpg, m) {
 
   py::class_<Plan>(m, "Plan")
       .def_property_readonly("end_time", [](const Plan& p) { return p.pattern->endTime(); })
+      .def_property_readonly("start_time", [](const Plan& p) { return p.pattern->startTime(); })
       .def("sample", [](const Plan& p, double t) { return sampleDict(p.pattern->sample(t)); })
       .def("arrays", [](const Plan& p, double dt) { return arrays(*p.pattern, dt); })
       .def_property_readonly("stage_times", [](const Plan& p) { return stageTimes(p.pattern->stageTimes()); })

@@ -228,7 +228,9 @@ class Simulation:
                    "from the contact forces and 'desired' by the stabiliser (x, y; measured NaN without load)")
 
     def plan(self):
-        """A copy of the plan in force (a Plan; it changes when the WPG replans online)."""
+        """A copy of the plan in force (a Plan; it changes when the WPG replans online, and then holds
+        only the recent past: it begins at .start_time [s], the start of the step before the one
+        under way at the last replan)."""
         return self._core.plan()
 
     @property

@@ -22,6 +22,7 @@ def parse_scenario(text: str, source: str, robot: str) -> Scenario: ...
 
 class Plan:
     end_time: float
+    start_time: float
     stage_times: Dict[str, float]
     diagnostics: Dict[str, float]
     violations: List[Dict[str, Any]]  # time [s], step (-1: the final double support), what

@@ -177,7 +177,7 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
 
 ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                            const planner::PlannerOptions& planning, Simulation& simulation,
-                           const ClosedLoopOptions& options, bool replan) {
+                           const ClosedLoopOptions& options, bool replan, bool keepThePast) {
   if (!replan && !planner::needsReplanning(scenario)) {
     pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, planning));
     loop_ = std::make_unique<ClosedLoop>(*pattern_, nullptr, robot, simulation, options);
@@ -185,14 +185,14 @@ ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::Rob
   }
   wpg_ = std::make_unique<controllers::OnlinePlanner>(
       scenario, robot, planning, options.parameters.controller.replanning,
-      controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep);
+      controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep, keepThePast);
   loop_ = std::make_unique<ClosedLoop>(wpg_->pattern(), wpg_.get(), robot, simulation, options);
 }
 
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                        const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
                        bool replan, std::optional<planner::WalkingPattern>* walked) {
-  ScenarioLoop run(scenario, robot, options, simulation, loop, replan);
+  ScenarioLoop run(scenario, robot, options, simulation, loop, replan, walked != nullptr);
   while (run.loop().tick()) {
   }
   if (walked) walked->emplace(run.pattern());

@@ -24,6 +24,10 @@ std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& patte
     SteppingWindow w;
     w.start = liftOff[i];
     w.end = i + 1 < steps ? liftOff[i + 1] : pattern.endTime();
+    if (feet.stepTimes[i] < pattern.startTime()) {  // a step the plan in force no longer holds: past
+      windows.push_back(w);
+      continue;
+    }
     // The swing foot: the one not standing in the step's single support.
     const planner::PatternSample during = pattern.sample(w.start + 1e-6);
     const planner::Side swing = during.stance == planner::Side::kLeft ? planner::Side::kRight : planner::Side::kLeft;

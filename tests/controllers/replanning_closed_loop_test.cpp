@@ -56,6 +56,31 @@ TEST(ReplanningClosedLoop, UnchangedInputWalksAsPlannedOnce) {
   EXPECT_LE(online.replanMedian, online.replanMax);
 }
 
+// The online WPG keeps only the recent past of its plan in force: at the end of command_walk the
+// plan in force starts after the walk's middle, and a run that keeps the whole walk instead (as
+// `wpg compare` asks for) is the same run bit for bit: nothing the loop reads is lost.
+TEST(ReplanningClosedLoop, ThePlanInForceForgetsThePastWithoutChangingTheRun) {
+  const Fixture f;
+  const planner::Scenario s = f.scenario("command_walk");
+  RunSummary r[2];
+  double start[2] = {0.0, 0.0}, end = 0.0;
+  for (int keep = 0; keep < 2; ++keep) {
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
+    ScenarioLoop run(s, f.robot, {}, sim, f.options, false, keep == 1);
+    while (run.loop().tick()) {
+    }
+    r[keep] = run.loop().summary();
+    start[keep] = run.pattern().startTime(), end = run.pattern().endTime();
+  }
+  ASSERT_FALSE(r[0].fall.fallen()) << r[0].fall.detail;
+  EXPECT_GT(start[0], 0.5 * end) << "s";
+  EXPECT_EQ(start[1], 0.0);
+  EXPECT_EQ(r[0].zmpTrackingRmsSupport, r[1].zmpTrackingRmsSupport);
+  EXPECT_EQ(r[0].maxTorsoRollError, r[1].maxTorsoRollError);
+  EXPECT_EQ(r[0].maxTorsoErrorUp, r[1].maxTorsoErrorUp);
+  EXPECT_EQ(r[0].replans, r[1].replans);
+}
+
 // The deterministic mode (tests, CI): the same run twice is the same, bit for bit, whatever the
 // WPG's thread took; the asynchronous mode (plans in force when ready) walks the same events to the
 // same end without a fall.

@@ -70,6 +70,39 @@ TEST(ReplanWalkingPattern, TheSameStepsGiveTheSamePlanAndAC2Splice) {
   }
 }
 
+// A pattern trimmed before t (what the online WPG keeps of its plan in force): the same samples as
+// the whole one from t on (bit for bit: the same segments), a start at or before t and after the
+// previous step, fewer segments; sampling before its start, and trimming outside the pattern, are
+// errors; a replan of the trimmed pattern is the replan of the whole one from t on (1e-12 m).
+TEST(TrimmedBefore, KeepsThePatternFromTOnAndForgetsThePast) {
+  const RobotParameters robot = lolaParameters();
+  const Scenario s = testing::randomScenario(7, 12);
+  const WalkingPattern whole = planWalkingPattern(s, robot, {});
+  const double t = whole.feet().stepTimes[5] + 0.013;
+  const WalkingPattern part = trimmedBefore(whole, t);
+  EXPECT_LE(part.startTime(), t);
+  EXPECT_GT(part.startTime(), whole.feet().stepTimes[4]);
+  EXPECT_EQ(part.endTime(), whole.endTime());
+  EXPECT_LT(part.com(1).segmentCount(), whole.com(1).segmentCount());
+  EXPECT_LT(part.torsoHeight().controlTimes.size(), whole.torsoHeight().controlTimes.size());
+  for (double u = t; u <= whole.endTime(); u += 0.007) {
+    const PatternSample a = part.sample(u), b = whole.sample(u);
+    EXPECT_EQ(a.com.position, b.com.position) << u;
+    EXPECT_EQ(a.zmp, b.zmp) << u;
+    EXPECT_EQ(a.left.motion.position, b.left.motion.position) << u;
+    EXPECT_EQ(a.rmt.position, b.rmt.position) << u;
+    EXPECT_EQ(a.stance, b.stance) << u;
+  }
+  EXPECT_THROW(part.sample(part.startTime() - 0.01), InvalidArgumentError);
+  EXPECT_THROW(trimmedBefore(part, part.startTime() - 0.01), InvalidArgumentError);
+  EXPECT_THROW(trimmedBefore(whole, whole.endTime()), InvalidArgumentError);
+  const std::size_t k = 8;
+  const WalkingPattern a = replanWalkingPattern(part, s, k, robot, {}),
+                       b = replanWalkingPattern(whole, s, k, robot, {});
+  for (double u = t; u <= a.endTime(); u += 0.011)
+    EXPECT_NEAR((a.sample(u).com.position - b.sample(u).com.position).norm(), 0.0, 1e-12) << u;
+}
+
 // Changed steps: the last two footholds 4 cm further on. The replan reaches them, its splice is
 // C2, and it is consistent with its model (within 25 mm every 1 ms, inside the support polygon;
 // measured 4.5 mm). A step that is no boundary inside the walk is refused.

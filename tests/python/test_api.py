@@ -188,6 +188,18 @@ def test_the_simulation_gives_the_zmp_now_and_the_plan_in_force():
     assert np.linalg.norm(sim.zmp["measured"] - planned[:2]) < 0.05, sim.zmp
     assert np.linalg.norm(sim.zmp["desired"] - planned[:2]) < 0.05, sim.zmp
     assert sim.plan().end_time == pytest.approx(wpg.plan(s).end_time, abs=1e-12)
+    assert sim.plan().start_time == 0.0  # planned once: the whole walk
+
+
+def test_the_online_plan_in_force_starts_with_the_recent_past():
+    """With replanning the plan in force holds only the recent past: its arrays begin at start_time."""
+    sim = wpg.Simulation(wpg.load_scenario(scenario("command_walk")), sensors="ideal")
+    sim.step(1500 + 6000)  # settling, then 6 s of walking
+    plan = sim.plan()
+    assert 3.0 < plan.start_time < sim.plan_time, plan.start_time  # s: the step before the one under way
+    t = plan.arrays(0.01)["t"]
+    assert t[0] >= plan.start_time and t[0] - plan.start_time < 0.01
+    np.testing.assert_allclose(plan.sample(sim.plan_time)["zmp"], sim.zmp["planned"], atol=1e-12)
 
 
 def test_plan_violations_are_wpg_plans(cli):

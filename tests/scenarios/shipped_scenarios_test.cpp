@@ -30,7 +30,7 @@ planner::WalkingPattern planScenario(const std::string& name, CollocationMode mo
   planner::PlannerOptions options;
   options.collocation = mode;
   if (!planner::needsReplanning(scenario)) return planner::planWalkingPattern(scenario, robot, options);
-  controllers::OnlinePlanner wpg(scenario, robot, options, {}, 0.001);
+  controllers::OnlinePlanner wpg(scenario, robot, options, {}, 0.001, true);  // the whole walk kept
   for (long k = 0; k * 0.001 <= wpg.pattern().endTime(); ++k) wpg.update(k * 0.001);
   EXPECT_GT(wpg.statistics().count, 0) << name;
   return wpg.pattern();

@@ -6,9 +6,10 @@
 // no fall; resident memory flat (at most 10 % above simulated minute 5's until minute 30); the
 // per-step metrics (the drift-free step error and ZMP tracking of each landing) without a trend
 // that changes them by 10 % over the run; the drift rate printed; the log complete, then deleted.
-// It fails today (2026-12-18): resident memory 23.0 MB at minute 5, 78.9 MB at minute 30 (the
-// online planner splices each replan onto the whole past plan), the ZMP tracking's trend +12.5 %;
-// `tools/test --soak` runs it, `tools/test` not until it passes.
+// It fails today (2026-12-18): resident memory 15.7 MB at minute 5, 20.2 MB at minute 30 (23.0 and
+// 78.9 MB before the plan in force forgot its past; what grows now are the per-step records every
+// plan copy keeps whole: step times, phases, support polygons), and the drift-free ZMP tracking's
+// trend is +12.5 % (cause unknown); `tools/test --soak` runs it, `tools/test` not until it passes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -96,6 +97,8 @@ TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
 
     std::printf("soak: %.1f min simulated, %zu landings, drift %.1f mm at the end, %.3f mm per step\n",
                 r.simulatedTime / 60.0, r.landings.size(), r.drift * 1e3, r.driftPerStep * 1e3);
+    std::printf("soak: %d replans, WPG median %.2f ms, max %.2f ms (wall clock)\n", r.replans, r.replanMedian * 1e3,
+                r.replanMax * 1e3);
     RecordProperty("drift_per_step_mm", std::to_string(r.driftPerStep * 1e3));
     RecordProperty("drift_mm", std::to_string(r.drift * 1e3));
 

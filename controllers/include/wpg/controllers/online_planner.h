@@ -36,9 +36,12 @@ struct ReplanStatistics {
 class OnlinePlanner {
  public:
   /// Plans the walk's start (planner::initialInput) on the calling thread and starts the WPG's.
-  /// `controlPeriod`: the SIK's tick [s].
+  /// `controlPeriod`: the SIK's tick [s]. Each replan keeps the plan from the start of the step
+  /// before the one under way (planner::trimmedBefore): memory and replanning time independent of
+  /// the walk's length; `keepThePast`: the whole walk instead (for a caller that reads the plan
+  /// finally in force as the walk's, e.g. its jerk).
   OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot, planner::PlannerOptions options,
-                ReplanningParameters parameters, double controlPeriod);
+                ReplanningParameters parameters, double controlPeriod, bool keepThePast = false);
   ~OnlinePlanner();
   OnlinePlanner(const OnlinePlanner&) = delete;
   OnlinePlanner& operator=(const OnlinePlanner&) = delete;
@@ -77,6 +80,7 @@ class OnlinePlanner {
   State state_ = State::kIdle;
   bool quit_ = false;
   Request request_;
+  bool keepThePast_ = false;
   std::shared_ptr<const planner::WalkingPattern> inForce_, result_;  // in force, the next
   // The plan replaced at the last pick-up (the SIK may still read its samples in that tick), and
   // the one before, handed to the WPG's thread to free.

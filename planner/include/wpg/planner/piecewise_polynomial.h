@@ -52,6 +52,10 @@ PiecewisePolynomial linearCombination(const std::vector<double>& weights,
 /// f(t - dt): the same segments on the breakpoints moved by dt [s] (their local times are unchanged).
 PiecewisePolynomial shiftedInTime(const PiecewisePolynomial& f, double dt);
 
+/// f from t on: its segments from the one that holds t (t inside f's domain, InvalidArgumentError
+/// otherwise), the same function there on a domain that starts at that segment's start.
+PiecewisePolynomial trimmedBefore(const PiecewisePolynomial& f, double t);
+
 /// `before` up to t and `after` from t on, where `after` starts (within kDomainTolerance) and t is
 /// inside `before`'s domain: a replan's splice. Continuous where both agree at t. Throws
 /// InvalidArgumentError otherwise.

@@ -123,7 +123,9 @@ class WalkingPattern {
                  std::array<PiecewisePolynomial, 3> com, StageTimes times, TorsoLean lean = {});
 
   double endTime() const { return feet_.endTime; }
-  /// The trajectories at t in [0, endTime()].
+  /// Where the trajectories begin: 0, or later for a pattern trimmedBefore [s].
+  double startTime() const;
+  /// The trajectories at t in [startTime(), endTime()].
   PatternSample sample(double t) const;
 
   const FootMotion& feet() const { return feet_; }
@@ -151,6 +153,14 @@ class WalkingPattern {
   StageTimes times_;
   TorsoLean lean_;
 };
+
+/// The pattern from t on (startTime() <= t < endTime()), for a plan that only the present and the
+/// future read: every trajectory from its segment that holds t (trimmedBefore), z_t's control points
+/// and the collocation knots from the last one at or before t; the feet's step times, phases and
+/// heuristics and the ZMP's control points and support polygons whole (a few numbers per step,
+/// indexed by step and phase). The online WPG keeps its plan in force so: memory and replanning
+/// time independent of the walk's length (online_planner.h).
+WalkingPattern trimmedBefore(const WalkingPattern& pattern, double t);
 
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);

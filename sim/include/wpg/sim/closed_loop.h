@@ -92,9 +92,10 @@ class ClosedLoop {
 /// planner; `simulation` and `options` must outlive it. runScenario runs one to its end.
 class ScenarioLoop {
  public:
+  /// `keepThePast`: the online WPG's plan in force keeps the whole walk (OnlinePlanner).
   ScenarioLoop(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                const planner::PlannerOptions& planning, Simulation& simulation, const ClosedLoopOptions& options,
-               bool replan);
+               bool replan, bool keepThePast = false);
   ClosedLoop& loop() { return *loop_; }
   const ClosedLoop& loop() const { return *loop_; }
   /// The plan in force (the last replan's when it replans).
@@ -113,7 +114,7 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
 
 /// `scenario` closed loop: with the WPG online when `replan` or the scenario needs it
 /// (planner::needsReplanning), else planned once before the walk. `walked`, if given, receives
-/// the plan finally in force.
+/// the plan finally in force, the whole walk (the online WPG then keeps its past).
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                        const planner::PlannerOptions& options, Simulation& simulation, const ClosedLoopOptions& loop,
                        bool replan, std::optional<planner::WalkingPattern>* walked = nullptr);
