@@ -15,6 +15,7 @@ namespace wpg::sim {
 std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& pattern) {
   const planner::FootMotion& feet = pattern.feet();
   const std::size_t steps = feet.stepTimes.size() - 1;
+  const double start = pattern.startTime();
   std::vector<double> liftOff(steps, 0.0);
   for (const planner::SupportPhase& phase : feet.phases) {
     if (!phase.doubleSupport && phase.step >= 0) liftOff[static_cast<std::size_t>(phase.step)] = phase.start;
@@ -24,7 +25,7 @@ std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& patte
     SteppingWindow w;
     w.start = liftOff[i];
     w.end = i + 1 < steps ? liftOff[i + 1] : pattern.endTime();
-    if (feet.stepTimes[i] < pattern.startTime()) {  // a step the plan in force no longer holds: past
+    if (feet.stepTimes[i] < start) {  // a step the plan in force no longer holds: past
       windows.push_back(w);
       continue;
     }
