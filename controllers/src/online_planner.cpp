@@ -65,14 +65,15 @@ void OnlinePlanner::work() {
     std::exception_ptr error;
     const auto start = std::chrono::steady_clock::now();
     try {
-      const double t_k = base->feet().stepTimes[r.k];
+      const planner::FootMotion& feet = base->feet();
+      const double t_k = feet.stepTime(r.k);
       const planner::Scenario in =
           planner::planningInput(scenario_, steps_, r.k, r.tau, robot_, footholdAt(base->feet().left, t_k),
                                  footholdAt(base->feet().right, t_k), t_k);
       if (in.steps.size() > r.k) {
         planner::WalkingPattern replanned = planner::replanWalkingPattern(*base, in, r.k, robot_, options_);
         // From the start of the step before the one under way at the trigger (t_k is the next boundary).
-        const double keep = std::max(base->feet().stepTimes[std::max<std::size_t>(r.k, 2) - 2], replanned.startTime());
+        const double keep = r.k >= feet.firstStep + 2 ? feet.stepTime(r.k - 2) : replanned.startTime();
         next = std::make_shared<const planner::WalkingPattern>(keepThePast_ ? std::move(replanned)
                                                                             : planner::trimmedBefore(replanned, keep));
         steps = in.steps;
@@ -104,8 +105,8 @@ bool OnlinePlanner::pickUp(double t) {
   }
   state_ = State::kIdle;
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  if (!result_) return false;                                         // nothing to replan from that boundary
-  if (result_->feet().stepTimes[request_.k] <= t + kTimeTolerance) {  // too late: the splice has passed
+  if (!result_) return false;                                        // nothing to replan from that boundary
+  if (result_->feet().stepTime(request_.k) <= t + kTimeTolerance) {  // too late: the splice has passed
     ++missed_;
     return false;
   }
@@ -114,18 +115,20 @@ bool OnlinePlanner::pickUp(double t) {
   retired_ = std::move(result_);
   steps_.swap(resultSteps_);
   ++count_;
-  const std::vector<double>& starts = inForce_->feet().stepTimes;
-  while (nextStart_ > 0 && starts[nextStart_ - 1] > t + kTimeTolerance) --nextStart_;
-  while (nextStart_ < starts.size() && starts[nextStart_] <= t + kTimeTolerance) ++nextStart_;
+  const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
+  nextStart_ = std::max(nextStart_, feet.firstStep);
+  while (nextStart_ > feet.firstStep && feet.stepTime(nextStart_ - 1) > t + kTimeTolerance) --nextStart_;
+  while (nextStart_ <= feet.stepCount() && feet.stepTime(nextStart_) <= t + kTimeTolerance) ++nextStart_;
   return true;
 }
 
 // Due at every step's start and `period` after the last trigger; the replan starts at the first
 // step boundary (1 <= k < n) at least latency + 2 ticks ahead.
 void OnlinePlanner::trigger(double t) {
-  const std::vector<double>& starts = inForce_->feet().stepTimes;  // t_0 .. t_n
-  const std::size_t n = starts.size() - 1;
-  while (nextStart_ < n && starts[nextStart_] <= t + kTimeTolerance) {
+  const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
+  const std::size_t n = feet.stepCount();
+  nextStart_ = std::max(nextStart_, feet.firstStep);
+  while (nextStart_ < n && feet.stepTime(nextStart_) <= t + kTimeTolerance) {
     ++nextStart_;
     pending_ = true;
   }
@@ -136,8 +139,8 @@ void OnlinePlanner::trigger(double t) {
   pending_ = false;
   lastTrigger_ = t;
   const double ahead = t + parameters_.latency + 2.0 * dt_;
-  std::size_t k = 1;
-  while (k < n && starts[k] < ahead) ++k;
+  std::size_t k = std::max<std::size_t>(feet.firstStep, 1);
+  while (k < n && feet.stepTime(k) < ahead) ++k;
   if (k >= n) return;  // no boundary left to replan from: the walk ends with this plan
   request_ = {t, k, t + parameters_.latency};
   state_ = State::kQueued;

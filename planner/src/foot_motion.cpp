@@ -364,6 +364,14 @@ std::pair<StepHeuristics, double> addSwing(FootSplines& sw, const FootPose& from
 
 }  // namespace
 
+double FootMotion::stepTime(std::size_t k) const {
+  if (k < firstStep || k - firstStep >= stepTimes.size()) {
+    throw InvalidArgumentError("FootMotion: step boundary " + std::to_string(k) + " is not held (the plan holds " +
+                               std::to_string(firstStep) + " .. " + std::to_string(stepCount()) + ")");
+  }
+  return stepTimes[k - firstStep];
+}
+
 FootMotion planFootMotion(const Scenario& scenario, const RobotParameters& robot) {
   if (scenario.steps.empty()) throw InvalidArgumentError("planFootMotion: the scenario has no steps");
   if (!(scenario.finalDoubleSupport > 0.0)) {

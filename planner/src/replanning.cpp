@@ -1,5 +1,6 @@
 #include "wpg/planner/replanning.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -60,7 +61,9 @@ FootMotion splicedFeet(const FootMotion& old, const FootMotion& rest, std::size_
     out.yaw = splicedAt(a.yaw, b.yaw, t_r);
     out.phi_F = splicedAt(a.phi_F, b.phi_F, t_r), out.phi_T = splicedAt(a.phi_T, b.phi_T, t_r);
   }
-  f.stepTimes.assign(old.stepTimes.begin(), old.stepTimes.begin() + static_cast<long>(k));
+  const auto held = static_cast<long>(k - old.firstStep);  // the old plan's boundaries before k
+  f.firstStep = old.firstStep;
+  f.stepTimes.assign(old.stepTimes.begin(), old.stepTimes.begin() + held);
   for (double t : rest.stepTimes) f.stepTimes.push_back(t + t_r);
   std::vector<double> phaseStarts;
   for (const SupportPhase& p : old.phases) phaseStarts.push_back(p.start);
@@ -70,7 +73,7 @@ FootMotion splicedFeet(const FootMotion& old, const FootMotion& rest, std::size_
     if (p.step >= 0) p.step += static_cast<int>(k);
   }
   f.phases = joined(phaseStarts, old.phases, restPhases, t_r);
-  f.heuristics.assign(old.heuristics.begin(), old.heuristics.begin() + static_cast<long>(k));
+  f.heuristics.assign(old.heuristics.begin(), old.heuristics.begin() + held);
   f.heuristics.insert(f.heuristics.end(), rest.heuristics.begin(), rest.heuristics.end());
   f.endTime = rest.endTime + t_r;
   return f;
@@ -111,15 +114,16 @@ HorizontalMotion splicedHorizontal(const HorizontalMotion& old, const Horizontal
 
 WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenario& scenario, std::size_t k,
                                     const RobotParameters& robot, const PlannerOptions& options) {
-  const std::size_t n = current.feet().stepTimes.size() - 1;  // t_0 .. t_n
-  if (k < 1 || k >= n || k >= scenario.steps.size()) {
+  const std::size_t n = current.feet().stepCount(), j = std::max<std::size_t>(current.feet().firstStep, 1);
+  if (k < j || k >= n || k >= scenario.steps.size()) {
     throw InvalidArgumentError("replanWalkingPattern: step " + std::to_string(k) +
-                               " is not a step boundary inside the walk (1 .. " + std::to_string(n - 1) + ")");
+                               " is not a step boundary inside the plan (" + std::to_string(j) + " .. " +
+                               std::to_string(n - 1) + ")");
   }
   if (!scenario.torsoLean.upright() || !current.torsoLean().upright()) {
     throw InvalidArgumentError("replanWalkingPattern: a leaning torso is not replanned yet");
   }
-  const double t_r = current.feet().stepTimes[k];
+  const double t_r = current.feet().stepTime(k);
   detail::PlanStart from;  // in the remainder's own time, which starts at 0
   from.zmp = {current.zmp().position(t_r), current.zmp().velocity(t_r + kAfter)};
   from.z_t = tripleAt(current.torsoHeight().z_t, t_r);

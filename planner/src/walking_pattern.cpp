@@ -70,6 +70,28 @@ FootTrajectory trimmedFoot(const FootTrajectory& f, double t) {
           trimmedBefore(f.yaw, t), trimmedBefore(f.phi_F, t), trimmedBefore(f.phi_T, t)};
 }
 
+/// The index of the first phase that ends after t (the one under way at t).
+std::size_t firstPhaseAfter(const std::vector<SupportPhase>& phases, double t) {
+  std::size_t i = 0;
+  while (i + 1 < phases.size() && phases[i].end <= t + PiecewisePolynomial::kDomainTolerance) ++i;
+  return i;
+}
+
+/// The feet from t on: the trajectories, and the steps and phases from the one under way at t.
+FootMotion trimmedFeet(const FootMotion& f, double t) {
+  FootMotion out;
+  out.left = trimmedFoot(f.left, t), out.right = trimmedFoot(f.right, t);
+  const auto after =
+      std::upper_bound(f.stepTimes.begin(), f.stepTimes.end(), t + PiecewisePolynomial::kDomainTolerance);
+  const std::size_t j = static_cast<std::size_t>(std::max(0L, static_cast<long>(after - f.stepTimes.begin()) - 1));
+  out.stepTimes.assign(f.stepTimes.begin() + static_cast<long>(j), f.stepTimes.end());
+  out.heuristics.assign(f.heuristics.begin() + static_cast<long>(std::min(j, f.heuristics.size())), f.heuristics.end());
+  out.phases.assign(f.phases.begin() + static_cast<long>(firstPhaseAfter(f.phases, t)), f.phases.end());
+  out.endTime = f.endTime;
+  out.firstStep = f.firstStep + j;
+  return out;
+}
+
 }  // namespace
 
 WalkingPattern trimmedBefore(const WalkingPattern& p, double t) {
@@ -77,10 +99,18 @@ WalkingPattern trimmedBefore(const WalkingPattern& p, double t) {
     throw InvalidArgumentError("trimmedBefore: t = " + std::to_string(t) + " s is outside the pattern's [" +
                                std::to_string(p.startTime()) + ", " + std::to_string(p.endTime()) + ") s");
   }
-  FootMotion feet = p.feet();
-  feet.left = trimmedFoot(p.feet().left, t), feet.right = trimmedFoot(p.feet().right, t);
-  ZmpPlan zmp = p.zmp();
-  zmp.x = trimmedBefore(zmp.x, t), zmp.y = trimmedBefore(zmp.y, t), zmp.z = trimmedBefore(zmp.z, t);
+  FootMotion feet = trimmedFeet(p.feet(), t);
+  const ZmpPlan& z = p.zmp();
+  ZmpPlan zmp{trimmedBefore(z.x, t),
+              trimmedBefore(z.y, t),
+              trimmedBefore(z.z, t),
+              fromTime(z.controlTimes, z.controlTimes, t),
+              fromTime(z.controlTimes, z.controlPoints, t),
+              {}};
+  if (z.supportPolygons.size() == p.feet().phases.size()) {  // one per phase
+    zmp.supportPolygons.assign(z.supportPolygons.begin() + static_cast<long>(firstPhaseAfter(p.feet().phases, t)),
+                               z.supportPolygons.end());
+  }
   const TorsoHeight& h = p.torsoHeight();
   TorsoHeight height{trimmedBefore(h.z_t, t),
                      fromTime(h.controlTimes, h.controlTimes, t),

@@ -14,18 +14,19 @@ namespace wpg::sim {
 
 std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& pattern) {
   const planner::FootMotion& feet = pattern.feet();
-  const std::size_t steps = feet.stepTimes.size() - 1;
+  const std::size_t steps = feet.stepTimes.size() - 1, j = feet.firstStep;  // the held steps j .. n-1
   const double start = pattern.startTime();
-  std::vector<double> liftOff(steps, 0.0);
+  std::vector<double> liftOff(feet.stepTimes.begin(), feet.stepTimes.end() - 1);  // if its phase is trimmed
   for (const planner::SupportPhase& phase : feet.phases) {
-    if (!phase.doubleSupport && phase.step >= 0) liftOff[static_cast<std::size_t>(phase.step)] = phase.start;
+    const auto i = static_cast<std::size_t>(phase.step);
+    if (!phase.doubleSupport && phase.step >= 0 && i >= j && i - j < steps) liftOff[i - j] = phase.start;
   }
   std::vector<SteppingWindow> windows;
   for (std::size_t i = 0; i < steps; ++i) {
     SteppingWindow w;
     w.start = liftOff[i];
     w.end = i + 1 < steps ? liftOff[i + 1] : pattern.endTime();
-    if (feet.stepTimes[i] < start) {  // a step the plan in force no longer holds: past
+    if (feet.stepTimes[i] < start) {  // a step under way where the plan in force starts: its rise unknown
       windows.push_back(w);
       continue;
     }

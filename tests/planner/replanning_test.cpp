@@ -73,7 +73,9 @@ TEST(ReplanWalkingPattern, TheSameStepsGiveTheSamePlanAndAC2Splice) {
 // A pattern trimmed before t (what the online WPG keeps of its plan in force): the same samples as
 // the whole one from t on (bit for bit: the same segments), a start at or before t and after the
 // previous step, fewer segments; sampling before its start, and trimming outside the pattern, are
-// errors; a replan of the trimmed pattern is the replan of the whole one from t on (1e-12 m).
+// errors; the per-step records (step times, heuristics, phases, support polygons, ZMP control
+// points) start at the step and phase under way at t and keep the walk's step indices; a replan of
+// the trimmed pattern is the replan of the whole one from t on (1e-12 m), one before it an error.
 TEST(TrimmedBefore, KeepsThePatternFromTOnAndForgetsThePast) {
   const RobotParameters robot = lolaParameters();
   const Scenario s = testing::randomScenario(7, 12);
@@ -93,6 +95,25 @@ TEST(TrimmedBefore, KeepsThePatternFromTOnAndForgetsThePast) {
     EXPECT_EQ(a.rmt.position, b.rmt.position) << u;
     EXPECT_EQ(a.stance, b.stance) << u;
   }
+  // The per-step records from the step under way at t (step 5) on, indexed as the walk's.
+  const FootMotion &feet = part.feet(), &all = whole.feet();
+  EXPECT_EQ(feet.firstStep, 5u);
+  EXPECT_EQ(feet.stepCount(), all.stepCount());
+  for (std::size_t k = 5; k <= all.stepCount(); ++k) EXPECT_EQ(feet.stepTime(k), all.stepTimes[k]) << k;
+  EXPECT_THROW(feet.stepTime(4), InvalidArgumentError);
+  EXPECT_THROW(feet.stepTime(all.stepCount() + 1), InvalidArgumentError);
+  ASSERT_EQ(feet.heuristics.size(), all.heuristics.size() - 5);
+  EXPECT_EQ(feet.heuristics[0].stepLength, all.heuristics[5].stepLength);
+  ASSERT_FALSE(feet.phases.empty());
+  EXPECT_LE(feet.phases.front().start, t);
+  EXPECT_GT(feet.phases.front().end, t);
+  EXPECT_EQ(feet.phases.back().end, all.phases.back().end);
+  ASSERT_EQ(part.zmp().supportPolygons.size(), feet.phases.size());
+  const std::size_t dropped = all.phases.size() - feet.phases.size();
+  EXPECT_EQ(part.zmp().supportPolygons[0], whole.zmp().supportPolygons[dropped]);
+  EXPECT_LE(part.zmp().controlTimes.front(), t);
+  EXPECT_LT(part.zmp().controlTimes.size(), whole.zmp().controlTimes.size());
+  EXPECT_EQ(part.zmp().controlPoints.size(), part.zmp().controlTimes.size());
   EXPECT_THROW(part.sample(part.startTime() - 0.01), InvalidArgumentError);
   EXPECT_THROW(trimmedBefore(part, part.startTime() - 0.01), InvalidArgumentError);
   EXPECT_THROW(trimmedBefore(whole, whole.endTime()), InvalidArgumentError);
@@ -101,6 +122,9 @@ TEST(TrimmedBefore, KeepsThePatternFromTOnAndForgetsThePast) {
                        b = replanWalkingPattern(whole, s, k, robot, {});
   for (double u = t; u <= a.endTime(); u += 0.011)
     EXPECT_NEAR((a.sample(u).com.position - b.sample(u).com.position).norm(), 0.0, 1e-12) << u;
+  EXPECT_EQ(a.feet().firstStep, 5u);
+  for (std::size_t i = 5; i <= b.feet().stepCount(); ++i) EXPECT_EQ(a.feet().stepTime(i), b.feet().stepTimes[i]);
+  EXPECT_THROW(replanWalkingPattern(part, s, 4, robot, {}), InvalidArgumentError);  // before the plan's past
 }
 
 // Changed steps: the last two footholds 4 cm further on. The replan reaches them, its splice is

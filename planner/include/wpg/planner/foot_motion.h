@@ -103,12 +103,19 @@ struct SupportPhase {
 
 struct FootMotion {
   FootTrajectory left, right;
-  std::vector<double> stepTimes;           ///< t_0 .. t_n [s]
-  std::vector<SupportPhase> phases;        ///< DS, SS, DS, SS, ..., final DS
-  std::vector<StepHeuristics> heuristics;  ///< one per step
+  std::vector<double> stepTimes;           ///< t_j .. t_n [s] (j = firstStep)
+  std::vector<SupportPhase> phases;        ///< DS, SS, DS, SS, ..., final DS (from step j's on)
+  std::vector<StepHeuristics> heuristics;  ///< one per step, from step j on
   double endTime = 0.0;                    ///< [s]
+  /// j: the walk's index of stepTimes[0] and heuristics[0]; the steps before it are trimmed
+  /// (trimmedBefore: a long walk replanned online keeps only its recent past). 0 for a plan.
+  std::size_t firstStep = 0;
 
   const FootTrajectory& foot(Side side) const { return side == Side::kLeft ? left : right; }
+  /// t_k [s] for the walk's step boundary k, j <= k <= n (InvalidArgumentError otherwise).
+  double stepTime(std::size_t k) const;
+  /// n: the walk's number of steps, the trimmed ones included.
+  std::size_t stepCount() const { return firstStep + stepTimes.size() - 1; }
 };
 
 /// Stage 1: both feet's trajectories for the scenario's foothold sequence.

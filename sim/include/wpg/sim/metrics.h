@@ -40,7 +40,8 @@ struct SteppingWindow {
   double start = 0.0, end = 0.0;  ///< [s], plan time
   double rise = 0.0;              ///< swing foot's height change [m], > 0 up
 };
-/// One window per step of the pattern (rise 0 for the steps before a trimmed pattern's start).
+/// One window per step the pattern holds, from FootMotion::firstStep on (rise 0 for a step
+/// under way where a trimmed pattern starts).
 std::vector<SteppingWindow> steppingWindows(const planner::WalkingPattern& pattern);
 
 struct ErrorStatistics {
