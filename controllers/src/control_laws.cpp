@@ -113,17 +113,21 @@ double TouchdownControl::update(double t, double z, double zdot, bool plannedCon
   return dz_;
 }
 
-void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, double leftShare, bool loaded,
-                        const std::array<bool, 2>& plannedContact, double dt) {
+void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
+                        double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt) {
   if (time_ > 0.0 && loaded) {
-    const Eigen::Vector2d offset = leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1];
-    anchor_ += std::min(1.0, dt / time_) * (offset - anchor_);
+    const double a = std::min(1.0, dt / time_);
+    anchor_ += a * (leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] - anchor_);
+    yaw_ += a * (leftShare * footYawOffset[0] + (1.0 - leftShare) * footYawOffset[1] - yaw_);
   }
   for (int f = 0; f < 2; ++f) {
     if (plannedContact[f] || swingTime_ <= 0.0) {
       footAnchor_[f] = anchor_;
+      footYaw_[f] = yaw_;
     } else {
-      footAnchor_[f] -= std::min(1.0, dt / swingTime_) * footAnchor_[f];
+      const double a = std::min(1.0, dt / swingTime_);
+      footAnchor_[f] -= a * footAnchor_[f];
+      footYaw_[f] -= a * footYaw_[f];
     }
   }
 }

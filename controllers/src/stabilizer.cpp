@@ -26,6 +26,12 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
       Eigen::Vector2d(state.feet[0].sole.head<2>() - planned[0]->motion.position.head<2>()),
       Eigen::Vector2d(state.feet[1].sole.head<2>() - planned[1]->motion.position.head<2>())};
 
+  std::array<double, 2> footYawOffset;
+  for (int f = 0; f < 2; ++f) {
+    const double e = yawOf(state.feet[f].orientation) - yawOf(planned[f]->orientation);
+    footYawOffset[f] = std::atan2(std::sin(e), std::cos(e));
+  }
+
   const Eigen::Vector2d tiltShift = torsoInclinationZmpShift(state.torso, sample.torsoOrientation, state.torsoRate, k_);
   distribution_ = distributeZmp(sample, footOffset, tiltShift, robot_.foot);
 
@@ -42,8 +48,12 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
   for (int f = 0; f < 2; ++f) foot[f]->position.z() += landing_[f].update(force[f], planned[f]->inContact, dt);
   updateTouchdown(sample, state, dt, targets);
 
-  anchor_.update(footOffset, distribution_.leftShare, loaded, {sample.left.inContact, sample.right.inContact}, dt);
-  for (int f = 0; f < 2; ++f) foot[f]->position.head<2>() += anchor_.foot(f);
+  anchor_.update(footOffset, footYawOffset, distribution_.leftShare, loaded,
+                 {sample.left.inContact, sample.right.inContact}, dt);
+  for (int f = 0; f < 2; ++f) {
+    foot[f]->position.head<2>() += anchor_.foot(f);
+    foot[f]->orientation = Eigen::AngleAxisd(anchor_.footYaw(f), Eigen::Vector3d::UnitZ()) * foot[f]->orientation;
+  }
   targets.com.head<2>() += anchor_.offset();
 
   measuredZmp_ = estimatedZmp(state, gravity_, sample.zmp.z());

@@ -32,7 +32,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   max_com_shift: 0.05        # bound of the CoM modification, m
   max_height_shift: 0.02     # bound of the feet's height difference in double support, m
   min_load: 50.0             # a foot with less normal force is not force controlled, N
-  anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet, s (0: off)
+  anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet (position, yaw), s (0: off)
   swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)
 
 estimator:                   # state estimation from the sensor readings (controllers/state_estimator.h)

@@ -250,19 +250,21 @@ py::dict result(const sim::RunSummary& r) {
 }
 
 /// The run's landings as arrays (metrics.h): time [s], side, offset (n x 2, true - planned, world)
-/// [m], step_error [m], zmp_rms_support [m].
+/// [m], yaw_offset (true - planned) [rad], step_error [m], zmp_rms_support [m].
 py::dict landingsDict(const sim::RunSummary& r) {
   const auto n = static_cast<py::ssize_t>(r.landings.size());
-  py::array_t<double> time(n), offset({n, py::ssize_t{2}}), step(n), zmp(n);
+  py::array_t<double> time(n), offset({n, py::ssize_t{2}}), yaw(n), step(n), zmp(n);
   py::list side;
   for (py::ssize_t i = 0; i < n; ++i) {
     const sim::Landing& l = r.landings[static_cast<std::size_t>(i)];
     time.mutable_at(i) = l.time, step.mutable_at(i) = l.stepError, zmp.mutable_at(i) = l.zmpTrackingRmsSupport;
     offset.mutable_at(i, 0) = l.offset.x(), offset.mutable_at(i, 1) = l.offset.y();
+    yaw.mutable_at(i) = l.yawOffset;
     side.append(l.side == planner::Side::kLeft ? "left" : "right");
   }
   py::dict d;
-  d["time"] = time, d["side"] = side, d["offset"] = offset, d["step_error"] = step, d["zmp_rms_support"] = zmp;
+  d["time"] = time, d["side"] = side, d["offset"] = offset, d["yaw_offset"] = yaw, d["step_error"] = step,
+  d["zmp_rms_support"] = zmp;
   return d;
 }
 

@@ -138,7 +138,8 @@ class Run:
     .result (fall time [s], reason, simulated and planned time [s], replans), .events (the
     disturbances and what they did), .log (the 1 kHz log as arrays, names as `wpg sim --log`
     without units; .log_units gives them), .landings (every foot planned down: "time" [s], "side",
-    "offset" (n x 2, true - planned foothold, world frame [m]: the drift), "step_error" (the step as
+    "offset" (n x 2, true - planned foothold, world frame [m]: the drift), "yaw_offset" (true -
+    planned sole yaw [rad]), "step_error" (the step as
     made against as planned, from the other sole [m]), "zmp_rms_support" (the drift-free ZMP
     tracking since the previous landing [m]))."""
 

@@ -54,8 +54,8 @@ struct ClosedLoop::State {
         controller(controllerModelPath(options, simulation), pattern, robot, options.parameters.controller),
         substeps(substepsOf(controller.period(), simulation)),
         sensors(simulation, options.sensors),
-        actuators(options.sensors.actuatorDelay,
-                  Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu)),
+        initialTargets(Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu)),
+        actuators(options.sensors.actuatorDelay, initialTargets),
         metrics(simulation, pattern, options.parameters.controller.stabilizer.minLoad),
         disturbances(simulation.world().disturbances, simulation),
         plan(&pattern),
@@ -76,13 +76,15 @@ struct ClosedLoop::State {
   controllers::WalkingController controller;
   int substeps;
   SensorModel sensors;
+  Eigen::VectorXd initialTargets;  // what the servos hold until the controller's first command
   ActuatorDelay actuators;
   RunMetrics metrics;
   DisturbanceSchedule disturbances;
   const planner::WalkingPattern* plan;
   const controllers::SensorReadings* readings = nullptr;
   const controllers::JointCommands* commands = nullptr;
-  bool started = false;  // the controller has ticked: its plan time is the last tick's
+  bool ticked = false;   // the loop has ticked
+  bool started = false;  // the controller has ticked (it had its first reading): its plan time is the last tick's
   bool ended = false;
   double fallPlanTime = 0.0;
   FallStatus fall;
@@ -101,11 +103,17 @@ ClosedLoop::~ClosedLoop() = default;
 bool ClosedLoop::tick() {
   State& s = *s_;
   if (s.ended) return false;
-  if (!s.started) s.wallStart = std::chrono::steady_clock::now();
+  if (!s.ticked) s.wallStart = std::chrono::steady_clock::now();
+  s.ticked = true;
   if (s.started) s.disturbances.apply(s.controller.planTime() + s.controller.period(), s.simulation, s.sensors);
-  s.started = true;
   for (int k = 0; k < s.substeps; ++k) s.simulation.step();
-  s.readings = &s.sensors.read(s.simulation);
+  const controllers::SensorReadings* readings = s.sensors.read(s.simulation);
+  if (!readings) {  // sensor delay: the first reading has not arrived, the controller waits for it
+    s.simulation.setTargets(s.actuators.pass(s.initialTargets));
+    return true;
+  }
+  s.started = true;
+  s.readings = readings;
   s.commands = &s.controller.step(*s.readings);
   if (s.options.onTick) s.options.onTick(*s.readings, *s.commands);
   s.simulation.setTargets(s.actuators.pass(s.commands->position));
@@ -160,7 +168,7 @@ RunSummary ClosedLoop::summary() const {
   if (s.fall.fallen()) summary.fall.time = std::max(0.0, s.fall.time - s.simStart - settle);
   const double wall =
       std::chrono::duration<double>((s.ended ? s.wallEnd : std::chrono::steady_clock::now()) - s.wallStart).count();
-  summary.realTimeFactor = s.started && wall > 0.0 ? (s.simulation.time() - s.simStart) / wall : 0.0;
+  summary.realTimeFactor = s.ticked && wall > 0.0 ? (s.simulation.time() - s.simStart) / wall : 0.0;
   summary.plannedTime = s.plan->endTime();
   summary.disturbances = s.disturbances.outcomes(s.fall, s.fallPlanTime);
   if (s.wpg) addReplanning(*s.wpg, summary);

@@ -146,6 +146,8 @@ void RunMetrics::recordLanding(double t, int f, const planner::PatternSample& pl
   l.time = t;
   l.side = side;
   l.offset = simulation.soleCenter(side).head<2>() - planned.motion.position.head<2>();
+  const double yaw = trueSole(simulation, side).yaw - plannedSole(planned).yaw;
+  l.yawOffset = std::atan2(std::sin(yaw), std::cos(yaw));
   // The step as made and as planned: the landed sole in the frame of the sole it stepped from.
   const Eigen::Vector2d made = trueSole(simulation, other).local(simulation.soleCenter(side).head<2>());
   const Eigen::Vector2d asPlanned = plannedSole(from).local(planned.motion.position.head<2>());

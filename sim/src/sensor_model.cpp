@@ -131,15 +131,13 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
   filtered_ = true;
 }
 
-const controllers::SensorReadings& SensorModel::read(const Simulation& s) {
+const controllers::SensorReadings* SensorModel::read(const Simulation& s) {
   const std::size_t n = delayLine_.size();
   measure(s, delayLine_[static_cast<std::size_t>(reads_) % n]);
-  if (reads_ == 0) {
-    for (std::size_t i = 1; i < n; ++i) delayLine_[i] = delayLine_[0];
-  }
   ++reads_;
+  if (reads_ < static_cast<long>(n)) return nullptr;  // the first reading is still on its way
   // The oldest entry of the ring: written sensorDelay reads ago.
-  return delayLine_[static_cast<std::size_t>(reads_) % n];
+  return &delayLine_[static_cast<std::size_t>(reads_) % n];
 }
 
 const Eigen::VectorXd& ActuatorDelay::pass(const Eigen::VectorXd& command) {

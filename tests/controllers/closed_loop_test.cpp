@@ -100,6 +100,46 @@ TEST(ClosedLoop, OneStepInPlaceDoesNotFall) {
   EXPECT_LT(r.maxTorsoRollError, 0.1);
 }
 
+// Latency (issue 29): sensor and actuator delays of any number of ticks run in the loop. The
+// delay line starts empty: the controller waits for its first reading (stamped 0) while the
+// servos hold the starting posture; from then on each reading is d ticks older than without delay
+// (the loop's own tick of I/O latency comes on top), each command reaches the servos d ticks later.
+// The flat walk walks with either delay (3 ticks).
+TEST(Latency, EachDelayKindRunsInTheLoopByWholeTicks) {
+  const planner::RobotParameters robot = lola();
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot);
+  const planner::WalkingPattern pattern = planner::planWalkingPattern(file.plan, robot, {});
+  struct Delays {
+    int sensor, actuator;
+  };
+  for (const Delays d : {Delays{0, 0}, Delays{3, 0}, Delays{0, 3}}) {
+    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+    ClosedLoopOptions o = shippedOptions(true);
+    o.sensors.sensorDelay = d.sensor, o.sensors.actuatorDelay = d.actuator;
+    const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(sim.data().ctrl, sim.model().nu);
+    std::vector<double> age;  // simulated time - the reading's time stamp [s], per controller tick
+    std::vector<Eigen::VectorXd> commanded, atServos;
+    o.onTick = [&](const controllers::SensorReadings& r, const controllers::JointCommands& c) {
+      age.push_back(sim.time() - r.t);
+      atServos.push_back(Eigen::Map<const Eigen::VectorXd>(sim.data().ctrl, sim.model().nu));  // the last tick's
+      commanded.push_back(c.position);
+    };
+    const RunSummary r = runClosedLoop(pattern, robot, sim, o);
+    const std::string what = "sensor " + std::to_string(d.sensor) + ", actuator " + std::to_string(d.actuator);
+    ASSERT_FALSE(r.fall.fallen()) << what << ": " << r.fall.detail << " at " << r.fall.time << " s";
+    ASSERT_GT(age.size(), 1000u);
+    const double dt = sim.timestep();  // one physics step per tick here
+    for (std::size_t k = 1; k < age.size(); ++k) ASSERT_NEAR(age[k], (1 + d.sensor) * dt, 1e-9) << what << " " << k;
+    EXPECT_NEAR(age[0], (1 + d.sensor) * dt, 1e-9) << what << ": the first reading is the state at time 0";
+    for (std::size_t k = 1; k < commanded.size(); ++k) {
+      const Eigen::VectorXd& expected = k >= static_cast<std::size_t>(d.actuator) + 1
+                                            ? commanded[k - 1 - static_cast<std::size_t>(d.actuator)]
+                                            : start;
+      ASSERT_EQ(atServos[k], expected) << what << " " << k;
+    }
+  }
+}
+
 /// The readings and commands of every control tick of a run.
 struct Recording {
   std::vector<controllers::SensorReadings> readings;

@@ -220,15 +220,27 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
   EXPECT_NEAR(kept.offset(), 0.02, 2e-4) << "m";
 }
 
+// The anchor is the first-order filter of the load-weighted offsets, position and yaw: after 10
+// time constants within 1e-4 of its input (e^-10 = 4.5e-5); a swing foot lets go of both.
 TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   StabilizerParameters k;
   PlanAnchor a(k);
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d(0.02, 0.0), Eigen::Vector2d(0.02, 0.0)};
-  for (int i = 0; i < 3000; ++i) a.update(offset, 0.5, true, {true, true}, 0.001);  // 10 T
+  const std::array<double, 2> yaw = {0.01, 0.03};  // rad: the right foot has twisted more
+  for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.5, true, {true, true}, 0.001);  // 10 T
   EXPECT_NEAR(a.offset().x(), 0.02, 1e-6);
-  for (int i = 0; i < 2000; ++i) a.update(offset, 1.0, true, {true, false}, 0.001);
+  EXPECT_NEAR(a.yaw(), 0.02, 1e-4 * 0.02) << "rad: the mean of the two, equally loaded";
+  const double before = a.yaw();
+  for (int i = 0; i < 2000; ++i) a.update(offset, yaw, 1.0, true, {true, false}, 0.001);
   EXPECT_NEAR(a.foot(0).x(), 0.02, 1e-6) << "stance foot keeps the anchor";
   EXPECT_NEAR(a.foot(1).x(), 0.0, 1e-6) << "swing foot let go";
+  // rad: towards the left foot's alone (it carries all), the filter's discrete decay over 2 s.
+  EXPECT_NEAR(a.yaw(), 0.01 + (before - 0.01) * std::pow(1.0 - 0.001 / k.anchorTime, 2000), 1e-9);
+  EXPECT_NEAR(a.footYaw(0), a.yaw(), 1e-12);
+  EXPECT_NEAR(a.footYaw(1), 0.0, 1e-6) << "swing foot let go of the yaw";
+  PlanAnchor unloaded(k);
+  for (int i = 0; i < 100; ++i) unloaded.update(offset, yaw, 0.5, false, {true, true}, 0.001);
+  EXPECT_EQ(unloaded.yaw(), 0.0) << "nothing to anchor to without load";
 }
 
 // The ZMP from two wrenches is where the total contact wrench has no horizontal moment: point

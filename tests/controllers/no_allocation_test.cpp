@@ -37,7 +37,7 @@ TEST(ControllerTick, DoesNotAllocate) {
   WalkingController controller(root + "/models/lola/lola.xml", pattern, robot, parameters);
   auto tick = [&] {  // as the closed loop does (sim/closed_loop.cpp)
     sim.step();
-    sim.setTargets(controller.step(sensors.read(sim)).position);
+    if (const controllers::SensorReadings* r = sensors.read(sim)) sim.setTargets(controller.step(*r).position);
   };
   for (int k = 0; k < 20; ++k) tick();  // start, settle, first plan samples
   allocations = 0;

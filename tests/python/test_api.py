@@ -85,6 +85,8 @@ def test_landings_hold_the_drift_and_the_steps_as_made():
     slope = np.polyfit(k, landings["offset"], 1)[0]  # [m per step], x and y
     assert run.summary["drift_per_step[mm]"] == pytest.approx(1e3 * np.linalg.norm(slope), rel=1e-4)
     assert np.all(landings["zmp_rms_support"][1:] > 0)
+    assert landings["yaw_offset"].shape == (10,)  # rad: a straight walk lands each foot within 2 degrees
+    assert np.all(np.abs(landings["yaw_offset"]) < np.radians(2.0)) and np.any(landings["yaw_offset"] != 0.0)
 
 
 def test_runs_are_deterministic():

@@ -58,7 +58,7 @@ TEST(DisturbanceSchedule, SensorFaultsReachTheReadings) {
   DisturbanceSchedule schedule(d, sim);
   schedule.apply(0.5, sim, sensors);
   const controllers::SensorReadings ideal = sensors.ideal(sim);
-  const controllers::SensorReadings& r = sensors.read(sim);
+  const controllers::SensorReadings& r = *sensors.read(sim);
   EXPECT_GT(ideal.feet[1].force.norm(), 50.0) << "N: the right foot carries weight";
   EXPECT_EQ(r.feet[1].force.norm(), 0.0);
   EXPECT_EQ(r.feet[1].torque.norm(), 0.0);
@@ -66,7 +66,7 @@ TEST(DisturbanceSchedule, SensorFaultsReachTheReadings) {
   EXPECT_NEAR((r.imu.gyro - ideal.imu.gyro - Eigen::Vector3d(0.01, -0.02, 0.03)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(ideal.imu.orientation.angularDistance(r.imu.orientation), 0.02, 1e-9);
   schedule.apply(1.5, sim, sensors);  // the dropout is over, the bias stays
-  const controllers::SensorReadings& later = sensors.read(sim);
+  const controllers::SensorReadings& later = *sensors.read(sim);
   EXPECT_GT(later.feet[1].force.norm(), 50.0);
   EXPECT_NEAR((later.imu.gyro - sensors.ideal(sim).imu.gyro).norm(), std::sqrt(0.0014), 1e-12);
 }

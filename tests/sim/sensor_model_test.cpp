@@ -43,7 +43,7 @@ TEST(SensorModel, IdealReadingsAreTheTrueStateAndTheSwitchesTellTheCorners) {
   const Eigen::VectorXd before = Eigen::Map<const Eigen::VectorXd>(s.data().qpos, s.model().nq);
   s.step();
   SensorModel sensors(s, SensorModelParameters::ideal());
-  const controllers::SensorReadings r = sensors.read(s);
+  const controllers::SensorReadings r = *sensors.read(s);
   EXPECT_NEAR(r.t, s.time() - s.timestep(), 1e-12);
   const mjModel& m = s.model();
   for (int a = 0; a < m.nu; ++a) EXPECT_EQ(r.q[a], before[m.jnt_qposadr[m.actuator_trnid[2 * a]]]);
@@ -60,7 +60,7 @@ TEST(SensorModel, IdealReadingsAreTheTrueStateAndTheSwitchesTellTheCorners) {
   Simulation lifted(kModel, {});
   lifted.translateRobot({0.0, 0.0, 0.05});
   SensorModel air(lifted, SensorModelParameters::ideal());
-  for (bool closed : air.read(lifted).feet[1].switches) EXPECT_FALSE(closed);
+  for (bool closed : air.read(lifted)->feet[1].switches) EXPECT_FALSE(closed);
 }
 
 TEST(SensorModel, NoiseQuantisationAndSeed) {
@@ -76,7 +76,7 @@ TEST(SensorModel, NoiseQuantisationAndSeed) {
   const int n = 2000;
   bool differs = false;
   for (int k = 0; k < n; ++k) {
-    const controllers::SensorReadings ra = a.read(s), rb = b.read(s), rc = c.read(s);
+    const controllers::SensorReadings ra = *a.read(s), rb = *b.read(s), rc = *c.read(s);
     EXPECT_TRUE((ra.q.array() == rb.q.array()).all() && ra.imu.gyro == rb.imu.gyro) << "same seed, same readings";
     differs = differs || ra.imu.gyro != rc.imu.gyro;
     for (int j = 0; j < ra.q.size(); ++j) {
@@ -97,11 +97,11 @@ TEST(SensorModel, TheForceTorqueFilterIsFirstOrderWithItsCutOff) {
   Simulation s(kModel, {});
   for (int k = 0; k < 500; ++k) s.step();  // settled on the floor
   SensorModel sensors(s, p);
-  const Eigen::Vector3d before = sensors.read(s).feet[0].force;
+  const Eigen::Vector3d before = sensors.read(s)->feet[0].force;
   s.setExternalForce("pelvis", {0.0, 0.0, -300.0});  // a load step, felt by the feet at once
   s.step();
   const Eigen::Vector3d after = SensorModel(s, SensorModelParameters::ideal()).ideal(s).feet[0].force;
-  const Eigen::Vector3d filtered = sensors.read(s).feet[0].force;
+  const Eigen::Vector3d filtered = sensors.read(s)->feet[0].force;
   const double alpha = 1.0 - std::exp(-2.0 * M_PI * p.ftCutoff * s.timestep());
   EXPECT_LT((filtered - (before + alpha * (after - before))).norm(), 1e-9) << "one step of the first-order filter";
   EXPECT_GT((after - before).norm(), 30.0) << "N: the step is there";
@@ -114,12 +114,15 @@ TEST(SensorModel, DelaysReadingsAndCommandsByWholeTicks) {
   SensorModel sensors(s, p);
   std::vector<double> stamps;
   for (int k = 0; k < 10; ++k) {
-    stamps.push_back(sensors.read(s).t);
+    const controllers::SensorReadings* r = sensors.read(s);
+    EXPECT_EQ(r == nullptr, k < 3) << "read " << k << ": nothing has arrived before read 3";
+    stamps.push_back(r ? r->t : -1.0);
     s.step();
   }
-  // Read k happens after k steps and shows the state at (k - 1) dt; three ticks late: (k - 4) dt.
+  // Read k happens after k steps and shows the state at (k - 1) dt; three ticks late: (k - 4) dt,
+  // the first reading (stamped 0, at read 3) and every one after it once, in order.
   for (int k = 4; k < 10; ++k) EXPECT_NEAR(stamps[k], (k - 4) * s.timestep(), 1e-12) << k;
-  EXPECT_EQ(stamps[0], 0.0) << "the first readings until the delayed ones arrive";
+  EXPECT_EQ(stamps[3], 0.0) << "the first reading, three ticks late";
   ActuatorDelay line(2, Eigen::VectorXd::Constant(1, -1.0));
   EXPECT_EQ(line.pass(Eigen::VectorXd::Constant(1, 0.0))[0], -1.0);
   EXPECT_EQ(line.pass(Eigen::VectorXd::Constant(1, 1.0))[0], -1.0);
@@ -133,7 +136,7 @@ TEST(SensorModel, TheGyroBiasWalkDriftsTheYawOnly) {
   Simulation s(kModel, {});
   SensorModel sensors(s, p);
   controllers::SensorReadings r;
-  for (int k = 0; k < 3000; ++k) r = sensors.read(s);
+  for (int k = 0; k < 3000; ++k) r = *sensors.read(s);
   const Eigen::Quaterniond e = s.imu().orientation.conjugate() * r.imu.orientation;
   const Eigen::Vector3d v = Eigen::AngleAxisd(e).angle() * Eigen::AngleAxisd(e).axis();
   EXPECT_GT(std::abs(v.z()), 1e-5) << "rad: yaw drifted";

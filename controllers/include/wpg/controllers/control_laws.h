@@ -143,22 +143,30 @@ class TouchdownControl {
 };
 
 /// Re-anchoring of the plan to the feet where they are: all targets move with the load-weighted
-/// offset o = s_l o_l + (1 - s_l) o_r of the estimated feet from the planned ones, low-pass
-/// filtered with anchorTime while the feet carry load. A swing foot lets go of it with
-/// swingAnchorTime on its way, so that it lands on its foothold in the world (terrain edges are
-/// there), not where the anchor would put it.
+/// offset o = s_l o_l + (1 - s_l) o_r of the estimated feet from the planned ones, and the feet's
+/// orientations turn about z with the load-weighted yaw offset psi = s_l psi_l + (1 - s_l) psi_r
+/// (a standing foot that has twisted on the ground; the torso keeps its planned yaw: turning it
+/// too doubled the torso pitch error on stairs_up_down), both low-pass filtered with anchorTime
+/// while the feet carry load. A swing foot lets go of them with swingAnchorTime on its way, so that it lands on
+/// its foothold in the world, at its yaw (terrain edges are there), not where the anchor would put
+/// it: the drift of a step does not carry over to the next.
 class PlanAnchor {
  public:
   explicit PlanAnchor(const StabilizerParameters& k) : time_(k.anchorTime), swingTime_(k.swingAnchorTime) {}
-  void update(const std::array<Eigen::Vector2d, 2>& footOffset, double leftShare, bool loaded,
-              const std::array<bool, 2>& plannedContact, double dt);
+  /// footOffset: estimated - planned sole centre [m]; footYawOffset: estimated - planned sole yaw [rad].
+  void update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
+              double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt);
   const Eigen::Vector2d& offset() const { return anchor_; }            ///< for the CoM [m]
   const Eigen::Vector2d& foot(int f) const { return footAnchor_[f]; }  ///< for foot f [m]
+  double yaw() const { return yaw_; }                                  ///< psi, filtered [rad]
+  double footYaw(int f) const { return footYaw_[f]; }                  ///< for foot f [rad]
 
  private:
   double time_, swingTime_;
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector2d, 2> footAnchor_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  double yaw_ = 0.0;
+  std::array<double, 2> footYaw_ = {0.0, 0.0};
 };
 
 }  // namespace wpg::controllers

@@ -51,7 +51,7 @@ struct IkParameters {
 /// | maxComShift     | m           | bound of the CoM modification                           |
 /// | maxHeightShift  | m           | bound of the feet's height difference (DS)              |
 /// | minLoad         | N           | a foot with less normal force is not force controlled   |
-/// | anchorTime      | s           | filter of the re-anchoring to the estimated feet (0: off) |
+/// | anchorTime      | s           | filter of the re-anchoring to the estimated feet, position and yaw (0: off) |
 /// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;

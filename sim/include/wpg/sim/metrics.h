@@ -53,6 +53,7 @@ struct Landing {
   double time = 0.0;  ///< [s], plan time
   planner::Side side = planner::Side::kLeft;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< true - planned sole centre, world frame [m]
+  double yawOffset = 0.0;                            ///< true - planned sole yaw, in (-pi, pi] [rad]
   double stepError = 0.0;                            ///< |step as made - step as planned| [m]
   /// RMS of the drift-free ZMP tracking since the previous landing (0 without samples) [m].
   double zmpTrackingRmsSupport = 0.0;

@@ -37,9 +37,9 @@ class SensorModel {
   SensorModel(const Simulation& simulation, const SensorModelParameters& parameters);
 
   /// Reads the sensors now (time stamp: the time their values describe, Simulation::sensorTime)
-  /// and returns what reaches the controller this tick: the readings of sensorDelay ticks ago
-  /// (the first ones until then).
-  const controllers::SensorReadings& read(const Simulation& simulation);
+  /// and returns what reaches the controller this tick: the readings of sensorDelay ticks ago,
+  /// nullptr for the first sensorDelay ticks (the line starts empty: nothing has arrived yet).
+  const controllers::SensorReadings* read(const Simulation& simulation);
 
   /// Faults from now on (disturbances.h): a foot's F/T reads zero; the IMU reads biased.
   struct Faults {
