@@ -150,9 +150,8 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
             controllers/replanning_closed_loop_test.cpp sim/metrics_test.cpp
             LIBS wpg::sim wpg::config)
-  # 30 simulated minutes (about 4 minutes here): `tools/test --soak`; it fails today (issue 28:
-  # memory still grows by 29 % between minutes 5 and 30, and the ZMP tracking's trend is +12.5 %),
-  # so neither `tools/test` nor the sanitizer run runs it yet.
+  # 30 simulated minutes (about 4 minutes here): in `tools/test`, not in the sanitizer run (an
+  # hour there); `tools/test --soak` runs it alone.
   wpg_gtest(wpg_soak_tests LABEL soak SOURCES soak/soak_test.cpp LIBS wpg::sim wpg::config)
   # It replaces malloc to count allocations, which a sanitizer's own malloc does not allow.
   if(NOT WPG_SANITIZE)

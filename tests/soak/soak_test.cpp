@@ -1,15 +1,11 @@
 // The soak test (issue 28): 30 simulated minutes of walking (laps of straight walking, curves,
 // sidesteps and stepping in place, footsteps from velocity commands, the WPG replanning online) on
-// the compliant robot, the log streaming to a temporary file. Ideal sensors: with LOLA's, the IMU's
-// yaw drift turns the estimate against the truth (metres of drift in 10 minutes), and seed 1 falls
-// at 585 s (issue 28's note; open). Requirements:
-// no fall; resident memory flat (at most 10 % above simulated minute 5's until minute 30); the
-// per-step metrics (the drift-free step error and ZMP tracking of each landing) without a trend
-// that changes them by 10 % over the run; the drift rate printed; the log complete, then deleted.
-// It fails today (2026-12-18): resident memory 15.7 MB at minute 5, 20.2 MB at minute 30 (23.0 and
-// 78.9 MB before the plan in force forgot its past; what grows now are the per-step records every
-// plan copy keeps whole: step times, phases, support polygons), and the drift-free ZMP tracking's
-// trend is +12.5 % (cause unknown); `tools/test --soak` runs it, `tools/test` not until it passes.
+// the compliant robot with LOLA's sensors (their seed), the log streaming to a temporary file.
+// Requirements: no fall; resident memory flat (at most 10 % above simulated minute 5's until
+// minute 30); the per-step metrics (the drift-free step error and ZMP tracking of each landing)
+// without a trend that changes them by 10 % over the run; the drift printed (position per step,
+// and heading: the IMU's yaw drift turns the walk, as on the real robot); the log complete, then
+// deleted. Measured 2026-12-22: docs/results.md, "Long runs".
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -71,6 +67,7 @@ TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
   ClosedLoopOptions o;
   o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
   o.controllerModel = kRoot + "/models/lola/lola.xml";
+  o.sensors = config::loadSensorParameters(kRoot + "/models/lola/sensors.yaml");
   Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
 
   const std::string path =
@@ -95,12 +92,16 @@ TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
     ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     ASSERT_GT(r.plannedTime, 1800.0) << "s";
 
-    std::printf("soak: %.1f min simulated, %zu landings, drift %.1f mm at the end, %.3f mm per step\n",
-                r.simulatedTime / 60.0, r.landings.size(), r.drift * 1e3, r.driftPerStep * 1e3);
+    constexpr double kDegrees = 180.0 / M_PI;
+    std::printf(
+        "soak: %.1f min simulated, %zu landings, drift %.1f mm at the end, %.3f mm per step, heading %+.2f deg\n",
+        r.simulatedTime / 60.0, r.landings.size(), r.drift * 1e3, r.driftPerStep * 1e3,
+        r.landings.back().yawOffset * kDegrees);
     std::printf("soak: %d replans, WPG median %.2f ms, max %.2f ms (wall clock)\n", r.replans, r.replanMedian * 1e3,
                 r.replanMax * 1e3);
     RecordProperty("drift_per_step_mm", std::to_string(r.driftPerStep * 1e3));
     RecordProperty("drift_mm", std::to_string(r.drift * 1e3));
+    RecordProperty("heading_drift_deg", std::to_string(r.landings.back().yawOffset * kDegrees));
 
     // The per-step metrics from minute 1 on (the first lap starts from standing).
     std::vector<double> t, step, zmp;
