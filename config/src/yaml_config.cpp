@@ -159,7 +159,7 @@ planner::RobotParameters loadRobotParameters(const std::string& path) {
 
 sim::ClosedLoopParameters parseControllerParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-controller 1");
-  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "replanning", "fall"});
+  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "replanning", "fall", "violations"});
   sim::ClosedLoopParameters parameters;
   controllers::ControllerParameters& o = parameters.controller;
 
@@ -229,6 +229,11 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   fall.onlyKeys({"min_pelvis_height", "max_tilt"});
   parameters.fall.minPelvisHeight = fall["min_pelvis_height"].number("m", 0.0, 2.0);
   parameters.fall.maxTilt = fall["max_tilt"].number("rad", 0.0, M_PI);
+
+  const Field violations = top["violations"];
+  violations.onlyKeys({"range_margin", "torque_limit_time"});
+  parameters.violations.rangeMargin = violations["range_margin"].number("rad", 0.0, 1.0);
+  parameters.violations.torqueLimitTime = violations["torque_limit_time"].number("s", 0.0, 60.0);
   return parameters;
 }
 

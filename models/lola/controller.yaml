@@ -54,3 +54,9 @@ replanning:                  # the online WPG, when the run replans (events, com
 fall:                        # a run has fallen when
   min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m
   max_tilt: 0.6              # or the torso is tilted further than this from upright, rad
+
+violations:                  # a run that did not fall walked with violations when (besides its expect: bounds)
+  range_margin: 0.001        # a joint's link side is further than this beyond its range, rad (the encoders
+                             #   resolve 5e-5 rad: a breach well above their noise)
+  torque_limit_time: 0.05    # a drive stays at its torque limit longer than this, s (estimate: 50 control
+                             #   ticks; a servo saturated that long has lost its position loop)

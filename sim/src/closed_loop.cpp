@@ -56,7 +56,7 @@ struct ClosedLoop::State {
         sensors(simulation, options.sensors),
         initialTargets(Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu)),
         actuators(options.sensors.actuatorDelay, initialTargets),
-        metrics(simulation, pattern, options.parameters.controller.stabilizer.minLoad),
+        metrics(simulation, pattern, options.parameters.controller.stabilizer.minLoad, options.parameters.violations),
         disturbances(simulation.world().disturbances, simulation),
         plan(&pattern),
         simStart(simulation.time()) {
@@ -172,6 +172,9 @@ RunSummary ClosedLoop::summary() const {
   summary.plannedTime = s.plan->endTime();
   summary.disturbances = s.disturbances.outcomes(s.fall, s.fallPlanTime);
   if (s.wpg) addReplanning(*s.wpg, summary);
+  if (!s.fall.fallen()) {
+    for (Violation& v : expectationViolations(summary, s.options.expect)) summary.violations.push_back(std::move(v));
+  }
   return summary;
 }
 

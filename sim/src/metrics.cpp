@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "wpg/controllers/walking_controller.h"
+#include "wpg/error.h"
 
 namespace wpg::sim {
 
@@ -78,8 +79,68 @@ std::optional<std::pair<GroundFrame, GroundFrame>> supportFrames(const planner::
 
 }  // namespace
 
-RunMetrics::RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad)
-    : windows_(steppingWindows(pattern)), minLoad_(minLoad) {
+LimitMonitor::LimitMonitor(const Simulation& simulation, const ViolationCriteria& criteria) : criteria_(criteria) {
+  const mjModel& m = simulation.model();
+  std::vector<bool> spring(static_cast<std::size_t>(m.njnt), false);
+  for (int j = 0; j < m.njnt; ++j) {
+    if (simulation.springOf(j) >= 0) spring[static_cast<std::size_t>(simulation.springOf(j))] = true;
+  }
+  for (int j = 0; j < m.njnt; ++j) {
+    if (m.jnt_type[j] == mjJNT_HINGE && m.jnt_limited[j] && !spring[static_cast<std::size_t>(j)]) limited_.push_back(j);
+  }
+  rangeViolation_.assign(limited_.size(), -1);
+  saturatedSince_.assign(static_cast<std::size_t>(m.nu), std::numeric_limits<double>::quiet_NaN());
+  torqueViolation_.assign(static_cast<std::size_t>(m.nu), -1);
+}
+
+namespace {
+
+/// A breach of `size`: a new violation (what = name + kind) or a larger one.
+void note(std::vector<Violation>& violations, int& index, const char* name, const char* kind, double t, double size,
+          const char* unit) {
+  if (index < 0) {
+    index = static_cast<int>(violations.size());
+    violations.push_back({std::string(name) + " " + kind, t, size, unit});
+  } else {
+    double& largest = violations[static_cast<std::size_t>(index)].size;
+    largest = std::max(largest, size);
+  }
+}
+
+}  // namespace
+
+void LimitMonitor::record(double t, const Simulation& simulation, std::vector<Violation>& violations) {
+  const mjModel& m = simulation.model();
+  const mjData& d = simulation.data();
+  for (std::size_t i = 0; i < limited_.size(); ++i) {
+    const int j = limited_[i];
+    const double q = simulation.linkAngle(j);
+    const double beyond = std::max(m.jnt_range[2 * j] - q, q - m.jnt_range[2 * j + 1]);
+    if (beyond > criteria_.rangeMargin) {
+      note(violations, rangeViolation_[i], mj_id2name(&m, mjOBJ_JOINT, j), "beyond its range (link side)", t, beyond,
+           "rad");
+    }
+  }
+  for (int a = 0; a < m.nu; ++a) {
+    const auto k = static_cast<std::size_t>(a);
+    const double f = d.actuator_force[a], low = m.actuator_forcerange[2 * a], high = m.actuator_forcerange[2 * a + 1];
+    const bool atLimit = m.actuator_forcelimited[a] && (f <= low * (1.0 - 1e-9) || f >= high * (1.0 - 1e-9));
+    if (!atLimit) {
+      saturatedSince_[k] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    if (std::isnan(saturatedSince_[k])) saturatedSince_[k] = t;
+    const double held = t - saturatedSince_[k];
+    if (held > criteria_.torqueLimitTime) {
+      note(violations, torqueViolation_[k], mj_id2name(&m, mjOBJ_ACTUATOR, a), "at its torque limit",
+           saturatedSince_[k], held, "s");
+    }
+  }
+}
+
+RunMetrics::RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad,
+                       const ViolationCriteria& criteria)
+    : windows_(steppingWindows(pattern)), minLoad_(minLoad), limits_(simulation, criteria) {
   for (const char* side : {"left", "right"}) {
     knees_.push_back(simulation.joint(std::string(side) + "_knee"));
     ankles_.push_back(simulation.joint(std::string(side) + "_ankle_pitch"));
@@ -95,9 +156,10 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
       const double q = simulation.linkAngle(j);
       const double reserve = std::min(q - m.jnt_range[2 * j], m.jnt_range[2 * j + 1] - q);
       double& least = kind == 0 ? s_.minKneeReserve : s_.minAnkleReserve;
-      least = std::min(least, reserve);
+      if (reserve < least) least = reserve, (kind == 0 ? s_.minKneeReserveTime : s_.minAnkleReserveTime) = t;
     }
   }
+  limits_.record(t, simulation, s_.violations);
   for (int f = 0; f < 2; ++f) {
     const planner::Side side = f == 0 ? planner::Side::kLeft : planner::Side::kRight;
     const planner::FootSample& planned = f == 0 ? plan.left : plan.right;
@@ -118,9 +180,10 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
   const Eigen::Matrix3d R = (plan.torsoOrientation.conjugate() * simulation.imu().orientation).toRotationMatrix();
   const double roll = std::abs(std::atan2(R(2, 1), R(2, 2))),
                pitch = std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+  torsoError_ = std::max(roll, pitch);
+  if (torsoError_ > std::max(s_.maxTorsoRollError, s_.maxTorsoPitchError)) s_.maxTorsoErrorTime = t;
   s_.maxTorsoRollError = std::max(s_.maxTorsoRollError, roll);
   s_.maxTorsoPitchError = std::max(s_.maxTorsoPitchError, pitch);
-  torsoError_ = std::max(roll, pitch);
   for (const SteppingWindow& w : windows_) {
     if (t < w.start || t >= w.end) continue;
     if (w.rise > 0.01) s_.maxTorsoErrorUp = std::max(s_.maxTorsoErrorUp, std::max(roll, pitch));
@@ -158,7 +221,7 @@ void RunMetrics::recordLanding(double t, int f, const planner::PatternSample& pl
   stepZmpSamples_ = 0;
   s_.landings.push_back(l);
   s_.maxLandingError = std::max(s_.maxLandingError, l.offset.norm());
-  s_.maxStepError = std::max(s_.maxStepError, l.stepError);
+  if (l.stepError > s_.maxStepError) s_.maxStepError = l.stepError, s_.maxStepErrorTime = t;
   // The drift's rate: the least-squares line d_k = a + b k through the landings so far.
   const auto k = static_cast<double>(s_.landings.size());
   drift_.k += k, drift_.kk += k * k, drift_.d += l.offset, drift_.kd += k * l.offset;
@@ -225,7 +288,64 @@ std::vector<SummaryField> summaryFields(const RunSummary& r) {
           {"base_estimation_rms[mm]", number(r.baseEstimation.rms * 1e3)},
           {"base_estimation_max[mm]", number(r.baseEstimation.max * 1e3)},
           {"real_time_factor", number(r.realTimeFactor)},
-          {"replans", std::to_string(r.replans)}};
+          {"replans", std::to_string(r.replans)},
+          {"verdict", r.verdict() == Verdict::kFell       ? "fell"
+                      : r.verdict() == Verdict::kViolated ? "violated"
+                                                          : "walked"},
+          {"violations", std::to_string(r.violations.size())}};
+}
+
+std::string describe(const Violation& v) {
+  std::ostringstream out;
+  out << v.what << " by " << std::setprecision(3) << v.size << " " << v.unit << " at " << std::fixed
+      << std::setprecision(2) << v.time << " s";
+  return out.str();
+}
+
+double expectedMetric(const RunSummary& r, const std::string& key) {
+  constexpr double kDegrees = 180.0 / M_PI;
+  if (key == "max_torso_error_deg") return std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * kDegrees;
+  if (key == "max_landing_error_mm") return r.maxStepError * 1e3;
+  if (key == "max_zmp_tracking_rms_mm") return r.zmpTrackingRmsSupport * 1e3;
+  if (key == "min_knee_reserve_rad") return r.minKneeReserve;
+  if (key == "min_ankle_reserve_rad") return r.minAnkleReserve;
+  throw InvalidArgumentError("expectedMetric: no expectation '" + key + "'");
+}
+
+std::vector<Violation> expectationViolations(const RunSummary& r, const Expectations& expect) {
+  const std::map<std::string, double> when = {{"max_torso_error_deg", r.maxTorsoErrorTime},
+                                              {"max_landing_error_mm", r.maxStepErrorTime},
+                                              {"max_zmp_tracking_rms_mm", r.simulatedTime},
+                                              {"min_knee_reserve_rad", r.minKneeReserveTime},
+                                              {"min_ankle_reserve_rad", r.minAnkleReserveTime}};
+  std::vector<Violation> out;
+  for (const auto& [key, bound] : expect) {
+    const double value = expectedMetric(r, key);
+    const bool upper = key.rfind("max_", 0) == 0;
+    if (upper ? value <= bound : value >= bound) continue;
+    std::ostringstream what;
+    what << key << " " << std::setprecision(4) << value << (upper ? " > " : " < ") << bound;
+    out.push_back({what.str(), when.at(key), std::abs(value - bound), kExpectationUnits.at(key)});
+  }
+  return out;
+}
+
+std::string verdictLine(const RunSummary& r) {
+  std::ostringstream out;
+  switch (r.verdict()) {
+    case Verdict::kFell:
+      out << "fell at " << std::fixed << std::setprecision(3) << r.fall.time << " s (" << fallText(r.fall.reason)
+          << ")";
+      break;
+    case Verdict::kViolated:
+      out << "walked with violations: ";
+      for (std::size_t i = 0; i < r.violations.size(); ++i) out << (i ? "; " : "") << describe(r.violations[i]);
+      break;
+    case Verdict::kWalked:
+      out << "walked";
+      break;
+  }
+  return out.str();
 }
 
 const char* fallText(FallReason reason) {

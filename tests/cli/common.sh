@@ -21,6 +21,8 @@ bad_input() {
 # The MuJoCo version pinned in tools/python-requirements.txt (empty where that file is not, as for
 # an installed wpg's data).
 mujoco_pinned=$(sed -n 's/^mujoco==//p' "$root/tools/python-requirements.txt" 2>/dev/null || true)
+# walked CODE: the exit code of a run that did not fall: 0 walked, 6 walked with violations.
+walked() { test "$1" -eq 0 -o "$1" -eq 6; }
 check() {
   local name="$1"; shift
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi

@@ -8,7 +8,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 platform="$root/scenarios/platform_12_5cm.yaml"
 
 "$wpg" compare "$platform" --csv "$work/compare.csv" >"$work/compare" 2>&1
-check "compare exits 0 (no fall)" test $? -eq 0
+rc=$?
+check "compare: no fall (exit 0 or 6, got $rc)" walked $rc
+check "compare: a verdict line per mode, exit 6 only with violations" test "$(grep -c '^verdict  .*: walked' "$work/compare")" -eq 2 -a \
+  \( $rc -eq 0 -o -n "$(grep '^verdict  .*: walked with violations: ' "$work/compare")" \)
 cat "$work/compare" "$work/compare.csv"
 check "compare --csv: a row per mode" test "$(($(wc -l <"$work/compare.csv") - 1))" -eq 2
 value() { csv_value "$work/compare.csv" "$2" method "$1"; }
@@ -22,7 +25,8 @@ check "compare --csv: the seed of LOLA's sensor file" test "$(value cubic seed)"
 # --seed replaces the sensor file's seed: recorded, other noise (other numbers), the same seed the
 # same numbers; anything but a whole number >= 0 is a usage error.
 "$wpg" compare "$platform" --seed 7 --csv "$work/seed7.csv" >/dev/null 2>&1
-check "compare --seed 7 exits 0" test $? -eq 0
+rc=$?
+check "compare --seed 7: no fall (got $rc)" walked $rc
 check "compare --csv: seed 7 recorded" test "$(csv_value "$work/seed7.csv" seed method quintic)" = 7
 check "another seed, another ZMP RMS" test "$(csv_value "$work/seed7.csv" "zmp_rms[mm]" method quintic)" != \
   "$(value quintic "zmp_rms[mm]")"
@@ -38,7 +42,10 @@ done
 # The same metrics as wpg sim --summary, mode by mode (one metrics module, deterministic runs).
 for mode in cubic quintic; do
   "$wpg" sim "$platform" --collocation "$mode" --summary "$work/sim_$mode.csv" >"$work/sim_$mode" 2>&1
-  check "sim $mode exits 0" test $? -eq 0
+  rc=$?
+  check "sim $mode: no fall (got $rc)" walked $rc
+  check "sim $mode: exit 6 if and only if its verdict names violations" \
+    test "$([ $rc -eq 6 ] && echo yes)" = "$(grep -q '^verdict  *walked with violations: ' "$work/sim_$mode" && echo yes)"
   for column in "max_up[deg]" "max_down[deg]" "knee_reserve[rad]" "ankle_reserve[rad]" "zmp_rms[mm]" "landing[mm]"; do
     check "$column: compare = sim ($mode)" test "$(value "$mode" "$column")" = \
       "$(csv_value "$work/sim_$mode.csv" "$column")"
@@ -51,7 +58,8 @@ check "the printed knee reserve is the CSV's (cubic)" \
 # --ablation: the 2 x 2 x 2 table, eight rows; its new-method row (quintic, limits, whole walk)
 # and its cubic row are the runs above (one metrics module, deterministic runs).
 "$wpg" compare "$platform" --ablation --csv "$work/ablation.csv" >"$work/ablation" 2>&1
-check "ablation exits 0 (no fall)" test $? -eq 0
+rc=$?
+check "ablation: no fall (got $rc)" walked $rc
 cat "$work/ablation"
 check "ablation: eight combinations" test "$(($(wc -l <"$work/ablation.csv") - 1))" -eq 8
 ablation() { csv_value "$work/ablation.csv" "$2" method "$1"; }
@@ -64,16 +72,19 @@ check "ablation: the horizon of 2 replans (other numbers)" \
 check "ablation: the horizon column" test "$(ablation cubic/stretched/2-steps 'horizon[steps]')" = 2
 
 "$wpg" compare "$platform" --sensors ideal >"$work/ideal" 2>&1
-check "ideal sensors: exit 0" test $? -eq 0
+rc=$?
+check "ideal sensors: no fall (got $rc)" walked $rc
 check "ideal sensors: says so" grep -q "sensors ideal" "$work/ideal"
 
 "$wpg" compare "$platform" --joints rigid --csv "$work/rigid.csv" >"$work/rigid" 2>&1
-check "rigid joints: exit 0" test $? -eq 0
+rc=$?
+check "rigid joints: no fall (got $rc)" walked $rc
 check "rigid joints: other torso errors than the elastic robot" \
   test "$(csv_value "$work/rigid.csv" 'max_up[deg]' method quintic)" != "$(value quintic 'max_up[deg]')"
 printf 'format: wpg-model-error 1\njoint_stiffness_scale: 0.5\n' >"$work/soft.yaml"
 "$wpg" sim "$platform" --model-error "$work/soft.yaml" --until 3 >"$work/out" 2>&1
-check "softer joints: sim runs" test $? -eq 0
+rc=$?
+check "softer joints: sim runs (no fall, got $rc)" walked $rc
 
 # Bad input: exit 2 and a message naming the problem. bad_input NAME PATTERN ARGS...: `wpg compare
 # <platform> ARGS...` exits with 2 and its output matches the grep pattern.

@@ -11,7 +11,7 @@ sed 's/until: 0.8/until: 0.6/' "$work/small.yaml" >"$work/other.yaml"
 "$wpg" sweep "$work/small.yaml" --out "$work/out" --jobs 2 >"$work/log" 2>&1
 check "sweep exits 0" test $? -eq 0
 cat "$work/log"
-check "progress lines with ETA" grep -q '4/4 runs done (0 fell, 0 failed).*ETA' "$work/log"
+check "progress lines with ETA" grep -q '4/4 runs done (0 fell, 0 walked with violations, 0 failed).*ETA' "$work/log"
 check "results.csv: a header and four rows" test "$(wc -l <"$work/out/results.csv")" -eq 5
 check "results.csv: run, axes, status, metrics" \
   grep -q '^run,mode,push_y,status,fell,fall_time\[s\]' "$work/out/results.csv"
@@ -20,6 +20,24 @@ check "survival summary per mode" grep -q '^survived          push_y, quintic:  
 check "survival plot" test -s "$work/out/survival.png"
 check "margin per mode" grep -q "^margin            push_y, quintic: survived from <= 0 (the sweep's end) to >= 40" "$work/log"
 check "no fall map with one numeric axis" test ! -e "$work/out/fall_map.png"
+
+# A run that walks with violations is a result like a fall: status violated, counted in the
+# progress line.
+cat >"$work/violated.yaml" <<YAML
+format: wpg-sweep 1
+name: violated
+scenario: $root/scenarios/flat_10_steps.yaml
+sensors: ideal
+until: 0.4
+axes:
+  - {name: bound, file: scenario, path: "expect.max_torso_error_deg", values: [0.00001, 30]}
+YAML
+"$wpg" sweep "$work/violated.yaml" --out "$work/violated" --jobs 2 >"$work/vlog" 2>&1
+check "a sweep with violations exits 0" test $? -eq 0
+check "violations: the progress line counts them" \
+  grep -q '2/2 runs done (0 fell, 1 walked with violations, 0 failed)' "$work/vlog"
+check "violations: status violated, then ok" \
+  test "$(tail -n 2 "$work/violated/results.csv" | cut -d, -f3 | tr '\n' ' ')" = "violated ok "
 
 # Run 3 (quintic, 40 N) is the metrics wpg sim gives for its files (deterministic runs; the last
 # column, the real-time factor, is wall-clock time and left out of every comparison).

@@ -335,12 +335,8 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
     ASSERT_TRUE(e.count(key)) << name << " has no expectation " << key;
   }
   constexpr double kDegrees = 180.0 / M_PI;
-  EXPECT_LE(r.maxTorsoRollError * kDegrees, e.at("max_torso_error_deg")) << "roll";
-  EXPECT_LE(r.maxTorsoPitchError * kDegrees, e.at("max_torso_error_deg")) << "pitch";
-  EXPECT_LE(r.maxStepError * 1e3, e.at("max_landing_error_mm"));  // the drift-free metrics (metrics.h)
-  EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, e.at("max_zmp_tracking_rms_mm"));
-  EXPECT_GE(r.minKneeReserve, e.at("min_knee_reserve_rad"));
-  EXPECT_GE(r.minAnkleReserve, e.at("min_ankle_reserve_rad"));
+  // The bounds as `wpg sim` and `wpg check` judge them (metrics.h; the drift-free metrics).
+  for (const Violation& v : expectationViolations(r, e)) ADD_FAILURE() << name << ": " << describe(v);
   // The arms' null-space motion lowers the commanded vertical angular momentum (turning in place
   // asks for the body's yaw rotation itself, which the arms must not undo entirely).
   EXPECT_LT(r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms) << "N m s";

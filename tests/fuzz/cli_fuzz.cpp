@@ -1,9 +1,11 @@
 // Fuzzing `wpg` itself (issue 16): mutated input files (scenario, robot, controller, sensors,
 // model error; mutator.h, fixed seeds) and random command lines, each run as its own `wpg`
 // process with a time limit. Every run must end by exiting (no signal: no crash), within 60 s (no
-// hang), with an exit code the command may give (plan: 0 or 2; sim: 0, 1 fell, 2, or 5 when the
-// physics of a valid but absurd robot fail), a message that names the mutated file when it
-// exits 2, and nothing left in the output directory (also its working directory) when it fails.
+// hang), with an exit code the command may give (plan: 0 or 2; sim: 0, 1 fell, 2, 5 when the
+// physics of a valid but absurd robot fail, or 6 walked with violations, e.g. of a mutated
+// expect: bound), a message that names the mutated file when it exits 2, and nothing left in the
+// output directory (also its working directory) when it fails (a fall and violations are results,
+// not failures: their outputs are written).
 //
 //   wpg_cli_fuzz WPG ROOT [RUNS_PER_FORMAT]
 
@@ -101,7 +103,8 @@ struct Fuzzer {
     if (o.code == 2 && !file.empty() && o.output.find("wpg: " + file) == std::string::npos) {
       return fail("the message does not name the file first", argv, o, input);
     }
-    if (o.code != 0 && !fs::is_empty(out)) return fail("output left after a failure", argv, o, input);
+    const bool result = o.code == 0 || o.code == 1 || o.code == 6;  // walked, fell, walked with violations
+    if (!result && !fs::is_empty(out)) return fail("output left after a failure", argv, o, input);
   }
 
   /// `runs` mutants of `original`, each written to a file and given to wpg as `argv` makes it.
@@ -190,7 +193,7 @@ struct Fuzzer {
       }
       if (argv.back() == "--until") argv.push_back("0.05");
       // A valid sim command line that renders could run long; --video and --until stay short.
-      check(argv, {0, 1, 2}, "", "", work + "/out");
+      check(argv, {0, 1, 2, 6}, "", "", work + "/out");
     }
   }
 };
@@ -214,7 +217,7 @@ int main(int argc, char** argv) {
   f.mutants(flat, 2 * n, 1, {0, 2}, [&](const std::string& file, const std::string& out) {
     return std::vector<std::string>{f.wpg, "plan", file, "--csv", out + "/plan.csv"};
   });
-  f.mutants(f.root + "/scenarios/push_recovery.yaml", n, 2, {0, 1, 2, 5},
+  f.mutants(f.root + "/scenarios/push_recovery.yaml", n, 2, {0, 1, 2, 5, 6},
             [&](const std::string& file, const std::string& out) {
               return std::vector<std::string>{f.wpg, "sim", file, "--until", "0.05", "--summary", out + "/s.csv"};
             });
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
        std::vector<std::tuple<std::string, std::string, int>>{{"--controller", "controller.yaml", 4},
                                                               {"--sensors", "sensors.yaml", 5},
                                                               {"--model-error", "model_errors/heavy_torso.yaml", 6}}) {
-    f.mutants(models + file, n, seed, {0, 1, 2, 5},
+    f.mutants(models + file, n, seed, {0, 1, 2, 5, 6},
               [&, option = option](const std::string& path, const std::string& out) {
                 return std::vector<std::string>{f.wpg,  "sim", flat,        "--until",     "0.05",
                                                 option, path,  "--summary", out + "/s.csv"};

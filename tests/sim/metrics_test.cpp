@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "wpg/config/yaml_config.h"
+#include "wpg/error.h"
 #include "wpg/sim/closed_loop.h"
 #include "wpg/sim/metrics.h"
 
@@ -29,6 +31,101 @@ TEST(GroundFrame, MidwayTakesTheMeanPositionAndTheShorterMeanYaw) {
   EXPECT_NEAR(m.origin.y(), 0.0, 1e-15);
   EXPECT_NEAR(std::abs(m.yaw), M_PI, 1e-12);  // rad: across +-pi, not 0
   EXPECT_NEAR(GroundFrame::midway({{0, 0}, 0.2}, {{0, 0}, 0.6}).yaw, 0.4, 1e-12);
+}
+
+const std::string kElastic = kRoot + "/models/lola/lola_elastic.xml";
+
+// A joint's link side (motor + spring) beyond its range by more than the margin is a violation,
+// dated when it began, its size the largest breach; within the margin it is none.
+TEST(LimitMonitor, FlagsALinkBeyondItsRangeWithItsTimeAndLargestSize) {
+  Simulation s(kElastic, {});
+  const mjModel& m = s.model();
+  mjData& d = const_cast<mjData&>(s.data());  // the state set by hand (as elastic_joints_test does)
+  const int knee = s.joint("left_knee"), spring = s.springOf(knee);
+  ASSERT_GE(spring, 0);
+  LimitMonitor monitor(s, {1e-3, 0.05});
+  std::vector<Violation> v;
+  const double high = m.jnt_range[2 * knee + 1];
+  auto set = [&](double motor, double deflection) {  // the servo's target where the motor is: no torque limit
+    d.qpos[m.jnt_qposadr[knee]] = motor, d.qpos[m.jnt_qposadr[spring]] = deflection;
+    for (int a = 0; a < m.nu; ++a) d.ctrl[a] = d.qpos[m.jnt_qposadr[m.actuator_trnid[2 * a]]];
+    mj_forward(&m, &d);
+  };
+  set(high - 0.01, 0.0105);  // 0.5 mrad beyond: within the margin
+  monitor.record(1.0, s, v);
+  EXPECT_TRUE(v.empty());
+  set(high - 0.01, 0.03);  // the motor inside its range, the link 20 mrad beyond
+  monitor.record(1.5, s, v);
+  set(high, 0.05);
+  monitor.record(1.6, s, v);
+  set(high - 0.01, 0.02);
+  monitor.record(1.7, s, v);
+  ASSERT_EQ(v.size(), 1u) << describe(v.back());
+  EXPECT_EQ(v[0].what, "left_knee beyond its range (link side)");
+  EXPECT_EQ(v[0].time, 1.5);
+  EXPECT_NEAR(v[0].size, 0.05, 1e-12) << "rad";
+  EXPECT_EQ(v[0].unit, "rad");
+  EXPECT_EQ(describe(v[0]), "left_knee beyond its range (link side) by 0.05 rad at 1.50 s");
+}
+
+// A drive held at its torque limit longer than torqueLimitTime without a break is a violation,
+// dated when it reached the limit, its size how long it stayed; a shorter saturation is none.
+TEST(LimitMonitor, FlagsADriveHeldAtItsTorqueLimitLongerThanAllowed) {
+  Simulation s(kElastic, {});
+  const mjModel& m = s.model();
+  mjData& d = const_cast<mjData&>(s.data());
+  const int a = s.actuator("right_knee");
+  ASSERT_TRUE(m.actuator_forcelimited[a]);
+  LimitMonitor monitor(s, {1e-3, 0.05});
+  std::vector<Violation> v;
+  const double rest = d.ctrl[a];
+  auto tick = [&](double t, bool saturate) {
+    d.ctrl[a] = saturate ? rest + 1.0 : rest;  // 1 rad of servo error: far beyond the force range
+    mj_forward(&m, &d);
+    monitor.record(t, s, v);
+  };
+  for (int k = 0; k <= 40; ++k) tick(0.001 * k, true);  // 40 ms at the limit
+  tick(0.041, false);
+  EXPECT_TRUE(v.empty()) << describe(v.front());
+  for (int k = 0; k <= 80; ++k) tick(1.0 + 0.001 * k, true);  // 80 ms
+  tick(1.081, false);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].what, "right_knee at its torque limit");
+  EXPECT_NEAR(v[0].time, 1.0, 1e-12);
+  EXPECT_NEAR(v[0].size, 0.080, 1e-9) << "s";
+}
+
+// The scenario's bounds: each one a run does not keep is a violation naming the bound, the value
+// and the time of its extreme; the verdict line lists them; a fall is the verdict whatever else.
+TEST(Verdict, NamesTheBoundsARunDoesNotKeep) {
+  RunSummary r;
+  r.maxTorsoRollError = 2.0 * M_PI / 180.0, r.maxTorsoPitchError = 3.5 * M_PI / 180.0, r.maxTorsoErrorTime = 4.25;
+  r.maxStepError = 0.0081, r.maxStepErrorTime = 6.5;
+  r.zmpTrackingRmsSupport = 0.020, r.simulatedTime = 11.0;
+  r.minKneeReserve = 0.15, r.minKneeReserveTime = 2.0, r.minAnkleReserve = 0.3;
+  const Expectations e = {{"max_torso_error_deg", 3.0},
+                          {"max_landing_error_mm", 8.8},
+                          {"max_zmp_tracking_rms_mm", 26.4},
+                          {"min_knee_reserve_rad", 0.2},
+                          {"min_ankle_reserve_rad", 0.15}};
+  const std::vector<Violation> v = expectationViolations(r, e);
+  ASSERT_EQ(v.size(), 2u);  // the torso error and the knee reserve, in the bounds' (alphabetical) order
+  EXPECT_EQ(v[0].what, "max_torso_error_deg 3.5 > 3");
+  EXPECT_EQ(v[0].time, 4.25);
+  EXPECT_NEAR(v[0].size, 0.5, 1e-12) << "deg";
+  EXPECT_EQ(v[1].what, "min_knee_reserve_rad 0.15 < 0.2");
+  EXPECT_EQ(v[1].time, 2.0);
+  EXPECT_EQ(verdictLine(r), "walked");
+  EXPECT_EQ(r.verdict(), Verdict::kWalked);
+  r.violations = v;
+  EXPECT_EQ(r.verdict(), Verdict::kViolated);
+  EXPECT_EQ(verdictLine(r),
+            "walked with violations: max_torso_error_deg 3.5 > 3 by 0.5 deg at 4.25 s; min_knee_reserve_rad 0.15 < "
+            "0.2 by 0.05 rad at 2.00 s");
+  r.fall.reason = FallReason::kTorsoTilted, r.fall.time = 7.1234;
+  EXPECT_EQ(r.verdict(), Verdict::kFell);
+  EXPECT_EQ(verdictLine(r), "fell at 7.123 s (torso tilted)");
+  EXPECT_THROW(expectedMetric(r, "max_anything"), InvalidArgumentError);
 }
 
 /// flat_10_steps closed loop (LOLA's sensors, the elastic robot), the true robot moved by `offset`

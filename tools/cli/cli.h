@@ -3,6 +3,7 @@
 // groups (options.cpp), the inputs they name, and the outputs several commands write.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 
 #include <array>
 #include <cmath>
@@ -30,6 +31,7 @@ namespace wpg::cli {
 // Exit codes (docs/cli.md, `wpg --help`): 0 done, 1 the robot fell, then one per kind of error
 // (wpg/error.h), 130 interrupted.
 constexpr int kFell = 1;
+constexpr int kViolated = 6;          ///< the robot walked with violations; `plan`: the plan breaks its limits
 constexpr int kRunsFailed = 1;        ///< sweep: a run failed or is missing
 constexpr int kBadInput = 2;          ///< wpg::InputError, UsageError, a command line CLI11 refuses
 constexpr int kInternalError = 3;     ///< wpg::InternalError or any other std::exception
@@ -37,6 +39,12 @@ constexpr int kIoError = 4;           ///< wpg::IoError
 constexpr int kSimulationFailed = 5;  ///< wpg::SimulationError
 constexpr int kInterrupted = 130;
 constexpr double kDegrees = 180.0 / M_PI;
+/// The exit code of a run's verdict: 0 walked, kFell, kViolated.
+inline int exitCode(sim::Verdict v) {
+  return v == sim::Verdict::kFell ? kFell : v == sim::Verdict::kViolated ? kViolated : 0;
+}
+/// The exit code of several runs: kFell if any fell, else kViolated if any violated, else 0.
+inline int worstExitCode(int a, int b) { return a == kFell || b == kFell ? kFell : std::max(a, b); }
 /// The exit codes as `wpg --help` and every `wpg COMMAND --help` list them.
 extern const char* const kExitCodes;
 

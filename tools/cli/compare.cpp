@@ -161,8 +161,12 @@ int compare(const CompareArguments& a) {
     writeCompareCsv(a.csv, rows);
     std::printf("csv               %s (%zu runs)\n", a.csv.c_str(), rows.size());
   }
-  const bool fell = std::any_of(rows.begin(), rows.end(), [](const CompareRow& r) { return r.summary.fall.fallen(); });
-  return fell ? kFell : 0;
+  int code = 0;
+  for (const CompareRow& row : rows) {
+    std::printf("verdict           %s: %s\n", row.method.c_str(), sim::verdictLine(row.summary).c_str());
+    code = worstExitCode(code, exitCode(row.summary.verdict()));
+  }
+  return code;
 }
 
 }  // namespace

@@ -20,9 +20,9 @@ const char* const kExitCodes =
     "exit codes: 0 done; 1 the robot fell (sim, snapshot, compare), a run failed (sweep) or the report's\n"
     "robot fell (report); 2 bad input (a message names the file, field or option and the problem);\n"
     "3 internal error (a bug); 4 I/O failed (disk full, directory gone, ffmpeg or python died);\n"
-    "5 the simulation failed (MuJoCo met a bad number); 6 the plan breaks its own limits or consistency\n"
-    "(plan: the model ZMP beyond 25 mm or outside the support, z_t beyond its limits); 130 interrupted\n"
-    "(SIGINT, SIGTERM).\n"
+    "5 the simulation failed (MuJoCo met a bad number); 6 the robot walked with violations (sim, compare,\n"
+    "check: a joint beyond its range, a drive at its torque limit, the scenario's expect: bounds) or the\n"
+    "plan breaks its own limits or consistency (plan); 130 interrupted (SIGINT, SIGTERM).\n"
     "Nothing half-written is left behind.\n";
 
 namespace {
@@ -219,6 +219,7 @@ Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, c
   config::ScenarioFile file = config::loadScenario(s.scenario, in.robot);
   in.scenario = std::move(file.plan);
   in.world = std::move(file.world);
+  in.loop.expect = std::move(file.expect);
   in.options.collocation = in.scenario.collocation;
   if (planner) {
     if (planner->collocation) in.options.collocation = *planner->collocation;

@@ -75,7 +75,7 @@ int reportViolations(const std::string& source, const std::vector<planner::PlanV
   }
   if (!violations.empty())
     std::fprintf(stderr, "wpg: %s: the plan breaks its own limits or consistency (exit code 6)\n", source.c_str());
-  return violations.empty() ? 0 : 6;
+  return violations.empty() ? 0 : kViolated;
 }
 
 int plan(const PlanArguments& a) {

@@ -110,6 +110,7 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
       "max |foot yaw torque| %.1f N m\n",
       r.maxVerticalMomentum, r.maxVerticalMomentumWithoutArms, r.maxFootYawTorque);
   std::printf("real-time factor  %.1f%s\n", r.realTimeFactor, rendered ? " (rendering included)" : "");
+  std::printf("verdict           %s\n", sim::verdictLine(r).c_str());
 }
 
 /// The run's files, each renamed into place whole: --summary, --log, --video, --frames.
@@ -167,7 +168,7 @@ int simulate(const SimArguments& a) {
   const sim::RunSummary r = sim::runScenario(in.scenario, in.robot, in.options, *simulation, loop, in.replan);
   printRun(a, in, r, renderings.renderer != nullptr);
   finishOutputs(a, r, logFile.get(), renderings);
-  return r.fall.fallen() ? kFell : 0;
+  return exitCode(r.verdict());
 }
 
 }  // namespace

@@ -122,11 +122,28 @@ pid_t launch(const std::vector<std::string>& args, const std::string& dir) {
   return pid;
 }
 
-/// A run's status from its directory: done (summary.csv; "ok" or "fell"), "failed ..." (status
-/// file), or "" (not run).
+/// The value in column `name` of a summary.csv (a header and one row; no commas in values).
+std::string summaryValue(const std::string& summary, const std::string& name) {
+  std::istringstream in(summary);
+  std::string header, row, cell;
+  std::getline(in, header), std::getline(in, row);
+  std::istringstream names(header), values(row);
+  while (std::getline(names, cell, ',')) {
+    std::string value;
+    std::getline(values, value, ',');
+    if (cell == name) return value;
+  }
+  return "";
+}
+
+/// A run's status from its directory: done (summary.csv; "ok", "violated" (walked with
+/// violations) or "fell"), "failed ..." (status file), or "" (not run).
 std::string statusOf(const std::string& dir) {
   const std::string summary = readText((fs::path(dir) / "summary.csv").string());
-  if (!summary.empty()) return summary.find("\nyes,") != std::string::npos ? "fell" : "ok";
+  if (!summary.empty()) {
+    const std::string verdict = summaryValue(summary, "verdict");
+    return verdict == "fell" ? "fell" : verdict == "violated" ? "violated" : "ok";
+  }
   const std::string status = readText((fs::path(dir) / "status").string());
   return status;
 }
@@ -139,9 +156,10 @@ std::string clock(double seconds) {
 }
 
 /// A finished run's verdict from its exit status and its directory: "" (stopped, to be redone),
-/// "failed" (written to dir/status), "fell" or "ok".
+/// "failed" (written to dir/status), "fell", "violated" or "ok".
 std::string verdict(int status, const std::string& dir) {
-  const bool normal = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
+  const bool normal = WIFEXITED(status) &&
+                      (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == kFell || WEXITSTATUS(status) == kViolated);
   if (normal && !statusOf(dir).empty()) return statusOf(dir);
   if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return "";  // stopped
   if (WIFEXITED(status) && WEXITSTATUS(status) == 130) return "";                                     // interrupted
@@ -170,7 +188,7 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
   using Clock = std::chrono::steady_clock;
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // run, started
   double inRuns = 0.0;                                                 // the runs' own wall-clock time, summed [s]
-  std::size_t next = 0, done = already, fell = 0, failed = 0;
+  std::size_t next = 0, done = already, fell = 0, violated = 0, failed = 0;
   const auto start = Clock::now();
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   try {
@@ -194,12 +212,15 @@ void runAll(const config::Sweep& s, const std::string& out, const std::vector<st
       if (result.empty()) continue;
       failed += result == "failed";
       fell += result == "fell";
+      violated += result == "violated";
       ++done;
       const double elapsed = seconds(Clock::now() - start);
       const std::size_t ran = done - already;
       const double eta = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total - done) : 0.0;
-      std::printf("sweep             %zu/%zu runs done (%zu fell, %zu failed), %s elapsed, ETA %s\n", done, total, fell,
-                  failed, clock(elapsed).c_str(), clock(eta).c_str());
+      std::printf(
+          "sweep             %zu/%zu runs done (%zu fell, %zu walked with violations, %zu failed), %s elapsed, ETA "
+          "%s\n",
+          done, total, fell, violated, failed, clock(elapsed).c_str(), clock(eta).c_str());
       std::fflush(stdout);
     }
   } catch (...) {
@@ -279,7 +300,7 @@ int collect(const config::Sweep& s, const std::string& out) {
     const std::string dir = runDirectory(out, i);
     const std::vector<std::string> point = s.point(i);
     const std::string status = statusOf(dir);
-    if (status == "ok" || status == "fell") {
+    if (status == "ok" || status == "violated" || status == "fell") {
       const std::string summary = readText((fs::path(dir) / "summary.csv").string());
       std::string row = summary.substr(summary.find('\n') + 1);
       while (!row.empty() && row.back() == '\n') row.pop_back();
@@ -288,7 +309,7 @@ int collect(const config::Sweep& s, const std::string& out) {
       for (std::size_t k = 0; k < s.axes.size(); ++k) {
         if (k == modeAxis) continue;
         auto& cell = survival[s.axes[k].name][mode][point[k]];
-        cell.first += status == "ok";
+        cell.first += status != "fell";  // survived: no fall
         cell.second += 1;
       }
     } else {

@@ -26,7 +26,7 @@ def run(wpg, scenario, mode, joints, out, seed=None):
     summary = os.path.join(out, f"{os.path.basename(scenario)}_{mode}_{seed}.csv")
     command = [wpg, "sim", scenario, "--collocation", mode, "--joints", joints, "--summary", summary]
     done = subprocess.run(command + (["--seed", str(seed)] if seed is not None else []), capture_output=True, text=True)
-    if done.returncode not in (0, 1):
+    if done.returncode not in (0, 1, 6):  # walked, fell, walked with violations
         sys.exit(f"{scenario} ({mode}): wpg exited {done.returncode}: {done.stderr.strip()}")
     with open(summary, newline="") as f:
         return next(csv.DictReader(f))

@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def main():
     out, mode_axis, axes = sys.argv[1], sys.argv[2], sys.argv[3:]
     with open(os.path.join(out, "results.csv"), newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["status"] in ("ok", "fell")]
+        rows = [r for r in csv.DictReader(f) if r["status"] in ("ok", "violated", "fell")]
     if not rows or not axes:
         return
     modes = sorted({r[mode_axis] for r in rows}) if mode_axis != "-" else ["all"]
@@ -29,7 +29,7 @@ def main():
     share = defaultdict(lambda: defaultdict(lambda: [0, 0]))  # mode -> value -> [survived, runs]
     for r in rows:
         cell = share[mode_of(r)][float(r[first])]
-        cell[0] += r["status"] == "ok"
+        cell[0] += r["status"] != "fell"  # survived: no fall
         cell[1] += 1
     fig, ax = plt.subplots(figsize=(6, 3.5))
     for mode in modes:
@@ -48,10 +48,12 @@ def main():
         fig, panels = plt.subplots(1, len(modes), figsize=(4.5 * len(modes), 3.8), squeeze=False)
         for ax, mode in zip(panels[0], modes):
             mine = [r for r in rows if mode_of(r) == mode]
-            for status, marker, colour in (("ok", "o", "tab:green"), ("fell", "x", "tab:red")):
+            for status, marker, colour in (("ok", "o", "tab:green"), ("violated", "^", "tab:orange"),
+                                           ("fell", "x", "tab:red")):
                 pts = [(float(r[first]), float(r[second])) for r in mine if r["status"] == status]
                 if pts:
-                    ax.scatter(*zip(*pts), marker=marker, c=colour, label="walked" if status == "ok" else "fell")
+                    label = {"ok": "walked", "violated": "walked with violations", "fell": "fell"}[status]
+                    ax.scatter(*zip(*pts), marker=marker, c=colour, label=label)
             ax.set_title(mode)
             ax.set_xlabel(first)
             ax.set_ylabel(second)

@@ -27,12 +27,8 @@ planner::RobotParameters parseRobotParameters(const std::string& text, const std
 
 /// The bounds a closed-loop run of a scenario must keep (its `expect:` section), by name; the
 /// tests check them in both collocation modes. The names and their units: kExpectationUnits.
-using Expectations = std::map<std::string, double>;
-inline const std::map<std::string, std::string> kExpectationUnits = {{"max_torso_error_deg", "deg"},
-                                                                     {"max_landing_error_mm", "mm"},
-                                                                     {"max_zmp_tracking_rms_mm", "mm"},
-                                                                     {"min_knee_reserve_rad", "rad"},
-                                                                     {"min_ankle_reserve_rad", "rad"}};
+using Expectations = sim::Expectations;
+using sim::kExpectationUnits;
 
 /// One scenario file, split by who reads it (docs/scenarios.md):
 ///

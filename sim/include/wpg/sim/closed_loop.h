@@ -38,7 +38,9 @@ struct ClosedLoopOptions {
   SensorModelParameters sensors;    ///< default: ideal
   /// The controller's nominal model (MJCF); empty: the file the simulation was loaded from.
   std::string controllerModel;
-  double until = -1.0;                            ///< stop at this plan time [s] (negative: the plan's end + holdTime)
+  double until = -1.0;  ///< stop at this plan time [s] (negative: the plan's end + holdTime)
+  /// The scenario's expect: bounds: the summary's violations include those it does not keep.
+  Expectations expect;
   std::function<void(const StepRecord&)> onStep;  ///< after every step with plan time >= 0, if set
   /// Every control tick, settling included: the readings the controller got and what it commanded.
   std::function<void(const controllers::SensorReadings&, const controllers::JointCommands&)> onTick;

@@ -59,6 +59,21 @@ struct Landing {
   double zmpTrackingRmsSupport = 0.0;
 };
 
+/// One limit a run broke: what, when it began, and by how much at most. A bound on the whole
+/// run (an `expect:` bound) is dated at its extreme (the largest torso error, the worst landing;
+/// an RMS at the run's end).
+struct Violation {
+  std::string what;   ///< e.g. "left_knee beyond its range (link side)"
+  double time = 0.0;  ///< [s], plan time
+  double size = 0.0;  ///< the largest breach, in `unit`
+  std::string unit;   ///< rad, s, deg, mm
+};
+/// "left_knee beyond its range (link side) by 0.022 rad at 3.41 s"
+std::string describe(const Violation& v);
+
+/// A run's outcome: it walked (no fall, no violation), walked with violations, or fell.
+enum class Verdict { kWalked, kViolated, kFell };
+
 /// A frame on the ground: origin and yaw about z.
 struct GroundFrame {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< [m]
@@ -100,6 +115,40 @@ struct RunSummary {
   double replanMedian = 0.0, replanMax = 0.0;    ///< the WPG's wall-clock time per replan [s]
   double plannedTime = 0.0;                      ///< the end of the plan finally in force [s]
   std::vector<DisturbanceOutcome> disturbances;  ///< the scenario's, in their order (disturbances.h)
+  /// When the extremes happened [s], plan time: the largest torso error (roll or pitch), the
+  /// largest step error, the least knee and ankle reserve.
+  double maxTorsoErrorTime = 0.0, maxStepErrorTime = 0.0, minKneeReserveTime = 0.0, minAnkleReserveTime = 0.0;
+  /// The limits the run broke (ViolationCriteria, then the scenario's expect: bounds), in the
+  /// order they first broke.
+  std::vector<Violation> violations;
+
+  Verdict verdict() const {
+    return fall.fallen() ? Verdict::kFell : violations.empty() ? Verdict::kWalked : Verdict::kViolated;
+  }
+};
+
+/// The value of the metric `key` bounds, in the bound's unit: max(|roll|, |pitch|) [deg], the
+/// drift-free step error [mm] and ZMP tracking RMS [mm], the least knee and ankle reserve [rad].
+double expectedMetric(const RunSummary& r, const std::string& key);
+/// The bounds of `expect` the run does not keep, each named with its bound, dated at its extreme.
+std::vector<Violation> expectationViolations(const RunSummary& r, const Expectations& expect);
+/// "walked", "walked with violations: A; B", "fell at 3.412 s (torso tilted)".
+std::string verdictLine(const RunSummary& r);
+
+/// The limits a run must keep besides its scenario's bounds (ViolationCriteria), watched a tick at
+/// a time: every limited hinge's link side (motor + spring deflection) against its range, every
+/// force-limited actuator against its forcerange.
+class LimitMonitor {
+ public:
+  LimitMonitor(const Simulation& simulation, const ViolationCriteria& criteria);
+  /// Adds to `violations` a breach that began at plan time t, or enlarges the one recorded.
+  void record(double t, const Simulation& simulation, std::vector<Violation>& violations);
+
+ private:
+  ViolationCriteria criteria_;
+  std::vector<int> limited_, rangeViolation_;  // the limited joints (motor side ids), their violation or -1
+  std::vector<double> saturatedSince_;         // per actuator: plan time its torque limit was reached, or NaN
+  std::vector<int> torqueViolation_;           // per actuator: its violation or -1
 };
 
 /// Accumulates the metrics of one run, a control tick at a time (plan time >= 0).
@@ -107,7 +156,8 @@ class RunMetrics {
  public:
   /// minLoad [N]: a foot counts as loaded above it (yaw torque); the ZMP is tracked while both
   /// feet together carry more.
-  RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad);
+  RunMetrics(const Simulation& simulation, const planner::WalkingPattern& pattern, double minLoad,
+             const ViolationCriteria& criteria = {});
   void record(double t, const planner::PatternSample& plan, const controllers::WalkingController& controller,
               const Simulation& simulation);
   /// A replan came into force: the stepping windows are those of `pattern` (the same before its splice).
@@ -125,6 +175,7 @@ class RunMetrics {
   std::vector<SteppingWindow> windows_;
   double minLoad_;
   std::vector<int> knees_, ankles_;  // joint ids
+  LimitMonitor limits_;
   RunSummary s_;
   double zmpSquares_ = 0.0, desiredSquares_ = 0.0, supportSquares_ = 0.0, comSquares_ = 0.0, baseSquares_ = 0.0;
   long zmpSamples_ = 0, samples_ = 0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -134,6 +135,27 @@ struct World {
   Disturbances disturbances;
 };
 
+/// A scenario's `expect:` bounds by name (docs/scenarios.md), each on one metric of the run
+/// (metrics.h: expectedMetric); the names and their units.
+using Expectations = std::map<std::string, double>;
+inline const std::map<std::string, std::string> kExpectationUnits = {{"max_torso_error_deg", "deg"},
+                                                                     {"max_landing_error_mm", "mm"},
+                                                                     {"max_zmp_tracking_rms_mm", "mm"},
+                                                                     {"min_knee_reserve_rad", "rad"},
+                                                                     {"min_ankle_reserve_rad", "rad"}};
+
+/// What makes a run that did not fall one that walked with violations (metrics.h), besides its
+/// scenario's `expect:` bounds.
+///
+/// | field           | unit | meaning                                                              |
+/// |-----------------|------|----------------------------------------------------------------------|
+/// | rangeMargin     | rad  | a joint's link side further than this beyond its range               |
+/// | torqueLimitTime | s    | a drive at its torque limit (forcerange) longer than this without a break |
+struct ViolationCriteria {
+  double rangeMargin = 1e-3;
+  double torqueLimitTime = 0.05;
+};
+
 /// What models/lola/controller.yaml configures: the controller's parameters and the host's.
 ///
 /// | field    | unit | meaning                                   |
@@ -143,6 +165,7 @@ struct ClosedLoopParameters {
   controllers::ControllerParameters controller;
   double holdTime = 1.0;
   FallCriteria fall;
+  ViolationCriteria violations;
 };
 
 }  // namespace wpg::sim
