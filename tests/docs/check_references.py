@@ -21,7 +21,7 @@ import subprocess
 import sys
 import tempfile
 
-COMMANDS = ("plan", "sim", "snapshot", "compare", "report", "sweep")
+COMMANDS = ("plan", "sim", "snapshot", "compare", "report", "sweep", "check")
 EXTERNAL = {"cmake", "ctest", "pip", "git", "taskset", "valgrind", "perf", "sbatch", "srun", "ffmpeg", "ffprobe",
             "unshare", "python", "python3", "callgrind_annotate", "apt-get", "sudo", "mount", "/usr/bin/cmake",
             "/usr/bin/ctest", "/usr/bin/python3", "docker", "nproc", "sinfo", "squeue", "munge"}
@@ -53,7 +53,7 @@ def config_keys(root):
             keys |= set(re.findall(r'"([a-z][a-z0-9_]*)"', group))
         for group in re.findall(r"kExpectationUnits|units = \{(.*?)\};", text, re.S):
             keys |= set(re.findall(r'\{"([a-z][a-z0-9_]*)",', group))
-    header = os.path.join(root, "config", "include", "wpg", "config", "yaml_config.h")
+    header = os.path.join(root, "sim", "include", "wpg", "sim", "parameters.h")
     keys |= set(re.findall(r'\{"([a-z][a-z0-9_]*)", "', open(header).read()))  # kExpectationUnits
     return keys
 

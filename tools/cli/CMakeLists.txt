@@ -1,5 +1,5 @@
 # The wpg command line: one file per command, shared pieces in cli.h, the CSV files in csv_files.h.
-add_executable(wpg main.cpp options.cpp environment.cpp csv_files.cpp plan.cpp sim.cpp snapshot.cpp compare.cpp
+add_executable(wpg main.cpp check.cpp options.cpp environment.cpp csv_files.cpp plan.cpp sim.cpp snapshot.cpp compare.cpp
                    report.cpp sweep.cpp)
 # CLI11 (Debian libcli11-dev), headers only: the options and the help text.
 find_path(WPG_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)

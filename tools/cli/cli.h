@@ -80,6 +80,8 @@ struct ScenarioArguments {
   std::string robot = dataPath("models/lola/robot.yaml");
 };
 void addScenarioArguments(CLI::App& command, ScenarioArguments& a);
+/// --robot alone (check, which takes several scenarios).
+void addRobotFileOption(CLI::App& command, std::string& robot);
 
 /// How the planner plans: --collocation, --zmp-ends, --vertical, --horizon (plan, sim, snapshot).
 struct PlannerArguments {
@@ -135,6 +137,7 @@ Command addSnapshotCommand(CLI::App& wpg);
 Command addCompareCommand(CLI::App& wpg);
 Command addReportCommand(CLI::App& wpg);
 Command addSweepCommand(CLI::App& wpg);
+Command addCheckCommand(CLI::App& wpg);
 
 /// The robot, the scenario and the planner options a command works on.
 struct Inputs {

@@ -83,8 +83,8 @@ struct CommandLine {
              wpg::controllers::mujocoVersionName(wpg::controllers::builtMujocoVersion()) + "), data in " +
              dataDirectory();
     });
-    commands = {addPlanCommand(wpg),    addSimCommand(wpg),    addSnapshotCommand(wpg),
-                addCompareCommand(wpg), addReportCommand(wpg), addSweepCommand(wpg)};
+    commands = {addPlanCommand(wpg),   addSimCommand(wpg),   addSnapshotCommand(wpg), addCompareCommand(wpg),
+                addReportCommand(wpg), addSweepCommand(wpg), addCheckCommand(wpg)};
   }
   const wpg::cli::Command& parsed() const {
     for (const wpg::cli::Command& c : commands) {

@@ -105,14 +105,18 @@ CLI::App* addCommand(CLI::App& wpg, const std::string& name, const std::string& 
   return command;
 }
 
+void addRobotFileOption(CLI::App& command, std::string& robot) {
+  command.add_option("--robot", robot, "robot parameters, format wpg-robot 1")
+      ->type_name("FILE")
+      ->default_str("models/lola/robot.yaml of this project");
+}
+
 void addScenarioArguments(CLI::App& command, ScenarioArguments& a) {
   command
       .add_option("scenario", a.scenario, "the scenario file (docs/scenarios.md), e.g. scenarios/flat_10_steps.yaml")
       ->required()
       ->type_name("SCENARIO.yaml");
-  command.add_option("--robot", a.robot, "robot parameters, format wpg-robot 1")
-      ->type_name("FILE")
-      ->default_str("models/lola/robot.yaml of this project");
+  addRobotFileOption(command, a.robot);
 }
 
 void addPlannerArguments(CLI::App& command, PlannerArguments& a) {
