@@ -541,19 +541,40 @@ planner::Scenario planPart(const Field& top, const planner::RobotParameters& rob
   return s;
 }
 
-/// The `expect:` section: bounds on a closed-loop run (checked by the closed_loop tests, in both
-/// collocation modes).
-Expectations expectations(const Field& top) {
+/// One block of bounds: any of kExpectationUnits' keys, each a number >= 0 in its unit.
+Expectations expectationBlock(const Field& block) {
   Expectations bounds;
-  if (!top.has("expect")) return bounds;
-  const Field expect = top["expect"];
   std::set<std::string> known;
   for (const auto& [key, unit] : kExpectationUnits) known.insert(key);
-  expect.onlyKeys(known);
+  block.onlyKeys(known);
   for (const auto& [key, unit] : kExpectationUnits) {
-    if (expect.has(key)) bounds[key] = expect[key].number(unit, 0.0);
+    if (block.has(key)) bounds[key] = block[key].number(unit, 0.0);
   }
   return bounds;
+}
+
+/// The `expect:` section: bounds on a closed-loop run, one block for both collocation modes or a
+/// `quintic:` and a `cubic:` block with the same keys.
+std::map<planner::CollocationMode, Expectations> expectations(const Field& top) {
+  using planner::CollocationMode;
+  std::map<CollocationMode, Expectations> out = {{CollocationMode::kQuintic, {}}, {CollocationMode::kCubic, {}}};
+  if (!top.has("expect")) return out;
+  const Field expect = top["expect"];
+  if (!expect.has("quintic") && !expect.has("cubic")) {
+    out[CollocationMode::kQuintic] = out[CollocationMode::kCubic] = expectationBlock(expect);
+    return out;
+  }
+  expect.onlyKeys({"quintic", "cubic"});  // blocks per mode: no bound beside them
+  if (!expect.has("quintic") || !expect.has("cubic")) {
+    expect.fail("expected a block per mode, quintic: and cubic:, or one block for both");
+  }
+  out[CollocationMode::kQuintic] = expectationBlock(expect["quintic"]);
+  out[CollocationMode::kCubic] = expectationBlock(expect["cubic"]);
+  std::set<std::string> q, c;
+  for (const auto& [key, v] : out[CollocationMode::kQuintic]) q.insert(key);
+  for (const auto& [key, v] : out[CollocationMode::kCubic]) c.insert(key);
+  if (q != c) expect.fail("the quintic: and cubic: blocks must bound the same metrics");
+  return out;
 }
 
 }  // namespace
@@ -573,6 +594,12 @@ ScenarioFile parseScenario(const std::string& text, const std::string& source, c
   if (top.has("disturbances")) file.world.disturbances = parseDisturbanceSection(top["disturbances"]);
   file.expect = expectations(top);
   return file;
+}
+
+const Expectations& ScenarioFile::expectFor(planner::CollocationMode mode) const {
+  static const Expectations kNone;
+  const auto it = expect.find(mode);
+  return it == expect.end() ? kNone : it->second;
 }
 
 ScenarioFile loadScenario(const std::string& path, const planner::RobotParameters& robot) {

@@ -200,8 +200,9 @@ class Run {
       log_ = sim::RunLog(simulation_->model(), logEvery);
       options_.onStep = [this](const sim::StepRecord& r) { log_.record(r); };
     }
-    run_ = std::make_unique<sim::ScenarioLoop>(scenario_, s.robot, plannerOptions(s, collocation, zmpEnds, vertical),
-                                               *simulation_, options_, l.replan);
+    const planner::PlannerOptions planning = plannerOptions(s, collocation, zmpEnds, vertical);
+    options_.expect = s.file.expectFor(planning.collocation);  // the verdict as wpg sim's
+    run_ = std::make_unique<sim::ScenarioLoop>(scenario_, s.robot, planning, *simulation_, options_, l.replan);
   }
   /// n ticks (all of them: n < 0); false once the run has ended.
   bool step(long n) {
@@ -388,7 +389,13 @@ PYBIND11_MODULE(_wpg, m) {
       .def_property_readonly("description", [](const Scenario& s) { return s.file.plan.description; })
       .def_property_readonly("steps", [](const Scenario& s) { return s.file.plan.steps.size(); })
       .def_property_readonly("source", [](const Scenario& s) { return s.source; })
-      .def_property_readonly("expect", [](const Scenario& s) { return s.file.expect; })
+      .def_property_readonly("expect",
+                             [](const Scenario& s) {  // {"quintic": {...}, "cubic": {...}}
+                               std::map<std::string, config::Expectations> out;
+                               for (const auto& [mode, bounds] : s.file.expect)
+                                 out[mode == planner::CollocationMode::kQuintic ? "quintic" : "cubic"] = bounds;
+                               return out;
+                             })
       .def_property_readonly("replans", [](const Scenario& s) { return planner::needsReplanning(s.file.plan); });
   m.def("parse_scenario", [](const std::string& text, const std::string& source, const std::string& robot) {
     Scenario s{config::loadRobotParameters(robot), {}, source};

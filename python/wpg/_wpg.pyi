@@ -15,7 +15,7 @@ class Scenario:
     description: str
     steps: int
     source: str
-    expect: Dict[str, float]
+    expect: Dict[str, Dict[str, float]]  # per mode: {"quintic": {...}, "cubic": {...}}
     replans: bool
 
 def parse_scenario(text: str, source: str, robot: str) -> Scenario: ...

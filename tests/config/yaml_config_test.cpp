@@ -81,8 +81,34 @@ TEST(ScenarioYaml, TheGoodTextParses) {
   ASSERT_EQ(file.world.terrain.size(), 1u);
   EXPECT_EQ(file.world.terrain[0].center, file.plan.terrain[0].center) << "no error given: where the plan thinks";
   EXPECT_TRUE(file.world.disturbances.empty());
-  EXPECT_EQ(file.expect.at("max_torso_error_deg"), 2.5);
-  EXPECT_EQ(file.expect.size(), 1u);
+  for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
+    EXPECT_EQ(file.expectFor(mode).at("max_torso_error_deg"), 2.5) << "one block serves both modes";
+    EXPECT_EQ(file.expectFor(mode).size(), 1u);
+  }
+}
+
+// expect: may hold a block per mode instead, both of them, with the same keys; anything else is
+// an error naming the section.
+TEST(ScenarioYaml, ExpectMayHoldABlockPerMode) {
+  const std::string both = "expect:\n  max_torso_error_deg: 2.5\n";
+  std::string text = kGood;
+  text.replace(text.find(both), both.size(),
+               "expect:\n  quintic: {max_torso_error_deg: 2.0}\n  cubic: {max_torso_error_deg: 3.0}\n");
+  const ScenarioFile file = parseScenario(text, "modes.yaml", lola());
+  EXPECT_EQ(file.expectFor(planner::CollocationMode::kQuintic).at("max_torso_error_deg"), 2.0);
+  EXPECT_EQ(file.expectFor(planner::CollocationMode::kCubic).at("max_torso_error_deg"), 3.0);
+  expectError(both, "expect:\n  quintic: {max_torso_error_deg: 2.0}\n", {"expect", "quintic: and cubic:"});
+  expectError(both, "expect:\n  quintic: {max_torso_error_deg: 2.0}\n  cubic: {min_knee_reserve_rad: 0.1}\n",
+              {"expect", "the same metrics"});
+  expectError(both,
+              "expect:\n  quintic: {max_torso_error_deg: 2.0}\n  cubic: {max_torso_error_deg: 2.0}\n"
+              "  max_landing_error_mm: 9\n",
+              {"expect", "max_landing_error_mm", "unknown field"});
+  expectError(both, "expect:\n  quintic: {max_torso_error_deg: 2.0, spin: 1}\n  cubic: {max_torso_error_deg: 2.0}\n",
+              {"expect.quintic", "spin"});
+  EXPECT_TRUE(parseScenario(text.substr(0, text.find("expect:")), "none.yaml", lola())
+                  .expectFor(planner::CollocationMode::kCubic)
+                  .empty());
 }
 
 TEST(ScenarioYaml, ATerrainBoxMayBeElsewhereThanPlanned) {

@@ -329,7 +329,7 @@ TEST_P(ShippedScenarioClosedLoop, CompletesWithoutAFallWithinItsExpectations) {
   }
 
   // Every shipped scenario states all its bounds.
-  const auto& e = file.expect;
+  const auto& e = file.expectFor(mode);
   for (const char* key : {"max_torso_error_deg", "max_landing_error_mm", "max_zmp_tracking_rms_mm",
                           "min_knee_reserve_rad", "min_ankle_reserve_rad"}) {
     ASSERT_TRUE(e.count(key)) << name << " has no expectation " << key;
@@ -403,8 +403,8 @@ TEST(RigidJointsClosedLoop, ThePlatformWalks) {
     const RunSummary r = runClosedLoop(pattern, robot, sim, shippedOptions(true));
     EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     EXPECT_LE(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI,
-              file.expect.at("max_torso_error_deg"));
-    EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, file.expect.at("max_zmp_tracking_rms_mm"));
+              file.expectFor(mode).at("max_torso_error_deg"));
+    EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, file.expectFor(mode).at("max_zmp_tracking_rms_mm"));
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <map>
 
 #include <array>
 #include <cmath>
@@ -145,10 +146,11 @@ struct Inputs {
   planner::Scenario scenario;  ///< the scenario file's plan part
   sim::World world;            ///< ... and its world: the terrain as it is, the disturbances
   planner::PlannerOptions options;
-  sim::ClosedLoopOptions loop;  ///< from the controller and the sensor files
-  sim::ModelError modelError;   ///< from --model-error (no bodies: none)
-  bool elasticJoints = true;    ///< from --joints
-  bool replan = false;          ///< the WPG online (--replan, or the scenario needs it)
+  sim::ClosedLoopOptions loop;  ///< from the controller and the sensor files; expect: the bounds of options' mode
+  std::map<planner::CollocationMode, sim::Expectations> expect;  ///< the scenario's bounds per mode
+  sim::ModelError modelError;                                    ///< from --model-error (no bodies: none)
+  bool elasticJoints = true;                                     ///< from --joints
+  bool replan = false;  ///< the WPG online (--replan, or the scenario needs it)
 };
 
 /// The simulated robot in the scenario's world, with the model error applied.

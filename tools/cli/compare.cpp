@@ -43,6 +43,7 @@ void run(CompareRow& row, const Inputs& in) {
   one.scenario.horizon = row.horizon;
   const std::unique_ptr<sim::Simulation> simulation = simulationFor(one);
   sim::ClosedLoopOptions loop = in.loop;
+  loop.expect = in.expect.at(row.options.collocation);  // the row's mode's bounds
   loop.onStep = [&](const sim::StepRecord&) { stopIfInterrupted(); };
   std::optional<planner::WalkingPattern> walked;
   row.summary = sim::runScenario(one.scenario, in.robot, row.options, *simulation, loop, in.replan, &walked);

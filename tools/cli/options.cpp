@@ -223,7 +223,6 @@ Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, c
   config::ScenarioFile file = config::loadScenario(s.scenario, in.robot);
   in.scenario = std::move(file.plan);
   in.world = std::move(file.world);
-  in.loop.expect = std::move(file.expect);
   in.options.collocation = in.scenario.collocation;
   if (planner) {
     if (planner->collocation) in.options.collocation = *planner->collocation;
@@ -232,6 +231,8 @@ Inputs loadInputs(const ScenarioArguments& s, const PlannerArguments* planner, c
     if (planner->zmpEndsAsPlanned) in.options.useZmpAsPlanned();
   }
   in.replan = replan || planner::needsReplanning(in.scenario);
+  in.expect = file.expect;
+  in.loop.expect = file.expectFor(in.options.collocation);
   if (robot) {
     in.loop.parameters = config::loadControllerParameters(robot->controller);
     in.loop.sensors = robot->sensors == "ideal"  ? sim::SensorModelParameters::ideal()

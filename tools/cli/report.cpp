@@ -37,14 +37,13 @@ void planAndRun(ReportRun& run, const Inputs& in) {
   sim::Simulation& simulation = *owned;
   run.log = sim::RunLog(simulation.model(), 10);  // every 10 ms
   sim::ClosedLoopOptions loop = in.loop;
+  loop.expect = in.expect.at(run.mode);
   loop.onStep = [&](const sim::StepRecord& r) {
     stopIfInterrupted();
     run.log.record(r);
   };
   run.summary = sim::runClosedLoop(*run.pattern, in.robot, simulation, loop);
-  std::printf(
-      "%-8s closed loop: %s\n", run.name,
-      run.summary.fall.fallen() ? ("FELL at " + std::to_string(run.summary.fall.time) + " s").c_str() : "no fall");
+  std::printf("%-8s closed loop: %s\n", run.name, sim::verdictLine(run.summary).c_str());
 }
 
 /// Every CSV file of DIR/data (csv_files.h), and the scenario's name and description.

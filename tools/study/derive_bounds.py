@@ -4,15 +4,16 @@
 usage: derive_bounds.py WPG [--keys KEY,...] [--seeds N] [--jobs N] [--only NAME,...] [--write]
 
 Runs `WPG sim SCENARIO --collocation quintic|cubic --seed S --summary FILE` for every scenario in
-scenarios/ (or --only), both modes, sensor-noise seeds 1..N (default 8), and derives each bound
-over all of its runs (one `expect:` block serves both modes):
+scenarios/ (or --only), both modes, sensor-noise seeds 1..N (default 8), and derives each bound per
+mode over its runs (issue 29):
   max_*: 1.3 x the largest value measured, but no tighter than mean + 4 standard deviations;
   min_*: the smallest value divided by 1.3.
-Rounded outwards, to 0.1 mm or deg and 0.001 rad. Prints a Markdown table (measured range, mean,
-standard deviation, the bound now in the file and the derived one); with --write, replaces the
-values of the --keys lines in each file's `expect:` section (comments kept). Run it after an
-intended change of behaviour, never to make a failing change pass. Exit 1 if a run fell, 2 for
-bad arguments.
+Rounded outwards, to 0.1 mm or deg and 0.001 rad. Prints a Markdown table (per mode: measured
+range, mean, standard deviation, the bound now in the file and the derived one); with --write,
+replaces each file's `expect:` section by a `quintic:` and a `cubic:` block of the derived bounds
+(all keys: every bound is derived, none is edited by hand). Run it after an intended change of
+behaviour, never to make a failing change pass. Exit 1 if a run fell (nothing is written then),
+2 for bad arguments.
 """
 import argparse
 import concurrent.futures
@@ -45,19 +46,45 @@ def derive(key, values):
     return round(math.floor(min(values) / 1.3 / step + 1e-9) * step, 3)
 
 
-def current(path, key):
+MODES = ("quintic", "cubic")
+COMMENTS = {
+    "max_torso_error_deg": "|roll| and |pitch| of the IMU vs the plan",
+    "max_landing_error_mm": "a landed foot vs the step as planned, from the other sole",
+    "max_zmp_tracking_rms_mm": "measured (F/T) vs planned ZMP, each in its support's frame",
+    "min_knee_reserve_rad": "knee flexion distance to its limits",
+    "min_ankle_reserve_rad": "ankle flexion distance to its limits",
+}
+
+
+def current(path, key, mode):
+    """The bound in the file for `mode`: its block's, else the section's one for both modes."""
     with open(path) as f:
-        m = re.search(rf"^\s+{key}:\s*([-0-9.eE+]+)", f.read(), re.M)
+        text = f.read()
+    section = re.search(r"^expect:.*?(?=^\S|\Z)", text, re.M | re.S)
+    if not section:
+        return None
+    block = re.search(rf"^  {mode}:.*?(?=^  \S|\Z)", section.group(0), re.M | re.S)
+    m = re.search(rf"^\s+{key}:\s*([-0-9.eE+]+)", block.group(0) if block else section.group(0), re.M)
     return float(m.group(1)) if m else None
 
 
-def write(path, bounds):
+def expect_section(bounds, seeds):
+    """The `expect:` section: a block per mode, each key with its comment."""
+    lines = [f"expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-{seeds}"]
+    for mode in MODES:
+        lines.append(f"  {mode}:")
+        for key, value in bounds[mode].items():
+            lines.append(f"    {key}: {value:g}".ljust(34) + f"# {COMMENTS[key]}")
+    return "\n".join(lines) + "\n"
+
+
+def write(path, bounds, seeds):
     with open(path) as f:
         text = f.read()
-    for key, value in bounds.items():
-        text, n = re.subn(rf"^(\s+{key}:\s*)[-0-9.eE+]+", lambda m: f"{m.group(1)}{value:g}", text, flags=re.M)
-        if n != 1:
-            sys.exit(f"{path}: expect: has {n} lines '{key}:', not one")
+    section = expect_section(bounds, seeds)
+    text, n = re.subn(r"^expect:.*?(?=^\S|\Z)", lambda m: section, text, flags=re.M | re.S)
+    if n == 0:
+        text = text.rstrip("\n") + "\n" + section
     with open(path + ".partial", "w") as f:
         f.write(text)
     os.replace(path + ".partial", path)
@@ -73,6 +100,8 @@ def main():
     parser.add_argument("--write", action="store_true", help="write the derived bounds into the files")
     a = parser.parse_args()
     keys = a.keys.split(",")
+    if a.write and set(keys) != set(METRICS):
+        parser.error("--write derives every bound: no --keys with it")
     if any(k not in METRICS for k in keys):
         parser.error(f"--keys: unknown key(s) {', '.join(k for k in keys if k not in METRICS)}")
     if a.seeds < 1:
@@ -90,18 +119,19 @@ def main():
     falls = [k for k, r in results.items() if fell(r)]
     for n, m, s in falls:
         print(f"{n} ({m}, seed {s}) FELL at {float(results[(n, m, s)]['fall_time[s]']):.2f} s", file=sys.stderr)
-    print(f"| scenario | bound | measured (both modes, seeds 1-{a.seeds}) | mean ± sd | in the file | derived |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print(f"| scenario | mode | bound | measured (seeds 1-{a.seeds}) | mean ± sd | in the file | derived |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for n in names:
-        bounds = {}
+        bounds = {m: {} for m in MODES}
         for key in keys:
-            values = [METRICS[key](results[(n, m, s)]) for m in ("quintic", "cubic") for s in range(1, a.seeds + 1)]
-            bounds[key] = derive(key, values)
-            sd = statistics.stdev(values) if len(values) > 1 else 0.0
-            print(f"| {n} | {key} | {min(values):.3g}–{max(values):.3g} | {statistics.mean(values):.3g} ± {sd:.2g} | "
-                  f"{current(paths[n], key)} | {bounds[key]:g} |")
+            for m in MODES:
+                values = [METRICS[key](results[(n, m, s)]) for s in range(1, a.seeds + 1)]
+                bounds[m][key] = derive(key, values)
+                sd = statistics.stdev(values) if len(values) > 1 else 0.0
+                print(f"| {n} | {m} | {key} | {min(values):.3g}–{max(values):.3g} | {statistics.mean(values):.3g} ± "
+                      f"{sd:.2g} | {current(paths[n], key, m)} | {bounds[m][key]:g} |")
         if a.write and not falls:
-            write(paths[n], bounds)
+            write(paths[n], bounds, a.seeds)
     return 1 if falls else 0
 
 

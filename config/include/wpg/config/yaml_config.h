@@ -25,8 +25,8 @@ planner::RobotParameters loadRobotParameters(const std::string& path);
 /// The same from text; `source` names it in messages.
 planner::RobotParameters parseRobotParameters(const std::string& text, const std::string& source);
 
-/// The bounds a closed-loop run of a scenario must keep (its `expect:` section), by name; the
-/// tests check them in both collocation modes. The names and their units: kExpectationUnits.
+/// The bounds a closed-loop run of a scenario must keep (its `expect:` section), by name; every
+/// run's verdict checks them. The names and their units: kExpectationUnits.
 using Expectations = sim::Expectations;
 using sim::kExpectationUnits;
 
@@ -36,11 +36,16 @@ using sim::kExpectationUnits;
 /// |--------|----------------|-----------------------------------------------------------------------|
 /// | plan   | the planner    | start, footholds, durations, lean, events, command, horizon; terrain as the plan
 /// believes it | | world  | the simulation | terrain where it really is (`error:` applied), disturbances: pushes, F/T
-/// dropouts, IMU bias steps, friction patches | | expect | the tests      | bounds on a closed-loop run |
+/// dropouts, IMU bias steps, friction patches | | expect | every run's verdict | bounds on a closed-loop run, per mode
+/// |
 struct ScenarioFile {
   planner::Scenario plan;
   sim::World world;
-  Expectations expect;
+  /// The `expect:` bounds of each collocation mode: one block for both, or a `quintic:` and a
+  /// `cubic:` block (both, each with the same keys).
+  std::map<planner::CollocationMode, Expectations> expect;
+  /// The bounds of `mode` (none without an `expect:` section).
+  const Expectations& expectFor(planner::CollocationMode mode) const;
 };
 
 /// Reads a scenario (format "wpg-scenario 1"), all of it, and checks it against the robot: feet
