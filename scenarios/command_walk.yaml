@@ -21,9 +21,16 @@ command:
     - {t: 3.0, vx: 0.25, vy: 0.0,  omega: 0.15}
     - {t: 6.5, vx: 0.0,  vy: 0.05, omega: 0.0}
     - {t: 9.0, vx: 0.0,  vy: 0.0,  omega: 0.0}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 8.7     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 22.1  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 8.9     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 22.2 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.352   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.276  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 8.7     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 21.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.353   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.276  # ankle flexion distance to its limits

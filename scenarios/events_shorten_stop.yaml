@@ -37,9 +37,16 @@ events:
     from_step: 5
     steps:
       - {side: left,  x: 1.15, y: 0.10,  duration: 0.8}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 8.8     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 23.4  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 8.8     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23.7 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.333   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.256  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9       # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.332   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.256  # ankle flexion distance to its limits

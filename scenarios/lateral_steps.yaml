@@ -16,9 +16,16 @@ steps:
   - {side: left,  x: 0.0, y: 0.25,  duration: 0.9}
   - {side: right, x: 0.0, y: -0.10, duration: 0.9}
   - {side: left,  x: 0.0, y: 0.10,  duration: 0.9}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 8.3     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 20.6  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 0.7      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 8.3     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 20.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.37    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.329  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.7      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 8.2     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 20.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.37    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.329  # ankle flexion distance to its limits

@@ -24,9 +24,16 @@ steps:
   - {side: right, x: 1.2992, y: 1.1546, yaw: 1.53589, duration: 0.8}
   - {side: left,  x: 1.0940, y: 1.3150, yaw: 1.67552, duration: 0.8}
   - {side: right, x: 1.2929, y: 1.3359, yaw: 1.67552, duration: 0.8}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 3.5     # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 9.4     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 23.4  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.01  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.4     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.387   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.312  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.4     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23   # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.388   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.312  # ankle flexion distance to its limits

@@ -26,9 +26,16 @@ disturbances:
     - {t: 3.0, gyro: [0.0, 0.0, 0.01], attitude: [0.005, 0.0, 0.0]}
   friction_patches:          # a 2 mm sheet on the floor: centre, size [m], sliding friction (floor: 1)
     - {name: ice, center: [1.05, 0.10], size: [0.4, 0.3], friction: 0.3}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 3       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 19.6     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 42.1  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 1.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 18.7    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 41.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.348   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.252  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 1.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 16.6    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 42   # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.346   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.253  # ankle flexion distance to its limits

@@ -20,9 +20,16 @@ steps:
   - {side: right, x:  0.0966, y: -0.0259, yaw: 1.3090, duration: 0.9}
   - {side: left,  x: -0.1000, y:  0.0000, yaw: 1.5708, duration: 0.9}
   - {side: right, x:  0.1000, y: -0.0000, yaw: 1.5708, duration: 0.9}
-expect:                        # closed loop, both collocation modes (tests label closed_loop)
-  max_torso_error_deg: 4       # |roll| and |pitch| of the IMU vs the plan
-  max_landing_error_mm: 9.1     # a landed foot vs the step as planned, from the other sole
-  max_zmp_tracking_rms_mm: 20.9  # measured (F/T) vs planned ZMP, each in its support's frame
-  min_knee_reserve_rad: 0.2    # knee flexion distance to its limits
-  min_ankle_reserve_rad: 0.15  # ankle flexion distance to its limits
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9       # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 21.1 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.451   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.37   # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.1     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 20.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.451   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.37   # ankle flexion distance to its limits

@@ -114,6 +114,9 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.check PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME cli.bounds_regression COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bounds_regression_test.sh
+                                              $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.bounds_regression PROPERTIES LABELS regression TIMEOUT 900)  # not sanitized: 60 runs
   add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cluster.slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})

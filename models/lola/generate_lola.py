@@ -74,6 +74,10 @@ def leg_joint(side, j, axis, rng):
 def leg(side, s):
     # s = +1 left, -1 right; frames: hip centre at (0, s*hip_y, 0) below the pelvis origin
     toe_x = heel_len - ankle_fwd     # toe joint ahead of the ankle (0.126)
+    # Self-collision: the legs' and feet's geoms collide with the ground (bit 1) and with the other
+    # leg's (left: contype bit 2, conaffinity bit 4; right the other way round), not with their own
+    # leg's; such a contact changes the dynamics, and sim::LimitMonitor reports it as a violation.
+    c = 'contype="3" conaffinity="4"' if s > 0 else 'contype="5" conaffinity="2"'
     return f'''
       <body name="{side}_hip_yaw_link" pos="0 {s*hip_y:.3f} 0">
         {leg_joint(side, "hip_yaw", "0 0 1", "-0.5 0.5")}
@@ -84,11 +88,11 @@ def leg(side, s):
           <body name="{side}_thigh">
             {leg_joint(side, "hip_pitch", "0 1 0", "-1.50 0.50")}
             <inertial pos="0 0 -0.18" mass="2.5" diaginertia="0.045 0.045 0.006"/>
-            <geom name="{side}_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body"/>
+            <geom name="{side}_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body" {c}/>
             <body name="{side}_shank" pos="0 0 -{L['l6']:.3f}">
               {leg_joint(side, "knee", "0 1 0", "0 2.2")}
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
-              <geom name="{side}_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
+              <geom name="{side}_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body" {c}/>
               <body name="{side}_ankle_link" pos="0 0 -{L['l5']:.3f}">
                 {leg_joint(side, "ankle_pitch", "0 1 0", "-0.90 0.60")}
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
@@ -96,14 +100,14 @@ def leg(side, s):
                   {leg_joint(side, "ankle_roll", "1 0 0", "-0.35 0.35")}
                   <site name="{side}_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="{side}_heel_geom" type="box" pos="{((heel_len - joint_gap)/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{(heel_len - joint_gap)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
+                  <geom name="{side}_heel_geom" type="box" pos="{((heel_len - joint_gap)/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{(heel_len - joint_gap)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole" {c}/>
                   <site name="{side}_sole_site" pos="{(foot_len/2 - ankle_fwd):.3f} 0 {-ankle_h:.3f}" size="0.005"/>
                   <site name="{side}_switch_heel_left" pos="{-ankle_fwd:.3f} {foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
                   <site name="{side}_switch_heel_right" pos="{-ankle_fwd:.3f} {-foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
                   <body name="{side}_toe" pos="{toe_x:.3f} 0 {-L['l4']:.3f}">
                     <joint name="{side}_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
                     <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="{side}_toe_geom" type="box" pos="{(foot_len-heel_len)/2:.3f} 0 {-L['l1']+sole:.3f}" size="{(foot_len-heel_len)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole"/>
+                    <geom name="{side}_toe_geom" type="box" pos="{(foot_len-heel_len)/2:.3f} 0 {-L['l1']+sole:.3f}" size="{(foot_len-heel_len)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole" {c}/>
                     <site name="{side}_toe_tip_site" pos="{foot_len-heel_len:.3f} 0 {-L['l1']:.3f}" size="0.005"/>
                     <site name="{side}_switch_toe_left" pos="{foot_len-heel_len:.3f} {foot_w/2:.3f} {-L['l1']:.3f}" size="{switch_r}" group="4"/>
                     <site name="{side}_switch_toe_right" pos="{foot_len-heel_len:.3f} {-foot_w/2:.3f} {-L['l1']:.3f}" size="{switch_r}" group="4"/>

@@ -81,11 +81,11 @@
           <body name="left_thigh">
             <joint name="left_hip_pitch" axis="0 1 0" range="-1.50 0.50" class="leg"/>
             <inertial pos="0 0 -0.18" mass="2.5" diaginertia="0.045 0.045 0.006"/>
-            <geom name="left_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body"/>
+            <geom name="left_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body" contype="3" conaffinity="4"/>
             <body name="left_shank" pos="0 0 -0.440">
               <joint name="left_knee" axis="0 1 0" range="0 2.2" class="leg"/>
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
-              <geom name="left_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
+              <geom name="left_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body" contype="3" conaffinity="4"/>
               <body name="left_ankle_link" pos="0 0 -0.440">
                 <joint name="left_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
@@ -93,14 +93,14 @@
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="left_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole"/>
+                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                   <site name="left_sole_site" pos="0.068 0 -0.100" size="0.005"/>
                   <site name="left_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="left_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
                   <body name="left_toe" pos="0.126 0 -0.080">
                     <joint name="left_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
                     <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="left_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole"/>
+                    <geom name="left_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                     <site name="left_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
                     <site name="left_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
                     <site name="left_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>
@@ -120,11 +120,11 @@
           <body name="right_thigh">
             <joint name="right_hip_pitch" axis="0 1 0" range="-1.50 0.50" class="leg"/>
             <inertial pos="0 0 -0.18" mass="2.5" diaginertia="0.045 0.045 0.006"/>
-            <geom name="right_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body"/>
+            <geom name="right_thigh_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.05" class="body" contype="5" conaffinity="2"/>
             <body name="right_shank" pos="0 0 -0.440">
               <joint name="right_knee" axis="0 1 0" range="0 2.2" class="leg"/>
               <inertial pos="0 0 -0.18" mass="2.0" diaginertia="0.035 0.035 0.004"/>
-              <geom name="right_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body"/>
+              <geom name="right_shank_geom" type="capsule" fromto="0 0 -0.03 0 0 -0.41" size="0.04" class="body" contype="5" conaffinity="2"/>
               <body name="right_ankle_link" pos="0 0 -0.440">
                 <joint name="right_ankle_pitch" axis="0 1 0" range="-0.90 0.60" class="leg"/>
                 <inertial pos="0 0 0" mass="0.2" diaginertia="0.0002 0.0002 0.0002"/>
@@ -132,14 +132,14 @@
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="right_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole"/>
+                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                   <site name="right_sole_site" pos="0.068 0 -0.100" size="0.005"/>
                   <site name="right_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="right_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
                   <body name="right_toe" pos="0.126 0 -0.080">
                     <joint name="right_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
                     <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="right_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole"/>
+                    <geom name="right_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                     <site name="right_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
                     <site name="right_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
                     <site name="right_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>

@@ -121,6 +121,15 @@ void LimitMonitor::record(double t, const Simulation& simulation, std::vector<Vi
            "rad");
     }
   }
+  for (int i = 0; i < d.ncon; ++i) {
+    const mjContact& c = d.contact[i];
+    if (c.dist > 0.0 || !simulation.isSelfContact(c)) continue;
+    const std::pair<int, int> pair = std::minmax(c.geom[0], c.geom[1]);
+    auto it = std::find_if(collisions_.begin(), collisions_.end(), [&](const auto& e) { return e.first == pair; });
+    if (it == collisions_.end()) it = collisions_.insert(collisions_.end(), {pair, -1});
+    const std::string what = std::string("self-collision: ") + mj_id2name(&m, mjOBJ_GEOM, pair.first) + " with";
+    note(violations, it->second, what.c_str(), mj_id2name(&m, mjOBJ_GEOM, pair.second), t, -c.dist * 1e3, "mm");
+  }
   for (int a = 0; a < m.nu; ++a) {
     const auto k = static_cast<std::size_t>(a);
     const double f = d.actuator_force[a], low = m.actuator_forcerange[2 * a], high = m.actuator_forcerange[2 * a + 1];

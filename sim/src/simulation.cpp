@@ -305,6 +305,11 @@ ImuReading Simulation::imu() const {
   return r;
 }
 
+bool Simulation::isSelfContact(const mjContact& contact) const {
+  return model_->body_rootid[model_->geom_bodyid[contact.geom[0]]] == rootBody_ &&
+         model_->body_rootid[model_->geom_bodyid[contact.geom[1]]] == rootBody_;
+}
+
 bool Simulation::isFootGeom(int geom) const {
   for (const auto& segments : footGeoms_) {
     for (const auto& segment : segments) {
@@ -352,7 +357,7 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& k = data_->contact[i];
-    if (!isFootGeom(k.geom[0]) && !isFootGeom(k.geom[1])) continue;
+    if ((!isFootGeom(k.geom[0]) && !isFootGeom(k.geom[1])) || isSelfContact(k)) continue;  // the ground's only
     mjtNum local[6];
     mj_contactForce(model_.get(), data_.get(), i, local);
     // The contact frame's rows are its axes (normal first); the force acts on geom2 along +normal.
@@ -427,7 +432,7 @@ FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
   }
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& k = data_->contact[i];
-    if (k.dist > 0.0) continue;
+    if (k.dist > 0.0 || isSelfContact(k)) continue;  // legs touching each other: a violation, no fall
     for (int geom : {k.geom[0], k.geom[1]}) {
       const bool robot = model_->body_rootid[model_->geom_bodyid[geom]] == rootBody_;
       if (robot && !isFootGeom(geom)) {

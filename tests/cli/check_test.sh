@@ -8,7 +8,8 @@ set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 flat="$root/scenarios/flat_10_steps.yaml"
 # A bound no walk keeps, and a push no walk survives.
-sed 's/^name: flat_10_steps/name: tight/; s/^  max_torso_error_deg: 3 /  max_torso_error_deg: 0.05 /' "$flat" >"$work/tight.yaml"
+sed 's/^name: flat_10_steps/name: tight/; s/^    max_torso_error_deg: [0-9.]* /    max_torso_error_deg: 0.05 /' "$flat" >"$work/tight.yaml"
+check "the tight copy: both modes' bound" test "$(grep -c '^    max_torso_error_deg: 0.05 ' "$work/tight.yaml")" -eq 2
 sed 's/^name: flat_10_steps/name: pushed/' "$flat" >"$work/pushed.yaml"
 printf 'disturbances:\n  pushes:\n    - {t: 2.0, duration: 0.2, body: torso, force: [0.0, 600.0, 0.0]}\n' >>"$work/pushed.yaml"
 

@@ -30,7 +30,7 @@ scenario: $root/scenarios/flat_10_steps.yaml
 sensors: ideal
 until: 0.4
 axes:
-  - {name: bound, file: scenario, path: "expect.max_torso_error_deg", values: [0.00001, 30]}
+  - {name: bound, file: scenario, path: "expect.quintic.max_torso_error_deg", values: [0.00001, 30]}
 YAML
 "$wpg" sweep "$work/violated.yaml" --out "$work/violated" --jobs 2 >"$work/vlog" 2>&1
 check "a sweep with violations exits 0" test $? -eq 0

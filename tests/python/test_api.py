@@ -89,6 +89,30 @@ def test_landings_hold_the_drift_and_the_steps_as_made():
     assert np.all(np.abs(landings["yaw_offset"]) < np.radians(2.0)) and np.any(landings["yaw_offset"] != 0.0)
 
 
+def test_the_verdict_is_wpg_sims_with_the_modes_bounds():
+    """Run.summary's verdict and violations: the scenario's expect: bounds of the run's mode judge it
+    (Scenario.expect per mode), as `wpg sim` does."""
+    flat = wpg.load_scenario(scenario("flat_10_steps"))
+    assert set(flat.expect) == {"quintic", "cubic"} and "max_torso_error_deg" in flat.expect["cubic"]
+    walked = wpg.simulate(flat, log_every=0, until=3.0)
+    assert walked.summary["verdict"] == "walked" and walked.summary["violations"] == 0
+    text = open(scenario("flat_10_steps")).read()
+    tight = re.sub(r"(  cubic:\n    max_torso_error_deg:) [0-9.]+", r"\1 0.01", text)
+    assert tight != text
+    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), "wpg_tight_%d.yaml" % os.getpid())
+    with open(path, "w") as f:
+        f.write(tight)
+    try:
+        s = wpg.load_scenario(path)
+        assert s.expect["cubic"]["max_torso_error_deg"] == 0.01 and s.expect["quintic"]["max_torso_error_deg"] > 0.01
+        cubic = wpg.simulate(s, collocation="cubic", log_every=0, until=3.0)
+        quintic = wpg.simulate(s, collocation="quintic", log_every=0, until=3.0)
+    finally:
+        os.remove(path)
+    assert cubic.summary["verdict"] == "violated" and cubic.summary["violations"] == 1
+    assert quintic.summary["verdict"] == "walked"
+
+
 def test_runs_are_deterministic():
     s = wpg.load_scenario(scenario("flat_10_steps"))
     a, b = (wpg.simulate(s, until=1.0, log_every=10) for _ in range(2))

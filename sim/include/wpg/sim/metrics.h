@@ -137,7 +137,8 @@ std::string verdictLine(const RunSummary& r);
 
 /// The limits a run must keep besides its scenario's bounds (ViolationCriteria), watched a tick at
 /// a time: every limited hinge's link side (motor + spring deflection) against its range, every
-/// force-limited actuator against its forcerange.
+/// force-limited actuator against its forcerange, and any contact between two of the robot's
+/// geoms (a self-collision: its size the deepest penetration [mm]).
 class LimitMonitor {
  public:
   LimitMonitor(const Simulation& simulation, const ViolationCriteria& criteria);
@@ -149,6 +150,7 @@ class LimitMonitor {
   std::vector<int> limited_, rangeViolation_;  // the limited joints (motor side ids), their violation or -1
   std::vector<double> saturatedSince_;         // per actuator: plan time its torque limit was reached, or NaN
   std::vector<int> torqueViolation_;           // per actuator: its violation or -1
+  std::vector<std::pair<std::pair<int, int>, int>> collisions_;  // (geom pair, its violation)
 };
 
 /// Accumulates the metrics of one run, a control tick at a time (plan time >= 0).

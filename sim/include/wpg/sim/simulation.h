@@ -140,6 +140,8 @@ class Simulation {
   double linkAngle(int joint) const;
   /// The spring hinge of a joint (-1: rigid).
   int springOf(int joint) const { return springs_[joint]; }
+  /// A contact between two of the robot's own geoms (the legs and feet collide with each other).
+  bool isSelfContact(const mjContact& contact) const;
   /// True when the model has series-elastic joints.
   bool elastic() const {
     return std::any_of(springs_.begin(), springs_.end(), [](int s) { return s >= 0; });
