@@ -1,37 +1,38 @@
 # Turning on the spot by 180 degrees to the left, 15 degrees per step; the torso turns with the feet.
+# The soles on a circle of 0.11 m about the turn's centre: at 0.10 the turning heel touched the other sole.
 format: wpg-scenario 1
 name: turn_180
 description: a 180 degree turn on the spot in steps of 15 degrees
 step_height: 0.03
 final_double_support: 1.0
 start:
-  left:  {x: 0.0, y: 0.10}
-  right: {x: 0.0, y: -0.10}
+  left:  {x: 0.0, y: 0.11}
+  right: {x: 0.0, y: -0.11}
 steps:
-  - {side: left,  x: -0.0259, y: 0.0966, yaw: 0.26180, duration: 0.9}
-  - {side: right, x: 0.0259, y: -0.0966, yaw: 0.26180, duration: 0.9}
-  - {side: left,  x: -0.0500, y: 0.0866, yaw: 0.52360, duration: 0.9}
-  - {side: right, x: 0.0500, y: -0.0866, yaw: 0.52360, duration: 0.9}
-  - {side: left,  x: -0.0707, y: 0.0707, yaw: 0.78540, duration: 0.9}
-  - {side: right, x: 0.0707, y: -0.0707, yaw: 0.78540, duration: 0.9}
-  - {side: left,  x: -0.0866, y: 0.0500, yaw: 1.04720, duration: 0.9}
-  - {side: right, x: 0.0866, y: -0.0500, yaw: 1.04720, duration: 0.9}
-  - {side: left,  x: -0.0966, y: 0.0259, yaw: 1.30900, duration: 0.9}
-  - {side: right, x: 0.0966, y: -0.0259, yaw: 1.30900, duration: 0.9}
-  - {side: left,  x: -0.1000, y: 0.0000, yaw: 1.57080, duration: 0.9}
-  - {side: right, x: 0.1000, y: -0.0000, yaw: 1.57080, duration: 0.9}
-  - {side: left,  x: -0.0966, y: -0.0259, yaw: 1.83260, duration: 0.9}
-  - {side: right, x: 0.0966, y: 0.0259, yaw: 1.83260, duration: 0.9}
-  - {side: left,  x: -0.0866, y: -0.0500, yaw: 2.09440, duration: 0.9}
-  - {side: right, x: 0.0866, y: 0.0500, yaw: 2.09440, duration: 0.9}
-  - {side: left,  x: -0.0707, y: -0.0707, yaw: 2.35619, duration: 0.9}
-  - {side: right, x: 0.0707, y: 0.0707, yaw: 2.35619, duration: 0.9}
-  - {side: left,  x: -0.0500, y: -0.0866, yaw: 2.61799, duration: 0.9}
-  - {side: right, x: 0.0500, y: 0.0866, yaw: 2.61799, duration: 0.9}
-  - {side: left,  x: -0.0259, y: -0.0966, yaw: 2.87979, duration: 0.9}
-  - {side: right, x: 0.0259, y: 0.0966, yaw: 2.87979, duration: 0.9}
-  - {side: left,  x: -0.0000, y: -0.1000, yaw: 3.14159, duration: 0.9}
-  - {side: right, x: 0.0000, y: 0.1000, yaw: 3.14159, duration: 0.9}
+  - {side: left,  x: -0.0285, y: 0.1063, yaw: 0.26180, duration: 0.9}
+  - {side: right, x: 0.0285, y: -0.1063, yaw: 0.26180, duration: 0.9}
+  - {side: left,  x: -0.0550, y: 0.0953, yaw: 0.52360, duration: 0.9}
+  - {side: right, x: 0.0550, y: -0.0953, yaw: 0.52360, duration: 0.9}
+  - {side: left,  x: -0.0778, y: 0.0778, yaw: 0.78540, duration: 0.9}
+  - {side: right, x: 0.0778, y: -0.0778, yaw: 0.78540, duration: 0.9}
+  - {side: left,  x: -0.0953, y: 0.0550, yaw: 1.04720, duration: 0.9}
+  - {side: right, x: 0.0953, y: -0.0550, yaw: 1.04720, duration: 0.9}
+  - {side: left,  x: -0.1063, y: 0.0285, yaw: 1.30900, duration: 0.9}
+  - {side: right, x: 0.1063, y: -0.0285, yaw: 1.30900, duration: 0.9}
+  - {side: left,  x: -0.1100, y: 0.0000, yaw: 1.57080, duration: 0.9}
+  - {side: right, x: 0.1100, y: -0.0000, yaw: 1.57080, duration: 0.9}
+  - {side: left,  x: -0.1063, y: -0.0285, yaw: 1.83260, duration: 0.9}
+  - {side: right, x: 0.1063, y: 0.0285, yaw: 1.83260, duration: 0.9}
+  - {side: left,  x: -0.0953, y: -0.0550, yaw: 2.09440, duration: 0.9}
+  - {side: right, x: 0.0953, y: 0.0550, yaw: 2.09440, duration: 0.9}
+  - {side: left,  x: -0.0778, y: -0.0778, yaw: 2.35619, duration: 0.9}
+  - {side: right, x: 0.0778, y: 0.0778, yaw: 2.35619, duration: 0.9}
+  - {side: left,  x: -0.0550, y: -0.0953, yaw: 2.61799, duration: 0.9}
+  - {side: right, x: 0.0550, y: 0.0953, yaw: 2.61799, duration: 0.9}
+  - {side: left,  x: -0.0285, y: -0.1063, yaw: 2.87979, duration: 0.9}
+  - {side: right, x: 0.0285, y: 0.1063, yaw: 2.87979, duration: 0.9}
+  - {side: left,  x: -0.0000, y: -0.1100, yaw: 3.14159, duration: 0.9}
+  - {side: right, x: 0.0000, y: 0.1100, yaw: 3.14159, duration: 0.9}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan

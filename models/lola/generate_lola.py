@@ -44,9 +44,15 @@ SPRING = {"hip_yaw": 3e4, "hip_roll": 3e4, "hip_pitch": 3e4, "knee": 3e4, "ankle
 SPRING_DAMPING = 40.0
 # The motor-side position servo of an elastic joint: LOLA's cascaded servos (current, speed and
 # position loops above 2 kHz) hold the motor side stiffly; kp 3e4 N m/rad against the reflected
-# rotor inertia 0.2 kg m^2 is a 62 Hz servo, damping ratio 0.65 with the velocity feedback
-# 100 N m s/rad. The rigid model's kp 1e4 stands for servo and gear together.
+# rotor inertia 0.2 kg m^2 is a 62 Hz servo, damping ratio 0.65 with the velocity feedback kv
+# 100 N m s/rad (estimates). The velocity loop follows the target's rate (sim::Simulation::setTargets
+# feeds it forward), as a cascaded servo's speed loop does: it damps the tracking error, not the
+# motion. (As joint damping it braked the motion itself: 350 N m against a swing knee at 3.5 rad/s,
+# the drive at its limit while the link carried 5 N m.) The motor hinge has no damping of its own:
+# the gear's friction comes from the drive model (sensors.yaml, drives:). The rigid model's kp 1e4
+# and damping 100 stand for servo and gear together.
 SERVO_KP = 3e4
+SERVO_KV = 100.0
 
 # Sole pads (both models). The contact is the pad's: the floor and the terrain carry solmix 0
 # (sim/src/simulation.cpp), so MuJoCo uses the pad's solref/solimp alone (before: pad 4 ms mixed
@@ -158,13 +164,17 @@ def write(elastic, filename):
     integrator = "implicit" if elastic else "Euler"
     sensed = names + springs
     elastic_defaults = f'''    <default class="elastic_leg">
-      <joint damping="100" armature="0.2"/>
-      <position kp="{SERVO_KP:g}" forcerange="-400 400"/>
+      <joint damping="0" armature="0.2"/>
+      <position kp="{SERVO_KP:g}" kv="{SERVO_KV:g}" forcerange="-400 400"/>
     </default>
     <default class="spring">
       <joint damping="{SPRING_DAMPING:g}" armature="{SPRING_ARMATURE:g}" limited="false"/>
     </default>
 ''' if elastic else ""
+    # The rigid leg joints: in lola.xml servo and gear in one (damping 100 on the joint); in the
+    # compliant robot only the toes, whose servos follow the target's rate like the others'.
+    leg_servo = ('<joint damping="0" armature="0.2"/>\n      <position kp="10000" kv="100" forcerange="-400 400"/>'
+                 if elastic else '<joint damping="100" armature="0.2"/>\n      <position kp="10000" forcerange="-400 400"/>')
     hip_z = ankle_h + L['l5'] + L['l6']   # 0.98 with straight legs
     bend = 0.25
     pose = {n: 0.0 for n in names}
@@ -200,8 +210,7 @@ def write(elastic, filename):
     <joint damping="2" armature="0.05" limited="true"/>
     <position kp="3000" forcelimited="true" forcerange="-300 300"/>
     <default class="leg">
-      <joint damping="100" armature="0.2"/>
-      <position kp="10000" forcerange="-400 400"/>
+      {leg_servo}
     </default>
 {elastic_defaults}    <default class="arm">
       <joint damping="1" armature="0.02"/>

@@ -18,12 +18,12 @@
     <joint damping="2" armature="0.05" limited="true"/>
     <position kp="3000" forcelimited="true" forcerange="-300 300"/>
     <default class="leg">
-      <joint damping="100" armature="0.2"/>
-      <position kp="10000" forcerange="-400 400"/>
+      <joint damping="0" armature="0.2"/>
+      <position kp="10000" kv="100" forcerange="-400 400"/>
     </default>
     <default class="elastic_leg">
-      <joint damping="100" armature="0.2"/>
-      <position kp="30000" forcerange="-400 400"/>
+      <joint damping="0" armature="0.2"/>
+      <position kp="30000" kv="100" forcerange="-400 400"/>
     </default>
     <default class="spring">
       <joint damping="40" armature="0.002" limited="false"/>

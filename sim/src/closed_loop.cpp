@@ -54,7 +54,7 @@ struct ClosedLoop::State {
         controller(controllerModelPath(options, simulation), pattern, robot, options.parameters.controller),
         substeps(substepsOf(controller.period(), simulation)),
         sensors(simulation, options.sensors),
-        initialTargets(Eigen::Map<const Eigen::VectorXd>(simulation.data().ctrl, simulation.model().nu)),
+        initialTargets(simulation.targets()),
         actuators(options.sensors.actuatorDelay, initialTargets),
         metrics(simulation, pattern, options.parameters.controller.stabilizer.minLoad, options.parameters.violations),
         disturbances(simulation.world().disturbances, simulation),

@@ -60,7 +60,7 @@ void RunLog::record(const StepRecord& r) {
   add(r.plan->zmp.x()), add(r.plan->zmp.y()), add(zmp ? zmp->x() : NAN), add(zmp ? zmp->y() : NAN);
   add(desired.x()), add(desired.y()), add(tilt.x()), add(tilt.y());
   for (int i = 0; i < mm.nu; ++i) add(s.linkAngle(mm.actuator_trnid[2 * i]));
-  for (int i = 0; i < mm.nu; ++i) add(s.data().ctrl[i]);
+  for (int i = 0; i < mm.nu; ++i) add(s.targets()[i]);
   for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
     const Wrench w = s.footWrench(side);
     const FootContact c = s.contact(side);

@@ -132,6 +132,17 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
       springs_[joint(name.substr(0, name.size() - suffix.size()))] = j;
   }
 
+  // The servos: the keyframe's targets; velocity feedback where the actuator has it (kv: biasprm[2]).
+  targets_ = Eigen::Map<const Eigen::VectorXd>(data_->ctrl, model_->nu);
+  targetRate_ = Eigen::VectorXd::Zero(model_->nu);
+  servoLead_ = Eigen::VectorXd::Zero(model_->nu);
+  for (int a = 0; a < model_->nu; ++a) {
+    const mjtNum kp = model_->actuator_gainprm[mjNGAIN * a], kv = -model_->actuator_biasprm[mjNBIAS * a + 2];
+    const bool servo = model_->actuator_gaintype[a] == mjGAIN_FIXED && model_->actuator_biastype[a] == mjBIAS_AFFINE &&
+                       kp > 0.0 && model_->actuator_biasprm[mjNBIAS * a + 1] == -kp;
+    if (servo) servoLead_[a] = kv / kp;
+  }
+
   for (int s = 0; s < 2; ++s) {
     for (int segment = 0; segment < 2; ++segment) {
       const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
@@ -199,7 +210,12 @@ void Simulation::setTargets(const Eigen::VectorXd& targets) {
     throw InvalidArgumentError("setTargets: " + std::to_string(targets.size()) + " targets for " +
                                std::to_string(model_->nu) + " actuators");
   }
-  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets[i];
+  const double dt = data_->time - targetTime_;
+  if (targetTime_ >= 0.0 && dt > 0.0) targetRate_ = (targets - targets_) / dt;
+  if (targetTime_ < 0.0) targetRate_.setZero();
+  targets_ = targets;
+  targetTime_ = data_->time;
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets_[i] + servoLead_[i] * targetRate_[i];
 }
 
 int Simulation::actuator(const std::string& name) const {

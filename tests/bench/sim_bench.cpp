@@ -132,12 +132,12 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
   mjtNum timers[mjNTIMER] = {};
   for (auto _ : state) {
     // The closed loop, with the controls it sends recorded: at each tick, before the controller
-    // answers, ctrl holds the targets the tick's physics steps ran with.
+    // answers, the simulation holds the targets the tick's physics steps ran with.
     std::vector<Eigen::VectorXd> controls;
     wpg::sim::Simulation loop(model, run.file.world);
     wpg::sim::ClosedLoopOptions options = run.options;
     options.onTick = [&](const wpg::controllers::SensorReadings&, const wpg::controllers::JointCommands&) {
-      controls.push_back(Eigen::Map<const Eigen::VectorXd>(loop.data().ctrl, loop.model().nu));
+      controls.push_back(loop.targets());
     };
     controls.reserve(20000);
     auto start = std::chrono::steady_clock::now();

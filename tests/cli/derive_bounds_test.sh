@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/study/derive_bounds.py (the expect: bounds by rule, docs/results.md) end to end on one
 # scenario and one key: a header, a separator and a row per mode whose derived bound is the rule's
-# on the values the row shows (1.3 x the largest, no tighter than mean + 4 sd, rounded up to 0.1 mm)
+# on the values the row shows (1.3 x the largest, no tighter than mean + 4 sd, rounded up to 0.1 mm;
+# the row shows 3 significant digits, so the rule on what rounds to them)
 # and whose largest value is a run's `wpg sim --seed` in that mode; the section it writes (a block
 # per mode) is one wpg reads, with the bounds given; bad arguments exit 2; without --write no file
 # changes.
@@ -19,10 +20,14 @@ for mode in quintic cubic; do
   check "the rule on the row's values ($row)" /usr/bin/python3 - "$row" <<'PY'
 import math, re, sys
 cells = [c.strip() for c in sys.argv[1].split("|")[1:-1]]
-largest = float(cells[3].split("–")[1])
+text = cells[3].split("–")[1]
+largest = float(text)
 mean, sd = (float(x) for x in re.split(r" ± ", cells[4]))
-expected = math.ceil(max(1.3 * largest, mean + 4 * sd) * 10 - 1e-6) / 10
-sys.exit(0 if abs(float(cells[6]) - expected) < 0.051 else 1)
+# The table shows the values to 3 significant digits: the rule on either end of what rounds to them.
+half = 0.5 * 10 ** (math.floor(math.log10(abs(largest))) - 2)
+rule = lambda x, m: math.ceil(max(1.3 * x, m + 4 * sd) * 10 - 1e-6) / 10
+low, high = rule(largest - half, mean - half), rule(largest + half, mean + half)
+sys.exit(0 if low - 1e-9 <= float(cells[6]) <= high + 1e-9 else 1)
 PY
   values=""
   for seed in 1 2; do

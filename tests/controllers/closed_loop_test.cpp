@@ -116,12 +116,12 @@ TEST(Latency, EachDelayKindRunsInTheLoopByWholeTicks) {
     Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
     ClosedLoopOptions o = shippedOptions(true);
     o.sensors.sensorDelay = d.sensor, o.sensors.actuatorDelay = d.actuator;
-    const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(sim.data().ctrl, sim.model().nu);
+    const Eigen::VectorXd start = sim.targets();
     std::vector<double> age;  // simulated time - the reading's time stamp [s], per controller tick
     std::vector<Eigen::VectorXd> commanded, atServos;
     o.onTick = [&](const controllers::SensorReadings& r, const controllers::JointCommands& c) {
       age.push_back(sim.time() - r.t);
-      atServos.push_back(Eigen::Map<const Eigen::VectorXd>(sim.data().ctrl, sim.model().nu));  // the last tick's
+      atServos.push_back(sim.targets());  // the last tick's
       commanded.push_back(c.position);
     };
     const RunSummary r = runClosedLoop(pattern, robot, sim, o);

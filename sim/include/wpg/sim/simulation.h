@@ -116,8 +116,13 @@ class Simulation {
   /// so after a step they show the state one time step ago (after mj_forward: now).
   double sensorTime() const { return sensorTime_; }
 
-  /// Position targets of the actuators, in the model's actuator order [rad].
+  /// Position targets of the actuators, in the model's actuator order [rad]. A servo with velocity
+  /// feedback (a position actuator with kv) tracks the targets' rate too: its control is
+  /// q_d + (kv / kp) qdot_d, so that its force kp (q_d - q) + kv (qdot_d - qdot) damps the error, not
+  /// the motion; qdot_d is the targets' change since the last call over the time between [rad/s].
   void setTargets(const Eigen::VectorXd& targets);
+  /// The position targets the servos hold (the keyframe's until setTargets) [rad].
+  const Eigen::VectorXd& targets() const { return targets_; }
   /// Index of the actuator, joint, sensor or site of that name (controllers::modelId: InputError
   /// naming the model and the name if there is none).
   int actuator(const std::string& name) const;
@@ -216,6 +221,9 @@ class Simulation {
   int rootBody_ = -1;
   std::vector<int> springs_;  // per joint: its spring hinge, or -1
   double sensorTime_ = 0.0;
+  Eigen::VectorXd targets_, targetRate_;  // [rad], [rad/s]
+  Eigen::VectorXd servoLead_;             // per actuator: kv / kp [s] (0: no velocity feedback)
+  double targetTime_ = -1.0;              // of the last setTargets [s] (negative: none yet)
 };
 
 }  // namespace wpg::sim
