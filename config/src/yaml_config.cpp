@@ -249,30 +249,55 @@ int ticks(const Field& f) {
   return static_cast<int>(v);
 }
 
+sim::DriveParameters parseDrives(const Field& f) {
+  f.onlyKeys({"coulomb_friction", "viscous_friction", "backlash", "no_load_speed", "corner_speed"});
+  sim::DriveParameters d;
+  d.coulombFriction = f["coulomb_friction"].number("N m", 0.0, 1000.0);
+  d.viscousFriction = f["viscous_friction"].number("N m s/rad", 0.0, 1000.0);
+  d.backlash = f["backlash"].number("rad", 0.0, 0.1);
+  d.noLoadSpeed = f["no_load_speed"].number("rad/s", 0.0, 1000.0);
+  d.cornerSpeed = f["corner_speed"].number("rad/s", 0.0, 1000.0);
+  if (d.noLoadSpeed > 0.0 && !(d.cornerSpeed < d.noLoadSpeed)) {
+    f["corner_speed"].fail("expected less than no_load_speed (" + f["no_load_speed"].node().Scalar() + ")");
+  }
+  return d;
+}
+
 }  // namespace
 
 sim::SensorModelParameters parseSensorParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-sensors 1");
-  top.onlyKeys({"format", "seed", "encoders", "imu", "force_torque", "contact_switches", "delay"});
+  top.onlyKeys({"format", "seed", "encoders", "imu", "force_torque", "contact_switches", "delay", "drives"});
   sim::SensorModelParameters p;
   const double seed = top["seed"].number("1", 0.0, 9007199254740992.0);
   if (seed != std::floor(seed)) top["seed"].fail("expected a whole number");
   p.seed = static_cast<std::uint64_t>(seed);
   const Field enc = top["encoders"];
-  enc.onlyKeys({"resolution", "noise", "rate_noise"});
+  enc.onlyKeys({"resolution", "noise", "rate_noise", "offset"});
   p.encoderResolution = enc["resolution"].number("rad", 0.0, 0.1);
   p.encoderNoise = enc["noise"].number("rad", 0.0, 0.1);
   p.encoderRateNoise = enc["rate_noise"].number("rad/s", 0.0, 10.0);
+  p.encoderOffset = enc["offset"].number("rad", 0.0, 0.1);
   const Field imu = top["imu"];
-  imu.onlyKeys({"attitude_noise", "gyro_noise", "gyro_bias_walk", "accelerometer_noise"});
+  imu.onlyKeys({"attitude_noise", "attitude_bias", "attitude_bias_walk", "misalignment", "gyro_noise", "gyro_bias_walk",
+                "accelerometer_noise", "accelerometer_bias"});
   p.attitudeNoise = imu["attitude_noise"].number("rad", 0.0, 0.5);
+  p.attitudeBias = imu["attitude_bias"].number("rad", 0.0, 0.5);
+  p.attitudeBiasWalk = imu["attitude_bias_walk"].number("rad/sqrt(s)", 0.0, 0.1);
+  p.misalignment = imu["misalignment"].number("rad", 0.0, 0.5);
   p.gyroNoise = imu["gyro_noise"].number("rad/s", 0.0, 10.0);
   p.gyroBiasWalk = imu["gyro_bias_walk"].number("rad/s/sqrt(s)", 0.0, 1.0);
   p.accelerometerNoise = imu["accelerometer_noise"].number("m/s^2", 0.0, 100.0);
+  p.accelerometerBias = imu["accelerometer_bias"].number("m/s^2", 0.0, 10.0);
   const Field ft = top["force_torque"];
-  ft.onlyKeys({"force_noise", "torque_noise", "cutoff"});
+  ft.onlyKeys(
+      {"force_noise", "torque_noise", "force_offset", "torque_offset", "force_drift", "torque_drift", "cutoff"});
   p.forceNoise = ft["force_noise"].number("N", 0.0, 1000.0);
   p.torqueNoise = ft["torque_noise"].number("N m", 0.0, 100.0);
+  p.forceOffset = ft["force_offset"].number("N", 0.0, 1000.0);
+  p.torqueOffset = ft["torque_offset"].number("N m", 0.0, 100.0);
+  p.forceDrift = ft["force_drift"].number("N/sqrt(s)", 0.0, 100.0);
+  p.torqueDrift = ft["torque_drift"].number("N m/sqrt(s)", 0.0, 10.0);
   p.ftCutoff = ft["cutoff"].number("Hz", 0.0, 1e6);
   const Field sw = top["contact_switches"];
   sw.onlyKeys({"force"});
@@ -281,6 +306,7 @@ sim::SensorModelParameters parseSensorParameters(const std::string& text, const 
   delay.onlyKeys({"sensor_ticks", "actuator_ticks"});
   p.sensorDelay = ticks(delay["sensor_ticks"]);
   p.actuatorDelay = ticks(delay["actuator_ticks"]);
+  p.drives = parseDrives(top["drives"]);
   return p;
 }
 

@@ -33,8 +33,11 @@ double GaussianNoise::next() {
   return r * std::cos(2.0 * M_PI * u2);
 }
 
+// The per-run generator's seed: another stream than the white noise's for the same seed.
+constexpr std::uint64_t kCalibrationStream = 0x9e3779b97f4a7c15ULL;
+
 SensorModel::SensorModel(const Simulation& s, const SensorModelParameters& parameters)
-    : p_(parameters), noise_(parameters.seed) {
+    : p_(parameters), noise_(parameters.seed), calibration_(parameters.seed ^ kCalibrationStream) {
   if (p_.sensorDelay < 0 || p_.actuatorDelay < 0) throw InvalidArgumentError("SensorModel: negative delay");
   const mjModel& m = s.model();
   for (int a = 0; a < m.nu; ++a) {
@@ -56,10 +59,27 @@ SensorModel::SensorModel(const Simulation& s, const SensorModelParameters& param
     torque_[f] = s.sensor(side + "_ankle_torque");
     for (int c = 0; c < 4; ++c) switches_[f][c] = s.sensor(side + "_switch_" + controllers::kSoleCornerNames[c]);
   }
+  drawCalibration();
   controllers::SensorReadings empty;
   empty.q.resize(m.nu);
   empty.qdot.resize(m.nu);
   delayLine_.assign(static_cast<std::size_t>(p_.sensorDelay) + 1, empty);
+}
+
+// Every per-run error, always drawn in this order (a zero std gives a zero error).
+void SensorModel::drawCalibration() {
+  auto draw = [&](double std) { return std * calibration_.next(); };
+  auto draw3 = [&](double std) { return Eigen::Vector3d(draw(std), draw(std), draw(std)); };
+  encoderOffset_.resize(static_cast<Eigen::Index>(jointPos_.size()));
+  for (Eigen::Index a = 0; a < encoderOffset_.size(); ++a) encoderOffset_[a] = draw(p_.encoderOffset);
+  attitudeBias_.x() = draw(p_.attitudeBias);
+  attitudeBias_.y() = draw(p_.attitudeBias);
+  misalignment_ = rotation(draw3(p_.misalignment));
+  accelerometerBias_ = draw3(p_.accelerometerBias);
+  for (int f = 0; f < 2; ++f) {
+    forceZero_[f] = draw3(p_.forceOffset);
+    torqueZero_[f] = draw3(p_.torqueOffset);
+  }
 }
 
 void SensorModel::readIdeal(const Simulation& s, controllers::SensorReadings& r) const {
@@ -92,6 +112,13 @@ controllers::SensorReadings SensorModel::ideal(const Simulation& s) const {
   return r;
 }
 
+double SensorModel::noisy(double std) { return std > 0.0 ? std * noise_.next() : 0.0; }
+
+Eigen::Vector3d SensorModel::noisy3(double std) {
+  const double x = noisy(std), y = noisy(std);
+  return {x, y, noisy(std)};
+}
+
 // The ideal readings, then what the sensors add to them.
 void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
   readIdeal(s, r);
@@ -100,28 +127,20 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
   const long steps = reads_ > 0 ? std::max(1L, std::lround((r.t - lastTime_) / s.timestep())) : 1L;
   const double dt = static_cast<double>(steps) * s.timestep();
   lastTime_ = r.t;
-  auto noisy = [&](double std) { return std > 0.0 ? std * noise_.next() : 0.0; };
-  auto noisy3 = [&](double std) { return Eigen::Vector3d(noisy(std), noisy(std), noisy(std)); };
   for (int a = 0; a < r.q.size(); ++a) {
-    double q = r.q[a] + noisy(p_.encoderNoise);
+    double q = r.q[a] + encoderOffset_[a] + noisy(p_.encoderNoise);
     if (p_.encoderResolution > 0.0) q = p_.encoderResolution * std::round(q / p_.encoderResolution);
     r.q[a] = q;
     r.qdot[a] += noisy(p_.encoderRateNoise);
   }
-  // IMU: the gyro's bias walks; the attitude output drifts in yaw by the bias's vertical part.
-  const Eigen::Quaterniond truth = r.imu.orientation;
-  gyroBias_ += std::sqrt(dt) * noisy3(p_.gyroBiasWalk);
-  yawDrift_ += dt * (truth * gyroBias_).z();
-  r.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yawDrift_, Eigen::Vector3d::UnitZ())) * truth *
-                      rotation(noisy3(p_.attitudeNoise)) * rotation(faults_.attitudeBias);
-  r.imu.orientation.normalize();
-  r.imu.gyro += gyroBias_ + faults_.gyroBias + noisy3(p_.gyroNoise);
-  r.imu.accelerometer += noisy3(p_.accelerometerNoise);
+  measureImu(dt, r);
   // F/T: noise, then the sensor's first-order low-pass (cut-off ftCutoff).
   const double alpha = p_.ftCutoff > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * p_.ftCutoff * dt) : 1.0;
   for (int f = 0; f < 2; ++f) {
-    const Eigen::Vector3d force = r.feet[f].force + noisy3(p_.forceNoise);
-    const Eigen::Vector3d torque = r.feet[f].torque + noisy3(p_.torqueNoise);
+    forceZero_[f] += std::sqrt(dt) * noisy3(p_.forceDrift);
+    torqueZero_[f] += std::sqrt(dt) * noisy3(p_.torqueDrift);
+    const Eigen::Vector3d force = r.feet[f].force + forceZero_[f] + noisy3(p_.forceNoise);
+    const Eigen::Vector3d torque = r.feet[f].torque + torqueZero_[f] + noisy3(p_.torqueNoise);
     if (!filtered_) forceFilter_[f] = force, torqueFilter_[f] = torque;
     forceFilter_[f] += alpha * (force - forceFilter_[f]);
     torqueFilter_[f] += alpha * (torque - torqueFilter_[f]);
@@ -129,6 +148,26 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
     r.feet[f].torque = faults_.ftDropout[f] ? Eigen::Vector3d::Zero() : torqueFilter_[f];
   }
   filtered_ = true;
+}
+
+// The IMU: the sensor frame is the site's turned by the misalignment. The gyro's bias walks and
+// the attitude output drifts in yaw by its vertical part; roll and pitch, gravity-aided, carry
+// their bias (a tilt of the sensed vertical, walking too).
+void SensorModel::measureImu(double dt, controllers::SensorReadings& r) {
+  const Eigen::Quaterniond truth = r.imu.orientation * misalignment_;
+  gyroBias_ += std::sqrt(dt) * noisy3(p_.gyroBiasWalk);
+  yawDrift_ += dt * (truth * gyroBias_).z();
+  if (p_.attitudeBiasWalk > 0.0) {
+    attitudeBias_.x() += std::sqrt(dt) * noisy(p_.attitudeBiasWalk);
+    attitudeBias_.y() += std::sqrt(dt) * noisy(p_.attitudeBiasWalk);
+  }
+  const Eigen::Quaterniond tilt = rotation(Eigen::Vector3d(attitudeBias_.x(), attitudeBias_.y(), 0.0));
+  r.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yawDrift_, Eigen::Vector3d::UnitZ())) * tilt * truth *
+                      rotation(noisy3(p_.attitudeNoise)) * rotation(faults_.attitudeBias);
+  r.imu.orientation.normalize();
+  const Eigen::Matrix3d toSensor = misalignment_.conjugate().toRotationMatrix();
+  r.imu.gyro = toSensor * r.imu.gyro + gyroBias_ + faults_.gyroBias + noisy3(p_.gyroNoise);
+  r.imu.accelerometer = toSensor * r.imu.accelerometer + accelerometerBias_ + noisy3(p_.accelerometerNoise);
 }
 
 const controllers::SensorReadings* SensorModel::read(const Simulation& s) {

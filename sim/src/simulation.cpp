@@ -178,8 +178,56 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
 
 Simulation::~Simulation() = default;
 
+Eigen::Vector2d driveTorqueRange(double peakLow, double peakHigh, double speed, const DriveParameters& d) {
+  if (!(d.noLoadSpeed > 0.0)) return {peakLow, peakHigh};
+  // The motor's voltage line through (cornerSpeed, peak) and (noLoadSpeed, 0), for |speed|.
+  const double fraction = std::clamp((d.noLoadSpeed - std::abs(speed)) / (d.noLoadSpeed - d.cornerSpeed), 0.0, 1.0);
+  if (speed > 0.0) return {peakLow, fraction * peakHigh};
+  if (speed < 0.0) return {fraction * peakLow, peakHigh};
+  return {peakLow, peakHigh};
+}
+
+void Simulation::setDrives(const DriveParameters& drives) {
+  for (const Drive& d : drives_) {  // back to the MJCF's
+    model_->actuator_forcerange[2 * d.actuator] = d.peakLow;
+    model_->actuator_forcerange[2 * d.actuator + 1] = d.peakHigh;
+    data_->qfrc_applied[d.springDof] = 0.0;
+  }
+  drives_.clear();
+  driveParameters_ = drives;
+  for (int a = 0; a < model_->nu; ++a) {
+    const int joint = model_->actuator_trnid[2 * a];
+    const int spring = model_->actuator_trntype[a] == mjTRN_JOINT ? springs_[joint] : -1;
+    if (spring < 0) continue;
+    Drive d;
+    d.actuator = a;
+    d.motorDof = model_->jnt_dofadr[joint];
+    d.springDof = model_->jnt_dofadr[spring];
+    d.springQpos = model_->jnt_qposadr[spring];
+    d.stiffness = model_->jnt_stiffness[spring];
+    d.peakLow = model_->actuator_forcerange[2 * a];
+    d.peakHigh = model_->actuator_forcerange[2 * a + 1];
+    if (!model_->actuator_forcelimited[a]) d.peakLow = -mjMAXVAL, d.peakHigh = mjMAXVAL;
+    drives_.push_back(d);
+    model_->dof_frictionloss[d.motorDof] = drives.coulombFriction;
+    model_->dof_damping[d.motorDof] = drives.viscousFriction;
+  }
+}
+
+void Simulation::applyDrives() {
+  const double half = 0.5 * driveParameters_.backlash;
+  for (const Drive& d : drives_) {
+    // The play: -K dz(delta) = -K delta + K clamp(delta, -b/2, b/2); MuJoCo applies the first.
+    data_->qfrc_applied[d.springDof] = d.stiffness * std::clamp(data_->qpos[d.springQpos], -half, half);
+    const Eigen::Vector2d range = driveTorqueRange(d.peakLow, d.peakHigh, data_->qvel[d.motorDof], driveParameters_);
+    model_->actuator_forcerange[2 * d.actuator] = range[0];
+    model_->actuator_forcerange[2 * d.actuator + 1] = range[1];
+  }
+}
+
 void Simulation::step() {
   sensorTime_ = data_->time;
+  if (!drives_.empty()) applyDrives();
   mj_step(model_.get(), data_.get());
   checkPhysics();
 }

@@ -326,6 +326,14 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   EXPECT_GT(p.forceNoise, 0.0);
   EXPECT_GT(p.ftCutoff, 0.0);
   EXPECT_EQ(p.sensorDelay + p.actuatorDelay, 0) << "LOLA's I/O latency is below 1 ms: the loop's own tick";
+  // Every per-run error, walk and drive imperfection is on by default (issue 29).
+  for (double v : {p.encoderOffset, p.attitudeBias, p.attitudeBiasWalk, p.misalignment, p.accelerometerBias,
+                   p.forceOffset, p.torqueOffset, p.forceDrift, p.torqueDrift, p.drives.coulombFriction,
+                   p.drives.viscousFriction, p.drives.backlash, p.drives.noLoadSpeed}) {
+    EXPECT_GT(v, 0.0);
+  }
+  EXPECT_NEAR(p.drives.backlash, M_PI / 180.0 / 60.0, 1e-5) << "rad: 1 arcmin";
+  EXPECT_LT(p.drives.cornerSpeed, p.drives.noLoadSpeed);
   const sim::SensorModelParameters ideal = sim::SensorModelParameters::ideal();
   EXPECT_EQ(ideal.gyroNoise + ideal.forceNoise + ideal.encoderResolution + ideal.attitudeNoise, 0.0);
   EXPECT_EQ(ideal.sensorDelay + ideal.actuatorDelay, 0);
@@ -342,6 +350,10 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   expectError("cutoff: 200.0", "cutof: 200.0", {"unknown field 'cutof'"});
   expectError("seed: 1", "seed: 1.5", {"seed", "whole number"});
   expectError("  force: 10.0", "", {"contact_switches"});
+  expectError("  backlash: 2.9e-4", "  backlash: -1", {"drives.backlash"});
+  expectError("  corner_speed: 5.0", "  corner_speed: 9.5", {"drives.corner_speed", "less than no_load_speed"});
+  expectError("  misalignment: 8.7e-4", "", {"imu", "misalignment"});
+  expectError("  force_drift: 0.1", "  force_drift: x", {"force_torque.force_drift"});
 }
 
 }  // namespace

@@ -22,8 +22,30 @@ struct FallCriteria {
   double maxTilt = 0.6;
 };
 
-/// The sensor model between the simulated robot and its controller (sensor_model.h). All noise
-/// is white, Gaussian, independent per channel and drawn from one generator seeded by `seed`.
+/// The drives of the series-elastic leg joints as the simulation runs them (Simulation::setDrives):
+/// the gear's friction on the motor side, play in the spring, and the motor's torque-speed limit.
+/// The rigid model (no springs) has no drive model: it is the ideal robot.
+///
+/// | field           | unit      | meaning                                                            |
+/// |-----------------|-----------|--------------------------------------------------------------------|
+/// | coulombFriction | N m       | dry friction of the gear on the motor side, at the link (0: none)   |
+/// | viscousFriction | N m s/rad | viscous friction of the gear and bearings, at the link              |
+/// | backlash        | rad       | total play of the gear: the spring carries no torque within +-b/2   |
+/// | noLoadSpeed     | rad/s     | link speed at which the motor's torque reaches 0 (0: no limit)      |
+/// | cornerSpeed     | rad/s     | up to this speed the peak torque (forcerange) is available; above, |
+/// |                 |           | driving torque falls linearly to 0 at noLoadSpeed (braking: peak)   |
+struct DriveParameters {
+  double coulombFriction = 0.0;
+  double viscousFriction = 0.0;
+  double backlash = 0.0;
+  double noLoadSpeed = 0.0;
+  double cornerSpeed = 0.0;
+};
+
+/// The sensor model between the simulated robot and its controller (sensor_model.h), and the
+/// drives (DriveParameters). White noise is Gaussian, independent per channel and drawn from one
+/// generator seeded by `seed`; the per-run errors (biases, offsets, misalignment) are drawn once,
+/// at the start, from a second generator seeded by the same seed: each is N(0, std) per axis.
 ///
 /// | field               | unit        | meaning                                                   |
 /// |---------------------|-------------|-----------------------------------------------------------|
@@ -31,33 +53,54 @@ struct FallCriteria {
 /// | encoderResolution   | rad         | one encoder count: angles are quantised to it (0: off)    |
 /// | encoderNoise        | rad         | std of the angle noise                                    |
 /// | encoderRateNoise    | rad/s       | std of the joint velocity noise                           |
+/// | encoderOffset       | rad         | std of each joint's calibration offset, per run           |
 /// | attitudeNoise       | rad         | std of the IMU attitude noise, per axis                   |
+/// | attitudeBias        | rad         | std of the roll and pitch bias, per run                   |
+/// | attitudeBiasWalk    | rad/sqrt(s) | random walk of the roll and pitch bias                    |
+/// | misalignment        | rad         | std of the IMU's mounting rotation, per axis, per run     |
 /// | gyroNoise           | rad/s       | std of the gyro noise                                     |
 /// | gyroBiasWalk        | rad/s/sqrt(s) | gyro bias random walk; its vertical part drifts the yaw |
 /// | accelerometerNoise  | m/s^2       | std of the accelerometer noise                            |
+/// | accelerometerBias   | m/s^2       | std of the accelerometer bias, per axis, per run          |
 /// | forceNoise          | N           | std of the F/T force noise                                |
 /// | torqueNoise         | N m         | std of the F/T torque noise                               |
+/// | forceOffset         | N           | std of the F/T force zero offset, per axis, per run       |
+/// | torqueOffset        | N m         | std of the F/T torque zero offset, per axis, per run      |
+/// | forceDrift          | N/sqrt(s)   | random walk of the F/T force zero                         |
+/// | torqueDrift         | N m/sqrt(s) | random walk of the F/T torque zero                        |
 /// | ftCutoff            | Hz          | first-order low-pass of the F/T signals (0: none)         |
 /// | switchForce         | N           | a contact switch closes above this normal force           |
 /// | sensorDelay         | ticks       | readings reach the controller this many ticks late        |
 /// | actuatorDelay       | ticks       | commands reach the servos this many ticks late            |
+/// | drives              | -           | DriveParameters                                           |
 struct SensorModelParameters {
   std::uint64_t seed = 1;
   double encoderResolution = 0.0;
   double encoderNoise = 0.0;
   double encoderRateNoise = 0.0;
+  double encoderOffset = 0.0;
   double attitudeNoise = 0.0;
+  double attitudeBias = 0.0;
+  double attitudeBiasWalk = 0.0;
+  double misalignment = 0.0;
   double gyroNoise = 0.0;
   double gyroBiasWalk = 0.0;
   double accelerometerNoise = 0.0;
+  double accelerometerBias = 0.0;
   double forceNoise = 0.0;
   double torqueNoise = 0.0;
+  double forceOffset = 0.0;
+  double torqueOffset = 0.0;
+  double forceDrift = 0.0;
+  double torqueDrift = 0.0;
   double ftCutoff = 0.0;
   double switchForce = 10.0;
   int sensorDelay = 0;
   int actuatorDelay = 0;
+  DriveParameters drives;
 
-  /// No noise, no quantisation, no filter, no delay (the switches keep their force threshold).
+  /// No noise, bias, offset, quantisation, filter or delay, ideal drives (the switches keep their
+  /// force threshold).
   static SensorModelParameters ideal() { return {}; }
 };
 

@@ -1,9 +1,12 @@
 #pragma once
 // The robot's sensors between the simulation and the controller: the MJCF sensors (encoders,
 // IMU, ankle F/T, contact switches) read every tick and made into what LOLA's would deliver:
-// white noise per channel, the gyro's bias random walk (its vertical part drifts the IMU's yaw;
-// roll and pitch are gravity-aided and stay bounded), encoder quantisation, the F/T's first-order
-// low-pass, switches closing above a force, and a transport delay in ticks. The encoders read the
+// white noise per channel, the gyro's bias random walk (its vertical part drifts the IMU's yaw),
+// a roll/pitch bias (constant per run plus a random walk) of the IMU's gravity-aided attitude, its
+// mounting misalignment (attitude, rates and accelerations are those of the turned frame), an
+// accelerometer bias, encoder calibration offsets and quantisation, F/T zero offsets and their
+// drift (a random walk), the F/T's first-order low-pass, switches closing above a force, and a
+// transport delay in ticks. The encoders read the
 // link side: on a series-elastic joint, the motor angle plus the spring's deflection (LOLA's
 // joints carry absolute angle sensors at the output besides the motor encoders). Seeded: the same
 // seed gives the same readings. Parameters: SensorModelParameters (parameters.h).
@@ -56,11 +59,23 @@ class SensorModel {
   void readIdeal(const Simulation& simulation, controllers::SensorReadings& out) const;
   void measure(const Simulation& simulation, controllers::SensorReadings& out);
 
+  void drawCalibration();
+  double noisy(double std);            // N(0, std), no draw for std 0 (the stream stays as it was)
+  Eigen::Vector3d noisy3(double std);  // three, x first
+  void measureImu(double dt, controllers::SensorReadings& out);
+
   SensorModelParameters p_;
   Faults faults_;
   GaussianNoise noise_;
-  std::vector<int> jointPos_, jointVel_;    // per actuator: its joint's encoder
-  std::vector<int> springPos_, springVel_;  // and its spring's deflection (-1: rigid joint)
+  // The per-run errors, drawn once from their own generator (calibration_).
+  GaussianNoise calibration_;
+  Eigen::VectorXd encoderOffset_;                                     // [rad] per actuator
+  Eigen::Vector2d attitudeBias_ = Eigen::Vector2d::Zero();            // [rad] roll, pitch; walks
+  Eigen::Quaterniond misalignment_ = Eigen::Quaterniond::Identity();  // IMU frame in the site's
+  Eigen::Vector3d accelerometerBias_ = Eigen::Vector3d::Zero();       // [m/s^2]
+  std::array<Eigen::Vector3d, 2> forceZero_, torqueZero_;             // [N], [N m] per foot; drift
+  std::vector<int> jointPos_, jointVel_;                              // per actuator: its joint's encoder
+  std::vector<int> springPos_, springVel_;                            // and its spring's deflection (-1: rigid joint)
   int imuOrientation_, imuGyro_, imuAccelerometer_;
   int force_[2], torque_[2];
   int switches_[2][4];

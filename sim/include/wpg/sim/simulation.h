@@ -82,6 +82,11 @@ struct FallStatus {
   bool fallen() const { return reason != FallReason::kNone; }
 };
 
+/// The force range [low, high] a drive of peak torques [peakLow, peakHigh] (MJCF forcerange) has
+/// at link speed `speed` [rad/s]: driving (force along the speed) up to cornerSpeed the peak, then
+/// falling linearly to 0 at noLoadSpeed and 0 beyond; braking the peak (noLoadSpeed 0: the peaks).
+Eigen::Vector2d driveTorqueRange(double peakLow, double peakHigh, double speed, const DriveParameters& drives);
+
 class Simulation {
  public:
   /// Loads the robot model at `modelPath` in `world` (a floor, the terrain as it is, the friction
@@ -115,6 +120,12 @@ class Simulation {
   /// The time the MJCF sensors' values describe [s]: MuJoCo computes them at the start of a step,
   /// so after a step they show the state one time step ago (after mj_forward: now).
   double sensorTime() const { return sensorTime_; }
+
+  /// The drive model of the series-elastic joints from now on (parameters.h): the gear's Coulomb
+  /// and viscous friction on the motor hinge, play of +-backlash/2 in the spring (it carries
+  /// -K dz(delta), dz the dead zone), the motor's torque-speed limit on the actuator's force range
+  /// (driveTorqueRange). Joints without a spring keep theirs: the rigid model is the ideal one.
+  void setDrives(const DriveParameters& drives);
 
   /// Position targets of the actuators, in the model's actuator order [rad]. A servo with velocity
   /// feedback (a position actuator with kv) tracks the targets' rate too: its control is
@@ -224,6 +235,15 @@ class Simulation {
   Eigen::VectorXd targets_, targetRate_;  // [rad], [rad/s]
   Eigen::VectorXd servoLead_;             // per actuator: kv / kp [s] (0: no velocity feedback)
   double targetTime_ = -1.0;              // of the last setTargets [s] (negative: none yet)
+  /// A series-elastic drive: its actuator, motor hinge, spring and the force range of the MJCF.
+  struct Drive {
+    int actuator = -1, motorDof = -1, springDof = -1, springQpos = -1;
+    double stiffness = 0.0;                // of the spring [N m/rad]
+    double peakLow = 0.0, peakHigh = 0.0;  // [N m]
+  };
+  void applyDrives();  // play and torque-speed limit for the step to come
+  std::vector<Drive> drives_;
+  DriveParameters driveParameters_;
 };
 
 }  // namespace wpg::sim
