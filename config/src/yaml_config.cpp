@@ -267,7 +267,8 @@ sim::DriveParameters parseDrives(const Field& f) {
 
 sim::SensorModelParameters parseSensorParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-sensors 1");
-  top.onlyKeys({"format", "seed", "encoders", "imu", "force_torque", "contact_switches", "delay", "drives"});
+  top.onlyKeys(
+      {"format", "seed", "encoders", "imu", "force_torque", "contact_switches", "delay", "drives", "sole_pads"});
   sim::SensorModelParameters p;
   const double seed = top["seed"].number("1", 0.0, 9007199254740992.0);
   if (seed != std::floor(seed)) top["seed"].fail("expected a whole number");
@@ -307,6 +308,12 @@ sim::SensorModelParameters parseSensorParameters(const std::string& text, const 
   p.sensorDelay = ticks(delay["sensor_ticks"]);
   p.actuatorDelay = ticks(delay["actuator_ticks"]);
   p.drives = parseDrives(top["drives"]);
+  const Field pads = top["sole_pads"];
+  pads.onlyKeys({"modulus", "thickness", "loss_factor"});
+  p.solePads.modulus = pads["modulus"].number("Pa", 0.0, 1e10);
+  p.solePads.thickness = pads["thickness"].number("m", 0.0, 0.1);
+  if (!(p.solePads.thickness > 0.0)) pads["thickness"].fail("expected a thickness > 0");
+  p.solePads.lossFactor = pads["loss_factor"].number("1", 0.0, 10.0);
   return p;
 }
 

@@ -74,3 +74,11 @@ drives:                      # the series-elastic leg drives (lola_elastic.xml; 
                              #   move at 6-8 rad/s)
   corner_speed: 5.0          # rad/s: the peak torque up to this speed, then falling linearly to 0 at
                              #   no_load_speed (estimate)
+
+sole_pads:                   # elastomer pads under the soles (sim::SolePads: spring E A / h, damper eta k / omega per
+                             #   segment). OFF for LOLA: with a real pad's loss factor the robot falls (docs/results.md,
+                             #   "Sole pads"); the MJCF's contact stays (time constant 12 ms, critically damped, 0.1 mm)
+  modulus: 0                 # Pa; 0: off. A firm closed-cell sponge (ASTM D1056 grade 4: 90-117 kPa at 25 %
+                             #   compression) is about 4e5 Pa (secant); solid rubber of Shore 60A about 4e6
+  thickness: 0.01            # m (estimate)
+  loss_factor: 0.2           # eta of a sponge rubber (estimate: elastomers 0.1-0.3; damping compounds up to 1)

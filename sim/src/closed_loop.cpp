@@ -61,6 +61,7 @@ struct ClosedLoop::State {
         plan(&pattern),
         simStart(simulation.time()) {
     simulation.setDrives(options.sensors.drives);
+    simulation.setSolePads(options.sensors.solePads);
     if (wpg && std::abs(wpg->controlPeriod() - controller.period()) > 1e-12) {
       throw InvalidArgumentError("runClosedLoop: the online planner's control period " +
                                  std::to_string(wpg->controlPeriod()) + " s is not the controller's " +

@@ -214,6 +214,31 @@ void Simulation::setDrives(const DriveParameters& drives) {
   }
 }
 
+void Simulation::setSolePads(const SolePads& pads) {
+  if (!(pads.modulus > 0.0)) return;
+  if (!(pads.thickness > 0.0) || !(pads.lossFactor >= 0.0)) {
+    throw InvalidArgumentError("setSolePads: the thickness must be > 0 and the loss factor >= 0");
+  }
+  constexpr double kImpedance = 0.9;  // d: any value in (0, 1) gives the same spring and damper
+  auto area = [&](int geom) { return 4.0 * model_->geom_size[3 * geom] * model_->geom_size[3 * geom + 1]; };
+  for (int f = 0; f < 2; ++f) {
+    const double footArea = area(footGeoms_[f][0].front()) + area(footGeoms_[f][1].front());
+    const double omega = std::sqrt(pads.modulus * footArea / pads.thickness / (0.5 * mj_getTotalmass(model_.get())));
+    for (int segment = 0; segment < 2; ++segment) {
+      for (int geom : footGeoms_[f][segment]) {
+        if (model_->geom_type[geom] != mjGEOM_BOX) throw InputError(modelPath_ + ": a sole pad needs a box geom");
+        const double k = pads.modulus * area(geom) / pads.thickness / 4.0;  // per corner contact [N/m]
+        const double c = pads.lossFactor * k / omega;                       // [N s/m]
+        const double inverseMass = model_->body_invweight0[2 * model_->geom_bodyid[geom]];
+        model_->geom_solref[mjNREF * geom] = -k * (1.0 - kImpedance) * inverseMass;
+        model_->geom_solref[mjNREF * geom + 1] = -c * (1.0 - kImpedance) * inverseMass / kImpedance;
+        const mjtNum impedance[mjNIMP] = {kImpedance, kImpedance, 0.001, 0.5, 2.0};
+        for (int i = 0; i < mjNIMP; ++i) model_->geom_solimp[mjNIMP * geom + i] = impedance[i];
+      }
+    }
+  }
+}
+
 void Simulation::applyDrives() {
   const double half = 0.5 * driveParameters_.backlash;
   for (const Drive& d : drives_) {

@@ -354,6 +354,8 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   expectError("  corner_speed: 5.0", "  corner_speed: 9.5", {"drives.corner_speed", "less than no_load_speed"});
   expectError("  misalignment: 8.7e-4", "", {"imu", "misalignment"});
   expectError("  force_drift: 0.1", "  force_drift: x", {"force_torque.force_drift"});
+  expectError("  thickness: 0.01", "  thickness: 0", {"sole_pads.thickness", "> 0"});
+  EXPECT_EQ(p.solePads.modulus, 0.0) << "LOLA's soles: the MJCF's contact (docs/results.md, Sole pads)";
 }
 
 }  // namespace

@@ -130,5 +130,40 @@ TEST(DriveModel, TheTorqueSpeedLimitSetsEachStepsForceRangeAndTheRigidJointsKeep
   EXPECT_EQ(m.actuator_forcerange[2 * k.knee + 1], 400.0) << "back to the MJCF's";
 }
 
+// The pads: standing, every sole contact point carries force / penetration = the pad's k / 4
+// (E A / h shared by a segment's four corners), and the robot sinks by what such a pad sinks.
+TEST(SolePads, EachContactIsThePadsSpringAndTheRobotSinksByWhatThePadSinks) {
+  SolePads pads;
+  pads.modulus = 4e5;  // [Pa]
+  pads.thickness = 0.01;
+  pads.lossFactor = 2.0;  // well damped, so that it settles
+  Simulation s(kElastic, {});
+  s.setSolePads(pads);
+  for (int k = 0; k < 8000; ++k) s.step();
+  const mjModel& m = s.model();
+  const mjData& d = s.data();
+  double total = 0.0;
+  int heel = 0;
+  for (int i = 0; i < d.ncon; ++i) {
+    const mjContact& c = d.contact[i];
+    const int geom = std::max(c.geom[0], c.geom[1]);  // the floor is geom 0
+    mjtNum force[6];
+    mj_contactForce(&m, &d, i, force);
+    total += force[0];
+    const double area = 4.0 * m.geom_size[3 * geom] * m.geom_size[3 * geom + 1];
+    const double k = pads.modulus * area / pads.thickness / 4.0;
+    EXPECT_NEAR(force[0] / -c.dist, k, 0.01 * k) << "N/m, contact " << i;
+    heel += std::string(mj_id2name(&m, mjOBJ_GEOM, geom)).find("heel") != std::string::npos;
+  }
+  EXPECT_EQ(heel, 8) << "on the softer pads all four heel corners of each foot carry";
+  EXPECT_NEAR(total, mj_getTotalmass(&m) * 9.81, 1.0) << "N: at rest";
+  // The ankle's height: the sole's site sinks by the pad's compression under its share of the load.
+  Simulation hard(kElastic, {});
+  for (int k = 0; k < 3000; ++k) hard.step();
+  const double sink = hard.soleCenter(planner::Side::kLeft).z() - s.soleCenter(planner::Side::kLeft).z();
+  EXPECT_GT(sink, 0.05e-3) << "m: softer than the MJCF's contact";
+  EXPECT_LT(sink, 0.5e-3) << "m: tenths of a millimetre, as a 10 mm sponge pad under 294 N";
+}
+
 }  // namespace
 }  // namespace wpg::sim

@@ -147,8 +147,9 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
       ->default_str("models/lola/controller.yaml of this project");
   command
       .add_option("--sensors", a.sensors,
-                  "what the controller reads: lola (default, models/lola/sensors.yaml: noise, bias, quantisation, "
-                  "filter, delay), ideal (none of them) or a wpg-sensors file")
+                  "what the controller reads and how the drives act: lola (default, models/lola/sensors.yaml: "
+                  "noise, biases, offsets, quantisation, filter, delay; the leg drives' friction, backlash and "
+                  "torque-speed limit), ideal (none of them) or a wpg-sensors file")
       ->type_name("ideal|lola|FILE")
       ->check(CLI::Validator([](std::string& s) { return s.empty() ? "expected ideal, lola or a file" : ""; }, ""));
   command
@@ -171,7 +172,8 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
   addChoice<bool>(
       command, "--joints", {{"elastic", true}, {"rigid", false}}, [&a](bool e) { a.elasticJoints = e; },
       "the simulated robot: elastic (default: series-elastic leg joints, models/lola/lola_elastic.xml) or rigid "
-      "(models/lola/lola.xml); the controller's model is always the rigid, nominal one");
+      "(models/lola/lola.xml: no springs, so no drive model either); the controller's model is always the rigid, "
+      "nominal one");
 }
 
 void addReplanArgument(CLI::App& command, bool& replan) {

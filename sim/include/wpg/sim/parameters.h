@@ -42,6 +42,23 @@ struct DriveParameters {
   double cornerSpeed = 0.0;
 };
 
+/// Elastomer pads under the soles (Simulation::setSolePads): each sole segment's contact becomes
+/// the pad's spring k = E A / h (E the compression modulus, A the segment's area, h the thickness;
+/// free to bulge) and its damper c = eta k / omega (the loss factor at the pad mode's frequency,
+/// omega = sqrt(k_foot / (m / 2)), half the robot's mass on one foot's pads), shared by the four
+/// corner contacts of a segment. modulus 0: no pads, the MJCF's contact.
+///
+/// | field      | unit | meaning                                     |
+/// |------------|------|---------------------------------------------|
+/// | modulus    | Pa   | compression modulus E of the pad (0: off)   |
+/// | thickness  | m    | pad thickness h                             |
+/// | lossFactor | 1    | loss factor eta (twice the damping ratio)   |
+struct SolePads {
+  double modulus = 0.0;
+  double thickness = 0.01;
+  double lossFactor = 0.0;
+};
+
 /// The sensor model between the simulated robot and its controller (sensor_model.h), and the
 /// drives (DriveParameters). White noise is Gaussian, independent per channel and drawn from one
 /// generator seeded by `seed`; the per-run errors (biases, offsets, misalignment) are drawn once,
@@ -73,6 +90,7 @@ struct DriveParameters {
 /// | sensorDelay         | ticks       | readings reach the controller this many ticks late        |
 /// | actuatorDelay       | ticks       | commands reach the servos this many ticks late            |
 /// | drives              | -           | DriveParameters                                           |
+/// | solePads            | -           | SolePads                                                  |
 struct SensorModelParameters {
   std::uint64_t seed = 1;
   double encoderResolution = 0.0;
@@ -98,6 +116,7 @@ struct SensorModelParameters {
   int sensorDelay = 0;
   int actuatorDelay = 0;
   DriveParameters drives;
+  SolePads solePads;
 
   /// No noise, bias, offset, quantisation, filter or delay, ideal drives (the switches keep their
   /// force threshold).

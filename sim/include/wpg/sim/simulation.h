@@ -127,6 +127,13 @@ class Simulation {
   /// (driveTorqueRange). Joints without a spring keep theirs: the rigid model is the ideal one.
   void setDrives(const DriveParameters& drives);
 
+  /// Elastomer pads under the soles from now on (parameters.h; modulus 0: the MJCF's contact). MuJoCo's
+  /// contact is a soft constraint: with a constant impedance d (solimp dmin = dmax) and solref
+  /// (-S, -C) a contact point's static stiffness is S / ((1 - d) A) [N/m] and its damping
+  /// C d / ((1 - d) A) [N s/m], A the row's approximate inverse mass (body_invweight0 of the foot's
+  /// body); S and C are set so that these are the pad's k / 4 and c / 4 per corner contact.
+  void setSolePads(const SolePads& pads);
+
   /// Position targets of the actuators, in the model's actuator order [rad]. A servo with velocity
   /// feedback (a position actuator with kv) tracks the targets' rate too: its control is
   /// q_d + (kv / kp) qdot_d, so that its force kp (q_d - q) + kv (qdot_d - qdot) damps the error, not
