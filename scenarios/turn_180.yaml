@@ -36,13 +36,13 @@ steps:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 9       # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 21.9 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.451   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.37   # ankle flexion distance to its limits
+    max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23.1 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.441   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.371  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 9.1     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 21.1 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.452   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.37   # ankle flexion distance to its limits
+    max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 22.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.443   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.371  # ankle flexion distance to its limits

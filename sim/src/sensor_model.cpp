@@ -152,7 +152,8 @@ void SensorModel::measure(const Simulation& s, controllers::SensorReadings& r) {
 
 // The IMU: the sensor frame is the site's turned by the misalignment. The gyro's bias walks and
 // the attitude output drifts in yaw by its vertical part; roll and pitch, gravity-aided, carry
-// their bias (a tilt of the sensed vertical, walking too).
+// their bias (a tilt of the sensed vertical about the sensor's x and y axes, as an accelerometer
+// bias tilts it; walking too), which turns with the robot, not with the world.
 void SensorModel::measureImu(double dt, controllers::SensorReadings& r) {
   const Eigen::Quaterniond truth = r.imu.orientation * misalignment_;
   gyroBias_ += std::sqrt(dt) * noisy3(p_.gyroBiasWalk);
@@ -162,7 +163,7 @@ void SensorModel::measureImu(double dt, controllers::SensorReadings& r) {
     attitudeBias_.y() += std::sqrt(dt) * noisy(p_.attitudeBiasWalk);
   }
   const Eigen::Quaterniond tilt = rotation(Eigen::Vector3d(attitudeBias_.x(), attitudeBias_.y(), 0.0));
-  r.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yawDrift_, Eigen::Vector3d::UnitZ())) * tilt * truth *
+  r.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yawDrift_, Eigen::Vector3d::UnitZ())) * truth * tilt *
                       rotation(noisy3(p_.attitudeNoise)) * rotation(faults_.attitudeBias);
   r.imu.orientation.normalize();
   const Eigen::Matrix3d toSensor = misalignment_.conjugate().toRotationMatrix();

@@ -154,9 +154,9 @@ double spread(const std::vector<double>& x) {
   return std::sqrt(squares / static_cast<double>(x.size() - 1));
 }
 
-// The attitude error of a reading in the world frame, as a rotation vector [rad].
+// The attitude error of a reading in the sensor's frame, as a rotation vector [rad].
 Eigen::Vector3d attitudeError(const Simulation& s, const controllers::SensorReadings& r) {
-  const Eigen::AngleAxisd e(r.imu.orientation * s.imu().orientation.conjugate());
+  const Eigen::AngleAxisd e(s.imu().orientation.conjugate() * r.imu.orientation);
   return e.angle() * e.axis();
 }
 
@@ -184,7 +184,7 @@ TEST(SensorModel, RollPitchBiasTiltsTheAttitudeOnlyAndWalks) {
   SensorModel constant(s, p);
   const Eigen::Vector3d bias = attitudeError(s, *constant.read(s));
   EXPECT_GT(bias.head<2>().norm(), 1e-4) << "roll/pitch biased";
-  EXPECT_LT(std::abs(bias.z()), 1e-12) << "not the yaw";
+  EXPECT_LT(std::abs(bias.z()), 1e-12) << "about the sensor's x and y, not its z";
   for (int k = 0; k < 100; ++k) EXPECT_LT((attitudeError(s, *constant.read(s)) - bias).norm(), 1e-12);
   const controllers::SensorReadings ideal = constant.ideal(s), biased = *constant.read(s);
   EXPECT_EQ(biased.imu.gyro, ideal.imu.gyro) << "the rates are the gyro's, not the attitude filter's";
