@@ -250,13 +250,15 @@ int ticks(const Field& f) {
 }
 
 sim::DriveParameters parseDrives(const Field& f) {
-  f.onlyKeys({"coulomb_friction", "viscous_friction", "backlash", "no_load_speed", "corner_speed"});
+  f.onlyKeys(
+      {"coulomb_friction", "viscous_friction", "backlash", "no_load_speed", "corner_speed", "velocity_feedforward"});
   sim::DriveParameters d;
   d.coulombFriction = f["coulomb_friction"].number("N m", 0.0, 1000.0);
   d.viscousFriction = f["viscous_friction"].number("N m s/rad", 0.0, 1000.0);
   d.backlash = f["backlash"].number("rad", 0.0, 0.1);
   d.noLoadSpeed = f["no_load_speed"].number("rad/s", 0.0, 1000.0);
   d.cornerSpeed = f["corner_speed"].number("rad/s", 0.0, 1000.0);
+  d.velocityFeedforward = f["velocity_feedforward"].number("1", 0.0, 1.0);
   if (d.noLoadSpeed > 0.0 && !(d.cornerSpeed < d.noLoadSpeed)) {
     f["corner_speed"].fail("expected less than no_load_speed (" + f["no_load_speed"].node().Scalar() + ")");
   }

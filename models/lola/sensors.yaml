@@ -74,6 +74,9 @@ drives:                      # the series-elastic leg drives (lola_elastic.xml; 
                              #   move at 6-8 rad/s)
   corner_speed: 5.0          # rad/s: the peak torque up to this speed, then falling linearly to 0 at
                              #   no_load_speed (estimate)
+  velocity_feedforward: 1.0  # share of the targets' rate in the servos' speed reference: 1 is the cascaded
+                             #   servo's structure (estimate; the latency the robot survives depends on it:
+                             #   docs/results.md, "Latency")
 
 sole_pads:                   # elastomer pads under the soles (sim::SolePads: spring E A / h, damper eta k / omega per
                              #   segment). OFF for LOLA: with a real pad's loss factor the robot falls (docs/results.md,

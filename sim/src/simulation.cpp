@@ -288,7 +288,8 @@ void Simulation::setTargets(const Eigen::VectorXd& targets) {
   if (targetTime_ < 0.0) targetRate_.setZero();
   targets_ = targets;
   targetTime_ = data_->time;
-  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets_[i] + servoLead_[i] * targetRate_[i];
+  const double share = driveParameters_.velocityFeedforward;
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = targets_[i] + share * servoLead_[i] * targetRate_[i];
 }
 
 int Simulation::actuator(const std::string& name) const {

@@ -355,6 +355,8 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   expectError("  misalignment: 8.7e-4", "", {"imu", "misalignment"});
   expectError("  force_drift: 0.1", "  force_drift: x", {"force_torque.force_drift"});
   expectError("  thickness: 0.01", "  thickness: 0", {"sole_pads.thickness", "> 0"});
+  expectError("  velocity_feedforward: 1.0", "  velocity_feedforward: 1.5", {"drives.velocity_feedforward"});
+  EXPECT_EQ(p.drives.velocityFeedforward, 1.0);
   EXPECT_EQ(p.solePads.modulus, 0.0) << "LOLA's soles: the MJCF's contact (docs/results.md, Sole pads)";
 }
 

@@ -32,6 +32,28 @@ TEST(DriveTorqueRange, PeakUpToTheCornerThenTheVoltageLineBrakingAtThePeak) {
   EXPECT_EQ(driveTorqueRange(-400.0, 400.0, 20.0, DriveParameters{}), Eigen::Vector2d(-400.0, 400.0)) << "no limit";
 }
 
+// The servo's control: q_d + share (kv / kp) qdot_d, qdot_d the targets' change over the time
+// between two calls; a servo without velocity feedback (kv 0) gets the target itself.
+TEST(DriveModel, TheServosVelocityLoopFollowsTheTargetsRate) {
+  for (const double share : {1.0, 0.5, 0.0}) {
+    Simulation s(kElastic, {});
+    DriveParameters d;
+    d.velocityFeedforward = share;
+    s.setDrives(d);
+    const mjModel& m = s.model();
+    const int knee = s.actuator("left_knee");
+    const double lead = -m.actuator_biasprm[mjNBIAS * knee + 2] / m.actuator_gainprm[mjNGAIN * knee];
+    EXPECT_NEAR(lead, 100.0 / 3e4, 1e-12) << "s: kv / kp of the MJCF";
+    Eigen::VectorXd targets = s.targets();
+    s.setTargets(targets);
+    for (int k = 0; k < 3; ++k) s.step();
+    targets[knee] += 0.003;  // 1 rad/s over the three steps
+    s.setTargets(targets);
+    EXPECT_NEAR(s.data().ctrl[knee], targets[knee] + share * lead * 0.003 / (3 * s.timestep()), 1e-12);
+    EXPECT_EQ(s.targets()[knee], targets[knee]) << "the position target itself";
+  }
+}
+
 // The elastic robot standing, its left knee target moving at 1 rad/s (a swing-like motion of the
 // motor side), with one part of the drive model on.
 struct MovingKnee {

@@ -124,7 +124,8 @@ class Simulation {
   /// The drive model of the series-elastic joints from now on (parameters.h): the gear's Coulomb
   /// and viscous friction on the motor hinge, play of +-backlash/2 in the spring (it carries
   /// -K dz(delta), dz the dead zone), the motor's torque-speed limit on the actuator's force range
-  /// (driveTorqueRange). Joints without a spring keep theirs: the rigid model is the ideal one.
+  /// (driveTorqueRange). Joints without a spring keep theirs: the rigid model is the ideal one. The
+  /// velocity feedforward share acts on every servo with velocity feedback (setTargets).
   void setDrives(const DriveParameters& drives);
 
   /// Elastomer pads under the soles from now on (parameters.h; modulus 0: the MJCF's contact). MuJoCo's
@@ -137,7 +138,8 @@ class Simulation {
   /// Position targets of the actuators, in the model's actuator order [rad]. A servo with velocity
   /// feedback (a position actuator with kv) tracks the targets' rate too: its control is
   /// q_d + (kv / kp) qdot_d, so that its force kp (q_d - q) + kv (qdot_d - qdot) damps the error, not
-  /// the motion; qdot_d is the targets' change since the last call over the time between [rad/s].
+  /// the motion; qdot_d is the targets' change since the last call over the time between [rad/s],
+  /// times the drives' velocityFeedforward (setDrives; 1 until then).
   void setTargets(const Eigen::VectorXd& targets);
   /// The position targets the servos hold (the keyframe's until setTargets) [rad].
   const Eigen::VectorXd& targets() const { return targets_; }
