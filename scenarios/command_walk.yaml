@@ -24,13 +24,13 @@ command:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10      # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 22.7 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.344   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.275  # ankle flexion distance to its limits
+    max_landing_error_mm: 9.3     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 24.7 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.35    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.277  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10      # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 22.2 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.275  # ankle flexion distance to its limits
+    max_landing_error_mm: 9.2     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 24.4 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.351   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.277  # ankle flexion distance to its limits

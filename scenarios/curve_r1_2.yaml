@@ -24,14 +24,14 @@ steps:
   - {side: right, x: 1.2929, y: 1.3359, yaw: 1.67552, duration: 0.8}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.8    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 24.1 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.361   # knee flexion distance to its limits
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 10.5    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 25.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.367   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.289  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.9    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 24   # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.361   # knee flexion distance to its limits
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 25.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.367   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.289  # ankle flexion distance to its limits

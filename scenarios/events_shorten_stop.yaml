@@ -39,14 +39,14 @@ events:
       - {side: left,  x: 1.15, y: 0.10,  duration: 0.8}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.5 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.329   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.256  # ankle flexion distance to its limits
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.2     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 26.8 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.333   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.255  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 24.7 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.328   # knee flexion distance to its limits
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9       # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 26.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.332   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.255  # ankle flexion distance to its limits

@@ -21,14 +21,14 @@ steps:
   - {side: left,  x: 2.70, y: 0.10,  duration: 0.8}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 27   # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.334   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.261  # ankle flexion distance to its limits
-  cubic:
-    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 26.2 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.334   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.261  # ankle flexion distance to its limits
+    max_zmp_tracking_rms_mm: 28.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.34    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.26   # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 27.7 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.339   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.26   # ankle flexion distance to its limits

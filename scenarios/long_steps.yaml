@@ -20,14 +20,14 @@ steps:                     # travel of the swing foot per step (L_step) in the c
   - {side: left,  x: 2.85, y: 0.10,  duration: 0.9}   # 0.25
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 26.2 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.304   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.244  # ankle flexion distance to its limits
+    max_zmp_tracking_rms_mm: 29   # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.31    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 26   # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.302   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.243  # ankle flexion distance to its limits
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.6     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 28.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.308   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits

@@ -28,14 +28,14 @@ steps:
   - {side: right, x: 2.9726, y: 1.2235, yaw: 0.00000, duration: 0.8}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.7    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.4 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.341   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.276  # ankle flexion distance to its limits
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.9     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 26.6 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.349   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.278  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 24.9 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.341   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.277  # ankle flexion distance to its limits
+    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.8     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 26.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.349   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.278  # ankle flexion distance to its limits

@@ -27,14 +27,14 @@ terrain:
   - {name: tread_5, center: [2.10, 0.0, 0.050], size: [0.30, 1.0, 0.10]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 11.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 36.1 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.315   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.021  # ankle flexion distance to its limits
-  cubic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 11.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 36   # measured (F/T) vs planned ZMP, each in its support's frame
+    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 10.1    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 38.2 # measured (F/T) vs planned ZMP, each in its support's frame
     min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.021  # ankle flexion distance to its limits
+    min_ankle_reserve_rad: 0.024  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 10.1    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 38.1 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.312   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.023  # ankle flexion distance to its limits

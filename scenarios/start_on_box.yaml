@@ -21,14 +21,14 @@ terrain:
   - {name: box, center: [0.0, 0.0, 0.0625], size: [1.0, 1.2, 0.125]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 11.3    # a landed foot vs the step as planned, from the other sole
+    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.8     # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 32.5 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.321   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.015  # ankle flexion distance to its limits
+    min_knee_reserve_rad: 0.326   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.012  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.2      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 12.9    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 30.7 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.325   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.015  # ankle flexion distance to its limits
+    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.6     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 32.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.324   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.012  # ankle flexion distance to its limits

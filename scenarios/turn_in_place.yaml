@@ -25,12 +25,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 22.9 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.441   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.371  # ankle flexion distance to its limits
+    max_zmp_tracking_rms_mm: 25.3 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.445   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.373  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 22.6 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.443   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.371  # ankle flexion distance to its limits
+    max_zmp_tracking_rms_mm: 25   # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.445   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.373  # ankle flexion distance to its limits

@@ -45,12 +45,12 @@ SPRING_DAMPING = 40.0
 # The motor-side position servo of an elastic joint: LOLA's cascaded servos (current, speed and
 # position loops above 2 kHz) hold the motor side stiffly; kp 3e4 N m/rad against the reflected
 # rotor inertia 0.2 kg m^2 is a 62 Hz servo, damping ratio 0.65 with the velocity feedback kv
-# 100 N m s/rad (estimates). The velocity loop follows the target's rate (sim::Simulation::setTargets
-# feeds it forward), as a cascaded servo's speed loop does: it damps the tracking error, not the
-# motion. (As joint damping it braked the motion itself: 350 N m against a swing knee at 3.5 rad/s,
-# the drive at its limit while the link carried 5 N m.) The motor hinge has no damping of its own:
-# the gear's friction comes from the drive model (sensors.yaml, drives:). The rigid model's kp 1e4
-# and damping 100 stand for servo and gear together.
+# 100 N m s/rad (estimates), inside the actuator and so within its force range. (As joint damping
+# it sat outside: the actuator fought it, 350 N m against a swing knee at 3.5 rad/s, at its limit
+# while the link carried 5 N m.) sim::Simulation::setTargets can feed a share of the targets' rate
+# to the velocity loop (sensors.yaml, drives: velocity_feedforward; 0 for LOLA). The motor hinge
+# has no damping of its own: the gear's friction comes from the drive model (sensors.yaml,
+# drives:). The rigid model's kp 1e4 and damping 100 stand for servo and gear together.
 SERVO_KP = 3e4
 SERVO_KV = 100.0
 
