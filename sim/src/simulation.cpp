@@ -191,6 +191,8 @@ void Simulation::setDrives(const DriveParameters& drives) {
   for (const Drive& d : drives_) {  // back to the MJCF's
     model_->actuator_forcerange[2 * d.actuator] = d.peakLow;
     model_->actuator_forcerange[2 * d.actuator + 1] = d.peakHigh;
+    model_->dof_frictionloss[d.motorDof] = d.friction;
+    model_->dof_damping[d.motorDof] = d.damping;
     data_->qfrc_applied[d.springDof] = 0.0;
   }
   drives_.clear();
@@ -208,10 +210,13 @@ void Simulation::setDrives(const DriveParameters& drives) {
     d.peakLow = model_->actuator_forcerange[2 * a];
     d.peakHigh = model_->actuator_forcerange[2 * a + 1];
     if (!model_->actuator_forcelimited[a]) d.peakLow = -mjMAXVAL, d.peakHigh = mjMAXVAL;
+    d.friction = model_->dof_frictionloss[d.motorDof];
+    d.damping = model_->dof_damping[d.motorDof];
     drives_.push_back(d);
-    model_->dof_frictionloss[d.motorDof] = drives.coulombFriction;
-    model_->dof_damping[d.motorDof] = drives.viscousFriction;
+    model_->dof_frictionloss[d.motorDof] = d.friction + drives.coulombFriction;
+    model_->dof_damping[d.motorDof] = d.damping + drives.viscousFriction;
   }
+  perStep_ = !drives_.empty() && (drives.backlash > 0.0 || drives.noLoadSpeed > 0.0);
 }
 
 void Simulation::setSolePads(const SolePads& pads) {
@@ -252,7 +257,7 @@ void Simulation::applyDrives() {
 
 void Simulation::step() {
   sensorTime_ = data_->time;
-  if (!drives_.empty()) applyDrives();
+  if (perStep_) applyDrives();
   mj_step(model_.get(), data_.get());
   checkPhysics();
 }

@@ -148,6 +148,8 @@ void BM_ClosedLoopOverPhysics(benchmark::State& state) {
     for (const bool timed : {false, true}) {
       wpg::sim::Simulation physics(model, run.file.world);
       wpg::sim::placeOnPlanStart(run.pattern, physics);
+      physics.setDrives(run.options.sensors.drives);  // as the closed loop does
+      physics.setSolePads(run.options.sensors.solePads);
       mjcb_time = timed ? wallClockMicroseconds : nullptr;
       start = std::chrono::steady_clock::now();
       for (const Eigen::VectorXd& u : controls) {

@@ -34,15 +34,15 @@ struct FallCriteria {
 /// | noLoadSpeed     | rad/s     | link speed at which the motor's torque reaches 0 (0: no limit)      |
 /// | cornerSpeed     | rad/s     | up to this speed the peak torque (forcerange) is available; above, |
 /// |                 |           | driving torque falls linearly to 0 at noLoadSpeed (braking: peak)   |
-/// | velocityFeedforward | 1     | share of the targets' rate fed to the servos' velocity loop (1: a   |
-/// |                 |           | cascaded servo's speed reference; 0: the velocity loop damps motion) |
+/// | velocityFeedforward | 1     | share of the targets' rate fed to the servos' velocity loop (0: the |
+/// |                 |           | velocity loop damps the motion; 1: a cascaded servo's speed reference) |
 struct DriveParameters {
   double coulombFriction = 0.0;
   double viscousFriction = 0.0;
   double backlash = 0.0;
   double noLoadSpeed = 0.0;
   double cornerSpeed = 0.0;
-  double velocityFeedforward = 1.0;
+  double velocityFeedforward = 0.0;  // the servo's structure, not an imperfection: ideal drives keep it
 };
 
 /// Elastomer pads under the soles (Simulation::setSolePads): each sole segment's contact becomes

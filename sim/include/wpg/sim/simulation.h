@@ -122,7 +122,7 @@ class Simulation {
   double sensorTime() const { return sensorTime_; }
 
   /// The drive model of the series-elastic joints from now on (parameters.h): the gear's Coulomb
-  /// and viscous friction on the motor hinge, play of +-backlash/2 in the spring (it carries
+  /// and viscous friction on the motor hinge (added to the MJCF's), play of +-backlash/2 in the spring (it carries
   /// -K dz(delta), dz the dead zone), the motor's torque-speed limit on the actuator's force range
   /// (driveTorqueRange). Joints without a spring keep theirs: the rigid model is the ideal one. The
   /// velocity feedforward share acts on every servo with velocity feedback (setTargets).
@@ -139,7 +139,7 @@ class Simulation {
   /// feedback (a position actuator with kv) tracks the targets' rate too: its control is
   /// q_d + (kv / kp) qdot_d, so that its force kp (q_d - q) + kv (qdot_d - qdot) damps the error, not
   /// the motion; qdot_d is the targets' change since the last call over the time between [rad/s],
-  /// times the drives' velocityFeedforward (setDrives; 1 until then).
+  /// times the drives' velocityFeedforward (setDrives; 0 until then: the velocity loop damps).
   void setTargets(const Eigen::VectorXd& targets);
   /// The position targets the servos hold (the keyframe's until setTargets) [rad].
   const Eigen::VectorXd& targets() const { return targets_; }
@@ -249,10 +249,12 @@ class Simulation {
     int actuator = -1, motorDof = -1, springDof = -1, springQpos = -1;
     double stiffness = 0.0;                // of the spring [N m/rad]
     double peakLow = 0.0, peakHigh = 0.0;  // [N m]
+    double friction = 0.0, damping = 0.0;  // of the motor hinge in the MJCF [N m], [N m s/rad]
   };
   void applyDrives();  // play and torque-speed limit for the step to come
   std::vector<Drive> drives_;
   DriveParameters driveParameters_;
+  bool perStep_ = false;  // play or a torque-speed limit to apply before each step
 };
 
 }  // namespace wpg::sim
