@@ -220,10 +220,12 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   parameters.holdTime = loop["hold_time"].number("s", 0.0, 60.0);
 
   const Field replan = top["replanning"];
-  replan.onlyKeys({"period", "latency", "mode"});
+  replan.onlyKeys({"period", "latency", "mode", "from_landed_footholds", "min_foothold_correction"});
   o.replanning.period = replan["period"].number("s", 0.01, 10.0);
   o.replanning.latency = replan["latency"].number("s", 0.0, 1.0);
   o.replanning.asynchronous = replan["mode"].choice({"deterministic", "asynchronous"}) == "asynchronous";
+  o.replanning.fromLandedFootholds = replan["from_landed_footholds"].choice({"true", "false"}) == "true";
+  o.replanning.minFootholdCorrection = replan["min_foothold_correction"].number("m", 0.0, 0.1);
 
   const Field fall = top["fall"];
   fall.onlyKeys({"min_pelvis_height", "max_tilt"});

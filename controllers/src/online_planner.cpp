@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "wpg/error.h"
@@ -21,12 +22,13 @@ planner::FootPose footholdAt(const planner::FootTrajectory& foot, double t) {
 
 OnlinePlanner::OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot,
                              planner::PlannerOptions options, ReplanningParameters parameters, double controlPeriod,
-                             bool keepThePast)
+                             bool keepThePast, bool onlyCorrections)
     : scenario_(std::move(scenario)),
       robot_(std::move(robot)),
       options_(options),
       parameters_(parameters),
       dt_(controlPeriod),
+      periodic_(!onlyCorrections),
       keepThePast_(keepThePast) {
   if (!(parameters_.period > 0.0) || !(parameters_.latency >= 0.0) || !(dt_ > 0.0)) {
     throw InvalidArgumentError("OnlinePlanner: period and control period must be > 0 s, latency >= 0 s");
@@ -57,6 +59,7 @@ void OnlinePlanner::work() {
     state_ = State::kRunning;
     const Request r = request_;
     const std::shared_ptr<const planner::WalkingPattern> base = inForce_;
+    std::vector<planner::MovedBox> moved = moved_;
     std::shared_ptr<const planner::WalkingPattern> drop = std::move(disposal_);  // freed here
     lock.unlock();
     drop.reset();
@@ -67,11 +70,17 @@ void OnlinePlanner::work() {
     try {
       const planner::FootMotion& feet = base->feet();
       const double t_k = feet.stepTime(r.k);
+      if (r.correction) {  // the planned box the foot stands on, if any, moves with it
+        const Eigen::Vector3d p = base->feet().foot(r.correction->side).position(t_k);
+        const int box = planner::boxUnder(planner::withMovedBoxes(scenario_, moved).terrain, p);
+        if (box >= 0) moved.push_back({box, r.correction->dz, r.k});
+      }
       const planner::Scenario in =
-          planner::planningInput(scenario_, steps_, r.k, r.tau, robot_, footholdAt(base->feet().left, t_k),
-                                 footholdAt(base->feet().right, t_k), t_k);
+          planner::planningInput(planner::withMovedBoxes(scenario_, moved), steps_, r.k, r.tau, robot_,
+                                 footholdAt(base->feet().left, t_k), footholdAt(base->feet().right, t_k), t_k);
       if (in.steps.size() > r.k) {
-        planner::WalkingPattern replanned = planner::replanWalkingPattern(*base, in, r.k, robot_, options_);
+        planner::WalkingPattern replanned =
+            planner::replanWalkingPattern(*base, in, r.k, robot_, options_, r.correction);
         // From the start of the step before the one under way at the trigger (t_k is the next boundary).
         const double keep = r.k >= feet.firstStep + 2 ? feet.stepTime(r.k - 2) : replanned.startTime();
         next = std::make_shared<const planner::WalkingPattern>(keepThePast_ ? std::move(replanned)
@@ -85,6 +94,7 @@ void OnlinePlanner::work() {
     lock.lock();
     result_ = std::move(next);
     resultSteps_ = std::move(steps);
+    resultMoved_ = std::move(moved);
     error_ = error;
     if (result_) wallTimes_.push_back(wall);
     state_ = State::kDone;
@@ -114,6 +124,7 @@ bool OnlinePlanner::pickUp(double t) {
   disposal_ = std::move(retired_);
   retired_ = std::move(result_);
   steps_.swap(resultSteps_);
+  moved_.swap(resultMoved_);
   ++count_;
   const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
   nextStart_ = std::max(nextStart_, feet.firstStep);
@@ -122,29 +133,53 @@ bool OnlinePlanner::pickUp(double t) {
   return true;
 }
 
-// Due at every step's start and `period` after the last trigger; the replan starts at the first
-// step boundary (1 <= k < n) at least latency + 2 ticks ahead.
+// Due at every step's start and `period` after the last trigger (a walk that needs replanning),
+// and when a foot stands where the plan does not have it; the replan starts at the first step
+// boundary (1 <= k < n) at least latency + 2 ticks ahead.
 void OnlinePlanner::trigger(double t) {
   const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
   const std::size_t n = feet.stepCount();
   nextStart_ = std::max(nextStart_, feet.firstStep);
   while (nextStart_ < n && feet.stepTime(nextStart_) <= t + kTimeTolerance) {
     ++nextStart_;
-    pending_ = true;
+    pending_ = pending_ || periodic_;
   }
-  if (t >= lastTrigger_ + parameters_.period - kTimeTolerance) pending_ = true;
-  if (!pending_) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (state_ != State::kIdle) return;  // one request at a time: this one waits
-  pending_ = false;
-  lastTrigger_ = t;
+  if (periodic_ && t >= lastTrigger_ + parameters_.period - kTimeTolerance) pending_ = true;
   const double ahead = t + parameters_.latency + 2.0 * dt_;
   std::size_t k = std::max<std::size_t>(feet.firstStep, 1);
   while (k < n && feet.stepTime(k) < ahead) ++k;
   if (k >= n) return;  // no boundary left to replan from: the walk ends with this plan
-  request_ = {t, k, t + parameters_.latency};
+  std::optional<planner::FootholdCorrection> correction = dueCorrection(k);
+  if (!pending_ && !correction) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (state_ != State::kIdle) return;  // one request at a time: this one waits
+  pending_ = false;
+  lastTrigger_ = t;
+  request_ = {t, k, t + parameters_.latency, correction};
   state_ = State::kQueued;
   wake_.notify_all();
+}
+
+// The latest report of a foot that still stands on the same foothold at t_k, if it is off the
+// plan by more than the threshold.
+std::optional<planner::FootholdCorrection> OnlinePlanner::dueCorrection(std::size_t k) const {
+  std::optional<planner::FootholdCorrection> due;
+  const planner::FootMotion& feet = inForce_->feet();
+  const double t_k = feet.stepTime(k);
+  for (int f = 0; f < 2; ++f) {
+    const Report& r = reports_[f];
+    if (!r.valid || r.t > t_k || (due && reports_[due->side == planner::Side::kLeft ? 0 : 1].t > r.t)) continue;
+    const planner::Side side = f == 0 ? planner::Side::kLeft : planner::Side::kRight;
+    const planner::FootTrajectory& foot = feet.foot(side);
+    if (r.t < foot.x.startTime() || (foot.position(r.t) - foot.position(t_k)).norm() > 1e-9) continue;
+    const double dz = r.z - foot.position(t_k).z();
+    if (std::abs(dz) > parameters_.minFootholdCorrection) due = planner::FootholdCorrection{side, dz, t_k};
+  }
+  return due;
+}
+
+void OnlinePlanner::reportFoothold(planner::Side side, double z, double t) {
+  if (parameters_.fromLandedFootholds) reports_[side == planner::Side::kLeft ? 0 : 1] = {true, z, t};
 }
 
 bool OnlinePlanner::update(double t) {

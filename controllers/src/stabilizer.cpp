@@ -81,4 +81,6 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
   targets.com.z() += distribution_.leftShare * dz[0] + (1.0 - distribution_.leftShare) * dz[1];
 }
 
+void Stabilizer::footholdMoved(int foot, double dz) { touchdown_[foot].giveToPlan(dz); }
+
 }  // namespace wpg::controllers

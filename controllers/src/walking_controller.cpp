@@ -8,6 +8,8 @@
 namespace wpg::controllers {
 namespace {
 
+constexpr double kSettleTime = 0.05;  // [s] both feet in contact before a landed foot's height is read
+
 PoseTarget footTarget(const planner::FootSample& f, bool moving) {
   PoseTarget p;
   p.position = f.motion.position;
@@ -91,11 +93,35 @@ const JointCommands& WalkingController::step(const SensorReadings& r) {
     const bool moving = planTime_ < pattern_->endTime();
     sample_ = pattern_->sample(std::min(planTime_, pattern_->endTime()));
     targets_ = plannedTargets(sample_, moving);
+    takeOverCorrections(planTime_ - dt_, planTime_);
     if (parameters_.stabilize) stabilizer_.update(sample_, estimator_.state(), dt_, targets_);
+    updateLandedFootholds();
   }
   ik_->step(targets_, dt_);
   commands_.position = ik_->actuatorTargets();
   return commands_;
+}
+
+// A replan's foothold step in (from, to] is the stabiliser's offset no longer.
+void WalkingController::takeOverCorrections(double from, double to) {
+  for (const planner::FootholdCorrection& c : pattern_->feet().corrections) {
+    if (c.t > from + 1e-9 && c.t <= to + 1e-9) stabilizer_.footholdMoved(c.side == planner::Side::kLeft ? 0 : 1, c.dz);
+  }
+}
+
+void WalkingController::updateLandedFootholds() {
+  const planner::FootSample* planned[2] = {&sample_.left, &sample_.right};
+  const EstimatedState& s = estimator_.state();
+  for (int f = 0; f < 2; ++f) {
+    swung_[f] = swung_[f] || !planned[f]->inContact;
+    const int o = 1 - f;
+    const bool landed = sample_.doubleSupport && (sample_.stance == planner::Side::kLeft) == (f == 0) && swung_[f];
+    landed_[f].reset();
+    settled_[f] = landed && s.feet[f].contact && s.feet[o].contact ? settled_[f] + 1 : 0;
+    if (settled_[f] * dt_ >= kSettleTime) {
+      landed_[f] = planned[o]->motion.position.z() + s.feet[f].sole.z() - s.feet[o].sole.z();
+    }
+  }
 }
 
 }  // namespace wpg::controllers

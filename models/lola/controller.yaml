@@ -46,10 +46,12 @@ closed_loop:
   settle_time: 1.5           # blend from the model's home pose to the plan's first pose, s
   hold_time: 1.0             # standing on after the plan's end, s
 
-replanning:                  # the online WPG, when the run replans (events, command, horizon, --replan)
+replanning:                  # the online WPG, when the run replans (events, command, horizon, --replan, a foothold off the plan)
   period: 0.6                # triggered at every step's start and at least this often, s (paper: T_step,min)
   latency: 0.01              # a plan comes into force this long after its trigger, s; its splice lies further ahead
   mode: deterministic        # deterministic (at the latency, reproducible) or asynchronous (when ready, wall clock)
+  from_landed_footholds: false # replan when a foot stands where the plan does not have it (unknown terrain), true/false; off: the estimate is not good enough yet (docs/replanning.md)
+  min_foothold_correction: 0.005  # ... higher or lower than planned by more than this, m (smaller: the touchdown offset)
 
 fall:                        # a run has fallen when
   min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m

@@ -140,6 +140,44 @@ Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked
   return in;
 }
 
+namespace {
+
+constexpr double kOnTop = 1e-3;  // [m]: a foothold this close to a box's top stands on it
+
+bool onTop(const TerrainBox& b, const Eigen::Vector3d& p) {
+  return std::abs(p.z() - b.top()) <= kOnTop && std::abs(p.x() - b.center.x()) <= 0.5 * b.size.x() &&
+         std::abs(p.y() - b.center.y()) <= 0.5 * b.size.y();
+}
+
+}  // namespace
+
+int boxUnder(const std::vector<TerrainBox>& terrain, const Eigen::Vector3d& foothold) {
+  int best = -1;  // the highest box whose top it is on (boxes may overlap)
+  for (std::size_t i = 0; i < terrain.size(); ++i) {
+    if (onTop(terrain[i], foothold) && (best < 0 || terrain[i].top() > terrain[best].top())) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+Scenario withMovedBoxes(const Scenario& scenario, const std::vector<MovedBox>& moves) {
+  Scenario known = scenario;
+  for (const MovedBox& m : moves) {
+    if (m.box < 0 || m.box >= static_cast<int>(known.terrain.size())) {
+      throw InvalidArgumentError("withMovedBoxes: box " + std::to_string(m.box) + " is not in the terrain");
+    }
+    const TerrainBox before = known.terrain[m.box];
+    auto raise = [&](Step& step, std::size_t index) {
+      if (index >= m.fromStep && onTop(before, step.target.position)) step.target.position.z() += m.dz;
+    };
+    for (std::size_t i = 0; i < known.steps.size(); ++i) raise(known.steps[i], i);
+    for (StepEvent& e : known.events) {
+      for (std::size_t i = 0; i < e.steps.size(); ++i) raise(e.steps[i], e.fromStep + i);
+    }
+    known.terrain[m.box].center.z() += m.dz;
+  }
+  return known;
+}
+
 bool needsReplanning(const Scenario& scenario) {
   return !scenario.events.empty() || scenario.command.active() || scenario.horizon > 0;
 }

@@ -18,7 +18,8 @@ BoundaryTriple tripleAt(const PiecewisePolynomial& f, double t) {
 
 /// The scenario of the walk's remainder: `scenario` from step k on, starting from the footholds
 /// the feet of `current` stand on at t_r, without a weight shift.
-Scenario remainder(const WalkingPattern& current, const Scenario& scenario, std::size_t k, double t_r) {
+Scenario remainder(const WalkingPattern& current, const Scenario& scenario, std::size_t k, double t_r,
+                   const std::optional<FootholdCorrection>& correction) {
   Scenario rest = scenario;
   rest.steps.assign(scenario.steps.begin() + static_cast<long>(k), scenario.steps.end());
   rest.initialDoubleSupport = 0.0;
@@ -28,7 +29,21 @@ Scenario remainder(const WalkingPattern& current, const Scenario& scenario, std:
     pose.position = foot.position(t_r);
     pose.yaw = foot.yaw.evaluate(t_r);
   }
+  if (correction) (correction->side == Side::kLeft ? rest.startLeft : rest.startRight).position.z() += correction->dz;
   return rest;
+}
+
+/// The share of the weight on foot `side` at t as a stabiliser splits it by the plan (the
+/// planned ZMP between the planned feet in double support: controllers::distributeZmp): the torso
+/// height a corrected foothold lifts at once, as the stabiliser's offset of that foot did.
+double loadShare(const WalkingPattern& p, double t, Side side) {
+  const PatternSample s = p.sample(t);
+  double left = s.stance == Side::kLeft ? 1.0 : 0.0;
+  if (s.doubleSupport) {
+    const Eigen::Vector2d l = s.left.motion.position.head<2>(), r = s.right.motion.position.head<2>();
+    left = std::clamp((s.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
+  }
+  return side == Side::kLeft ? left : 1.0 - left;
 }
 
 /// Entries of `old` before t_r and those of `rest` shifted by t_r.
@@ -76,6 +91,9 @@ FootMotion splicedFeet(const FootMotion& old, const FootMotion& rest, std::size_
   f.heuristics.assign(old.heuristics.begin(), old.heuristics.begin() + held);
   f.heuristics.insert(f.heuristics.end(), rest.heuristics.begin(), rest.heuristics.end());
   f.endTime = rest.endTime + t_r;
+  for (const FootholdCorrection& c : old.corrections) {
+    if (c.t < t_r - PiecewisePolynomial::kDomainTolerance) f.corrections.push_back(c);
+  }
   return f;
 }
 
@@ -113,7 +131,8 @@ HorizontalMotion splicedHorizontal(const HorizontalMotion& old, const Horizontal
 }  // namespace
 
 WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenario& scenario, std::size_t k,
-                                    const RobotParameters& robot, const PlannerOptions& options) {
+                                    const RobotParameters& robot, const PlannerOptions& options,
+                                    const std::optional<FootholdCorrection>& correction) {
   const std::size_t n = current.feet().stepCount(), j = std::max<std::size_t>(current.feet().firstStep, 1);
   if (k < j || k >= n || k >= scenario.steps.size()) {
     throw InvalidArgumentError("replanWalkingPattern: step " + std::to_string(k) +
@@ -127,14 +146,20 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
   detail::PlanStart from;  // in the remainder's own time, which starts at 0
   from.zmp = {current.zmp().position(t_r), current.zmp().velocity(t_r + kAfter)};
   from.z_t = tripleAt(current.torsoHeight().z_t, t_r);
+  if (correction) from.z_t.value += loadShare(current, t_r, correction->side) * correction->dz;
   from.rmt.x = tripleAt(current.horizontal().x_t, t_r);
   from.rmt.y = tripleAt(current.horizontal().y_t, t_r);
-  const WalkingPattern rest = detail::planStages(remainder(current, scenario, k, t_r), robot, options, &from);
+  const WalkingPattern rest =
+      detail::planStages(remainder(current, scenario, k, t_r, correction), robot, options, &from);
 
   std::array<PiecewisePolynomial, 3> com;
   for (int axis = 0; axis < 3; ++axis) com[axis] = splicedAt(current.com(axis), rest.com(axis), t_r);
-  return WalkingPattern(splicedFeet(current.feet(), rest.feet(), k, t_r),
-                        splicedZmp(current.zmp(), rest.zmp(), current.feet(), t_r),
+  FootMotion feet = splicedFeet(current.feet(), rest.feet(), k, t_r);
+  if (correction && correction->dz != 0.0) {
+    feet.corrections.push_back(*correction);
+    feet.corrections.back().t = t_r;
+  }
+  return WalkingPattern(std::move(feet), splicedZmp(current.zmp(), rest.zmp(), current.feet(), t_r),
                         splicedHeight(current.torsoHeight(), rest.torsoHeight(), t_r),
                         splicedHorizontal(current.horizontal(), rest.horizontal(), t_r), std::move(com),
                         rest.stageTimes(), current.torsoLean());

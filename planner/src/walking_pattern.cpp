@@ -89,6 +89,9 @@ FootMotion trimmedFeet(const FootMotion& f, double t) {
   out.phases.assign(f.phases.begin() + static_cast<long>(firstPhaseAfter(f.phases, t)), f.phases.end());
   out.endTime = f.endTime;
   out.firstStep = f.firstStep + j;
+  for (const FootholdCorrection& c : f.corrections) {
+    if (c.t >= t - PiecewisePolynomial::kDomainTolerance) out.corrections.push_back(c);
+  }
   return out;
 }
 

@@ -121,6 +121,13 @@ bool ClosedLoop::tick() {
   s.simulation.setTargets(s.actuators.pass(s.commands->position));
   const double t = s.controller.planTime();
   if (t >= -1e-9) {
+    if (s.wpg) {  // where the SIK finds its feet standing (from its own sensors)
+      for (int f = 0; f < 2; ++f) {
+        if (const std::optional<double>& z = s.controller.landedFoothold()[f]) {
+          s.wpg->reportFoothold(f == 0 ? planner::Side::kLeft : planner::Side::kRight, *z, t);
+        }
+      }
+    }
     if (s.wpg && s.wpg->update(t)) {  // in force from the next tick
       s.plan = &s.wpg->pattern();
       s.controller.replacePattern(*s.plan);
@@ -191,14 +198,15 @@ RunSummary runClosedLoop(const planner::WalkingPattern& pattern, const planner::
 ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::RobotParameters& robot,
                            const planner::PlannerOptions& planning, Simulation& simulation,
                            const ClosedLoopOptions& options, bool replan, bool keepThePast) {
-  if (!replan && !planner::needsReplanning(scenario)) {
+  if (!replan && !planner::needsReplanning(scenario) && !options.parameters.controller.replanning.fromLandedFootholds) {
     pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, planning));
     loop_ = std::make_unique<ClosedLoop>(*pattern_, nullptr, robot, simulation, options);
     return;
   }
   wpg_ = std::make_unique<controllers::OnlinePlanner>(
       scenario, robot, planning, options.parameters.controller.replanning,
-      controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep, keepThePast);
+      controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep, keepThePast,
+      !replan && !planner::needsReplanning(scenario));
   loop_ = std::make_unique<ClosedLoop>(wpg_->pattern(), wpg_.get(), robot, simulation, options);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "wpg/config/yaml_config.h"
@@ -111,6 +112,32 @@ TEST(ReplanningClosedLoop, AnEventTooLateIsAnError) {
   s.events.resize(1);
   s.events[0].time = 3.0;  // step 3 began at 2.7 s
   EXPECT_THROW(f.run(s, false, f.options), InvalidArgumentError);
+}
+
+// Issue 30: with from_landed_footholds on, a 2 cm box under the 4th step (left) that the plan does
+// not know is found from the SIK's own sensors and the walk replanned once with the left foot
+// there (within 3 mm: the nominal leg kinematics against the elastic robot), the robot walks;
+// on flat ground nothing is corrected (no replan: the estimate keeps within the 5 mm threshold).
+TEST(ReplanningClosedLoop, AFootholdFoundHigherThanPlannedIsReplannedFrom) {
+  const Fixture f;
+  ClosedLoopOptions o = f.options;
+  o.parameters.controller.replanning.fromLandedFootholds = true;
+  planner::Scenario s = f.scenario("flat_10_steps");
+  const planner::TerrainBox real{"surprise", Eigen::Vector3d(1.05, 0.12, 0.01), Eigen::Vector3d(0.4, 0.24, 0.02)};
+  {
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{{real}, {}}, {}, robotStart(s));
+    std::optional<planner::WalkingPattern> walked;
+    const RunSummary r = runScenario(s, f.robot, {}, sim, o, false, &walked);
+    ASSERT_FALSE(r.fall.fallen()) << r.fall.detail;
+    EXPECT_EQ(r.replans, 1);
+    ASSERT_TRUE(walked);
+    ASSERT_EQ(walked->feet().corrections.size(), 1u);
+    EXPECT_EQ(walked->feet().corrections[0].side, planner::Side::kLeft);
+    EXPECT_NEAR(walked->feet().corrections[0].dz, 0.02, 0.003);
+  }
+  const RunSummary flat = f.run(s, false, o);
+  ASSERT_FALSE(flat.fall.fallen()) << flat.fall.detail;
+  EXPECT_EQ(flat.replans, 0);
 }
 
 }  // namespace

@@ -104,5 +104,33 @@ TEST(StepsFromCommand, StayWithinTheReachAndStop) {
   }
 }
 
+// A box found higher than planned (issue 30): from its fromStep on the steps the plan placed on its
+// top rise with it (exactly dz), earlier ones, steps beside it or off its top, and an event's
+// steps before fromStep do not; boxUnder finds the highest box a foothold stands on (1 mm), the
+// floor is -1; an unknown box is an error.
+TEST(WithMovedBoxes, RaisesTheBoxAndTheLaterStepsOnItsTop) {
+  Scenario s;
+  s.terrain.push_back({"platform", Eigen::Vector3d(1.0, 0.0, 0.05), Eigen::Vector3d(1.0, 1.0, 0.1)});
+  auto step = [](double x, double z) {
+    Step st;
+    st.target.position = Eigen::Vector3d(x, 0.1, z);
+    st.duration = 0.8;
+    return st;
+  };
+  s.steps = {step(0.8, 0.1), step(1.0, 0.1), step(1.2, 0.1), step(1.2, 0.0), step(2.0, 0.1)};
+  s.events.push_back({"later", 1.0, 3, {step(1.1, 0.1), step(1.3, 0.1)}});
+  EXPECT_EQ(boxUnder(s.terrain, Eigen::Vector3d(1.2, 0.1, 0.1005)), 0);
+  EXPECT_EQ(boxUnder(s.terrain, Eigen::Vector3d(1.2, 0.1, 0.0)), -1);
+  EXPECT_EQ(boxUnder(s.terrain, Eigen::Vector3d(2.0, 0.1, 0.1)), -1);
+  const Scenario known = withMovedBoxes(s, {{0, 0.03, 1}});
+  EXPECT_DOUBLE_EQ(known.terrain[0].top(), 0.13);
+  const double expected[] = {0.1, 0.13, 0.13, 0.0, 0.1};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(known.steps[i].target.position.z(), expected[i]) << i;
+  EXPECT_DOUBLE_EQ(known.events[0].steps[0].target.position.z(), 0.13);
+  EXPECT_DOUBLE_EQ(withMovedBoxes(s, {{0, 0.03, 4}}).events[0].steps[0].target.position.z(), 0.1);
+  EXPECT_DOUBLE_EQ(withMovedBoxes(s, {{0, 0.03, 4}}).events[0].steps[1].target.position.z(), 0.13);
+  EXPECT_THROW(withMovedBoxes(s, {{1, 0.03, 0}}), InvalidArgumentError);
+}
+
 }  // namespace
 }  // namespace wpg::planner

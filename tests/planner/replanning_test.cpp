@@ -150,5 +150,43 @@ TEST(ReplanWalkingPattern, ChangedStepsAreReachedConsistently) {
   EXPECT_THROW(replanWalkingPattern(current, s, s.steps.size(), robot, {}), InvalidArgumentError);
 }
 
+// A replan from where a foot was found standing (issue 30): the corrected foot's z steps by dz at
+// t_r and keeps dz higher while it stands (1e-9 m), z_t steps by s dz with s in [0, 1] (the foot's
+// share of the weight) and the CoM's z with it (0.1 mm: the foot's own mass moves by dz), everything else is C2 there
+// (1e-9), the other foot is unchanged before its next swing, and the pattern lists the correction at t_r; a trimmed
+// pattern keeps it, one trimmed after it does not.
+TEST(ReplanWalkingPattern, AFootholdCorrectionMovesTheStandingFootAndLiftsTheTorsoByItsShare) {
+  const RobotParameters robot = lolaParameters();
+  for (CollocationMode mode : {CollocationMode::kQuintic, CollocationMode::kCubic}) {
+    const Scenario s = testing::randomScenario(6, 11);
+    PlannerOptions options;
+    options.collocation = mode;
+    const WalkingPattern current = planWalkingPattern(s, robot, options);
+    const std::size_t k = 4;
+    const double t_r = current.feet().stepTimes[k], dz = 0.02;
+    const Side stance = s.steps[k].side == Side::kLeft ? Side::kRight : Side::kLeft;  // k's swing is the other
+    const WalkingPattern moved = replanWalkingPattern(current, s, k, robot, options, FootholdCorrection{stance, dz, 0});
+    const FootTrajectory& foot = moved.feet().foot(stance);
+    const FootTrajectory& other = moved.feet().foot(stance == Side::kLeft ? Side::kRight : Side::kLeft);
+    EXPECT_NEAR(foot.z.evaluate(t_r + 1e-6) - current.feet().foot(stance).z.evaluate(t_r - 1e-6), dz, 1e-6);
+    EXPECT_NEAR(foot.z.evaluate(t_r + 0.05), current.feet().foot(stance).z.evaluate(t_r) + dz, 1e-9);
+    const double lift = moved.torsoHeight().z_t.evaluate(t_r + 1e-9) - current.torsoHeight().z_t.evaluate(t_r);
+    EXPECT_GE(lift, -1e-9);
+    EXPECT_LE(lift, dz + 1e-9);
+    // The three-mass CoM steps by the torso's lift and the foot's mass share of dz (0.05 mm).
+    EXPECT_NEAR(moved.com(2).evaluate(t_r + 1e-9) - current.com(2).evaluate(t_r), lift, 1e-4);
+    for (const PiecewisePolynomial* f : {&moved.horizontal().x_t, &moved.horizontal().y_t, &moved.com(0), &moved.com(1),
+                                         &foot.x, &foot.y, &other.x, &other.z}) {
+      EXPECT_LT(jumpAt(*f, t_r, 2), 1e-9);
+    }
+    ASSERT_EQ(moved.feet().corrections.size(), 1u);
+    EXPECT_EQ(moved.feet().corrections[0].side, stance);
+    EXPECT_DOUBLE_EQ(moved.feet().corrections[0].dz, dz);
+    EXPECT_DOUBLE_EQ(moved.feet().corrections[0].t, t_r);
+    EXPECT_EQ(trimmedBefore(moved, current.feet().stepTimes[k - 1]).feet().corrections.size(), 1u);
+    EXPECT_TRUE(trimmedBefore(moved, current.feet().stepTimes[k + 1]).feet().corrections.empty());
+  }
+}
+
 }  // namespace
 }  // namespace wpg::planner

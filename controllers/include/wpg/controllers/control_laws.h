@@ -133,6 +133,8 @@ class TouchdownControl {
   /// search).
   double update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact, double dt);
   double offset() const { return dz_; }
+  /// A replan took over d [m] of the offset into the plan (its foothold moved by d): dz -= d.
+  void giveToPlan(double d) { dz_ -= d; }
 
  private:
   double depth_, release_;

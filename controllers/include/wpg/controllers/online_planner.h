@@ -13,14 +13,18 @@
 // update() runs on the SIK's thread every tick and allocates nothing: the requests are plain data,
 // the plans are built, and the replaced plans freed, on the WPG's thread.
 
+#include <array>
 #include <condition_variable>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "wpg/controllers/parameters.h"
+#include "wpg/planner/online_input.h"
+#include "wpg/planner/replanning.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace wpg::controllers {
@@ -39,9 +43,11 @@ class OnlinePlanner {
   /// `controlPeriod`: the SIK's tick [s]. Each replan keeps the plan from the start of the step
   /// before the one under way (planner::trimmedBefore): memory and replanning time independent of
   /// the walk's length; `keepThePast`: the whole walk instead (for a caller that reads the plan
-  /// finally in force as the walk's, e.g. its jerk).
+  /// finally in force as the walk's, e.g. its jerk). `onlyCorrections`: it replans only when a foot
+  /// stands off the plan (reportFoothold), not at every step's start (a walk that needs no WPG online).
   OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot, planner::PlannerOptions options,
-                ReplanningParameters parameters, double controlPeriod, bool keepThePast = false);
+                ReplanningParameters parameters, double controlPeriod, bool keepThePast = false,
+                bool onlyCorrections = false);
   ~OnlinePlanner();
   OnlinePlanner(const OnlinePlanner&) = delete;
   OnlinePlanner& operator=(const OnlinePlanner&) = delete;
@@ -52,6 +58,14 @@ class OnlinePlanner {
   /// WPG when it is due. True when a new plan came into force (for the next tick). Rethrows the
   /// WPG's error (e.g. an event that comes too late).
   bool update(double t);
+  /// The height z [m] at which the SIK, from its own sensors, finds foot `side` standing at plan
+  /// time t (issue 30; WalkingController::landedFoothold). When it differs from the plan in force by
+  /// more than minFootholdCorrection, the WPG replans from the next step boundary with that foot
+  /// there (planner::replanWalkingPattern's correction) and the planned box it stood on, with the
+  /// later footholds on it, moved by the difference. Only if fromLandedFootholds.
+  void reportFoothold(planner::Side side, double z, double t);
+  /// The planned boxes the plan in force has moved to where the feet found them.
+  const std::vector<planner::MovedBox>& movedBoxes() const { return moved_; }
   /// After the run.
   ReplanStatistics statistics() const;
   double controlPeriod() const { return dt_; }  ///< [s]
@@ -62,17 +76,24 @@ class OnlinePlanner {
     double tau = 0.0;     ///< trigger time [s]
     std::size_t k = 0;    ///< the step boundary the replan starts at
     double pickUp = 0.0;  ///< deterministic: when it comes into force [s]
+    std::optional<planner::FootholdCorrection> correction;
+  };
+  struct Report {
+    bool valid = false;
+    double z = 0.0, t = 0.0;  ///< [m], [s]
   };
 
   void work();
   bool pickUp(double t);
   void trigger(double t);
+  std::optional<planner::FootholdCorrection> dueCorrection(std::size_t k) const;
 
   const planner::Scenario scenario_;
   const planner::RobotParameters robot_;
   const planner::PlannerOptions options_;
   const ReplanningParameters parameters_;
   const double dt_;
+  const bool periodic_;  // at every step's start and every period; else only for corrections
 
   // Shared with the WPG's thread, under mutex_.
   mutable std::mutex mutex_;
@@ -85,7 +106,8 @@ class OnlinePlanner {
   // The plan replaced at the last pick-up (the SIK may still read its samples in that tick), and
   // the one before, handed to the WPG's thread to free.
   std::shared_ptr<const planner::WalkingPattern> retired_, disposal_;
-  std::vector<planner::Step> steps_, resultSteps_;  // of inForce_, of result_
+  std::vector<planner::Step> steps_, resultSteps_;      // of inForce_, of result_
+  std::vector<planner::MovedBox> moved_, resultMoved_;  // of inForce_, of result_
   std::vector<double> wallTimes_;
   std::exception_ptr error_;
 
@@ -93,6 +115,7 @@ class OnlinePlanner {
   double lastTrigger_ = -1e300;
   std::size_t nextStart_ = 0;  // the next step start that triggers
   bool pending_ = false;
+  std::array<Report, 2> reports_;  // left, right
   int count_ = 0, missed_ = 0;
 
   std::thread worker_;  // last: started when the rest exists

@@ -98,10 +98,14 @@ struct EstimatorParameters {
 /// | latency      | s    | deterministic: a plan comes into force this long after its trigger;   |
 /// |              |      | both modes: its splice lies at least this far (+ 2 ticks) ahead       |
 /// | asynchronous | -    | true: a plan comes into force when it is ready (wall clock, runs vary) |
+/// | fromLandedFootholds | - | replan when a foot stands where the plan does not have it (issue 30) |
+/// | minFootholdCorrection | m | ... by more than this in height (smaller: the touchdown control's) |
 struct ReplanningParameters {
   double period = 0.6;
   double latency = 0.01;
   bool asynchronous = false;
+  bool fromLandedFootholds = false;
+  double minFootholdCorrection = 0.005;
 };
 
 /// | field      | unit | meaning                                                          |

@@ -7,7 +7,8 @@
 //   4. force difference control in double support (ForceDifferenceControl);
 //   5. landing: an early-loaded swing foot gives way (LandingControl);
 //   6. early and late contact: a foot stops where it touches early, goes on down when late, and
-//      the CoM follows the ground its feet found (TouchdownControl, updateTouchdown);
+//      the CoM follows the ground its feet found (TouchdownControl, updateTouchdown), until a
+//      replan from the landed foothold takes the offset over (footholdMoved);
 //   7. re-anchoring of the plan to the estimated feet (PlanAnchor);
 //   8. CoM-ZMP feedback on the CoM target (ComZmpFeedback).
 // Gains and bounds: StabilizerParameters (parameters.h).
@@ -40,6 +41,10 @@ class Stabilizer {
   const std::optional<Eigen::Vector2d>& measuredZmp() const { return measuredZmp_; }
   /// A foot's early/late contact height offset dz [m] (0 left, 1 right).
   double touchdownOffset(int foot) const { return touchdown_[foot].offset(); }
+  /// From this tick on the plan has foot `foot` dz [m] higher (a replan from where it landed,
+  /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
+  /// share of it the offset had lifted, replanWalkingPattern).
+  void footholdMoved(int foot, double dz);
 
  private:
   /// Step 6: the feet's heights by their early/late contact offsets, the CoM by the

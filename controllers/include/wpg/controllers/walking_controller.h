@@ -8,7 +8,9 @@
 // For settleTime it blends from the pose it finds itself in to the plan's first pose (quintic,
 // stationary ends); plan time 0 is then. After the plan's end it holds the last sample.
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "wpg/controllers/estimated_state.h"
@@ -43,10 +45,18 @@ class WalkingController {
   const Stabilizer& stabilizer() const { return stabilizer_; }
   const ResolvedRateIk& ik() const { return *ik_; }
   const JointCommands& commands() const { return commands_; }
+  /// Where the SIK finds foot f (0 left, 1 right) standing, from its own sensors (issue 30): in a
+  /// double support that has f as the foot that landed, both feet in contact for 50 ms, the other
+  /// foot's planned height plus the estimated height of f's sole above the other's (leg kinematics:
+  /// free of the odometry's drift; a trailing foot's toe-off lifts its sole in the plan and in the
+  /// estimate alike) [m]. Empty otherwise.
+  const std::array<std::optional<double>, 2>& landedFoothold() const { return landed_; }
   const RobotModel& model() const { return model_; }
 
  private:
   void start(const SensorReadings& readings);
+  void updateLandedFootholds();
+  void takeOverCorrections(double from, double to);
 
   RobotModel model_;
   const planner::WalkingPattern* pattern_;
@@ -60,6 +70,9 @@ class WalkingController {
   planner::PatternSample first_, sample_;
   IkTargets start_, initial_, targets_;
   JointCommands commands_;
+  std::array<bool, 2> swung_ = {false, false};  // the foot has been in the air since the start
+  std::array<long, 2> settled_ = {0, 0};        // ticks both feet in contact, this one landed
+  std::array<std::optional<double>, 2> landed_;
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).

@@ -101,6 +101,15 @@ struct SupportPhase {
   int step = -1;              ///< index of the step, -1 for the final double support
 };
 
+/// A foothold moved by a replan at time t (replanWalkingPattern with a FootholdCorrection): from t
+/// on the standing foot's planned height is dz higher than before it, a step in the plan that the
+/// controller takes over from its own height offset at the same instant.
+struct FootholdCorrection {
+  Side side = Side::kLeft;
+  double dz = 0.0;  ///< [m]
+  double t = 0.0;   ///< [s], a step boundary
+};
+
 struct FootMotion {
   FootTrajectory left, right;
   std::vector<double> stepTimes;           ///< t_j .. t_n [s] (j = firstStep)
@@ -110,6 +119,8 @@ struct FootMotion {
   /// j: the walk's index of stepTimes[0] and heuristics[0]; the steps before it are trimmed
   /// (trimmedBefore: a long walk replanned online keeps only its recent past). 0 for a plan.
   std::size_t firstStep = 0;
+  /// The footholds moved by replans, in time order (the trimmed past's dropped).
+  std::vector<FootholdCorrection> corrections;
 
   const FootTrajectory& foot(Side side) const { return side == Side::kLeft ? left : right; }
   /// t_k [s] for the walk's step boundary k, j <= k <= n (InvalidArgumentError otherwise).

@@ -44,6 +44,23 @@ std::vector<Step> stepsFromCommand(const CommandMode& mode, const StepReach& rea
 Scenario planningInput(const Scenario& scenario, const std::vector<Step>& walked, std::size_t k, double tau,
                        const RobotParameters& robot, const FootPose& left, const FootPose& right, double t_k);
 
+/// The planned terrain box whose top `foothold` stands on (within 1 mm in height, inside its
+/// extent in x and y), or -1: the floor.
+int boxUnder(const std::vector<TerrainBox>& terrain, const Eigen::Vector3d& foothold);
+
+/// A planned terrain box found dz [m] higher than planned by a foot that stood on it (issue 30):
+/// from step `fromStep` on, the plan has it there.
+struct MovedBox {
+  int box = -1;              ///< index into Scenario::terrain
+  double dz = 0.0;           ///< [m]
+  std::size_t fromStep = 0;  ///< the first step that knows it
+};
+
+/// `scenario` as the plan knows it after `moves`, in order: each box raised by its dz, and every
+/// step from its fromStep on (the events' steps by the index they take) that the plan placed on
+/// the box's top raised with it.
+Scenario withMovedBoxes(const Scenario& scenario, const std::vector<MovedBox>& moves);
+
 /// Whether the walk needs the WPG online: it has events, a command or a receding horizon.
 bool needsReplanning(const Scenario& scenario);
 

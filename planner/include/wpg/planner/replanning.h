@@ -3,6 +3,7 @@
 // of the plan in force there and spliced into it.
 
 #include <cstddef>
+#include <optional>
 
 #include "wpg/planner/walking_pattern.h"
 
@@ -20,7 +21,17 @@ namespace wpg::planner {
 /// The splice is C2 in the feet, the ZMP's position, z_t, x_t, y_t and the CoM. The stage times
 /// are the replan's. An upright torso only (InvalidArgumentError for a lean, whose ramp belongs to
 /// the walk's start); options as planWalkingPattern.
+///
+/// `correction` (issue 30): the foot correction->side stands dz higher than `current` has it at
+/// t_r (where the controller found the ground): the remainder starts from that foothold, so Stage 1
+/// moves the foot from it and Stages 3-4 bound the torso height by it. The splice is then C2 except
+/// in that foot's z, which steps by dz at t_r, and in z_t and the CoM's z, which step by s dz (s:
+/// the foot's share of the weight by the planned ZMP between the feet, as the stabiliser splits
+/// it and lifts the CoM by its offsets); the pattern lists the correction
+/// (FootMotion::corrections) for the controller, which holds the foot there by its own offset
+/// until t_r. Its time is set to t_r.
 WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenario& scenario, std::size_t k,
-                                    const RobotParameters& robot, const PlannerOptions& options);
+                                    const RobotParameters& robot, const PlannerOptions& options,
+                                    const std::optional<FootholdCorrection>& correction = std::nullopt);
 
 }  // namespace wpg::planner
