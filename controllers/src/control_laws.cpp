@@ -92,11 +92,14 @@ double LandingControl::update(double normalForce, bool plannedContact, double dt
 }
 
 double TouchdownControl::update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact,
-                                double dt) {
+                                double soleZ, double dt) {
   if (!plannedContact) {
+    if (wasPlanned_) held_ = false;
     if (wasPlanned_ || z >= apexZ_) apexZ_ = z, apexT_ = t;  // lift-off, then the highest point so far
     if (zdot < 0.0 && touching) {
-      dz_ -= zdot * dt;  // early: stop descending
+      if (!held_) dz_ = std::max(dz_, soleZ - z);  // early: the target up to where the foot touched ...
+      held_ = true;
+      dz_ -= zdot * dt;  // ... and it stops descending
     } else if (zdot < 0.0 && release_ > 0.0) {
       dz_ -= std::min(1.0, dt / release_) * dz_;
     }

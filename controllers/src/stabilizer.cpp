@@ -74,7 +74,7 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
     const bool touching =
         std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; }) && s.wrench.force.z() > k_.minLoad;
     dz[f] = touchdown_[f].update(sample.t, m.position.z(), m.velocity.z(), planned[f]->inContact, touching,
-                                 touching || s.contact, dt);
+                                 touching || s.contact, s.sole.z(), dt);
     foot[f]->position.z() += dz[f];
   }
   // The body follows the ground its feet stand on.

@@ -157,7 +157,7 @@ double runTouchdown(TouchdownControl& c, double t0, double t1, Contact contact) 
     const auto [z, zdot] = plannedSwing(t);
     const bool planned = t <= 0.0 || t >= 0.8;
     const bool touching = contact(t, target);
-    target = z + c.update(t, z, zdot, planned, touching, touching, dt);
+    target = z + c.update(t, z, zdot, planned, touching, touching, target, dt);  // the foot at its target
   }
   return target;
 }
@@ -172,6 +172,27 @@ TEST(TouchdownControl, AnEarlyFootStopsWhereItTouchesAndTakesTheLoadThere) {
   EXPECT_NEAR(c.offset(), 0.02, 2e-4) << "m: dz at the planned touchdown";
   const double stance = runTouchdown(c, 0.8, 1.5, ground);
   EXPECT_NEAR(stance, 0.02, 2e-4) << "m: the stance keeps the ground's height";
+}
+
+// A foot that trails its target (a first-order lag of 50 ms: in the swing's descent it is several
+// mm above it) touches ground 2 cm higher than planned: the target moves up to the foot at once and
+// stays there (within 0.2 mm, one tick of descent), where the stop alone left it below the ground.
+TEST(TouchdownControl, AnEarlyFootThatLagsItsTargetIsHeldWhereItIsNotWhereItsTargetWas) {
+  StabilizerParameters k;
+  TouchdownControl c(k);
+  constexpr double dt = 0.001, lag = 0.05, ground = 0.02;
+  double target = 0.0, foot = 0.0, belowAtTouch = 0.0;
+  bool touched = false;
+  for (double t = -0.1; t < 1.2; t += dt) {
+    const auto [z, zdot] = plannedSwing(t);
+    const bool touching = t > 0.05 && foot <= ground + 1e-4;  // a switch's 0.1 mm of travel
+    if (touching && !touched) belowAtTouch = foot - target;
+    touched = touched || touching;
+    target = z + c.update(t, z, zdot, t <= 0.0 || t >= 0.8, touching, touching, foot, dt);
+    foot = std::max(ground, foot + dt / lag * (target - foot));
+  }
+  EXPECT_GT(belowAtTouch, 0.002) << "m: the target was below the foot when it touched";
+  EXPECT_NEAR(target, ground, 2e-4) << "m: the target where the foot stands";
 }
 
 TEST(TouchdownControl, ALateFootGoesOnDownAtThePlannedSpeedToItsBound) {
@@ -204,7 +225,7 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
   double atApex = 0.0;
   for (double t = 1.0 + dt; t < 1.8; t += dt) {
     const auto [z, zdot] = plannedSwing(t - 1.0);
-    c.update(t, z, zdot, false, false, false, dt);
+    c.update(t, z, zdot, false, false, false, z, dt);
     if (std::abs(t - 1.4) < 0.5 * dt) atApex = c.offset();
   }
   EXPECT_NEAR(atApex, 0.02, 2e-4) << "m: kept while the foot rises";
@@ -215,7 +236,7 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
   runTouchdown(kept, -0.1, 1.0, [](double t, double target) { return t > 0.05 && target <= 0.02 + 1e-12; });
   for (double t = 1.0 + dt; t < 1.8; t += dt) {
     const auto [z, zdot] = plannedSwing(t - 1.0);
-    kept.update(t, z, zdot, false, false, false, dt);
+    kept.update(t, z, zdot, false, false, false, z, dt);
   }
   EXPECT_NEAR(kept.offset(), 0.02, 2e-4) << "m";
 }

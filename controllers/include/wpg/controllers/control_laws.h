@@ -117,8 +117,10 @@ class LandingControl {
 /// Early and late contact: the foot's height target is the plan's plus dz [m] (the ground the
 /// foot found instead of the planned one).
 /// - Early: the plan has the foot in the air and descending (z'_plan < 0) but it touches
-///   (switches and F/T): dz' = -z'_plan, the target stops where the foot touched, and the foot
-///   takes the load there.
+///   (switches and F/T): at the first such tick dz = z_sole - z_plan, the target moves to where the
+///   foot is (its estimated sole height z_sole: a swing foot lags its target by up to 12 mm, and a
+///   target left inside the ground lifts the body by as much), then dz' = -z'_plan, the target
+///   stays there, and the foot takes the load there.
 /// - Late: the plan has the foot in contact and it has found no ground (no contact) since its
 ///   planned touchdown: dz' = -v_d down to dz = -lateContactDepth, where v_d = (z_apex - z_td) / (t_td -
 ///   t_apex) is the plan's mean descent speed from its swing apex to touchdown.
@@ -131,7 +133,9 @@ class TouchdownControl {
   /// dz [m] from the planned foot height z [m] and rate zdot [m/s] at time t [s]; `touching`:
   /// the foot touches something (early contact), `contact`: it stands on the ground (ends a late
   /// search).
-  double update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact, double dt);
+  /// `soleZ`: the foot's estimated sole height [m], in the frame of the targets.
+  double update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact, double soleZ,
+                double dt);
   double offset() const { return dz_; }
   /// A replan took over d [m] of the offset into the plan (its foothold moved by d): dz -= d.
   void giveToPlan(double d) { dz_ -= d; }
@@ -141,6 +145,7 @@ class TouchdownControl {
   double dz_ = 0.0;
   bool found_ = true;       // ground found since the planned touchdown
   bool wasPlanned_ = true;  // the plan's contact flag last tick
+  bool held_ = false;       // early: stopped where it touched, in this swing
   double apexZ_ = 0.0, apexT_ = 0.0, descentSpeed_ = 0.0;
 };
 
