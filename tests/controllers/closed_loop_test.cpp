@@ -356,7 +356,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values("flat_10_steps", "long_steps", "lateral_steps", "platform_12_5cm",
                                          "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                          "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
-                                         "command_walk", "push_recovery"),
+                                         "command_walk", "push_recovery", "unknown_box_under_foot", "missing_box",
+                                         "unknown_step_up"),
                        ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
     scenarioTestName);
 
@@ -455,7 +456,10 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
                                         "events_shorten_stop",
                                         "events_unannounced_box",
                                         "command_walk",
-                                        "push_recovery"};
+                                        "push_recovery",
+                                        "unknown_box_under_foot",
+                                        "missing_box",
+                                        "unknown_step_up"};
   EXPECT_EQ(files, tested);
 }
 

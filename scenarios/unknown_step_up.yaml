@@ -1,0 +1,38 @@
+# Unknown terrain (issue 30): flat_10_steps onto a 2 cm step up from x = 1.2 m that the plan does not
+# know (the planned step is flush with the floor; its error: lifts it). Every foot from the 5th step
+# on touches early.
+format: wpg-scenario 1
+name: unknown_step_up
+description: ten steps, a 2 cm step up from x = 1.2 m that the plan does not know
+collocation: quintic
+step_height: 0.03          # Delta z_step, m
+final_double_support: 1.0  # standing after the last step, s
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:
+  - {side: right, x: 0.15, y: -0.10, duration: 0.8}
+  - {side: left,  x: 0.45, y: 0.10,  duration: 0.8}
+  - {side: right, x: 0.75, y: -0.10, duration: 0.8}
+  - {side: left,  x: 1.05, y: 0.10,  duration: 0.8}
+  - {side: right, x: 1.35, y: -0.10, duration: 0.8}
+  - {side: left,  x: 1.65, y: 0.10,  duration: 0.8}
+  - {side: right, x: 1.95, y: -0.10, duration: 0.8}
+  - {side: left,  x: 2.25, y: 0.10,  duration: 0.8}
+  - {side: right, x: 2.55, y: -0.10, duration: 0.8}
+  - {side: left,  x: 2.70, y: 0.10,  duration: 0.8}
+terrain:
+  - {name: step, center: [2.55, 0.0, -0.01], size: [2.70, 2.0, 0.02], error: [0, 0, 0.02]}
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 1.4      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 31.5    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 47   # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.315   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.244  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 28.4    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 45.5 # measured (F/T) vs planned ZMP, each in its support's frame
+    min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits

@@ -1,0 +1,14 @@
+# Unknown terrain (issue 30): a box under one foot that the plan does not know (early contact), its
+# height swept, both modes, sensor-noise seeds 1-4. The margin per mode is in docs/results.md
+# ("Unknown terrain").
+format: wpg-sweep 1
+name: unknown_box
+scenario: ../scenarios/unknown_box_under_foot.yaml
+sensors: ../models/lola/sensors.yaml
+axes:
+  - {name: mode, collocation: [cubic, quintic]}
+  - name: height_m
+    file: scenario
+    paths: {"terrain[0].center[2]": -0.5, "terrain[0].size[2]": 1, "terrain[0].error[2]": 1}
+    values: [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
+  - {name: seed, file: sensors, path: "seed", values: [1, 2, 3, 4]}
