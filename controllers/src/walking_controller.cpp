@@ -56,6 +56,7 @@ WalkingController::WalkingController(const std::string& modelPath, const planner
   if (!(parameters.settleTime > 0.0)) throw wpg::InvalidArgumentError("WalkingController: settleTime must be > 0 s");
   settleTicks_ = std::lround(parameters.settleTime / dt_);
   first_ = pattern.sample(0.0);
+  believed_ = {first_.left.motion.position.z(), first_.right.motion.position.z()};
   initial_ = plannedTargets(first_, false);
   commands_.position.resize(model_.get().nu);
 }
@@ -113,6 +114,8 @@ void WalkingController::updateLandedFootholds() {
   const planner::FootSample* planned[2] = {&sample_.left, &sample_.right};
   const EstimatedState& s = estimator_.state();
   for (int f = 0; f < 2; ++f) {
+    const bool flat = planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0;  // its sole centre on the ground
+    if (planned[f]->inContact && flat) believed_[f] = planned[f]->motion.position.z() + stabilizer_.touchdownOffset(f);
     swung_[f] = swung_[f] || !planned[f]->inContact;
     const int o = 1 - f;
     const bool landed = sample_.doubleSupport && (sample_.stance == planner::Side::kLeft) == (f == 0) && swung_[f];

@@ -1,5 +1,7 @@
 #include "wpg/sim/renderer.h"
 
+#include "wpg/controllers/control_laws.h"
+
 #include "wpg/controllers/robot_model.h"
 #include "wpg/sim/video.h"
 
@@ -206,7 +208,8 @@ void addSphere(mjvScene& scene, const Eigen::Vector3d& p, double radius, const f
 
 }  // namespace
 
-void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner::PatternSample* sample) {
+void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner::PatternSample* sample,
+                                    const std::array<double, 2>* believed) {
   mjvScene& scene = gl_->scene;
   const Overlays& o = settings_.overlays;
   constexpr double kLift = 0.004;  // m above the surface, so the overlays are not hidden in it
@@ -214,19 +217,21 @@ void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner:
   const float plannedColour[4] = {0.1f, 0.8f, 0.1f, 1.0f}, measuredColour[4] = {0.9f, 0.1f, 0.1f, 1.0f};
   const float comColour[4] = {0.1f, 0.3f, 1.0f, 1.0f}, supportColour[4] = {1.0f, 0.85f, 0.0f, 1.0f};
 
-  if (o.footholds) {
-    // Sole outlines at every planned foothold.
+  const float groundColour[4] = {0.9f, 0.1f, 0.9f, 1.0f};
+  // A sole's outline at a pose.
+  auto sole = [&](const planner::FootPose& f, double width, const float colour[4]) {
     const double a = 0.5 * plan_.foot.length, b = 0.5 * plan_.foot.width;
-    for (const planner::FootPose& f : plan_.footholds) {
-      const Eigen::Matrix2d R = Eigen::Rotation2Dd(f.yaw).toRotationMatrix();
-      Eigen::Vector3d corner[4];
-      const double sx[4] = {a, -a, -a, a}, sy[4] = {b, b, -b, -b};
-      for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector2d c = f.position.head<2>() + R * Eigen::Vector2d(sx[k], sy[k]);
-        corner[k] = Eigen::Vector3d(c.x(), c.y(), f.position.z() + kLift);
-      }
-      for (int k = 0; k < 4; ++k) addSegment(scene, corner[k], corner[(k + 1) % 4], lineWidth_, footholdColour);
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(f.yaw).toRotationMatrix();
+    Eigen::Vector3d corner[4];
+    const double sx[4] = {a, -a, -a, a}, sy[4] = {b, b, -b, -b};
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d c = f.position.head<2>() + R * Eigen::Vector2d(sx[k], sy[k]);
+      corner[k] = Eigen::Vector3d(c.x(), c.y(), f.position.z() + kLift);
     }
+    for (int k = 0; k < 4; ++k) addSegment(scene, corner[k], corner[(k + 1) % 4], width, colour);
+  };
+  if (o.footholds) {
+    for (const planner::FootPose& f : plan_.footholds) sole(f, lineWidth_, footholdColour);
   }
   if (o.zmpPath) {
     for (std::size_t k = 1; k < plan_.zmpPath.size(); ++k) {
@@ -235,6 +240,15 @@ void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner:
     }
   }
   if (!sample) return;
+  if (o.ground && believed) {  // where the controller has each standing foot stand
+    const planner::FootSample* feet[2] = {&sample->left, &sample->right};
+    for (int f = 0; f < 2; ++f) {
+      if (!feet[f]->inContact) continue;
+      planner::FootPose p{feet[f]->motion.position, controllers::yawOf(feet[f]->orientation)};
+      p.position.z() = (*believed)[f];
+      sole(p, 2.0 * lineWidth_, groundColour);
+    }
+  }
   const double ground = sample->zmp.z() + kLift;
   if (o.supportPolygon && sample->supportPolygon) {
     const planner::Polygon& poly = *sample->supportPolygon;
@@ -256,7 +270,8 @@ void OffscreenRenderer::addOverlays(const Simulation& simulation, const planner:
 }
 
 const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& simulation,
-                                                            const planner::PatternSample* sample, double planTime) {
+                                                            const planner::PatternSample* sample, double planTime,
+                                                            const std::array<double, 2>* ground) {
   Gl& gl = *gl_;
   gl.context->makeCurrent();
   // The simulation's state on the renderer's own data, with everything derived from it.
@@ -278,7 +293,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const Simulation& si
       }
     }
   }
-  addOverlays(simulation, sample);
+  addOverlays(simulation, sample, ground);
   const mjrRect viewport = {0, 0, settings_.width, settings_.height};
   mjr_render(viewport, &gl.scene, &gl.context2d);
   if (settings_.overlays.text) {

@@ -35,8 +35,8 @@ RunLog::RunLog(const mjModel& m, int every, std::ostream* sink) : sink_(sink), e
     }
   }
   for (const char* side : {"left", "right"}) {
-    for (const char* q :
-         {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]"}) {
+    for (const char* q : {"sole_plan_x[m]", "sole_plan_y[m]", "sole_plan_z[m]", "sole_x[m]", "sole_y[m]", "sole_z[m]",
+                          "ground_believed[m]", "ground[m]"}) {
       columns_.push_back(std::string(side) + "_" + q);
     }
   }
@@ -77,6 +77,9 @@ void RunLog::record(const StepRecord& r) {
     const Eigen::Vector3d real = s.soleCenter(side);
     for (int k = 0; k < 3; ++k) add(planned[k]);
     for (int k = 0; k < 3; ++k) add(real[k]);
+    // The ground the controller has the foot stand on, and the world's under the true sole.
+    add(r.controller->believedGround()[side == planner::Side::kLeft ? 0 : 1]);
+    add(groundHeight(s.world(), real.x(), real.y()));
   }
   if (values_.size() - start != columns_.size()) throw InternalError("RunLog: a row does not fit the columns");
   ++rows_;

@@ -541,4 +541,14 @@ FallStatus Simulation::checkFall(const FallCriteria& criteria) const {
   return status;
 }
 
+double groundHeight(const World& world, double x, double y) {
+  double top = 0.0;
+  for (const planner::TerrainBox& b : world.terrain) {
+    if (std::abs(x - b.center.x()) <= 0.5 * b.size.x() && std::abs(y - b.center.y()) <= 0.5 * b.size.y()) {
+      top = std::max(top, b.top());
+    }
+  }
+  return top;
+}
+
 }  // namespace wpg::sim

@@ -140,5 +140,38 @@ TEST(ReplanningClosedLoop, AFootholdFoundHigherThanPlannedIsReplannedFrom) {
   EXPECT_EQ(flat.replans, 0);
 }
 
+// Issue 30, item 3: the ground the controller believes under each foot (WalkingController::
+// believedGround, logged and drawn) beside the world's (groundHeight). On flat ground it stays
+// within 3 mm of the floor for the whole walk (the early touches of a few mm, not the toe-off's
+// rising sole centre); on the unknown 2 cm box the world's ground under the standing left foot is
+// the box's top (1 mm).
+TEST(ReplanningClosedLoop, TheBelievedGroundBesideTheWorlds) {
+  const Fixture f;
+  for (const char* name : {"flat_10_steps", "unknown_box_under_foot"}) {
+    const planner::Scenario s = f.scenario(name);
+    const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/" + name + ".yaml", f.robot);
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", file.world, {}, robotStart(s));
+    ClosedLoopOptions o = f.options;
+    double flatWorst = 0.0, boxTrue = -1.0;
+    o.onStep = [&](const StepRecord& r) {
+      const Eigen::Vector3d left = r.simulation->soleCenter(planner::Side::kLeft);
+      const double world = groundHeight(r.simulation->world(), left.x(), left.y());
+      if (std::string(name) == "flat_10_steps") {
+        for (double g : r.controller->believedGround()) flatWorst = std::max(flatWorst, std::abs(g));
+        EXPECT_EQ(world, 0.0);
+      } else if (r.plan->left.inContact && std::abs(left.x() - 1.05) < 0.01) {
+        boxTrue = world;
+      }
+    };
+    const RunSummary r = runScenario(s, f.robot, {}, sim, o, false);
+    ASSERT_FALSE(r.fall.fallen()) << name;
+    if (std::string(name) == "flat_10_steps") {
+      EXPECT_LT(flatWorst, 0.003) << "m";
+    } else {
+      EXPECT_NEAR(boxTrue, 0.02, 1e-3) << "m";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wpg::sim

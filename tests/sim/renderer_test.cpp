@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -20,7 +21,7 @@ RenderSettings sideView() {
   s.width = kWidth;
   s.height = kHeight;
   s.camera = CameraView::kSide;
-  s.overlays = {false, false, false, false, false, false, false};
+  s.overlays = {false, false, false, false, false, false, false, false};
   return s;
 }
 
@@ -140,6 +141,33 @@ TEST(OffscreenRenderer, TheOtherBackendInTheSameProcessIsAClearError) {
   same.gl = used;
   OffscreenRenderer third(sim, same, originPlan());  // the same backend again is fine
   EXPECT_EQ(third.render(sim, nullptr, 0.0).size(), static_cast<std::size_t>(kWidth) * kHeight * 3);
+}
+
+// The `ground` overlay draws a sole where the controller believes each standing foot's ground
+// (magenta, about its planned place): with a sample whose left foot stands and a belief 5 cm above
+// the floor the frame differs from the one without it, and only in that overlay's colour.
+TEST(OffscreenRenderer, TheBelievedGroundIsDrawnUnderAStandingFoot) {
+  Simulation sim(kModel, {});
+  RenderSettings settings = sideView();
+  settings.overlays.ground = true;
+  OverlayPlan plan = originPlan();
+  plan.foot.length = 0.276, plan.foot.width = 0.16;  // LOLA's sole
+  OffscreenRenderer renderer(sim, settings, plan);
+  planner::PatternSample sample;
+  sample.left.inContact = true;
+  sample.left.motion.position = Eigen::Vector3d(0.0, 0.1, 0.0);
+  sample.right.motion.position = Eigen::Vector3d(0.0, -0.1, 0.3);  // in the air: not drawn
+  const std::array<double, 2> ground = {0.05, 0.05};
+  const std::vector<unsigned char> without = renderer.render(sim, &sample, 0.0);
+  const std::vector<unsigned char> with = renderer.render(sim, &sample, 0.0, &ground);
+  int changed = 0, magenta = 0;
+  for (std::size_t i = 0; i + 2 < with.size(); i += 3) {
+    if (with[i] == without[i] && with[i + 1] == without[i + 1] && with[i + 2] == without[i + 2]) continue;
+    ++changed;
+    if (with[i] > 120 && with[i + 2] > 120 && with[i + 1] < 80) ++magenta;
+  }
+  EXPECT_GT(changed, 20) << "pixels";
+  EXPECT_GT(magenta, changed / 2) << "of the changed pixels";
 }
 
 }  // namespace

@@ -50,13 +50,10 @@ CLI::Option* addChoice(CLI::App& command, const std::string& name,
 /// "footholds,zmp,..." -> the overlays switched on.
 sim::Overlays parseOverlays(const std::string& list) {
   const std::vector<std::pair<std::string, bool sim::Overlays::*>> names = {
-      {"footholds", &sim::Overlays::footholds},
-      {"zmp_path", &sim::Overlays::zmpPath},
-      {"zmp", &sim::Overlays::plannedZmp},
-      {"measured_zmp", &sim::Overlays::measuredZmp},
-      {"com", &sim::Overlays::comProjection},
-      {"support", &sim::Overlays::supportPolygon},
-      {"text", &sim::Overlays::text}};
+      {"footholds", &sim::Overlays::footholds}, {"zmp_path", &sim::Overlays::zmpPath},
+      {"zmp", &sim::Overlays::plannedZmp},      {"measured_zmp", &sim::Overlays::measuredZmp},
+      {"com", &sim::Overlays::comProjection},   {"support", &sim::Overlays::supportPolygon},
+      {"ground", &sim::Overlays::ground},       {"text", &sim::Overlays::text}};
   sim::Overlays o;
   if (list == "all") return o;
   for (const auto& [name, member] : names) o.*member = false;
@@ -67,7 +64,7 @@ sim::Overlays parseOverlays(const std::string& list) {
     if (it == names.end()) {
       throw CLI::ValidationError("--overlays", "unknown overlay '" + item +
                                                    "' (expected all, none or a comma list of footholds, zmp_path, "
-                                                   "zmp, measured_zmp, com, support, text)");
+                                                   "zmp, measured_zmp, com, support, ground, text)");
     }
     o.*(it->second) = true;
   }

@@ -64,7 +64,8 @@ struct Renderings {
   }
   void step(const sim::StepRecord& r) {
     if (!renderer || r.t + 1e-9 < next / fps || next / fps > r.end - 1e-9) return;
-    const std::vector<unsigned char>& rgb = renderer->render(*r.simulation, r.plan, r.t);
+    const std::vector<unsigned char>& rgb =
+        renderer->render(*r.simulation, r.plan, r.t, &r.controller->believedGround());
     if (video) video->write(rgb);
     if (frames) frames->write(rgb);
     ++next;

@@ -51,6 +51,10 @@ class WalkingController {
   /// free of the odometry's drift; a trailing foot's toe-off lifts its sole in the plan and in the
   /// estimate alike) [m]. Empty otherwise.
   const std::array<std::optional<double>, 2>& landedFoothold() const { return landed_; }
+  /// The ground height [m] the SIK has each foot (0 left, 1 right) stand on: while the plan has it
+  /// flat on the ground, the planned height plus the stabiliser's early/late-contact offset; held
+  /// through its toe-off and swing. The plan's start heights before the first tick.
+  const std::array<double, 2>& believedGround() const { return believed_; }
   const RobotModel& model() const { return model_; }
 
  private:
@@ -73,6 +77,7 @@ class WalkingController {
   std::array<bool, 2> swung_ = {false, false};  // the foot has been in the air since the start
   std::array<long, 2> settled_ = {0, 0};        // ticks both feet in contact, this one landed
   std::array<std::optional<double>, 2> landed_;
+  std::array<double, 2> believed_ = {0.0, 0.0};
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).

@@ -200,6 +200,10 @@ struct World {
   Disturbances disturbances;
 };
 
+/// The height of the world's ground at (x, y) [m]: the top of the highest terrain box over it, else
+/// the floor's 0.
+double groundHeight(const World& world, double x, double y);
+
 /// A scenario's `expect:` bounds by name (docs/scenarios.md), each on one metric of the run
 /// (metrics.h: expectedMetric); the names and their units.
 using Expectations = std::map<std::string, double>;

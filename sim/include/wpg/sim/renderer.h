@@ -19,6 +19,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,6 +48,7 @@ struct Overlays {
   bool measuredZmp = true;     ///< the ZMP from the F/T sensors (red)
   bool comProjection = true;   ///< the full-body CoM projected onto the support height (blue)
   bool supportPolygon = true;  ///< the current planned support polygon (yellow)
+  bool ground = true;          ///< the ground the controller has each standing foot on (magenta soles)
   bool text = true;            ///< scenario, collocation mode, time
 };
 
@@ -83,8 +85,10 @@ class OffscreenRenderer {
 
   /// The simulation's current state with the overlays of `sample` (nullptr: no sample overlays),
   /// as width x height RGB pixels, rows from the top; planTime [s] goes into the text overlay.
+  /// `ground`, if given: the ground height [m] the controller believes under each foot (left,
+  /// right; WalkingController::believedGround), drawn as a sole at the planned foot's place.
   const std::vector<unsigned char>& render(const Simulation& simulation, const planner::PatternSample* sample,
-                                           double planTime);
+                                           double planTime, const std::array<double, 2>* ground = nullptr);
 
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
@@ -93,7 +97,8 @@ class OffscreenRenderer {
 
  private:
   struct Gl;  // the GL context and MuJoCo's rendering state
-  void addOverlays(const Simulation& simulation, const planner::PatternSample* sample);
+  void addOverlays(const Simulation& simulation, const planner::PatternSample* sample,
+                   const std::array<double, 2>* ground);
   void placeCamera(const Simulation& simulation);
 
   RenderSettings settings_;
