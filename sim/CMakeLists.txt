@@ -2,7 +2,7 @@
 # model, the closed loop that hosts the controller (controllers/ does not depend on this), the
 # metrics of a run.
 wpg_component(sim SOURCES src/simulation.cpp src/sensor_model.cpp src/closed_loop.cpp src/metrics.cpp
-              src/disturbances.cpp src/output_files.cpp src/run_log.cpp
+              src/disturbances.cpp src/output_files.cpp src/run_log.cpp src/statistics.cpp
               PUBLIC wpg::planner wpg::controllers mujoco::mujoco)
 
 # The parameter structs of the simulated side alone (no MuJoCo), for config/.

@@ -147,7 +147,7 @@ endif()
 
 if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   wpg_gtest(wpg_sim_tests LABEL sim SOURCES sim/simulation_test.cpp sim/sensor_model_test.cpp sim/elastic_joints_test.cpp sim/drive_model_test.cpp
-          sim/disturbances_test.cpp sim/output_files_test.cpp
+          sim/disturbances_test.cpp sim/output_files_test.cpp sim/statistics_test.cpp
           LIBS wpg::sim wpg::config)
   if(WPG_BUILD_RENDER)
     wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)

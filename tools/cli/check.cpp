@@ -90,30 +90,14 @@ void runOne(CheckRun& r) {
 /// Runs `runs` on `jobs` threads, printing a line as each ends; rethrows the first error that is
 /// not a run's own (an interrupt, a bug).
 void runAll(std::vector<CheckRun>& runs, int jobs) {
-  std::atomic<std::size_t> next{0};
-  std::mutex print;
-  std::exception_ptr stop;
   std::size_t done = 0;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        runOne(runs[i]);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(print);
-        if (!stop) stop = std::current_exception();
-        next = runs.size();
-        return;
-      }
-      std::lock_guard<std::mutex> lock(print);
-      std::printf("check             %zu/%zu %s: %s (%.1f s)\n", ++done, runs.size(), runs[i].name().c_str(),
-                  verdictText(runs[i]).c_str(), runs[i].seconds);
-      std::fflush(stdout);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int k = 0; k < std::min<int>(jobs, static_cast<int>(runs.size())); ++k) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  if (stop) std::rethrow_exception(stop);
+  parallelFor(
+      runs.size(), jobs, [&](std::size_t i) { runOne(runs[i]); },
+      [&](std::size_t i) {
+        std::printf("check             %zu/%zu %s: %s (%.1f s)\n", ++done, runs.size(), runs[i].name().c_str(),
+                    verdictText(runs[i]).c_str(), runs[i].seconds);
+        std::fflush(stdout);
+      });
 }
 
 std::string xmlEscaped(const std::string& text) {
@@ -228,9 +212,7 @@ Command addCheckCommand(CLI::App& wpg) {
   addRobotFileOption(*app, a->robot);
   addRobotArguments(*app, a->loop);
   addModesOption(*app, a->modes);
-  app->add_option("--jobs", a->jobs, "runs at a time (default: one per core)")
-      ->type_name("N")
-      ->check(CLI::PositiveNumber);
+  addJobsOption(*app, a->jobs);
   app->add_option("--junit", a->junit, "write the runs as JUnit XML (a test case per scenario and mode)")
       ->type_name("FILE.xml");
   return {app, [a] { return check(*a); }, nullptr};

@@ -105,6 +105,12 @@ struct RobotArguments {
 void addRobotArguments(CLI::App& command, RobotArguments& a);
 /// --replan (sim, snapshot).
 void addReplanArgument(CLI::App& command, bool& replan);
+/// --jobs N: closed-loop runs at a time, each on its own thread (default: one per core).
+void addJobsOption(CLI::App& command, int& jobs);
+/// Calls run(i) for every i in [0, n) on `threads` threads, then done(i) under one lock (for
+/// printing); after the first exception it starts no further run, and rethrows it.
+void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& run,
+                 const std::function<void(std::size_t)>& done);
 
 /// The render options (sim, snapshot): --fps, --width, --height, --camera, --quality, --overlays,
 /// --offscreen, --gl.

@@ -2,13 +2,17 @@
 // the inputs they name.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -273,6 +277,37 @@ std::array<double, 8> medianStageTimesMs(const std::vector<planner::StageTimes>&
 
 void printGlChoice(const sim::GlChoice& choice) {
   std::printf("rendering         GL backend %s (%s)\n", sim::glBackendName(choice.backend), choice.reason.c_str());
+}
+
+void addJobsOption(CLI::App& command, int& jobs) {
+  command.add_option("--jobs", jobs, "runs at a time (default: one per core)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+}
+
+void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& run,
+                 const std::function<void(std::size_t)>& done) {
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::exception_ptr stop;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        run(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(lock);
+        if (!stop) stop = std::current_exception();
+        next = n;
+        return;
+      }
+      std::lock_guard<std::mutex> guard(lock);
+      done(i);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < std::min<int>(std::max(1, threads), static_cast<int>(n)); ++k) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  if (stop) std::rethrow_exception(stop);
 }
 
 }  // namespace wpg::cli

@@ -51,7 +51,8 @@ def compare(wpg, scenario, extra):
     from the rows of `wpg compare --csv`."""
     with tempfile.TemporaryDirectory() as scratch:
         table = os.path.join(scratch, "compare.csv")
-        run = subprocess.run([wpg, "compare", scenario, "--csv", table] + extra, capture_output=True, text=True)
+        run = subprocess.run([wpg, "compare", scenario, "--methods", "cubic,quintic", "--seeds", "1", "--csv", table] + extra,
+                             capture_output=True, text=True)
         if run.returncode not in (0, 1, 6) or not os.path.exists(table):  # walked, fell, with violations
             fail(f"wpg compare {' '.join(extra)} failed ({run.returncode}): {run.stderr.strip()}")
         with open(table, newline="") as f:

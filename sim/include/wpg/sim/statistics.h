@@ -1,0 +1,35 @@
+#pragma once
+// Statistics over sensor-noise seeds (issue 31): the spread of a metric and the paired difference
+// of two methods run with the same seeds, with its 95 % confidence interval. Paired t interval: the
+// runs of one seed share their noise, so the per-seed differences are the sample; with the 2-16
+// seeds a comparison affords, a bootstrap interval is too coarse (it cannot be wider than the
+// sample's range) and the t interval's normality assumption is the lesser error.
+
+#include <vector>
+
+namespace wpg::sim {
+
+/// Mean and sample standard deviation (n - 1) of n values; sd 0 for n < 2, NaN mean for n = 0.
+struct Spread {
+  double mean = 0.0, sd = 0.0;
+  int n = 0;
+};
+Spread spreadOf(const std::vector<double>& values);
+
+/// The 0.975 quantile of Student's t with `dof` >= 1 degrees of freedom (the half-width factor of
+/// a two-sided 95 % interval): a table to 30, the Cornish-Fisher expansion about the normal
+/// quantile beyond (within 2e-4 there). InvalidArgumentError for dof < 1.
+double tQuantile975(int dof);
+
+/// The paired difference b_i - a_i: its mean, standard deviation and two-sided 95 % t interval
+///   mean -+ t_{0.975, n-1} sd / sqrt(n);
+/// without an interval (low = high = mean) for n < 2. InvalidArgumentError for sizes that differ.
+struct PairedDifference {
+  double mean = 0.0, sd = 0.0, low = 0.0, high = 0.0;
+  int n = 0;
+  /// The interval excludes zero.
+  bool significant() const { return n >= 2 && (low > 0.0 || high < 0.0); }
+};
+PairedDifference pairedDifference(const std::vector<double>& a, const std::vector<double>& b);
+
+}  // namespace wpg::sim

@@ -1,0 +1,67 @@
+// The statistics of a comparison over seeds (issue 31): the t quantile against published values,
+// the spread and the paired interval on hand-computed examples, and the interval's coverage on
+// seeded normal samples.
+#include "wpg/sim/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "wpg/error.h"
+
+namespace wpg::sim {
+namespace {
+
+// Student's t, 0.975 quantiles (the usual tables, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2), within
+// their 3 decimals.
+TEST(Statistics, TQuantileMatchesThePublishedTable) {
+  const std::pair<int, double> table[] = {{1, 12.706}, {2, 4.303},  {5, 2.571},  {7, 2.365},   {10, 2.228},
+                                          {30, 2.042}, {40, 2.021}, {60, 2.000}, {100, 1.984}, {120, 1.980}};
+  for (const auto& [dof, t] : table) EXPECT_NEAR(tQuantile975(dof), t, 1e-3) << dof;
+  EXPECT_NEAR(tQuantile975(100000), 1.960, 1e-3);
+  EXPECT_THROW(tQuantile975(0), InvalidArgumentError);
+}
+
+TEST(Statistics, SpreadAndPairedIntervalOnHandComputedExamples) {
+  const Spread s = spreadOf({1.0, 2.0, 3.0, 4.0});
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.sd, 1.290994, 1e-6);  // sqrt(5/3)
+  EXPECT_EQ(spreadOf({7.0}).sd, 0.0);
+  // Differences 0.1, 0.3, 0.2, 0.2: mean 0.2, sd sqrt(0.02/3), half-width 3.182 sd / 2.
+  const PairedDifference p = pairedDifference({1.0, 2.0, 3.0, 4.0}, {1.1, 2.3, 3.2, 4.2});
+  EXPECT_NEAR(p.mean, 0.2, 1e-12);
+  EXPECT_NEAR(p.sd, 0.0816497, 1e-6);
+  EXPECT_NEAR(p.low, 0.2 - 3.182 * 0.0816497 / 2.0, 1e-6);
+  EXPECT_NEAR(p.high, 0.2 + 3.182 * 0.0816497 / 2.0, 1e-6);
+  EXPECT_TRUE(p.significant());
+  const PairedDifference zero = pairedDifference({0.0, 0.0, 0.0, 0.0}, {-1.0, 1.0, 0.5, -0.5});
+  EXPECT_LT(zero.low, 0.0);
+  EXPECT_GT(zero.high, 0.0);
+  EXPECT_FALSE(zero.significant());
+  EXPECT_FALSE(pairedDifference({1.0}, {2.0}).significant()) << "one pair: no interval";
+  EXPECT_THROW(pairedDifference({1.0}, {1.0, 2.0}), InvalidArgumentError);
+}
+
+// 2000 comparisons of 8 seeds whose paired differences are normal (mean 0.3, sd 0.5; the pairs'
+// common part, drawn too, cancels): the interval holds the true mean in 95 % of them, within 3
+// binomial standard deviations (0.015).
+TEST(Statistics, ThePairedIntervalCoversTheTrueDifference95PercentOfTheTime) {
+  std::mt19937_64 generator(20261223);
+  std::normal_distribution<double> common(2.0, 1.0), noise(0.0, 0.5);
+  int covered = 0;
+  constexpr int kTrials = 2000;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    std::vector<double> a, b;
+    for (int i = 0; i < 8; ++i) {
+      const double c = common(generator);
+      a.push_back(c);
+      b.push_back(c + 0.3 + noise(generator));
+    }
+    const PairedDifference p = pairedDifference(a, b);
+    covered += p.low <= 0.3 && 0.3 <= p.high;
+  }
+  EXPECT_NEAR(static_cast<double>(covered) / kTrials, 0.95, 0.015);
+}
+
+}  // namespace
+}  // namespace wpg::sim
