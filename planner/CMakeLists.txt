@@ -10,6 +10,7 @@ wpg_component(planner
     src/torso_motion.cpp
     src/torso_orientation.cpp
     src/kinematic_limits.cpp
+    src/methods.cpp
     src/walking_pattern.cpp
     src/replanning.cpp
     src/online_input.cpp

@@ -112,6 +112,9 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(cli.gl_backends PROPERTIES LABELS "cli;render" TIMEOUT 300)
   add_test(NAME cli.compare COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME cli.study_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_command_test.sh $<TARGET_FILE:wpg>
+                                          ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.study_command PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.check PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.bounds_regression COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bounds_regression_test.sh

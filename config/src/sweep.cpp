@@ -1,9 +1,11 @@
 #include "wpg/config/sweep.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 
+#include "wpg/planner/methods.h"
 #include "yaml_reader.h"
 
 namespace wpg::config {
@@ -162,6 +164,15 @@ Sweep parseSweep(const std::string& text, const std::string& source, const std::
       f.onlyKeys({"name", "collocation"});
       for (const Field& v : f["collocation"].items()) axis.values.push_back(v.choice({"cubic", "quintic"}));
       if (axis.values.empty()) f["collocation"].fail("expected at least one of cubic, quintic");
+    } else if (f.has("method")) {  // methods by name (planner/methods.h): each sets the collocation too
+      f.onlyKeys({"name", "method"});
+      axis.method = true;
+      for (const Field& v : f["method"].items()) {
+        if (!planner::findMethod(v.text()))
+          v.fail("unknown method '" + v.text() + "' (expected " + planner::methodNames() + ")");
+        axis.values.push_back(v.text());
+      }
+      if (axis.values.empty()) f["method"].fail("expected at least one of " + planner::methodNames());
     } else {
       f.onlyKeys({"name", "file", "path", "paths", "values", "range", "random"});
       axis.file = f["file"].choice({"scenario", "controller", "sensors", "model_error"});
@@ -207,6 +218,10 @@ Sweep parseSweep(const std::string& text, const std::string& source, const std::
           }
         }
       }
+    }
+    if (axis.file.empty() &&
+        std::any_of(s.axes.begin(), s.axes.end(), [](const SweepAxis& a) { return a.file.empty(); })) {
+      f.fail("a second collocation or method axis (a method sets the collocation too)");
     }
     s.axes.push_back(axis);
   }

@@ -283,6 +283,8 @@ std::vector<SummaryField> summaryFields(const RunSummary& r) {
           {"max_pitch[deg]", number(r.maxTorsoPitchError * kDegrees)},
           {"max_up[deg]", number(r.maxTorsoErrorUp * kDegrees)},
           {"max_down[deg]", number(r.maxTorsoErrorDown * kDegrees)},
+          {"max_torso[deg]", number(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * kDegrees)},
+          {"arm_momentum[Nms]", number(r.maxVerticalMomentum)},
           {"zmp_rms[mm]", number(r.zmpTrackingRms * 1e3)},
           {"zmp_rms_desired[mm]", number(r.zmpTrackingRmsDesired * 1e3)},
           {"zmp_rms_support[mm]", number(r.zmpTrackingRmsSupport * 1e3)},

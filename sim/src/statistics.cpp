@@ -1,5 +1,6 @@
 #include "wpg/sim/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -49,6 +50,67 @@ PairedDifference pairedDifference(const std::vector<double>& a, const std::vecto
     p.low = s.mean - half, p.high = s.mean + half;
   }
   return p;
+}
+
+namespace {
+
+// The continued fraction of the incomplete beta function (modified Lentz).
+double betaFraction(double a, double b, double x) {
+  constexpr double kTiny = 1e-300, kEps = 1e-15;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  d = 1.0 / (std::abs(d) < kTiny ? kTiny : d);
+  double h = d;
+  for (int m = 1; m <= 500; ++m) {
+    for (int even = 0; even < 2; ++even) {
+      const double num = even == 0 ? m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m))
+                                   : -(a + m) * (a + b + m) * x / ((a + 2.0 * m) * (a + 2.0 * m + 1.0));
+      d = 1.0 + num * d;
+      d = 1.0 / (std::abs(d) < kTiny ? kTiny : d);
+      c = 1.0 + num / c;
+      if (std::abs(c) < kTiny) c = kTiny;
+      h *= d * c;
+      if (even == 1 && std::abs(d * c - 1.0) < kEps) return h;
+    }
+  }
+  return h;
+}
+
+// I_x(a, b), the regularized incomplete beta function.
+double incompleteBeta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double front =
+      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log(1.0 - x));
+  if (x < (a + 1.0) / (a + b + 2.0)) return front * betaFraction(a, b, x) / a;
+  return 1.0 - front * betaFraction(b, a, 1.0 - x) / b;
+}
+
+}  // namespace
+
+double tTwoSidedP(double t, int dof) {
+  if (dof < 1) throw InvalidArgumentError("tTwoSidedP: " + std::to_string(dof) + " degrees of freedom, need >= 1");
+  const double v = dof;
+  return incompleteBeta(0.5 * v, 0.5, v / (v + t * t));
+}
+
+double pValue(const PairedDifference& d) {
+  if (d.n < 2) return 1.0;
+  if (d.sd == 0.0) return d.mean == 0.0 ? 1.0 : 0.0;
+  return tTwoSidedP(d.mean / (d.sd / std::sqrt(static_cast<double>(d.n))), d.n - 1);
+}
+
+std::vector<double> holmAdjusted(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> adjusted(p.size());
+  double running = 0.0;
+  const double m = static_cast<double>(p.size());
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    running = std::max(running, std::min(1.0, (m - static_cast<double>(j)) * p[order[j]]));
+    adjusted[order[j]] = running;
+  }
+  return adjusted;
 }
 
 }  // namespace wpg::sim

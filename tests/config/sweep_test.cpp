@@ -95,5 +95,21 @@ TEST(SweepYaml, BadAxesAreNamed) {
   expectError("  - {name: x, file: scenario, path: step_height, range: {from: 0, to: 1, count: 1}}\n", "count");
 }
 
+// A method axis (issue 31): methods by name, checked when loaded; it sets the collocation too, so
+// it does not go with a collocation axis; the shipped study sweep has method x latency x seed.
+TEST(SweepYaml, AMethodAxisNamesKnownMethods) {
+  const Sweep s = parseSweep(sweepText("  - {name: method, method: [paper-old, paper-new]}\n"), "s.yaml", kRoot);
+  ASSERT_EQ(s.axes.size(), 1u);
+  EXPECT_TRUE(s.axes[0].method);
+  EXPECT_TRUE(s.axes[0].file.empty());
+  EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"paper-old", "paper-new"}));
+  expectError("  - {name: method, method: [paper-older]}\n", "unknown method 'paper-older' (expected paper-old,");
+  expectError("  - {name: method, method: []}\n", "expected at least one of paper-old");
+  expectError("  - {name: m, method: [wpg]}\n  - {name: c, collocation: [cubic]}\n",
+              "a second collocation or method axis");
+  const Sweep study = loadSweep(kRoot + "/sweeps/paper_latency.yaml");
+  EXPECT_EQ(study.runs(), 2u * 5u * 8u);
+}
+
 }  // namespace
 }  // namespace wpg::config

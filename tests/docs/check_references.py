@@ -21,7 +21,7 @@ import subprocess
 import sys
 import tempfile
 
-COMMANDS = ("plan", "sim", "snapshot", "compare", "report", "sweep", "check")
+COMMANDS = ("plan", "sim", "snapshot", "compare", "report", "sweep", "check", "study")
 EXTERNAL = {"cmake", "ctest", "pip", "git", "taskset", "valgrind", "perf", "sbatch", "srun", "ffmpeg", "ffprobe",
             "unshare", "python", "python3", "callgrind_annotate", "apt-get", "sudo", "mount", "/usr/bin/cmake",
             "/usr/bin/ctest", "/usr/bin/python3", "docker", "nproc", "sinfo", "squeue", "munge"}

@@ -63,5 +63,23 @@ TEST(Statistics, ThePairedIntervalCoversTheTrueDifference95PercentOfTheTime) {
   EXPECT_NEAR(static_cast<double>(covered) / kTrials, 0.95, 0.015);
 }
 
+// The t distribution's two-sided p against published values (the table's quantiles give 0.05 and
+// 0.01; t = 0 gives 1), within 1e-3 of the tables' rounding; Holm's adjustment on a hand-worked
+// example (p = 0.01, 0.04, 0.03, 0.20 -> 0.04, 0.09, 0.09, 0.20); a paired difference's p.
+TEST(Statistics, TheTDistributionsPAndHolmsAdjustment) {
+  EXPECT_NEAR(tTwoSidedP(12.706, 1), 0.05, 1e-4);
+  EXPECT_NEAR(tTwoSidedP(2.365, 7), 0.05, 1e-4);
+  EXPECT_NEAR(tTwoSidedP(3.499, 7), 0.01, 1e-4);
+  EXPECT_NEAR(tTwoSidedP(2.042, 30), 0.05, 1e-4);
+  EXPECT_NEAR(tTwoSidedP(-2.042, 30), 0.05, 1e-4);
+  EXPECT_DOUBLE_EQ(tTwoSidedP(0.0, 5), 1.0);
+  EXPECT_NEAR(tTwoSidedP(1.96, 100000), 0.05, 1e-4);
+  const std::vector<double> holm = holmAdjusted({0.01, 0.04, 0.03, 0.20});
+  const double expected[] = {0.04, 0.09, 0.09, 0.20};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(holm[i], expected[i], 1e-12) << i;
+  // Differences 0.1, 0.3, 0.2, 0.2: t = 0.2 / (0.0816497 / 2) = 4.899 with 3 dof, p = 0.0163.
+  EXPECT_NEAR(pValue(pairedDifference({1.0, 2.0, 3.0, 4.0}, {1.1, 2.3, 3.2, 4.2})), 0.0163, 1e-3);
+}
+
 }  // namespace
 }  // namespace wpg::sim

@@ -145,6 +145,7 @@ Command addCompareCommand(CLI::App& wpg);
 Command addReportCommand(CLI::App& wpg);
 Command addSweepCommand(CLI::App& wpg);
 Command addCheckCommand(CLI::App& wpg);
+Command addStudyCommand(CLI::App& wpg);
 
 /// The robot, the scenario and the planner options a command works on.
 struct Inputs {

@@ -8,7 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "wpg/planner/methods.h"
 #include "wpg/sim/statistics.h"
 
 namespace wpg::cli {
@@ -31,16 +35,10 @@ struct CompareArguments {
   int seeds = 8;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string csv;
+  std::string sweep;  ///< a finished sweep's directory to summarise instead of running
 };
 
-/// A method the testbed can run: the planner's choices that tell the paper's methods apart.
-struct Method {
-  std::string name, what;
-  planner::CollocationMode collocation = planner::CollocationMode::kQuintic;
-  planner::VerticalBounds vertical = planner::VerticalBounds::kLimits;
-  int horizon = 0;            ///< steps per plan (0: the whole walk)
-  bool zmpAsPlanned = false;  ///< Stage 2's ZMP as it is (the paper), else corrected ends and refinement
-};
+using planner::Method;
 
 /// One closed-loop run of a method with one seed: what it was, and its metrics.
 struct CompareRow {
@@ -55,42 +53,19 @@ const char* verticalName(planner::VerticalBounds v) {
   return v == planner::VerticalBounds::kLimits ? "limits" : "stretched";
 }
 
-/// The methods by name (docs/cli.md, "Methods"): the paper's previous and new method, this
-/// project's, the single switches from the new one, and one collocation mode alone.
-const std::vector<Method>& knownMethods() {
-  using C = planner::CollocationMode;
-  using V = planner::VerticalBounds;
-  static const std::vector<Method> methods = {
-      {"paper-old", "cubic, stretched-knee bound, 2-step horizon, Stage 2's ZMP as it is", C::kCubic, V::kStretched, 2,
-       true},
-      {"paper-new", "quintic, exact limits, the whole walk, Stage 2's ZMP as it is", C::kQuintic, V::kLimits, 0, true},
-      {"wpg", "paper-new with consistent ZMP ends and knot refinement", C::kQuintic, V::kLimits, 0, false},
-      {"paper-new+cubic", "paper-new with cubic collocation", C::kCubic, V::kLimits, 0, true},
-      {"paper-new+stretched", "paper-new with the stretched-knee bound", C::kQuintic, V::kStretched, 0, true},
-      {"paper-new+2-steps", "paper-new with a 2-step horizon", C::kQuintic, V::kLimits, 2, true},
-      {"paper-new+corrected-ends", "paper-new with consistent ZMP ends and refinement", C::kQuintic, V::kLimits, 0,
-       false},
-      {"cubic", "cubic collocation, the rest as wpg", C::kCubic, V::kLimits, -1, false},
-      {"quintic", "quintic collocation, the rest as wpg (= wpg)", C::kQuintic, V::kLimits, -1, false}};
-  return methods;
-}
-
 /// --methods "a,b,...": the methods in that order; a usage error for an unknown or repeated name.
 std::vector<Method> parseMethods(const std::string& list) {
   std::vector<Method> out;
   std::stringstream items(list);
-  std::string names;
-  for (const Method& m : knownMethods()) names += (names.empty() ? "" : ", ") + m.name;
   for (std::string item; std::getline(items, item, ',');) {
-    const auto& known = knownMethods();
-    const auto it = std::find_if(known.begin(), known.end(), [&](const Method& m) { return m.name == item; });
-    if (it == known.end()) throw UsageError{"--methods: unknown method '" + item + "' (expected " + names + ")"};
-    if (std::any_of(out.begin(), out.end(), [&](const Method& m) { return m.name == item; })) {
+    const Method* m = planner::findMethod(item);
+    if (!m) throw UsageError{"--methods: unknown method '" + item + "' (expected " + planner::methodNames() + ")"};
+    if (std::any_of(out.begin(), out.end(), [&](const Method& o) { return o.name == item; })) {
       throw UsageError{"--methods: '" + item + "' twice"};
     }
-    out.push_back(*it);
+    out.push_back(*m);
   }
-  if (out.empty()) throw UsageError{"--methods: expected at least one of " + names};
+  if (out.empty()) throw UsageError{"--methods: expected at least one of " + planner::methodNames()};
   return out;
 }
 
@@ -107,7 +82,7 @@ std::vector<Method> ablationMethods() {
       }
     }
   }
-  out.push_back(knownMethods()[2]);
+  out.push_back(*planner::findMethod("wpg"));
   return out;
 }
 
@@ -115,10 +90,7 @@ std::vector<Method> ablationMethods() {
 void run(CompareRow& row, const Inputs& in) {
   const auto start = std::chrono::steady_clock::now();
   Inputs one = in;
-  if (row.method.horizon >= 0) one.scenario.horizon = row.method.horizon;
-  one.options.collocation = row.method.collocation;
-  one.options.vertical = row.method.vertical;
-  if (row.method.zmpAsPlanned) one.options.useZmpAsPlanned();
+  row.method.applyTo(one.options, one.scenario);
   one.loop.sensors.seed = row.seed;
   const std::unique_ptr<sim::Simulation> simulation = simulationFor(one);
   sim::ClosedLoopOptions loop = one.loop;
@@ -144,59 +116,76 @@ void writeCompareCsv(const std::string& path, const std::vector<CompareRow>& row
   });
 }
 
-/// A metric the tables report: its name, unit, how to read it off a row, and the paper's claim.
+/// A metric the tables report: its name, its column in the run's summary (sim::summaryFields; the
+/// same in a sweep's results.csv), and the paper's claim.
 struct Metric {
   const char* name;
-  const char* unit;
-  double scale;
-  std::function<double(const CompareRow&)> value;
+  const char* column;
   const char* paper;  ///< the paper's change from its old to its new method, or ""
+  bool lowerIsBetter;
 };
 
 const std::vector<Metric>& metrics() {
   static const std::vector<Metric> list = {
-      {"max |torso error| stepping up", "deg", kDegrees, [](const CompareRow& r) { return r.summary.maxTorsoErrorUp; },
-       "paper: -44 %"},
-      {"max |torso error| stepping down", "deg", kDegrees,
-       [](const CompareRow& r) { return r.summary.maxTorsoErrorDown; }, "paper: -42 %"},
-      {"max |torso error| over the walk", "deg", kDegrees,
-       [](const CompareRow& r) { return std::max(r.summary.maxTorsoRollError, r.summary.maxTorsoPitchError); }, ""},
-      {"knee reserve", "rad", 1.0, [](const CompareRow& r) { return r.summary.minKneeReserve; }, "paper: +54 %"},
-      {"ankle reserve", "rad", 1.0, [](const CompareRow& r) { return r.summary.minAnkleReserve; }, "paper: +222 %"},
-      {"arms' max |L_z| commanded", "N m s", 1.0, [](const CompareRow& r) { return r.summary.maxVerticalMomentum; },
-       "paper: reduced arm motion"},
-      {"ZMP tracking RMS, support frame", "mm", 1e3,
-       [](const CompareRow& r) { return r.summary.zmpTrackingRmsSupport; }, ""},
-      {"landing error, drift-free", "mm", 1e3, [](const CompareRow& r) { return r.summary.maxStepError; }, ""},
-      {"lateral CoM jerk, largest jump", "m/s3", 1.0, [](const CompareRow& r) { return r.jerkJump; }, ""}};
+      {"max |torso error| stepping up", "max_up[deg]", "paper: -44 %", true},
+      {"max |torso error| stepping down", "max_down[deg]", "paper: -42 %", true},
+      {"max |torso error| over the walk", "max_torso[deg]", "", true},
+      {"knee reserve", "knee_reserve[rad]", "paper: +54 %", false},
+      {"ankle reserve", "ankle_reserve[rad]", "paper: +222 %", false},
+      {"arms' max |L_z| commanded", "arm_momentum[Nms]", "paper: reduced arm motion", true},
+      {"ZMP tracking RMS, support frame", "zmp_rms_support[mm]", "", true},
+      {"landing error, drift-free", "landing_step[mm]", "", true},
+      {"lateral CoM jerk, largest jump", "lateral_jerk_jump[m/s3]", "", true}};
   return list;
 }
 
-/// The rows of method m (index into the methods), one per seed in seed order.
-std::vector<const CompareRow*> rowsOf(const std::vector<CompareRow>& rows, std::size_t m, std::size_t methods) {
-  std::vector<const CompareRow*> out;
-  for (std::size_t i = m; i < rows.size(); i += methods) out.push_back(&rows[i]);
-  return out;
+/// One run as the statistics see it: its method, seed, whether it fell, and its metrics by column.
+struct Sample {
+  std::string method;
+  std::uint64_t seed = 0;
+  bool fell = false;
+  std::map<std::string, double> values;
+};
+
+Sample sampleOf(const CompareRow& r) {
+  Sample s{r.method.name, r.seed, r.summary.fall.fallen(), {}};
+  for (const sim::SummaryField& f : sim::summaryFields(r.summary)) {
+    char* end = nullptr;
+    const double v = std::strtod(f.value.c_str(), &end);
+    if (end && *end == '\0' && end != f.value.c_str()) s.values[f.name] = v;
+  }
+  s.values["lateral_jerk_jump[m/s3]"] = r.jerkJump;
+  return s;
 }
 
-/// Method m against the first over the seeds where both walked: the paired difference of `metric`.
-sim::PairedDifference against(const std::vector<CompareRow>& rows, std::size_t m, std::size_t methods,
+double valueOf(const Sample& s, const std::string& column) {
+  const auto it = s.values.find(column);
+  return it == s.values.end() ? NAN : it->second;
+}
+
+/// Method `method` against `base` over the seeds where both walked: the paired difference.
+sim::PairedDifference against(const std::vector<Sample>& samples, const std::string& base, const std::string& method,
                               const Metric& metric) {
+  std::map<std::uint64_t, const Sample*> baseRuns;
+  for (const Sample& s : samples) {
+    if (s.method == base) baseRuns[s.seed] = &s;
+  }
   std::vector<double> a, b;
-  const auto base = rowsOf(rows, 0, methods), other = rowsOf(rows, m, methods);
-  for (std::size_t k = 0; k < base.size(); ++k) {
-    if (base[k]->summary.fall.fallen() || other[k]->summary.fall.fallen()) continue;
-    a.push_back(metric.value(*base[k]) * metric.scale);
-    b.push_back(metric.value(*other[k]) * metric.scale);
+  for (const Sample& s : samples) {
+    const auto it = baseRuns.find(s.seed);
+    if (s.method != method || it == baseRuns.end() || s.fell || it->second->fell) continue;
+    const double x = valueOf(*it->second, metric.column), y = valueOf(s, metric.column);
+    if (std::isnan(x) || std::isnan(y)) continue;
+    a.push_back(x), b.push_back(y);
   }
   return sim::pairedDifference(a, b);
 }
 
 /// Mean +- sd of a method's metric over the seeds it walked.
-sim::Spread spreadOf(const std::vector<CompareRow>& rows, std::size_t m, std::size_t methods, const Metric& metric) {
+sim::Spread spreadOf(const std::vector<Sample>& samples, const std::string& method, const Metric& metric) {
   std::vector<double> v;
-  for (const CompareRow* r : rowsOf(rows, m, methods)) {
-    if (!r->summary.fall.fallen()) v.push_back(metric.value(*r) * metric.scale);
+  for (const Sample& s : samples) {
+    if (s.method == method && !s.fell && !std::isnan(valueOf(s, metric.column))) v.push_back(valueOf(s, metric.column));
   }
   return sim::spreadOf(v);
 }
@@ -204,6 +193,7 @@ sim::Spread spreadOf(const std::vector<CompareRow>& rows, std::size_t m, std::si
 /// "+0.06 [+0.03, +0.09] (+4.7 %)" or "... : no significant difference".
 std::string differenceText(const sim::PairedDifference& d, double baseMean) {
   char text[160];
+  if (d.n == 0) return "no pair walked";
   if (d.n < 2) {
     std::snprintf(text, sizeof text, "%+.3g (fewer than 2 pairs walked: no interval)", d.mean);
     return text;
@@ -215,24 +205,25 @@ std::string differenceText(const sim::PairedDifference& d, double baseMean) {
 }
 
 /// Per metric: each method's mean +- sd, and its paired difference from the first method.
-void printStatistics(const std::vector<Method>& methods, const std::vector<CompareRow>& rows) {
-  const std::size_t n = methods.size();
+void printStatistics(const std::vector<std::string>& methods, const std::vector<Sample>& samples) {
   std::printf("  walked           ");
-  for (std::size_t m = 0; m < n; ++m) {
+  for (const std::string& m : methods) {
     int walked = 0, all = 0;
-    for (const CompareRow* r : rowsOf(rows, m, n)) walked += !r->summary.fall.fallen(), ++all;
-    std::printf("  %s %d/%d", methods[m].name.c_str(), walked, all);
+    for (const Sample& s : samples) {
+      if (s.method == m) walked += !s.fell, ++all;
+    }
+    std::printf("  %s %d/%d", m.c_str(), walked, all);
   }
   std::printf("\n");
   for (const Metric& metric : metrics()) {
-    std::printf("  %s [%s]%s%s\n", metric.name, metric.unit, *metric.paper ? "  " : "", metric.paper);
-    const sim::Spread base = spreadOf(rows, 0, n, metric);
-    for (std::size_t m = 0; m < n; ++m) {
-      const sim::Spread s = spreadOf(rows, m, n, metric);
-      std::printf("    %-26s %9.3f +- %.3f", methods[m].name.c_str(), s.mean, s.sd);
+    std::printf("  %s %s%s%s\n", metric.name, std::strchr(metric.column, '['), *metric.paper ? "  " : "", metric.paper);
+    const sim::Spread base = spreadOf(samples, methods[0], metric);
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      const sim::Spread s = spreadOf(samples, methods[m], metric);
+      std::printf("    %-26s %9.3f +- %.3f", methods[m].c_str(), s.mean, s.sd);
       if (m > 0) {
-        std::printf("   - %s: %s", methods[0].name.c_str(),
-                    differenceText(against(rows, m, n, metric), base.mean).c_str());
+        std::printf("   - %s: %s", methods[0].c_str(),
+                    differenceText(against(samples, methods[0], methods[m], metric), base.mean).c_str());
       }
       std::printf("\n");
     }
@@ -247,6 +238,126 @@ void printCost(const std::vector<CompareRow>& rows, int threads, double wall) {
       "runs              %zu closed-loop runs on %d threads: %.1f s wall, %.1f s summed over the runs (%.2fx "
       "their sum / threads)\n",
       rows.size(), threads, wall, sum, wall / (sum / threads));
+}
+
+/// A finished sweep's results.csv as samples grouped by cell (the values of the axes other than
+/// `method` and `seed`), in the file's order. InputError when it lacks those axes.
+struct SweepSamples {
+  std::vector<std::string> methods, cells;
+  std::map<std::string, std::vector<Sample>> byCell;
+};
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+SweepSamples readSweep(const std::string& dir) {
+  const std::string path = dir + "/results.csv";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read (run wpg sweep ... --out " + dir + " first)");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = splitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  const int method = column("method"), seed = column("seed"), status = column("status");
+  if (method < 0 || seed < 0 || status < 0) {
+    throw InputError(path + ": expected a sweep with axes named method (method: [...]) and seed (sensors: seed)");
+  }
+  SweepSamples out;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    const std::vector<std::string> f = splitCsvLine(line);
+    if (f.size() < static_cast<std::size_t>(status + 1))
+      throw InputError(path + ":" + std::to_string(line_no) + ": a short row");
+    const std::string st = f[status];
+    if (st != "ok" && st != "violated" && st != "fell") continue;  // failed or not run: no sample
+    std::string cell;
+    for (int k = 1; k < status; ++k) {
+      if (k != method && k != seed) cell += (cell.empty() ? "" : ", ") + header[k] + "=" + f[k];
+    }
+    if (cell.empty()) cell = "all";
+    Sample sample{f[method], std::stoull(f[seed]), st == "fell", {}};
+    for (std::size_t k = status + 1; k < f.size() && k < header.size(); ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(f[k].c_str(), &end);
+      if (end && *end == '\0' && end != f[k].c_str()) sample.values[header[k]] = v;
+    }
+    if (std::find(out.methods.begin(), out.methods.end(), sample.method) == out.methods.end()) {
+      out.methods.push_back(sample.method);
+    }
+    if (!out.byCell.count(cell)) out.cells.push_back(cell);
+    out.byCell[cell].push_back(std::move(sample));
+  }
+  if (out.methods.size() < 2) throw InputError(path + ": fewer than two methods ran");
+  return out;
+}
+
+/// --sweep DIR: per cell, each method's paired difference from the first, its 95 % t interval and
+/// its p-value, Holm-adjusted over the cells (one family per metric and method); a cell "helps" or
+/// "hurts" (by the metric's better direction) where the adjusted p < 0.05, else the methods "cannot
+/// be told apart" there. --csv: a row per cell, metric and method.
+int summariseSweep(const CompareArguments& a) {
+  const SweepSamples sw = readSweep(a.sweep);
+  if (!a.csv.empty()) sim::checkWritable(a.csv);
+  const std::string& base = sw.methods[0];
+  std::printf("sweep %s: %zu cells, methods %s", a.sweep.c_str(), sw.cells.size(), base.c_str());
+  for (std::size_t m = 1; m < sw.methods.size(); ++m) std::printf(", %s", sw.methods[m].c_str());
+  std::printf(" (the first the baseline); paired by seed, 95 %% t intervals, Holm over the cells\n");
+  std::ostringstream csv;
+  csv << "cell,metric,method,baseline,pairs,baseline_mean,baseline_sd,mean,sd,difference,low,high,p,p_holm,verdict\n";
+  for (const std::string& cell : sw.cells) {  // survival per cell
+    std::printf("  %-30s walked:", cell.c_str());
+    for (const std::string& method : sw.methods) {
+      int walked = 0, all = 0;
+      for (const Sample& x : sw.byCell.at(cell)) {
+        if (x.method == method) walked += !x.fell, ++all;
+      }
+      std::printf("  %s %d/%d", method.c_str(), walked, all);
+      csv << '"' << cell << "\",walked," << method << "," << base << "," << all << ",,,,,,,,,," << walked << "/" << all
+          << "\n";
+    }
+    std::printf("\n");
+  }
+  for (const Metric& metric : metrics()) {
+    const bool any = std::any_of(sw.byCell.begin(), sw.byCell.end(), [&](const auto& c) {
+      return std::any_of(c.second.begin(), c.second.end(),
+                         [&](const Sample& x) { return !std::isnan(valueOf(x, metric.column)); });
+    });
+    if (!any) continue;  // not in a sweep's summary (the lateral jerk: wpg compare only)
+    for (std::size_t m = 1; m < sw.methods.size(); ++m) {
+      std::vector<sim::PairedDifference> d;
+      std::vector<double> p;
+      for (const std::string& cell : sw.cells) {
+        d.push_back(against(sw.byCell.at(cell), base, sw.methods[m], metric));
+        p.push_back(sim::pValue(d.back()));
+      }
+      const std::vector<double> holm = sim::holmAdjusted(p);
+      std::printf("  %s %s, %s - %s:\n", metric.name, std::strchr(metric.column, '['), sw.methods[m].c_str(),
+                  base.c_str());
+      for (std::size_t c = 0; c < sw.cells.size(); ++c) {
+        const bool better = metric.lowerIsBetter ? d[c].mean < 0.0 : d[c].mean > 0.0;
+        const char* verdict = d[c].n < 2 || holm[c] >= 0.05 ? "cannot be told apart" : better ? "helps" : "hurts";
+        const sim::Spread sb = spreadOf(sw.byCell.at(sw.cells[c]), base, metric);
+        const sim::Spread sm = spreadOf(sw.byCell.at(sw.cells[c]), sw.methods[m], metric);
+        std::printf("    %-30s %s, p %.3g, Holm %.3g: %s\n", sw.cells[c].c_str(), differenceText(d[c], sb.mean).c_str(),
+                    p[c], holm[c], verdict);
+        csv << '"' << sw.cells[c] << "\"," << metric.column << "," << sw.methods[m] << "," << base << "," << d[c].n
+            << "," << sb.mean << "," << sb.sd << "," << sm.mean << "," << sm.sd << "," << d[c].mean << "," << d[c].low
+            << "," << d[c].high << "," << p[c] << "," << holm[c] << "," << verdict << "\n";
+      }
+    }
+  }
+  if (!a.csv.empty()) {
+    writeAtomically(a.csv, [&](std::ostream& out) { out << csv.str(); });
+    std::printf("csv               %s\n", a.csv.c_str());
+  }
+  return 0;
 }
 
 int compare(const CompareArguments& a) {
@@ -274,7 +385,11 @@ int compare(const CompareArguments& a) {
       "mean +- standard deviation over the seeds that walked; the difference from %s paired by seed, its 95 %% "
       "t interval\n",
       methods[0].name.c_str());
-  printStatistics(methods, rows);
+  std::vector<std::string> names;
+  for (const Method& m : methods) names.push_back(m.name);
+  std::vector<Sample> samples;
+  for (const CompareRow& r : rows) samples.push_back(sampleOf(r));
+  printStatistics(names, samples);
   printCost(rows, threads, wall);
   if (!a.csv.empty()) {
     writeCompareCsv(a.csv, rows);
@@ -312,6 +427,18 @@ Command addCompareCommand(CLI::App& wpg) {
       ->excludes("--methods");
   app->add_option("--csv", a->csv, "write a row per run: the method, the seed and every metric")->type_name("FILE");
   return {app, [a] { return compare(*a); }, &a->scenario};
+}
+
+Command addStudyCommand(CLI::App& wpg) {
+  auto a = std::make_shared<CompareArguments>();
+  CLI::App* app = addCommand(wpg, "study",
+                             "The methods of a finished sweep compared per cell: paired by seed, 95 % intervals, "
+                             "Holm-adjusted over the cells (wpg compare's statistics)");
+  app->add_option("sweep", a->sweep, "the directory of a finished wpg sweep whose axes include method and seed")
+      ->required()
+      ->type_name("DIR");
+  app->add_option("--csv", a->csv, "write a row per cell, metric and method")->type_name("FILE");
+  return {app, [a] { return summariseSweep(*a); }, nullptr};
 }
 
 }  // namespace wpg::cli

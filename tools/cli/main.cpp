@@ -84,7 +84,7 @@ struct CommandLine {
              dataDirectory();
     });
     commands = {addPlanCommand(wpg),   addSimCommand(wpg),   addSnapshotCommand(wpg), addCompareCommand(wpg),
-                addReportCommand(wpg), addSweepCommand(wpg), addCheckCommand(wpg)};
+                addReportCommand(wpg), addSweepCommand(wpg), addCheckCommand(wpg),    addStudyCommand(wpg)};
   }
   const wpg::cli::Command& parsed() const {
     for (const wpg::cli::Command& c : commands) {

@@ -19,6 +19,7 @@
 
 #include "cli.h"
 #include "wpg/config/sweep.h"
+#include "wpg/planner/methods.h"
 
 namespace wpg::cli {
 namespace {
@@ -58,6 +59,18 @@ std::string runDirectory(const std::string& out, std::size_t i) {
   return (fs::path(out) / name).string();
 }
 
+/// The wpg sim options of a collocation or method axis's value (planner/methods.h).
+std::vector<std::string> methodArguments(const config::SweepAxis& a, const std::string& value) {
+  if (!a.method) return {"--collocation", value};
+  const planner::Method& m = *planner::findMethod(value);  // checked when the sweep was loaded
+  std::vector<std::string> args = {
+      "--collocation", modeName(m.collocation),
+      "--vertical",    m.vertical == planner::VerticalBounds::kLimits ? "limits" : "stretched",
+      "--zmp-ends",    m.zmpAsPlanned ? "as-planned" : "corrected"};
+  if (m.horizon > 0) args.insert(args.end(), {"--horizon", std::to_string(m.horizon)});
+  return args;
+}
+
 /// The files of run i (the axes' values set in copies of the sweep's files) and its wpg sim arguments.
 std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const std::string& dir) {
   fs::create_directories(dir);
@@ -74,11 +87,11 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
     }
   }
   for (const auto& [kind, path] : files) text[kind] = readText(path);
-  std::string collocation;
+  std::vector<std::string> planner;  // the collocation, or a method's planner options
   for (std::size_t k = 0; k < s.axes.size(); ++k) {
     const config::SweepAxis& a = s.axes[k];
     if (a.file.empty()) {
-      collocation = point[k];
+      planner = methodArguments(a, point[k]);
     } else {
       for (std::size_t p = 0; p < a.paths.size(); ++p) {
         text[a.file] = config::withValue(text[a.file], a.paths[p], a.valueFor(p, point[k]), files[a.file]);
@@ -96,7 +109,7 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
     }
   }
   if (s.sensors == "ideal" || s.sensors == "lola") args.insert(args.end(), {"--sensors", s.sensors});
-  if (!collocation.empty()) args.insert(args.end(), {"--collocation", collocation});
+  args.insert(args.end(), planner.begin(), planner.end());
   args.insert(args.end(), {"--joints", s.joints, "--summary", (fs::path(dir) / "summary.csv").string()});
   if (s.until >= 0.0) args.insert(args.end(), {"--until", std::to_string(s.until)});
   return args;

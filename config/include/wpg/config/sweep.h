@@ -25,9 +25,10 @@ namespace wpg::config {
 
 struct SweepAxis {
   std::string name;
-  std::string file;                 ///< scenario, controller, sensors, model_error; "" for the collocation
-  std::vector<std::string> paths;   ///< e.g. disturbances.pushes[0].force[1], steps[*].duration
-  std::vector<double> factors;      ///< per path: it gets value * factor (1: the value as it is)
+  std::string file;                ///< scenario, controller, sensors, model_error; "" for the collocation or the method
+  bool method = false;             ///< values are methods by name (planner/methods.h), not collocation modes
+  std::vector<std::string> paths;  ///< e.g. disturbances.pushes[0].force[1], steps[*].duration
+  std::vector<double> factors;     ///< per path: it gets value * factor (1: the value as it is)
   std::vector<std::string> values;  ///< YAML scalars (numbers with 17 significant digits)
   /// What path p gets for `value`.
   std::string valueFor(std::size_t p, const std::string& value) const;

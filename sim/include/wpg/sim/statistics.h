@@ -32,4 +32,18 @@ struct PairedDifference {
 };
 PairedDifference pairedDifference(const std::vector<double>& a, const std::vector<double>& b);
 
+/// The two-sided p-value of a t statistic with `dof` >= 1 degrees of freedom,
+///   p = I_{dof / (dof + t^2)}(dof / 2, 1 / 2)
+/// (the regularized incomplete beta function, by its continued fraction; within 1e-10).
+double tTwoSidedP(double t, int dof);
+
+/// The p-value of a paired difference's mean against zero (1 without an interval, n < 2; 0 when
+/// every difference is the same non-zero value).
+double pValue(const PairedDifference& d);
+
+/// Holm's step-down adjustment of m p-values for testing them together (the family-wise error at
+/// most the level): the i-th smallest becomes max over j <= i of min(1, (m - j + 1) p_(j)); in the
+/// input's order.
+std::vector<double> holmAdjusted(const std::vector<double>& p);
+
 }  // namespace wpg::sim
