@@ -31,7 +31,7 @@ steps:
   - {side: right, x: 5.45, y: -0.10, duration: 0.8}
   - {side: left,  x: 5.45, y: 0.10,  duration: 0.8}
 terrain:
-  - {name: platform, center: [1.8, 0.0, 0.0625], size: [1.2, 1.2, 0.125]}
+  - {name: platform, center: [1.8, 0.0, 0.0625], size: [1.2, 1.2, 0.125], error: [0, 0, 0]}  # error: the terrain-error axis of sweeps/paper_terrain_error.yaml
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan

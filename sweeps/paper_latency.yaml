@@ -1,7 +1,7 @@
-# The paper's question over latency (issue 31, item 3): the paper's previous method against its
-# new one (planner/methods.h) on the platform, the actuator delay from 0 to 8 ms (ticks of 1 ms),
-# paired sensor-noise seeds 1-8 in every cell. `wpg study DIR` gives the paired differences per
-# cell, Holm-adjusted over the cells (docs/results.md, "The paper's methods over paired seeds").
+# The paper's question over latency (issue 31, item 3): the paper's previous method against its new
+# one (planner/methods.h) on the platform, the actuator delay from 0 to 8 ms (ticks of 1 ms), paired
+# sensor-noise seeds 1-8 in every cell. `wpg study DIR` gives the paired differences per cell, Holm-
+# adjusted over the cells (docs/results.md, "The paper's methods over paired seeds").
 format: wpg-sweep 1
 name: paper_latency
 scenario: ../scenarios/platform_12_5cm.yaml

@@ -143,8 +143,9 @@ const std::vector<Metric>& metrics() {
 struct Sample {
   std::string method;
   std::uint64_t seed = 0;
-  bool fell = false;
+  bool fell = false;  ///< or failed: no metrics
   std::map<std::string, double> values;
+  bool failed = false;  ///< a sweep's run that did not start or end (e.g. a plan its limits refuse)
 };
 
 Sample sampleOf(const CompareRow& r) {
@@ -276,13 +277,13 @@ SweepSamples readSweep(const std::string& dir) {
     if (f.size() < static_cast<std::size_t>(status + 1))
       throw InputError(path + ":" + std::to_string(line_no) + ": a short row");
     const std::string st = f[status];
-    if (st != "ok" && st != "violated" && st != "fell") continue;  // failed or not run: no sample
+    if (st != "ok" && st != "violated" && st != "fell" && st != "failed") continue;  // not run: no sample
     std::string cell;
     for (int k = 1; k < status; ++k) {
       if (k != method && k != seed) cell += (cell.empty() ? "" : ", ") + header[k] + "=" + f[k];
     }
     if (cell.empty()) cell = "all";
-    Sample sample{f[method], std::stoull(f[seed]), st == "fell", {}};
+    Sample sample{f[method], std::stoull(f[seed]), st == "fell" || st == "failed", {}, st == "failed"};
     for (std::size_t k = status + 1; k < f.size() && k < header.size(); ++k) {
       char* end = nullptr;
       const double v = std::strtod(f[k].c_str(), &end);
@@ -314,11 +315,12 @@ int summariseSweep(const CompareArguments& a) {
   for (const std::string& cell : sw.cells) {  // survival per cell
     std::printf("  %-30s walked:", cell.c_str());
     for (const std::string& method : sw.methods) {
-      int walked = 0, all = 0;
+      int walked = 0, all = 0, failed = 0;
       for (const Sample& x : sw.byCell.at(cell)) {
-        if (x.method == method) walked += !x.fell, ++all;
+        if (x.method == method) walked += !x.fell, failed += x.failed, ++all;
       }
       std::printf("  %s %d/%d", method.c_str(), walked, all);
+      if (failed > 0) std::printf(" (%d failed: see the runs' log.txt)", failed);
       csv << '"' << cell << "\",walked," << method << "," << base << "," << all << ",,,,,,,,,," << walked << "/" << all
           << "\n";
     }
