@@ -49,7 +49,8 @@ class Field {
   void onlyKeys(const std::set<std::string>& allowed) const {
     requireMap();
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) Field(entry.first, source_, path_).fail("a key that is not a text");
+      const std::string key = entry.first.Scalar();
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
