@@ -30,11 +30,7 @@ ZmpDistribution distributeZmp(const planner::PatternSample& sample, const std::a
                               const Eigen::Vector2d& tiltShift, const planner::FootGeometry& geometry) {
   const planner::FootSample* planned[2] = {&sample.left, &sample.right};
   ZmpDistribution d;
-  d.leftShare = sample.stance == planner::Side::kLeft ? 1.0 : 0.0;
-  if (sample.doubleSupport) {
-    const Eigen::Vector2d l = planned[0]->motion.position.head<2>(), r = planned[1]->motion.position.head<2>();
-    d.leftShare = std::clamp((sample.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
-  }
+  d.leftShare = planner::leftLoadShare(sample);
   const Eigen::Vector2d p = sample.zmp.head<2>() + tiltShift;
   d.zmp = p + d.leftShare * footOffset[0] + (1.0 - d.leftShare) * footOffset[1];
   const double a = 0.5 * geometry.length, b = 0.5 * geometry.width;

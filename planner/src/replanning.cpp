@@ -33,19 +33,6 @@ Scenario remainder(const WalkingPattern& current, const Scenario& scenario, std:
   return rest;
 }
 
-/// The share of the weight on foot `side` at t as a stabiliser splits it by the plan (the
-/// planned ZMP between the planned feet in double support: controllers::distributeZmp): the torso
-/// height a corrected foothold lifts at once, as the stabiliser's offset of that foot did.
-double loadShare(const WalkingPattern& p, double t, Side side) {
-  const PatternSample s = p.sample(t);
-  double left = s.stance == Side::kLeft ? 1.0 : 0.0;
-  if (s.doubleSupport) {
-    const Eigen::Vector2d l = s.left.motion.position.head<2>(), r = s.right.motion.position.head<2>();
-    left = std::clamp((s.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
-  }
-  return side == Side::kLeft ? left : 1.0 - left;
-}
-
 /// Entries of `old` before t_r and those of `rest` shifted by t_r.
 template <class T>
 std::vector<T> joined(const std::vector<double>& oldTimes, const std::vector<T>& old, const std::vector<T>& rest,
@@ -146,7 +133,10 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
   detail::PlanStart from;  // in the remainder's own time, which starts at 0
   from.zmp = {current.zmp().position(t_r), current.zmp().velocity(t_r + kAfter)};
   from.z_t = tripleAt(current.torsoHeight().z_t, t_r);
-  if (correction) from.z_t.value += loadShare(current, t_r, correction->side) * correction->dz;
+  if (correction) {  // z_t rises at once by the share of dz the stabiliser's offset had lifted the CoM by
+    const double left = leftLoadShare(current.sample(t_r));
+    from.z_t.value += (correction->side == Side::kLeft ? left : 1.0 - left) * correction->dz;
+  }
   from.rmt.x = tripleAt(current.horizontal().x_t, t_r);
   from.rmt.y = tripleAt(current.horizontal().y_t, t_r);
   const WalkingPattern rest =

@@ -168,6 +168,12 @@ std::string stepName(int step) {
 
 int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
 
+double leftLoadShare(const PatternSample& s) {
+  if (!s.doubleSupport) return s.stance == Side::kLeft ? 1.0 : 0.0;
+  const Eigen::Vector2d l = s.left.motion.position.head<2>(), r = s.right.motion.position.head<2>();
+  return std::clamp((s.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);
+}
+
 Eigen::Vector2d modelZmp(const PatternSample& sample, const RobotParameters& robot) {
   const PointMotion* bodies[3] = {&sample.rmt, &sample.left.motion, &sample.right.motion};
   const double masses[3] = {robot.torsoMass, robot.footMass, robot.footMass};

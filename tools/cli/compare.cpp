@@ -35,7 +35,12 @@ struct CompareArguments {
   int seeds = 8;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string csv;
-  std::string sweep;  ///< a finished sweep's directory to summarise instead of running
+};
+
+/// The options of `wpg study`.
+struct StudyArguments {
+  std::string sweep;  ///< a finished sweep's directory
+  std::string csv;
 };
 
 using planner::Method;
@@ -303,7 +308,7 @@ SweepSamples readSweep(const std::string& dir) {
 /// its p-value, Holm-adjusted over the cells (one family per metric and method); a cell "helps" or
 /// "hurts" (by the metric's better direction) where the adjusted p < 0.05, else the methods "cannot
 /// be told apart" there. --csv: a row per cell, metric and method.
-int summariseSweep(const CompareArguments& a) {
+int summariseSweep(const StudyArguments& a) {
   const SweepSamples sw = readSweep(a.sweep);
   if (!a.csv.empty()) sim::checkWritable(a.csv);
   const std::string& base = sw.methods[0];
@@ -432,7 +437,7 @@ Command addCompareCommand(CLI::App& wpg) {
 }
 
 Command addStudyCommand(CLI::App& wpg) {
-  auto a = std::make_shared<CompareArguments>();
+  auto a = std::make_shared<StudyArguments>();
   CLI::App* app = addCommand(wpg, "study",
                              "The methods of a finished sweep compared per cell: paired by seed, 95 % intervals, "
                              "Holm-adjusted over the cells (wpg compare's statistics)");

@@ -35,7 +35,7 @@ struct ZmpDistribution {
 
 /// ZMP/CoP distribution. The normal force splits by where the planned ZMP p lies between the
 /// planned feet l, r: s_left = clamp((p - r).(l - r) / |l - r|^2, 0, 1) in double support, 1 or 0
-/// in single support. All references move with the offset o_f of the estimated feet from the
+/// in single support (planner::leftLoadShare). All references move with the offset o_f of the estimated feet from the
 /// planned ones (a foot that landed 2 cm short moves its centre of pressure with it):
 ///   zmp = p + s_l o_l + (1 - s_l) o_r + dp,
 ///   cop_f = the point of foot f's planned sole rectangle closest to p + dp, plus o_f.

@@ -64,8 +64,6 @@ class OnlinePlanner {
   /// there (planner::replanWalkingPattern's correction) and the planned box it stood on, with the
   /// later footholds on it, moved by the difference. Only if fromLandedFootholds.
   void reportFoothold(planner::Side side, double z, double t);
-  /// The planned boxes the plan in force has moved to where the feet found them.
-  const std::vector<planner::MovedBox>& movedBoxes() const { return moved_; }
   /// After the run.
   ReplanStatistics statistics() const;
   double controlPeriod() const { return dt_; }  ///< [s]

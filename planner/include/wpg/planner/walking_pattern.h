@@ -98,6 +98,12 @@ struct PatternSample {
   const Polygon* supportPolygon = nullptr;  ///< of the current phase (owned by the pattern)
 };
 
+/// The left foot's share of the normal force by the plan: in double support where the planned ZMP p
+/// lies between the planned feet l, r, clamp((p - r).(l - r) / |l - r|^2, 0, 1); in single
+/// support 1 or 0. (The stabiliser's split, controllers::distributeZmp, and a replan's torso lift
+/// for a moved foothold, replanWalkingPattern.)
+double leftLoadShare(const PatternSample& sample);
+
 /// The three-mass model's ZMP of a planned sample: eq. (4), point masses m_t at the RMT and m_F
 /// at each foot's reference point, and the torso's rotation (torsoMomentRate, L' =
 /// Theta_w omega' + omega x Theta_w omega), on the plane z = z_ZMP of the planned ZMP:
