@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "wpg/controllers/leaky_integrator.h"
+#include "wpg/controllers/stabilizer.h"
 
 namespace wpg::controllers {
 namespace {
@@ -193,6 +194,53 @@ TEST(TouchdownControl, AnEarlyFootThatLagsItsTargetIsHeldWhereItIsNotWhereItsTar
   }
   EXPECT_GT(belowAtTouch, 0.002) << "m: the target was below the foot when it touched";
   EXPECT_NEAR(target, ground, 2e-4) << "m: the target where the foot stands";
+}
+
+/// The stabiliser after one tick of 1 ms in which the left swing foot, planned 10 mm above the
+/// floor and descending at 0.2 m/s, touches 25 mm up (a box), the right foot standing on the
+/// floor as planned; the whole estimate `shift` [m] higher than the truth (the leg odometry's
+/// height drifts on a long walk). Returns the left foot's touchdown offset [m].
+double earlyTouchOffset(double shift) {
+  planner::RobotParameters robot;
+  robot.foot.length = 0.22, robot.foot.width = 0.1;
+  Stabilizer stabilizer(robot, StabilizerParameters{}, kG);
+  planner::PatternSample p;
+  p.t = 1.0, p.doubleSupport = false, p.stance = planner::Side::kRight;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  p.left.motion = {Eigen::Vector3d(0.3, 0.1, 0.010), Eigen::Vector3d(0.0, 0.0, -0.2), zero};
+  p.right.motion = {Eigen::Vector3d(0.0, -0.1, 0.0), zero, zero};
+  p.right.inContact = true;
+  p.com = {Eigen::Vector3d(0.05, -0.08, 1.0), zero, zero};
+  p.rmt = p.com;
+  p.zmp = Eigen::Vector3d(0.0, -0.1, 0.0);
+  EstimatedState x;
+  const Eigen::Vector3d up(0.0, 0.0, shift);
+  x.com = p.com.position + up;
+  x.basePosition = Eigen::Vector3d(0.05, -0.08, 0.9) + up;
+  FootState& left = x.feet[0];
+  left.sole = Eigen::Vector3d(0.3, 0.1, 0.025) + up;
+  left.switches[0] = true, left.contact = true;
+  left.wrench.force.z() = 100.0, left.wrench.point = left.sole;
+  FootState& right = x.feet[1];
+  right.sole = p.right.motion.position + up;
+  right.switches = {true, true, true, true}, right.contact = true;
+  right.wrench.force.z() = 800.0, right.wrench.point = right.sole;
+  IkTargets targets;
+  targets.leftFoot.position = p.left.motion.position, targets.rightFoot.position = p.right.motion.position;
+  targets.com = p.com.position;
+  stabilizer.update(p, x, 1e-3, targets);
+  return stabilizer.touchdownOffset(0);
+}
+
+// An early touch lifts the swing foot's target to where the foot is, measured from the standing
+// foot: 25 - 10 mm, plus the 0.2 mm the descent would have gone on in the tick; the same when the
+// estimate's height is 50 mm off (measured from the estimate's own height, as before, the 200-step
+// walk's odometry sank 115 mm and the walk fell at 132 s).
+TEST(Stabilizer, AnEarlyTouchIsMeasuredFromTheStandingFootNotFromTheEstimatesHeight) {
+  const double here = earlyTouchOffset(0.0);
+  EXPECT_NEAR(here, 0.015 + 0.2e-3, 1e-9);
+  EXPECT_NEAR(earlyTouchOffset(0.05), here, 1e-12);
+  EXPECT_NEAR(earlyTouchOffset(-0.05), here, 1e-12);
 }
 
 TEST(TouchdownControl, ALateFootGoesOnDownAtThePlannedSpeedToItsBound) {

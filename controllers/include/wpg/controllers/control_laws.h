@@ -133,7 +133,7 @@ class TouchdownControl {
   /// dz [m] from the planned foot height z [m] and rate zdot [m/s] at time t [s]; `touching`:
   /// the foot touches something (early contact), `contact`: it stands on the ground (ends a late
   /// search).
-  /// `soleZ`: the foot's estimated sole height [m], in the frame of the targets.
+  /// `soleZ`: the foot's estimated sole height [m], in the frame of the plan.
   double update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact, double soleZ,
                 double dt);
   double offset() const { return dz_; }
