@@ -25,14 +25,14 @@ terrain:
   - {name: step, center: [2.55, 0.0, -0.01], size: [2.70, 2.0, 0.02], error: [0, 0, 0.02]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.4      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 31.5    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 47   # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.315   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.244  # ankle flexion distance to its limits
-  cubic:
-    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 28.4    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 45.5 # measured (F/T) vs planned ZMP, each in its support's frame
-    min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
+    max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 16.9    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 40.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.316   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits
+  cubic:
+    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 13.3    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 40.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.244  # ankle flexion distance to its limits

@@ -174,6 +174,7 @@ void RunMetrics::record(double t, const planner::PatternSample& plan, const cont
     const planner::FootSample& planned = f == 0 ? plan.left : plan.right;
     if (planned.inContact && !plannedContact_[f]) recordLanding(t, f, plan, simulation);
     plannedContact_[f] = planned.inContact;
+    walking_ = walking_ || !planned.inContact;
     const Wrench w = simulation.footWrench(side);
     if (w.force.z() > minLoad_) s_.maxFootYawTorque = std::max(s_.maxFootYawTorque, std::abs(w.torque.z()));
   }
@@ -228,6 +229,8 @@ void RunMetrics::recordLanding(double t, int f, const planner::PatternSample& pl
       stepZmpSamples_ > 0 ? std::sqrt(stepSupportSquares_ / static_cast<double>(stepZmpSamples_)) : 0.0;
   stepSupportSquares_ = 0.0;
   stepZmpSamples_ = 0;
+  walkSquares_ += pendingWalkSquares_, walkSamples_ += pendingWalkSamples_;
+  pendingWalkSquares_ = 0.0, pendingWalkSamples_ = 0;
   s_.landings.push_back(l);
   s_.maxLandingError = std::max(s_.maxLandingError, l.offset.norm());
   if (l.stepError > s_.maxStepError) s_.maxStepError = l.stepError, s_.maxStepErrorTime = t;
@@ -254,6 +257,7 @@ void RunMetrics::recordZmp(const planner::PatternSample& plan, const controllers
     supportSquares_ += e;
     stepSupportSquares_ += e;
     ++stepZmpSamples_;
+    if (walking_) pendingWalkSquares_ += e, ++pendingWalkSamples_;
   }
 }
 
@@ -263,6 +267,7 @@ RunSummary RunMetrics::summary() const {
   s.zmpTrackingRms = rms(zmpSquares_, zmpSamples_);
   s.zmpTrackingRmsDesired = rms(desiredSquares_, zmpSamples_);
   s.zmpTrackingRmsSupport = rms(supportSquares_, zmpSamples_);
+  s.zmpTrackingRmsWalking = walkSamples_ > 0 ? rms(walkSquares_, walkSamples_) : s.zmpTrackingRmsSupport;
   s.comEstimation.rms = rms(comSquares_, samples_);
   s.baseEstimation.rms = rms(baseSquares_, samples_);
   return s;
@@ -288,6 +293,7 @@ std::vector<SummaryField> summaryFields(const RunSummary& r) {
           {"zmp_rms[mm]", number(r.zmpTrackingRms * 1e3)},
           {"zmp_rms_desired[mm]", number(r.zmpTrackingRmsDesired * 1e3)},
           {"zmp_rms_support[mm]", number(r.zmpTrackingRmsSupport * 1e3)},
+          {"zmp_rms_walking[mm]", number(r.zmpTrackingRmsWalking * 1e3)},
           {"knee_reserve[rad]", number(r.minKneeReserve)},
           {"ankle_reserve[rad]", number(r.minAnkleReserve)},
           {"landing[mm]", number(r.maxLandingError * 1e3)},
@@ -317,7 +323,7 @@ double expectedMetric(const RunSummary& r, const std::string& key) {
   constexpr double kDegrees = 180.0 / M_PI;
   if (key == "max_torso_error_deg") return std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * kDegrees;
   if (key == "max_landing_error_mm") return r.maxStepError * 1e3;
-  if (key == "max_zmp_tracking_rms_mm") return r.zmpTrackingRmsSupport * 1e3;
+  if (key == "max_zmp_tracking_rms_mm") return r.zmpTrackingRmsWalking * 1e3;
   if (key == "min_knee_reserve_rad") return r.minKneeReserve;
   if (key == "min_ankle_reserve_rad") return r.minAnkleReserve;
   throw InvalidArgumentError("expectedMetric: no expectation '" + key + "'");

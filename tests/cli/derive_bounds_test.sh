@@ -32,7 +32,7 @@ PY
   values=""
   for seed in 1 2; do
     "$wpg" sim "$flat" --collocation "$mode" --seed "$seed" --summary "$work/$mode$seed.csv" >/dev/null 2>&1
-    values="$values $(csv_value "$work/$mode$seed.csv" 'zmp_rms_support[mm]')"
+    values="$values $(csv_value "$work/$mode$seed.csv" 'zmp_rms_walking[mm]')"
   done
   largest=$(/usr/bin/python3 -c "import sys; print('%.3g' % max(float(v) for v in sys.argv[1:]))" $values)
   check "$mode: the largest is wpg sim's ($largest)" sh -c "echo '$row' | grep -qF -- '–$largest |'"

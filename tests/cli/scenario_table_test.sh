@@ -19,7 +19,7 @@ expected=$("$python" - "$work/quintic.csv" "$work/cubic.csv" <<'PY'
 import csv, sys
 q, c = (next(csv.DictReader(open(p))) for p in sys.argv[1:])
 torso = lambda r: max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"]))
-print(f"| flat_10_steps | {torso(q):.2f} / {torso(c):.2f} | {float(q['zmp_rms_support[mm]']):.1f} / {float(c['zmp_rms_support[mm]']):.1f} |")
+print(f"| flat_10_steps | {torso(q):.2f} / {torso(c):.2f} | {float(q['zmp_rms_walking[mm]']):.1f} / {float(c['zmp_rms_walking[mm]']):.1f} |")
 PY
 )
 check "torso error and ZMP RMS are wpg sim's ('$expected')" test "${row#"$expected"}" != "$row"

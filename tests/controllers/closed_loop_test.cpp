@@ -405,7 +405,7 @@ TEST(RigidJointsClosedLoop, ThePlatformWalks) {
     EXPECT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     EXPECT_LE(std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI,
               file.expectFor(mode).at("max_torso_error_deg"));
-    EXPECT_LE(r.zmpTrackingRmsSupport * 1e3, file.expectFor(mode).at("max_zmp_tracking_rms_mm"));
+    EXPECT_LE(r.zmpTrackingRmsWalking * 1e3, file.expectFor(mode).at("max_zmp_tracking_rms_mm"));
   }
 }
 

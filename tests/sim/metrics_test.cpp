@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,9 +132,11 @@ TEST(Verdict, NamesTheBoundsARunDoesNotKeep) {
 /// flat_10_steps closed loop (LOLA's sensors, the elastic robot), the true robot moved by `offset`
 /// after it was placed on the plan's start: the controller, which believes it stands there, walks
 /// the same walk `offset` away from the plan.
-RunSummary walkDisplaced(const Eigen::Vector3d& offset) {
+/// `finalStand` [s], when given, replaces the scenario's standing after the last step.
+RunSummary walkDisplaced(const Eigen::Vector3d& offset, std::optional<double> finalStand = std::nullopt) {
   const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
-  const planner::Scenario s = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot).plan;
+  planner::Scenario s = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot).plan;
+  if (finalStand) s.finalDoubleSupport = *finalStand;
   ClosedLoopOptions o;
   o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
   o.sensors = config::loadSensorParameters(kRoot + "/models/lola/sensors.yaml");
@@ -162,6 +165,7 @@ TEST(DriftFreeMetrics, DoNotSeeARigidDisplacementOfTheWalk) {
   EXPECT_GT(there.zmpTrackingRms, std::hypot(here.zmpTrackingRms, 0.8 * norm));  // RMS of the error plus the offset
   EXPECT_GT(there.maxLandingError, 0.8 * norm);
   EXPECT_NEAR(there.zmpTrackingRmsSupport, here.zmpTrackingRmsSupport, 0.5e-3);
+  EXPECT_NEAR(there.zmpTrackingRmsWalking, here.zmpTrackingRmsWalking, 0.5e-3);
   EXPECT_NEAR(there.maxStepError, here.maxStepError, 0.5e-3);
   for (std::size_t k = 0; k < here.landings.size(); ++k) {
     const Landing &a = here.landings[k], &b = there.landings[k];
@@ -170,6 +174,20 @@ TEST(DriftFreeMetrics, DoNotSeeARigidDisplacementOfTheWalk) {
     EXPECT_NEAR((b.offset - a.offset - offset.head<2>()).norm(), 0.0, 0.5e-3) << "landing " << k;
   }
   EXPECT_NEAR(there.driftPerStep, here.driftPerStep, 0.1e-3);
+}
+
+// Standing 4 s instead of 1 s after the same ten steps: the whole run's drift-free RMS falls (by
+// 2.0 mm when written), as standing tracks better than walking, while the walk's RMS, from the
+// first lift-off to the last touchdown, stays within 0.5 mm (two standard deviations of its
+// spread over sensor-noise seeds): what a longer stand or a longer walk must not move.
+TEST(DriftFreeMetrics, TheWalksZmpTrackingDoesNotSeeTheStandingAroundIt) {
+  const RunSummary brief = walkDisplaced(Eigen::Vector3d::Zero(), 1.0);
+  const RunSummary longer = walkDisplaced(Eigen::Vector3d::Zero(), 4.0);
+  ASSERT_FALSE(brief.fall.fallen()) << brief.fall.detail;
+  ASSERT_FALSE(longer.fall.fallen()) << longer.fall.detail;
+  EXPECT_GT(brief.zmpTrackingRmsWalking, brief.zmpTrackingRmsSupport);
+  EXPECT_LT(longer.zmpTrackingRmsSupport, brief.zmpTrackingRmsSupport - 1.0e-3);
+  EXPECT_NEAR(longer.zmpTrackingRmsWalking, brief.zmpTrackingRmsWalking, 0.5e-3);
 }
 
 }  // namespace

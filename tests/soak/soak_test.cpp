@@ -5,7 +5,8 @@
 // minute 30); the per-step metrics (the drift-free step error and ZMP tracking of each landing)
 // without a trend that changes them by 10 % over the run; the drift printed (position per step,
 // and heading: the IMU's yaw drift turns the walk, as on the real robot); the log complete, then
-// deleted. Measured 2026-12-22: docs/results.md, "Long runs".
+// deleted. Measured 2026-12-22: docs/results.md, "Long runs". And the 200-step straight walk
+// against the 10-step one (below).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -129,6 +130,47 @@ TEST(Soak, ThirtyMinutesOfWalkingKeepMemoryAndMetricsFlat) {
   EXPECT_GT(logged, static_cast<std::size_t>(1800.0 * 1000.0 / kLogEvery)) << "rows";
   EXPECT_TRUE(finite) << path << ": a row with a wrong field count or a value that is not finite";
   EXPECT_TRUE(std::filesystem::remove(path));
+}
+
+/// `s` walked closed loop on the compliant robot with LOLA's sensors (seed 1).
+RunSummary walk(const planner::Scenario& s, const planner::RobotParameters& robot) {
+  ClosedLoopOptions o;
+  o.parameters = config::loadControllerParameters(kRoot + "/models/lola/controller.yaml");
+  o.controllerModel = kRoot + "/models/lola/lola.xml";
+  o.sensors = config::loadSensorParameters(kRoot + "/models/lola/sensors.yaml");
+  Simulation sim(kRoot + "/models/lola/lola_elastic.xml", World{s.terrain, {}}, {}, robotStart(s));
+  return runScenario(s, robot, {}, sim, o, false);
+}
+
+// Issue 28's target: the 200-step straight walk (flat_10_steps' 0.3 m steps of 0.8 s continued to
+// 59.55 m, 162 s) walks, and its drift-free ZMP tracking while walking is within 10 % of
+// flat_10_steps'. Measured 2026-12-23: 24.7 against 23.2 mm (docs/results.md, "Long runs").
+TEST(Soak, TwoHundredStepsTrackTheZmpAsTenStepsDo) {
+  const planner::RobotParameters robot = config::loadRobotParameters(kRoot + "/models/lola/robot.yaml");
+  const planner::Scenario ten = config::loadScenario(kRoot + "/scenarios/flat_10_steps.yaml", robot).plan;
+  planner::Scenario long_walk = ten;
+  long_walk.steps.clear();
+  for (int k = 0; k < 199; ++k) {  // the same steps as flat_10_steps' first nine, on and on
+    planner::Step step = ten.steps[k % 2];
+    step.target.position.x() = 0.15 + 0.3 * k;
+    long_walk.steps.push_back(step);
+  }
+  planner::Step last = ten.steps.back();  // closing beside the last
+  last.target.position.x() = long_walk.steps.back().target.position.x();
+  long_walk.steps.push_back(last);
+  ASSERT_EQ(ten.steps[0].side, planner::Side::kRight);
+  ASSERT_EQ(ten.steps[1].side, planner::Side::kLeft);
+
+  const RunSummary r10 = walk(ten, robot), r200 = walk(long_walk, robot);
+  ASSERT_FALSE(r10.fall.fallen()) << r10.fall.detail << " at " << r10.fall.time << " s";
+  ASSERT_FALSE(r200.fall.fallen()) << r200.fall.detail << " at " << r200.fall.time << " s";
+  ASSERT_EQ(r200.landings.size(), 200u);
+  std::printf(
+      "200 steps: ZMP tracking while walking %.1f mm (10 steps: %.1f mm), whole run %.1f mm (%.1f mm), drift "
+      "%.1f mm, %.2f mm per step\n",
+      r200.zmpTrackingRmsWalking * 1e3, r10.zmpTrackingRmsWalking * 1e3, r200.zmpTrackingRmsSupport * 1e3,
+      r10.zmpTrackingRmsSupport * 1e3, r200.drift * 1e3, r200.driftPerStep * 1e3);
+  EXPECT_LE(r200.zmpTrackingRmsWalking, 1.10 * r10.zmpTrackingRmsWalking);
 }
 
 }  // namespace

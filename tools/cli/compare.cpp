@@ -138,7 +138,7 @@ const std::vector<Metric>& metrics() {
       {"knee reserve", "knee_reserve[rad]", "paper: +54 %", false},
       {"ankle reserve", "ankle_reserve[rad]", "paper: +222 %", false},
       {"arms' max |L_z| commanded", "arm_momentum[Nms]", "paper: reduced arm motion", true},
-      {"ZMP tracking RMS, support frame", "zmp_rms_support[mm]", "", true},
+      {"ZMP tracking RMS, support frame, walking", "zmp_rms_walking[mm]", "", true},
       {"landing error, drift-free", "landing_step[mm]", "", true},
       {"lateral CoM jerk, largest jump", "lateral_jerk_jump[m/s3]", "", true}};
   return list;

@@ -88,9 +88,10 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (true torso vs plan)\n",
               r.maxTorsoRollError * kDegrees, r.maxTorsoPitchError * kDegrees);
   std::printf(
-      "ZMP tracking      RMS %.1f mm in the frame of the support (drift-free), %.1f mm in the world frame, %.1f mm "
-      "(vs the stabiliser's desired ZMP)\n",
-      r.zmpTrackingRmsSupport * 1e3, r.zmpTrackingRms * 1e3, r.zmpTrackingRmsDesired * 1e3);
+      "ZMP tracking      RMS %.1f mm while walking in the frame of the support (drift-free; %.1f mm over the whole "
+      "run), %.1f mm in the world frame, %.1f mm (vs the stabiliser's desired ZMP)\n",
+      r.zmpTrackingRmsWalking * 1e3, r.zmpTrackingRmsSupport * 1e3, r.zmpTrackingRms * 1e3,
+      r.zmpTrackingRmsDesired * 1e3);
   std::printf("estimation        CoM RMS %.1f mm, max %.1f mm; base position RMS %.1f mm, max %.1f mm (vs truth)\n",
               r.comEstimation.rms * 1e3, r.comEstimation.max * 1e3, r.baseEstimation.rms * 1e3,
               r.baseEstimation.max * 1e3);

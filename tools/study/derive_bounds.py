@@ -30,7 +30,7 @@ from scenario_table import ROOT, fell, run
 METRICS = {
     "max_torso_error_deg": lambda r: max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"])),
     "max_landing_error_mm": lambda r: float(r["landing_step[mm]"]),
-    "max_zmp_tracking_rms_mm": lambda r: float(r["zmp_rms_support[mm]"]),
+    "max_zmp_tracking_rms_mm": lambda r: float(r["zmp_rms_walking[mm]"]),
     "min_knee_reserve_rad": lambda r: float(r["knee_reserve[rad]"]),
     "min_ankle_reserve_rad": lambda r: float(r["ankle_reserve[rad]"]),
 }
@@ -50,7 +50,7 @@ MODES = ("quintic", "cubic")
 COMMENTS = {
     "max_torso_error_deg": "|roll| and |pitch| of the IMU vs the plan",
     "max_landing_error_mm": "a landed foot vs the step as planned, from the other sole",
-    "max_zmp_tracking_rms_mm": "measured (F/T) vs planned ZMP, each in its support's frame",
+    "max_zmp_tracking_rms_mm": "measured (F/T) vs planned ZMP, each in its support's frame, while walking",
     "min_knee_reserve_rad": "knee flexion distance to its limits",
     "min_ankle_reserve_rad": "ankle flexion distance to its limits",
 }

@@ -42,7 +42,7 @@ def row(name, q, c):
                           for r in (q, c))
     for r in (q, c):
         r["torso"] = max(float(r["max_roll[deg]"]), float(r["max_pitch[deg]"]))
-    return (f"| {name} | {both('torso', digits=2)} | {both('zmp_rms_support[mm]')} | {both('landing_step[mm]')} | "
+    return (f"| {name} | {both('torso', digits=2)} | {both('zmp_rms_walking[mm]')} | {both('landing_step[mm]')} | "
             f"{both('drift_per_step[mm]', digits=2)} | "
             f"{float(q['knee_reserve[rad]']):.2f} / {float(q['ankle_reserve[rad]']):.3f} | "
             f"{both('com_estimation_rms[mm]')} ({float(q['com_estimation_max[mm]']):.1f}) |")
@@ -66,7 +66,7 @@ def main():
     with tempfile.TemporaryDirectory() as out, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         jobs = {(s, m): pool.submit(run, a.wpg, s, m, a.joints, out) for s in scenarios for m in ("quintic", "cubic")}
         results = {k: j.result() for k, j in jobs.items()}
-    print("| scenario | max torso error [deg] | ZMP RMS, support frame [mm] | landing vs the step [mm] | drift per step [mm] "
+    print("| scenario | max torso error [deg] | ZMP RMS while walking, support frame [mm] | landing vs the step [mm] | drift per step [mm] "
           "| knee / ankle reserve [rad] (quintic) | CoM estimation RMS [mm] (max, quintic) |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for s in scenarios:

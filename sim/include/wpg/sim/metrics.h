@@ -9,7 +9,10 @@
 //    and drift-free, in the frame of the support: the true ZMP in the frame of the true soles
 //    against the planned ZMP in the frame of the planned soles, of the feet the plan has on the
 //    ground (single support: the stance sole's frame; double support: the frame midway between
-//    the soles, mean position and mean yaw) [m];
+//    the soles, mean position and mean yaw) [m]; the drift-free RMS over the whole run and over
+//    the walk, from the first planned lift-off to the last planned touchdown (the whole run when
+//    no foot lands), which the `expect:` bound uses: standing before and after a walk tracks
+//    better, so a whole-run RMS falls with the share of standing, not with better balance;
 //  - reserves: least distance of a knee and an ankle pitch to its limits (Fig. 11) [rad];
 //  - landing error: horizontal distance of a foot from its foothold when it is planned down
 //    (world frame) [m]; and drift-free, the step as made against the step as planned: the landed
@@ -95,6 +98,7 @@ struct RunSummary {
   double zmpTrackingRms = 0.0;         ///< true vs planned ZMP [m]
   double zmpTrackingRmsDesired = 0.0;  ///< true vs the stabiliser's desired ZMP [m]
   double zmpTrackingRmsSupport = 0.0;  ///< drift-free: in the frame of the support [m]
+  double zmpTrackingRmsWalking = 0.0;  ///< drift-free, from the first lift-off to the last touchdown [m]
   double maxIkFootError = 0.0;         ///< [m]
   double maxIkComError = 0.0;          ///< [m]
   double minKneeReserve = 0.0;         ///< [rad]
@@ -128,7 +132,7 @@ struct RunSummary {
 };
 
 /// The value of the metric `key` bounds, in the bound's unit: max(|roll|, |pitch|) [deg], the
-/// drift-free step error [mm] and ZMP tracking RMS [mm], the least knee and ankle reserve [rad].
+/// drift-free step error [mm] and ZMP tracking RMS over the walk [mm], the least knee and ankle reserve [rad].
 double expectedMetric(const RunSummary& r, const std::string& key);
 /// The bounds of `expect` the run does not keep, each named with its bound, dated at its extreme.
 std::vector<Violation> expectationViolations(const RunSummary& r, const Expectations& expect);
@@ -183,6 +187,9 @@ class RunMetrics {
   long zmpSamples_ = 0, samples_ = 0;
   double stepSupportSquares_ = 0.0;  // since the last landing
   long stepZmpSamples_ = 0;
+  bool walking_ = false;                                 // a foot has lifted off
+  double walkSquares_ = 0.0, pendingWalkSquares_ = 0.0;  // up to the last landing; since it
+  long walkSamples_ = 0, pendingWalkSamples_ = 0;
   struct {
     double k = 0.0, kk = 0.0;                                                   // sum k, sum k^2
     Eigen::Vector2d d = Eigen::Vector2d::Zero(), kd = Eigen::Vector2d::Zero();  // sum d_k, sum k d_k [m]
