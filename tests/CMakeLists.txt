@@ -124,6 +124,9 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cluster.slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster TIMEOUT 300 RUN_SERIAL TRUE)
+  add_test(NAME cluster.paper_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paper_study_test.sh $<TARGET_FILE:wpg>
+                                            ${PROJECT_SOURCE_DIR} --slurm)
+  set_tests_properties(cluster.paper_study PROPERTIES LABELS cluster TIMEOUT 300 RUN_SERIAL TRUE)
   add_test(NAME cli.replanning COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replanning_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.replanning PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
@@ -145,6 +148,9 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_CLI)
   set_tests_properties(docs.references docs.references_self_test PROPERTIES LABELS docs TIMEOUT 60)
   add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:wpg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.study PROPERTIES LABELS "cli;report" TIMEOUT 300)
+  add_test(NAME cli.paper_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paper_study_test.sh $<TARGET_FILE:wpg>
+                                        ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.paper_study PROPERTIES LABELS "cli;report" TIMEOUT 300)
 endif()
 
 

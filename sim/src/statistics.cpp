@@ -24,17 +24,7 @@ Spread spreadOf(const std::vector<double>& values) {
   return s;
 }
 
-double tQuantile975(int dof) {
-  static constexpr double kTable[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                        2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                        2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  if (dof < 1) throw InvalidArgumentError("tQuantile975: " + std::to_string(dof) + " degrees of freedom, need >= 1");
-  if (dof <= 30) return kTable[dof - 1];
-  const double z = 1.959963985, v = dof;  // the normal's 0.975 quantile
-  const double z2 = z * z;
-  return z + z * (z2 + 1.0) / (4.0 * v) + z * (5.0 * z2 * z2 + 16.0 * z2 + 3.0) / (96.0 * v * v) +
-         z * (3.0 * z2 * z2 * z2 + 19.0 * z2 * z2 + 17.0 * z2 - 15.0) / (384.0 * v * v * v);
-}
+double tQuantile975(int dof) { return tQuantileTwoSided(0.05, dof); }
 
 PairedDifference pairedDifference(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) {
@@ -97,6 +87,40 @@ double pValue(const PairedDifference& d) {
   if (d.n < 2) return 1.0;
   if (d.sd == 0.0) return d.mean == 0.0 ? 1.0 : 0.0;
   return tTwoSidedP(d.mean / (d.sd / std::sqrt(static_cast<double>(d.n))), d.n - 1);
+}
+
+double tQuantileTwoSided(double alpha, int dof) {
+  if (!(alpha > 0.0 && alpha < 1.0) || dof < 1) {
+    throw InvalidArgumentError("tQuantileTwoSided: level " + std::to_string(alpha) + " and " + std::to_string(dof) +
+                               " degrees of freedom, need 0 < level < 1 and >= 1");
+  }
+  double low = 0.0, high = 1.0;
+  while (tTwoSidedP(high, dof) > alpha) high *= 2.0;
+  while (high - low > 1e-10 * std::max(1.0, high)) {
+    const double mid = 0.5 * (low + high);
+    (tTwoSidedP(mid, dof) > alpha ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+PairedDifference withLevel(const PairedDifference& d, double alpha) {
+  if (d.n < 2) return d;
+  PairedDifference out = d;
+  const double half = tQuantileTwoSided(alpha, d.n - 1) * d.sd / std::sqrt(static_cast<double>(d.n));
+  out.low = d.mean - half, out.high = d.mean + half;
+  return out;
+}
+
+std::vector<double> holmLevels(const std::vector<double>& p, double alpha) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  const std::size_t m = p.size();
+  std::size_t r = 0;  // rejected, in the step-down
+  while (r < m && p[order[r]] < alpha / static_cast<double>(m - r)) ++r;
+  std::vector<double> level(m);
+  for (std::size_t j = 0; j < m; ++j) level[order[j]] = alpha / static_cast<double>(m - std::min(j, r));
+  return level;
 }
 
 std::vector<double> holmAdjusted(const std::vector<double>& p) {

@@ -27,12 +27,13 @@ TEST(Statistics, SpreadAndPairedIntervalOnHandComputedExamples) {
   EXPECT_DOUBLE_EQ(s.mean, 2.5);
   EXPECT_NEAR(s.sd, 1.290994, 1e-6);  // sqrt(5/3)
   EXPECT_EQ(spreadOf({7.0}).sd, 0.0);
-  // Differences 0.1, 0.3, 0.2, 0.2: mean 0.2, sd sqrt(0.02/3), half-width 3.182 sd / 2.
+  // Differences 0.1, 0.3, 0.2, 0.2: mean 0.2, sd sqrt(0.02/3), half-width t sd / 2 (t = 3.182446, the
+  // 0.975 quantile with 3 dof to 7 digits).
   const PairedDifference p = pairedDifference({1.0, 2.0, 3.0, 4.0}, {1.1, 2.3, 3.2, 4.2});
   EXPECT_NEAR(p.mean, 0.2, 1e-12);
   EXPECT_NEAR(p.sd, 0.0816497, 1e-6);
-  EXPECT_NEAR(p.low, 0.2 - 3.182 * 0.0816497 / 2.0, 1e-6);
-  EXPECT_NEAR(p.high, 0.2 + 3.182 * 0.0816497 / 2.0, 1e-6);
+  EXPECT_NEAR(p.low, 0.2 - 3.182446 * 0.0816497 / 2.0, 1e-6);
+  EXPECT_NEAR(p.high, 0.2 + 3.182446 * 0.0816497 / 2.0, 1e-6);
   EXPECT_TRUE(p.significant());
   const PairedDifference zero = pairedDifference({0.0, 0.0, 0.0, 0.0}, {-1.0, 1.0, 0.5, -0.5});
   EXPECT_LT(zero.low, 0.0);
@@ -79,6 +80,46 @@ TEST(Statistics, TheTDistributionsPAndHolmsAdjustment) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(holm[i], expected[i], 1e-12) << i;
   // Differences 0.1, 0.3, 0.2, 0.2: t = 0.2 / (0.0816497 / 2) = 4.899 with 3 dof, p = 0.0163.
   EXPECT_NEAR(pValue(pairedDifference({1.0, 2.0, 3.0, 4.0}, {1.1, 2.3, 3.2, 4.2})), 0.0163, 1e-3);
+}
+
+// The quantile for any level against the tables (0.995 quantiles: 7 dof 3.499, 30 dof 2.750); and the intervals at
+// Holm's levels: on seeded random families of 2-40 paired samples (their own generator), an interval excludes zero
+// exactly when Holm's adjusted p is below 0.05, and none is narrower than its unadjusted 95 % interval.
+TEST(Statistics, IntervalsAtHolmsLevelsAgreeWithHolmsVerdicts) {
+  EXPECT_NEAR(tQuantileTwoSided(0.01, 7), 3.499, 1e-3);
+  EXPECT_NEAR(tQuantileTwoSided(0.01, 30), 2.750, 1e-3);
+  EXPECT_NEAR(tTwoSidedP(tQuantileTwoSided(0.05 / 36, 7), 7), 0.05 / 36, 1e-9);
+  EXPECT_THROW(tQuantileTwoSided(0.0, 3), InvalidArgumentError);
+  EXPECT_THROW(tQuantileTwoSided(0.05, 0), InvalidArgumentError);
+  const std::vector<double> levels = holmLevels({0.01, 0.04, 0.03, 0.20}, 0.05);  // rejects only 0.01
+  const double expected[] = {0.05 / 4, 0.05 / 3, 0.05 / 3, 0.05 / 3};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(levels[i], expected[i], 1e-15) << i;
+
+  std::mt19937 random(20261223);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_int_distribution<int> cells(2, 40), shift(0, 3);
+  int rejected = 0, kept = 0;
+  for (int family = 0; family < 200; ++family) {
+    std::vector<PairedDifference> d;
+    std::vector<double> p;
+    for (int c = cells(random); c > 0; --c) {
+      std::vector<double> a(8), b(8);
+      const double effect = 0.6 * shift(random);  // 0 to 1.8 sd
+      for (int i = 0; i < 8; ++i) a[i] = noise(random), b[i] = a[i] + effect + noise(random);
+      d.push_back(pairedDifference(a, b));
+      p.push_back(pValue(d.back()));
+    }
+    const std::vector<double> holm = holmAdjusted(p), level = holmLevels(p, 0.05);
+    for (std::size_t c = 0; c < d.size(); ++c) {
+      const PairedDifference adjusted = withLevel(d[c], level[c]);
+      EXPECT_EQ(adjusted.significant(), holm[c] < 0.05) << "family " << family << ", cell " << c;
+      EXPECT_LE(adjusted.low, d[c].low + 1e-12);
+      EXPECT_GE(adjusted.high, d[c].high - 1e-12);
+      (holm[c] < 0.05 ? rejected : kept) += 1;
+    }
+  }
+  EXPECT_GT(rejected, 100);  // both outcomes are exercised
+  EXPECT_GT(kept, 100);
 }
 
 }  // namespace

@@ -304,8 +304,9 @@ SweepSamples readSweep(const std::string& dir) {
   return out;
 }
 
-/// --sweep DIR: per cell, each method's paired difference from the first, its 95 % t interval and
-/// its p-value, Holm-adjusted over the cells (one family per metric and method); a cell "helps" or
+/// --sweep DIR: per cell, each method's paired difference from the first, its 95 % t interval, the
+/// interval at the level that agrees with Holm's test (sim::holmLevels) and its p-value,
+/// Holm-adjusted over the cells (one family per metric and method); a cell "helps" or
 /// "hurts" (by the metric's better direction) where the adjusted p < 0.05, else the methods "cannot
 /// be told apart" there. --csv: a row per cell, metric and method.
 int summariseSweep(const StudyArguments& a) {
@@ -314,9 +315,12 @@ int summariseSweep(const StudyArguments& a) {
   const std::string& base = sw.methods[0];
   std::printf("sweep %s: %zu cells, methods %s", a.sweep.c_str(), sw.cells.size(), base.c_str());
   for (std::size_t m = 1; m < sw.methods.size(); ++m) std::printf(", %s", sw.methods[m].c_str());
-  std::printf(" (the first the baseline); paired by seed, 95 %% t intervals, Holm over the cells\n");
+  std::printf(
+      " (the first the baseline); paired by seed, 95 %% t intervals, and at the level that agrees with Holm's test "
+      "over the cells\n");
   std::ostringstream csv;
-  csv << "cell,metric,method,baseline,pairs,baseline_mean,baseline_sd,mean,sd,difference,low,high,p,p_holm,verdict\n";
+  csv << "cell,metric,method,baseline,pairs,baseline_mean,baseline_sd,mean,sd,difference,low,high,low_holm,high_holm,p,"
+         "p_holm,verdict\n";
   for (const std::string& cell : sw.cells) {  // survival per cell
     std::printf("  %-30s walked:", cell.c_str());
     for (const std::string& method : sw.methods) {
@@ -326,8 +330,8 @@ int summariseSweep(const StudyArguments& a) {
       }
       std::printf("  %s %d/%d", method.c_str(), walked, all);
       if (failed > 0) std::printf(" (%d failed: see the runs' log.txt)", failed);
-      csv << '"' << cell << "\",walked," << method << "," << base << "," << all << ",,,,,,,,,," << walked << "/" << all
-          << "\n";
+      csv << '"' << cell << "\",walked," << method << "," << base << "," << all << ",,,,,,,,,,,," << walked << "/"
+          << all << "\n";
     }
     std::printf("\n");
   }
@@ -344,7 +348,7 @@ int summariseSweep(const StudyArguments& a) {
         d.push_back(against(sw.byCell.at(cell), base, sw.methods[m], metric));
         p.push_back(sim::pValue(d.back()));
       }
-      const std::vector<double> holm = sim::holmAdjusted(p);
+      const std::vector<double> holm = sim::holmAdjusted(p), level = sim::holmLevels(p, 0.05);
       std::printf("  %s %s, %s - %s:\n", metric.name, std::strchr(metric.column, '['), sw.methods[m].c_str(),
                   base.c_str());
       for (std::size_t c = 0; c < sw.cells.size(); ++c) {
@@ -352,11 +356,13 @@ int summariseSweep(const StudyArguments& a) {
         const char* verdict = d[c].n < 2 || holm[c] >= 0.05 ? "cannot be told apart" : better ? "helps" : "hurts";
         const sim::Spread sb = spreadOf(sw.byCell.at(sw.cells[c]), base, metric);
         const sim::Spread sm = spreadOf(sw.byCell.at(sw.cells[c]), sw.methods[m], metric);
-        std::printf("    %-30s %s, p %.3g, Holm %.3g: %s\n", sw.cells[c].c_str(), differenceText(d[c], sb.mean).c_str(),
-                    p[c], holm[c], verdict);
+        const sim::PairedDifference adjusted = sim::withLevel(d[c], level[c]);
+        std::printf("    %-30s %s, at Holm's level [%+.3g, %+.3g], p %.3g, Holm %.3g: %s\n", sw.cells[c].c_str(),
+                    differenceText(d[c], sb.mean).c_str(), adjusted.low, adjusted.high, p[c], holm[c], verdict);
         csv << '"' << sw.cells[c] << "\"," << metric.column << "," << sw.methods[m] << "," << base << "," << d[c].n
             << "," << sb.mean << "," << sb.sd << "," << sm.mean << "," << sm.sd << "," << d[c].mean << "," << d[c].low
-            << "," << d[c].high << "," << p[c] << "," << holm[c] << "," << verdict << "\n";
+            << "," << d[c].high << "," << adjusted.low << "," << adjusted.high << "," << p[c] << "," << holm[c] << ","
+            << verdict << "\n";
       }
     }
   }

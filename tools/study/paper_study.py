@@ -3,13 +3,16 @@
 
 Runs every study sweep (sweeps/paper_*.yaml: paper-old against paper-new over one condition at a
 time around the platform or on flat ground, and one map over two), each on all cores or as a Slurm
-job array (`wpg sweep`), then `wpg study` on each (paired differences per cell, 95 % t intervals,
-Holm-adjusted over the cells), and draws:
+job array (`wpg sweep`), then `wpg study` on each (paired differences per cell, t intervals at the
+level that agrees with Holm's test over the cells, Holm-adjusted p-values), and draws:
   OUT/<sweep>.png  the difference of the largest torso error (stepping up, down, over the walk) with
-                   its 95 % band over the axis, a cell marked where the methods cannot be told apart;
-  OUT/map.png      the two-axis map: helps / hurts / cannot be told apart, per cell.
+                   its band at Holm's level over the axis, a cell marked where the methods cannot be
+                   told apart;
+  OUT/map.png      the two-axis map: helps / hurts / cannot be told apart, per cell;
+  OUT/<sweep>.md   the table of results.md: per cell the survival, and per metric new - old with
+                   its interval at Holm's level and the verdict.
 Prints the run count and the wall time. Usage:
-  paper_study.py WPG OUT [--slurm] [--jobs N] [--only NAME,...]
+  paper_study.py WPG OUT [--slurm] [--jobs N] [--only NAME,...] [--sweeps DIR]
 """
 import argparse
 import csv
@@ -50,6 +53,31 @@ def axis_value(cell):
     return {k: float(v) for k, v in parts.items()}
 
 
+COLUMNS = TORSO + (("knee_reserve[rad]", "knee"), ("ankle_reserve[rad]", "ankle"), ("arm_momentum[Nms]", "arms L_z"))
+
+
+def write_table(rows, out_md):
+    """A markdown table per cell: the survival, and per metric new - old [the interval at Holm's
+    level] and the verdict (helps, hurts, or "≈": cannot be told apart); "—" without two pairs."""
+    cells = [r["cell"] for r in rows.get("walked", []) if r["method"] == r["baseline"]]
+    lines = ["| cell | walked old / new | " + " | ".join(label for _, label in COLUMNS) + " |",
+             "| --- " * (len(COLUMNS) + 2) + "|"]
+    for cell in cells:
+        walked = ", ".join(r["verdict"] for r in rows["walked"] if r["cell"] == cell)
+        entries = []
+        for column, _ in COLUMNS:
+            r = next((x for x in rows.get(column, []) if x["cell"] == cell), None)
+            if r is None or int(r["pairs"]) < 2:
+                entries.append("—")
+                continue
+            d, lo, hi = (float(r[k]) for k in ("difference", "low_holm", "high_holm"))
+            verdict = "≈" if r["verdict"] == "cannot be told apart" else r["verdict"]
+            entries.append(f"{d:+.2g} [{lo:+.2g}, {hi:+.2g}] {verdict}")
+        lines.append(f"| {cell} | {walked} | " + " | ".join(entries) + " |")
+    with open(out_md, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def plot_axis(rows, out_png, title):
     import matplotlib
     matplotlib.use("Agg")
@@ -62,8 +90,8 @@ def plot_axis(rows, out_png, title):
             continue
         name = list(axis_value(data[0]["cell"]))[0]
         x = [axis_value(r["cell"])[name] for r in data]
-        d, lo, hi = ([float(r[k]) for r in data] for k in ("difference", "low", "high"))
-        ax.fill_between(x, lo, hi, alpha=0.3, label="95 % interval")
+        d, lo, hi = ([float(r[k]) for r in data] for k in ("difference", "low_holm", "high_holm"))
+        ax.fill_between(x, lo, hi, alpha=0.3, label="interval at Holm's level")
         ax.plot(x, d, "o-", label="new - old")
         for xi, di, r in zip(x, d, data):
             if r["verdict"] == "cannot be told apart":
@@ -115,13 +143,16 @@ def main(argv):
     p.add_argument("--slurm", action="store_true", help="each sweep as a Slurm job array (wpg sweep --slurm)")
     p.add_argument("--jobs", type=int, default=0, help="runs at a time (default: all cores)")
     p.add_argument("--only", default="", help="comma list of sweep names (default: every sweeps/paper_*.yaml)")
+    p.add_argument("--sweeps", default=os.path.join(ROOT, "sweeps"), help="where the paper_*.yaml are (default: sweeps/)")
     a = p.parse_args(argv)
-    sweeps = sorted(glob.glob(os.path.join(ROOT, "sweeps", "paper_*.yaml")))
+    sweeps = sorted(glob.glob(os.path.join(a.sweeps, "paper_*.yaml")))
+    if not sweeps:
+        fail(f"{a.sweeps}: no paper_*.yaml sweep")
     if a.only:
         wanted = set(a.only.split(","))
         sweeps = [s for s in sweeps if os.path.splitext(os.path.basename(s))[0] in wanted]
         if len(sweeps) != len(wanted):
-            fail(f"--only {a.only}: not every name is a sweeps/paper_*.yaml")
+            fail(f"--only {a.only}: not every name is a paper_*.yaml in {a.sweeps}")
     os.makedirs(a.out, exist_ok=True)
     start, total = time.time(), 0
     names = [os.path.splitext(os.path.basename(s))[0] for s in sweeps]
@@ -143,6 +174,7 @@ def main(argv):
         table = os.path.join(a.out, name + ".csv")
         run([a.wpg, "study", directory, "--csv", table])
         rows = cells(table)
+        write_table(rows, os.path.join(a.out, name + ".md"))
         first = rows.get("max_torso[deg]", [{}])[0].get("cell", "")
         if first.count("=") >= 2:
             plot_map(rows, os.path.join(a.out, "map.png"), name)
