@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `wpg study` end to end (issue 31): a sweep with a method axis runs each method with its planner
 # options (paper-old: cubic, stretched, a 2-step horizon); the study prints the survival per cell
-# and writes a row per cell, metric and method whose paired difference is the one computed here
-# from results.csv (awk, independently); a sweep without method and seed axes, and a directory
+# (and the runs with violations) and writes a row per cell, metric and method whose paired
+# difference is the one computed here from results.csv (awk, independently); a sweep without method and seed axes, and a directory
 # without results, are input errors (exit 2).
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
@@ -27,7 +27,14 @@ rc=$?
 cat "$work/study"
 check "study: exit 0 (got $rc)" test $rc -eq 0
 check "study: the survival of the one cell" grep -qE "all +walked: +paper-old 2/2 +paper-new 2/2" "$work/study"
-check "study: two walked rows and eight metrics (the jerk is wpg compare's only)" test "$(($(wc -l <"$work/cells.csv") - 1))" -eq 10
+check "study: two walked rows, two with_violations rows and eight metrics (the jerk is wpg compare's only)" \
+  test "$(($(wc -l <"$work/cells.csv") - 1))" -eq 12
+# The runs with violations per method, from results.csv.
+for method in paper-old paper-new; do
+  violated="$(awk -F, -v m="$method" 'NR == 1 { for (i = 1; i <= NF; ++i) k[$i] = i; next }
+    $k["method"] == m && $k["status"] != "fell" && $k["violations"] > 0 { n++ } END { printf "%d", n }' "$work/out/results.csv")"
+  check "study: $method's runs with violations ($violated of 2)" grep -q "^\"all\",with_violations,$method,.*,$violated/2\$" "$work/cells.csv"
+done
 # The paired difference of max_torso[deg], new - old over seeds 1 and 2, from results.csv.
 expected="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) k[$i] = i; next }
   { v[$k["method"] "," $k["seed"]] = $k["max_torso[deg]"] }

@@ -308,7 +308,8 @@ SweepSamples readSweep(const std::string& dir) {
 /// interval at the level that agrees with Holm's test (sim::holmLevels) and its p-value,
 /// Holm-adjusted over the cells (one family per metric and method); a cell "helps" or
 /// "hurts" (by the metric's better direction) where the adjusted p < 0.05, else the methods "cannot
-/// be told apart" there. --csv: a row per cell, metric and method.
+/// be told apart" there. Per cell and method: the runs that walked, and those of them with
+/// violations. --csv: a row per cell, metric and method.
 int summariseSweep(const StudyArguments& a) {
   const SweepSamples sw = readSweep(a.sweep);
   if (!a.csv.empty()) sim::checkWritable(a.csv);
@@ -324,14 +325,20 @@ int summariseSweep(const StudyArguments& a) {
   for (const std::string& cell : sw.cells) {  // survival per cell
     std::printf("  %-30s walked:", cell.c_str());
     for (const std::string& method : sw.methods) {
-      int walked = 0, all = 0, failed = 0;
+      int walked = 0, all = 0, failed = 0, violated = 0;
       for (const Sample& x : sw.byCell.at(cell)) {
-        if (x.method == method) walked += !x.fell, failed += x.failed, ++all;
+        if (x.method != method) continue;
+        walked += !x.fell, failed += x.failed, ++all;
+        const auto v = x.values.find("violations");
+        violated += !x.fell && v != x.values.end() && v->second > 0.0;
       }
       std::printf("  %s %d/%d", method.c_str(), walked, all);
+      if (violated > 0) std::printf(" (%d with violations)", violated);
       if (failed > 0) std::printf(" (%d failed: see the runs' log.txt)", failed);
-      csv << '"' << cell << "\",walked," << method << "," << base << "," << all << ",,,,,,,,,,,," << walked << "/"
-          << all << "\n";
+      for (const auto& [what, count] : {std::pair<const char*, int>{"walked", walked}, {"with_violations", violated}}) {
+        csv << '"' << cell << "\"," << what << "," << method << "," << base << "," << all << ",,,,,,,,,,,," << count
+            << "/" << all << "\n";
+      }
     }
     std::printf("\n");
   }

@@ -64,6 +64,9 @@ def write_table(rows, out_md):
              "| --- " * (len(COLUMNS) + 2) + "|"]
     for cell in cells:
         walked = ", ".join(r["verdict"] for r in rows["walked"] if r["cell"] == cell)
+        violated = [r["verdict"].split("/")[0] for r in rows.get("with_violations", []) if r["cell"] == cell]
+        if any(v != "0" for v in violated):
+            walked += " (with violations: " + ", ".join(violated) + ")"
         entries = []
         for column, _ in COLUMNS:
             r = next((x for x in rows.get(column, []) if x["cell"] == cell), None)
