@@ -102,8 +102,15 @@ void StateEstimator::relativeKinematics(const SensorReadings& r) {
   mj_comVel(&m_, &d);
 }
 
+Eigen::Matrix3d StateEstimator::correction() const {
+  const Eigen::Matrix3d tilt =
+      (Eigen::AngleAxisd(tilt_.x(), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(tilt_.y(), Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  return tilt * yawRotation(yawOffset_);
+}
+
 void StateEstimator::orient(const Eigen::Quaterniond& imu) {
-  base_ = yawRotation(yawOffset_) * imu.toRotationMatrix() * siteFrame(imu_).transpose();
+  base_ = correction() * imu.toRotationMatrix() * siteFrame(imu_).transpose();
 }
 
 void StateEstimator::footWrenches(const SensorReadings& r) {
@@ -166,6 +173,25 @@ bool StateEstimator::correctYaw(double dt, const Eigen::Quaterniond& imu) {
   return true;
 }
 
+bool StateEstimator::correctTilt(double gain, const Eigen::Quaterniond& imu) {
+  // A small turn w of the world estimate moves a sole's normal n by w x n; w = (n_y, -n_x, 0)
+  // makes it vertical.
+  Eigen::Vector2d error = Eigen::Vector2d::Zero();
+  double weight = 0.0;
+  for (int f = 0; f < 2; ++f) {
+    const FootState& s = state_.feet[f];
+    const bool flat = std::all_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; });
+    if (!flat || !(s.wrench.force.z() > p_.contactForce)) continue;
+    const Eigen::Vector3d n = base_ * bodyFrame(ids_[f].body).col(2);
+    error += s.wrench.force.z() * Eigen::Vector2d(n.y(), -n.x());
+    weight += s.wrench.force.z();
+  }
+  if (!(weight > 0.0) || !(gain > 0.0)) return false;
+  tilt_ += gain * error / weight;  // roll and pitch only: no yaw creeps in
+  orient(imu);
+  return true;
+}
+
 double StateEstimator::odometryWeight(int f) const {
   // The more loaded foot carries the odometry; within the band of load shares around 1/2 both do,
   // blended by a smoothstep.
@@ -206,7 +232,7 @@ void StateEstimator::fillState(const SensorReadings& r) {
   const Eigen::Vector3d& p = state_.basePosition;
   state_.t = r.t;
   state_.base = Eigen::Quaterniond(base_);
-  state_.torso = Eigen::Quaterniond(yawRotation(yawOffset_) * r.imu.orientation.toRotationMatrix());
+  state_.torso = Eigen::Quaterniond(correction() * r.imu.orientation.toRotationMatrix());
   state_.torsoRate = state_.torso * r.imu.gyro;
   state_.com = p + base_ * Eigen::Map<const Eigen::Vector3d>(d.subtree_com + 3 * root_);
   for (int f = 0; f < 2; ++f) {
@@ -226,10 +252,12 @@ void StateEstimator::fillState(const SensorReadings& r) {
 const EstimatedState& StateEstimator::initialise(const SensorReadings& r, const Eigen::Vector3d& midSole, double yaw) {
   relativeKinematics(r);
   yawOffset_ = 0.0;
+  tilt_.setZero();
   orient(r.imu.orientation);
   yawOffset_ = wrap(yaw - 0.5 * (footYaw(0) + footYaw(1)));
   orient(r.imu.orientation);
   footWrenches(r);
+  if (p_.tiltTime > 0.0 && correctTilt(1.0, r.imu.orientation)) footWrenches(r);  // standing: level at once
   const Eigen::Vector3d mid = 0.5 * (sitePosition(ids_[0].sole) + sitePosition(ids_[1].sole));
   state_.basePosition = midSole - base_ * mid;
   state_.baseVelocity.setZero();
@@ -254,7 +282,8 @@ const EstimatedState& StateEstimator::update(const SensorReadings& r) {
   orient(r.imu.orientation);
   footWrenches(r);
   if (correctYaw(dt, r.imu.orientation)) footWrenches(r);  // in the corrected frame
-  baseRate_ = baseRateOf(m_, data_.get(), torso_, base_, yawRotation(yawOffset_) * (r.imu.orientation * r.imu.gyro));
+  if (p_.tiltTime > 0.0 && correctTilt(std::min(1.0, dt / p_.tiltTime), r.imu.orientation)) footWrenches(r);
+  baseRate_ = baseRateOf(m_, data_.get(), torso_, base_, correction() * (r.imu.orientation * r.imu.gyro));
   legOdometry(r, dt);
   fillState(r);
   return state_;

@@ -178,6 +178,48 @@ TEST_F(Estimator, TheStandingFeetTakeOutTheImusYawDrift) {
   EXPECT_NEAR(imuOnly.state().base.angularDistance(truth), 0.01, 1e-3) << "rad: drifted by 0.01 rad in 1 s";
 }
 
+// An IMU whose attitude is off by 3 mrad in roll and -2 mrad in pitch (a bias, or its mounting)
+// while the robot stands flat on level ground: with the tilt taken from the flat feet (tiltTime
+// 0.05 s) the base and the torso are within 0.05 mrad of the truth from the first reading on (the
+// turn's linearisation leaves the square of the tilt) and after 1 s; with the IMU's alone, or with
+// only the heels' switches closed (a foot rolling, not flat), they keep the IMU's 3.6 mrad.
+TEST_F(Estimator, TheFeetFlatOnTheGroundTakeOutTheImusTilt) {
+  const Eigen::VectorXd a = home();
+  forward(a);
+  const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
+  EstimatorParameters withFeet;
+  withFeet.tiltTime = 0.05;
+  StateEstimator corrected(model, withFeet), imuOnly(model, {}), heelsOnly(model, withFeet);
+  const Eigen::Quaterniond truth(a[3], a[4], a[5], a[6]);
+  const Eigen::Quaterniond bias(Eigen::AngleAxisd(0.003, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(-0.002, Eigen::Vector3d::UnitY()));
+  const double tilt = bias.angularDistance(Eigen::Quaterniond::Identity());
+  for (int k = 0; k <= 1000; ++k) {
+    SensorReadings r = readings(a, 0.001 * k, {300.0, 300.0});
+    const Eigen::Quaterniond torso = r.imu.orientation;
+    r.imu.orientation = r.imu.orientation * bias;
+    SensorReadings heels = r;
+    for (auto& foot : heels.feet) foot.switches = {true, true, false, false};
+    if (k == 0) {
+      corrected.initialise(r, mid, 0.0);
+      imuOnly.initialise(r, mid, 0.0);
+      heelsOnly.initialise(heels, mid, 0.0);
+      EXPECT_LT(corrected.state().base.angularDistance(truth), 5e-5) << "rad, at the first reading";
+    } else {
+      corrected.update(r);
+      imuOnly.update(r);
+      heelsOnly.update(heels);
+    }
+    if (k == 1000) {
+      EXPECT_LT(corrected.state().base.angularDistance(truth), 5e-5) << "rad";
+      EXPECT_LT(corrected.state().torso.angularDistance(torso), 5e-5) << "rad";
+      EXPECT_NEAR(imuOnly.state().base.angularDistance(truth), tilt, 1e-5) << "rad";
+      EXPECT_NEAR(imuOnly.state().torso.angularDistance(torso), tilt, 1e-5) << "rad";
+      EXPECT_NEAR(heelsOnly.state().base.angularDistance(truth), tilt, 1e-5) << "rad";
+    }
+  }
+}
+
 TEST_F(Estimator, TheImusYawDoesNotMatter) {
   const Eigen::VectorXd a = home();
   forward(a);

@@ -83,11 +83,13 @@ struct StabilizerParameters {
 /// | switchForce    | N    | ... or above this one with at least one contact switch closed     |
 /// | handoverBand   | 1    | load shares within 1/2 +- band/2 blend the feet's leg odometry    |
 /// | yawTime        | s    | time constant of the yaw correction from the standing feet (0: off) |
+/// | tiltTime       | s    | time constant of the roll/pitch correction from the feet flat on the ground (0: off) |
 struct EstimatorParameters {
   double contactForce = 60.0;
   double switchForce = 20.0;
   double handoverBand = 0.2;
   double yawTime = 0.0;
+  double tiltTime = 0.0;
 };
 
 /// Replanning while walking (online_planner.h).

@@ -5,7 +5,15 @@
 //    pelvis and IMU, R_base = Rz(delta) R_imu R_bi^T (R_bi: the IMU in the base frame from the
 //    nominal kinematics). The yaw offset delta is set at the start so that the feet's mean yaw is
 //    the plan's, and then pulled (time constant yawTime) towards keeping the yaw each standing
-//    foot had at its touchdown: the IMU's yaw drift does not accumulate.
+//    foot had at its touchdown: the IMU's yaw drift does not accumulate. And in roll and pitch,
+//    R_base = R_tilt Rz(delta) R_imu R_bi^T (the torso's likewise): R_tilt = Rx(a) Ry(b), roll and
+//    pitch only, is pulled (time constant tiltTime) towards turning the sole of every foot flat on
+//    the ground (its four contact switches closed, loaded above contactForce) level,
+//    load-weighted (a small turn w of the world moves a sole's normal n by w x n, and
+//    w = (n_y, -n_x, 0) makes it vertical): the ground under a flat foot is
+//    level, as all of wpg's terrain is. The IMU's roll/pitch bias and its mounting misalignment
+//    then do not tilt the estimated vertical, and the leg odometry does not climb by the step
+//    length times that tilt at every step.
 //  - Contact per foot: F/T normal force above contactForce, or above switchForce with a switch closed.
 //  - Leg odometry: a foot in contact does not slip, and the point of its sole under its centre of
 //    pressure c_f (from its F/T wrench, on the sole plane, clamped to the sole; on the toe segment
@@ -63,6 +71,9 @@ class StateEstimator {
   double footYaw(int f) const;  // in the world [rad]
   double odometryWeight(int f) const;
   bool correctYaw(double dt, const Eigen::Quaterniond& imu);  // true: the orientation changed
+  /// R_tilt turned by the share `gain` in [0, 1] of the flat feet's tilt; true: it changed.
+  bool correctTilt(double gain, const Eigen::Quaterniond& imu);
+  Eigen::Matrix3d correction() const;  // R_tilt Rz(delta)
   void legOdometry(const SensorReadings& r, double dt);
   void fillState(const SensorReadings& r);
 
@@ -79,6 +90,7 @@ class StateEstimator {
   std::array<bool, 2> contact_ = {false, false};     // of the previous tick
   Eigen::VectorXi jointQ_, jointV_;                  // qpos / qvel address of each actuator's joint
   double yawOffset_ = 0.0;                           // delta [rad]
+  Eigen::Vector2d tilt_ = Eigen::Vector2d::Zero();   // R_tilt = Rx(tilt_x) Ry(tilt_y) [rad]
   bool initialised_ = false;
   Eigen::Matrix3d base_ = Eigen::Matrix3d::Identity();                  // R_base
   Eigen::Vector3d baseRate_ = Eigen::Vector3d::Zero();                  // w_base, world [rad/s]
