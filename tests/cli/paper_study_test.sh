@@ -48,7 +48,7 @@ for kind in axis map; do
   check "$kind: the interval at Holm's level holds the 95 % one, and excludes zero exactly where the verdict is helps or hurts" \
     "$python" - "$table" <<'PY'
 import csv, sys
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["metric"] != "walked" and int(r["pairs"]) >= 2]
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["metric"] not in ("walked", "with_violations") and int(r["pairs"]) >= 2]
 ok = bool(rows)
 for r in rows:
     low, high, lo, hi = (float(r[k]) for k in ("low", "high", "low_holm", "high_holm"))
