@@ -98,7 +98,7 @@ void nodesAt(YAML::Node node, const std::string& path, std::size_t at, std::vect
 }  // namespace
 
 std::string SweepAxis::valueFor(std::size_t p, const std::string& value) const {
-  return factors[p] == 1.0 ? value : scalar(std::stod(value) * factors[p]);
+  return factors[p] == 1.0 && offsets[p] == 0.0 ? value : scalar(std::stod(value) * factors[p] + offsets[p]);
 }
 
 std::size_t Sweep::runs() const {
@@ -176,23 +176,35 @@ Sweep parseSweep(const std::string& text, const std::string& source, const std::
     } else {
       f.onlyKeys({"name", "file", "path", "paths", "values", "range", "random"});
       axis.file = f["file"].choice({"scenario", "controller", "sensors", "model_error"});
-      if (f.has("path") == f.has("paths")) f.fail("expected path (one value) or paths (path: factor, ...)");
+      if (f.has("path") == f.has("paths")) {
+        f.fail("expected path (one value) or paths (path: factor or [factor, offset], ...)");
+      }
       if (f.has("path")) {
         axis.paths = {f["path"].text()};
-        axis.factors = {1.0};
+        axis.factors = {1.0}, axis.offsets = {0.0};
       } else {
         const Field paths = f["paths"];
-        if (!paths.node().IsMap() || paths.node().size() == 0) paths.fail("expected path: factor, ...");
+        if (!paths.node().IsMap() || paths.node().size() == 0)
+          paths.fail("expected path: factor or [factor, offset], ...");
         for (const auto& entry : paths.node()) {
           const std::string path = entry.first.as<std::string>();
+          const Field how = paths[path];
           axis.paths.push_back(path);
-          axis.factors.push_back(paths[path].number("1"));
+          if (how.node().IsSequence()) {
+            const std::vector<Field> pair = how.items();
+            if (pair.size() != 2) how.fail("expected a factor or [factor, offset]");
+            axis.factors.push_back(pair[0].number("1"));
+            axis.offsets.push_back(pair[1].number("the path's unit"));
+          } else {
+            axis.factors.push_back(how.number("1"));
+            axis.offsets.push_back(0.0);
+          }
         }
       }
       axis.values = axisValues(f);
       for (std::size_t p = 0; p < axis.paths.size(); ++p) {
         for (const std::string& v : axis.values) {
-          if (axis.factors[p] != 1.0) {
+          if (axis.factors[p] != 1.0 || axis.offsets[p] != 0.0) {
             try {
               (void)std::stod(v);
             } catch (const std::exception&) {

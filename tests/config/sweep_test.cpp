@@ -79,6 +79,17 @@ TEST(SweepYaml, WildcardsAndScaledPaths) {
   expectError("  - {name: h, file: scenario, paths: {'steps[0].x': 2.0}, values: [tall]}\n", "is no number");
   expectError("  - {name: h, file: scenario, path: step_height, paths: {step_height: 1}, values: [1]}\n",
               "expected path (one value) or paths");
+  // [factor, offset]: value * factor + offset (a box of constant size whose top is at the value).
+  const Sweep top =
+      parseSweep(sweepText("  - {name: h, file: scenario, paths: {'steps[4].x': [1, -0.15], 'steps[3].x': [0, 0.3]}, "
+                           "values: [0, 0.125]}\n"),
+                 "s.yaml", kRoot);
+  EXPECT_EQ(std::stod(top.axes[0].valueFor(0, "0.125")), 0.125 - 0.15);
+  EXPECT_EQ(std::stod(top.axes[0].valueFor(0, "0")), -0.15);
+  EXPECT_EQ(std::stod(top.axes[0].valueFor(1, "0.125")), 0.3);
+  expectError("  - {name: h, file: scenario, paths: {'steps[0].x': [1, 2, 3]}, values: [1]}\n",
+              "expected a factor or [factor, offset]");
+  expectError("  - {name: h, file: scenario, paths: {'steps[0].x': [1, 0.1]}, values: [tall]}\n", "is no number");
 }
 
 TEST(SweepYaml, BadAxesAreNamed) {

@@ -11,7 +11,8 @@
 //     - {name: push_t, file: scenario, path: disturbances.pushes[0].t, random: {min: 1.2, max: 2.0, count: 4, seed: 3}}
 // An axis sets one value by its path in one file (scenario, controller, sensors, model_error), or
 // several by `paths: {path: factor, ...}` (each gets value * factor: a platform's height moves the
-// box's size and centre and the footholds on it); [*] in a path is every item of a list;
+// box's size and centre and the footholds on it) or `path: [factor, offset]` (value * factor +
+// offset: a box of constant size whose top is at the value); [*] in a path is every item of a list;
 // its values are a list, a range or seeded random samples. The runs are the axes' product, the
 // last axis running fastest. Throws ConfigError naming the file, field and problem.
 
@@ -28,7 +29,8 @@ struct SweepAxis {
   std::string file;                ///< scenario, controller, sensors, model_error; "" for the collocation or the method
   bool method = false;             ///< values are methods by name (planner/methods.h), not collocation modes
   std::vector<std::string> paths;  ///< e.g. disturbances.pushes[0].force[1], steps[*].duration
-  std::vector<double> factors;     ///< per path: it gets value * factor (1: the value as it is)
+  std::vector<double> factors;     ///< per path: it gets value * factor + offset (1, 0: the value as it is)
+  std::vector<double> offsets;     ///< per path, in the path's unit
   std::vector<std::string> values;  ///< YAML scalars (numbers with 17 significant digits)
   /// What path p gets for `value`.
   std::string valueFor(std::size_t p, const std::string& value) const;
