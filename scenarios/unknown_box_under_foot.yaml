@@ -28,7 +28,7 @@ expect:                         # per mode, derived by tools/study/derive_bounds
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 17.7    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 45.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.334   # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.335   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.228  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan

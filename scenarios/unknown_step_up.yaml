@@ -35,4 +35,4 @@ expect:                         # per mode, derived by tools/study/derive_bounds
     max_landing_error_mm: 13.3    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 40.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.244  # ankle flexion distance to its limits
+    min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits

@@ -73,11 +73,9 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
     const FootState& s = state.feet[f];
     const bool touching =
         std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; }) && s.wrench.force.z() > k_.minLoad;
-    // The sole's height measured from the other foot, whose ground is its plan's plus its offset:
-    // the estimate's own height drifts on long walks, the kinematics between the feet do not.
+    // The sole's height measured from the other foot, whose ground is its plan's plus its offset.
     const int o = 1 - f;
-    const double soleZ =
-        planned[o]->motion.position.z() + touchdown_[o].offset() + (s.sole.z() - state.feet[o].sole.z());
+    const double soleZ = soleHeightFromOtherFoot(state, f, planned[o]->motion.position.z() + touchdown_[o].offset());
     dz[f] = touchdown_[f].update(sample.t, m.position.z(), m.velocity.z(), planned[f]->inContact, touching,
                                  touching || s.contact, soleZ, dt);
     foot[f]->position.z() += dz[f];

@@ -122,7 +122,7 @@ void WalkingController::updateLandedFootholds() {
     landed_[f].reset();
     settled_[f] = landed && s.feet[f].contact && s.feet[o].contact ? settled_[f] + 1 : 0;
     if (settled_[f] * dt_ >= kSettleTime) {
-      landed_[f] = planned[o]->motion.position.z() + s.feet[f].sole.z() - s.feet[o].sole.z();
+      landed_[f] = soleHeightFromOtherFoot(s, f, planned[o]->motion.position.z());
     }
   }
 }

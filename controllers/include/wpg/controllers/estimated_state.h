@@ -55,4 +55,12 @@ std::optional<Eigen::Vector2d> zmpFromFootWrenches(const std::array<Wrench, 2>& 
 /// The same for the estimated state.
 std::optional<Eigen::Vector2d> estimatedZmp(const EstimatedState& s, double gravity, double height);
 
+/// Foot f's sole height [m] measured from the other foot o, whose ground is at `otherGround` [m]:
+///   otherGround + (z_f - z_o)
+/// of the estimated soles. The leg kinematics between the feet do not drift; the estimate's own
+/// height does on long walks (the leg odometry integrates it).
+inline double soleHeightFromOtherFoot(const EstimatedState& s, int f, double otherGround) {
+  return otherGround + (s.feet[f].sole.z() - s.feet[1 - f].sole.z());
+}
+
 }  // namespace wpg::controllers
