@@ -37,7 +37,9 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
 
   for (int f = 0; f < 2; ++f) {
     const double share = f == 0 ? distribution_.leftShare : 1.0 - distribution_.leftShare;
-    admittance_[f].update(state.feet[f].wrench, distribution_.cop[f], planned[f]->motion.position.z(),
+    // The CoP lies on the estimated sole: the arm from the sensor to it is the foot's own geometry,
+    // which does not drift as the estimate's height does.
+    admittance_[f].update(state.feet[f].wrench, distribution_.cop[f], state.feet[f].sole.z(),
                           force[f] > k_.minLoad && share > 0.0, dt);
     foot[f]->orientation = admittance_[f].apply(foot[f]->orientation);
   }
@@ -56,7 +58,10 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
   }
   targets.com.head<2>() += anchor_.offset();
 
-  measuredZmp_ = estimatedZmp(state, gravity_, sample.zmp.z());
+  // On the plane of the estimated soles, load-shared: in the estimate's frame, as the wrenches are.
+  const double zmpPlane =
+      distribution_.leftShare * state.feet[0].sole.z() + (1.0 - distribution_.leftShare) * state.feet[1].sole.z();
+  measuredZmp_ = estimatedZmp(state, gravity_, zmpPlane);
   if (!loaded) measuredZmp_.reset();
   targets.com.head<2>() +=
       comZmp_.update(targets.com.head<2>(), state.com.head<2>(), measuredZmp_, distribution_.zmp, dt);

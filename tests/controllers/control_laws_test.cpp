@@ -8,6 +8,7 @@
 
 #include "wpg/controllers/leaky_integrator.h"
 #include "wpg/controllers/stabilizer.h"
+#include "wpg/controllers/walking_controller.h"
 
 namespace wpg::controllers {
 namespace {
@@ -241,6 +242,60 @@ TEST(Stabilizer, AnEarlyTouchIsMeasuredFromTheStandingFootNotFromTheEstimatesHei
   EXPECT_NEAR(here, 0.015 + 0.2e-3, 1e-9);
   EXPECT_NEAR(earlyTouchOffset(0.05), here, 1e-12);
   EXPECT_NEAR(earlyTouchOffset(-0.05), here, 1e-12);
+}
+
+/// The stabiliser's targets after 0.1 s of double support (ticks of 1 ms) on two feet pushed
+/// backwards and sideways (fx -40 N, fy 15 N of 400 N each, F/T sensors 50 mm above the soles),
+/// the CoM estimate 10 mm behind the plan; the whole estimate `shift` [m] higher than the truth.
+IkTargets standingTargets(double shift) {
+  planner::RobotParameters robot;
+  robot.foot.length = 0.22, robot.foot.width = 0.1;
+  Stabilizer stabilizer(robot, StabilizerParameters{}, kG);
+  planner::PatternSample p;
+  p.t = 1.0, p.doubleSupport = true, p.stance = planner::Side::kRight;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  p.left.motion = {Eigen::Vector3d(0.0, 0.1, 0.0), zero, zero};
+  p.right.motion = {Eigen::Vector3d(0.0, -0.1, 0.0), zero, zero};
+  p.left.inContact = p.right.inContact = true;
+  p.com = {Eigen::Vector3d(0.0, 0.0, 1.0), zero, zero};
+  p.rmt = p.com;
+  p.zmp = zero;
+  EstimatedState x;
+  const Eigen::Vector3d up(0.0, 0.0, shift);
+  x.com = Eigen::Vector3d(-0.01, 0.0, 1.0) + up;
+  x.basePosition = Eigen::Vector3d(-0.01, 0.0, 0.9) + up;
+  for (int f = 0; f < 2; ++f) {
+    FootState& foot = x.feet[f];
+    foot.sole = (f == 0 ? p.left : p.right).motion.position + up;
+    foot.switches = {true, true, true, true}, foot.contact = true;
+    foot.wrench.force = Eigen::Vector3d(-40.0, 15.0, 400.0);
+    foot.wrench.point = foot.sole + Eigen::Vector3d(0.0, 0.0, 0.05);
+    foot.wrench.torque = Eigen::Vector3d(3.0, -5.0, 0.0);
+  }
+  IkTargets targets;
+  for (int k = 0; k < 100; ++k) {
+    targets = plannedTargets(p, false);
+    stabilizer.update(p, x, 1e-3, targets);
+  }
+  return targets;
+}
+
+// Every law that needs a height takes it from the estimated soles, in the estimate's own frame:
+// the targets do not move when the whole estimate is 50 mm off (the leg odometry's height drifts
+// by tens of centimetres on a long walk with a tilted IMU). Before, the feet's admittance took its
+// lever arm, and the ZMP its plane, from the plan's heights.
+TEST(Stabilizer, ItsTargetsDoNotSeeTheEstimatesHeight) {
+  const IkTargets here = standingTargets(0.0);
+  ASSERT_GT(here.leftFoot.orientation.angularDistance(Eigen::Quaterniond::Identity()), 1e-4)
+      << "rad: the admittance acts";
+  for (const double shift : {0.05, -0.05}) {
+    const IkTargets off = standingTargets(shift);
+    EXPECT_LT((off.com - here.com).norm(), 1e-12) << "m, shift " << shift;
+    EXPECT_LT(off.leftFoot.orientation.angularDistance(here.leftFoot.orientation), 1e-12) << "rad, shift " << shift;
+    EXPECT_LT(off.rightFoot.orientation.angularDistance(here.rightFoot.orientation), 1e-12) << "rad, shift " << shift;
+    EXPECT_LT((off.leftFoot.position - here.leftFoot.position).norm(), 1e-12) << "m, shift " << shift;
+    EXPECT_LT((off.rightFoot.position - here.rightFoot.position).norm(), 1e-12) << "m, shift " << shift;
+  }
 }
 
 TEST(TouchdownControl, ALateFootGoesOnDownAtThePlannedSpeedToItsBound) {
