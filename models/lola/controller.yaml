@@ -39,10 +39,10 @@ estimator:                   # state estimation from the sensor readings (contro
   contact_force: 60.0        # a foot is in contact above this F/T normal force, N (1/10 of the weight)
   switch_force: 20.0         # ... or above this one with a contact switch closed, N
   handover_band: 0.2         # leg odometry from the more loaded foot, blended while the load shares are within 0.5 +- 0.1
-  tilt_time: 0.0             # roll/pitch pulled towards levelling the soles of the feet flat on the ground (all
+  tilt_time: 2.0             # roll/pitch pulled towards levelling the soles of the feet flat on the ground (all
                              #   four switches closed), time constant s (0: the IMU's vertical only; the ground
-                             #   under a flat foot is level, as all of wpg's terrain is). Off: with 0.5 s the
-                             #   30-minute soak walk falls (docs/results.md, "Verdicts")
+                             #   under a flat foot is level, as all of wpg's terrain is). It takes the IMU's tilt
+                             #   errors out of the leg odometry (docs/results.md, "Verdicts")
   yaw_time: 0.0              # yaw pulled towards keeping the standing feet's, time constant s (0: the IMU's yaw only;
                              #   the stance feet turn a little under their yaw torque, and the IMU's drift is smaller)
 

@@ -23,17 +23,14 @@ imu:                         # tactical-grade IMU with its own attitude filter. 
                              #   and about 10x in bias stability
   attitude_noise: 2.0e-4     # rad (0.011 deg), white per axis: roll/pitch output noise (estimate of
                              #   the order of tactical-grade attitude outputs, 0.01 deg)
-  # The three tilt errors below are OFF: with them the estimated vertical is tilted, the leg odometry
-  #   climbs or sinks (seed 1: +0.21 m in 160 s), the ZMP tracking degrades along a walk and the
-  #   30-minute soak walk falls (at 257 s; at 545-1166 s with the estimator's tilt correction,
-  #   controller.yaml estimator.tilt_time, which itself makes the soak walk fall at 1685 s without
-  #   them: docs/results.md, "Verdicts"). LOLA's values would be: attitude_bias 8.7e-4 rad (0.05 deg;
-  #   the MTi-1 data sheet gives 0.5 deg static roll/pitch, tactical grade about 10x better),
-  #   attitude_bias_walk 2.0e-5 rad/sqrt(s) (0.05 deg in 30 min) and misalignment 8.7e-4 rad per axis
-  #   (the mounting after calibration), all estimates.
-  attitude_bias: 0           # rad std of roll and pitch, drawn per run (off, above)
-  attitude_bias_walk: 0      # rad/sqrt(s): random walk of the roll/pitch bias (off, above)
-  misalignment: 0            # rad std per axis, drawn per run: the IMU's mounting against the torso (off, above)
+  # The three tilt errors below tilt the estimated vertical by about 0.1 deg: the leg odometry's height
+  #   climbs or sinks by tens of centimetres on a long walk (the stabiliser takes its heights from the
+  #   estimated soles, so that drift does not reach the robot: docs/results.md, "Verdicts").
+  attitude_bias: 8.7e-4      # rad (0.05 deg) std of roll and pitch, drawn per run (estimate: the MTi-1 data sheet
+                             #   gives 0.5 deg static roll/pitch, tactical grade about 10x better)
+  attitude_bias_walk: 2.0e-5 # rad/sqrt(s): random walk of the roll/pitch bias, 0.05 deg in 30 min (estimate)
+  misalignment: 8.7e-4       # rad std per axis, drawn per run: the IMU's mounting against the torso after
+                             #   calibration (estimate)
   gyro_noise: 8.0e-4         # rad/s: rate noise density 0.002 deg/s/sqrt(Hz) over 500 Hz
                              #   (tactical-grade data sheets give 0.002-0.003 deg/s/sqrt(Hz))
   gyro_bias_walk: 3.0e-6     # rad/s/sqrt(s): bias random walk, a few deg/h after a minute

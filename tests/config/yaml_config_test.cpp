@@ -327,12 +327,11 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   EXPECT_GT(p.ftCutoff, 0.0);
   EXPECT_EQ(p.sensorDelay + p.actuatorDelay, 0) << "LOLA's I/O latency is below 1 ms: the loop's own tick";
   // Every per-run error, walk and drive imperfection is on by default (issue 29).
-  for (double v : {p.encoderOffset, p.accelerometerBias, p.forceOffset, p.torqueOffset, p.forceDrift, p.torqueDrift,
-                   p.drives.coulombFriction, p.drives.viscousFriction, p.drives.backlash, p.drives.noLoadSpeed}) {
+  for (double v : {p.encoderOffset, p.attitudeBias, p.attitudeBiasWalk, p.misalignment, p.accelerometerBias,
+                   p.forceOffset, p.torqueOffset, p.forceDrift, p.torqueDrift, p.drives.coulombFriction,
+                   p.drives.viscousFriction, p.drives.backlash, p.drives.noLoadSpeed}) {
     EXPECT_GT(v, 0.0);
   }
-  // but the IMU's tilt errors: the soak walk falls with them (sensors.yaml, docs/results.md).
-  EXPECT_EQ(p.attitudeBias + p.attitudeBiasWalk + p.misalignment, 0.0);
   EXPECT_NEAR(p.drives.backlash, M_PI / 180.0 / 60.0, 1e-5) << "rad: 1 arcmin";
   EXPECT_LT(p.drives.cornerSpeed, p.drives.noLoadSpeed);
   const sim::SensorModelParameters ideal = sim::SensorModelParameters::ideal();
@@ -353,7 +352,7 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   expectError("  force: 10.0", "", {"contact_switches"});
   expectError("  backlash: 2.9e-4", "  backlash: -1", {"drives.backlash"});
   expectError("  corner_speed: 5.0", "  corner_speed: 9.5", {"drives.corner_speed", "less than no_load_speed"});
-  expectError("  misalignment: 0 ", "", {"imu", "misalignment"});
+  expectError("  misalignment: 8.7e-4 ", "", {"imu", "misalignment"});
   expectError("  force_drift: 0.1", "  force_drift: x", {"force_torque.force_drift"});
   expectError("  thickness: 0.01", "  thickness: 0", {"sole_pads.thickness", "> 0"});
   expectError("  velocity_feedforward: 0.0", "  velocity_feedforward: 1.5", {"drives.velocity_feedforward"});

@@ -20,6 +20,14 @@ struct Pose {
   Eigen::VectorXd qpos;
 };
 
+/// The IMU's vertical alone, without the levelling on the flat feet (the default): the tests
+/// below load feet whose soles they tilt, the switches closed whatever the tilt.
+EstimatorParameters imuVertical() {
+  EstimatorParameters p;
+  p.tiltTime = 0.0;
+  return p;
+}
+
 class Estimator : public ::testing::Test {
  protected:
   RobotModel model{kModel};
@@ -128,7 +136,7 @@ TEST_F(Estimator, StartsAtThePoseItIsToldAndOdometryFollowsTheStandingFoot) {
   a.segment<4>(3) << yaw.w(), yaw.x(), yaw.y(), yaw.z();
   forward(a);
   const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
-  StateEstimator estimator(model, {});
+  StateEstimator estimator(model, imuVertical());
   expectTruth(estimator.initialise(readings(a, 0.0, {300.0, 300.0}), mid, 0.4), a, 1e-9);
 
   // Bend the legs in 0.3 s with the left foot standing still, the right one in the air: the
@@ -158,9 +166,9 @@ TEST_F(Estimator, TheStandingFeetTakeOutTheImusYawDrift) {
   const Eigen::VectorXd a = home();
   forward(a);
   const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
-  EstimatorParameters withFeet;
+  EstimatorParameters withFeet = imuVertical();
   withFeet.yawTime = 0.05;
-  StateEstimator corrected(model, withFeet), imuOnly(model, {});
+  StateEstimator corrected(model, withFeet), imuOnly(model, imuVertical());
   const Eigen::Quaterniond truth(a[3], a[4], a[5], a[6]);
   for (int k = 0; k <= 1000; ++k) {
     SensorReadings r = readings(a, 0.001 * k, {300.0, 300.0});
@@ -189,7 +197,7 @@ TEST_F(Estimator, TheFeetFlatOnTheGroundTakeOutTheImusTilt) {
   const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
   EstimatorParameters withFeet;
   withFeet.tiltTime = 0.05;
-  StateEstimator corrected(model, withFeet), imuOnly(model, {}), heelsOnly(model, withFeet);
+  StateEstimator corrected(model, withFeet), imuOnly(model, imuVertical()), heelsOnly(model, withFeet);
   const Eigen::Quaterniond truth(a[3], a[4], a[5], a[6]);
   const Eigen::Quaterniond bias(Eigen::AngleAxisd(0.003, Eigen::Vector3d::UnitX()) *
                                 Eigen::AngleAxisd(-0.002, Eigen::Vector3d::UnitY()));
@@ -227,7 +235,7 @@ TEST_F(Estimator, TheImusYawDoesNotMatter) {
   Eigen::VectorXd b = a;
   b[m.jnt_qposadr[model.id(mjOBJ_JOINT, "left_knee")]] += 0.001;
   b = aboutFoot(b, a, "right_foot");
-  StateEstimator plain(model, {}), turned(model, {});
+  StateEstimator plain(model, imuVertical()), turned(model, imuVertical());
   const Eigen::Quaterniond yaw(Eigen::AngleAxisd(-1.3, Eigen::Vector3d::UnitZ()));
   for (int k = 0; k < 2; ++k) {
     SensorReadings r = readings(k == 0 ? a : b, 0.001 * k, {300.0, 300.0});
@@ -242,7 +250,7 @@ TEST_F(Estimator, TheImusYawDoesNotMatter) {
 
 TEST_F(Estimator, RejectsBadReadings) {
   const Eigen::VectorXd a = home();
-  StateEstimator estimator(model, {});
+  StateEstimator estimator(model, imuVertical());
   SensorReadings r = readings(a, 0.0, {300.0, 300.0});
   EXPECT_THROW(estimator.update(r), wpg::InvalidArgumentError) << "before initialise";
   estimator.initialise(r, Eigen::Vector3d::Zero(), 0.0);

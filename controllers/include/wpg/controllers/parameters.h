@@ -89,7 +89,7 @@ struct EstimatorParameters {
   double switchForce = 20.0;
   double handoverBand = 0.2;
   double yawTime = 0.0;
-  double tiltTime = 0.0;
+  double tiltTime = 2.0;
 };
 
 /// Replanning while walking (online_planner.h).
