@@ -162,7 +162,7 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
     wpg_gtest(wpg_render_tests LABEL render SOURCES sim/renderer_test.cpp LIBS wpg::render)
   endif()
   wpg_gtest(wpg_closed_loop_tests LABEL closed_loop SOURCES controllers/closed_loop_test.cpp
-            controllers/replanning_closed_loop_test.cpp sim/metrics_test.cpp
+            controllers/replanning_closed_loop_test.cpp controllers/online_planner_test.cpp sim/metrics_test.cpp
             LIBS wpg::sim wpg::config)
   # 30 simulated minutes (about 4 minutes here): in `tools/test`, not in the sanitizer run (an
   # hour there); `tools/test --soak` runs it alone.

@@ -20,6 +20,19 @@ planner::FootPose footholdAt(const planner::FootTrajectory& foot, double t) {
 
 }  // namespace
 
+std::vector<planner::Step> stoppingSteps(const std::vector<planner::Step>& in, std::size_t k,
+                                         const planner::FootPose& stance, double width) {
+  if (k >= in.size()) throw InvalidArgumentError("stoppingSteps: step " + std::to_string(k) + " is not in the walk");
+  std::vector<planner::Step> steps(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(k));
+  planner::Step close = in[k];
+  const double side = close.side == planner::Side::kLeft ? 1.0 : -1.0;
+  close.target.yaw = stance.yaw;
+  close.target.position =
+      stance.position + Eigen::Vector3d(-std::sin(stance.yaw), std::cos(stance.yaw), 0.0) * (side * width);
+  steps.push_back(close);
+  return steps;
+}
+
 OnlinePlanner::OnlinePlanner(planner::Scenario scenario, planner::RobotParameters robot,
                              planner::PlannerOptions options, ReplanningParameters parameters, double controlPeriod,
                              bool keepThePast, bool onlyCorrections)
@@ -67,26 +80,9 @@ void OnlinePlanner::work() {
     std::vector<planner::Step> steps;
     std::exception_ptr error;
     const auto start = std::chrono::steady_clock::now();
+    bool refused = false;
     try {
-      const planner::FootMotion& feet = base->feet();
-      const double t_k = feet.stepTime(r.k);
-      if (r.correction) {  // the planned box the foot stands on, if any, moves with it
-        const Eigen::Vector3d p = base->feet().foot(r.correction->side).position(t_k);
-        const int box = planner::boxUnder(planner::withMovedBoxes(scenario_, moved).terrain, p);
-        if (box >= 0) moved.push_back({box, r.correction->dz, r.k});
-      }
-      const planner::Scenario in =
-          planner::planningInput(planner::withMovedBoxes(scenario_, moved), steps_, r.k, r.tau, robot_,
-                                 footholdAt(base->feet().left, t_k), footholdAt(base->feet().right, t_k), t_k);
-      if (in.steps.size() > r.k) {
-        planner::WalkingPattern replanned =
-            planner::replanWalkingPattern(*base, in, r.k, robot_, options_, r.correction);
-        // From the start of the step before the one under way at the trigger (t_k is the next boundary).
-        const double keep = r.k >= feet.firstStep + 2 ? feet.stepTime(r.k - 2) : replanned.startTime();
-        next = std::make_shared<const planner::WalkingPattern>(keepThePast_ ? std::move(replanned)
-                                                                            : planner::trimmedBefore(replanned, keep));
-        steps = in.steps;
-      }
+      next = plan(r, *base, moved, steps, refused);
     } catch (...) {
       error = std::current_exception();
     }
@@ -96,10 +92,56 @@ void OnlinePlanner::work() {
     resultSteps_ = std::move(steps);
     resultMoved_ = std::move(moved);
     error_ = error;
+    resultStops_ = refused;
+    if (refused && refused_++ == 0) refusedAt_ = r.tau, refusedDz_ = r.correction->dz;
     if (result_) wallTimes_.push_back(wall);
     state_ = State::kDone;
     wake_.notify_all();
   }
+}
+
+// The plan for request r from `base`: with r's correction, and the planned box the foot stands on
+// moved with it (into `moved`), unless that is out of reach: then without it, stopping after the
+// step under way (`refused`). Empty when no step is left to replan from that boundary.
+std::shared_ptr<const planner::WalkingPattern> OnlinePlanner::plan(const Request& r,
+                                                                   const planner::WalkingPattern& base,
+                                                                   std::vector<planner::MovedBox>& moved,
+                                                                   std::vector<planner::Step>& steps,
+                                                                   bool& refused) const {
+  const planner::FootMotion& feet = base.feet();
+  const double t_k = feet.stepTime(r.k);
+  const std::vector<planner::MovedBox> before = moved;
+  if (r.correction) {  // the planned box the foot stands on, if any, moves with it
+    const Eigen::Vector3d p = feet.foot(r.correction->side).position(t_k);
+    const int box = planner::boxUnder(planner::withMovedBoxes(scenario_, moved).terrain, p);
+    if (box >= 0) moved.push_back({box, r.correction->dz, r.k});
+  }
+  auto input = [&](const std::vector<planner::MovedBox>& m) {
+    return planner::planningInput(planner::withMovedBoxes(scenario_, m), steps_, r.k, r.tau, robot_,
+                                  footholdAt(feet.left, t_k), footholdAt(feet.right, t_k), t_k);
+  };
+  planner::Scenario in = input(moved);
+  if (in.steps.size() <= r.k) return nullptr;
+  std::optional<planner::WalkingPattern> replanned;
+  try {
+    replanned = planner::replanWalkingPattern(base, in, r.k, robot_, options_, r.correction);
+  } catch (const UnreachableError&) {
+    if (!r.correction) throw;
+    planner::Scenario plain = input(before);  // the plan in force for the step, then stop
+    const planner::Side other =
+        plain.steps[r.k].side == planner::Side::kLeft ? planner::Side::kRight : planner::Side::kLeft;
+    const double width = (scenario_.startLeft.position - scenario_.startRight.position).head<2>().norm();
+    plain.steps = stoppingSteps(plain.steps, r.k, footholdAt(feet.foot(other), t_k), width);
+    replanned = planner::replanWalkingPattern(base, plain, r.k, robot_, options_);
+    in = std::move(plain);
+    moved = before;
+    refused = true;
+  }
+  // From the start of the step before the one under way at the trigger (t_k is the next boundary).
+  const double keep = r.k >= feet.firstStep + 2 ? feet.stepTime(r.k - 2) : replanned->startTime();
+  steps = in.steps;
+  return std::make_shared<const planner::WalkingPattern>(keepThePast_ ? std::move(*replanned)
+                                                                      : planner::trimmedBefore(*replanned, keep));
 }
 
 // A finished request comes into force (deterministic: at its pick-up time, waiting for it;
@@ -125,6 +167,7 @@ bool OnlinePlanner::pickUp(double t) {
   retired_ = std::move(result_);
   steps_.swap(resultSteps_);
   moved_.swap(resultMoved_);
+  stopped_ = stopped_ || resultStops_;
   ++count_;
   const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
   nextStart_ = std::max(nextStart_, feet.firstStep);
@@ -137,6 +180,7 @@ bool OnlinePlanner::pickUp(double t) {
 // and when a foot stands where the plan does not have it; the replan starts at the first step
 // boundary (1 <= k < n) at least latency + 2 ticks ahead.
 void OnlinePlanner::trigger(double t) {
+  if (stopped_) return;                                // a refused correction stopped the walk: it ends with this plan
   const planner::FootMotion& feet = inForce_->feet();  // boundaries j .. n
   const std::size_t n = feet.stepCount();
   nextStart_ = std::max(nextStart_, feet.firstStep);
@@ -193,6 +237,9 @@ ReplanStatistics OnlinePlanner::statistics() const {
   ReplanStatistics s;
   s.count = count_;
   s.missed = missed_;
+  s.refused = refused_;
+  s.refusedAt = refusedAt_;
+  s.refusedDz = refusedDz_;
   if (!wallTimes_.empty()) {
     std::vector<double> sorted = wallTimes_;
     std::sort(sorted.begin(), sorted.end());

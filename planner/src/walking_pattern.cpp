@@ -152,9 +152,9 @@ void requireReachableHeights(const TorsoHeight& h, const FootMotion& feet) {
   for (std::size_t k = 0; k < h.controlTimes.size(); ++k) {
     if (h.zMin[k] <= h.zMax[k]) continue;
     const int step = feet.phases[phaseIndex(feet, h.controlTimes[k])].step;
-    throw InvalidArgumentError(stepName(step) + ", t = " + number(h.controlTimes[k], 3) +
-                               " s: the legs cannot reach the footholds (Stage 3.2: z_t,min " + number(h.zMin[k], 4) +
-                               " m above z_t,max " + number(h.zMax[k], 4) + " m)");
+    throw UnreachableError(stepName(step) + ", t = " + number(h.controlTimes[k], 3) +
+                           " s: the legs cannot reach the footholds (Stage 3.2: z_t,min " + number(h.zMin[k], 4) +
+                           " m above z_t,max " + number(h.zMax[k], 4) + " m)");
   }
 }
 

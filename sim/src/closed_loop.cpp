@@ -29,6 +29,9 @@ void addReplanning(const controllers::OnlinePlanner& wpg, RunSummary& summary) {
   summary.replanning = true;
   summary.replans = r.count;
   summary.missedReplans = r.missed;
+  summary.refusedReplans = r.refused;
+  summary.refusedAt = r.refusedAt;
+  summary.refusedDz = r.refusedDz;
   summary.replanMedian = r.median;
   summary.replanMax = r.max;
 }

@@ -28,6 +28,10 @@ void printReplanning(const sim::RunSummary& r, const controllers::ReplanningPara
   if (!p.asynchronous) std::printf(", in force %.0f ms after the trigger", p.latency * 1e3);
   if (r.missedReplans > 0) std::printf(", %d missed their splice", r.missedReplans);
   if (horizon > 0) std::printf(", horizon %d steps", horizon);
+  if (r.refusedReplans > 0) {
+    std::printf("; a foothold %+.1f mm off the plan found at %.2f s is out of reach: stopped after that step, standing",
+                r.refusedDz * 1e3, r.refusedAt);
+  }
   std::printf("\n");
 }
 

@@ -29,6 +29,13 @@ class InvalidArgumentError : public InputError {
   explicit InvalidArgumentError(const std::string& what) : InputError(what) {}
 };
 
+/// The legs cannot reach the footholds: no torso height fits both legs (Stage 3.2). A plan the
+/// user gave is refused with it; the online WPG refuses a foothold found off the plan with it.
+class UnreachableError : public InvalidArgumentError {
+ public:
+  explicit UnreachableError(const std::string& what) : InvalidArgumentError(what) {}
+};
+
 /// A linear system that the method needs to solve is singular (to working precision): the input
 /// admits no plan.
 class SingularSystemError : public InputError {

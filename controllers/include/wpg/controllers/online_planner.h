@@ -35,7 +35,17 @@ struct ReplanStatistics {
   int count = 0;
   int missed = 0;
   double median = 0.0, max = 0.0;  ///< [s]
+  /// Foothold corrections refused as out of reach (reportFoothold): the walk then stops after the
+  /// step under way. The first refusal's trigger time [s] and the foot's height off the plan [m].
+  int refused = 0;
+  double refusedAt = 0.0, refusedDz = 0.0;
 };
+
+/// The steps of `in` up to step k (exclusive), then one that closes the feet: step k's swing foot
+/// put `width` [m] beside `stance` (the other foot at the boundary), with its yaw and height, in
+/// step k's duration. The walk stops and stands after the step under way at the boundary.
+std::vector<planner::Step> stoppingSteps(const std::vector<planner::Step>& in, std::size_t k,
+                                         const planner::FootPose& stance, double width);
 
 class OnlinePlanner {
  public:
@@ -62,7 +72,10 @@ class OnlinePlanner {
   /// time t (issue 30; WalkingController::landedFoothold). When it differs from the plan in force by
   /// more than minFootholdCorrection, the WPG replans from the next step boundary with that foot
   /// there (planner::replanWalkingPattern's correction) and the planned box it stood on, with the
-  /// later footholds on it, moved by the difference. Only if fromLandedFootholds.
+  /// later footholds on it, moved by the difference. Only if fromLandedFootholds. A correction out
+  /// of reach (the replan throws UnreachableError) is refused: the plan in force is kept for the
+  /// step under way, then the robot closes its feet and stands (stoppingSteps), and statistics()
+  /// counts it.
   void reportFoothold(planner::Side side, double z, double t);
   /// After the run.
   ReplanStatistics statistics() const;
@@ -82,6 +95,9 @@ class OnlinePlanner {
   };
 
   void work();
+  std::shared_ptr<const planner::WalkingPattern> plan(const Request& r, const planner::WalkingPattern& base,
+                                                      std::vector<planner::MovedBox>& moved,
+                                                      std::vector<planner::Step>& steps, bool& refused) const;
   bool pickUp(double t);
   void trigger(double t);
   std::optional<planner::FootholdCorrection> dueCorrection(std::size_t k) const;
@@ -106,6 +122,7 @@ class OnlinePlanner {
   std::shared_ptr<const planner::WalkingPattern> retired_, disposal_;
   std::vector<planner::Step> steps_, resultSteps_;      // of inForce_, of result_
   std::vector<planner::MovedBox> moved_, resultMoved_;  // of inForce_, of result_
+  bool resultStops_ = false;                            // result_ stops the walk (a refusal)
   std::vector<double> wallTimes_;
   std::exception_ptr error_;
 
@@ -115,6 +132,9 @@ class OnlinePlanner {
   bool pending_ = false;
   std::array<Report, 2> reports_;  // left, right
   int count_ = 0, missed_ = 0;
+  int refused_ = 0;  // under mutex_
+  double refusedAt_ = 0.0, refusedDz_ = 0.0;
+  bool stopped_ = false;  // a refusal stopped the walk: no more replans
 
   std::thread worker_;  // last: started when the rest exists
 };

@@ -113,9 +113,11 @@ struct RunSummary {
   double maxVerticalMomentum = 0.0, maxVerticalMomentumWithoutArms = 0.0;
   double maxFootYawTorque = 0.0;  ///< largest |yaw torque| at a loaded foot [N m]
   ErrorStatistics comEstimation, baseEstimation;
-  bool replanning = false;                       ///< the WPG replanned online; then:
-  int replans = 0;                               ///< plans that came into force
-  int missedReplans = 0;                         ///< asynchronous plans dropped because their splice had passed
+  bool replanning = false;  ///< the WPG replanned online; then:
+  int replans = 0;          ///< plans that came into force
+  int missedReplans = 0;    ///< asynchronous plans dropped because their splice had passed
+  int refusedReplans = 0;   ///< foothold corrections out of reach (the walk stopped after the step under way)
+  double refusedAt = 0.0, refusedDz = 0.0;       ///< the first one's trigger time [s], the foot off the plan [m]
   double replanMedian = 0.0, replanMax = 0.0;    ///< the WPG's wall-clock time per replan [s]
   double plannedTime = 0.0;                      ///< the end of the plan finally in force [s]
   std::vector<DisturbanceOutcome> disturbances;  ///< the scenario's, in their order (disturbances.h)
