@@ -1,5 +1,5 @@
 # Unknown terrain (issue 30): a box under one foot that the plan does not know (early contact), its
-# height swept, both modes, sensor-noise seeds 1-4. The margin per mode is in docs/results.md
+# height swept, both modes, sensor-noise seeds 1-8. The margin per mode is in docs/results.md
 # ("Unknown terrain").
 format: wpg-sweep 1
 name: unknown_box
@@ -11,4 +11,4 @@ axes:
     file: scenario
     paths: {"terrain[0].center[2]": -0.5, "terrain[0].size[2]": 1, "terrain[0].error[2]": 1}
     values: [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
-  - {name: seed, file: sensors, path: "seed", values: [1, 2, 3, 4]}
+  - {name: seed, file: sensors, path: "seed", values: [1, 2, 3, 4, 5, 6, 7, 8]}

@@ -42,17 +42,20 @@ std::unique_ptr<OnlinePlanner> walkWithReport(const Walk& w, double dz) {
   return wpg;
 }
 
-// A foothold within reach (2 cm higher) is replanned from: the walk keeps its ten steps, the left
-// foot's later footholds unchanged (it stood on the floor, no planned box moves).
+// A foothold within reach (2 cm higher, or the paper's 12.5 cm platform) is replanned from: the
+// walk keeps its ten steps, the left foot's later footholds unchanged (it stood on the floor, no
+// planned box moves).
 TEST(OnlinePlanner, AFootholdWithinReachIsReplannedFrom) {
   const Walk w;
-  const auto wpg = walkWithReport(w, 0.02);
-  EXPECT_EQ(wpg->statistics().count, 1);
-  EXPECT_EQ(wpg->statistics().refused, 0);
-  const planner::FootMotion& feet = wpg->pattern().feet();
-  EXPECT_EQ(feet.stepCount(), w.scenario.steps.size());
-  ASSERT_EQ(feet.corrections.size(), 1u);
-  EXPECT_NEAR(feet.corrections[0].dz, 0.02, 1e-12);
+  for (const double dz : {0.02, 0.125}) {
+    const auto wpg = walkWithReport(w, dz);
+    EXPECT_EQ(wpg->statistics().count, 1) << dz;
+    EXPECT_EQ(wpg->statistics().refused, 0) << dz;
+    const planner::FootMotion& feet = wpg->pattern().feet();
+    EXPECT_EQ(feet.stepCount(), w.scenario.steps.size()) << dz;
+    ASSERT_EQ(feet.corrections.size(), 1u) << dz;
+    EXPECT_NEAR(feet.corrections[0].dz, dz, 1e-12);
+  }
 }
 
 // A foothold out of the legs' reach (the left foot 0.4 m up, the right on the floor: the replan
