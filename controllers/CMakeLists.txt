@@ -4,7 +4,7 @@
 find_package(Threads REQUIRED)
 wpg_component(controllers SOURCES src/robot_model.cpp src/state_estimator.cpp src/control_laws.cpp
               src/stabilizer.cpp src/inverse_kinematics.cpp src/walking_controller.cpp
-              src/online_planner.cpp
+              src/online_planner.cpp src/trip_stop.cpp
               PUBLIC wpg::planner mujoco::mujoco Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(wpg_controllers PRIVATE WPG_MUJOCO_VERSION_NUMBER=${WPG_MUJOCO_VERSION_NUMBER})
 

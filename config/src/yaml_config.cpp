@@ -157,9 +157,30 @@ planner::RobotParameters loadRobotParameters(const std::string& path) {
   return parseRobotParameters(detail::readFile(path), path);
 }
 
+namespace {
+
+controllers::TripParameters parseTrip(const Field& f) {
+  f.onlyKeys({"enabled", "min_speed", "force", "time", "retreat", "lift", "lift_time", "over_time", "lower_speed",
+              "shift_time"});
+  controllers::TripParameters p;
+  p.enabled = f["enabled"].choice({"true", "false"}) == "true";
+  p.minSpeed = f["min_speed"].number("m/s", 0.01, 10.0);
+  p.force = f["force"].number("N", 1.0, 10000.0);
+  p.time = f["time"].number("s", 0.0, 1.0);
+  p.retreat = f["retreat"].number("m", 0.0, 0.3);
+  p.lift = f["lift"].number("m", 0.0, 0.5);
+  p.liftTime = f["lift_time"].number("s", 0.01, 10.0);
+  p.overTime = f["over_time"].number("s", 0.01, 10.0);
+  p.lowerSpeed = f["lower_speed"].number("m/s", 0.01, 10.0);
+  p.shiftTime = f["shift_time"].number("s", 0.1, 10.0);
+  return p;
+}
+
+}  // namespace
+
 sim::ClosedLoopParameters parseControllerParameters(const std::string& text, const std::string& source) {
   const Field top = detail::parseDocument(text, source, "wpg-controller 1");
-  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "replanning", "fall", "violations"});
+  top.onlyKeys({"format", "ik", "stabilizer", "estimator", "closed_loop", "replanning", "trip", "fall", "violations"});
   sim::ClosedLoopParameters parameters;
   controllers::ControllerParameters& o = parameters.controller;
 
@@ -227,6 +248,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   o.replanning.asynchronous = replan["mode"].choice({"deterministic", "asynchronous"}) == "asynchronous";
   o.replanning.fromLandedFootholds = replan["from_landed_footholds"].choice({"true", "false"}) == "true";
   o.replanning.minFootholdCorrection = replan["min_foothold_correction"].number("m", 0.0, 0.1);
+  o.trip = parseTrip(top["trip"]);
 
   const Field fall = top["fall"];
   fall.onlyKeys({"min_pelvis_height", "max_tilt"});

@@ -86,7 +86,8 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
     foot[f]->position.z() += dz[f];
   }
   // The body follows the ground its feet stand on.
-  targets.com.z() += distribution_.leftShare * dz[0] + (1.0 - distribution_.leftShare) * dz[1];
+  targets.com.z() +=
+      followLower_ ? std::min(dz[0], dz[1]) : distribution_.leftShare * dz[0] + (1.0 - distribution_.leftShare) * dz[1];
 }
 
 void Stabilizer::footholdMoved(int foot, double dz) { touchdown_[foot].giveToPlan(dz); }

@@ -52,7 +52,8 @@ WalkingController::WalkingController(const std::string& modelPath, const planner
       parameters_(parameters),
       dt_(model_.get().opt.timestep),
       estimator_(model_, parameters.estimator),
-      stabilizer_(robot, parameters.stabilizer, -model_.get().opt.gravity[2]) {
+      stabilizer_(robot, parameters.stabilizer, -model_.get().opt.gravity[2]),
+      trip_(parameters.trip, -model_.get().opt.gravity[2]) {
   if (!(parameters.settleTime > 0.0)) throw wpg::InvalidArgumentError("WalkingController: settleTime must be > 0 s");
   settleTicks_ = std::lround(parameters.settleTime / dt_);
   first_ = pattern.sample(0.0);
@@ -91,16 +92,36 @@ const JointCommands& WalkingController::step(const SensorReadings& r) {
     sample_ = first_;
     targets_ = blend(start_, initial_, w);
   } else {
-    const bool moving = planTime_ < pattern_->endTime();
     sample_ = pattern_->sample(std::min(planTime_, pattern_->endTime()));
-    targets_ = plannedTargets(sample_, moving);
-    takeOverCorrections(planTime_ - dt_, planTime_);
+    if (trip_.detect(sample_, estimator_.state(), dt_)) {
+      trip_.begin(sample_, plannedFoothold(trip_.blockedFoot()));
+      stabilizer_.followLowerFoot();
+    }
+    if (trip_.stopped()) {
+      trip_.update(planTime_, estimator_.state(), believed_[1 - trip_.trip()->foot]);
+      sample_ = trip_.sample(planTime_);
+    }
+    targets_ = plannedTargets(sample_, trip_.stopped() || planTime_ < pattern_->endTime());
+    if (!trip_.stopped()) takeOverCorrections(planTime_ - dt_, planTime_);
     if (parameters_.stabilize) stabilizer_.update(sample_, estimator_.state(), dt_, targets_);
     updateLandedFootholds();
   }
   ik_->step(targets_, dt_);
   commands_.position = ik_->actuatorTargets();
   return commands_;
+}
+
+// Foot f at its next planned touchdown after the last tick (searched in 10 ms steps, at most 5 s
+// ahead; the plan's end otherwise).
+planner::FootSample WalkingController::plannedFoothold(int f) const {
+  const double end = pattern_->endTime();
+  double t = std::min(planTime_, end);
+  planner::PatternSample s = pattern_->sample(t);
+  while (!(f == 0 ? s.left : s.right).inContact && t < std::min(end, planTime_ + 5.0)) {
+    t = std::min(end, t + 0.01);
+    s = pattern_->sample(t);
+  }
+  return f == 0 ? s.left : s.right;
 }
 
 // A replan's foothold step in (from, to] is the stabiliser's offset no longer.

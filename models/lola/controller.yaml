@@ -57,6 +57,22 @@ replanning:                  # the online WPG, when the run replans (events, com
   from_landed_footholds: false # replan when a foot stands where the plan does not have it (unknown terrain), true/false; off: the estimate is not good enough yet (docs/replanning.md)
   min_foothold_correction: 0.005  # ... higher or lower than planned by more than this, m (smaller: the touchdown offset)
 
+trip:                        # a swing foot blocked by an obstacle the plan does not know (controllers/trip_stop.h):
+                             #   it steps over it onto its planned foothold, the robot stops there and stands
+  enabled: true              # false: not detected
+  min_speed: 1.0             # a swing foot moving at least this fast horizontally (mid-swing; a 0.3 m step's
+                             #   peaks at 2.1 m/s; a landing foot is slower, its early contact is the stabiliser's), m/s ...
+  force: 150.0               # ... trips when its F/T force against that motion exceeds this (estimate: 3x a swing
+                             #   foot's inertial force, 1/4 of the weight) and its vertical force, N ...
+  time: 0.003                # ... for this long (3 control ticks), s
+  retreat: 0.03              # the foot backs off this far along that force (away from the obstacle), m ...
+  lift: 0.16                 # ... while it rises to this height above its planned foothold (LOLA's highest step), m ...
+  lift_time: 0.15            # ... in this time, s
+  over_time: 0.25            # then it moves over its foothold in this time, s
+  lower_speed: 0.25          # and comes down onto it this fast, m/s (early contact finds a top; slow, so that the
+                             #   foot is where its target is when it touches); the CoM stops on its capture point meanwhile
+  shift_time: 2.0            # then the CoM moves to the middle of the feet in this time, s; the robot stands
+
 fall:                        # a run has fallen when
   min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m
   max_tilt: 0.6              # or the torso is tilted further than this from upright, rad

@@ -169,6 +169,7 @@ std::string stepName(int step) {
 int WalkingPattern::stepAt(double t) const { return feet_.phases[phaseAt(t)].step; }
 
 double leftLoadShare(const PatternSample& s) {
+  if (s.loadShare) return *s.loadShare;
   if (!s.doubleSupport) return s.stance == Side::kLeft ? 1.0 : 0.0;
   const Eigen::Vector2d l = s.left.motion.position.head<2>(), r = s.right.motion.position.head<2>();
   return std::clamp((s.zmp.head<2>() - r).dot(l - r) / (l - r).squaredNorm(), 0.0, 1.0);

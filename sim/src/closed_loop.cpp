@@ -184,6 +184,12 @@ RunSummary ClosedLoop::summary() const {
   summary.plannedTime = s.plan->endTime();
   summary.disturbances = s.disturbances.outcomes(s.fall, s.fallPlanTime);
   if (s.wpg) addReplanning(*s.wpg, summary);
+  if (const std::optional<controllers::Trip>& trip = s.controller.trip()) {
+    summary.stops = 1;
+    summary.stoppedAt = trip->t;
+    summary.stoppedFoot = trip->foot == 0 ? planner::Side::kLeft : planner::Side::kRight;
+    summary.stopForce = trip->force.norm();
+  }
   if (!s.fall.fallen()) {
     for (Violation& v : expectationViolations(summary, s.options.expect)) summary.violations.push_back(std::move(v));
   }

@@ -306,6 +306,7 @@ std::vector<SummaryField> summaryFields(const RunSummary& r) {
           {"base_estimation_max[mm]", number(r.baseEstimation.max * 1e3)},
           {"real_time_factor", number(r.realTimeFactor)},
           {"replans", std::to_string(r.replans)},
+          {"stopped_at[s]", r.stops > 0 ? number(r.stoppedAt) : "-"},
           {"verdict", r.verdict() == Verdict::kFell       ? "fell"
                       : r.verdict() == Verdict::kViolated ? "violated"
                                                           : "walked"},
@@ -326,6 +327,7 @@ double expectedMetric(const RunSummary& r, const std::string& key) {
   if (key == "max_zmp_tracking_rms_mm") return r.zmpTrackingRmsWalking * 1e3;
   if (key == "min_knee_reserve_rad") return r.minKneeReserve;
   if (key == "min_ankle_reserve_rad") return r.minAnkleReserve;
+  if (key == "max_stops") return r.stops;
   throw InvalidArgumentError("expectedMetric: no expectation '" + key + "'");
 }
 
@@ -336,7 +338,15 @@ std::vector<Violation> expectationViolations(const RunSummary& r, const Expectat
                                               {"min_knee_reserve_rad", r.minKneeReserveTime},
                                               {"min_ankle_reserve_rad", r.minAnkleReserveTime}};
   std::vector<Violation> out;
+  const auto stops = expect.find("max_stops");
+  if (r.stops > (stops == expect.end() ? 0.0 : stops->second)) {
+    std::ostringstream what;
+    what << "walk stopped: the " << (r.stoppedFoot == planner::Side::kLeft ? "left" : "right")
+         << " foot blocked mid-step, horizontal force " << std::fixed << std::setprecision(0) << r.stopForce << " N";
+    out.push_back({what.str(), r.stoppedAt, static_cast<double>(r.stops), "stops"});
+  }
   for (const auto& [key, bound] : expect) {
+    if (key == "max_stops") continue;
     const double value = expectedMetric(r, key);
     const bool upper = key.rfind("max_", 0) == 0;
     if (upper ? value <= bound : value >= bound) continue;
@@ -360,6 +370,10 @@ std::string verdictLine(const RunSummary& r) {
       break;
     case Verdict::kWalked:
       out << "walked";
+      if (r.stops > 0) {
+        out << ", stopped at " << std::fixed << std::setprecision(3) << r.stoppedAt << " s (the "
+            << (r.stoppedFoot == planner::Side::kLeft ? "left" : "right") << " foot blocked mid-step), standing";
+      }
       break;
   }
   return out.str();

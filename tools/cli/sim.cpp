@@ -87,6 +87,12 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
   } else {
     std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
   }
+  if (r.stops > 0) {
+    std::printf(
+        "stop              at %.3f s: the %s foot blocked mid-step (horizontal force %.0f N); the step given up, "
+        "the foot put down, standing\n",
+        r.stoppedAt, r.stoppedFoot == planner::Side::kLeft ? "left" : "right", r.stopForce);
+  }
   if (r.replanning) printReplanning(r, in.loop.parameters.controller.replanning, in.scenario.horizon);
   for (const sim::DisturbanceOutcome& d : r.disturbances) printDisturbance(d);
   std::printf("torso error       max |roll| %.2f deg, max |pitch| %.2f deg (true torso vs plan)\n",

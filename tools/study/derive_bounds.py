@@ -68,20 +68,24 @@ def current(path, key, mode):
     return float(m.group(1)) if m else None
 
 
-def expect_section(bounds, seeds):
-    """The `expect:` section: a block per mode, each key with its comment."""
+def expect_section(bounds, seeds, stops):
+    """The `expect:` section: a block per mode, each key with its comment; max_stops (a requirement
+    of the scenario, not a measurement) kept as the file has it."""
     lines = [f"expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-{seeds}"]
     for mode in MODES:
         lines.append(f"  {mode}:")
         for key, value in bounds[mode].items():
             lines.append(f"    {key}: {value:g}".ljust(34) + f"# {COMMENTS[key]}")
+        if stops[mode] is not None:
+            lines.append(f"    max_stops: {stops[mode]:g}".ljust(34) + "# expected: the walk stops at a blocked foot")
     return "\n".join(lines) + "\n"
 
 
 def write(path, bounds, seeds):
+    stops = {m: current(path, "max_stops", m) for m in MODES}
     with open(path) as f:
         text = f.read()
-    section = expect_section(bounds, seeds)
+    section = expect_section(bounds, seeds, stops)
     text, n = re.subn(r"^expect:.*?(?=^\S|\Z)", lambda m: section, text, flags=re.M | re.S)
     if n == 0:
         text = text.rstrip("\n") + "\n" + section

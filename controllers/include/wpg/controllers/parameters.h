@@ -115,11 +115,40 @@ struct ReplanningParameters {
 /// | replanning | -    | the online WPG's timing (used when the closed loop replans)       |
 /// | settleTime | s    | blend from the start pose to the plan's first pose before walking |
 /// | stabilize  | -    | false: the plan is replayed through the IK without force feedback |
+/// A swing foot blocked by an obstacle the plan does not know (trip_stop.h): it steps over it onto
+/// its planned foothold, the robot stops there and stands.
+///
+/// | field     | unit | meaning                                                                  |
+/// |-----------|------|--------------------------------------------------------------------------|
+/// | enabled   | -    | false: a blocked swing foot is not detected                              |
+/// | minSpeed  | m/s  | a swing foot moving this fast at least (mid-swing) trips when ...        |
+/// | force     | N    | ... its F/T force against that motion exceeds this and its vertical one ... |
+/// | time      | s    | ... for this long                                                        |
+/// | retreat   | m    | the foot backs off this far along that force ...                          |
+/// | lift      | m    | ... while it rises to this height above its planned foothold ...         |
+/// | liftTime  | s    | ... in this time                                                         |
+/// | overTime  | s    | then it moves over its foothold in this time                             |
+/// | lowerSpeed | m/s | and comes down onto it this fast (its early contact finds a top)         |
+/// | shiftTime | s    | then the CoM and ZMP move to the middle of the feet in this time          |
+struct TripParameters {
+  bool enabled = true;
+  double minSpeed = 1.0;
+  double force = 150.0;
+  double time = 0.003;
+  double retreat = 0.03;
+  double lift = 0.16;
+  double liftTime = 0.15;
+  double overTime = 0.25;
+  double lowerSpeed = 0.25;
+  double shiftTime = 2.0;
+};
+
 struct ControllerParameters {
   IkParameters ik;
   StabilizerParameters stabilizer;
   EstimatorParameters estimator;
   ReplanningParameters replanning;
+  TripParameters trip;
   double settleTime = 1.5;
   bool stabilize = true;
 };

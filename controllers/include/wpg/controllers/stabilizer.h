@@ -45,6 +45,10 @@ class Stabilizer {
   /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
   /// share of it the offset had lifted, replanWalkingPattern).
   void footholdMoved(int foot, double dz);
+  /// From the next update on, the CoM follows the lower of the grounds its feet found, not their
+  /// load-weighted mean: standing on two levels after a stop at a blocked foot (trip_stop.h), where
+  /// the lower leg limits the height, as Stage 3.2's bounds do in a plan.
+  void followLowerFoot() { followLower_ = true; }
 
  private:
   /// Step 6: the feet's heights by their early/late contact offsets, the CoM by the
@@ -63,6 +67,7 @@ class Stabilizer {
   ComZmpFeedback comZmp_;
   ZmpDistribution distribution_;
   std::optional<Eigen::Vector2d> measuredZmp_;
+  bool followLower_ = false;
 };
 
 }  // namespace wpg::controllers

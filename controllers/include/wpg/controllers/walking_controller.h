@@ -6,7 +6,8 @@
 //
 // Time line: the controller's clock counts its ticks (period: the nominal model's time step).
 // For settleTime it blends from the pose it finds itself in to the plan's first pose (quintic,
-// stationary ends); plan time 0 is then. After the plan's end it holds the last sample.
+// stationary ends); plan time 0 is then. After the plan's end it holds the last sample. A swing
+// foot blocked mid-step ends the plan's part: the robot stops and stands (trip_stop.h).
 
 #include <array>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "wpg/controllers/sensor_readings.h"
 #include "wpg/controllers/stabilizer.h"
 #include "wpg/controllers/state_estimator.h"
+#include "wpg/controllers/trip_stop.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace wpg::controllers {
@@ -56,11 +58,15 @@ class WalkingController {
   /// through its toe-off and swing. The plan's start heights before the first tick.
   const std::array<double, 2>& believedGround() const { return believed_; }
   const RobotModel& model() const { return model_; }
+  /// The swing foot that was blocked and stopped the walk (trip_stop.h); empty while it goes on.
+  /// From then on sample() is the stop's reference, not the plan's.
+  const std::optional<Trip>& trip() const { return trip_.trip(); }
 
  private:
   void start(const SensorReadings& readings);
   void updateLandedFootholds();
   void takeOverCorrections(double from, double to);
+  planner::FootSample plannedFoothold(int f) const;
 
   RobotModel model_;
   const planner::WalkingPattern* pattern_;
@@ -68,6 +74,7 @@ class WalkingController {
   double dt_;
   StateEstimator estimator_;
   Stabilizer stabilizer_;
+  TripStop trip_;
   std::unique_ptr<ResolvedRateIk> ik_;
   long ticks_ = 0, settleTicks_ = 0;
   double planTime_ = 0.0;

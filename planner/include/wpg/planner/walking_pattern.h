@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -96,9 +97,13 @@ struct PatternSample {
   bool doubleSupport = true;
   Side stance = Side::kLeft;
   const Polygon* supportPolygon = nullptr;  ///< of the current phase (owned by the pattern)
+  /// The left foot's share of the normal force, where a sample states it (not the plan's: the SIK's
+  /// stop at a blocked foot, whose ZMP lies ahead of the stance foot, controllers/trip_stop.h).
+  std::optional<double> loadShare;
 };
 
-/// The left foot's share of the normal force by the plan: in double support where the planned ZMP p
+/// The left foot's share of the normal force: the sample's loadShare if it states one, else by the
+/// plan: in double support where the planned ZMP p
 /// lies between the planned feet l, r, clamp((p - r).(l - r) / |l - r|^2, 0, 1); in single
 /// support 1 or 0. (The stabiliser's split, controllers::distributeZmp, and a replan's torso lift
 /// for a moved foothold, replanWalkingPattern.)

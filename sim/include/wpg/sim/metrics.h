@@ -117,8 +117,13 @@ struct RunSummary {
   int replans = 0;          ///< plans that came into force
   int missedReplans = 0;    ///< asynchronous plans dropped because their splice had passed
   int refusedReplans = 0;   ///< foothold corrections out of reach (the walk stopped after the step under way)
-  double refusedAt = 0.0, refusedDz = 0.0;       ///< the first one's trigger time [s], the foot off the plan [m]
-  double replanMedian = 0.0, replanMax = 0.0;    ///< the WPG's wall-clock time per replan [s]
+  double refusedAt = 0.0, refusedDz = 0.0;     ///< the first one's trigger time [s], the foot off the plan [m]
+  double replanMedian = 0.0, replanMax = 0.0;  ///< the WPG's wall-clock time per replan [s]
+  /// A swing foot blocked mid-step stopped the walk (controllers/trip_stop.h): 0 or 1; when, which
+  /// foot, its horizontal F/T force then.
+  int stops = 0;
+  double stoppedAt = 0.0, stopForce = 0.0;  ///< [s], [N]
+  planner::Side stoppedFoot = planner::Side::kLeft;
   double plannedTime = 0.0;                      ///< the end of the plan finally in force [s]
   std::vector<DisturbanceOutcome> disturbances;  ///< the scenario's, in their order (disturbances.h)
   /// When the extremes happened [s], plan time: the largest torso error (roll or pitch), the

@@ -205,13 +205,12 @@ struct World {
 double groundHeight(const World& world, double x, double y);
 
 /// A scenario's `expect:` bounds by name (docs/scenarios.md), each on one metric of the run
-/// (metrics.h: expectedMetric); the names and their units.
+/// (metrics.h: expectedMetric); the names and their units. max_stops alone has a default, 0: a
+/// walk stopped by a blocked foot is a violation unless its scenario expects it.
 using Expectations = std::map<std::string, double>;
-inline const std::map<std::string, std::string> kExpectationUnits = {{"max_torso_error_deg", "deg"},
-                                                                     {"max_landing_error_mm", "mm"},
-                                                                     {"max_zmp_tracking_rms_mm", "mm"},
-                                                                     {"min_knee_reserve_rad", "rad"},
-                                                                     {"min_ankle_reserve_rad", "rad"}};
+inline const std::map<std::string, std::string> kExpectationUnits = {
+    {"max_torso_error_deg", "deg"},  {"max_landing_error_mm", "mm"},   {"max_zmp_tracking_rms_mm", "mm"},
+    {"min_knee_reserve_rad", "rad"}, {"min_ankle_reserve_rad", "rad"}, {"max_stops", "stops"}};
 
 /// What makes a run that did not fall one that walked with violations (metrics.h), besides its
 /// scenario's `expect:` bounds.
