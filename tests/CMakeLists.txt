@@ -174,7 +174,7 @@ if(WPG_BUILD_TESTS AND WPG_BUILD_SIM)
   endif()
   # The controller on its own, on synthetic readings: no simulation linked.
   wpg_gtest(wpg_controllers_tests LABEL controllers SOURCES controllers/control_laws_test.cpp
-            controllers/state_estimator_test.cpp LIBS wpg::controllers)
+            controllers/state_estimator_test.cpp controllers/trip_stop_test.cpp LIBS wpg::controllers)
 endif()
 
 if(WPG_BUILD_TESTS AND WPG_BUILD_PYTHON)

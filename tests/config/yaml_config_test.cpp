@@ -267,12 +267,26 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
                         {"stabilizer.late_contact_depth", "[m]"});
   expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});
+  expectControllerError("  lift: 0.16 ", "  lift: 0.6 ", {"trip.lift", "[m]"});
+  expectControllerError("  min_speed: 1.0 ", "  min_sped: 1.0 ", {"unknown field 'min_sped'"});
+  expectControllerError("  lower_speed: 0.25 ", "", {"trip", "missing field 'lower_speed'"});
 
   // The defaults in controllers/parameters.h are the shipped values (early and late contact).
   const controllers::StabilizerParameters defaults;
   EXPECT_EQ(o.controller.stabilizer.lateContactDepth, defaults.lateContactDepth);
   EXPECT_EQ(o.controller.stabilizer.touchdownRelease, defaults.touchdownRelease);
   EXPECT_EQ(o.controller.stabilizer.landingGain, defaults.landingGain);
+  const controllers::TripParameters trip;  // the stop at a blocked foot
+  EXPECT_EQ(o.controller.trip.enabled, trip.enabled);
+  EXPECT_EQ(o.controller.trip.minSpeed, trip.minSpeed);
+  EXPECT_EQ(o.controller.trip.force, trip.force);
+  EXPECT_EQ(o.controller.trip.time, trip.time);
+  EXPECT_EQ(o.controller.trip.retreat, trip.retreat);
+  EXPECT_EQ(o.controller.trip.lift, trip.lift);
+  EXPECT_EQ(o.controller.trip.liftTime, trip.liftTime);
+  EXPECT_EQ(o.controller.trip.overTime, trip.overTime);
+  EXPECT_EQ(o.controller.trip.lowerSpeed, trip.lowerSpeed);
+  EXPECT_EQ(o.controller.trip.shiftTime, trip.shiftTime);
 }
 
 // Model-error files: the shipped example and bad input.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -357,7 +358,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                          "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
                                          "command_walk", "push_recovery", "unknown_box_under_foot", "missing_box",
-                                         "unknown_step_up"),
+                                         "unknown_step_up", "unknown_platform"),
                        ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
     scenarioTestName);
 
@@ -459,9 +460,69 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
                                         "push_recovery",
                                         "unknown_box_under_foot",
                                         "missing_box",
-                                        "unknown_step_up"};
+                                        "unknown_step_up",
+                                        "unknown_platform"};
   EXPECT_EQ(files, tested);
 }
+
+}  // namespace
+}  // namespace wpg::sim
+
+namespace wpg::sim {
+namespace {
+
+// The paper's 12.5 cm platform, unannounced (issue 30): the 5th step's foot runs into its riser
+// mid-swing. The SIK steps it over onto the platform, stops the walk and stands: in both modes
+// the robot does not fall, the right foot ends on the platform's top (12.5 cm within 5 mm) at its
+// planned foothold (within 3 cm), the left one on the floor in front of the riser, both carrying
+// at least a fifth of the weight and the CoM at rest (it moves less than 1 cm) over the last second.
+// With the stop switched off the same walk falls.
+class TripStopClosedLoop : public ::testing::TestWithParam<planner::CollocationMode> {};
+
+TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformAndStands) {
+  const planner::RobotParameters robot = lola();
+  const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/unknown_platform.yaml", robot);
+  planner::PlannerOptions planning;
+  planning.collocation = GetParam();
+  for (const bool enabled : {true, false}) {
+    ClosedLoopOptions options = shippedOptions(true);
+    options.parameters.controller.trip.enabled = enabled;
+    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+    double minLoad = 1e9;
+    std::optional<Eigen::Vector3d> comBefore;
+    options.onStep = [&](const StepRecord& r) {
+      if (r.t < r.end - 1.0) return;
+      if (!comBefore) comBefore = r.simulation->centerOfMass();
+      for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+        minLoad = std::min(minLoad, r.simulation->footWrench(side).force.z());
+      }
+    };
+    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
+    if (!enabled) {
+      EXPECT_TRUE(r.fall.fallen()) << "without the stop";
+      EXPECT_EQ(r.stops, 0);
+      continue;
+    }
+    ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+    EXPECT_EQ(r.stops, 1);
+    EXPECT_EQ(r.stoppedFoot, planner::Side::kRight);
+    EXPECT_TRUE(expectationViolations(r, file.expectFor(GetParam())).empty()) << verdictLine(r);
+    const Eigen::Vector3d right = sim.soleCenter(planner::Side::kRight), left = sim.soleCenter(planner::Side::kLeft);
+    EXPECT_NEAR(right.z(), 0.125, 0.005) << "m: on the platform's top";
+    EXPECT_NEAR(right.x(), 1.35, 0.03) << "m: at its planned foothold";
+    EXPECT_LT(left.x() + 0.14, 1.2) << "m: the left toe in front of the riser";
+    EXPECT_NEAR(left.z(), 0.0, 0.005) << "m: on the floor";
+    EXPECT_GT(minLoad, 0.2 * robot.gravity * robot.totalMass()) << "N: both feet carry the robot";
+    ASSERT_TRUE(comBefore.has_value());
+    EXPECT_LT((sim.centerOfMass() - *comBefore).norm(), 0.01) << "m: standing";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,
+                         ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic),
+                         [](const auto& info) {
+                           return std::string(info.param == planner::CollocationMode::kQuintic ? "quintic" : "cubic");
+                         });
 
 }  // namespace
 }  // namespace wpg::sim

@@ -129,6 +129,22 @@ TEST(Verdict, NamesTheBoundsARunDoesNotKeep) {
   EXPECT_THROW(expectedMetric(r, "max_anything"), InvalidArgumentError);
 }
 
+// A walk stopped at a blocked foot (controllers/trip_stop.h) is a violation unless the scenario's
+// max_stops allows it (the one bound with a default, 0); an allowed stop is in the verdict line.
+TEST(Verdict, AStopIsAViolationUnlessTheScenarioExpectsIt) {
+  RunSummary r;
+  EXPECT_TRUE(expectationViolations(r, {}).empty());
+  r.stops = 1, r.stoppedAt = 3.9412, r.stoppedFoot = planner::Side::kRight, r.stopForce = 317.4;
+  const std::vector<Violation> v = expectationViolations(r, {});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].what, "walk stopped: the right foot blocked mid-step, horizontal force 317 N");
+  EXPECT_EQ(v[0].time, 3.9412);
+  EXPECT_EQ(expectationViolations(r, {{"max_stops", 0.0}}).size(), 1u);
+  EXPECT_TRUE(expectationViolations(r, {{"max_stops", 1.0}}).empty());
+  EXPECT_EQ(expectedMetric(r, "max_stops"), 1.0);
+  EXPECT_EQ(verdictLine(r), "walked, stopped at 3.941 s (the right foot blocked mid-step), standing");
+}
+
 /// flat_10_steps closed loop (LOLA's sensors, the elastic robot), the true robot moved by `offset`
 /// after it was placed on the plan's start: the controller, which believes it stands there, walks
 /// the same walk `offset` away from the plan.

@@ -1,0 +1,41 @@
+# Unknown terrain (issue 30): flat_10_steps into the paper's 12.5 cm platform from x = 1.2 m, which
+# the plan does not know (planned flush with the floor; its error: lifts it). The 5th step's foot
+# runs into its riser mid-swing: the SIK steps it over onto the platform where the plan had its
+# foothold, stops the walk and stands, one foot up (controllers/trip_stop.h, docs/robot.md).
+format: wpg-scenario 1
+name: unknown_platform
+description: ten steps into a 12.5 cm platform the plan does not know; the robot steps onto it and stands
+collocation: quintic
+step_height: 0.03          # Delta z_step, m
+final_double_support: 1.0  # standing after the last step, s
+start:
+  left:  {x: 0.0, y: 0.10}
+  right: {x: 0.0, y: -0.10}
+steps:
+  - {side: right, x: 0.15, y: -0.10, duration: 0.8}
+  - {side: left,  x: 0.45, y: 0.10,  duration: 0.8}
+  - {side: right, x: 0.75, y: -0.10, duration: 0.8}
+  - {side: left,  x: 1.05, y: 0.10,  duration: 0.8}
+  - {side: right, x: 1.35, y: -0.10, duration: 0.8}
+  - {side: left,  x: 1.65, y: 0.10,  duration: 0.8}
+  - {side: right, x: 1.95, y: -0.10, duration: 0.8}
+  - {side: left,  x: 2.25, y: 0.10,  duration: 0.8}
+  - {side: right, x: 2.55, y: -0.10, duration: 0.8}
+  - {side: left,  x: 2.70, y: 0.10,  duration: 0.8}
+terrain:
+  - {name: platform, center: [1.8, 0.0, -0.0625], size: [1.2, 1.2, 0.125], error: [0, 0, 0.125]}
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+  quintic:
+    max_torso_error_deg: 5.8      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 37.1    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 50.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.045  # ankle flexion distance to its limits
+    max_stops: 1                  # expected: the walk stops at a blocked foot
+  cubic:
+    max_torso_error_deg: 2.7      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 13.7    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 37.8 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.343   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.046  # ankle flexion distance to its limits
+    max_stops: 1                  # expected: the walk stops at a blocked foot
