@@ -49,7 +49,7 @@ EstimatedState pushed(const Eigen::Vector3d& force) {
 
 TripParameters parameters() {
   TripParameters p;  // the defaults, spelled out: the test's numbers depend on them
-  p.minSpeed = 1.0, p.force = 150.0, p.time = 0.003, p.retreat = 0.03, p.lift = 0.16;
+  p.minSpeed = 1.0, p.force = 200.0, p.time = 0.003, p.retreat = 0.03, p.lift = 0.16;
   p.liftTime = 0.15, p.overTime = 0.25, p.lowerSpeed = 0.25, p.shiftTime = 2.0;
   return p;
 }
@@ -80,7 +80,7 @@ TEST(TripStop, IgnoresALandingAForceAlongTheMotionAndASlowFoot) {
   for (int k = 0; k < 10; ++k) {
     EXPECT_FALSE(stop.detect(walking(), pushed({-300.0, 0.0, 400.0}), kDt)) << "loaded more than pushed back";
     EXPECT_FALSE(stop.detect(walking(), pushed({300.0, 0.0, 20.0}), kDt)) << "pushed along its motion";
-    EXPECT_FALSE(stop.detect(walking(), pushed({-140.0, 0.0, 20.0}), kDt)) << "below force";
+    EXPECT_FALSE(stop.detect(walking(), pushed({-190.0, 0.0, 20.0}), kDt)) << "below force";
     EXPECT_FALSE(stop.detect(slow, pushed({-300.0, 0.0, 20.0}), kDt)) << "slow";
     EXPECT_FALSE(stop.detect(standing, pushed({-300.0, 0.0, 20.0}), kDt)) << "no swing foot";
   }

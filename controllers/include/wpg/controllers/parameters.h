@@ -133,7 +133,7 @@ struct ReplanningParameters {
 struct TripParameters {
   bool enabled = true;
   double minSpeed = 1.0;
-  double force = 150.0;
+  double force = 200.0;
   double time = 0.003;
   double retreat = 0.03;
   double lift = 0.16;
