@@ -358,7 +358,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                          "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
                                          "command_walk", "push_recovery", "unknown_box_under_foot", "missing_box",
-                                         "unknown_step_up", "unknown_platform"),
+                                         "unknown_step_up", "unknown_step_down", "unknown_platform"),
                        ::testing::Values(planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic)),
     scenarioTestName);
 
@@ -461,6 +461,7 @@ TEST(ShippedScenarioClosedLoop, CoversEveryScenarioFile) {
                                         "unknown_box_under_foot",
                                         "missing_box",
                                         "unknown_step_up",
+                                        "unknown_step_down",
                                         "unknown_platform"};
   EXPECT_EQ(files, tested);
 }

@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedScenario,
                                            "turn_in_place", "stairs_up_down", "start_on_box", "curve_r1_2", "turn_180",
                                            "s_curve", "leaning_curve", "events_shorten_stop", "events_unannounced_box",
                                            "command_walk", "push_recovery", "unknown_box_under_foot", "missing_box",
-                                           "unknown_step_up", "unknown_platform"));
+                                           "unknown_step_up", "unknown_step_down", "unknown_platform"));
 
 // The events come into force: the walk ends where the last event's steps end (the shortened
 // walk stops at 1.15 m, the box is climbed, crossed and left at 3.0 m), and the command walk
