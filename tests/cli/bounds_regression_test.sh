@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The shipped expect: bounds catch a regression (issue 29): `wpg check` of every shipped scenario in
 # both modes with a degraded robot or controller. With 5 ms of actuator latency at least half of
-# the 30 runs fail their bounds (a bound exceeded, or a fall); with the stabiliser's gains halved
+# the scenario x mode runs fail their bounds (a bound exceeded, or a fall); with the stabiliser's gains halved
 # at least one does.
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
