@@ -57,7 +57,9 @@ expect "sim --log, directory removed" 4 "gone/log.csv: cannot write" "$work/gone
 "$wpg" sim "$platform" --sensors ideal --frames "$work/frames" --width 160 --height 120 >"$work/out" 2>&1 &
 pid=$!
 wait_for "$work/frames.partial/frame_000003.png"
-rm -rf "$work/frames.partial"
+# rm -rf races the writer: a frame written while it empties the directory leaves it in place (rmdir
+# fails), and the run goes on unharmed (it failed so in CI on a loaded machine). Remove until gone.
+until rm -rf "$work/frames.partial" 2>/dev/null && [ ! -e "$work/frames.partial" ]; do :; done
 wait "$pid"
 rc=$?
 expect "sim --frames, staging directory removed" 4 "frames.partial/frame_" "$work/frames"
