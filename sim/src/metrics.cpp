@@ -340,10 +340,7 @@ std::vector<Violation> expectationViolations(const RunSummary& r, const Expectat
   std::vector<Violation> out;
   const auto stops = expect.find("max_stops");
   if (r.stops > (stops == expect.end() ? 0.0 : stops->second)) {
-    std::ostringstream what;
-    what << "walk stopped: the " << (r.stoppedFoot == planner::Side::kLeft ? "left" : "right")
-         << " foot blocked mid-step, horizontal force " << std::fixed << std::setprecision(0) << r.stopForce << " N";
-    out.push_back({what.str(), r.stoppedAt, static_cast<double>(r.stops), "stops"});
+    out.push_back({"walk stopped: " + stopCause(r), r.stoppedAt, static_cast<double>(r.stops), "stops"});
   }
   for (const auto& [key, bound] : expect) {
     if (key == "max_stops") continue;
@@ -355,6 +352,13 @@ std::vector<Violation> expectationViolations(const RunSummary& r, const Expectat
     out.push_back({what.str(), when.at(key), std::abs(value - bound), kExpectationUnits.at(key)});
   }
   return out;
+}
+
+std::string stopCause(const RunSummary& r) {
+  std::ostringstream out;
+  out << "the " << (r.stoppedFoot == planner::Side::kLeft ? "left" : "right")
+      << " foot blocked mid-step, horizontal force " << std::fixed << std::setprecision(0) << r.stopForce << " N";
+  return out.str();
 }
 
 std::string verdictLine(const RunSummary& r) {
@@ -371,8 +375,8 @@ std::string verdictLine(const RunSummary& r) {
     case Verdict::kWalked:
       out << "walked";
       if (r.stops > 0) {
-        out << ", stopped at " << std::fixed << std::setprecision(3) << r.stoppedAt << " s (the "
-            << (r.stoppedFoot == planner::Side::kLeft ? "left" : "right") << " foot blocked mid-step), standing";
+        out << ", stopped at " << std::fixed << std::setprecision(3) << r.stoppedAt << " s: " << stopCause(r)
+            << ", standing";
       }
       break;
   }

@@ -142,7 +142,9 @@ TEST(Verdict, AStopIsAViolationUnlessTheScenarioExpectsIt) {
   EXPECT_EQ(expectationViolations(r, {{"max_stops", 0.0}}).size(), 1u);
   EXPECT_TRUE(expectationViolations(r, {{"max_stops", 1.0}}).empty());
   EXPECT_EQ(expectedMetric(r, "max_stops"), 1.0);
-  EXPECT_EQ(verdictLine(r), "walked, stopped at 3.941 s (the right foot blocked mid-step), standing");
+  EXPECT_EQ(stopCause(r), "the right foot blocked mid-step, horizontal force 317 N");
+  EXPECT_EQ(verdictLine(r),
+            "walked, stopped at 3.941 s: the right foot blocked mid-step, horizontal force 317 N, standing");
 }
 
 /// flat_10_steps closed loop (LOLA's sensors, the elastic robot), the true robot moved by `offset`

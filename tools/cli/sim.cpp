@@ -88,10 +88,8 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
     std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
   }
   if (r.stops > 0) {
-    std::printf(
-        "stop              at %.3f s: the %s foot blocked mid-step (horizontal force %.0f N); the step given up, "
-        "the foot put down, standing\n",
-        r.stoppedAt, r.stoppedFoot == planner::Side::kLeft ? "left" : "right", r.stopForce);
+    std::printf("stop              at %.3f s: %s; it stepped over onto its planned foothold, standing\n", r.stoppedAt,
+                sim::stopCause(r).c_str());
   }
   if (r.replanning) printReplanning(r, in.loop.parameters.controller.replanning, in.scenario.horizon);
   for (const sim::DisturbanceOutcome& d : r.disturbances) printDisturbance(d);

@@ -110,11 +110,6 @@ struct ReplanningParameters {
   double minFootholdCorrection = 0.005;
 };
 
-/// | field      | unit | meaning                                                          |
-/// |------------|------|------------------------------------------------------------------|
-/// | replanning | -    | the online WPG's timing (used when the closed loop replans)       |
-/// | settleTime | s    | blend from the start pose to the plan's first pose before walking |
-/// | stabilize  | -    | false: the plan is replayed through the IK without force feedback |
 /// A swing foot blocked by an obstacle the plan does not know (trip_stop.h): it steps over it onto
 /// its planned foothold, the robot stops there and stands.
 ///
@@ -143,6 +138,12 @@ struct TripParameters {
   double shiftTime = 2.0;
 };
 
+/// | field      | unit | meaning                                                          |
+/// |------------|------|------------------------------------------------------------------|
+/// | replanning | -    | the online WPG's timing (used when the closed loop replans)       |
+/// | trip       | -    | the stop at a swing foot blocked mid-step (TripParameters)        |
+/// | settleTime | s    | blend from the start pose to the plan's first pose before walking |
+/// | stabilize  | -    | false: the plan is replayed through the IK without force feedback |
 struct ControllerParameters {
   IkParameters ik;
   StabilizerParameters stabilizer;

@@ -143,8 +143,11 @@ struct RunSummary {
 double expectedMetric(const RunSummary& r, const std::string& key);
 /// The bounds of `expect` the run does not keep, each named with its bound, dated at its extreme.
 std::vector<Violation> expectationViolations(const RunSummary& r, const Expectations& expect);
-/// "walked", "walked with violations: A; B", "fell at 3.412 s (torso tilted)".
+/// "walked", "walked with violations: A; B", "fell at 3.412 s (torso tilted)"; a stop the scenario
+/// allows: "walked, stopped at 3.939 s: <stopCause>, standing".
 std::string verdictLine(const RunSummary& r);
+/// What stopped a run's walk (r.stops > 0): "the right foot blocked mid-step, horizontal force 317 N".
+std::string stopCause(const RunSummary& r);
 
 /// The limits a run must keep besides its scenario's bounds (ViolationCriteria), watched a tick at
 /// a time: every limited hinge's link side (motor + spring deflection) against its range, every
