@@ -54,8 +54,9 @@ SPRING_DAMPING = 40.0
 SERVO_KP = 3e4
 SERVO_KV = 100.0
 
-# Sole pads (both models). The contact is the pad's: the floor and the terrain carry solmix 0
-# (sim/src/simulation.cpp), so MuJoCo uses the pad's solref/solimp alone (before: pad 4 ms mixed
+# Sole contact (both models), in series with the elastomer pads of the compliant robot (PAD_PLATE
+# below; alone with sole_pads.modulus 0). The floor and the terrain carry solmix 0
+# (sim/src/simulation.cpp), so MuJoCo uses the sole's solref/solimp alone (before: sole 4 ms mixed
 # half and half with the floor's default 20 ms, 12 ms in effect).
 #   time constant 12 ms, damping ratio 1 (a lossy elastomer pad, critically damped): how fast
 #     the contact answers an impact or a load change, about 13 Hz with the robot on it; the value
@@ -69,7 +70,34 @@ SERVO_KV = 100.0
 SOLE_TIMECONST = 0.012
 SOLE_TORSION = 0.02
 SPRING_ARMATURE = 0.002
+# Elastomer pads (lola_elastic.xml): each sole segment's box sits on a plate body that slides
+# vertically under its segment on a joint "<side>_<segment>_pad", held by a joint equality. Locked
+# here (a hard equality, 2 ms): the MJCF's contact above is the lumped pad. sim::Simulation::
+# setSolePads turns the equality into the pad's spring E A / h and damper eta k / omega from
+# sensors.yaml (sole_pads:), in series with the sole's contact (above). The plate is the part of the
+# segment below the pad (unsprung mass, kg): 0.2 of the heel's 2.2, 0.1 of the toe's 0.6. Tilt
+# within a segment is not the pad's (the plate does not tilt; docs/results.md, "Sole pads").
+PAD_PLATE = {"heel": 0.2, "toe": 0.1}
 ELASTIC = False   # set by write()
+PADS = []         # the pad joints written so far (write())
+
+def sole_segment(side, segment, pos, size, c, switches, indent):
+    # The sole box of a segment, its contact switches (sites, relative to the box's centre), on a
+    # pad plate in the compliant robot. pos: the box's centre in the segment's body; size: half sizes.
+    geom = f'<geom name="{side}_{segment}_geom" type="box" size="{size[0]:.3f} {size[1]:.3f} {size[2]:.3f}" class="sole" {c}/>'
+    sites = "".join(f'<site name="{side}_switch_{segment}_{n}" pos="{x:.3f} {y:.3f} {-size[2]:.3f}" size="{switch_r}" group="4"/>'
+                    for n, x, y in switches)
+    at = f'pos="{pos[0]:.3f} 0 {pos[2]:.3f}"'
+    if not ELASTIC:
+        shifted = geom.replace('type="box"', f'type="box" {at}')
+        return shifted + "".join(f'\n{indent}<site name="{side}_switch_{segment}_{n}" pos="{pos[0] + x:.3f} {y:.3f} {pos[2] - size[2]:.3f}" size="{switch_r}" group="4"/>'
+                                 for n, x, y in switches)
+    m = PAD_PLATE[segment]
+    lx, wy, t = 2 * size[0], 2 * size[1], 2 * size[2]
+    PADS.append(f"{side}_{segment}_pad")
+    return (f'<body name="{side}_{segment}_pad" {at}>\n{indent}  <joint name="{side}_{segment}_pad" class="pad"/>\n{indent}  '
+            f'<inertial pos="0 0 0" mass="{m:g}" diaginertia="{m*(wy**2+t**2)/12:.3g} {m*(lx**2+t**2)/12:.3g} {m*(lx**2+wy**2)/12:.3g}"/>'
+            f'\n{indent}  {geom}\n{indent}  ' + sites.replace("><", f">\n{indent}  <") + f'\n{indent}</body>')
 
 def leg_joint(side, j, axis, rng):
     if not ELASTIC:
@@ -80,6 +108,8 @@ def leg_joint(side, j, axis, rng):
 def leg(side, s):
     # s = +1 left, -1 right; frames: hip centre at (0, s*hip_y, 0) below the pelvis origin
     toe_x = heel_len - ankle_fwd     # toe joint ahead of the ankle (0.126)
+    heel_x = (heel_len - joint_gap) / 2 - ankle_fwd   # the heel box's centre ahead of the ankle
+    toe_len = foot_len - heel_len
     # Self-collision: the legs' and feet's geoms collide with the ground (bit 1) and with the other
     # leg's (left: contype bit 2, conaffinity bit 4; right the other way round), not with their own
     # leg's; such a contact changes the dynamics, and sim::LimitMonitor reports it as a violation.
@@ -105,18 +135,14 @@ def leg(side, s):
                 <body name="{side}_foot">
                   {leg_joint(side, "ankle_roll", "1 0 0", "-0.35 0.35")}
                   <site name="{side}_ft_site" pos="0 0 0" size="0.01"/>
-                  <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="{side}_heel_geom" type="box" pos="{((heel_len - joint_gap)/2 - ankle_fwd):.3f} 0 {-ankle_h+sole:.3f}" size="{(heel_len - joint_gap)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole" {c}/>
+                  <inertial pos="0.02 0 -0.06" mass="{2.2 - (PAD_PLATE["heel"] if ELASTIC else 0):g}" diaginertia="0.006 0.012 0.015"/>
                   <site name="{side}_sole_site" pos="{(foot_len/2 - ankle_fwd):.3f} 0 {-ankle_h:.3f}" size="0.005"/>
-                  <site name="{side}_switch_heel_left" pos="{-ankle_fwd:.3f} {foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
-                  <site name="{side}_switch_heel_right" pos="{-ankle_fwd:.3f} {-foot_w/2:.3f} {-ankle_h:.3f}" size="{switch_r}" group="4"/>
+                  {sole_segment(side, "heel", (heel_x, 0, -ankle_h + sole), ((heel_len - joint_gap)/2, foot_w/2, sole), c, [("left", -ankle_fwd - heel_x, foot_w/2), ("right", -ankle_fwd - heel_x, -foot_w/2)], " " * 18)}
                   <body name="{side}_toe" pos="{toe_x:.3f} 0 {-L['l4']:.3f}">
                     <joint name="{side}_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
-                    <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="{side}_toe_geom" type="box" pos="{(foot_len-heel_len)/2:.3f} 0 {-L['l1']+sole:.3f}" size="{(foot_len-heel_len)/2:.3f} {foot_w/2:.3f} {sole:.3f}" class="sole" {c}/>
+                    <inertial pos="0.04 0 -0.01" mass="{0.6 - (PAD_PLATE["toe"] if ELASTIC else 0):g}" diaginertia="0.0005 0.0005 0.0008"/>
                     <site name="{side}_toe_tip_site" pos="{foot_len-heel_len:.3f} 0 {-L['l1']:.3f}" size="0.005"/>
-                    <site name="{side}_switch_toe_left" pos="{foot_len-heel_len:.3f} {foot_w/2:.3f} {-L['l1']:.3f}" size="{switch_r}" group="4"/>
-                    <site name="{side}_switch_toe_right" pos="{foot_len-heel_len:.3f} {-foot_w/2:.3f} {-L['l1']:.3f}" size="{switch_r}" group="4"/>
+                    {sole_segment(side, "toe", (toe_len/2, 0, -L['l1'] + sole), (toe_len/2, foot_w/2, sole), c, [("left", toe_len/2, foot_w/2), ("right", toe_len/2, -foot_w/2)], " " * 20)}
                   </body>
                 </body>
               </body>
@@ -156,6 +182,7 @@ def actuator_class(n):
 def write(elastic, filename):
     global ELASTIC
     ELASTIC = elastic
+    PADS.clear()
     springs = [f"{side}_{j}_spring" for side in ("left", "right") for j in SPRING] if elastic else []
     # The compliant robot is integrated implicitly in velocity, Coriolis and centripetal terms
     # included: with Euler (and implicitfast, which gives the same here) the largest torso error
@@ -169,6 +196,10 @@ def write(elastic, filename):
     </default>
     <default class="spring">
       <joint damping="{SPRING_DAMPING:g}" armature="{SPRING_ARMATURE:g}" limited="false"/>
+    </default>
+    <default class="pad">
+      <joint type="slide" axis="0 0 1" damping="0" armature="0" limited="false"/>
+      <equality solref="0.002 1" solimp="0.99 0.99 0.001"/>
     </default>
 ''' if elastic else ""
     # The rigid leg joints: in lola.xml servo and gear in one (damping 100 on the joint); in the
@@ -187,7 +218,8 @@ def write(elastic, filename):
         [f"{s}_{j}" for s in ("left", "right") for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll", "toe")]
     pelvis_z = ankle_h + (L['l5'] + L['l6']) * math.cos(bend)
     home_qpos = f"0 0 {pelvis_z:.6f} 1 0 0 0 " + " ".join(
-        f"{pose[n]:g}" + (" 0" if f"{n}_spring" in springs else "") for n in tree_order)
+        f"{pose[n]:g}" + (" 0" if f"{n}_spring" in springs else "") +
+        (" 0" if elastic and n.endswith(("_ankle_roll", "_toe")) else "") for n in tree_order)  # + a pad
     home_ctrl = " ".join(f"{pose[n]:g}" for n in names)
 
     xml = f'''<!-- LOLA (TUM), 24 actuated DoF, 1.80 m, 60 kg: a model for the wpg testbed.
@@ -247,7 +279,7 @@ def write(elastic, filename):
     <!-- Standing, feet flat, knees bent by 0.5 rad: hip pitch -0.25, ankle pitch -0.25. -->
     <key name="home" qpos="''' + home_qpos + '''" ctrl="''' + home_ctrl + '''"/>
   </keyframe>
-  <actuator>
+''' + ("  <equality>\n" + "\n".join(f'    <joint name="{n}" joint1="{n}" class="pad"/>' for n in PADS) + "\n  </equality>\n" if PADS else "") + '''  <actuator>
 ''' + "\n".join(f'    <position name="{n}" joint="{n}"{actuator_class(n)}/>' for n in names) + '''
   </actuator>
   <sensor>

@@ -93,15 +93,15 @@
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="left_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                   <site name="left_sole_site" pos="0.068 0 -0.100" size="0.005"/>
+                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                   <site name="left_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="left_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
                   <body name="left_toe" pos="0.126 0 -0.080">
                     <joint name="left_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
                     <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="left_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                     <site name="left_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
+                    <geom name="left_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
                     <site name="left_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
                     <site name="left_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>
                   </body>
@@ -132,15 +132,15 @@
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="leg"/>
                   <site name="right_ft_site" pos="0 0 0" size="0.01"/>
                   <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                   <site name="right_sole_site" pos="0.068 0 -0.100" size="0.005"/>
+                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                   <site name="right_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
                   <site name="right_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
                   <body name="right_toe" pos="0.126 0 -0.080">
                     <joint name="right_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
                     <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="right_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                     <site name="right_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
+                    <geom name="right_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
                     <site name="right_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
                     <site name="right_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>
                   </body>

@@ -28,6 +28,10 @@
     <default class="spring">
       <joint damping="40" armature="0.002" limited="false"/>
     </default>
+    <default class="pad">
+      <joint type="slide" axis="0 0 1" damping="0" armature="0" limited="false"/>
+      <equality solref="0.002 1" solimp="0.99 0.99 0.001"/>
+    </default>
     <default class="arm">
       <joint damping="1" armature="0.02"/>
     </default>
@@ -99,18 +103,26 @@
                 <body name="left_foot">
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="elastic_leg"/><joint name="left_ankle_roll_spring" axis="1 0 0" class="spring" stiffness="20000"/>
                   <site name="left_ft_site" pos="0 0 0" size="0.01"/>
-                  <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="left_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
+                  <inertial pos="0.02 0 -0.06" mass="2" diaginertia="0.006 0.012 0.015"/>
                   <site name="left_sole_site" pos="0.068 0 -0.100" size="0.005"/>
-                  <site name="left_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
-                  <site name="left_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
+                  <body name="left_heel_pad" pos="0.023 0 -0.090">
+                    <joint name="left_heel_pad" class="pad"/>
+                    <inertial pos="0 0 0" mass="0.2" diaginertia="0.000433 0.000583 0.001"/>
+                    <geom name="left_heel_geom" type="box" size="0.093 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
+                    <site name="left_switch_heel_left" pos="-0.093 0.080 -0.010" size="0.02" group="4"/>
+                    <site name="left_switch_heel_right" pos="-0.093 -0.080 -0.010" size="0.02" group="4"/>
+                  </body>
                   <body name="left_toe" pos="0.126 0 -0.080">
                     <joint name="left_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
-                    <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="left_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
+                    <inertial pos="0.04 0 -0.01" mass="0.5" diaginertia="0.0005 0.0005 0.0008"/>
                     <site name="left_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
-                    <site name="left_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
-                    <site name="left_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>
+                    <body name="left_toe_pad" pos="0.040 0 -0.010">
+                      <joint name="left_toe_pad" class="pad"/>
+                      <inertial pos="0 0 0" mass="0.1" diaginertia="0.000217 5.67e-05 0.000267"/>
+                      <geom name="left_toe_geom" type="box" size="0.040 0.080 0.010" class="sole" contype="3" conaffinity="4"/>
+                      <site name="left_switch_toe_left" pos="0.040 0.080 -0.010" size="0.02" group="4"/>
+                      <site name="left_switch_toe_right" pos="0.040 -0.080 -0.010" size="0.02" group="4"/>
+                    </body>
                   </body>
                 </body>
               </body>
@@ -138,18 +150,26 @@
                 <body name="right_foot">
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.35 0.35" class="elastic_leg"/><joint name="right_ankle_roll_spring" axis="1 0 0" class="spring" stiffness="20000"/>
                   <site name="right_ft_site" pos="0 0 0" size="0.01"/>
-                  <inertial pos="0.02 0 -0.06" mass="2.2" diaginertia="0.006 0.012 0.015"/>
-                  <geom name="right_heel_geom" type="box" pos="0.023 0 -0.090" size="0.093 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
+                  <inertial pos="0.02 0 -0.06" mass="2" diaginertia="0.006 0.012 0.015"/>
                   <site name="right_sole_site" pos="0.068 0 -0.100" size="0.005"/>
-                  <site name="right_switch_heel_left" pos="-0.070 0.080 -0.100" size="0.02" group="4"/>
-                  <site name="right_switch_heel_right" pos="-0.070 -0.080 -0.100" size="0.02" group="4"/>
+                  <body name="right_heel_pad" pos="0.023 0 -0.090">
+                    <joint name="right_heel_pad" class="pad"/>
+                    <inertial pos="0 0 0" mass="0.2" diaginertia="0.000433 0.000583 0.001"/>
+                    <geom name="right_heel_geom" type="box" size="0.093 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
+                    <site name="right_switch_heel_left" pos="-0.093 0.080 -0.010" size="0.02" group="4"/>
+                    <site name="right_switch_heel_right" pos="-0.093 -0.080 -0.010" size="0.02" group="4"/>
+                  </body>
                   <body name="right_toe" pos="0.126 0 -0.080">
                     <joint name="right_toe" axis="0 1 0" range="-0.9 0.3" class="leg"/>
-                    <inertial pos="0.04 0 -0.01" mass="0.6" diaginertia="0.0005 0.0005 0.0008"/>
-                    <geom name="right_toe_geom" type="box" pos="0.040 0 -0.010" size="0.040 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
+                    <inertial pos="0.04 0 -0.01" mass="0.5" diaginertia="0.0005 0.0005 0.0008"/>
                     <site name="right_toe_tip_site" pos="0.080 0 -0.020" size="0.005"/>
-                    <site name="right_switch_toe_left" pos="0.080 0.080 -0.020" size="0.02" group="4"/>
-                    <site name="right_switch_toe_right" pos="0.080 -0.080 -0.020" size="0.02" group="4"/>
+                    <body name="right_toe_pad" pos="0.040 0 -0.010">
+                      <joint name="right_toe_pad" class="pad"/>
+                      <inertial pos="0 0 0" mass="0.1" diaginertia="0.000217 5.67e-05 0.000267"/>
+                      <geom name="right_toe_geom" type="box" size="0.040 0.080 0.010" class="sole" contype="5" conaffinity="2"/>
+                      <site name="right_switch_toe_left" pos="0.040 0.080 -0.010" size="0.02" group="4"/>
+                      <site name="right_switch_toe_right" pos="0.040 -0.080 -0.010" size="0.02" group="4"/>
+                    </body>
                   </body>
                 </body>
               </body>
@@ -161,8 +181,14 @@
   </worldbody>
   <keyframe>
     <!-- Standing, feet flat, knees bent by 0.5 rad: hip pitch -0.25, ankle pitch -0.25. -->
-    <key name="home" qpos="0 0 0.952643 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 -0.25 0 0.5 0 -0.25 0 0 0 0 0 0 0 0 -0.25 0 0.5 0 -0.25 0 0 0 0" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0 0 0 0 0 0"/>
+    <key name="home" qpos="0 0 0.952643 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 -0.25 0 0.5 0 -0.25 0 0 0 0 0 0 0 0 0 0 -0.25 0 0.5 0 -0.25 0 0 0 0 0 0" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0 0 0 0 0 0"/>
   </keyframe>
+  <equality>
+    <joint name="left_heel_pad" joint1="left_heel_pad" class="pad"/>
+    <joint name="left_toe_pad" joint1="left_toe_pad" class="pad"/>
+    <joint name="right_heel_pad" joint1="right_heel_pad" class="pad"/>
+    <joint name="right_toe_pad" joint1="right_toe_pad" class="pad"/>
+  </equality>
   <actuator>
     <position name="left_hip_yaw" joint="left_hip_yaw" class="elastic_leg"/>
     <position name="left_hip_roll" joint="left_hip_roll" class="elastic_leg"/>

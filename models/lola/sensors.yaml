@@ -84,9 +84,10 @@ drives:                      # the series-elastic leg drives (lola_elastic.xml; 
                              #   (docs/results.md, "Latency")
 
 sole_pads:                   # elastomer pads under the soles (sim::SolePads: spring E A / h, damper eta k / omega per
-                             #   segment). OFF for LOLA: with a real pad's loss factor the robot falls (docs/results.md,
-                             #   "Sole pads"); the MJCF's contact stays (time constant 12 ms, critically damped, 0.1 mm)
-  modulus: 0                 # Pa; 0: off. A firm closed-cell sponge (ASTM D1056 grade 4: 90-117 kPa at 25 %
-                             #   compression) is about 4e5 Pa (secant); solid rubber of Shore 60A about 4e6
+                             #   segment, under it a plate on the sole's contact; derivation: docs/results.md, "Sole pads").
+                             #   Standing, the heel pads compress by 0.19 mm; 0: the plates locked, the contact alone
+  modulus: 4.0e5             # Pa: a firm closed-cell sponge (ASTM D1056 grade 4: 90-117 kPa at 25 % compression,
+                             #   about 4e5 Pa secant; estimate). Solid rubber of Shore 60A (about 4e6) is too stiff
+                             #   for the 1 ms step on these plates (setSolePads refuses it)
   thickness: 0.01            # m (estimate)
   loss_factor: 0.2           # eta of a sponge rubber (estimate: elastomers 0.1-0.3; damping compounds up to 1)

@@ -79,6 +79,8 @@ RobotStart robotStart(const planner::Scenario& scenario) {
   start.midSole = 0.5 * (scenario.startLeft.position + scenario.startRight.position);
   start.yaw = std::atan2(std::sin(scenario.startLeft.yaw) + std::sin(scenario.startRight.yaw),
                          std::cos(scenario.startLeft.yaw) + std::cos(scenario.startRight.yaw));
+  const Eigen::Vector3d across = scenario.startLeft.position - scenario.startRight.position;
+  start.width = -std::sin(start.yaw) * across.x() + std::cos(start.yaw) * across.y();
   return start;
 }
 
@@ -149,6 +151,8 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
       footGeoms_[s][segment].push_back(controllers::modelId(*model_, modelPath, mjOBJ_GEOM, geom));
     }
   }
+  findPads();
+  regularisePlateContacts();
   for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
     const std::string prefix = sideName(side);
     FootIds& f = feet_[side == planner::Side::kLeft ? 0 : 1];
@@ -219,28 +223,81 @@ void Simulation::setDrives(const DriveParameters& drives) {
   perStep_ = !drives_.empty() && (drives.backlash > 0.0 || drives.noLoadSpeed > 0.0);
 }
 
-void Simulation::setSolePads(const SolePads& pads) {
-  if (!(pads.modulus > 0.0)) return;
-  if (!(pads.thickness > 0.0) || !(pads.lossFactor >= 0.0)) {
-    throw InvalidArgumentError("setSolePads: the thickness must be > 0 and the loss factor >= 0");
-  }
-  constexpr double kImpedance = 0.9;  // d: any value in (0, 1) gives the same spring and damper
-  auto area = [&](int geom) { return 4.0 * model_->geom_size[3 * geom] * model_->geom_size[3 * geom + 1]; };
-  for (int f = 0; f < 2; ++f) {
-    const double footArea = area(footGeoms_[f][0].front()) + area(footGeoms_[f][1].front());
-    const double omega = std::sqrt(pads.modulus * footArea / pads.thickness / (0.5 * mj_getTotalmass(model_.get())));
-    for (int segment = 0; segment < 2; ++segment) {
-      for (int geom : footGeoms_[f][segment]) {
-        if (model_->geom_type[geom] != mjGEOM_BOX) throw InputError(modelPath_ + ": a sole pad needs a box geom");
-        const double k = pads.modulus * area(geom) / pads.thickness / 4.0;  // per corner contact [N/m]
-        const double c = pads.lossFactor * k / omega;                       // [N s/m]
-        const double inverseMass = model_->body_invweight0[2 * model_->geom_bodyid[geom]];
-        model_->geom_solref[mjNREF * geom] = -k * (1.0 - kImpedance) * inverseMass;
-        model_->geom_solref[mjNREF * geom + 1] = -c * (1.0 - kImpedance) * inverseMass / kImpedance;
-        const mjtNum impedance[mjNIMP] = {kImpedance, kImpedance, 0.001, 0.5, 2.0};
-        for (int i = 0; i < mjNIMP; ++i) model_->geom_solimp[mjNIMP * geom + i] = impedance[i];
+void Simulation::findPads() {
+  for (const auto& segments : footGeoms_) {
+    for (const auto& geoms : segments) {
+      const int geom = geoms.front(), body = model_->geom_bodyid[geom];
+      const int joint = model_->body_jntnum[body] == 1 ? model_->body_jntadr[body] : -1;
+      if (joint < 0 || model_->jnt_type[joint] != mjJNT_SLIDE) continue;
+      Pad pad;
+      pad.geom = geom;
+      for (int e = 0; e < model_->neq; ++e) {
+        if (model_->eq_type[e] == mjEQ_JOINT && model_->eq_obj1id[e] == joint && model_->eq_obj2id[e] < 0)
+          pad.equality = e;
       }
+      const char* name = mj_id2name(model_.get(), mjOBJ_JOINT, joint);
+      pad.name = name ? name : "joint " + std::to_string(joint);
+      if (pad.equality < 0)
+        throw InputError(modelPath_ + ": the pad joint '" + pad.name + "' has no joint equality to hold it");
+      std::copy_n(model_->eq_solref + mjNREF * pad.equality, mjNREF, pad.solref);
+      std::copy_n(model_->eq_solimp + mjNIMP * pad.equality, mjNIMP, pad.solimp);
+      pads_.push_back(pad);
     }
+  }
+  if (!pads_.empty() && pads_.size() != 4) {
+    throw InputError(modelPath_ + ": " + std::to_string(pads_.size()) +
+                     " of the 4 sole segments sit on pad plates (all or none)");
+  }
+}
+
+void Simulation::regularisePlateContacts() {
+  // MuJoCo scales a contact's softness by its bodies' inverse mass (body_invweight0): a sole on a
+  // 0.2 kg plate would meet the floor 25 times softer [N/m] than on its foot. The plates' contacts
+  // are regularised as their segments'.
+  for (const Pad& pad : pads_) {
+    const int plate = model_->geom_bodyid[pad.geom], segment = model_->body_parentid[plate];
+    for (int i = 0; i < 2; ++i) model_->body_invweight0[2 * plate + i] = model_->body_invweight0[2 * segment + i];
+  }
+}
+
+void Simulation::setSolePads(const SolePads& pads) {
+  if (!(pads.modulus >= 0.0) || !std::isfinite(pads.modulus) || !(pads.thickness > 0.0) || !(pads.lossFactor >= 0.0)) {
+    throw InvalidArgumentError("setSolePads: modulus " + std::to_string(pads.modulus) + " Pa (>= 0), thickness " +
+                               std::to_string(pads.thickness) + " m (> 0), loss factor " +
+                               std::to_string(pads.lossFactor) + " (>= 0)");
+  }
+  // Each plate is held by a joint equality of constant impedance d and solref (-S, -C): statically a
+  // spring S / ((1 - d) A) [N/m] and a damper C / ((1 - d) A) [N s/m], A the row's approximate
+  // inverse mass (dof_invweight0, about 1 / plate); the row gains the mass d / ((1 - d) A), 9 plates
+  // at d = 0.9. Free, the plate follows MuJoCo's explicit reference, x'' = -b x' - w^2 x with
+  // w^2 = k (1 - d) A and b = c (1 - d) A, stable for (w dt)^2 + 2 b dt < 4; kept below 3.
+  constexpr double kImpedance = 0.9;
+  const auto area = [&](int geom) { return 4.0 * model_->geom_size[3 * geom] * model_->geom_size[3 * geom + 1]; };
+  const double footArea = area(footGeoms_[0][0].front()) + area(footGeoms_[0][1].front());  // both feet alike [m^2]
+  const double robotMass = model_->body_subtreemass[rootBody_];  // not the terrain's bodies [kg]
+  const double omega = std::sqrt(pads.modulus * footArea / pads.thickness / (0.5 * robotMass));  // [rad/s]
+  std::vector<std::array<mjtNum, 2>> solref;
+  for (const Pad& pad : pads_) {
+    const double k = pads.modulus * area(pad.geom) / pads.thickness;   // [N/m]
+    const double c = omega > 0.0 ? pads.lossFactor * k / omega : 0.0;  // [N s/m]
+    const int dof = model_->jnt_dofadr[model_->eq_obj1id[pad.equality]];
+    const double scale = (1.0 - kImpedance) * model_->dof_invweight0[dof];  // (1 - d) A [1/kg]
+    const double dt = model_->opt.timestep, stability = k * scale * dt * dt + 2.0 * c * scale * dt;
+    if (stability > 3.0) {
+      throw InputError(modelPath_ + ": sole pads of modulus " + std::to_string(pads.modulus) + " Pa, thickness " +
+                       std::to_string(pads.thickness) + " m and loss factor " + std::to_string(pads.lossFactor) +
+                       " are too stiff or too damped for the time step at '" + pad.name +
+                       "' (the plate's (w dt)^2 + 2 b dt = " + std::to_string(stability) + " > 3)");
+    }
+    solref.push_back({-k * scale, -c * scale});
+  }
+  for (std::size_t i = 0; i < pads_.size(); ++i) {  // all checked: set them
+    const Pad& pad = pads_[i];
+    const mjtNum impedance[mjNIMP] = {kImpedance, kImpedance, 0.001, 0.5, 2.0};
+    for (int r = 0; r < mjNREF; ++r)
+      model_->eq_solref[mjNREF * pad.equality + r] = pads.modulus > 0.0 ? solref[i][r] : pad.solref[r];
+    for (int r = 0; r < mjNIMP; ++r)
+      model_->eq_solimp[mjNIMP * pad.equality + r] = pads.modulus > 0.0 ? impedance[r] : pad.solimp[r];
   }
 }
 
@@ -352,6 +409,7 @@ void Simulation::applyModelError(const ModelError& error) {
   // Subtree masses, dof_M0, ... follow the new masses; the state stays where it is.
   std::vector<mjtNum> qpos(data_->qpos, data_->qpos + model_->nq);
   mj_setConst(model_.get(), data_.get());
+  regularisePlateContacts();  // mj_setConst recomputed body_invweight0
   std::copy(qpos.begin(), qpos.end(), data_->qpos);
   mj_forward(model_.get(), data_.get());
   sensorTime_ = data_->time;
@@ -466,7 +524,42 @@ std::optional<Eigen::Vector2d> Simulation::contactZmp(double groundHeight) const
   return controllers::zmpOnPlane(force, moment, groundHeight);
 }
 
+void Simulation::spreadLegs(double width) {
+  // Each leg turns about its hip-roll axis by theta = asin(delta / h), h the axis' height above the
+  // ankle-roll axis, and the ankle roll turns the foot back flat (the pitch joints between them sum
+  // to 0 in the home pose): the sole moves delta sideways and rises by h (1 - cos theta), 0.06 mm for 1 cm.
+  const auto sole = [&](int f) { return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * feet_[f].soleSite); };
+  const Eigen::Matrix3d pelvis =
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * rootBody_);
+  const double delta = 0.5 * (width - (pelvis.transpose() * (sole(0) - sole(1))).y());
+  if (std::abs(delta) < 1e-6) return;
+  for (int f = 0; f < 2; ++f) {
+    const std::string prefix = f == 0 ? "left" : "right";
+    const int hip = joint(prefix + "_hip_roll"), ankle = joint(prefix + "_ankle_roll");
+    const double h = data_->xanchor[3 * hip + 2] - data_->xanchor[3 * ankle + 2];
+    const double theta = (f == 0 ? 1.0 : -1.0) * std::asin(std::clamp(delta / h, -1.0, 1.0));
+    for (const auto& [j, angle] : {std::pair{hip, theta}, std::pair{ankle, -theta}}) {
+      const double q = data_->qpos[model_->jnt_qposadr[j]] + angle;
+      if (model_->jnt_limited[j] && (q < model_->jnt_range[2 * j] || q > model_->jnt_range[2 * j + 1])) {
+        throw InputError(modelPath_ + ": a start " + std::to_string(width) + " m wide needs '" +
+                         mj_id2name(model_.get(), mjOBJ_JOINT, j) + "' at " + std::to_string(q) +
+                         " rad, beyond its range");
+      }
+    }
+    data_->qpos[model_->jnt_qposadr[hip]] += theta;
+    data_->qpos[model_->jnt_qposadr[ankle]] -= theta;
+    for (const auto& [name, angle] :
+         {std::pair{prefix + "_hip_roll", theta}, std::pair{prefix + "_ankle_roll", -theta}}) {
+      const int a = actuator(name);
+      data_->ctrl[a] += angle;
+      targets_[a] = data_->ctrl[a];
+    }
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
 void Simulation::placeRobot(const RobotStart& start) {
+  if (start.width > 0.0) spreadLegs(start.width);
   // Turn the free joint about the vertical through the mid-sole point, then move that point onto
   // the start (world frame: the placement's yaw and offset applied to the scenario's start).
   mjtNum* q = data_->qpos + model_->jnt_qposadr[model_->body_jntadr[rootBody_]];

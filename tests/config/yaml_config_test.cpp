@@ -371,7 +371,7 @@ TEST(SensorYaml, ShippedSensorsAndBadInput) {
   expectError("  thickness: 0.01", "  thickness: 0", {"sole_pads.thickness", "> 0"});
   expectError("  velocity_feedforward: 0.0", "  velocity_feedforward: 1.5", {"drives.velocity_feedforward"});
   EXPECT_EQ(p.drives.velocityFeedforward, 0.0) << "the velocity loop damps the motion (sensors.yaml)";
-  EXPECT_EQ(p.solePads.modulus, 0.0) << "LOLA's soles: the MJCF's contact (docs/results.md, Sole pads)";
+  EXPECT_EQ(p.solePads.modulus, 4e5) << "LOLA's soles: sponge pads (docs/results.md, Sole pads)";
 }
 
 }  // namespace

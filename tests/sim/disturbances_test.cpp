@@ -88,7 +88,9 @@ TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
   int onPatch = 0;
   for (int c = 0; c < sim.data().ncon; ++c) {
     const mjContact& contact = sim.data().contact[c];
-    EXPECT_TRUE(contact.geom[0] == geom || contact.geom[1] == geom) << "a contact off the patch";
+    EXPECT_TRUE(contact.geom[0] == geom || contact.geom[1] == geom)
+        << "a contact off the patch: " << mj_id2name(&sim.model(), mjOBJ_GEOM, contact.geom[0]) << " - "
+        << mj_id2name(&sim.model(), mjOBJ_GEOM, contact.geom[1]);
     if (contact.geom[0] == geom || contact.geom[1] == geom) {
       EXPECT_NEAR(contact.friction[0], 0.3, 1e-12);
       ++onPatch;

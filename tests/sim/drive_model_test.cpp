@@ -5,6 +5,7 @@
 // torque-speed limit the actuator's force range of each step; the rigid joints keep theirs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -152,39 +153,156 @@ TEST(DriveModel, TheTorqueSpeedLimitSetsEachStepsForceRangeAndTheRigidJointsKeep
   EXPECT_EQ(m.actuator_forcerange[2 * k.knee + 1], 400.0) << "back to the MJCF's";
 }
 
-// The pads: standing, every sole contact point carries force / penetration = the pad's k / 4
-// (E A / h shared by a segment's four corners), and the robot sinks by what such a pad sinks.
-TEST(SolePads, EachContactIsThePadsSpringAndTheRobotSinksByWhatThePadSinks) {
+// The pads' joint equalities and their forces [N] on the plates' slide joints.
+struct PadRow {
+  int dof = -1;
+  double force = 0.0;
+};
+std::vector<PadRow> padRows(const Simulation& s) {
+  const mjModel& m = s.model();
+  const mjData& d = s.data();
+  std::vector<PadRow> rows;
+  for (int e = 0; e < m.neq; ++e) {
+    if (m.eq_type[e] != mjEQ_JOINT) continue;
+    PadRow row;
+    row.dof = m.jnt_dofadr[m.eq_obj1id[e]];
+    for (int i = 0; i < d.nefc; ++i) {
+      if (d.efc_type[i] == mjCNSTR_EQUALITY && d.efc_id[i] == e) row.force = d.efc_force[i];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double padStiffness(const Simulation& s, int dof, const SolePads& pads) {
+  const int geom = s.model().body_geomadr[s.model().dof_bodyid[dof]];
+  return pads.modulus * 4.0 * s.model().geom_size[3 * geom] * s.model().geom_size[3 * geom + 1] / pads.thickness;
+}
+
+SolePads sponge() {
   SolePads pads;
   pads.modulus = 4e5;  // [Pa]
   pads.thickness = 0.01;
-  pads.lossFactor = 2.0;  // well damped, so that it settles
+  pads.lossFactor = 0.2;
+  return pads;
+}
+
+// Standing on LOLA's sponge pads: each pad's force over its compression is E A / h within 1 %,
+// the four pads carry the robot but their plates, and a sole sinks by what such a pad sinks.
+TEST(SolePads, EachPadIsItsSpringAndTheRobotSinksByWhatThePadSinks) {
+  const SolePads pads = sponge();
   Simulation s(kElastic, {});
   s.setSolePads(pads);
-  for (int k = 0; k < 8000; ++k) s.step();
+  for (int k = 0; k < 4000; ++k) s.step();
   const mjModel& m = s.model();
-  const mjData& d = s.data();
-  double total = 0.0;
-  int heel = 0;
-  for (int i = 0; i < d.ncon; ++i) {
-    const mjContact& c = d.contact[i];
-    const int geom = std::max(c.geom[0], c.geom[1]);  // the floor is geom 0
-    mjtNum force[6];
-    mj_contactForce(&m, &d, i, force);
-    total += force[0];
-    const double area = 4.0 * m.geom_size[3 * geom] * m.geom_size[3 * geom + 1];
-    const double k = pads.modulus * area / pads.thickness / 4.0;
-    EXPECT_NEAR(force[0] / -c.dist, k, 0.01 * k) << "N/m, contact " << i;
-    heel += std::string(mj_id2name(&m, mjOBJ_GEOM, geom)).find("heel") != std::string::npos;
+  const std::vector<PadRow> rows = padRows(s);
+  ASSERT_EQ(rows.size(), 4u) << "a pad under each heel and toe";
+  double total = 0.0, plates = 0.0;
+  int loaded = 0;
+  for (const PadRow& row : rows) {
+    total -= row.force;
+    plates += m.body_mass[m.dof_bodyid[row.dof]];
+    const double q = s.data().qpos[m.jnt_qposadr[m.dof_jntid[row.dof]]];  // compression [m]
+    if (q < 1e-6) continue;  // a pad carrying next to nothing: its ratio is noise
+    const double k = padStiffness(s, row.dof, pads);
+    EXPECT_NEAR(-row.force / q, k, 0.01 * k) << "N/m, pad dof " << row.dof;
+    ++loaded;
   }
-  EXPECT_EQ(heel, 8) << "on the softer pads all four heel corners of each foot carry";
-  EXPECT_NEAR(total, mj_getTotalmass(&m) * 9.81, 1.0) << "N: at rest";
-  // The ankle's height: the sole's site sinks by the pad's compression under its share of the load.
-  Simulation hard(kElastic, {});
-  for (int k = 0; k < 3000; ++k) hard.step();
-  const double sink = hard.soleCenter(planner::Side::kLeft).z() - s.soleCenter(planner::Side::kLeft).z();
-  EXPECT_GT(sink, 0.05e-3) << "m: softer than the MJCF's contact";
-  EXPECT_LT(sink, 0.5e-3) << "m: tenths of a millimetre, as a 10 mm sponge pad under 294 N";
+  EXPECT_GE(loaded, 2) << "both heels";
+  EXPECT_NEAR(total, (mj_getTotalmass(&m) - plates) * 9.81, 2.0) << "N: at rest";
+  Simulation lumped(kElastic, {});
+  for (int k = 0; k < 4000; ++k) lumped.step();
+  const double sink = lumped.soleCenter(planner::Side::kLeft).z() - s.soleCenter(planner::Side::kLeft).z();
+  EXPECT_GT(sink, 0.1e-3) << "m: a 10 mm sponge pad under about 290 N per foot sinks 0.17 mm";
+  EXPECT_LT(sink, 0.25e-3) << "m";
+}
+
+// While the robot settles onto its pads, each pad's force is the spring, the damper and the row's
+// added mass of MuJoCo's soft constraint: f = -(k q + c q' + m_a q''), m_a = d / ((1 - d) A), with
+// q and q' those the step starts from and q'' its acceleration.
+TEST(SolePads, ThePadForceIsItsSpringAndDamper) {
+  const SolePads pads = sponge();
+  Simulation s(kElastic, {});
+  s.setSolePads(pads);
+  const mjModel& m = s.model();
+  const double footArea = 0.186 * 0.16 + 0.08 * 0.16;  // [m^2], lola_elastic.xml
+  const double omega = std::sqrt(pads.modulus * footArea / pads.thickness / (0.5 * mj_getTotalmass(&m)));
+  double worst = 0.0, largest = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    std::vector<double> q, v;  // the state the step starts from, which its forces are made of
+    for (const PadRow& row : padRows(s)) {
+      q.push_back(s.data().qpos[m.jnt_qposadr[m.dof_jntid[row.dof]]]);
+      v.push_back(s.data().qvel[row.dof]);
+    }
+    s.step();
+    const std::vector<PadRow> rows = padRows(s);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const PadRow& row = rows[i];
+      const double a = s.data().qacc[row.dof];
+      const double stiffness = padStiffness(s, row.dof, pads);
+      const double addedMass = 0.9 / (0.1 * m.dof_invweight0[row.dof]);
+      const double model = -(stiffness * q[i] + pads.lossFactor * stiffness / omega * v[i] + addedMass * a);
+      worst = std::max(worst, std::abs(row.force - model));
+      largest = std::max(largest, std::abs(row.force));
+    }
+  }
+  EXPECT_GT(largest, 100.0) << "N: the pads take the load";
+  EXPECT_LT(worst, 1e-6 * largest) << "N";
+}
+
+std::vector<mjtNum> equalities(const Simulation& s) {
+  const mjModel& m = s.model();
+  std::vector<mjtNum> v(m.eq_solref, m.eq_solref + mjNREF * m.neq);
+  v.insert(v.end(), m.eq_solimp, m.eq_solimp + mjNIMP * m.neq);
+  return v;
+}
+
+// Too stiff or too damped a pad for the 1 ms step is refused by name and changes nothing; modulus 0
+// locks the plates again as the MJCF does; the rigid model has no pads to set.
+TEST(SolePads, WhatTheStepCannotHoldIsRefusedAndModulusZeroLocks) {
+  SolePads rubber = sponge(), damped = sponge();
+  rubber.modulus = 4e6;     // [Pa] solid rubber
+  damped.lossFactor = 1.0;  // a damping compound
+  Simulation s(kElastic, {});
+  const std::vector<mjtNum> mjcf = equalities(s);
+  for (const SolePads& pads : {rubber, damped}) {
+    try {
+      s.setSolePads(pads);
+      ADD_FAILURE() << "no error for E " << pads.modulus << " Pa, eta " << pads.lossFactor;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("too stiff or too damped"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("_pad'"), std::string::npos) << e.what() << ": names the pad";
+    }
+    EXPECT_EQ(equalities(s), mjcf) << "a refused call changes nothing";
+  }
+  s.setSolePads(sponge());
+  EXPECT_NE(equalities(s), mjcf);
+  SolePads off = sponge();
+  off.modulus = 0.0;
+  s.setSolePads(off);
+  EXPECT_EQ(equalities(s), mjcf) << "modulus 0: the MJCF's lock";
+  off.modulus = -1.0;
+  EXPECT_THROW(s.setSolePads(off), InvalidArgumentError);
+  Simulation rigid(kRoot + "/models/lola/lola.xml", {});
+  const std::vector<mjtNum> before(rigid.model().geom_solref, rigid.model().geom_solref + mjNREF * rigid.model().ngeom);
+  rigid.setSolePads(sponge());
+  EXPECT_EQ(padRows(rigid).size(), 0u);
+  for (int i = 0; i < mjNREF * rigid.model().ngeom; ++i) EXPECT_EQ(rigid.model().geom_solref[i], before[i]);
+}
+
+// A model error's mj_setConst recomputes body_invweight0; the plates' contacts stay regularised as
+// their segments' (a 0.2 kg plate's own value would make the floor's contact 25 times softer).
+TEST(SolePads, ThePlatesContactsStayTheSegmentsAfterAModelError) {
+  Simulation s(kElastic, {});
+  ModelError error;
+  error.bodies = {BodyError{"left_foot", 1.1, Eigen::Vector3d::Zero()}};
+  s.applyModelError(error);
+  const mjModel& m = s.model();
+  for (const char* name : {"left_heel_pad", "left_toe_pad", "right_heel_pad", "right_toe_pad"}) {
+    const int plate = mj_name2id(&m, mjOBJ_BODY, name);
+    ASSERT_GE(plate, 0) << name;
+    EXPECT_EQ(m.body_invweight0[2 * plate], m.body_invweight0[2 * m.body_parentid[plate]]) << name;
+  }
 }
 
 }  // namespace

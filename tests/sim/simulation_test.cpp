@@ -369,6 +369,31 @@ TEST(World, TheRobotStartsOnTerrainWithAnyYaw) {
   EXPECT_NO_THROW(Simulation(kModel, World{{small}, {}}, placement, robotStart(scenario)));
 }
 
+// A start wider or narrower than the home pose's 0.2 m: the legs spread by hip and ankle roll, so
+// the soles stand on the start footholds (within 1 mm) with the feet flat (1e-9 rad), turned or not.
+TEST(World, TheLegsSpreadToTheStartsWidth) {
+  for (const double half : {0.13, 0.09}) {
+    planner::Scenario scenario;
+    scenario.startLeft.position = {0.3 - half * std::sin(0.7), 0.2 + half * std::cos(0.7), 0.0};
+    scenario.startRight.position = {0.3 + half * std::sin(0.7), 0.2 - half * std::cos(0.7), 0.0};
+    scenario.startLeft.yaw = scenario.startRight.yaw = 0.7;
+    EXPECT_NEAR(robotStart(scenario).width, 2.0 * half, 1e-12) << "m";
+    for (const std::string& model : {kModel, kRoot + "/models/lola/lola_elastic.xml"}) {
+      const Simulation s(model, World{}, {}, robotStart(scenario));
+      EXPECT_LT((s.soleCenter(planner::Side::kLeft) - scenario.startLeft.position).norm(), 0.001) << "m, " << half;
+      EXPECT_LT((s.soleCenter(planner::Side::kRight) - scenario.startRight.position).norm(), 0.001) << "m, " << half;
+      for (const char* foot : {"left_foot", "right_foot"}) {
+        const int body = mj_name2id(&s.model(), mjOBJ_BODY, foot);
+        EXPECT_NEAR(s.data().xmat[9 * body + 8], 1.0, 1e-9) << foot << " flat";
+      }
+      const int hip = s.joint("left_hip_roll");
+      EXPECT_NE(s.data().qpos[s.model().jnt_qposadr[hip]], 0.0) << "the legs spread";
+      EXPECT_EQ(s.targets()[s.actuator("left_hip_roll")], s.data().qpos[s.model().jnt_qposadr[hip]])
+          << "the servo holds the spread";
+    }
+  }
+}
+
 TEST(Falls, APushIsDetectedWithItsReasonAndTime) {
   Simulation s(kModel, {});
   s.setExternalForce("torso", Eigen::Vector3d(400.0, 0.0, 0.0));

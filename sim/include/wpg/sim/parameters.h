@@ -45,11 +45,13 @@ struct DriveParameters {
   double velocityFeedforward = 0.0;  // the servo's structure, not an imperfection: ideal drives keep it
 };
 
-/// Elastomer pads under the soles (Simulation::setSolePads): each sole segment's contact becomes
-/// the pad's spring k = E A / h (E the compression modulus, A the segment's area, h the thickness;
-/// free to bulge) and its damper c = eta k / omega (the loss factor at the pad mode's frequency,
-/// omega = sqrt(k_foot / (m / 2)), half the robot's mass on one foot's pads), shared by the four
-/// corner contacts of a segment. modulus 0: no pads, the MJCF's contact.
+/// Elastomer pads under the soles (Simulation::setSolePads): under each sole segment the pad's
+/// spring k = E A / h (E the compression modulus, A the segment's area, h the thickness; free to
+/// bulge) and its damper c = eta k / omega (the loss factor at the pad mode's frequency,
+/// omega = sqrt(k_foot / (m / 2)), half the robot's mass on one foot's pads), between the segment
+/// and a plate under it, in series with the sole's contact. The segment sinks uniformly: its tilt is
+/// the contact's, not the pad's. modulus 0: the plates locked, the sole's contact alone (a lumped,
+/// critically damped pad).
 ///
 /// | field      | unit | meaning                                     |
 /// |------------|------|---------------------------------------------|

@@ -57,8 +57,10 @@ struct WorldPlacement {
 struct RobotStart {
   Eigen::Vector3d midSole = Eigen::Vector3d::Zero();
   double yaw = 0.0;
+  double width = 0.0;  ///< the soles' lateral distance [m]; > 0: the legs spread (hip and ankle roll) to it
 };
-/// A scenario's start: the midpoint of the start footholds, and the mean of their yaws.
+/// A scenario's start: the midpoint of the start footholds, the mean of their yaws and their
+/// lateral distance, left minus right across the mean yaw.
 RobotStart robotStart(const planner::Scenario& scenario);
 
 /// The robot's MJCF with a floor, the world's terrain boxes (a world body "terrain_<name>" each,
@@ -128,11 +130,14 @@ class Simulation {
   /// velocity feedforward share acts on every servo with velocity feedback (setTargets).
   void setDrives(const DriveParameters& drives);
 
-  /// Elastomer pads under the soles from now on (parameters.h; modulus 0: the MJCF's contact). MuJoCo's
-  /// contact is a soft constraint: with a constant impedance d (solimp dmin = dmax) and solref
-  /// (-S, -C) a contact point's static stiffness is S / ((1 - d) A) [N/m] and its damping
-  /// C d / ((1 - d) A) [N s/m], A the row's approximate inverse mass (body_invweight0 of the foot's
-  /// body); S and C are set so that these are the pad's k / 4 and c / 4 per corner contact.
+  /// Elastomer pads under the soles from now on (parameters.h). Each sole segment's box sits on a
+  /// plate that slides vertically on the joint "<side>_<segment>_pad" (lola_elastic.xml), held by a
+  /// joint equality; this makes the equality the pad's spring k = E A / h and damper c = eta k / omega
+  /// (MuJoCo's soft constraint, solved with the contacts, so the stiff pad needs no explicit spring),
+  /// in series with the sole's own contact. Modulus 0 locks the plates again (the MJCF's equality:
+  /// the sole's contact alone). A model without plates (lola.xml) keeps its contact. Throws
+  /// InputError, changing nothing, for a pad the time step cannot hold: (w dt)^2 + 2 b dt > 3 for
+  /// the plate's own mode (simulation.cpp), and InvalidArgumentError for a negative or NaN value.
   void setSolePads(const SolePads& pads);
 
   /// Position targets of the actuators, in the model's actuator order [rad]. A servo with velocity
@@ -209,9 +214,15 @@ class Simulation {
   double soleYaw(planner::Side side) const;
 
  private:
+  /// The sole segments' pad plates (lola_elastic.xml; none in lola.xml), looked up once: all four or none.
+  void findPads();
+  /// The plates' contacts regularised as their segments' bodies' (body_invweight0), after every mj_setConst.
+  void regularisePlateContacts();
   void checkPhysics() const;
   bool isFootGeom(int geom) const;
   void placeRobot(const RobotStart& start);
+  /// Spreads the legs by hip and ankle roll until the soles are `width` [m] apart sideways, feet flat.
+  void spreadLegs(double width);
   Eigen::Vector3d toScenario(const mjtNum* world) const;  // a point
   Eigen::Vector3d rotateToScenario(const Eigen::Vector3d& v) const;
   Eigen::Vector3d rotateToWorld(const Eigen::Vector3d& v) const;
@@ -238,6 +249,12 @@ class Simulation {
   FootIds feet_[2];
   int imuOrientation_ = -1, imuGyro_ = -1, imuAccelerometer_ = -1;
   std::vector<int> footGeoms_[2][2];  // [left, right][heel, toe]
+  struct Pad {
+    int geom = -1, equality = -1;                     // the sole geom on the plate, the joint equality holding it
+    std::string name;                                 // the plate's slide joint
+    mjtNum solref[mjNREF] = {}, solimp[mjNIMP] = {};  // the MJCF's lock
+  };
+  std::vector<Pad> pads_;  // [left heel, left toe, right heel, right toe], or none
   int rootBody_ = -1;
   std::vector<int> springs_;  // per joint: its spring hinge, or -1
   double sensorTime_ = 0.0;
