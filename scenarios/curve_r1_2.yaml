@@ -26,12 +26,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.5    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 26.6 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.367   # knee flexion distance to its limits
+    max_zmp_tracking_rms_mm: 26.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.368   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.289  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 26.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.367   # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.368   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.289  # ankle flexion distance to its limits

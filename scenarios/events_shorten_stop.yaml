@@ -41,12 +41,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9.2     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 29.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.333   # knee flexion distance to its limits
+    max_zmp_tracking_rms_mm: 29   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.334   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.255  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9       # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 29   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.332   # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.333   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.255  # ankle flexion distance to its limits

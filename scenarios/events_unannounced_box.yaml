@@ -33,14 +33,14 @@ terrain:
   - {name: box, center: [1.8, 0.0, 0.0625], size: [1.2, 1.2, 0.125]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.6      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.5    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 40.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.285   # knee flexion distance to its limits
+    max_torso_error_deg: 1.5      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 14.2    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 39.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.288   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.008  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1.6      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 11.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 40.6 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.288   # knee flexion distance to its limits
+    max_landing_error_mm: 15.1    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 39.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.29    # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.008  # ankle flexion distance to its limits

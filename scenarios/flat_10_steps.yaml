@@ -22,13 +22,13 @@ steps:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 31.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.34    # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.26   # ankle flexion distance to its limits
+    max_landing_error_mm: 10      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 29.6 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.344   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.261  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.4    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 30.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.339   # knee flexion distance to its limits
+    max_landing_error_mm: 10      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 29.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.343   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.26   # ankle flexion distance to its limits

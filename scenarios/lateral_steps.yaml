@@ -20,12 +20,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 8.9     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.371   # knee flexion distance to its limits
+    max_zmp_tracking_rms_mm: 24.8 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.372   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.329  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 8.8     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.371   # knee flexion distance to its limits
+    max_landing_error_mm: 8.8       # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 24.8 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.372   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.329  # ankle flexion distance to its limits

@@ -21,13 +21,13 @@ steps:                     # travel of the swing foot per step (L_step) in the c
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 30.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_landing_error_mm: 10      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 30.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.31    # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9.6     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 30.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_zmp_tracking_rms_mm: 29.8 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.308   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits

@@ -25,14 +25,14 @@ terrain:
   - {name: missing, center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.6      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 39      # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 49.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_torso_error_deg: 1.5      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 24      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 45.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.326   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.192  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 33.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 49.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_torso_error_deg: 1.5      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 22.3    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 46.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.323   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.192  # ankle flexion distance to its limits

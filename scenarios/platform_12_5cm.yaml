@@ -36,12 +36,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 37.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.266   # knee flexion distance to its limits
+    max_zmp_tracking_rms_mm: 36.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.27    # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.008  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.4      # |roll| and |pitch| of the IMU vs the plan
+    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9.7     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 37.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.265   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.009  # ankle flexion distance to its limits
+    max_zmp_tracking_rms_mm: 35.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.269   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.01   # ankle flexion distance to its limits

@@ -29,13 +29,13 @@ disturbances:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 1.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 17.2    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 50.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.346   # knee flexion distance to its limits
+    max_landing_error_mm: 15.6    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 48.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.347   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.255  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 13.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 52.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.343   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.253  # ankle flexion distance to its limits
+    max_landing_error_mm: 11.1    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 50.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.348   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.254  # ankle flexion distance to its limits

@@ -29,13 +29,13 @@ steps:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 9.9     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 27.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_landing_error_mm: 9.9      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 27   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.349   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.278  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 9.8     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 27.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.349   # knee flexion distance to its limits
+    max_landing_error_mm: 9.8      # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 26.6 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.35    # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.278  # ankle flexion distance to its limits

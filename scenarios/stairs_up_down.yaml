@@ -30,11 +30,11 @@ expect:                         # per mode, derived by tools/study/derive_bounds
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.1    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 40.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.317   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.024  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 10.1    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 40.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.312   # knee flexion distance to its limits
+    max_zmp_tracking_rms_mm: 40.5   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.023  # ankle flexion distance to its limits

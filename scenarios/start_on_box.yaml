@@ -23,12 +23,12 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9.8     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 35   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_zmp_tracking_rms_mm: 34   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.326   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.012  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 9.6     # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 35.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_zmp_tracking_rms_mm: 33.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.324   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.012  # ankle flexion distance to its limits

@@ -23,14 +23,14 @@ steps:
   - {side: right, x: 0.1100, y: -0.0000, yaw: 1.5708, duration: 0.9}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_torso_error_deg: 0.9        # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.8     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.445   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.373  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 0.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 10.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 25.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_torso_error_deg: 0.9        # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 9.6     # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 23   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.446   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.373  # ankle flexion distance to its limits

@@ -25,14 +25,14 @@ terrain:
   - {name: surprise, center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 17.7    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 45.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 13.2    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 38.8 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.335   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.228  # ankle flexion distance to its limits
+    min_ankle_reserve_rad: 0.23   # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.3      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 17.5    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 44.6 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.334   # knee flexion distance to its limits
+    max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 13.9    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 37.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.336   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.229  # ankle flexion distance to its limits

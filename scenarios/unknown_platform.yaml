@@ -28,14 +28,14 @@ expect:                         # per mode, derived by tools/study/derive_bounds
   quintic:
     max_torso_error_deg: 2.8      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 13.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 39.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_zmp_tracking_rms_mm: 39.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.045  # ankle flexion distance to its limits
+    min_ankle_reserve_rad: 0.046  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot
   cubic:
     max_torso_error_deg: 2.7      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 13.7    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 38   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.343   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.046  # ankle flexion distance to its limits
+    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.047  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot

@@ -26,14 +26,14 @@ terrain:
   - {name: lower, center: [2.1, 0.0, 0.01], size: [1.8, 2.0, 0.02], error: [0, 0, -0.02]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 4.9      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 73.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 70.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.319   # knee flexion distance to its limits
+    max_torso_error_deg: 1.5      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 17.5    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 42.9 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.332   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.234  # ankle flexion distance to its limits
   cubic:
-    max_torso_error_deg: 1.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 17.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 54.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.321   # knee flexion distance to its limits
+    max_torso_error_deg: 1.5      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 16.8    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 42   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.33    # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.234  # ankle flexion distance to its limits

@@ -26,13 +26,13 @@ terrain:
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
     max_torso_error_deg: 1        # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 16.9    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 40.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_landing_error_mm: 14.3    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 37.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.316   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits
   cubic:
     max_torso_error_deg: 1.1      # |roll| and |pitch| of the IMU vs the plan
     max_landing_error_mm: 13.3    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 40.2 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    max_zmp_tracking_rms_mm: 37.5 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.314   # knee flexion distance to its limits
     min_ankle_reserve_rad: 0.245  # ankle flexion distance to its limits
