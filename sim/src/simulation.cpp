@@ -91,7 +91,27 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
       placement_(placement),
       yaw_(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {
   controllers::requireLoadedMujoco();
-  const std::string xml = composeWorld(readText(modelPath), world, placement);
+  loadWorld(composeWorld(readText(modelPath), world, placement));
+  const int home = controllers::modelId(*model_, modelPath, mjOBJ_KEY, "home");
+  mj_resetDataKeyframe(model_.get(), data_.get(), home);
+  mj_forward(model_.get(), data_.get());
+  placeWithWorld();
+  findSprings();
+  findServos();
+  for (int s = 0; s < 2; ++s) {
+    for (int segment = 0; segment < 2; ++segment) {
+      const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
+      footGeoms_[s][segment].push_back(controllers::modelId(*model_, modelPath, mjOBJ_GEOM, geom));
+    }
+  }
+  findPads();
+  regularisePlateContacts();
+  findSensors();
+  if (start) placeRobot(*start);  // on the sole sites found above
+  requireFreeStart();
+}
+
+void Simulation::loadWorld(const std::string& xml) {
   // Load from memory through a virtual file system.
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -100,30 +120,27 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
   char error[1024] = "";
   if (staged) model_.reset(mj_loadXML(name, &vfs, error, sizeof(error)));
   mj_deleteVFS(&vfs);
-  if (!staged) throw InternalError(modelPath + ": cannot stage the world model in memory");
-  if (!model_) throw InputError(modelPath + ": " + error);
+  if (!staged) throw InternalError(modelPath_ + ": cannot stage the world model in memory");
+  if (!model_) throw InputError(modelPath_ + ": " + error);
   data_.reset(mj_makeData(model_.get()));
+}
 
-  const int home = controllers::modelId(*model_, modelPath, mjOBJ_KEY, "home");
-  mj_resetDataKeyframe(model_.get(), data_.get(), home);
-  mj_forward(model_.get(), data_.get());
-
-  rootBody_ = controllers::modelId(*model_, modelPath, mjOBJ_BODY, "pelvis");
+void Simulation::placeWithWorld() {
+  rootBody_ = controllers::modelId(*model_, modelPath_, mjOBJ_BODY, "pelvis");
   if (model_->body_jntadr[rootBody_] < 0 || model_->jnt_type[model_->body_jntadr[rootBody_]] != mjJNT_FREE) {
-    throw InputError(modelPath + ": the model's body 'pelvis' has no free joint");
+    throw InputError(modelPath_ + ": the model's body 'pelvis' has no free joint");
   }
-  // The robot placed with the world.
-  {
-    mjtNum* q = data_->qpos + model_->jnt_qposadr[model_->body_jntadr[rootBody_]];
-    const Eigen::Vector3d p = yaw_ * Eigen::Vector3d(q[0], q[1], q[2]);
-    const Eigen::Quaterniond r = Eigen::Quaterniond(yaw_) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
-    q[0] = p.x() + placement.offset.x();
-    q[1] = p.y() + placement.offset.y();
-    q[2] = p.z();
-    q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
-    mj_forward(model_.get(), data_.get());
-  }
+  mjtNum* q = data_->qpos + model_->jnt_qposadr[model_->body_jntadr[rootBody_]];
+  const Eigen::Vector3d p = yaw_ * Eigen::Vector3d(q[0], q[1], q[2]);
+  const Eigen::Quaterniond r = Eigen::Quaterniond(yaw_) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
+  q[0] = p.x() + placement_.offset.x();
+  q[1] = p.y() + placement_.offset.y();
+  q[2] = p.z();
+  q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
+  mj_forward(model_.get(), data_.get());
+}
 
+void Simulation::findSprings() {
   // A joint "X_spring" is the spring of joint X, which must exist.
   springs_.assign(model_->njnt, -1);
   const std::string suffix = "_spring";
@@ -133,7 +150,9 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
     if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       springs_[joint(name.substr(0, name.size() - suffix.size()))] = j;
   }
+}
 
+void Simulation::findServos() {
   // The servos: the keyframe's targets; velocity feedback where the actuator has it (kv: biasprm[2]).
   targets_ = Eigen::Map<const Eigen::VectorXd>(data_->ctrl, model_->nu);
   targetRate_ = Eigen::VectorXd::Zero(model_->nu);
@@ -144,15 +163,9 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
                        kp > 0.0 && model_->actuator_biasprm[mjNBIAS * a + 1] == -kp;
     if (servo) servoLead_[a] = kv / kp;
   }
+}
 
-  for (int s = 0; s < 2; ++s) {
-    for (int segment = 0; segment < 2; ++segment) {
-      const std::string geom = std::string(s == 0 ? "left" : "right") + (segment == 0 ? "_heel_geom" : "_toe_geom");
-      footGeoms_[s][segment].push_back(controllers::modelId(*model_, modelPath, mjOBJ_GEOM, geom));
-    }
-  }
-  findPads();
-  regularisePlateContacts();
+void Simulation::findSensors() {
   for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
     const std::string prefix = sideName(side);
     FootIds& f = feet_[side == planner::Side::kLeft ? 0 : 1];
@@ -165,15 +178,16 @@ Simulation::Simulation(const std::string& modelPath, const World& world, const W
   imuOrientation_ = sensor("imu_orientation");
   imuGyro_ = sensor("imu_gyro");
   imuAccelerometer_ = sensor("imu_accelerometer");
-  if (start) placeRobot(*start);  // on the sole sites found above
+}
 
+void Simulation::requireFreeStart() const {
   // Terrain must not intersect the robot in its start pose.
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     if (c.dist < -0.002) {
       const int worldGeom = model_->body_rootid[model_->geom_bodyid[c.geom[0]]] == rootBody_ ? c.geom[1] : c.geom[0];
       const char* geomName = mj_id2name(model_.get(), mjOBJ_GEOM, worldGeom);
-      const std::string message = modelPath + ": '" + (geomName ? geomName : "?") +
+      const std::string message = modelPath_ + ": '" + (geomName ? geomName : "?") +
                                   "' intersects the robot in its start pose by " + std::to_string(-c.dist) + " m";
       throw InputError(message);
     }

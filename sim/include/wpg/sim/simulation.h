@@ -214,6 +214,13 @@ class Simulation {
   double soleYaw(planner::Side side) const;
 
  private:
+  // The constructor's steps, in order.
+  void loadWorld(const std::string& xml);  // model_ and data_ from the composed world's MJCF
+  void placeWithWorld();                   // the keyframe's robot moved and turned with the world placement
+  void findSprings();                      // springs_: joint "X_spring" of each joint X
+  void findServos();                       // targets_ from the keyframe, servoLead_ = kv / kp per servo
+  void findSensors();                      // the feet's F/T sensors and sole sites, the IMU
+  void requireFreeStart() const;           // InputError for terrain that intersects the start pose
   /// The sole segments' pad plates (lola_elastic.xml; none in lola.xml), looked up once: all four or none.
   void findPads();
   /// The plates' contacts regularised as their segments' bodies' (body_invweight0), after every mj_setConst.
