@@ -198,10 +198,11 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   o.ik.armRegularisation = ik["arm_regularisation"].positive("(N m s)^2");
 
   const Field st = top["stabilizer"];
-  st.onlyKeys({"enabled",           "torso_tilt_gain",  "torso_rate_gain", "max_zmp_shift", "admittance",
-               "admittance_leak",   "force_gain",       "force_leak",      "landing_gain",  "late_contact_depth",
-               "touchdown_release", "zmp_gain",         "com_gain",        "zmp_leak",      "max_rotation",
-               "max_com_shift",     "max_height_shift", "min_load",        "anchor_time",   "swing_anchor_time"});
+  st.onlyKeys({"enabled",           "torso_tilt_gain",    "torso_rate_gain",  "max_zmp_shift", "admittance",
+               "admittance_leak",   "force_gain",         "force_leak",       "landing_gain",  "late_contact_depth",
+               "touchdown_release", "edge_contact_speed", "zmp_gain",         "com_gain",      "zmp_leak",
+               "max_rotation",      "max_com_shift",      "max_height_shift", "min_load",      "anchor_time",
+               "swing_anchor_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
@@ -214,6 +215,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   k.landingGain = st["landing_gain"].number("m/(N s)", 0.0, 1.0);
   k.lateContactDepth = st["late_contact_depth"].number("m", 0.0, 0.2);
   k.touchdownRelease = st["touchdown_release"].number("s", 0.0, 10.0);
+  k.edgeContactSpeed = st["edge_contact_speed"].number("m/s", 0.0, 10.0);
   k.zmpGain = st["zmp_gain"].number("1/s", 0.0, 100.0);
   k.comGain = st["com_gain"].number("1/s", 0.0, 100.0);
   if (!(k.comGain > k.zmpGain))

@@ -74,10 +74,8 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
   double dz[2];
   for (int f = 0; f < 2; ++f) {
     const planner::PointMotion& m = planned[f]->motion;
-    // Touching: both sensors agree, a contact switch closed and the F/T loaded above minLoad.
     const FootState& s = state.feet[f];
-    const bool touching =
-        std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; }) && s.wrench.force.z() > k_.minLoad;
+    const bool touching = touchingEarly(s, m.velocity.head<2>().norm(), k_);
     // The sole's height measured from the other foot, whose ground is its plan's plus its offset.
     const int o = 1 - f;
     const double soleZ = soleHeightFromOtherFoot(state, f, planned[o]->motion.position.z() + touchdown_[o].offset());

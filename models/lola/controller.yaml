@@ -25,6 +25,8 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   landing_gain: 2.0e-3       # a swing foot loaded before its planned touchdown rises at this rate per N, m/(N s)
   late_contact_depth: 0.04   # a foot that finds no ground at its planned touchdown goes on down at most this far, m
   touchdown_release: 0.1     # a swing foot's early/late offset returns to 0 with this time constant while it descends, s (0: kept until its next contact)
+  edge_contact_speed: 0.5    # a swing foot whose plan moves it faster than this horizontally touches on the F/T alone (an edge under
+                             #   the sole's middle closes no switch); slower, a switch must close too, m/s (0: always a switch)
   zmp_gain: 1.0              # CoM target rate per ZMP error (measured - planned), 1/s
   com_gain: 4.0              # CoM target rate per CoM error (planned - measured), 1/s; > zmp_gain
   zmp_leak: 1.0              # time constant of the CoM shift's return to the plan, s

@@ -267,6 +267,8 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
                         {"stabilizer.late_contact_depth", "[m]"});
   expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});
+  expectControllerError("  edge_contact_speed: 0.5 ", "  edge_contact_speed: -1 ",
+                        {"stabilizer.edge_contact_speed", "[m/s]"});
   expectControllerError("  lift: 0.16 ", "  lift: 0.6 ", {"trip.lift", "[m]"});
   expectControllerError("  min_speed: 1.0 ", "  min_sped: 1.0 ", {"unknown field 'min_sped'"});
   expectControllerError("  lower_speed: 0.25 ", "", {"trip", "missing field 'lower_speed'"});
@@ -275,6 +277,7 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   const controllers::StabilizerParameters defaults;
   EXPECT_EQ(o.controller.stabilizer.lateContactDepth, defaults.lateContactDepth);
   EXPECT_EQ(o.controller.stabilizer.touchdownRelease, defaults.touchdownRelease);
+  EXPECT_EQ(o.controller.stabilizer.edgeContactSpeed, defaults.edgeContactSpeed);
   EXPECT_EQ(o.controller.stabilizer.landingGain, defaults.landingGain);
   const controllers::TripParameters trip;  // the stop at a blocked foot
   EXPECT_EQ(o.controller.trip.enabled, trip.enabled);

@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -524,6 +526,49 @@ INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,
                          [](const auto& info) {
                            return std::string(info.param == planner::CollocationMode::kQuintic ? "quintic" : "cubic");
                          });
+
+// An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), cubic,
+// sensor seed 4: the left heel lands on the box's front edge mid-swing, 10 cm before its foothold
+// and moving at 1.3 m/s, where no contact switch closes. Counted as touching on the F/T alone
+// (edge_contact_speed), the foot stops descending there and slides on onto the box: the walk ends
+// without a fall or a stop, within issue 30's 3 deg. With a switch required (edge_contact_speed 0)
+// the foot is pressed onto the edge, stops 3.4 cm short on the box, and the walk ends in a trip
+// stop beyond 3 deg (11.2 deg on 2026-12-24).
+TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degrees) {
+  const planner::RobotParameters robot = lola();
+  std::ifstream in(kRoot + "/scenarios/unknown_box_under_foot.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string box2 = "center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]";
+  const std::string box3 = "center: [1.05, 0.12, -0.015], size: [0.40, 0.24, 0.03], error: [0, 0, 0.03]";
+  const auto at = yaml.find(box2);
+  ASSERT_NE(at, std::string::npos) << "the shipped scenario's box changed";
+  yaml.replace(at, box2.size(), box3);
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "edge_contact_box_3cm.yaml";
+  std::ofstream(path) << yaml;
+  const config::ScenarioFile file = config::loadScenario(path.string(), robot);
+  planner::PlannerOptions planning;
+  planning.collocation = planner::CollocationMode::kCubic;
+  for (const double edgeSpeed : {0.5, 0.0}) {
+    ClosedLoopOptions options = shippedOptions(true);
+    options.sensors.seed = 4;
+    ASSERT_EQ(options.parameters.controller.stabilizer.edgeContactSpeed, 0.5) << "m/s: the shipped value";
+    options.parameters.controller.stabilizer.edgeContactSpeed = edgeSpeed;
+    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
+    const double torso = std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
+    ASSERT_FALSE(r.fall.fallen()) << "edge_contact_speed " << edgeSpeed << ": " << r.fall.detail;
+    if (edgeSpeed > 0.0) {
+      EXPECT_EQ(r.stops, 0);
+      EXPECT_LT(torso, 3.0) << "deg";
+    } else {
+      EXPECT_EQ(r.stops, 1) << "with a switch required";
+      EXPECT_GT(torso, 3.0) << "deg, with a switch required";
+    }
+  }
+  std::filesystem::remove(path);
+}
 
 }  // namespace
 }  // namespace wpg::sim

@@ -298,6 +298,27 @@ TEST(Stabilizer, ItsTargetsDoNotSeeTheEstimatesHeight) {
   }
 }
 
+// Early contact's touching: a switch and the F/T; while the plan moves the foot faster than
+// edgeContactSpeed horizontally, the F/T alone; never without load.
+TEST(TouchingEarly, ASwitchAndTheLoadOrWhileFastTheLoadAlone) {
+  StabilizerParameters k;
+  k.minLoad = 50.0;
+  k.edgeContactSpeed = 0.5;
+  FootState loaded;
+  loaded.wrench.force.z() = 80.0;
+  FootState switched = loaded;
+  switched.switches[2] = true;
+  FootState light = switched;
+  light.wrench.force.z() = 40.0;
+  EXPECT_TRUE(touchingEarly(switched, 0.0, k)) << "a switch and the load";
+  EXPECT_FALSE(touchingEarly(loaded, 0.4, k)) << "slow: no switch, not touching";
+  EXPECT_TRUE(touchingEarly(loaded, 0.6, k)) << "fast: the load alone";
+  EXPECT_FALSE(touchingEarly(light, 0.6, k)) << "below minLoad";
+  k.edgeContactSpeed = 0.0;
+  EXPECT_FALSE(touchingEarly(loaded, 5.0, k)) << "0: a switch always";
+  EXPECT_TRUE(touchingEarly(switched, 5.0, k));
+}
+
 TEST(TouchdownControl, ALateFootGoesOnDownAtThePlannedSpeedToItsBound) {
   StabilizerParameters k;
   TouchdownControl c(k);

@@ -114,6 +114,13 @@ class LandingControl {
   LeakyIntegrator<double> lift_;
 };
 
+/// Early contact's "touching" of a swing foot: its F/T loaded above minLoad and a contact switch
+/// closed, or, while the plan moves the foot horizontally faster than edgeContactSpeed [m/s], the F/T
+/// alone: an obstacle's edge under the middle of the sole closes none of the switches at its
+/// corners, and a foot pressed onto an edge mid-swing is dragged over it. Slower, near its
+/// touchdown, a tilted foot's heel or toe may load the F/T first; the switches confirm the ground.
+bool touchingEarly(const FootState& foot, double plannedHorizontalSpeed, const StabilizerParameters& k);
+
 /// Early and late contact: the foot's height target is the plan's plus dz [m] (the ground the
 /// foot found instead of the planned one).
 /// - Early: the plan has the foot in the air and descending (z'_plan < 0) but it touches

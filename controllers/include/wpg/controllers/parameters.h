@@ -44,6 +44,7 @@ struct IkParameters {
 /// | landingGain     | m/(N s)     | K_land, rise rate of a swing foot loaded early          |
 /// | lateContactDepth | m          | a late foot goes on down at most this far below the plan |
 /// | touchdownRelease | s          | an early/late offset's return to 0 in the next descent (0: kept) |
+/// | edgeContactSpeed | m/s        | faster (the plan's foot, horizontally): the F/T alone means touching (0: never) |
 /// | zmpGain         | 1/s         | K_zmp, CoM target rate per ZMP error                    |
 /// | comGain         | 1/s         | K_com, CoM target rate per CoM error (> K_zmp)          |
 /// | zmpLeak         | s           | T_c                                                     |
@@ -64,6 +65,7 @@ struct StabilizerParameters {
   double landingGain = 2e-3;
   double lateContactDepth = 0.04;
   double touchdownRelease = 0.1;
+  double edgeContactSpeed = 0.5;
   double zmpGain = 1.0;
   double comGain = 4.0;
   double zmpLeak = 1.0;
