@@ -15,6 +15,7 @@ bad_input() {
   "$@" >"$work/out" 2>&1
   local rc=$?
   check "$name: exit code 2 (got $rc)" test $rc -eq 2
+  [ $rc -eq 2 ] || sed 's/^/     | /' "$work/out"  # what it printed, for the failure's cause
   check "$name: message names the problem" grep -qF -- "$text" "$work/out"
   check "$name: nothing written" sh -c "! ls -d '$output'* >/dev/null 2>&1"
 }

@@ -60,11 +60,13 @@ struct Renderings {
       : fps(a.render.fps) {
     if (a.video.empty() && a.frames.empty()) return;
     const sim::RenderSettings& r = a.render.render;
+    // The outputs first (ffmpeg, paths, frame size), then the GL context: a bad output ends the
+    // run before any GL driver thread is started.
+    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, r.width, r.height, fps);
+    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, r.width, r.height);
     renderer = std::make_unique<sim::OffscreenRenderer>(
         simulation, r, sim::overlayPlan(in.scenario, in.robot, pattern, modeName(in.options.collocation)));
     printGlChoice(renderer->glChoice());
-    if (!a.video.empty()) video = std::make_unique<sim::VideoEncoder>(a.video, r.width, r.height, fps);
-    if (!a.frames.empty()) frames = std::make_unique<sim::FrameDirectory>(a.frames, r.width, r.height);
   }
   void step(const sim::StepRecord& r) {
     if (!renderer || r.t + 1e-9 < next / fps || next / fps > r.end - 1e-9) return;
