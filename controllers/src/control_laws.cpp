@@ -88,9 +88,8 @@ double LandingControl::update(double normalForce, bool plannedContact, double dt
 }
 
 bool touchingEarly(const FootState& foot, double plannedHorizontalSpeed, const StabilizerParameters& k) {
-  const bool switched = std::any_of(foot.switches.begin(), foot.switches.end(), [](bool b) { return b; });
   const bool edge = k.edgeContactSpeed > 0.0 && plannedHorizontalSpeed > k.edgeContactSpeed;
-  return (switched || edge) && foot.wrench.force.z() > k.minLoad;
+  return (anySwitchClosed(foot) || edge) && foot.wrench.force.z() > k.minLoad;
 }
 
 double TouchdownControl::update(double t, double z, double zdot, bool plannedContact, bool touching, bool contact,

@@ -120,9 +120,8 @@ void StateEstimator::footWrenches(const SensorReadings& r) {
     s.wrench.force = R * r.feet[f].force;
     s.wrench.torque = R * r.feet[f].torque;
     s.switches = r.feet[f].switches;
-    const bool anySwitch = std::any_of(s.switches.begin(), s.switches.end(), [](bool b) { return b; });
     const double fz = s.wrench.force.z();
-    s.contact = fz > p_.contactForce || (anySwitch && fz > p_.switchForce);
+    s.contact = fz > p_.contactForce || (anySwitchClosed(s) && fz > p_.switchForce);
   }
 }
 

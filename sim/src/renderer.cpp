@@ -124,10 +124,8 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& simulation, const RenderS
   for (const char* name : footBodies) {
     const int body = controllers::modelId(m, simulation.modelPath(), mjOBJ_BODY, name);
     for (int g = 0; g < m.ngeom; ++g) {
-      const int parent = m.body_parentid[m.geom_bodyid[g]];  // the soles on their pad plates too
-      const bool plate = parent == body && m.body_jntnum[m.geom_bodyid[g]] == 1 &&
-                         m.jnt_type[m.body_jntadr[m.geom_bodyid[g]]] == mjJNT_SLIDE;
-      if (m.geom_bodyid[g] == body || plate) footGeoms_.push_back(g);
+      const int owner = m.geom_bodyid[g];  // the foot's body, or a sole's pad plate under it
+      if (owner == body || (m.body_parentid[owner] == body && isPadPlate(m, owner))) footGeoms_.push_back(g);
     }
   }
 

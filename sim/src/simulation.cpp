@@ -74,6 +74,10 @@ namespace {
 constexpr double kStartClearance = 0.0005;  // [m]
 }  // namespace
 
+bool isPadPlate(const mjModel& m, int body) {
+  return m.body_jntnum[body] == 1 && m.jnt_type[m.body_jntadr[body]] == mjJNT_SLIDE;
+}
+
 RobotStart robotStart(const planner::Scenario& scenario) {
   RobotStart start;
   start.midSole = 0.5 * (scenario.startLeft.position + scenario.startRight.position);
@@ -241,8 +245,8 @@ void Simulation::findPads() {
   for (const auto& segments : footGeoms_) {
     for (const auto& geoms : segments) {
       const int geom = geoms.front(), body = model_->geom_bodyid[geom];
-      const int joint = model_->body_jntnum[body] == 1 ? model_->body_jntadr[body] : -1;
-      if (joint < 0 || model_->jnt_type[joint] != mjJNT_SLIDE) continue;
+      if (!isPadPlate(*model_, body)) continue;
+      const int joint = model_->body_jntadr[body];
       Pad pad;
       pad.geom = geom;
       for (int e = 0; e < model_->neq; ++e) {
@@ -548,22 +552,22 @@ void Simulation::spreadLegs(double width) {
   const double delta = 0.5 * (width - (pelvis.transpose() * (sole(0) - sole(1))).y());
   if (std::abs(delta) < 1e-6) return;
   for (int f = 0; f < 2; ++f) {
-    const std::string prefix = f == 0 ? "left" : "right";
-    const int hip = joint(prefix + "_hip_roll"), ankle = joint(prefix + "_ankle_roll");
+    const std::string hipRoll = std::string(f == 0 ? "left" : "right") + "_hip_roll";
+    const std::string ankleRoll = std::string(f == 0 ? "left" : "right") + "_ankle_roll";
+    const int hip = joint(hipRoll), ankle = joint(ankleRoll);
     const double h = data_->xanchor[3 * hip + 2] - data_->xanchor[3 * ankle + 2];
     const double theta = (f == 0 ? 1.0 : -1.0) * std::asin(std::clamp(delta / h, -1.0, 1.0));
-    for (const auto& [j, angle] : {std::pair{hip, theta}, std::pair{ankle, -theta}}) {
+    const std::pair<std::string, double> turns[] = {{hipRoll, theta}, {ankleRoll, -theta}};
+    for (const auto& [name, angle] : turns) {  // all checked before any moves
+      const int j = joint(name);
       const double q = data_->qpos[model_->jnt_qposadr[j]] + angle;
       if (model_->jnt_limited[j] && (q < model_->jnt_range[2 * j] || q > model_->jnt_range[2 * j + 1])) {
-        throw InputError(modelPath_ + ": a start " + std::to_string(width) + " m wide needs '" +
-                         mj_id2name(model_.get(), mjOBJ_JOINT, j) + "' at " + std::to_string(q) +
-                         " rad, beyond its range");
+        throw InputError(modelPath_ + ": a start " + std::to_string(width) + " m wide needs '" + name + "' at " +
+                         std::to_string(q) + " rad, beyond its range");
       }
     }
-    data_->qpos[model_->jnt_qposadr[hip]] += theta;
-    data_->qpos[model_->jnt_qposadr[ankle]] -= theta;
-    for (const auto& [name, angle] :
-         {std::pair{prefix + "_hip_roll", theta}, std::pair{prefix + "_ankle_roll", -theta}}) {
+    for (const auto& [name, angle] : turns) {  // the joint and its servo's target
+      data_->qpos[model_->jnt_qposadr[joint(name)]] += angle;
       const int a = actuator(name);
       data_->ctrl[a] += angle;
       targets_[a] = data_->ctrl[a];

@@ -173,9 +173,8 @@ void addRobotArguments(CLI::App& command, RobotArguments& a) {
   addChoice<bool>(
       command, "--joints", {{"elastic", true}, {"rigid", false}}, [&a](bool e) { a.elasticJoints = e; },
       "the simulated robot: elastic (default: series-elastic leg joints, models/lola/lola_elastic.xml) or rigid "
-      "(models/lola/lola.xml: no springs and no sole pads, so neither drive model nor pads); the controller's model is "
-      "always the rigid, "
-      "nominal one");
+      "(models/lola/lola.xml: no springs and no sole pads, so neither drive model nor pads); the controller's "
+      "model is always the rigid, nominal one");
 }
 
 void addReplanArgument(CLI::App& command, bool& replan) {

@@ -28,6 +28,11 @@ struct FootState {
   bool anchored = false;  ///< carries the leg odometry
 };
 
+/// Whether any of the foot's contact switches is closed.
+inline bool anySwitchClosed(const FootState& foot) {
+  return foot.switches[0] || foot.switches[1] || foot.switches[2] || foot.switches[3];
+}
+
 struct EstimatedState {
   double t = 0.0;                                             ///< time stamp of the readings [s]
   Eigen::Quaterniond torso = Eigen::Quaterniond::Identity();  ///< IMU body (torso) in the world

@@ -59,6 +59,9 @@ struct RobotStart {
   double yaw = 0.0;
   double width = 0.0;  ///< the soles' lateral distance [m]; > 0: the legs spread (hip and ankle roll) to it
 };
+/// Whether `body` is a sole segment's pad plate (lola_elastic.xml): a body on one slide joint.
+bool isPadPlate(const mjModel& m, int body);
+
 /// A scenario's start: the midpoint of the start footholds, the mean of their yaws and their
 /// lateral distance, left minus right across the mean yaw.
 RobotStart robotStart(const planner::Scenario& scenario);
