@@ -229,7 +229,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   k.swingAnchorTime = st["swing_anchor_time"].number("s", 0.0, 10.0);
 
   const Field es = top["estimator"];
-  es.onlyKeys({"contact_force", "switch_force", "handover_band", "yaw_time", "tilt_time"});
+  es.onlyKeys({"contact_force", "switch_force", "handover_band", "yaw_time", "tilt_time", "velocity_fusion_time"});
   o.estimator.contactForce = es["contact_force"].number("N", 0.0, 2000.0);
   o.estimator.switchForce = es["switch_force"].number("N", 0.0, 2000.0);
   if (!(o.estimator.switchForce <= o.estimator.contactForce))
@@ -237,6 +237,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   o.estimator.handoverBand = es["handover_band"].number("1", 0.01, 1.0);
   o.estimator.yawTime = es["yaw_time"].number("s", 0.0, 100.0);
   o.estimator.tiltTime = es["tilt_time"].number("s", 0.0, 100.0);
+  o.estimator.velocityFusionTime = es["velocity_fusion_time"].number("s", 0.0, 10.0);
 
   const Field loop = top["closed_loop"];
   loop.onlyKeys({"settle_time", "hold_time"});

@@ -155,6 +155,13 @@ void StateEstimator::rollingPoint(int f, const SensorReadings& r, Eigen::Vector3
   velocity.noalias() = jacobian_ * Eigen::Map<const Eigen::VectorXd>(d.qvel, m_.nv);
 }
 
+// v_imu - v_base = w_base x R_base p_imu + R_base v_imu,rel (p, v_rel: the IMU site with the base at rest).
+Eigen::Vector3d StateEstimator::imuFromBase() const {
+  mjtNum v[6];
+  mj_objectVelocity(&m_, &data_.get(), mjOBJ_SITE, imu_, v, 0);
+  return baseRate_.cross(base_ * sitePosition(imu_)) + base_ * Eigen::Vector3d(v[3], v[4], v[5]);
+}
+
 double StateEstimator::footYaw(int f) const { return yawOf(base_ * bodyFrame(ids_[f].body)); }
 
 bool StateEstimator::correctYaw(double dt, const Eigen::Quaterniond& imu) {
@@ -218,7 +225,21 @@ void StateEstimator::legOdometry(const SensorReadings& r, double dt) {
     weight += w;
   }
   const Eigen::Vector3d previous = state_.baseVelocity;
-  if (weight > 0.0) state_.baseVelocity = velocity / weight;  // else: coast
+  // The IMU's prediction: its specific force plus gravity (in the air the only one; a coast at the
+  // last velocity would fly up by g t^2 / 2), for the IMU's own point, which is where it measures.
+  const Eigen::Vector3d g(m_.opt.gravity[0], m_.opt.gravity[1], m_.opt.gravity[2]);
+  const Eigen::Vector3d lever = imuFromBase();
+  const Eigen::Vector3d predicted = imuVelocity_ + dt * (correction() * (r.imu.orientation * r.imu.accelerometer) + g);
+  if (!(weight > 0.0)) {
+    imuVelocity_ = predicted;
+    state_.baseVelocity = imuVelocity_ - lever;
+  } else if (p_.velocityFusionTime > 0.0) {
+    imuVelocity_ = predicted + std::min(1.0, dt / p_.velocityFusionTime) * (velocity / weight + lever - predicted);
+    state_.baseVelocity = imuVelocity_ - lever;
+  } else {
+    state_.baseVelocity = velocity / weight;
+    imuVelocity_ = state_.baseVelocity + lever;
+  }
   state_.basePosition += 0.5 * dt * (previous + state_.baseVelocity);
   for (int f = 0; f < 2; ++f) {
     if (state_.feet[f].contact && !contact_[f]) touchdownYaw_[f] = footYaw(f);
@@ -260,6 +281,8 @@ const EstimatedState& StateEstimator::initialise(const SensorReadings& r, const 
   const Eigen::Vector3d mid = 0.5 * (sitePosition(ids_[0].sole) + sitePosition(ids_[1].sole));
   state_.basePosition = midSole - base_ * mid;
   state_.baseVelocity.setZero();
+  baseRate_.setZero();
+  imuVelocity_ = imuFromBase();
   for (int f = 0; f < 2; ++f) {
     contact_[f] = state_.feet[f].contact;
     touchdownYaw_[f] = footYaw(f);

@@ -47,6 +47,8 @@ estimator:                   # state estimation from the sensor readings (contro
                              #   errors out of the leg odometry (docs/results.md, "Verdicts")
   yaw_time: 0.0              # yaw pulled towards keeping the standing feet's, time constant s (0: the IMU's yaw only;
                              #   the stance feet turn a little under their yaw torque, and the IMU's drift is smaller)
+  velocity_fusion_time: 0.02 # the base velocity: the IMU's prediction pulled towards the leg odometry's with this time
+                             #   constant, s (0: the leg odometry's alone); with no foot in contact the IMU's alone
 
 closed_loop:
   settle_time: 1.5           # blend from the model's home pose to the plan's first pose, s

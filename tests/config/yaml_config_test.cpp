@@ -264,6 +264,8 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("period: 0.6", "period: 0", {"replanning.period", "[0.01, 10]"});
   expectControllerError("switch_force: 20.0", "switch_force: 200.0", {"estimator.switch_force", "contact_force"});
   expectControllerError("yaw_time: 0.0", "yaw_time: fast", {"estimator.yaw_time", "expected a number [s]"});
+  expectControllerError("velocity_fusion_time: 0.02", "velocity_fusion_time: -0.1",
+                        {"estimator.velocity_fusion_time", "[s]"});
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
                         {"stabilizer.late_contact_depth", "[m]"});
   expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});
@@ -279,6 +281,7 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.stabilizer.touchdownRelease, defaults.touchdownRelease);
   EXPECT_EQ(o.controller.stabilizer.edgeContactSpeed, defaults.edgeContactSpeed);
   EXPECT_EQ(o.controller.stabilizer.landingGain, defaults.landingGain);
+  EXPECT_EQ(o.controller.estimator.velocityFusionTime, controllers::EstimatorParameters().velocityFusionTime);
   const controllers::TripParameters trip;  // the stop at a blocked foot
   EXPECT_EQ(o.controller.trip.enabled, trip.enabled);
   EXPECT_EQ(o.controller.trip.minSpeed, trip.minSpeed);

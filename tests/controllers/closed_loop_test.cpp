@@ -528,12 +528,13 @@ INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,
                          });
 
 // An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), cubic,
-// sensor seed 4: the left heel lands on the box's front edge mid-swing, 10 cm before its foothold
-// and moving at 1.3 m/s, where no contact switch closes. Counted as touching on the F/T alone
-// (edge_contact_speed), the foot stops descending there and slides on onto the box: the walk ends
-// without a fall or a stop, within issue 30's 3 deg. With a switch required (edge_contact_speed 0)
-// the foot is pressed onto the edge, stops 3.4 cm short on the box, and the walk ends in a trip
-// stop beyond 3 deg (11.2 deg on 2026-12-24).
+// sensor seed 7: the left heel lands on the box's front edge mid-swing at 3.25 s, 11 cm before its
+// foothold, where no contact switch closes (the F/T reads 267 N). Counted as touching on the F/T
+// alone (edge_contact_speed), the foot stops descending there and slides on onto the box: the walk
+// ends without a fall or a stop, within issue 30's 3 deg. With a switch required
+// (edge_contact_speed 0) the foot is pressed onto the edge (-753 N along the walk), stops 5.8 cm
+// short on the box, the torso pitches to 3.9 deg, and the robot falls at 5.8 s (2026-12-24, with
+// the IMU's velocity fusion; before it, seed 4 showed the same, ending in a trip stop at 11.2 deg).
 TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degrees) {
   const planner::RobotParameters robot = lola();
   std::ifstream in(kRoot + "/scenarios/unknown_box_under_foot.yaml");
@@ -552,22 +553,66 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
   planning.collocation = planner::CollocationMode::kCubic;
   for (const double edgeSpeed : {0.5, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.sensors.seed = 4;
+    options.sensors.seed = 7;
     ASSERT_EQ(options.parameters.controller.stabilizer.edgeContactSpeed, 0.5) << "m/s: the shipped value";
     options.parameters.controller.stabilizer.edgeContactSpeed = edgeSpeed;
     Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
     const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
     const double torso = std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
-    ASSERT_FALSE(r.fall.fallen()) << "edge_contact_speed " << edgeSpeed << ": " << r.fall.detail;
     if (edgeSpeed > 0.0) {
+      ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
       EXPECT_EQ(r.stops, 0);
       EXPECT_LT(torso, 3.0) << "deg";
     } else {
-      EXPECT_EQ(r.stops, 1) << "with a switch required";
-      EXPECT_GT(torso, 3.0) << "deg, with a switch required";
+      EXPECT_TRUE(r.fall.fallen() || torso > 3.0) << "with a switch required: " << torso << " deg";
     }
   }
   std::filesystem::remove(path);
+}
+
+// The planned box of missing_box 4 cm high instead of 2 (issue 30's late contact at its largest),
+// quintic, sensor seed 5: the left foot lands 4 cm low, the feet leave the ground and strike it
+// again more than once in the next second, at up to 1.8 kN. With the IMU's velocity pulled towards
+// the leg odometry's (velocity_fusion_time 0.02 s) the robot walks on within issue 30's 3 deg, and
+// the estimated CoM stays within 2 cm of the truth (the stabiliser's ZMP margin: 2 cm inside each
+// side of the 16 cm sole). With the odometry's velocity alone (0) on the ground, a foot's velocity
+// taken while it bounces carries into the estimate: 8.1 cm off and 3.8 deg (2026-12-24).
+TEST(VelocityFusionClosedLoop, TheMissing4cmBoxsBouncesDoNotLoseTheEstimate) {
+  const planner::RobotParameters robot = lola();
+  std::ifstream in(kRoot + "/scenarios/missing_box.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"z: 0.02, duration", "z: 0.04, duration"},
+                                 {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
+                                  "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}}) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << "the shipped scenario changed: " << from;
+    yaml.replace(at, from.size(), to);
+  }
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "missing_box_4cm.yaml";
+  std::ofstream(path) << yaml;
+  const config::ScenarioFile file = config::loadScenario(path.string(), robot);
+  std::filesystem::remove(path);
+  planner::PlannerOptions planning;
+  planning.collocation = planner::CollocationMode::kQuintic;
+  for (const double tau : {0.02, 0.0}) {
+    ClosedLoopOptions options = shippedOptions(true);
+    options.sensors.seed = 5;
+    ASSERT_EQ(options.parameters.controller.estimator.velocityFusionTime, 0.02) << "s: the shipped value";
+    options.parameters.controller.estimator.velocityFusionTime = tau;
+    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
+    const double torso = std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
+    if (tau > 0.0) {
+      ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+      EXPECT_EQ(r.stops, 0);
+      EXPECT_LT(torso, 3.0) << "deg";
+      EXPECT_LT(r.comEstimation.max, 0.02) << "m";
+    } else {
+      EXPECT_GT(r.comEstimation.max, 0.05) << "m, with the odometry's velocity alone";
+    }
+  }
 }
 
 }  // namespace

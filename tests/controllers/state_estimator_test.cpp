@@ -21,10 +21,12 @@ struct Pose {
 };
 
 /// The IMU's vertical alone, without the levelling on the flat feet (the default): the tests
-/// below load feet whose soles they tilt, the switches closed whatever the tilt.
+/// below load feet whose soles they tilt, the switches closed whatever the tilt. And the leg
+/// odometry's velocity alone while a foot carries it: their readings hold no accelerometer.
 EstimatorParameters imuVertical() {
   EstimatorParameters p;
   p.tiltTime = 0.0;
+  p.velocityFusionTime = 0.0;
   return p;
 }
 
@@ -195,7 +197,7 @@ TEST_F(Estimator, TheFeetFlatOnTheGroundTakeOutTheImusTilt) {
   const Eigen::VectorXd a = home();
   forward(a);
   const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
-  EstimatorParameters withFeet;
+  EstimatorParameters withFeet = imuVertical();
   withFeet.tiltTime = 0.05;
   StateEstimator corrected(model, withFeet), imuOnly(model, imuVertical()), heelsOnly(model, withFeet);
   const Eigen::Quaterniond truth(a[3], a[4], a[5], a[6]);
@@ -245,6 +247,60 @@ TEST_F(Estimator, TheImusYawDoesNotMatter) {
     EXPECT_LT((p.com - q.com).norm(), 1e-12);
     EXPECT_LT((p.basePosition - q.basePosition).norm(), 1e-12);
     EXPECT_LT(p.torso.angularDistance(q.torso), 1e-12);
+  }
+}
+
+// The base's world acceleration a [m/s^2] as the IMU's accelerometer reads it in r: the specific
+// force R_imu^T (a - g).
+void readAcceleration(SensorReadings& r, const Eigen::Vector3d& a, const mjModel& m) {
+  const Eigen::Vector3d g(m.opt.gravity[0], m.opt.gravity[1], m.opt.gravity[2]);
+  r.imu.accelerometer = r.imu.orientation.inverse() * (a - g);
+}
+
+// With neither foot loaded the robot is in the air: the base moves as the IMU's specific force plus
+// gravity say. Falling freely (the accelerometer reads 0) for 0.2 s it drops by g t^2 / 2 = 0.196 m
+// (the trapezoidal position of a constant acceleration is exact: within 1e-9 m), and an
+// accelerometer that reads the support's 1 g keeps it where it is.
+TEST_F(Estimator, InTheAirTheBaseMovesAsTheImuSays) {
+  const Eigen::VectorXd a = home();
+  forward(a);
+  const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
+  for (const bool falling : {true, false}) {
+    StateEstimator estimator(model, imuVertical());
+    estimator.initialise(readings(a, 0.0, {300.0, 300.0}), mid, 0.0);
+    const Eigen::Vector3d start = estimator.state().basePosition;
+    for (int k = 1; k <= 200; ++k) {
+      SensorReadings r = readings(a, 0.001 * k, {0.0, 0.0});
+      readAcceleration(r, falling ? Eigen::Vector3d(0.0, 0.0, m.opt.gravity[2]) : Eigen::Vector3d::Zero(), m);
+      estimator.update(r);
+    }
+    ASSERT_FALSE(estimator.state().feet[0].anchored || estimator.state().feet[1].anchored);
+    const Eigen::Vector3d drop(0.0, 0.0, falling ? 0.5 * m.opt.gravity[2] * 0.2 * 0.2 : 0.0);
+    EXPECT_LT((estimator.state().basePosition - start - drop).norm(), 1e-9) << "m, falling " << falling;
+  }
+}
+
+// With a foot carrying the odometry, the base velocity is the IMU's prediction pulled towards the
+// leg odometry's with the time constant tau: v_k = p_k + (dt / tau) (v_odometry - p_k), p_k = v_(k-1)
+// + dt a_imu. Standing still (odometry 0) with the accelerometer reading 1 m/s^2 forward more than
+// the truth, v settles at (1 - dt / tau) tau a = 0.019 m/s for tau = 0.02 s (within 1e-9 m/s after
+// 1 s, 50 time constants); tau = 0 is the odometry alone, 0.
+TEST_F(Estimator, TheImuPredictionIsPulledTowardsTheLegOdometry) {
+  const Eigen::VectorXd a = home();
+  forward(a);
+  const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
+  for (const double tau : {0.02, 0.0}) {
+    EstimatorParameters p = imuVertical();
+    p.velocityFusionTime = tau;
+    StateEstimator estimator(model, p);
+    estimator.initialise(readings(a, 0.0, {300.0, 300.0}), mid, 0.0);
+    for (int k = 1; k <= 1000; ++k) {
+      SensorReadings r = readings(a, 0.001 * k, {300.0, 300.0});
+      readAcceleration(r, Eigen::Vector3d(1.0, 0.0, 0.0), m);
+      estimator.update(r);
+    }
+    const Eigen::Vector3d expected(tau > 0.0 ? (1.0 - 0.001 / tau) * tau * 1.0 : 0.0, 0.0, 0.0);
+    EXPECT_LT((estimator.state().baseVelocity - expected).norm(), 1e-9) << "m/s, tau " << tau << " s";
   }
 }
 

@@ -86,12 +86,15 @@ struct StabilizerParameters {
 /// | handoverBand   | 1    | load shares within 1/2 +- band/2 blend the feet's leg odometry    |
 /// | yawTime        | s    | time constant of the yaw correction from the standing feet (0: off) |
 /// | tiltTime       | s    | time constant of the roll/pitch correction from the feet flat on the ground (0: off) |
+/// | velocityFusionTime | s | time constant pulling the IMU's velocity prediction towards the leg odometry's (0: the
+/// odometry alone) |
 struct EstimatorParameters {
   double contactForce = 60.0;
   double switchForce = 20.0;
   double handoverBand = 0.2;
   double yawTime = 0.0;
   double tiltTime = 2.0;
+  double velocityFusionTime = 0.02;
 };
 
 /// Replanning while walking (online_planner.h).

@@ -23,8 +23,16 @@
 //      v_base = -(R_base v_f + w_base x R_base p_f),
 //    load-weighted over the feet in contact, w_base from the gyro minus the rates of the joints
 //    between base and IMU. The base position is its time integral (trapezoidal): at each
-//    touchdown the new foot simply joins the sum, which hands the odometry over. Without
-//    contact the base coasts at its last velocity.
+//    touchdown the new foot simply joins the sum, which hands the odometry over.
+//  - The IMU between and beyond contacts: the base velocity is predicted from the accelerometer,
+//    for the IMU's own point, p_k = v_(k-1) + dt (R_imu f + g) (f the specific force), and pulled
+//    towards the leg odometry's there with the time constant tau (velocityFusionTime):
+//    v_k = p_k + (dt / tau) (v_odometry - p_k); tau = 0 takes the odometry's alone. The base's
+//    is the IMU's minus w_base x R_base p_imu + R_base v_imu,rel (the IMU's lever and the joints
+//    between). A foot's odometry is wrong while it strikes or bounces (it is not at rest under its
+//    centre of pressure), and tau smooths those ticks out. With no foot in contact, v_k = p_k: in
+//    the air the base falls as the IMU says (a coast at the last velocity would fly up by g t^2 / 2;
+//    docs/results.md, "The estimate through a late landing's bounces").
 //  - CoM, foot poses, F/T frames and the feet's masses below the sensors: the nominal model at the
 //    estimated configuration.
 // Parameters: EstimatorParameters (parameters.h).
@@ -75,6 +83,7 @@ class StateEstimator {
   bool correctTilt(double gain, const Eigen::Quaterniond& imu);
   Eigen::Matrix3d correction() const;  // R_tilt Rz(delta)
   void legOdometry(const SensorReadings& r, double dt);
+  Eigen::Vector3d imuFromBase() const;  // the IMU's velocity minus the base's, world [m/s]
   void fillState(const SensorReadings& r);
 
   Eigen::Vector3d sitePosition(int site) const;
@@ -94,6 +103,7 @@ class StateEstimator {
   bool initialised_ = false;
   Eigen::Matrix3d base_ = Eigen::Matrix3d::Identity();                  // R_base
   Eigen::Vector3d baseRate_ = Eigen::Vector3d::Zero();                  // w_base, world [rad/s]
+  Eigen::Vector3d imuVelocity_ = Eigen::Vector3d::Zero();               // the IMU's, world [m/s] (fused)
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacobian_;  // workspace of rollingPoint (mj_jac layout)
   EstimatedState state_;
   Eigen::VectorXd configuration_;
