@@ -46,6 +46,15 @@ check "violations: status violated, then ok" \
 check "a row is wpg sim's summary of that run" \
   test "$(sed -n 5p "$work/out/results.csv" | cut -d, -f5-20)" = "$(sed -n 2p "$work/direct.csv" | cut -d, -f1-16)"
 
+# Each run's command.txt is the command that repeats it, its mode included: run again, it writes the
+# same summary.
+# Run 1 is cubic, and its scenario file says quintic.
+check "command.txt: the run's mode" grep -q -- ' --collocation cubic ' "$work/out/runs/000001/command.txt"
+command="$(cat "$work/out/runs/000001/command.txt")"
+(eval "\"\$wpg\" ${command#wpg }") >/dev/null 2>&1
+check "command.txt repeats the run" \
+  test "$(sed -n 3p "$work/out/results.csv" | cut -d, -f5-20)" = "$(sed -n 2p "$work/out/runs/000001/summary.csv" | cut -d, -f1-16)"
+
 # Resume: a run without its summary is redone, the others are kept.
 cp "$work/out/results.csv" "$work/first.csv"
 rm "$work/out/runs/000001/summary.csv"

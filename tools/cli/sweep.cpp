@@ -71,7 +71,19 @@ std::vector<std::string> methodArguments(const config::SweepAxis& a, const std::
   return args;
 }
 
-/// The files of run i (the axes' values set in copies of the sweep's files) and its wpg sim arguments.
+/// `a` as one word of a POSIX shell: as it is if it holds only safe characters, else in single quotes.
+std::string shellWord(const std::string& a) {
+  const bool safe = !a.empty() && a.find_first_not_of(
+                                      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                      "0123456789_-+=./:,@%") == std::string::npos;
+  if (safe) return a;
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The files of run i (the axes' values set in copies of the sweep's files) and its wpg sim arguments,
+/// also written to dir/command.txt as the command that repeats the run.
 std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const std::string& dir) {
   fs::create_directories(dir);
   const std::vector<std::string> point = s.point(i);
@@ -112,6 +124,11 @@ std::vector<std::string> prepareRun(const config::Sweep& s, std::size_t i, const
   args.insert(args.end(), planner.begin(), planner.end());
   args.insert(args.end(), {"--joints", s.joints, "--summary", (fs::path(dir) / "summary.csv").string()});
   if (s.until >= 0.0) args.insert(args.end(), {"--until", std::to_string(s.until)});
+  writeAtomically((fs::path(dir) / "command.txt").string(), [&](std::ostream& o) {
+    o << "wpg";
+    for (const std::string& a : args) o << ' ' << shellWord(a);
+    o << '\n';
+  });
   return args;
 }
 
