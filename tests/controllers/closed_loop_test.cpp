@@ -11,8 +11,10 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "wpg/config/yaml_config.h"
@@ -527,6 +529,27 @@ INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,
                            return std::string(info.param == planner::CollocationMode::kQuintic ? "quintic" : "cubic");
                          });
 
+// A shipped scenario with each `from` of `edits` replaced by its `to` (each must be found: the test
+// then still edits what it says), loaded from a copy in the test's temporary directory.
+config::ScenarioFile editedScenario(const std::string& name,
+                                    const std::vector<std::pair<std::string, std::string>>& edits,
+                                    const planner::RobotParameters& robot) {
+  std::ifstream in(kRoot + "/scenarios/" + name + ".yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  for (const auto& [from, to] : edits) {
+    const auto at = yaml.find(from);
+    if (at == std::string::npos) throw std::runtime_error("the shipped " + name + " changed: no '" + from + "'");
+    yaml.replace(at, from.size(), to);
+  }
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / (name + "_edited.yaml");
+  std::ofstream(path) << yaml;
+  config::ScenarioFile file = config::loadScenario(path.string(), robot);
+  std::filesystem::remove(path);
+  return file;
+}
+
 // An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), cubic,
 // sensor seed 7: the left heel lands on the box's front edge mid-swing at 3.25 s, 11 cm before its
 // foothold, where no contact switch closes (the F/T reads 267 N). Counted as touching on the F/T
@@ -537,18 +560,11 @@ INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,
 // the IMU's velocity fusion; before it, seed 4 showed the same, ending in a trip stop at 11.2 deg).
 TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degrees) {
   const planner::RobotParameters robot = lola();
-  std::ifstream in(kRoot + "/scenarios/unknown_box_under_foot.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string box2 = "center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]";
-  const std::string box3 = "center: [1.05, 0.12, -0.015], size: [0.40, 0.24, 0.03], error: [0, 0, 0.03]";
-  const auto at = yaml.find(box2);
-  ASSERT_NE(at, std::string::npos) << "the shipped scenario's box changed";
-  yaml.replace(at, box2.size(), box3);
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "edge_contact_box_3cm.yaml";
-  std::ofstream(path) << yaml;
-  const config::ScenarioFile file = config::loadScenario(path.string(), robot);
+  const config::ScenarioFile file =
+      editedScenario("unknown_box_under_foot",
+                     {{"center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]",
+                       "center: [1.05, 0.12, -0.015], size: [0.40, 0.24, 0.03], error: [0, 0, 0.03]"}},
+                     robot);
   planner::PlannerOptions planning;
   planning.collocation = planner::CollocationMode::kCubic;
   for (const double edgeSpeed : {0.5, 0.0}) {
@@ -567,7 +583,6 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
       EXPECT_TRUE(r.fall.fallen() || torso > 3.0) << "with a switch required: " << torso << " deg";
     }
   }
-  std::filesystem::remove(path);
 }
 
 // The planned box of missing_box 4 cm high instead of 2 (issue 30's late contact at its largest),
@@ -579,21 +594,12 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
 // taken while it bounces carries into the estimate: 8.1 cm off and 3.8 deg (2026-12-24).
 TEST(VelocityFusionClosedLoop, TheMissing4cmBoxsBouncesDoNotLoseTheEstimate) {
   const planner::RobotParameters robot = lola();
-  std::ifstream in(kRoot + "/scenarios/missing_box.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"z: 0.02, duration", "z: 0.04, duration"},
-                                 {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
-                                  "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}}) {
-    const auto at = yaml.find(from);
-    ASSERT_NE(at, std::string::npos) << "the shipped scenario changed: " << from;
-    yaml.replace(at, from.size(), to);
-  }
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "missing_box_4cm.yaml";
-  std::ofstream(path) << yaml;
-  const config::ScenarioFile file = config::loadScenario(path.string(), robot);
-  std::filesystem::remove(path);
+  const config::ScenarioFile file =
+      editedScenario("missing_box",
+                     {{"z: 0.02, duration", "z: 0.04, duration"},
+                      {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
+                       "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}},
+                     robot);
   planner::PlannerOptions planning;
   planning.collocation = planner::CollocationMode::kQuintic;
   for (const double tau : {0.02, 0.0}) {
