@@ -71,15 +71,12 @@ std::vector<std::string> methodArguments(const config::SweepAxis& a, const std::
   return args;
 }
 
-/// `a` as one word of a POSIX shell: as it is if it holds only safe characters, else in single quotes.
+/// `a` as one word of a POSIX shell: as it is if it holds only characters the shell takes literally.
 std::string shellWord(const std::string& a) {
-  const bool safe = !a.empty() && a.find_first_not_of(
-                                      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                      "0123456789_-+=./:,@%") == std::string::npos;
-  if (safe) return a;
-  std::string q = "'";
-  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+  const bool literal = !a.empty() && a.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-+=./:,@%") == std::string::npos;
+  return literal ? a : sim::shellQuoted(a);
 }
 
 /// The files of run i (the axes' values set in copies of the sweep's files) and its wpg sim arguments,
