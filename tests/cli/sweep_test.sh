@@ -51,7 +51,9 @@ check "a row is wpg sim's summary of that run" \
 # Run 1 is cubic, and its scenario file says quintic.
 check "command.txt: the run's mode" grep -q -- ' --collocation cubic ' "$work/out/runs/000001/command.txt"
 command="$(cat "$work/out/runs/000001/command.txt")"
+rm "$work/out/runs/000001/summary.csv"
 (eval "\"\$wpg\" ${command#wpg }") >/dev/null 2>&1
+check "command.txt runs" test $? -eq 0
 check "command.txt repeats the run" \
   test "$(sed -n 3p "$work/out/results.csv" | cut -d, -f5-20)" = "$(sed -n 2p "$work/out/runs/000001/summary.csv" | cut -d, -f1-16)"
 

@@ -280,6 +280,46 @@ TEST_F(Estimator, InTheAirTheBaseMovesAsTheImuSays) {
   }
 }
 
+// In the air the IMU's point moves as its specific force says, and the base about it: the robot
+// spins in roll at 1 rad/s with its joints still while the IMU falls freely (it reads 0 and the
+// gyro the spin), the navigation frame of its attitude turned by 1.3 rad in yaw. The base, 0.2 s
+// later, is where the spin about the falling IMU puts it: within 0.5 mm (the first tick's
+// trapezoid, which starts from the base at rest, is 0.5 ms times the base's 0.2-0.3 m/s). Taking
+// the IMU's point for the base's, or the lever's sign the other way, misses by centimetres.
+TEST_F(Estimator, InTheAirTheBaseTurnsAboutTheFallingImu) {
+  const Eigen::VectorXd a = home();
+  forward(a);
+  const Eigen::Vector3d mid = 0.5 * (site("left_sole_site") + site("right_sole_site"));
+  const Eigen::Vector3d imu0 = site("imu");
+  const Eigen::Quaterniond base0(a[3], a[4], a[5], a[6]);
+  const Eigen::Vector3d lever = base0.inverse() * (imu0 - a.head<3>());  // the IMU in the base frame
+  const double spin = 1.0;                                               // [rad/s] about x
+  const Eigen::Quaterniond navigation(Eigen::AngleAxisd(-1.3, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d g(m.opt.gravity[0], m.opt.gravity[1], m.opt.gravity[2]);
+  auto at = [&](double t) {
+    Eigen::VectorXd q = a;
+    const Eigen::Quaterniond base = Eigen::Quaterniond(Eigen::AngleAxisd(spin * t, Eigen::Vector3d::UnitX())) * base0;
+    q.head<3>() = imu0 + 0.5 * g * t * t - base * lever;
+    q.segment<4>(3) << base.w(), base.x(), base.y(), base.z();
+    return q;
+  };
+  StateEstimator estimator(model, imuVertical());
+  SensorReadings r = readings(a, 0.0, {300.0, 300.0});
+  r.imu.orientation = navigation * r.imu.orientation;
+  estimator.initialise(r, mid, 0.0);
+  Eigen::VectorXd q = a;
+  for (int k = 1; k <= 200; ++k) {
+    q = at(0.001 * k);
+    r = readings(q, 0.001 * k, {0.0, 0.0});
+    r.imu.gyro = r.imu.orientation.inverse() * Eigen::Vector3d(spin, 0.0, 0.0);
+    r.imu.accelerometer.setZero();  // falling freely
+    r.imu.orientation = navigation * r.imu.orientation;
+    estimator.update(r);
+  }
+  EXPECT_LT((estimator.state().basePosition - q.head<3>()).norm(), 5e-4) << "m";
+  EXPECT_LT(estimator.state().base.angularDistance(Eigen::Quaterniond(q[3], q[4], q[5], q[6])), 1e-9) << "rad";
+}
+
 // With a foot carrying the odometry, the base velocity is the IMU's prediction pulled towards the
 // leg odometry's with the time constant tau: v_k = p_k + (dt / tau) (v_odometry - p_k), p_k = v_(k-1)
 // + dt a_imu. Standing still (odometry 0) with the accelerometer reading 1 m/s^2 forward more than

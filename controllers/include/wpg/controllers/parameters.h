@@ -86,8 +86,8 @@ struct StabilizerParameters {
 /// | handoverBand   | 1    | load shares within 1/2 +- band/2 blend the feet's leg odometry    |
 /// | yawTime        | s    | time constant of the yaw correction from the standing feet (0: off) |
 /// | tiltTime       | s    | time constant of the roll/pitch correction from the feet flat on the ground (0: off) |
-/// | velocityFusionTime | s | time constant pulling the IMU's velocity prediction towards the leg odometry's (0: the
-/// odometry alone) |
+/// | velocityFusionTime | s  | the IMU's velocity prediction pulled towards the leg odometry's, time constant |
+/// |                |      | (0: the odometry's alone while a foot is in contact; in the air the IMU's always) |
 struct EstimatorParameters {
   double contactForce = 60.0;
   double switchForce = 20.0;

@@ -28,8 +28,8 @@
 //    for the IMU's own point, p_k = v_(k-1) + dt (R_imu f + g) (f the specific force), and pulled
 //    towards the leg odometry's there with the time constant tau (velocityFusionTime):
 //    v_k = p_k + (dt / tau) (v_odometry - p_k); tau = 0 takes the odometry's alone. The base's
-//    is the IMU's minus w_base x R_base p_imu + R_base v_imu,rel (the IMU's lever and the joints
-//    between). A foot's odometry is wrong while it strikes or bounces (it is not at rest under its
+//    is the IMU's minus (w_base x R_base p_imu + R_base v_imu,rel): the IMU's lever and the joints
+//    between. A foot's odometry is wrong while it strikes or bounces (it is not at rest under its
 //    centre of pressure), and tau smooths those ticks out. With no foot in contact, v_k = p_k: in
 //    the air the base falls as the IMU says (a coast at the last velocity would fly up by g t^2 / 2;
 //    docs/results.md, "The estimate through a late landing's bounces").
