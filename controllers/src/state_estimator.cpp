@@ -230,16 +230,12 @@ void StateEstimator::legOdometry(const SensorReadings& r, double dt) {
   const Eigen::Vector3d g(m_.opt.gravity[0], m_.opt.gravity[1], m_.opt.gravity[2]);
   const Eigen::Vector3d lever = imuFromBase();
   const Eigen::Vector3d predicted = imuVelocity_ + dt * (correction() * (r.imu.orientation * r.imu.accelerometer) + g);
-  if (!(weight > 0.0)) {
-    imuVelocity_ = predicted;
-    state_.baseVelocity = imuVelocity_ - lever;
-  } else if (p_.velocityFusionTime > 0.0) {
-    imuVelocity_ = predicted + std::min(1.0, dt / p_.velocityFusionTime) * (velocity / weight + lever - predicted);
-    state_.baseVelocity = imuVelocity_ - lever;
-  } else {
-    state_.baseVelocity = velocity / weight;
-    imuVelocity_ = state_.baseVelocity + lever;
+  imuVelocity_ = predicted;
+  if (weight > 0.0) {  // pulled towards the odometry's (tau = 0: taken)
+    const double gain = p_.velocityFusionTime > 0.0 ? std::min(1.0, dt / p_.velocityFusionTime) : 1.0;
+    imuVelocity_ += gain * (velocity / weight + lever - predicted);
   }
+  state_.baseVelocity = imuVelocity_ - lever;
   state_.basePosition += 0.5 * dt * (previous + state_.baseVelocity);
   for (int f = 0; f < 2; ++f) {
     if (state_.feet[f].contact && !contact_[f]) touchdownYaw_[f] = footYaw(f);

@@ -550,6 +550,20 @@ config::ScenarioFile editedScenario(const std::string& name,
   return file;
 }
 
+// `file` walked closed loop on the elastic robot in `mode` with `options`.
+RunSummary walkElastic(const config::ScenarioFile& file, planner::CollocationMode mode,
+                       const ClosedLoopOptions& options) {
+  planner::PlannerOptions planning;
+  planning.collocation = mode;
+  Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+  return runScenario(file.plan, lola(), planning, sim, options, false);
+}
+
+// The run's largest torso error, max(|roll|, |pitch|) [deg].
+double torsoErrorDegrees(const RunSummary& r) {
+  return std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
+}
+
 // An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), cubic,
 // sensor seed 7: the left heel lands on the box's front edge mid-swing at 3.25 s, 11 cm before its
 // foothold, where no contact switch closes (the F/T reads 267 N). Counted as touching on the F/T
@@ -565,16 +579,13 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
                      {{"center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]",
                        "center: [1.05, 0.12, -0.015], size: [0.40, 0.24, 0.03], error: [0, 0, 0.03]"}},
                      robot);
-  planner::PlannerOptions planning;
-  planning.collocation = planner::CollocationMode::kCubic;
   for (const double edgeSpeed : {0.5, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
     options.sensors.seed = 7;
     ASSERT_EQ(options.parameters.controller.stabilizer.edgeContactSpeed, 0.5) << "m/s: the shipped value";
     options.parameters.controller.stabilizer.edgeContactSpeed = edgeSpeed;
-    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
-    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
-    const double torso = std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
+    const RunSummary r = walkElastic(file, planner::CollocationMode::kCubic, options);
+    const double torso = torsoErrorDegrees(r);
     if (edgeSpeed > 0.0) {
       ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
       EXPECT_EQ(r.stops, 0);
@@ -600,20 +611,16 @@ TEST(VelocityFusionClosedLoop, TheMissing4cmBoxsBouncesDoNotLoseTheEstimate) {
                       {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
                        "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}},
                      robot);
-  planner::PlannerOptions planning;
-  planning.collocation = planner::CollocationMode::kQuintic;
   for (const double tau : {0.02, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
     options.sensors.seed = 5;
     ASSERT_EQ(options.parameters.controller.estimator.velocityFusionTime, 0.02) << "s: the shipped value";
     options.parameters.controller.estimator.velocityFusionTime = tau;
-    Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
-    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
-    const double torso = std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
+    const RunSummary r = walkElastic(file, planner::CollocationMode::kQuintic, options);
     if (tau > 0.0) {
       ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
       EXPECT_EQ(r.stops, 0);
-      EXPECT_LT(torso, 3.0) << "deg";
+      EXPECT_LT(torsoErrorDegrees(r), 3.0) << "deg";
       EXPECT_LT(r.comEstimation.max, 0.02) << "m";
     } else {
       EXPECT_GT(r.comEstimation.max, 0.05) << "m, with the odometry's velocity alone";
