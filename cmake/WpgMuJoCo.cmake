@@ -5,7 +5,7 @@
 #   3. the `mujoco` Python package of WPG_MUJOCO_PYTHON (default: the project's .venv/bin/python, or
 #      $WPG_VENV/bin/python; filled by tools/setup): the wheel's headers and libmujoco.so.<version>.
 # Whatever is found must be the pinned version: another one is a configure error naming both.
-# Sets WPG_MUJOCO_VERSION ("4.0.1"), WPG_MUJOCO_VERSION_NUMBER (mjVERSION_HEADER, 4000001),
+# Sets WPG_MUJOCO_VERSION ("4.2.0"), WPG_MUJOCO_VERSION_NUMBER (mjVERSION_HEADER, 4002000),
 # WPG_MUJOCO_LIBRARY (the shared library's file) and WPG_MUJOCO_INCLUDE_DIR.
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/tools/python-requirements.txt wpg_mujoco_pin REGEX "^mujoco==")

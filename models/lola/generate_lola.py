@@ -55,9 +55,10 @@ SERVO_KP = 3e4
 SERVO_KV = 100.0
 
 # Sole contact (both models), in series with the elastomer pads of the compliant robot (PAD_PLATE
-# below; alone with sole_pads.modulus 0). The floor and the terrain carry solmix 0
-# (sim/src/simulation.cpp), so MuJoCo uses the sole's solref/solimp alone (before: sole 4 ms mixed
-# half and half with the floor's default 20 ms, 12 ms in effect).
+# below; alone with sole_pads.modulus 0). The sole geoms have priority 1 over the floor and the
+# terrain (priority 0, sim/src/simulation.cpp), so MuJoCo uses the sole's condim, friction, solref
+# and solimp alone (before: sole 4 ms mixed half and half with the floor's default 20 ms, 12 ms in
+# effect). Friction patches have priority 2: their friction wins over the sole's.
 #   time constant 12 ms, damping ratio 1 (a lossy elastomer pad, critically damped): how fast
 #     the contact answers an impact or a load change, about 13 Hz with the robot on it; the value
 #     in effect before, kept because stiffer pads (5 ms) made the F/T force control ring (flat
@@ -251,7 +252,7 @@ def write(elastic, filename):
       <geom contype="1" conaffinity="0" condim="3" rgba="0.7 0.7 0.75 1" group="1"/>
     </default>
     <default class="sole">
-      <geom contype="1" conaffinity="0" condim="4" friction="1.0 {SOLE_TORSION:g} 0.001" solref="{SOLE_TIMECONST:g} 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
+      <geom contype="1" conaffinity="0" condim="4" priority="1" friction="1.0 {SOLE_TORSION:g} 0.001" solref="{SOLE_TIMECONST:g} 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
     </default>
   </default>
   <worldbody>

@@ -39,7 +39,7 @@
       <geom contype="1" conaffinity="0" condim="3" rgba="0.7 0.7 0.75 1" group="1"/>
     </default>
     <default class="sole">
-      <geom contype="1" conaffinity="0" condim="4" friction="1.0 0.02 0.001" solref="0.012 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
+      <geom contype="1" conaffinity="0" condim="4" priority="1" friction="1.0 0.02 0.001" solref="0.012 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.25 1" group="1"/>
     </default>
   </default>
   <worldbody>

@@ -38,7 +38,7 @@ std::string composeWorld(const std::string& robotXml, const World& world, const 
   xmlWorld.precision(9);
   xmlWorld << "\n    <light name=\"sun\" pos=\"0 0 5\" dir=\"0 0 -1\" type=\"directional\"/>"
            << "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-           << " friction=\"1 0.02 0.001\" solmix=\"0\" material=\"wpg_floor\"/>";
+           << " friction=\"1 0.02 0.001\" material=\"wpg_floor\"/>";
   const Eigen::Rotation2Dd yaw(placement.yaw);
   for (const auto& box : world.terrain) {
     const Eigen::Vector2d c = yaw * box.center.head<2>() + placement.offset;
@@ -46,7 +46,7 @@ std::string composeWorld(const std::string& robotXml, const World& world, const 
              << box.center.z() << "\" euler=\"0 0 " << placement.yaw << "\">"
              << "<geom name=\"terrain_" << box.name << "\" type=\"box\" size=\"" << 0.5 * box.size.x() << " "
              << 0.5 * box.size.y() << " " << 0.5 * box.size.z() << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\""
-             << " friction=\"1 0.02 0.001\" solmix=\"0\" rgba=\"0.55 0.6 0.7 1\"/></body>";
+             << " friction=\"1 0.02 0.001\" rgba=\"0.55 0.6 0.7 1\"/></body>";
   }
   for (const auto& patch : world.disturbances.patches) {
     const Eigen::Vector2d c = yaw * patch.center + placement.offset;
@@ -54,8 +54,8 @@ std::string composeWorld(const std::string& robotXml, const World& world, const 
     xmlWorld << "\n    <geom name=\"patch_" << patch.name << "\" type=\"box\" pos=\"" << c.x() << " " << c.y() << " "
              << h << "\" euler=\"0 0 " << placement.yaw << "\" size=\"" << 0.5 * patch.size.x() << " "
              << 0.5 * patch.size.y() << " " << h
-             << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"1\" friction=\"" << patch.friction
-             << " 0.02 0.001\" solmix=\"0\" rgba=\"0.6 0.8 0.95 1\"/>";
+             << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"2\" friction=\"" << patch.friction
+             << " 0.02 0.001\" rgba=\"0.6 0.8 0.95 1\"/>";
   }
   // Looks only (rendering): a sky and a floor with a 0.5 m checker, so that motion shows in videos.
   const std::string assets =

@@ -71,7 +71,8 @@ TEST(DisturbanceSchedule, SensorFaultsReachTheReadings) {
   EXPECT_NEAR((later.imu.gyro - sensors.ideal(sim).imu.gyro).norm(), std::sqrt(0.0014), 1e-12);
 }
 
-// A friction patch is a 2 mm sheet whose contacts carry its friction, not the soles' (priority):
+// A friction patch is a 2 mm sheet whose contacts carry its friction, not the soles' (its priority
+// above the soles'):
 // the robot started on it stands on it with friction 0.3 in every contact.
 TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
   FrictionPatch ice{"ice", Eigen::Vector2d(0.5, 0.0), Eigen::Vector2d(1.0, 1.0), 0.3};
@@ -82,7 +83,8 @@ TEST(FrictionPatch, ItsFrictionTakesOverTheSoles) {
   Simulation sim(kElastic, world, {}, start);
   const int geom = mj_name2id(&sim.model(), mjOBJ_GEOM, "patch_ice");
   ASSERT_GE(geom, 0);
-  EXPECT_EQ(sim.model().geom_priority[geom], 1);
+  EXPECT_GT(sim.model().geom_priority[geom],
+            sim.model().geom_priority[mj_name2id(&sim.model(), mjOBJ_GEOM, "left_heel_geom")]);
   EXPECT_NEAR(sim.model().geom_size[3 * geom + 2], 0.5 * FrictionPatch::kThickness, 1e-15);
   for (int k = 0; k < 200; ++k) sim.step();
   int onPatch = 0;

@@ -285,7 +285,7 @@ TEST(Standing, HoldsTheHomePoseForFiveSeconds) {
   RecordProperty("zmp_difference_m", std::to_string(worstZmpDifference));
 }
 
-// The soles' contact is the pads' own (the floor and the terrain defer to it: solmix 0): time
+// The soles' contact is the pads' own (the sole geoms' priority 1 over the floor's and the terrain's 0): time
 // constant and damping ratio of the sole geoms, torsional friction (condim 4) in elliptic cones, and
 // standing, the robot sinks into its pads by less than 1 mm.
 TEST(Standing, TheSolePadsSetTheContact) {
@@ -300,8 +300,9 @@ TEST(Standing, TheSolePadsSetTheContact) {
   ASSERT_GE(sole, 0);
   EXPECT_EQ(m.geom_condim[sole], 4);
   EXPECT_EQ(m.opt.cone, mjCONE_ELLIPTIC);
-  EXPECT_EQ(m.geom_solmix[mj_name2id(&m, mjOBJ_GEOM, "floor")], 0.0);
-  EXPECT_EQ(m.geom_solmix[mj_name2id(&m, mjOBJ_GEOM, "terrain_block")], 0.0);
+  EXPECT_EQ(m.geom_priority[sole], 1);
+  EXPECT_EQ(m.geom_priority[mj_name2id(&m, mjOBJ_GEOM, "floor")], 0);
+  EXPECT_EQ(m.geom_priority[mj_name2id(&m, mjOBJ_GEOM, "terrain_block")], 0);
   ASSERT_GT(s.data().ncon, 0);
   double deepest = 0.0;
   for (int i = 0; i < s.data().ncon; ++i) {
@@ -309,6 +310,7 @@ TEST(Standing, TheSolePadsSetTheContact) {
     EXPECT_EQ(c.dim, 4);
     EXPECT_DOUBLE_EQ(c.solref[0], m.geom_solref[mjNREF * sole]) << "s";
     EXPECT_DOUBLE_EQ(c.solref[1], m.geom_solref[mjNREF * sole + 1]);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(c.solimp[k], m.geom_solimp[mjNIMP * sole + k]);
     deepest = std::max(deepest, -c.dist);
   }
   EXPECT_GT(deepest, 0.0) << "m";
