@@ -202,7 +202,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
                "admittance_leak",   "force_gain",         "force_leak",       "landing_gain",  "late_contact_depth",
                "touchdown_release", "edge_contact_speed", "zmp_gain",         "com_gain",      "zmp_leak",
                "max_rotation",      "max_com_shift",      "max_height_shift", "min_load",      "anchor_time",
-               "swing_anchor_time"});
+               "swing_anchor_time", "anchor_yaw"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
@@ -227,6 +227,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   k.minLoad = st["min_load"].number("N", 0.0, 1000.0);
   k.anchorTime = st["anchor_time"].number("s", 0.0, 10.0);
   k.swingAnchorTime = st["swing_anchor_time"].number("s", 0.0, 10.0);
+  k.anchorOwnYaw = st["anchor_yaw"].choice({"load_weighted", "own"}) == "own";
 
   const Field es = top["estimator"];
   es.onlyKeys({"contact_force", "switch_force", "handover_band", "yaw_time", "tilt_time", "velocity_fusion_time"});

@@ -124,10 +124,13 @@ void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const 
     anchor_ += a * (leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] - anchor_);
     yaw_ += a * (leftShare * footYawOffset[0] + (1.0 - leftShare) * footYawOffset[1] - yaw_);
   }
+  const double own = time_ > 0.0 && loaded ? std::min(1.0, dt / time_) : 0.0;  // psi_f's filter gain
   for (int f = 0; f < 2; ++f) {
     if (plannedContact[f] || swingTime_ <= 0.0) {
       footAnchor_[f] = anchor_;
-      footYaw_[f] = yaw_;
+      footYaw_[f] = !ownYaw_            ? yaw_
+                    : plannedContact[f] ? footYaw_[f] + own * (footYawOffset[f] - footYaw_[f])
+                                        : footYaw_[f];
     } else {
       const double a = std::min(1.0, dt / swingTime_);
       footAnchor_[f] -= a * footAnchor_[f];

@@ -36,6 +36,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   min_load: 50.0             # a foot with less normal force is not force controlled, N
   anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet (position, yaw), s (0: off)
   swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)
+  anchor_yaw: load_weighted  # a foot on the ground turns with the feet's load-weighted yaw offset, or (own) with its own (a study: docs/results.md, "A foot's own yaw in the anchor")
 
 estimator:                   # state estimation from the sensor readings (controllers/state_estimator.h)
   contact_force: 60.0        # a foot is in contact above this F/T normal force, N (1/10 of the weight)

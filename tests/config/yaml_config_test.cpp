@@ -249,6 +249,7 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.replanning.period, 0.6);
   EXPECT_EQ(o.controller.replanning.latency, 0.01);
   EXPECT_FALSE(o.controller.replanning.asynchronous);
+  EXPECT_FALSE(o.controller.stabilizer.anchorOwnYaw);
 
   auto expectControllerError = [&](const std::string& from, const std::string& to,
                                    const std::vector<std::string>& parts) {
@@ -266,6 +267,7 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("yaw_time: 0.0", "yaw_time: fast", {"estimator.yaw_time", "expected a number [s]"});
   expectControllerError("velocity_fusion_time: 0.02", "velocity_fusion_time: -0.1",
                         {"estimator.velocity_fusion_time", "[s]"});
+  expectControllerError("anchor_yaw: load_weighted", "anchor_yaw: mine", {"stabilizer.anchor_yaw", "expected one of"});
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
                         {"stabilizer.late_contact_depth", "[m]"});
   expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});

@@ -388,6 +388,35 @@ TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   EXPECT_EQ(unloaded.yaw(), 0.0) << "nothing to anchor to without load";
 }
 
+// A foot that lands at its planned yaw beside a stance foot twisted by 10 deg: the shipped anchor
+// turns it by the stance foot's twist as soon as the plan has it in contact (what made the missing
+// 4 cm box's quintic seed 8 hit the other toe with its heel); with anchorOwnYaw it keeps its own yaw
+// through the double support, and the twisted foot keeps its.
+TEST(PlanAnchor, WithItsOwnYawALandedFootIsNotTurnedByATwistedOne) {
+  const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  const double twist = 10.0 * M_PI / 180.0;  // rad, the right (stance) foot
+  const std::array<double, 2> yaw = {0.0, twist};
+  for (const bool own : {false, true}) {
+    StabilizerParameters k;
+    k.anchorOwnYaw = own;
+    PlanAnchor a(k);
+    for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.0, true, {false, true}, 0.001);  // 10 T, left swings
+    EXPECT_NEAR(a.footYaw(1), twist, 1e-4 * twist) << "rad: the stance foot at the yaw it has";
+    EXPECT_NEAR(a.footYaw(0), 0.0, 1e-4 * twist) << "rad: the swing foot let go";
+    double largest = 0.0;
+    for (int i = 0; i < 300; ++i) {  // double support, the load passing to the left foot
+      a.update(offset, yaw, i / 300.0, true, {true, true}, 0.001);
+      largest = std::max(largest, std::abs(a.footYaw(0)));
+    }
+    if (own) {
+      EXPECT_LT(largest, 1e-4 * twist) << "rad: the landed foot keeps its own yaw";
+      EXPECT_NEAR(a.footYaw(1), twist, 1e-4 * twist) << "rad";
+    } else {
+      EXPECT_NEAR(largest, twist, 1e-4 * twist) << "rad: turned at once by the other's twist";
+    }
+  }
+}
+
 // The ZMP from two wrenches is where the total contact wrench has no horizontal moment: point
 // forces at known points give their force-weighted mean, on any plane height.
 TEST(ZmpFromFootWrenches, IsTheCentreOfTwoPointForces) {

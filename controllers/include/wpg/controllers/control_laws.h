@@ -164,9 +164,14 @@ class TouchdownControl {
 /// while the feet carry load. A swing foot lets go of them with swingAnchorTime on its way, so that it lands on
 /// its foothold in the world, at its yaw (terrain edges are there), not where the anchor would put
 /// it: the drift of a step does not carry over to the next.
+/// With ownYaw (a study, off for LOLA) each foot in planned contact turns with its own filtered yaw
+/// offset psi_f instead of psi: a foot that lands at its planned yaw beside a stance foot twisted
+/// by 10 deg is then not turned by the other's twist at its touchdown (with psi its heel hit the
+/// other's toe). psi_f needs no contact foot to be turned away from the yaw it has.
 class PlanAnchor {
  public:
-  explicit PlanAnchor(const StabilizerParameters& k) : time_(k.anchorTime), swingTime_(k.swingAnchorTime) {}
+  explicit PlanAnchor(const StabilizerParameters& k)
+      : time_(k.anchorTime), swingTime_(k.swingAnchorTime), ownYaw_(k.anchorOwnYaw) {}
   /// footOffset: estimated - planned sole centre [m]; footYawOffset: estimated - planned sole yaw [rad].
   void update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
               double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt);
@@ -177,6 +182,7 @@ class PlanAnchor {
 
  private:
   double time_, swingTime_;
+  bool ownYaw_;
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector2d, 2> footAnchor_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double yaw_ = 0.0;

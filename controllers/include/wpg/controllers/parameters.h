@@ -54,6 +54,8 @@ struct IkParameters {
 /// | minLoad         | N           | a foot with less normal force is not force controlled   |
 /// | anchorTime      | s           | filter of the re-anchoring to the estimated feet, position and yaw (0: off) |
 /// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
+/// | anchorOwnYaw    | -           | a foot on the ground turns with its own yaw offset, not the load-weighted one (a
+/// study; PlanAnchor) |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;
   double torsoRateGain = 0.02;
@@ -75,6 +77,7 @@ struct StabilizerParameters {
   double minLoad = 50.0;
   double anchorTime = 0.3;
   double swingAnchorTime = 0.2;
+  bool anchorOwnYaw = false;
 };
 
 /// State estimation from the sensor readings (state_estimator.h).
