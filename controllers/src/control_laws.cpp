@@ -119,22 +119,24 @@ double TouchdownControl::update(double t, double z, double zdot, bool plannedCon
 
 void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
                         double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt) {
-  if (time_ > 0.0 && loaded) {
-    const double a = std::min(1.0, dt / time_);
+  const bool filtering = time_ > 0.0 && loaded;
+  const double a = filtering ? std::min(1.0, dt / time_) : 0.0;  // the filters' gain, this tick
+  if (filtering) {
     anchor_ += a * (leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] - anchor_);
     yaw_ += a * (leftShare * footYawOffset[0] + (1.0 - leftShare) * footYawOffset[1] - yaw_);
   }
-  const double own = time_ > 0.0 && loaded ? std::min(1.0, dt / time_) : 0.0;  // psi_f's filter gain
   for (int f = 0; f < 2; ++f) {
     if (plannedContact[f] || swingTime_ <= 0.0) {
       footAnchor_[f] = anchor_;
-      footYaw_[f] = !ownYaw_            ? yaw_
-                    : plannedContact[f] ? footYaw_[f] + own * (footYawOffset[f] - footYaw_[f])
-                                        : footYaw_[f];
+      if (!ownYaw_) {
+        footYaw_[f] = yaw_;
+      } else if (plannedContact[f] && filtering) {
+        footYaw_[f] += a * (footYawOffset[f] - footYaw_[f]);  // psi_f; a kept swing foot keeps its own
+      }
     } else {
-      const double a = std::min(1.0, dt / swingTime_);
-      footAnchor_[f] -= a * footAnchor_[f];
-      footYaw_[f] -= a * footYaw_[f];
+      const double decay = std::min(1.0, dt / swingTime_);
+      footAnchor_[f] -= decay * footAnchor_[f];
+      footYaw_[f] -= decay * footYaw_[f];
     }
   }
 }

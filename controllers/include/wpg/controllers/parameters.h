@@ -54,8 +54,8 @@ struct IkParameters {
 /// | minLoad         | N           | a foot with less normal force is not force controlled   |
 /// | anchorTime      | s           | filter of the re-anchoring to the estimated feet, position and yaw (0: off) |
 /// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
-/// | anchorOwnYaw    | -           | a foot on the ground turns with its own yaw offset, not the load-weighted one (a
-/// study; PlanAnchor) |
+/// | anchorOwnYaw    | -           | a foot on the ground turns with its own yaw offset, not |
+/// |                 |             | the load-weighted one (a study, off for LOLA; PlanAnchor) |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;
   double torsoRateGain = 0.02;
