@@ -141,6 +141,49 @@ void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const 
   }
 }
 
+void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
+  for (int f = 0; f < 2; ++f) {
+    const Foot& x = feet[f];
+    if (x.plannedContact && x.flat) ground_[f] = x.planned + x.offset, plannedGround_[f] = x.planned;
+  }
+  for (int f = 0; f < 2; ++f) {
+    const int o = 1 - f;
+    if (!feet[f].plannedContact) {
+      measured_[f] = false, delta_[f] = 0.0, settled_[f] = 0.0;
+      continue;
+    }
+    if (measured_[f]) continue;
+    settled_[f] = feet[f].flat && feet[f].contact && feet[o].contact ? settled_[f] + dt : 0.0;
+    if (settled_[f] + 1e-9 < settleTime_) continue;
+    const double e = ground_[o] + delta_[o] + (feet[f].lowest - feet[o].lowest) - ground_[f];
+    delta_[f] = std::abs(e) > deadband_ ? e : 0.0;
+    measured_[f] = true;
+  }
+}
+
+void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, double dt) {
+  if (!(deadband_ > 0.0)) return;
+  measure(feet, dt);
+  // Weighted by the plan's load shares s_f of the feet in planned contact; the CoM's filtered.
+  double e = 0.0, com = 0.0, weight = 0.0;
+  for (int f = 0; f < 2; ++f) {
+    if (!feet[f].plannedContact) continue;
+    const double w = f == 0 ? leftShare : 1.0 - leftShare;
+    e += w * (shift_[f] - delta_[f]);
+    com += w * shift_[f];
+    weight += w;
+  }
+  if (weight > 0.0)
+    frame_ = e / weight, com_ += std::min(1.0, comTime_ > 0.0 ? dt / comTime_ : 1.0) * (com / weight - com_);
+  const double a = swingTime_ > 0.0 ? std::min(1.0, dt / swingTime_) : 1.0;
+  for (int f = 0; f < 2; ++f) {
+    const int o = 1 - f;
+    if (feet[f].plannedContact || !feet[o].plannedContact) continue;
+    const bool otherGround = std::abs(feet[f].foothold - plannedGround_[o]) > deadband_;
+    shift_[f] += a * ((otherGround ? frame_ : shift_[o]) - shift_[f]);
+  }
+}
+
 std::optional<Eigen::Vector2d> zmpFromFootWrenches(const std::array<Wrench, 2>& wrenches,
                                                    const std::array<Eigen::Vector3d, 2>& footCom,
                                                    const std::array<double, 2>& footMass, double gravity,

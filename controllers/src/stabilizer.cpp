@@ -14,6 +14,7 @@ Stabilizer::Stabilizer(const planner::RobotParameters& robot, const StabilizerPa
       landing_{LandingControl(parameters), LandingControl(parameters)},
       touchdown_{TouchdownControl(parameters), TouchdownControl(parameters)},
       anchor_(parameters),
+      ground_(parameters),
       comZmp_(parameters) {}
 
 void Stabilizer::update(const planner::PatternSample& sample, const EstimatedState& state, double dt,
@@ -57,6 +58,7 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
     foot[f]->orientation = Eigen::AngleAxisd(anchor_.footYaw(f), Eigen::Vector3d::UnitZ()) * foot[f]->orientation;
   }
   targets.com.head<2>() += anchor_.offset();
+  updateGround(sample, state, dt, targets);
 
   // On the plane of the estimated soles, load-shared: in the estimate's frame, as the wrenches are.
   const double zmpPlane =
@@ -76,9 +78,12 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
     const planner::PointMotion& m = planned[f]->motion;
     const FootState& s = state.feet[f];
     const bool touching = touchingEarly(s, m.velocity.head<2>().norm(), k_);
-    // The sole's height measured from the other foot, whose ground is its plan's plus its offset.
+    // The sole's height measured from the other foot, whose ground is its plan's plus its offset,
+    // in the frame of the targets: their shifts (GroundFrame) taken out of it.
     const int o = 1 - f;
-    const double soleZ = soleHeightFromOtherFoot(state, f, planned[o]->motion.position.z() + touchdown_[o].offset());
+    const double soleZ =
+        soleHeightFromOtherFoot(state, f, planned[o]->motion.position.z() + touchdown_[o].offset() + ground_.foot(o)) -
+        ground_.foot(f);
     dz[f] = touchdown_[f].update(sample.t, m.position.z(), m.velocity.z(), planned[f]->inContact, touching,
                                  touching || s.contact, soleZ, dt);
     foot[f]->position.z() += dz[f];
@@ -86,6 +91,25 @@ void Stabilizer::updateTouchdown(const planner::PatternSample& sample, const Est
   // The body follows the ground its feet stand on.
   targets.com.z() +=
       followLower_ ? std::min(dz[0], dz[1]) : distribution_.leftShare * dz[0] + (1.0 - distribution_.leftShare) * dz[1];
+}
+
+void Stabilizer::updateGround(const planner::PatternSample& sample, const EstimatedState& state, double dt,
+                              IkTargets& targets) {
+  const planner::FootSample* planned[2] = {&sample.left, &sample.right};
+  PoseTarget* foot[2] = {&targets.leftFoot, &targets.rightFoot};
+  std::array<GroundFrame::Foot, 2> ground;
+  for (int f = 0; f < 2; ++f) {
+    ground[f] = {planned[f]->motion.position.z(),
+                 touchdown_[f].offset(),
+                 lowestSolePoint(state.feet[f]),
+                 foothold_[f],
+                 planned[f]->inContact,
+                 planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0,
+                 state.feet[f].contact};
+  }
+  ground_.update(ground, distribution_.leftShare, dt);
+  for (int f = 0; f < 2; ++f) foot[f]->position.z() += ground_.foot(f);
+  targets.com.z() += ground_.com();
 }
 
 void Stabilizer::footholdMoved(int foot, double dz) { touchdown_[foot].giveToPlan(dz); }

@@ -40,6 +40,7 @@ StateEstimator::StateEstimator(const RobotModel& model, const EstimatorParameter
     i.body = model.id(mjOBJ_BODY, side + "_foot");
     i.toe = model.id(mjOBJ_BODY, side + "_toe");
     i.sole = model.id(mjOBJ_SITE, side + "_sole_site");
+    i.tip = model.id(mjOBJ_SITE, side + "_toe_tip_site");
     i.ft = model.id(mjOBJ_SITE, side + "_ft_site");
     for (int c = 0; c < 4; ++c) i.switches[c] = model.id(mjOBJ_SITE, side + "_switch_" + kSoleCornerNames[c]);
     const mjtNum* q = m_.site_quat + 4 * i.ft;
@@ -254,6 +255,7 @@ void StateEstimator::fillState(const SensorReadings& r) {
   for (int f = 0; f < 2; ++f) {
     FootState& s = state_.feet[f];
     s.sole = p + base_ * sitePosition(ids_[f].sole);
+    s.toeTip = p + base_ * sitePosition(ids_[f].tip);
     s.orientation = Eigen::Quaterniond(base_ * bodyFrame(ids_[f].body));
     s.wrench.point = p + base_ * sitePosition(ids_[f].ft);
     s.com = p + base_ * Eigen::Map<const Eigen::Vector3d>(d.subtree_com + 3 * ids_[f].body);

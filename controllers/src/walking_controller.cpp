@@ -136,8 +136,12 @@ void WalkingController::updateLandedFootholds() {
   const EstimatedState& s = estimator_.state();
   for (int f = 0; f < 2; ++f) {
     const bool flat = planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0;  // its sole centre on the ground
-    if (planned[f]->inContact && flat) believed_[f] = planned[f]->motion.position.z() + stabilizer_.touchdownOffset(f);
-    swung_[f] = swung_[f] || !planned[f]->inContact;
+    if (planned[f]->inContact && flat)
+      believed_[f] = planned[f]->motion.position.z() + stabilizer_.touchdownOffset(f) + stabilizer_.groundError(f);
+    // At a lift-off, where the plan puts the foot down (GroundFrame; used from the next tick on).
+    if (!planned[f]->inContact && !inAir_[f]) stabilizer_.setFoothold(f, plannedFoothold(f).motion.position.z());
+    inAir_[f] = !planned[f]->inContact;
+    swung_[f] = swung_[f] || inAir_[f];
     const int o = 1 - f;
     const bool landed = sample_.doubleSupport && (sample_.stance == planner::Side::kLeft) == (f == 0) && swung_[f];
     landed_[f].reset();

@@ -36,7 +36,10 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   min_load: 50.0             # a foot with less normal force is not force controlled, N
   anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet (position, yaw), s (0: off)
   swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)
-  anchor_yaw: load_weighted  # a foot on the ground turns with the feet's load-weighted yaw offset, or (own) with its own (a study: docs/results.md, "A foot's own yaw in the anchor")
+  anchor_yaw: own            # a foot on the ground turns with its own yaw offset, or (load_weighted) with the feet's load-weighted one (docs/results.md, "A foot's own yaw in the anchor")
+  ground_deadband: 0.005     # a landed foot whose ground, measured from the other foot, is further off its believed one than this corrects the belief,
+                             #   and a swing foot to other ground aims at its planned height in the world, m (0: off; controllers::GroundFrame)
+  ground_settle_time: 0.05   # ... measured once both feet have been in contact and flat this long, s
 
 estimator:                   # state estimation from the sensor readings (controllers/state_estimator.h)
   contact_force: 60.0        # a foot is in contact above this F/T normal force, N (1/10 of the weight)

@@ -249,7 +249,9 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.replanning.period, 0.6);
   EXPECT_EQ(o.controller.replanning.latency, 0.01);
   EXPECT_FALSE(o.controller.replanning.asynchronous);
-  EXPECT_FALSE(o.controller.stabilizer.anchorOwnYaw);
+  EXPECT_TRUE(o.controller.stabilizer.anchorOwnYaw);
+  EXPECT_EQ(o.controller.stabilizer.groundDeadband, 0.005);
+  EXPECT_EQ(o.controller.stabilizer.groundSettleTime, 0.05);
 
   auto expectControllerError = [&](const std::string& from, const std::string& to,
                                    const std::vector<std::string>& parts) {
@@ -267,7 +269,9 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("yaw_time: 0.0", "yaw_time: fast", {"estimator.yaw_time", "expected a number [s]"});
   expectControllerError("velocity_fusion_time: 0.02", "velocity_fusion_time: -0.1",
                         {"estimator.velocity_fusion_time", "[s]"});
-  expectControllerError("anchor_yaw: load_weighted", "anchor_yaw: mine", {"stabilizer.anchor_yaw", "expected one of"});
+  expectControllerError("anchor_yaw: own", "anchor_yaw: mine", {"stabilizer.anchor_yaw", "expected one of"});
+  expectControllerError("ground_deadband: 0.005", "ground_deadband: -0.005", {"stabilizer.ground_deadband"});
+  expectControllerError("ground_settle_time: 0.05", "ground_settle_time: 2", {"stabilizer.ground_settle_time"});
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",
                         {"stabilizer.late_contact_depth", "[m]"});
   expectControllerError("  touchdown_release: 0.1 ", "  touchdown_releas: 0.1 ", {"unknown field 'touchdown_releas'"});

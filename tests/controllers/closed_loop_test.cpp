@@ -564,14 +564,15 @@ double torsoErrorDegrees(const RunSummary& r) {
   return std::max(r.maxTorsoRollError, r.maxTorsoPitchError) * 180.0 / M_PI;
 }
 
-// An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), cubic,
-// sensor seed 7: the left heel lands on the box's front edge mid-swing at 3.25 s, 11 cm before its
-// foothold, where no contact switch closes (the F/T reads 267 N). Counted as touching on the F/T
-// alone (edge_contact_speed), the foot stops descending there and slides on onto the box: the walk
-// ends without a fall or a stop, within issue 30's 3 deg. With a switch required
-// (edge_contact_speed 0) the foot is pressed onto the edge (-753 N along the walk), stops 5.8 cm
-// short on the box, the torso pitches to 3.9 deg, and the robot falls at 5.8 s (2026-12-24, with
-// the IMU's velocity fusion; before it, seed 4 showed the same, ending in a trip stop at 11.2 deg).
+// An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), quintic,
+// sensor seed 14: the left heel meets the box's front edge mid-swing at 3.26 s, 10 cm before its
+// foothold, the plan moving the foot at 1.4 m/s, where no contact switch closes (the F/T reads
+// 76 N at once). Counted as touching on the F/T alone (edge_contact_speed), the foot stops descending
+// there and slides on onto the box: the walk ends without a fall or a stop, within issue 30's
+// 3 deg (0.76 deg then). With a switch required (edge_contact_speed 0) the foot is pressed onto the
+// edge (570 N down, -577 N along the walk at 3.30 s), stops 5.6 cm short on the box, the torso
+// pitches to 3.8 deg, and the robot falls at 6.3 s (2026-12-25, own yaw and GroundFrame; on
+// earlier controllers cubic seeds 7 and 4 showed the same, and with them these seeds walk either way).
 TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degrees) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
@@ -581,10 +582,10 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
                      robot);
   for (const double edgeSpeed : {0.5, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.sensors.seed = 7;
+    options.sensors.seed = 14;
     ASSERT_EQ(options.parameters.controller.stabilizer.edgeContactSpeed, 0.5) << "m/s: the shipped value";
     options.parameters.controller.stabilizer.edgeContactSpeed = edgeSpeed;
-    const RunSummary r = walkElastic(file, planner::CollocationMode::kCubic, options);
+    const RunSummary r = walkElastic(file, planner::CollocationMode::kQuintic, options);
     const double torso = torsoErrorDegrees(r);
     if (edgeSpeed > 0.0) {
       ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
@@ -596,24 +597,26 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
   }
 }
 
-// The planned box of missing_box 4 cm high instead of 2 (issue 30's late contact at its largest),
-// quintic, sensor seed 5: the left foot lands 4 cm low, the feet leave the ground and strike it
-// again more than once in the next second, at up to 1.8 kN. With the IMU's velocity pulled towards
-// the leg odometry's (velocity_fusion_time 0.02 s) the robot walks on within issue 30's 3 deg, and
-// the estimated CoM stays within 2 cm of the truth (the stabiliser's ZMP margin: 2 cm inside each
-// side of the 16 cm sole). With the odometry's velocity alone (0) on the ground, a foot's velocity
-// taken while it bounces carries into the estimate: 8.1 cm off and 3.8 deg (2026-12-24).
-TEST(VelocityFusionClosedLoop, TheMissing4cmBoxsBouncesDoNotLoseTheEstimate) {
+// The planned box of missing_box 5 cm high instead of 2 (late contact beyond issue 30's 4 cm),
+// quintic, sensor seed 4: the left foot lands 5 cm low at 3.67 s, and in the next second the feet
+// leave the ground three times (40-64 ms each) and strike it again at up to 2.6 kN. With the IMU's
+// velocity pulled towards the leg odometry's (velocity_fusion_time 0.02 s) the robot walks on
+// within issue 30's 3 deg (2.54), and the estimated CoM stays within 2 cm of the truth (the
+// stabiliser's ZMP margin: 2 cm inside each side of the 16 cm sole; 14.8 mm). With the odometry's
+// velocity alone (0) on the ground, a foot's velocity taken while it bounces carries into the
+// estimate: 10.1 cm off and 4.2 deg (2026-12-25, own yaw and GroundFrame; on earlier controllers the
+// 4 cm box, seed 5, showed the same, and with them that run keeps the estimate either way).
+TEST(VelocityFusionClosedLoop, TheMissing5cmBoxsBouncesDoNotLoseTheEstimate) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
       editedScenario("missing_box",
-                     {{"z: 0.02, duration", "z: 0.04, duration"},
+                     {{"z: 0.02, duration", "z: 0.05, duration"},
                       {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
-                       "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}},
+                       "center: [1.05, 0.12, 0.025], size: [0.40, 0.24, 0.05], error: [0, 0, -0.05]"}},
                      robot);
   for (const double tau : {0.02, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.sensors.seed = 5;
+    options.sensors.seed = 4;
     ASSERT_EQ(options.parameters.controller.estimator.velocityFusionTime, 0.02) << "s: the shipped value";
     options.parameters.controller.estimator.velocityFusionTime = tau;
     const RunSummary r = walkElastic(file, planner::CollocationMode::kQuintic, options);

@@ -366,9 +366,11 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
 }
 
 // The anchor is the first-order filter of the load-weighted offsets, position and yaw: after 10
-// time constants within 1e-4 of its input (e^-10 = 4.5e-5); a swing foot lets go of both.
+// time constants within 1e-4 of its input (e^-10 = 4.5e-5); a swing foot lets go of both. (The
+// load-weighted yaw for the feet; each foot's own: the next test.)
 TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   StabilizerParameters k;
+  k.anchorOwnYaw = false;
   PlanAnchor a(k);
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d(0.02, 0.0), Eigen::Vector2d(0.02, 0.0)};
   const std::array<double, 2> yaw = {0.01, 0.03};  // rad: the right foot has twisted more
@@ -388,9 +390,9 @@ TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   EXPECT_EQ(unloaded.yaw(), 0.0) << "nothing to anchor to without load";
 }
 
-// A foot that lands at its planned yaw beside a stance foot twisted by 10 deg: the shipped anchor
+// A foot that lands at its planned yaw beside a stance foot twisted by 10 deg: the load-weighted yaw
 // turns it by the stance foot's twist as soon as the plan has it in contact (what made the missing
-// 4 cm box's quintic seed 8 hit the other toe with its heel); with anchorOwnYaw it keeps its own yaw
+// 4 cm box's quintic seed 8 hit the other toe with its heel); with anchorOwnYaw (LOLA's) it keeps its own yaw
 // through the double support, and the twisted foot keeps its.
 TEST(PlanAnchor, WithItsOwnYawALandedFootIsNotTurnedByATwistedOne) {
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
@@ -414,6 +416,74 @@ TEST(PlanAnchor, WithItsOwnYawALandedFootIsNotTurnedByATwistedOne) {
     } else {
       EXPECT_NEAR(largest, twist, 1e-4 * twist) << "rad: turned at once by the other's twist";
     }
+  }
+}
+
+// GroundFrame's scene: the left foot stands on the floor (plan 0), the right one lands late on a
+// platform the plan has at 12.5 cm and the world at 10.5 cm. Its search stopped with the target
+// 14 mm above the foot (plan + offset = 11.9 cm), so it stands 14 mm below the ground it believes.
+GroundFrame::Foot groundFoot(double planned, double offset, double lowest, bool plannedContact, bool contact,
+                             double foothold = 0.0) {
+  GroundFrame::Foot x;
+  x.planned = planned, x.offset = offset, x.lowest = lowest, x.foothold = foothold;
+  x.plannedContact = plannedContact, x.flat = true, x.contact = contact;
+  return x;
+}
+
+// Belief: the landed foot is measured from the other once both have been in contact for the settle
+// time; an error beyond the deadband becomes delta, one within it does not, and delta goes when the
+// foot lifts off. Off (deadband 0), nothing moves.
+TEST(GroundFrame, ALandedFootIsMeasuredFromTheOtherBeyondTheDeadband) {
+  StabilizerParameters k;
+  k.groundDeadband = 0.005;
+  const double dt = 0.001;
+  for (const double below : {0.014, 0.003}) {  // m under the ground the right foot believes
+    GroundFrame g(k);
+    const auto left = groundFoot(0.0, 0.0, 0.0, true, true);
+    g.update({left, groundFoot(0.125, 0.0, 0.2, false, false)}, 0.0, dt);  // the right foot swings
+    for (int i = 0; i < 40; ++i) g.update({left, groundFoot(0.125, -0.006, 0.119 - below, true, true)}, 0.5, dt);
+    EXPECT_EQ(g.error(1), 0.0) << "not before the settle time (40 ms < 50 ms)";
+    for (int i = 0; i < 20; ++i) g.update({left, groundFoot(0.125, -0.006, 0.119 - below, true, true)}, 0.5, dt);
+    EXPECT_NEAR(g.error(1), below > k.groundDeadband ? -below : 0.0, 1e-12) << "m";
+    g.update({left, groundFoot(0.125, -0.006, 0.2, false, false)}, 1.0, dt);
+    EXPECT_EQ(g.error(1), 0.0) << "lifted off";
+  }
+  k.groundDeadband = 0.0;
+  GroundFrame off(k);
+  const auto left = groundFoot(0.0, 0.0, 0.0, true, true);
+  off.update({left, groundFoot(0.125, 0.0, 0.2, false, false)}, 0.0, dt);
+  for (int i = 0; i < 100; ++i) off.update({left, groundFoot(0.125, -0.006, 0.105, true, true)}, 0.5, dt);
+  EXPECT_EQ(off.error(1), 0.0);
+  EXPECT_EQ(off.foot(0), 0.0);
+}
+
+// Frame: with the right foot standing 14 mm below its belief, a left foot swinging to other ground
+// (the floor, 12.5 cm below the stance foot's planned ground) is raised by those 14 mm, so it lands
+// at its planned height in the world, with the swing's time constant; one swinging to the stance
+// foot's level lands as that foot stands (no shift). The CoM's shift follows the feet's, by the
+// plan's shares, filtered.
+TEST(GroundFrame, ASwingFootToOtherGroundAimsAtItsPlannedHeightInTheWorld) {
+  StabilizerParameters k;
+  k.groundDeadband = 0.005;
+  const double dt = 0.001, below = 0.014;
+  for (const double foothold : {0.0, 0.125}) {
+    GroundFrame g(k);
+    const auto left = groundFoot(0.0, 0.0, 0.0, true, true);
+    g.update({left, groundFoot(0.125, 0.0, 0.2, false, false)}, 0.0, dt);
+    for (int i = 0; i < 100; ++i) g.update({left, groundFoot(0.125, -0.006, 0.119 - below, true, true)}, 0.5, dt);
+    ASSERT_NEAR(g.error(1), -below, 1e-12);
+    const auto right = groundFoot(0.125, -0.006, 0.119 - below, true, true);
+    const int n = 1000;  // 1 s = 5 swing time constants, the left foot in the air
+    for (int i = 0; i < n; ++i) g.update({groundFoot(0.05, 0.0, 0.05, false, false, foothold), right}, 0.0, dt);
+    const double decay = std::pow(1.0 - dt / k.swingAnchorTime, n);
+    EXPECT_NEAR(g.foot(0), foothold == 0.0 ? below * (1.0 - decay) : 0.0, 1e-12) << "m";
+    EXPECT_EQ(g.foot(1), 0.0) << "the stance foot keeps its shift";
+    EXPECT_NEAR(g.com(), 0.0, 1e-12) << "the CoM with the stance foot";
+    const double shifted = g.foot(0);
+    for (int i = 0; i < 3000; ++i)
+      g.update({groundFoot(0.0, 0.0, 0.0, true, true), right}, 1.0, dt);  // all on the left
+    EXPECT_NEAR(g.com(), shifted, 1e-4 * below + 1e-15) << "m: the CoM moved with the foot that carries it";
+    EXPECT_EQ(g.foot(0), shifted) << "a foot on the ground keeps its shift";
   }
 }
 

@@ -173,5 +173,59 @@ TEST(ReplanningClosedLoop, TheBelievedGroundBesideTheWorlds) {
   }
 }
 
+// Issue 30, item 2 (GroundFrame): the paper's platform 2 cm lower than planned (cubic and quintic,
+// the shipped controller). A late search ends with the foot's target above it, and without the
+// measurement from the other foot the robot believed the top at the plan's 12.5 cm (20 mm off) all
+// the way along it. Now every standing foot's belief is within 3 mm of the world's ground under it
+// (the nominal leg kinematics against the elastic robot, chained over the platform's footholds)
+// from the first measurement on, on the platform and on the floor after it; and the two feet step
+// down no harder than flat_10_steps' feet land (its largest F/T normal force; without the frame
+// the first step down's was 1.1 times it, with the own yaw anchor 3.3 times).
+TEST(ReplanningClosedLoop, OnAPlatformLowerThanPlannedTheBeliefFollowsTheWorld) {
+  const Fixture f;
+  auto largestForce = [](double from, double to, double& largest) {
+    return [from, to, &largest](const StepRecord& r) {
+      if (r.plan->t < from || r.plan->t > to) return;
+      for (const controllers::FootReading& foot : r.readings->feet) largest = std::max(largest, foot.force.z());
+    };
+  };
+  double flat = 0.0;
+  ClosedLoopOptions o = f.options;
+  o.onStep = largestForce(0.0, 1e9, flat);
+  ASSERT_FALSE(f.run(f.scenario("flat_10_steps"), false, o).fall.fallen());
+  for (const planner::CollocationMode mode : {planner::CollocationMode::kCubic, planner::CollocationMode::kQuintic}) {
+    config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/platform_12_5cm.yaml", f.robot);
+    file.world.terrain[0].center.z() -= 0.02;
+    planner::PlannerOptions p;
+    p.collocation = mode;
+    const planner::WalkingPattern pattern = planner::planWalkingPattern(file.plan, f.robot, p);
+    Simulation sim(kRoot + "/models/lola/lola_elastic.xml", file.world, {}, robotStart(file.plan));
+    double worst = 0.0, worstTime = 0.0, stepDown = 0.0;
+    int onPlatform = 0;
+    const auto force = largestForce(8.8, 10.4, stepDown);  // the plan's two steps down: 8.4-9.1 s, 9.4-10.1 s
+    o.onStep = [&](const StepRecord& r) {
+      force(r);
+      if (r.plan->doubleSupport || r.plan->t < 4.8) return;  // single support, after the first landing on top
+      for (int side = 0; side < 2; ++side) {
+        const bool left = side == 0;
+        if (!(left ? r.plan->left : r.plan->right).inContact) continue;
+        const Eigen::Vector3d sole = r.simulation->soleCenter(left ? planner::Side::kLeft : planner::Side::kRight);
+        const double world = groundHeight(r.simulation->world(), sole.x(), sole.y());
+        const double e = std::abs(r.controller->believedGround()[side] - world);
+        if (e > worst) worst = e, worstTime = r.plan->t;
+        onPlatform += world > 0.1;
+      }
+    };
+    const RunSummary r = runClosedLoop(pattern, f.robot, sim, o);
+    ASSERT_FALSE(r.fall.fallen()) << r.fall.detail;
+    EXPECT_GT(onPlatform, 2000) << "ticks standing on the platform";
+    EXPECT_LT(worst, 0.003) << "m, at " << worstTime << " s";
+    EXPECT_LT(stepDown, flat) << "N";
+    RecordProperty(std::string(mode == planner::CollocationMode::kCubic ? "cubic" : "quintic") + "_step_down_N",
+                   std::to_string(stepDown));
+  }
+  RecordProperty("flat_landing_N", std::to_string(flat));
+}
+
 }  // namespace
 }  // namespace wpg::sim

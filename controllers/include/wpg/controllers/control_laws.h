@@ -164,7 +164,7 @@ class TouchdownControl {
 /// while the feet carry load. A swing foot lets go of them with swingAnchorTime on its way, so that it lands on
 /// its foothold in the world, at its yaw (terrain edges are there), not where the anchor would put
 /// it: the drift of a step does not carry over to the next.
-/// With ownYaw (a study, off for LOLA) each foot in planned contact turns with its own filtered yaw
+/// With ownYaw (LOLA's, since GroundFrame) each foot in planned contact turns with its own filtered yaw
 /// offset psi_f instead of psi: a foot that lands at its planned yaw beside a stance foot twisted
 /// by 10 deg is then not turned by the other's twist at its touchdown (with psi its heel hit the
 /// other's toe). psi_f needs no contact foot to be turned away from the yaw it has.
@@ -187,6 +187,58 @@ class PlanAnchor {
   std::array<Eigen::Vector2d, 2> footAnchor_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double yaw_ = 0.0;
   std::array<double, 2> footYaw_ = {0.0, 0.0};
+};
+
+/// The ground a landed foot stands on, corrected from the leg kinematics, and the swing foot's aim.
+/// A late foot's search ends when it touches, and a foot running ahead of its target touches
+/// while the target is still above it (by 11-15 mm after a 2 cm late landing): the foot then stands
+/// on ground lower than it believes (plan + touchdown offset), and the IK's targets lie above the
+/// real feet. A swing foot placed from them lands that much lower in the world: on the same ground
+/// that is right (the ground found continues), but a planned step down to other ground becomes an
+/// early strike. So:
+/// - Belief: once per stance, when both feet are in contact and the landed foot f has been flat
+///   in the plan for settleTime, f is measured from the other foot o: m = b_o + (z_f - z_o), z the
+///   lowest points of the estimated soles (a trailing toe's tip), b = plan + offset + delta the
+///   believed ground (o's from when it was last flat). If |m - (plan_f + offset_f)| > groundDeadband,
+///   delta_f = m - (plan_f + offset_f), else 0: the few mm per step that chaining gathers on flat
+///   ground do not creep in. delta_f = 0 again when f lifts off.
+/// - Frame: the targets of the feet in planned contact lie e = sum_f s_f (c_f - delta_f) above the
+///   ground they believe (s_f the plan's load shares, c_f each foot's target height shift). A swing foot
+///   whose foothold the plan has more than groundDeadband above or below the stance foot's ground
+///   moves c_f to e with swingAnchorTime: it lands at its planned height in the world. Otherwise
+///   c_f goes to the stance foot's c: it lands as the stance foot stands. A foot on the ground
+///   keeps its c_f; the CoM target moves by sum_f s_f c_f (filtered with anchorTime), with the feet
+///   that carry it.
+///   groundDeadband 0: off (c = delta = 0).
+class GroundFrame {
+ public:
+  /// One foot's inputs, in the plan's frame [m, N].
+  struct Foot {
+    double planned = 0.0;   ///< the plan's sole height
+    double offset = 0.0;    ///< its touchdown offset (TouchdownControl)
+    double lowest = 0.0;    ///< the estimated sole's lowest point (lowestSolePoint)
+    double foothold = 0.0;  ///< a swing foot's next planned touchdown height
+    bool plannedContact = false, flat = false, contact = false;  ///< flat: phi_F = phi_T = 0 in the plan
+  };
+  explicit GroundFrame(const StabilizerParameters& k)
+      : deadband_(k.groundDeadband),
+        swingTime_(k.swingAnchorTime),
+        settleTime_(k.groundSettleTime),
+        comTime_(k.anchorTime) {}
+  /// leftShare: the plan's load share of the left foot (distributeZmp). dt [s].
+  void update(const std::array<Foot, 2>& feet, double leftShare, double dt);
+  double error(int f) const { return delta_[f]; }  ///< delta_f, the believed ground's correction [m]
+  double foot(int f) const { return shift_[f]; }   ///< c_f, foot f's target height shift [m]
+  double com() const { return com_; }              ///< the CoM target's height shift [m]
+
+ private:
+  void measure(const std::array<Foot, 2>& feet, double dt);
+
+  double deadband_, swingTime_, settleTime_, comTime_;
+  std::array<double, 2> delta_ = {0.0, 0.0}, shift_ = {0.0, 0.0}, settled_ = {0.0, 0.0};
+  std::array<double, 2> ground_ = {0.0, 0.0}, plannedGround_ = {0.0, 0.0};  // when last flat in planned contact
+  std::array<bool, 2> measured_ = {true, true};  // this stance's measurement taken (none before a first swing)
+  double frame_ = 0.0, com_ = 0.0;
 };
 
 }  // namespace wpg::controllers

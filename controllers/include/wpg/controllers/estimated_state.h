@@ -4,6 +4,7 @@
 // the feet where the plan starts). SI units.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -18,7 +19,8 @@ struct Wrench {
 
 /// One foot as the controller sees it.
 struct FootState {
-  Eigen::Vector3d sole = Eigen::Vector3d::Zero();                   ///< centre of the sole [m]
+  Eigen::Vector3d sole = Eigen::Vector3d::Zero();    ///< centre of the sole [m]
+  Eigen::Vector3d toeTip = Eigen::Vector3d::Zero();  ///< the toe segment's front end on its sole plane [m]
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< heel segment in the world
   Wrench wrench;                                  ///< F/T reading in the world frame, about the sensor's origin
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< CoM of the part below the sensor (nominal) [m]
@@ -59,6 +61,10 @@ std::optional<Eigen::Vector2d> zmpFromFootWrenches(const std::array<Wrench, 2>& 
 
 /// The same for the estimated state.
 std::optional<Eigen::Vector2d> estimatedZmp(const EstimatedState& s, double gravity, double height);
+
+/// The lowest of a foot's sole centre and its toe tip [m]: on the ground under a foot flat on it
+/// and under one rolling on its toe (toe-off).
+inline double lowestSolePoint(const FootState& foot) { return std::min(foot.sole.z(), foot.toeTip.z()); }
 
 /// Foot f's sole height [m] measured from the other foot o, whose ground is at `otherGround` [m]:
 ///   otherGround + (z_f - z_o)

@@ -55,7 +55,10 @@ struct IkParameters {
 /// | anchorTime      | s           | filter of the re-anchoring to the estimated feet, position and yaw (0: off) |
 /// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
 /// | anchorOwnYaw    | -           | a foot on the ground turns with its own yaw offset, not |
-/// |                 |             | the load-weighted one (a study, off for LOLA; PlanAnchor) |
+/// |                 |             | the load-weighted one (PlanAnchor)                  |
+/// | groundDeadband  | m           | a landed foot's ground measured from the other foot further off |
+/// |                 |             | its believed one corrects the belief; swing feet aim by it (0: off; GroundFrame) |
+/// | groundSettleTime | s          | both feet in contact and flat this long before that measurement |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;
   double torsoRateGain = 0.02;
@@ -77,7 +80,9 @@ struct StabilizerParameters {
   double minLoad = 50.0;
   double anchorTime = 0.3;
   double swingAnchorTime = 0.2;
-  bool anchorOwnYaw = false;
+  bool anchorOwnYaw = true;
+  double groundDeadband = 0.005;
+  double groundSettleTime = 0.05;
 };
 
 /// State estimation from the sensor readings (state_estimator.h).

@@ -9,7 +9,8 @@
 //   6. early and late contact: a foot stops where it touches early, goes on down when late, and
 //      the CoM follows the ground its feet found (TouchdownControl, updateTouchdown), until a
 //      replan from the landed foothold takes the offset over (footholdMoved);
-//   7. re-anchoring of the plan to the estimated feet (PlanAnchor);
+//   7. re-anchoring of the plan to the estimated feet (PlanAnchor), and in height to the ground
+//      the landed feet were measured on (GroundFrame);
 //   8. CoM-ZMP feedback on the CoM target (ComZmpFeedback).
 // Gains and bounds: StabilizerParameters (parameters.h).
 
@@ -41,10 +42,15 @@ class Stabilizer {
   const std::optional<Eigen::Vector2d>& measuredZmp() const { return measuredZmp_; }
   /// A foot's early/late contact height offset dz [m] (0 left, 1 right).
   double touchdownOffset(int foot) const { return touchdown_[foot].offset(); }
+  /// The ground foot `foot` is believed to stand on, beyond its plan's and its touchdown offset:
+  /// measured from the other foot once it landed (GroundFrame) [m].
+  double groundError(int foot) const { return ground_.error(foot); }
   /// From this tick on the plan has foot `foot` dz [m] higher (a replan from where it landed,
   /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
   /// share of it the offset had lifted, replanWalkingPattern).
   void footholdMoved(int foot, double dz);
+  /// Foot `foot`'s next planned touchdown is at height z [m] (set at its lift-off; GroundFrame).
+  void setFoothold(int foot, double z) { foothold_[foot] = z; }
   /// From the next update on, the CoM follows the lower of the grounds its feet found, not their
   /// load-weighted mean: standing on two levels after a stop at a blocked foot (trip_stop.h), where
   /// the lower leg limits the height, as Stage 3.2's bounds do in a plan.
@@ -55,6 +61,9 @@ class Stabilizer {
   /// load-weighted mean of them.
   void updateTouchdown(const planner::PatternSample& sample, const EstimatedState& state, double dt,
                        IkTargets& targets);
+  /// Step 7's heights: the feet's and the CoM's shifts from the ground the landed feet were
+  /// measured on (GroundFrame).
+  void updateGround(const planner::PatternSample& sample, const EstimatedState& state, double dt, IkTargets& targets);
 
   const planner::RobotParameters& robot_;
   StabilizerParameters k_;
@@ -64,6 +73,8 @@ class Stabilizer {
   std::array<LandingControl, 2> landing_;
   std::array<TouchdownControl, 2> touchdown_;
   PlanAnchor anchor_;
+  GroundFrame ground_;
+  std::array<double, 2> foothold_ = {0.0, 0.0};
   ComZmpFeedback comZmp_;
   ZmpDistribution distribution_;
   std::optional<Eigen::Vector2d> measuredZmp_;

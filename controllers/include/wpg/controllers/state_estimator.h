@@ -64,7 +64,7 @@ class StateEstimator {
 
  private:
   struct FootIds {
-    int body = -1, toe = -1, sole = -1, ft = -1;
+    int body = -1, toe = -1, sole = -1, tip = -1, ft = -1;
     std::array<int, 4> switches{};
     Eigen::Vector3d toeOffset = Eigen::Vector3d::Zero();  // toe joint in the foot body frame [m]
     double soleHeight = 0.0;                              // sole plane in the F/T frame (z) [m]

@@ -82,6 +82,7 @@ class WalkingController {
   IkTargets start_, initial_, targets_;
   JointCommands commands_;
   std::array<bool, 2> swung_ = {false, false};  // the foot has been in the air since the start
+  std::array<bool, 2> inAir_ = {false, false};  // the plan had it in the air last tick
   std::array<long, 2> settled_ = {0, 0};        // ticks both feet in contact, this one landed
   std::array<std::optional<double>, 2> landed_;
   std::array<double, 2> believed_ = {0.0, 0.0};
