@@ -484,17 +484,19 @@ TorsoHeight planTorsoHeightWithinLimits(const FootMotion& feet, const Horizontal
     }
     result.controlValues.push_back(value);
   }
-  // The start is the standing pose (or the given start state), the end the standing pose within
-  // the end's limits (feet at different heights may not allow z_t,des there); between them the
+  // The start is the standing pose (or the given start state), the end the standing pose, each
+  // within its limits (feet at different heights may not allow z_t,des there: a walk on from
+  // standing with one foot on a platform); between them the
   // change between neighbours is limited so that the torso never needs to fall faster than under
   // gravity between control points, looking ahead to the limits (limitChangeWithinBands).
-  result.controlValues.front() = start ? start->value : z_t_des.evaluate(0.0);
-  result.controlValues.back() = z_t_des.evaluate(T);
   const std::size_t n = result.controlValues.size() - 1;
-  if (!result.overlapping[n]) {
-    result.controlValues.back() = std::clamp(result.controlValues.back(), result.zMin[n] + robot.torsoHeightSafety,
-                                             result.zMax[n] - robot.torsoHeightSafety);
-  }
+  auto standing = [&](std::size_t k, double z) {
+    return result.overlapping[k]
+               ? z
+               : std::clamp(z, result.zMin[k] + robot.torsoHeightSafety, result.zMax[k] - robot.torsoHeightSafety);
+  };
+  result.controlValues.front() = start ? start->value : standing(0, z_t_des.evaluate(0.0));
+  result.controlValues.back() = standing(n, z_t_des.evaluate(T));
   limitChangeWithinBands(result, robot.torsoHeightSafety, 0.5 * robot.gravity * dt * dt);
   // After a moving start (a replan) the first 0.3 s keep their values: the start's z'' fixes the
   // bend there, and Stage 4 never splits the first knot interval after such a start.

@@ -178,6 +178,22 @@ Scenario withMovedBoxes(const Scenario& scenario, const std::vector<MovedBox>& m
   return known;
 }
 
+Scenario walkOnInput(const Scenario& scenario, std::size_t k, const FootPose& left, const FootPose& right,
+                     const std::vector<MovedBox>& moves) {
+  if (needsReplanning(scenario)) {
+    throw InvalidArgumentError("walkOnInput: the walk's steps are not fixed (events, a command or a horizon)");
+  }
+  if (k >= scenario.steps.size()) {
+    throw InvalidArgumentError("walkOnInput: no step left from step " + std::to_string(k) + " of " +
+                               std::to_string(scenario.steps.size()));
+  }
+  Scenario rest = withMovedBoxes(scenario, moves);
+  rest.steps.erase(rest.steps.begin(), rest.steps.begin() + static_cast<std::ptrdiff_t>(k));
+  rest.startLeft = left;
+  rest.startRight = right;
+  return rest;
+}
+
 bool needsReplanning(const Scenario& scenario) {
   return !scenario.events.empty() || scenario.command.active() || scenario.horizon > 0;
 }

@@ -132,6 +132,43 @@ WalkingPattern trimmedBefore(const WalkingPattern& p, double t) {
 
 namespace {
 
+std::vector<double> shifted(std::vector<double> times, double dt) {
+  for (double& t : times) t += dt;
+  return times;
+}
+
+FootTrajectory shiftedFoot(const FootTrajectory& f, double dt) {
+  return {shiftedInTime(f.x, dt),   shiftedInTime(f.y, dt),     shiftedInTime(f.z, dt),
+          shiftedInTime(f.yaw, dt), shiftedInTime(f.phi_F, dt), shiftedInTime(f.phi_T, dt)};
+}
+
+}  // namespace
+
+WalkingPattern shiftedInTime(const WalkingPattern& p, double dt) {
+  if (!std::isfinite(dt)) throw InvalidArgumentError("shiftedInTime: dt is not finite");
+  FootMotion feet = p.feet();
+  feet.left = shiftedFoot(feet.left, dt), feet.right = shiftedFoot(feet.right, dt);
+  feet.stepTimes = shifted(feet.stepTimes, dt);
+  for (SupportPhase& phase : feet.phases) phase.start += dt, phase.end += dt;
+  for (FootholdCorrection& c : feet.corrections) c.t += dt;
+  feet.endTime += dt;
+  ZmpPlan zmp = p.zmp();
+  zmp.x = shiftedInTime(zmp.x, dt), zmp.y = shiftedInTime(zmp.y, dt), zmp.z = shiftedInTime(zmp.z, dt);
+  zmp.controlTimes = shifted(zmp.controlTimes, dt);
+  TorsoHeight height = p.torsoHeight();
+  height.z_t = shiftedInTime(height.z_t, dt);
+  height.controlTimes = shifted(height.controlTimes, dt);
+  HorizontalMotion horizontal = p.horizontal();
+  horizontal.x_t = shiftedInTime(horizontal.x_t, dt), horizontal.y_t = shiftedInTime(horizontal.y_t, dt);
+  horizontal.knots = shifted(horizontal.knots, dt);
+  std::array<PiecewisePolynomial, 3> com{shiftedInTime(p.com(0), dt), shiftedInTime(p.com(1), dt),
+                                         shiftedInTime(p.com(2), dt)};
+  return WalkingPattern(std::move(feet), std::move(zmp), std::move(height), std::move(horizontal), std::move(com),
+                        p.stageTimes(), p.torsoLean());
+}
+
+namespace {
+
 /// The support phase under way at t (the last one from its end on).
 std::size_t phaseIndex(const FootMotion& feet, double t) {
   const auto it = std::upper_bound(feet.phases.begin(), feet.phases.end(), t,

@@ -8,6 +8,7 @@
 #include "planner/scenario_fixtures.h"
 #include "planner/spline_checks.h"
 #include "wpg/error.h"
+#include "wpg/planner/walking_pattern.h"
 
 namespace wpg::planner {
 namespace {
@@ -264,6 +265,26 @@ TEST(PlanTorsoHeightWithinLimits, UnevenEndsAndDropsStayWithinTheLimits) {
       EXPECT_LE(h.controlValues[k], h.zMax[k] - robot.torsoHeightSafety + 1e-12) << "walk " << w << " k " << k;
     }
   }
+}
+
+// A walk that starts standing on uneven footholds (the walk on after a stop with one foot on an
+// unannounced 12.7 cm platform, controllers/trip_stop.h): the start's control point too lies within
+// [z_t,min + safety, z_t,max - safety], and the plan stays consistent with its model (eq. 4 within
+// kModelZmpTolerance every 1 ms). Before the start's projection z_t began at z_t,des: on this walk
+// 47 mm above z_t,max - safety, the model ZMP 8.4 m off the plan's and outside the support polygon
+// (the walk on of scenarios/unknown_platform.yaml began 126 mm above z_t,max).
+TEST(PlanTorsoHeightWithinLimits, AStartOnUnevenFootholdsStaysWithinTheLimits) {
+  const RobotParameters robot = lolaParameters();
+  Scenario s = testing::straightWalk(
+      {{Side::kLeft, {0.6, 0.1, 0.127}}, {Side::kRight, {0.9, -0.1, 0.127}}, {Side::kLeft, {1.2, 0.1, 0.127}}});
+  s.startRight.position = {0.3, -0.1, 0.127};
+  const TorsoHeight h = torsoHeightOf(s, robot);
+  ASSERT_FALSE(h.overlapping[0]);
+  EXPECT_GE(h.controlValues[0], h.zMin[0] + robot.torsoHeightSafety - 1e-12);
+  EXPECT_LE(h.controlValues[0], h.zMax[0] - robot.torsoHeightSafety + 1e-12);
+  const ModelZmpCheck check = checkModelZmp(planWalkingPattern(s, robot, {}), robot, 0.001);
+  EXPECT_LT(check.maxDeviation, kModelZmpTolerance) << "m at " << check.timeOfMax << " s";
+  EXPECT_FALSE(check.leavesSupport);
 }
 
 // Stage 3.2 does not ring stepping down: on walks down one step of 5, 10 and 15 cm and down two

@@ -132,5 +132,35 @@ TEST(WithMovedBoxes, RaisesTheBoxAndTheLaterStepsOnItsTop) {
   EXPECT_THROW(withMovedBoxes(s, {{1, 0.03, 0}}), InvalidArgumentError);
 }
 
+// The walk on after a stop in front of step k: the steps from k on, from standing where the feet
+// are, the box under the stopped foot moved with the later steps on its top; refused for a walk
+// whose steps are not fixed or when no step is left.
+TEST(WalkOnInput, IsTheRestOfTheWalkFromTheFeetWithTheFoundBox) {
+  Scenario s;
+  s.terrain.push_back({"platform", Eigen::Vector3d(1.8, 0.0, -0.0625), Eigen::Vector3d(1.2, 1.2, 0.125)});
+  auto step = [](Side side, double x) {
+    Step st;
+    st.side = side;
+    st.target.position = Eigen::Vector3d(x, side == Side::kLeft ? 0.1 : -0.1, 0.0);
+    st.duration = 0.8;
+    return st;
+  };
+  s.steps = {step(Side::kRight, 0.75), step(Side::kLeft, 1.05), step(Side::kRight, 1.35), step(Side::kLeft, 1.65),
+             step(Side::kRight, 2.55)};
+  const FootPose left{Eigen::Vector3d(1.05, 0.1, 0.0), 0.01}, right{Eigen::Vector3d(1.35, -0.1, 0.127), -0.02};
+  const Scenario rest = walkOnInput(s, 3, left, right, {{0, 0.127, 3}});
+  ASSERT_EQ(rest.steps.size(), 2u);
+  EXPECT_EQ(rest.steps[0].side, Side::kLeft);
+  EXPECT_DOUBLE_EQ(rest.steps[0].target.position.z(), 0.127);  // on the top: raised with it
+  EXPECT_DOUBLE_EQ(rest.steps[1].target.position.z(), 0.0);    // beyond its far edge: the floor
+  EXPECT_DOUBLE_EQ(rest.terrain[0].top(), 0.127);
+  EXPECT_EQ(rest.startLeft.position, left.position);
+  EXPECT_EQ(rest.startRight.yaw, right.yaw);
+  EXPECT_THROW(walkOnInput(s, 5, left, right, {}), InvalidArgumentError);
+  Scenario commanded = s;
+  commanded.horizon = 2;
+  EXPECT_THROW(walkOnInput(commanded, 3, left, right, {}), InvalidArgumentError);
+}
+
 }  // namespace
 }  // namespace wpg::planner

@@ -76,6 +76,37 @@ TEST(ReplanWalkingPattern, TheSameStepsGiveTheSamePlanAndAC2Splice) {
 // errors; the per-step records (step times, heuristics, phases, support polygons, ZMP control
 // points) start at the step and phase under way at t and keep the walk's step indices; a replan of
 // the trimmed pattern is the replan of the whole one from t on (1e-12 m), one before it an error.
+TEST(ShiftedInTime, IsThePatternDtLaterInEveryTrajectoryAndRecord) {
+  const RobotParameters robot = lolaParameters();
+  const WalkingPattern whole = planWalkingPattern(testing::randomScenario(3, 6), robot, {});
+  const double dt = 5.4321;  // [s]
+  const WalkingPattern later = shiftedInTime(whole, dt);
+  EXPECT_DOUBLE_EQ(later.startTime(), whole.startTime() + dt);
+  EXPECT_DOUBLE_EQ(later.endTime(), whole.endTime() + dt);
+  for (double u = 0.0; u <= whole.endTime(); u += 0.0137) {
+    const PatternSample a = later.sample(u + dt), b = whole.sample(u);
+    // The same polynomials at the same local times: equal up to the rounding of u + dt - t_i.
+    EXPECT_LT((a.com.position - b.com.position).norm(), 1e-9) << u;
+    EXPECT_LT((a.com.velocity - b.com.velocity).norm(), 1e-8) << u;
+    EXPECT_LT((a.zmp - b.zmp).norm(), 1e-9) << u;
+    EXPECT_LT((a.left.motion.position - b.left.motion.position).norm(), 1e-9) << u;
+    EXPECT_LT((a.right.motion.position - b.right.motion.position).norm(), 1e-9) << u;
+    EXPECT_LT(a.torsoOrientation.angularDistance(b.torsoOrientation), 1e-9) << u;
+    EXPECT_EQ(a.left.inContact, b.left.inContact) << u;
+    EXPECT_EQ(a.stance, b.stance) << u;
+  }
+  const FootMotion &f = later.feet(), &g = whole.feet();
+  ASSERT_EQ(f.stepTimes.size(), g.stepTimes.size());
+  for (std::size_t k = 0; k < g.stepTimes.size(); ++k) EXPECT_DOUBLE_EQ(f.stepTimes[k], g.stepTimes[k] + dt);
+  ASSERT_EQ(f.phases.size(), g.phases.size());
+  EXPECT_DOUBLE_EQ(f.phases.back().start, g.phases.back().start + dt);
+  EXPECT_DOUBLE_EQ(later.zmp().controlTimes.back(), whole.zmp().controlTimes.back() + dt);
+  EXPECT_DOUBLE_EQ(later.torsoHeight().controlTimes.front(), whole.torsoHeight().controlTimes.front() + dt);
+  EXPECT_DOUBLE_EQ(later.horizontal().knots.back(), whole.horizontal().knots.back() + dt);
+  EXPECT_THROW(later.sample(dt - 0.01), InvalidArgumentError);
+  EXPECT_THROW(shiftedInTime(whole, std::nan("")), InvalidArgumentError);
+}
+
 TEST(TrimmedBefore, KeepsThePatternFromTOnAndForgetsThePast) {
   const RobotParameters robot = lolaParameters();
   const Scenario s = testing::randomScenario(7, 12);

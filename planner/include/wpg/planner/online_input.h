@@ -61,6 +61,13 @@ struct MovedBox {
 /// the box's top raised with it.
 Scenario withMovedBoxes(const Scenario& scenario, const std::vector<MovedBox>& moves);
 
+/// The rest of a walk of fixed steps after a stop in front of its step k (the walk on,
+/// controllers/trip_stop.h): `scenario` as withMovedBoxes(scenario, moves) knows it, from standing at
+/// `left`, `right`, with its steps k, k+1, ... InvalidArgumentError when the walk's steps are not
+/// fixed (events, a command or a horizon: needsReplanning) or none is left from k on.
+Scenario walkOnInput(const Scenario& scenario, std::size_t k, const FootPose& left, const FootPose& right,
+                     const std::vector<MovedBox>& moves);
+
 /// Whether the walk needs the WPG online: it has events, a command or a receding horizon.
 bool needsReplanning(const Scenario& scenario);
 

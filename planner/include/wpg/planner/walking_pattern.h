@@ -173,6 +173,11 @@ class WalkingPattern {
 /// time independent of the walk's length (online_planner.h).
 WalkingPattern trimmedBefore(const WalkingPattern& pattern, double t);
 
+/// The pattern p(t - dt): every trajectory, step time, phase, control point time, knot and
+/// foothold correction moved by dt [s] (finite; InvalidArgumentError otherwise). A walk planned
+/// from standing to start at plan time dt (the walk on after a stop, trip_stop.h).
+WalkingPattern shiftedInTime(const WalkingPattern& pattern, double dt);
+
 /// Samples the pattern every dt [s] (> 0; InvalidArgumentError otherwise).
 ModelZmpCheck checkModelZmp(const WalkingPattern& pattern, const RobotParameters& robot, double dt);
 
