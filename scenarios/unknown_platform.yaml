@@ -1,10 +1,12 @@
 # Unknown terrain (issue 30): flat_10_steps into the paper's 12.5 cm platform from x = 1.2 m, which
 # the plan does not know (planned flush with the floor; its error: lifts it). The 5th step's foot
 # runs into its riser mid-swing: the SIK steps it over onto the platform where the plan had its
-# foothold, stops the walk and stands, one foot up (controllers/trip_stop.h, docs/robot.md).
+# foothold, stops the walk and stands, one foot up (controllers/trip_stop.h, docs/robot.md); then it
+# walks on, the rest of the walk planned from standing with the platform where the foot found it:
+# along the top and down its far edge (WalkingController::walkOn).
 format: wpg-scenario 1
 name: unknown_platform
-description: ten steps into a 12.5 cm platform the plan does not know; the robot steps onto it and stands
+description: ten steps into a 12.5 cm platform the plan does not know; the robot steps onto it, stops, and walks on
 collocation: quintic
 step_height: 0.03          # Delta z_step, m
 final_double_support: 1.0  # standing after the last step, s
@@ -26,16 +28,16 @@ terrain:
   - {name: platform, center: [1.8, 0.0, -0.0625], size: [1.2, 1.2, 0.125], error: [0, 0, 0.125]}
 expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
   quintic:
-    max_torso_error_deg: 2.8      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 13.6    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 39.4 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.046  # ankle flexion distance to its limits
+    max_torso_error_deg: 3.3      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 24.6    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 50.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.34    # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot
   cubic:
-    max_torso_error_deg: 2.7      # |roll| and |pitch| of the IMU vs the plan
-    max_landing_error_mm: 13.7    # a landed foot vs the step as planned, from the other sole
-    max_zmp_tracking_rms_mm: 38   # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits
-    min_ankle_reserve_rad: 0.047  # ankle flexion distance to its limits
+    max_torso_error_deg: 3.3      # |roll| and |pitch| of the IMU vs the plan
+    max_landing_error_mm: 23.6    # a landed foot vs the step as planned, from the other sole
+    max_zmp_tracking_rms_mm: 50.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
+    min_knee_reserve_rad: 0.341   # knee flexion distance to its limits
+    min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot

@@ -161,7 +161,7 @@ namespace {
 
 controllers::TripParameters parseTrip(const Field& f) {
   f.onlyKeys({"enabled", "min_speed", "force", "time", "retreat", "lift", "lift_time", "over_time", "lower_speed",
-              "shift_time"});
+              "shift_time", "walk_on", "walk_on_delay", "walk_on_blend"});
   controllers::TripParameters p;
   p.enabled = f["enabled"].choice({"true", "false"}) == "true";
   p.minSpeed = f["min_speed"].number("m/s", 0.01, 10.0);
@@ -173,6 +173,9 @@ controllers::TripParameters parseTrip(const Field& f) {
   p.overTime = f["over_time"].number("s", 0.01, 10.0);
   p.lowerSpeed = f["lower_speed"].number("m/s", 0.01, 10.0);
   p.shiftTime = f["shift_time"].number("s", 0.1, 10.0);
+  p.walkOn = f["walk_on"].choice({"true", "false"}) == "true";
+  p.walkOnDelay = f["walk_on_delay"].number("s", 0.0, 10.0);
+  p.walkOnBlend = f["walk_on_blend"].number("s", 0.01, 10.0);
   return p;
 }
 

@@ -118,6 +118,11 @@ void TripStop::update(double t, const EstimatedState& state, double otherGround)
   touchdown_ = tau;
 }
 
+double TripStop::restTime() const {
+  if (!trip_) throw InvalidArgumentError("TripStop::restTime: not stopped");
+  return trip_->t + touchdown_ + p_.shiftTime;
+}
+
 planner::PatternSample TripStop::sample(double t) const {
   if (!trip_) throw InvalidArgumentError("TripStop::sample: not stopped");
   const int f = trip_->foot;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "wpg/error.h"
+#include "wpg/planner/online_input.h"
 
 namespace wpg::controllers {
 namespace {
@@ -30,6 +32,45 @@ IkTargets blend(const IkTargets& a, const IkTargets& b, double w) {
   return t;
 }
 
+/// The quintic with stationary ends at u in [0, 1] (clamped).
+double quintic(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+/// a + w (b - a) at rest, both feet down: the walk on's blend from the stop's reference to its
+/// plan's first sample (positions, the torso by SLERP, the stated load share to the plan's).
+planner::PatternSample blendSamples(const planner::PatternSample& a, const planner::PatternSample& b, double w) {
+  planner::PatternSample s = b;
+  s.t = a.t;
+  auto at = [w](const planner::PointMotion& p, const planner::PointMotion& q) {
+    planner::PointMotion m;
+    m.position = p.position + w * (q.position - p.position);
+    return m;
+  };
+  s.com = at(a.com, b.com), s.rmt = at(a.rmt, b.rmt);
+  s.zmp = a.zmp + w * (b.zmp - a.zmp);
+  for (auto [f, g, h] : {std::tuple{&s.left, &a.left, &b.left}, std::tuple{&s.right, &a.right, &b.right}}) {
+    f->motion = at(g->motion, h->motion);
+    f->orientation = g->orientation.slerp(w, h->orientation);
+    f->phi_F = 0.0, f->phi_T = 0.0, f->inContact = true;
+  }
+  s.torsoOrientation = a.torsoOrientation.slerp(w, b.torsoOrientation);
+  s.torsoAngularVelocity.setZero(), s.torsoAngularAcceleration.setZero();
+  const double left = a.loadShare.value_or(planner::leftLoadShare(a));
+  s.loadShare = left + w * (planner::leftLoadShare(b) - left);
+  s.doubleSupport = true;
+  return s;
+}
+
+/// The walk's index of the step under way at t in `pattern` (-1: its final double support).
+int stepUnderWay(const planner::WalkingPattern& pattern, double t) {
+  for (const planner::SupportPhase& phase : pattern.feet().phases) {
+    if (t < phase.end) return phase.step;
+  }
+  return -1;
+}
+
 }  // namespace
 
 IkTargets plannedTargets(const planner::PatternSample& s, bool moving) {
@@ -49,6 +90,7 @@ WalkingController::WalkingController(const std::string& modelPath, const planner
                                      const planner::RobotParameters& robot, const ControllerParameters& parameters)
     : model_(modelPath),
       pattern_(&pattern),
+      robot_(robot),
       parameters_(parameters),
       dt_(model_.get().opt.timestep),
       estimator_(model_, parameters.estimator),
@@ -92,23 +134,68 @@ const JointCommands& WalkingController::step(const SensorReadings& r) {
     sample_ = first_;
     targets_ = blend(start_, initial_, w);
   } else {
-    sample_ = pattern_->sample(std::min(planTime_, pattern_->endTime()));
-    if (trip_.detect(sample_, estimator_.state(), dt_)) {
-      trip_.begin(sample_, plannedFoothold(trip_.blockedFoot()));
-      stabilizer_.followLowerFoot();
-    }
-    if (trip_.stopped()) {
-      trip_.update(planTime_, estimator_.state(), believed_[1 - trip_.trip()->foot]);
-      sample_ = trip_.sample(planTime_);
-    }
-    targets_ = plannedTargets(sample_, trip_.stopped() || planTime_ < pattern_->endTime());
-    if (!trip_.stopped()) takeOverCorrections(planTime_ - dt_, planTime_);
+    sample_ = reference();
+    const bool stopped = trip_.stopped() && !walkedOn_;
+    targets_ = plannedTargets(sample_, stopped || planTime_ < pattern_->endTime());
+    if (!stopped) takeOverCorrections(planTime_ - dt_, planTime_);
     if (parameters_.stabilize) stabilizer_.update(sample_, estimator_.state(), dt_, targets_);
     updateLandedFootholds();
   }
   ik_->step(targets_, dt_);
   commands_.position = ik_->actuatorTargets();
   return commands_;
+}
+
+// The reference at the last tick's plan time t: the plan's; after a trip the stop's (trip_stop.h);
+// after the walk on (walkOn) the stop's blended into its plan's first sample, then that plan.
+planner::PatternSample WalkingController::reference() {
+  const double t = planTime_;
+  if (walkedOn_ && t < walkedOn_->startTime()) {
+    const double u = 1.0 - (walkedOn_->startTime() - t) / parameters_.trip.walkOnBlend;
+    return blendSamples(trip_.sample(t), walkedOn_->sample(walkedOn_->startTime()), quintic(u));
+  }
+  planner::PatternSample s = pattern_->sample(std::min(t, pattern_->endTime()));
+  if (walkedOn_) return s;
+  if (trip_.detect(s, estimator_.state(), dt_)) {
+    tripFoothold_ = plannedFoothold(trip_.blockedFoot());
+    tripStep_ = stepUnderWay(*pattern_, t);
+    trip_.begin(s, tripFoothold_);
+    stabilizer_.followLowerFoot(true);
+  }
+  if (!trip_.stopped()) return s;
+  trip_.update(t, estimator_.state(), believed_[1 - trip_.trip()->foot]);
+  s = trip_.sample(t);
+  const TripParameters& p = parameters_.trip;
+  if (p.walkOn && walkOnScenario_ && !walkOnTried_ && t >= trip_.restTime() + p.walkOnDelay) walkOn(s);
+  return s;
+}
+
+// At rest after the stop: the steps after the blocked one planned from standing where the stop's
+// reference `stop` has the feet, the planned box under the blocked foot's foothold moved to the
+// height the foot found, with the later footholds on its top (planner::walkOnInput), to start
+// walkOnBlend from now. A walk the planner refuses (out of reach, no fixed steps) leaves the robot
+// standing, and walkOnRefusal() says why.
+void WalkingController::walkOn(const planner::PatternSample& stop) {
+  walkOnTried_ = true;
+  const planner::FootSample& found = trip_.trip()->foot == 0 ? stop.left : stop.right;
+  const Eigen::Vector3d& planned = tripFoothold_.motion.position;
+  const std::size_t k = static_cast<std::size_t>(tripStep_ + 1);
+  std::vector<planner::MovedBox> moves;
+  const int box = planner::boxUnder(walkOnScenario_->terrain, planned);
+  if (box >= 0) moves.push_back({box, found.motion.position.z() - planned.z(), k});
+  auto pose = [](const planner::FootSample& f) { return planner::FootPose{f.motion.position, yawOf(f.orientation)}; };
+  try {
+    if (tripStep_ < 0) throw InvalidArgumentError("the stop came after the last step");
+    const planner::Scenario rest = planner::walkOnInput(*walkOnScenario_, k, pose(stop.left), pose(stop.right), moves);
+    walkedOn_ = std::make_unique<planner::WalkingPattern>(planner::shiftedInTime(
+        planner::planWalkingPattern(rest, robot_, walkOnOptions_), planTime_ + parameters_.trip.walkOnBlend));
+  } catch (const InputError& e) {
+    walkOnRefusal_ = e.what();
+    return;
+  }
+  pattern_ = walkedOn_.get();
+  walkedOnAt_ = planTime_;
+  stabilizer_.followLowerFoot(false);
 }
 
 // Foot f at its next planned touchdown after the last tick (searched in 10 ms steps, at most 5 s

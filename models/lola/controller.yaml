@@ -81,6 +81,10 @@ trip:                        # a swing foot blocked by an obstacle the plan does
   lower_speed: 0.25          # and comes down onto it this fast, m/s (early contact finds a top; slow, so that the
                              #   foot is where its target is when it touches); the CoM stops on its capture point meanwhile
   shift_time: 2.0            # then the CoM moves to the middle of the feet in this time, s; the robot stands
+  walk_on: true              # then the rest of the walk is planned from standing where the feet are (the box under the
+                             #   stopped foot moved to the height it found, with the later footholds on its top) ...
+  walk_on_delay: 0.5         # ... this long after the shift, s ...
+  walk_on_blend: 0.5         # ... and the reference blends from the stop's to that plan's start in this time, s
 
 fall:                        # a run has fallen when
   min_pelvis_height: 0.6     # the pelvis is lower than this above the ground, m

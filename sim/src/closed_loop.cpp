@@ -120,6 +120,10 @@ bool ClosedLoop::tick() {
   s.started = true;
   s.readings = readings;
   s.commands = &s.controller.step(*s.readings);
+  if (&s.controller.pattern() != s.plan && s.controller.walkedOnAt()) {  // walked on after a stop: its plan
+    s.plan = &s.controller.pattern();
+    s.metrics.replanned(*s.plan);
+  }
   if (s.options.onTick) s.options.onTick(*s.readings, *s.commands);
   s.simulation.setTargets(s.actuators.pass(s.commands->position));
   const double t = s.controller.planTime();
@@ -156,6 +160,10 @@ const planner::WalkingPattern& ClosedLoop::pattern() const { return *s_->plan; }
 
 const controllers::WalkingController& ClosedLoop::controller() const { return s_->controller; }
 
+void ClosedLoop::allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options) {
+  s_->controller.allowWalkOn(scenario, options);
+}
+
 const controllers::SensorReadings& ClosedLoop::readings() const {
   if (!s_->readings) throw InvalidArgumentError("ClosedLoop::readings: no tick yet");
   return *s_->readings;
@@ -189,6 +197,8 @@ RunSummary ClosedLoop::summary() const {
     summary.stoppedAt = trip->t;
     summary.stoppedFoot = trip->foot == 0 ? planner::Side::kLeft : planner::Side::kRight;
     summary.stopForce = trip->force.norm();
+    summary.walkedOnAt = s.controller.walkedOnAt();
+    summary.walkOnRefusal = s.controller.walkOnRefusal();
   }
   if (!s.fall.fallen()) {
     for (Violation& v : expectationViolations(summary, s.options.expect)) summary.violations.push_back(std::move(v));
@@ -210,6 +220,7 @@ ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::Rob
   if (!replan && !planner::needsReplanning(scenario) && !options.parameters.controller.replanning.fromLandedFootholds) {
     pattern_ = std::make_unique<planner::WalkingPattern>(planner::planWalkingPattern(scenario, robot, planning));
     loop_ = std::make_unique<ClosedLoop>(*pattern_, nullptr, robot, simulation, options);
+    loop_->allowWalkOn(scenario, planning);
     return;
   }
   wpg_ = std::make_unique<controllers::OnlinePlanner>(
@@ -217,6 +228,7 @@ ScenarioLoop::ScenarioLoop(const planner::Scenario& scenario, const planner::Rob
       controllers::RobotModel(controllerModelPath(options, simulation)).get().opt.timestep, keepThePast,
       !replan && !planner::needsReplanning(scenario));
   loop_ = std::make_unique<ClosedLoop>(wpg_->pattern(), wpg_.get(), robot, simulation, options);
+  loop_->allowWalkOn(scenario, planning);
 }
 
 RunSummary runScenario(const planner::Scenario& scenario, const planner::RobotParameters& robot,

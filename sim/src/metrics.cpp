@@ -361,6 +361,18 @@ std::string stopCause(const RunSummary& r) {
   return out.str();
 }
 
+std::string afterStop(const RunSummary& r) {
+  std::ostringstream out;
+  if (r.walkedOnAt) {
+    out << "walked on from " << std::fixed << std::setprecision(3) << *r.walkedOnAt << " s";
+  } else if (!r.walkOnRefusal.empty()) {
+    out << "standing (walk on refused: " << r.walkOnRefusal << ")";
+  } else {
+    out << "standing";
+  }
+  return out.str();
+}
+
 std::string verdictLine(const RunSummary& r) {
   std::ostringstream out;
   switch (r.verdict()) {
@@ -375,8 +387,8 @@ std::string verdictLine(const RunSummary& r) {
     case Verdict::kWalked:
       out << "walked";
       if (r.stops > 0) {
-        out << ", stopped at " << std::fixed << std::setprecision(3) << r.stoppedAt << " s: " << stopCause(r)
-            << ", standing";
+        out << ", stopped at " << std::fixed << std::setprecision(3) << r.stoppedAt << " s: " << stopCause(r) << ", "
+            << afterStop(r);
       }
       break;
   }

@@ -280,6 +280,9 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("  lift: 0.16 ", "  lift: 0.6 ", {"trip.lift", "[m]"});
   expectControllerError("  min_speed: 1.0 ", "  min_sped: 1.0 ", {"unknown field 'min_sped'"});
   expectControllerError("  lower_speed: 0.25 ", "", {"trip", "missing field 'lower_speed'"});
+  expectControllerError("  walk_on: true ", "  walk_on: yes ", {"trip.walk_on"});
+  expectControllerError("  walk_on_blend: 0.5 ", "  walk_on_blend: 0 ", {"trip.walk_on_blend", "[s]"});
+  expectControllerError("  walk_on_delay: 0.5 ", "", {"trip", "missing field 'walk_on_delay'"});
 
   // The defaults in controllers/parameters.h are the shipped values (early and late contact).
   const controllers::StabilizerParameters defaults;
@@ -299,6 +302,9 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.trip.overTime, trip.overTime);
   EXPECT_EQ(o.controller.trip.lowerSpeed, trip.lowerSpeed);
   EXPECT_EQ(o.controller.trip.shiftTime, trip.shiftTime);
+  EXPECT_EQ(o.controller.trip.walkOn, trip.walkOn);
+  EXPECT_EQ(o.controller.trip.walkOnDelay, trip.walkOnDelay);
+  EXPECT_EQ(o.controller.trip.walkOnBlend, trip.walkOnBlend);
 }
 
 // Model-error files: the shipped example and bad input.

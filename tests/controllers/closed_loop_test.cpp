@@ -477,25 +477,34 @@ namespace wpg::sim {
 namespace {
 
 // The paper's 12.5 cm platform, unannounced (issue 30): the 5th step's foot runs into its riser
-// mid-swing. The SIK steps it over onto the platform, stops the walk and stands: in both modes
-// the robot does not fall, the right foot ends on the platform's top (12.5 cm within 5 mm) at its
-// planned foothold (within 3 cm), the left one on the floor in front of the riser, both carrying
-// at least a fifth of the weight and the CoM at rest (it moves less than 1 cm) over the last second.
-// With the stop switched off the same walk falls.
+// mid-swing. The SIK steps it over onto the platform, stops the walk and stands, then walks on with
+// the rest of the walk planned from standing, the platform where the foot found it. In both modes:
+// - walking on, the robot does not fall and keeps the scenario's bounds; it went on after the stop;
+//   its left foot stood on the platform's top (its lowest loaded sole 12.5 cm within 5 mm), and
+//   both feet end on the floor beyond the far edge at their planned footholds (within 3 cm), the
+//   CoM at rest over the last second (it moves less than 1 cm);
+// - without the walk on it stands: the right foot on the top at its planned foothold, the left one
+//   on the floor in front of the riser, both carrying at least a fifth of the weight, at rest;
+// - without the stop the same walk falls.
 class TripStopClosedLoop : public ::testing::TestWithParam<planner::CollocationMode> {};
 
-TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformAndStands) {
+TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/unknown_platform.yaml", robot);
   planner::PlannerOptions planning;
   planning.collocation = GetParam();
-  for (const bool enabled : {true, false}) {
+  enum class Variant { kWalkOn, kStand, kNoStop };
+  for (const Variant v : {Variant::kWalkOn, Variant::kStand, Variant::kNoStop}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.parameters.controller.trip.enabled = enabled;
+    options.parameters.controller.trip.enabled = v != Variant::kNoStop;
+    options.parameters.controller.trip.walkOn = v == Variant::kWalkOn;
     Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
-    double minLoad = 1e9;
+    double minLoad = 1e9, leftOnTop = 1e9;
     std::optional<Eigen::Vector3d> comBefore;
     options.onStep = [&](const StepRecord& r) {
+      const Eigen::Vector3d left = r.simulation->soleCenter(planner::Side::kLeft);
+      const bool loaded = r.simulation->footWrench(planner::Side::kLeft).force.z() > 200.0;
+      if (loaded && left.x() > 1.5 && left.x() < 2.3) leftOnTop = std::min(leftOnTop, left.z());
       if (r.t < r.end - 1.0) return;
       if (!comBefore) comBefore = r.simulation->centerOfMass();
       for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
@@ -503,7 +512,7 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformAndStands) {
       }
     };
     const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
-    if (!enabled) {
+    if (v == Variant::kNoStop) {
       EXPECT_TRUE(r.fall.fallen()) << "without the stop";
       EXPECT_EQ(r.stops, 0);
       continue;
@@ -511,16 +520,42 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformAndStands) {
     ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
     EXPECT_EQ(r.stops, 1);
     EXPECT_EQ(r.stoppedFoot, planner::Side::kRight);
-    EXPECT_TRUE(expectationViolations(r, file.expectFor(GetParam())).empty()) << verdictLine(r);
     const Eigen::Vector3d right = sim.soleCenter(planner::Side::kRight), left = sim.soleCenter(planner::Side::kLeft);
+    ASSERT_TRUE(comBefore.has_value());
+    EXPECT_LT((sim.centerOfMass() - *comBefore).norm(), 0.01) << "m: standing at the end";
+    if (v == Variant::kWalkOn) {
+      ASSERT_TRUE(r.walkedOnAt.has_value()) << r.walkOnRefusal;
+      EXPECT_GT(*r.walkedOnAt, r.stoppedAt);
+      EXPECT_TRUE(expectationViolations(r, file.expectFor(GetParam())).empty()) << verdictLine(r);
+      EXPECT_NEAR(leftOnTop, 0.125, 0.005) << "m: the left foot stood on the platform's top";
+      EXPECT_NEAR((left - Eigen::Vector3d(2.70, 0.10, 0.0)).norm(), 0.0, 0.03) << "m: its last foothold";
+      EXPECT_NEAR((right - Eigen::Vector3d(2.55, -0.10, 0.0)).norm(), 0.0, 0.03) << "m: its last foothold";
+      continue;
+    }
+    EXPECT_FALSE(r.walkedOnAt.has_value());
     EXPECT_NEAR(right.z(), 0.125, 0.005) << "m: on the platform's top";
     EXPECT_NEAR(right.x(), 1.35, 0.03) << "m: at its planned foothold";
     EXPECT_LT(left.x() + 0.14, 1.2) << "m: the left toe in front of the riser";
     EXPECT_NEAR(left.z(), 0.0, 0.005) << "m: on the floor";
     EXPECT_GT(minLoad, 0.2 * robot.gravity * robot.totalMass()) << "N: both feet carry the robot";
-    ASSERT_TRUE(comBefore.has_value());
-    EXPECT_LT((sim.centerOfMass() - *comBefore).norm(), 0.01) << "m: standing";
   }
+}
+
+// A walk whose steps are not fixed (a receding horizon: the online WPG plans it) cannot be planned
+// again from standing by the SIK: the walk on is refused, the robot stands, and the summary says why.
+TEST(TripStopClosedLoop, AWalkOnThatCannotBePlannedLeavesTheRobotStandingAndSaysWhy) {
+  const planner::RobotParameters robot = lola();
+  config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/unknown_platform.yaml", robot);
+  file.plan.horizon = 4;
+  ClosedLoopOptions options = shippedOptions(true);
+  Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
+  const RunSummary r = runScenario(file.plan, robot, {}, sim, options, false);
+  ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+  EXPECT_EQ(r.stops, 1);
+  EXPECT_FALSE(r.walkedOnAt.has_value());
+  EXPECT_NE(r.walkOnRefusal.find("not fixed"), std::string::npos) << r.walkOnRefusal;
+  EXPECT_EQ(afterStop(r).rfind("standing (walk on refused: ", 0), 0u) << afterStop(r);
+  EXPECT_NEAR(sim.soleCenter(planner::Side::kRight).z(), 0.125, 0.005) << "m: on the platform's top";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, TripStopClosedLoop,

@@ -90,8 +90,8 @@ void printRun(const SimArguments& a, const Inputs& in, const sim::RunSummary& r,
     std::printf("result            no fall (%.2f s simulated)\n", r.simulatedTime);
   }
   if (r.stops > 0) {
-    std::printf("stop              at %.3f s: %s; it stepped over onto its planned foothold, standing\n", r.stoppedAt,
-                sim::stopCause(r).c_str());
+    std::printf("stop              at %.3f s: %s; it stepped over onto its planned foothold, %s\n", r.stoppedAt,
+                sim::stopCause(r).c_str(), sim::afterStop(r).c_str());
   }
   if (r.replanning) printReplanning(r, in.loop.parameters.controller.replanning, in.scenario.horizon);
   for (const sim::DisturbanceOutcome& d : r.disturbances) printDisturbance(d);

@@ -138,6 +138,9 @@ struct ReplanningParameters {
 /// | overTime  | s    | then it moves over its foothold in this time                             |
 /// | lowerSpeed | m/s | and comes down onto it this fast (its early contact finds a top)         |
 /// | shiftTime | s    | then the CoM and ZMP move to the middle of the feet in this time          |
+/// | walkOn    | -    | then the rest of the walk is planned from standing where the feet are ... |
+/// | walkOnDelay | s  | ... this long after the shift ...                                        |
+/// | walkOnBlend | s  | ... and the reference blends from the stop's to that plan's start in this time |
 struct TripParameters {
   bool enabled = true;
   double minSpeed = 1.0;
@@ -149,6 +152,9 @@ struct TripParameters {
   double overTime = 0.25;
   double lowerSpeed = 0.25;
   double shiftTime = 2.0;
+  bool walkOn = true;
+  double walkOnDelay = 0.5;
+  double walkOnBlend = 0.5;
 };
 
 /// | field      | unit | meaning                                                          |

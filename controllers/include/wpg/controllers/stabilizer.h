@@ -51,10 +51,11 @@ class Stabilizer {
   void footholdMoved(int foot, double dz);
   /// Foot `foot`'s next planned touchdown is at height z [m] (set at its lift-off; GroundFrame).
   void setFoothold(int foot, double z) { foothold_[foot] = z; }
-  /// From the next update on, the CoM follows the lower of the grounds its feet found, not their
-  /// load-weighted mean: standing on two levels after a stop at a blocked foot (trip_stop.h), where
-  /// the lower leg limits the height, as Stage 3.2's bounds do in a plan.
-  void followLowerFoot() { followLower_ = true; }
+  /// From the next update on (`lower` true), the CoM follows the lower of the grounds its feet
+  /// found, not their load-weighted mean: standing on two levels after a stop at a blocked foot
+  /// (trip_stop.h), where the lower leg limits the height, as Stage 3.2's bounds do in a plan; false
+  /// when a plan that knows both levels takes over (the walk on).
+  void followLowerFoot(bool lower) { followLower_ = lower; }
 
  private:
   /// Step 6: the feet's heights by their early/late contact offsets, the CoM by the

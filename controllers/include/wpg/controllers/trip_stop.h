@@ -67,6 +67,9 @@ class TripStop {
   void update(double t, const EstimatedState& state, double otherGround);
   /// The stop's reference at plan time t >= t_s [s].
   planner::PatternSample sample(double t) const;
+  /// When the CoM's shift ends and the robot stands at rest [s]: t_s + T + shiftTime, final once
+  /// the blocked foot is on its found ground (T as in sample's shift).
+  double restTime() const;
 
  private:
   planner::FootSample swingFoot(double tau) const;

@@ -7,7 +7,8 @@
 // Time line: the controller's clock counts its ticks (period: the nominal model's time step).
 // For settleTime it blends from the pose it finds itself in to the plan's first pose (quintic,
 // stationary ends); plan time 0 is then. After the plan's end it holds the last sample. A swing
-// foot blocked mid-step ends the plan's part: the robot stops and stands (trip_stop.h).
+// foot blocked mid-step ends the plan's part: the robot stops and stands (trip_stop.h), then walks
+// on with the rest of the walk planned from standing (allowWalkOn, walkOn).
 
 #include <array>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "wpg/controllers/stabilizer.h"
 #include "wpg/controllers/state_estimator.h"
 #include "wpg/controllers/trip_stop.h"
+#include "wpg/planner/scenario.h"
 #include "wpg/planner/walking_pattern.h"
 
 namespace wpg::controllers {
@@ -36,7 +38,21 @@ class WalkingController {
   const JointCommands& step(const SensorReadings& readings);
   /// From the next tick on, `next` is the plan (a replan: equal to the one in force up to its
   /// splice, which lies ahead; online_planner.h). It must outlive the controller or the next call.
-  void replacePattern(const planner::WalkingPattern& next) { pattern_ = &next; }
+  /// Ignored once the walk went on after a stop: its own plan is in force then.
+  void replacePattern(const planner::WalkingPattern& next) {
+    if (!walkedOn_) pattern_ = &next;
+  }
+  /// Lets the robot walk on after a stop (TripParameters::walkOn): `scenario` (copied) is the walk of
+  /// fixed steps the plan in force was made from, its rest planned again with `options` (walkOn).
+  void allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options) {
+    walkOnScenario_ = scenario, walkOnOptions_ = options;
+  }
+  /// The plan in force: the one given, a replan, or the walk on's after a stop.
+  const planner::WalkingPattern& pattern() const { return *pattern_; }
+  /// Plan time [s] at which the walk went on after a stop (its blend began); empty if it did not.
+  const std::optional<double>& walkedOnAt() const { return walkedOnAt_; }
+  /// Why the walk did not go on after a stop (the planner's refusal), empty otherwise.
+  const std::string& walkOnRefusal() const { return walkOnRefusal_; }
 
   double period() const { return dt_; }  ///< control period [s]
   /// Plan time of the last tick [s] (negative while settling).
@@ -64,12 +80,15 @@ class WalkingController {
 
  private:
   void start(const SensorReadings& readings);
+  planner::PatternSample reference();
+  void walkOn(const planner::PatternSample& stop);
   void updateLandedFootholds();
   void takeOverCorrections(double from, double to);
   planner::FootSample plannedFoothold(int f) const;
 
   RobotModel model_;
   const planner::WalkingPattern* pattern_;
+  const planner::RobotParameters& robot_;
   ControllerParameters parameters_;
   double dt_;
   StateEstimator estimator_;
@@ -86,6 +105,16 @@ class WalkingController {
   std::array<long, 2> settled_ = {0, 0};        // ticks both feet in contact, this one landed
   std::array<std::optional<double>, 2> landed_;
   std::array<double, 2> believed_ = {0.0, 0.0};
+  // The walk on after a stop: the walk it continues, the blocked foot's planned foothold and the
+  // step it was blocked in, the plan from standing, when and whether it went on.
+  std::optional<planner::Scenario> walkOnScenario_;
+  planner::PlannerOptions walkOnOptions_;
+  planner::FootSample tripFoothold_;
+  int tripStep_ = -1;
+  std::unique_ptr<planner::WalkingPattern> walkedOn_;
+  bool walkOnTried_ = false;
+  std::optional<double> walkedOnAt_;
+  std::string walkOnRefusal_;
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).

@@ -81,6 +81,9 @@ class ClosedLoop {
   /// A push on `body` of `force` [N] in the scenario's frame, at its CoM, for `duration` [s] from
   /// the next tick on; reported with the scenario's disturbances. InputError for an unknown body.
   void push(const std::string& body, const Eigen::Vector3d& force, double duration);
+  /// After a stop at a blocked foot the walk goes on, planned from standing (its steps, terrain and
+  /// stepping from `scenario`, the walk the plan was made from; WalkingController::allowWalkOn).
+  void allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options);
   /// The run's metrics so far (all of them once it has ended).
   RunSummary summary() const;
 

@@ -25,6 +25,7 @@
 //    by more than 1 cm; a window runs from the step's lift-off to the next step's lift-off (or
 //    the end of the plan), so it holds the touchdown, its transient and the double support after it.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,10 @@ struct RunSummary {
   int stops = 0;
   double stoppedAt = 0.0, stopForce = 0.0;  ///< [s], [N]
   planner::Side stoppedFoot = planner::Side::kLeft;
+  /// After the stop: the walk went on from standing at this plan time [s] (WalkingController::walkOn),
+  /// or the planner refused it (its reason; the robot stood), or neither (walk on off).
+  std::optional<double> walkedOnAt;
+  std::string walkOnRefusal;
   double plannedTime = 0.0;                      ///< the end of the plan finally in force [s]
   std::vector<DisturbanceOutcome> disturbances;  ///< the scenario's, in their order (disturbances.h)
   /// When the extremes happened [s], plan time: the largest torso error (roll or pitch), the
@@ -144,10 +149,13 @@ double expectedMetric(const RunSummary& r, const std::string& key);
 /// The bounds of `expect` the run does not keep, each named with its bound, dated at its extreme.
 std::vector<Violation> expectationViolations(const RunSummary& r, const Expectations& expect);
 /// "walked", "walked with violations: A; B", "fell at 3.412 s (torso tilted)"; a stop the scenario
-/// allows: "walked, stopped at 3.939 s: <stopCause>, standing".
+/// allows: "walked, stopped at 3.939 s: <stopCause>, <afterStop>".
 std::string verdictLine(const RunSummary& r);
 /// What stopped a run's walk (r.stops > 0): "the right foot blocked mid-step, horizontal force 317 N".
 std::string stopCause(const RunSummary& r);
+/// What the robot did after the stop: "walked on from 7.458 s", "standing (walk on refused: ...)" or
+/// "standing".
+std::string afterStop(const RunSummary& r);
 
 /// The limits a run must keep besides its scenario's bounds (ViolationCriteria), watched a tick at
 /// a time: every limited hinge's link side (motor + spring deflection) against its range, every
