@@ -135,7 +135,9 @@ bool ClosedLoop::tick() {
         }
       }
     }
-    if (s.wpg && s.wpg->update(t)) {  // in force from the next tick
+    // In force from the next tick; after a walk on the controller's own plan stays in force.
+    const bool replanned = s.wpg && s.wpg->update(t);
+    if (replanned && !s.controller.walkedOnAt()) {
       s.plan = &s.wpg->pattern();
       s.controller.replacePattern(*s.plan);
       s.metrics.replanned(*s.plan);

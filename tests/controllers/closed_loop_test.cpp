@@ -479,7 +479,8 @@ namespace {
 // The paper's 12.5 cm platform, unannounced (issue 30): the 5th step's foot runs into its riser
 // mid-swing. The SIK steps it over onto the platform, stops the walk and stands, then walks on with
 // the rest of the walk planned from standing, the platform where the foot found it. In both modes:
-// - walking on, the robot does not fall and keeps the scenario's bounds; it went on after the stop;
+// - walking on (with the plan made once, and with the online WPG replanning it: `--replan`), the
+//   robot does not fall and keeps the scenario's bounds; it went on after the stop;
 //   its left foot stood on the platform's top (its lowest loaded sole 12.5 cm within 5 mm), and
 //   both feet end on the floor beyond the far edge at their planned footholds (within 3 cm), the
 //   CoM at rest over the last second (it moves less than 1 cm);
@@ -493,11 +494,12 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
   const config::ScenarioFile file = config::loadScenario(kRoot + "/scenarios/unknown_platform.yaml", robot);
   planner::PlannerOptions planning;
   planning.collocation = GetParam();
-  enum class Variant { kWalkOn, kStand, kNoStop };
-  for (const Variant v : {Variant::kWalkOn, Variant::kStand, Variant::kNoStop}) {
+  enum class Variant { kWalkOn, kWalkOnReplanning, kStand, kNoStop };
+  for (const Variant v : {Variant::kWalkOn, Variant::kWalkOnReplanning, Variant::kStand, Variant::kNoStop}) {
+    const bool walkOn = v == Variant::kWalkOn || v == Variant::kWalkOnReplanning;
     ClosedLoopOptions options = shippedOptions(true);
     options.parameters.controller.trip.enabled = v != Variant::kNoStop;
-    options.parameters.controller.trip.walkOn = v == Variant::kWalkOn;
+    options.parameters.controller.trip.walkOn = walkOn;
     Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
     double minLoad = 1e9, leftOnTop = 1e9;
     std::optional<Eigen::Vector3d> comBefore;
@@ -511,7 +513,7 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
         minLoad = std::min(minLoad, r.simulation->footWrench(side).force.z());
       }
     };
-    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, false);
+    const RunSummary r = runScenario(file.plan, robot, planning, sim, options, v == Variant::kWalkOnReplanning);
     if (v == Variant::kNoStop) {
       EXPECT_TRUE(r.fall.fallen()) << "without the stop";
       EXPECT_EQ(r.stops, 0);
@@ -523,8 +525,9 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
     const Eigen::Vector3d right = sim.soleCenter(planner::Side::kRight), left = sim.soleCenter(planner::Side::kLeft);
     ASSERT_TRUE(comBefore.has_value());
     EXPECT_LT((sim.centerOfMass() - *comBefore).norm(), 0.01) << "m: standing at the end";
-    if (v == Variant::kWalkOn) {
+    if (walkOn) {
       ASSERT_TRUE(r.walkedOnAt.has_value()) << r.walkOnRefusal;
+      EXPECT_GT(r.simulatedTime, *r.walkedOnAt + 5.0) << "s: the walk on's 5 steps and its standing end";
       EXPECT_GT(*r.walkedOnAt, r.stoppedAt);
       EXPECT_TRUE(expectationViolations(r, file.expectFor(GetParam())).empty()) << verdictLine(r);
       EXPECT_NEAR(leftOnTop, 0.125, 0.005) << "m: the left foot stood on the platform's top";
