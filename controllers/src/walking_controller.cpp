@@ -44,9 +44,8 @@ planner::PatternSample blendSamples(const planner::PatternSample& a, const plann
   planner::PatternSample s = b;
   s.t = a.t;
   auto at = [w](const planner::PointMotion& p, const planner::PointMotion& q) {
-    planner::PointMotion m;
-    m.position = p.position + w * (q.position - p.position);
-    return m;
+    return planner::PointMotion{p.position + w * (q.position - p.position), Eigen::Vector3d::Zero(),
+                                Eigen::Vector3d::Zero()};
   };
   s.com = at(a.com, b.com), s.rmt = at(a.rmt, b.rmt);
   s.zmp = a.zmp + w * (b.zmp - a.zmp);

@@ -483,7 +483,9 @@ namespace {
 //   robot does not fall and keeps the scenario's bounds; it went on after the stop;
 //   its left foot stood on the platform's top (its lowest loaded sole 12.5 cm within 5 mm), and
 //   both feet end on the floor beyond the far edge at their planned footholds (within 3 cm), the
-//   CoM at rest over the last second (it moves less than 1 cm);
+//   CoM at rest over the last second (it moves less than 1 cm); the blend into the walk on's plan
+//   is at rest (zero CoM velocity and acceleration in the reference: before, they were left
+//   uninitialised, and the sanitizer build landed the walk on's first step 53 mm off);
 // - without the walk on it stands: the right foot on the top at its planned foothold, the left one
 //   on the floor in front of the riser, both carrying at least a fifth of the weight, at rest;
 // - without the stop the same walk falls.
@@ -502,8 +504,15 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
     options.parameters.controller.trip.walkOn = walkOn;
     Simulation sim(kElasticModel, file.world, {}, robotStart(file.plan));
     double minLoad = 1e9, leftOnTop = 1e9;
+    int blendTicks = 0, movingInBlend = 0;  // the blend into the walk on's plan is at rest
     std::optional<Eigen::Vector3d> comBefore;
     options.onStep = [&](const StepRecord& r) {
+      const std::optional<double>& on = r.controller->walkedOnAt();
+      if (on && r.t > *on + 1e-9 && r.t < *on + options.parameters.controller.trip.walkOnBlend - 1e-9) {
+        ++blendTicks;
+        const planner::PointMotion& c = r.plan->com;
+        if (!(c.velocity.norm() == 0.0 && c.acceleration.norm() == 0.0)) ++movingInBlend;
+      }
       const Eigen::Vector3d left = r.simulation->soleCenter(planner::Side::kLeft);
       const bool loaded = r.simulation->footWrench(planner::Side::kLeft).force.z() > 200.0;
       if (loaded && left.x() > 1.5 && left.x() < 2.3) leftOnTop = std::min(leftOnTop, left.z());
@@ -528,6 +537,8 @@ TEST_P(TripStopClosedLoop, StepsOntoTheUnannouncedPlatformStopsAndWalksOn) {
     if (walkOn) {
       ASSERT_TRUE(r.walkedOnAt.has_value()) << r.walkOnRefusal;
       EXPECT_GT(r.simulatedTime, *r.walkedOnAt + 5.0) << "s: the walk on's 5 steps and its standing end";
+      EXPECT_GT(blendTicks, 400);
+      EXPECT_EQ(movingInBlend, 0) << "ticks of the blend with a CoM velocity or acceleration";
       EXPECT_GT(*r.walkedOnAt, r.stoppedAt);
       EXPECT_TRUE(expectationViolations(r, file.expectFor(GetParam())).empty()) << verdictLine(r);
       EXPECT_NEAR(leftOnTop, 0.125, 0.005) << "m: the left foot stood on the platform's top";
