@@ -26,18 +26,19 @@ steps:
   - {side: left,  x: 2.70, y: 0.10,  duration: 0.8}
 terrain:
   - {name: platform, center: [1.8, 0.0, -0.0625], size: [1.2, 1.2, 0.125], error: [0, 0, 0.125]}
-expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8
+expect:                         # per mode, derived by tools/study/derive_bounds.py over seeds 1-8 for the walk on;
+                                #   where the bound of the walk that stood still holds, that one is kept
   quintic:
-    max_torso_error_deg: 3.3      # |roll| and |pitch| of the IMU vs the plan
+    max_torso_error_deg: 2.8      # |roll| and |pitch| of the IMU vs the plan (the standing walk's bound, kept: 2.55 at most over seeds 1-24)
     max_landing_error_mm: 24.6    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 50.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.34    # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits (the standing walk's, kept: 0.442 at least)
     min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot
   cubic:
-    max_torso_error_deg: 3.3      # |roll| and |pitch| of the IMU vs the plan
+    max_torso_error_deg: 2.7      # |roll| and |pitch| of the IMU vs the plan (the standing walk's bound, kept: 2.49 at most over seeds 1-24)
     max_landing_error_mm: 23.6    # a landed foot vs the step as planned, from the other sole
     max_zmp_tracking_rms_mm: 50.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
-    min_knee_reserve_rad: 0.341   # knee flexion distance to its limits
+    min_knee_reserve_rad: 0.345   # knee flexion distance to its limits (the standing walk's, kept: 0.442 at least)
     min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot

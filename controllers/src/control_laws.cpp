@@ -173,9 +173,8 @@ void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, doub
     com += w * shift_[f];
     weight += w;
   }
-  if (weight > 0.0)
-    frame_ = e / weight, com_ += std::min(1.0, comTime_ > 0.0 ? dt / comTime_ : 1.0) * (com / weight - com_);
-  const double a = swingTime_ > 0.0 ? std::min(1.0, dt / swingTime_) : 1.0;
+  if (weight > 0.0) frame_ = e / weight, com_ += filterGain(dt, comTime_) * (com / weight - com_);
+  const double a = filterGain(dt, swingTime_);
   for (int f = 0; f < 2; ++f) {
     const int o = 1 - f;
     if (feet[f].plannedContact || !feet[o].plannedContact) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "wpg/controllers/leaky_integrator.h"
 #include "wpg/error.h"
 
 namespace wpg::controllers {
@@ -233,8 +234,7 @@ void StateEstimator::legOdometry(const SensorReadings& r, double dt) {
   const Eigen::Vector3d predicted = imuVelocity_ + dt * (correction() * (r.imu.orientation * r.imu.accelerometer) + g);
   imuVelocity_ = predicted;
   if (weight > 0.0) {  // pulled towards the odometry's (tau = 0: taken)
-    const double gain = p_.velocityFusionTime > 0.0 ? std::min(1.0, dt / p_.velocityFusionTime) : 1.0;
-    imuVelocity_ += gain * (velocity / weight + lever - predicted);
+    imuVelocity_ += filterGain(dt, p_.velocityFusionTime) * (velocity / weight + lever - predicted);
   }
   state_.baseVelocity = imuVelocity_ - lever;
   state_.basePosition += 0.5 * dt * (previous + state_.baseVelocity);

@@ -62,14 +62,6 @@ planner::PatternSample blendSamples(const planner::PatternSample& a, const plann
   return s;
 }
 
-/// The walk's index of the step under way at t in `pattern` (-1: its final double support).
-int stepUnderWay(const planner::WalkingPattern& pattern, double t) {
-  for (const planner::SupportPhase& phase : pattern.feet().phases) {
-    if (t < phase.end) return phase.step;
-  }
-  return -1;
-}
-
 }  // namespace
 
 IkTargets plannedTargets(const planner::PatternSample& s, bool moving) {
@@ -128,10 +120,8 @@ const JointCommands& WalkingController::step(const SensorReadings& r) {
   const long k = ticks_++ - settleTicks_;
   planTime_ = k * dt_;
   if (k < 0) {
-    const double u = 1.0 + static_cast<double>(k) / settleTicks_;  // 0 -> 1
-    const double w = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));   // quintic, stationary ends
     sample_ = first_;
-    targets_ = blend(start_, initial_, w);
+    targets_ = blend(start_, initial_, quintic(1.0 + static_cast<double>(k) / settleTicks_));  // 0 -> 1
   } else {
     sample_ = reference();
     const bool stopped = trip_.stopped() && !walkedOn_;
@@ -157,7 +147,7 @@ planner::PatternSample WalkingController::reference() {
   if (walkedOn_) return s;
   if (trip_.detect(s, estimator_.state(), dt_)) {
     tripFoothold_ = plannedFoothold(trip_.blockedFoot());
-    tripStep_ = stepUnderWay(*pattern_, t);
+    tripStep_ = pattern_->stepAt(t);
     trip_.begin(s, tripFoothold_);
     stabilizer_.followLowerFoot(true);
   }
@@ -165,7 +155,8 @@ planner::PatternSample WalkingController::reference() {
   trip_.update(t, estimator_.state(), believed_[1 - trip_.trip()->foot]);
   s = trip_.sample(t);
   const TripParameters& p = parameters_.trip;
-  if (p.walkOn && walkOnScenario_ && !walkOnTried_ && t >= trip_.restTime() + p.walkOnDelay) walkOn(s);
+  const bool tried = !walkOnRefusal_.empty();  // (walked on: returned above)
+  if (p.walkOn && walkOnScenario_ && !tried && t >= trip_.restTime() + p.walkOnDelay) walkOn(s);
   return s;
 }
 
@@ -175,7 +166,6 @@ planner::PatternSample WalkingController::reference() {
 // walkOnBlend from now. A walk the planner refuses (out of reach, no fixed steps) leaves the robot
 // standing, and walkOnRefusal() says why.
 void WalkingController::walkOn(const planner::PatternSample& stop) {
-  walkOnTried_ = true;
   const planner::FootSample& found = trip_.trip()->foot == 0 ? stop.left : stop.right;
   const Eigen::Vector3d& planned = tripFoothold_.motion.position;
   const std::size_t k = static_cast<std::size_t>(tripStep_ + 1);
@@ -189,7 +179,7 @@ void WalkingController::walkOn(const planner::PatternSample& stop) {
     walkedOn_ = std::make_unique<planner::WalkingPattern>(planner::shiftedInTime(
         planner::planWalkingPattern(rest, robot_, walkOnOptions_), planTime_ + parameters_.trip.walkOnBlend));
   } catch (const InputError& e) {
-    walkOnRefusal_ = e.what();
+    walkOnRefusal_ = *e.what() ? e.what() : "refused";  // not empty: tried once
     return;
   }
   pattern_ = walkedOn_.get();
@@ -197,16 +187,16 @@ void WalkingController::walkOn(const planner::PatternSample& stop) {
   stabilizer_.followLowerFoot(false);
 }
 
-// Foot f at its next planned touchdown after the last tick (searched in 10 ms steps, at most 5 s
-// ahead; the plan's end otherwise).
+// Foot f where the plan has it stand next after the last tick: now if it is down, else at the end
+// of the phase under way (its swing's: the touchdown). One sample (a lift-off's, a trip's).
 planner::FootSample WalkingController::plannedFoothold(int f) const {
-  const double end = pattern_->endTime();
-  double t = std::min(planTime_, end);
-  planner::PatternSample s = pattern_->sample(t);
-  while (!(f == 0 ? s.left : s.right).inContact && t < std::min(end, planTime_ + 5.0)) {
-    t = std::min(end, t + 0.01);
-    s = pattern_->sample(t);
-  }
+  const double t = std::min(planTime_, pattern_->endTime());
+  const std::vector<planner::SupportPhase>& phases = pattern_->feet().phases;
+  const auto p = std::upper_bound(phases.begin(), phases.end(), t,
+                                  [](double time, const planner::SupportPhase& q) { return time < q.end; });
+  const planner::Side side = f == 0 ? planner::Side::kLeft : planner::Side::kRight;
+  const bool down = p == phases.end() || p->doubleSupport || p->stance == side;
+  const planner::PatternSample s = pattern_->sample(down ? t : p->end);
   return f == 0 ? s.left : s.right;
 }
 

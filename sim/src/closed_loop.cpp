@@ -120,10 +120,6 @@ bool ClosedLoop::tick() {
   s.started = true;
   s.readings = readings;
   s.commands = &s.controller.step(*s.readings);
-  if (&s.controller.pattern() != s.plan && s.controller.walkedOnAt()) {  // walked on after a stop: its plan
-    s.plan = &s.controller.pattern();
-    s.metrics.replanned(*s.plan);
-  }
   if (s.options.onTick) s.options.onTick(*s.readings, *s.commands);
   s.simulation.setTargets(s.actuators.pass(s.commands->position));
   const double t = s.controller.planTime();
@@ -135,11 +131,10 @@ bool ClosedLoop::tick() {
         }
       }
     }
-    // In force from the next tick; after a walk on the controller's own plan stays in force.
-    const bool replanned = s.wpg && s.wpg->update(t);
-    if (replanned && !s.controller.walkedOnAt()) {
-      s.plan = &s.wpg->pattern();
-      s.controller.replacePattern(*s.plan);
+    if (s.wpg && s.wpg->update(t)) s.controller.replacePattern(s.wpg->pattern());  // from the next tick
+    // The plan in force is the controller's: a replan's, or its own after a walk on (which ignores replans).
+    if (&s.controller.pattern() != s.plan) {
+      s.plan = &s.controller.pattern();
       s.metrics.replanned(*s.plan);
     }
     s.metrics.record(t, s.controller.sample(), s.controller, s.simulation);

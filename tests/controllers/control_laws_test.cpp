@@ -15,6 +15,18 @@ namespace {
 
 constexpr double kG = 9.81;
 
+// The first-order filter's gain: n steps of x += a (u - x) from 0 reach u (1 - (1 - a)^n), which
+// for a = dt / T tends to u (1 - e^{-t/T}) (within 1 % of u at t = T, 1 ms steps); a step longer
+// than T, or T = 0, takes u at once.
+TEST(FilterGain, IsTheFirstOrderFiltersStepAndNoFilterAtZero) {
+  const double dt = 0.001, T = 0.02;
+  double x = 0.0;
+  for (int k = 0; k < 20; ++k) x += filterGain(dt, T) * (1.0 - x);
+  EXPECT_NEAR(x, 1.0 - std::exp(-1.0), 0.01);
+  EXPECT_EQ(filterGain(0.05, T), 1.0);
+  EXPECT_EQ(filterGain(dt, 0.0), 1.0);
+}
+
 TEST(LeakyIntegrator, DecaysWithItsTimeConstantAndStaysBounded) {
   LeakyIntegrator<double> x(0.5, 1.0, 0.0);
   x.set(0.8);

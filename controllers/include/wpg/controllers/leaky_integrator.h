@@ -1,11 +1,16 @@
 #pragma once
-// A leaky integrator with a bound: x' = u - x / T, |x| <= limit (the norm, for vectors).
+// A leaky integrator with a bound: x' = u - x / T, |x| <= limit (the norm, for vectors), and the
+// gain of a first-order filter.
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
 namespace wpg::controllers {
+
+/// The gain a of one explicit step dt [s] of the first-order filter x' = (u - x) / T, x += a (u - x):
+/// a = min(1, dt / T); T = 0 [s] is no filter (a = 1, x takes u).
+inline double filterGain(double dt, double T) { return T > 0.0 ? std::min(1.0, dt / T) : 1.0; }
 
 /// x' = u - x / T integrated with explicit Euler, then clamped to |x| <= limit. T > 0 [s]; the
 /// unit of x is that of u times s.

@@ -106,13 +106,12 @@ class WalkingController {
   std::array<std::optional<double>, 2> landed_;
   std::array<double, 2> believed_ = {0.0, 0.0};
   // The walk on after a stop: the walk it continues, the blocked foot's planned foothold and the
-  // step it was blocked in, the plan from standing, when and whether it went on.
+  // step it was blocked in, the plan from standing, when it went on or why not.
   std::optional<planner::Scenario> walkOnScenario_;
   planner::PlannerOptions walkOnOptions_;
   planner::FootSample tripFoothold_;
   int tripStep_ = -1;
   std::unique_ptr<planner::WalkingPattern> walkedOn_;
-  bool walkOnTried_ = false;
   std::optional<double> walkedOnAt_;
   std::string walkOnRefusal_;
 };
