@@ -201,11 +201,11 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   o.ik.armRegularisation = ik["arm_regularisation"].positive("(N m s)^2");
 
   const Field st = top["stabilizer"];
-  st.onlyKeys({"enabled",           "torso_tilt_gain",    "torso_rate_gain",  "max_zmp_shift",     "admittance",
-               "admittance_leak",   "force_gain",         "force_leak",       "landing_gain",      "late_contact_depth",
-               "touchdown_release", "edge_contact_speed", "zmp_gain",         "com_gain",          "zmp_leak",
-               "max_rotation",      "max_com_shift",      "max_height_shift", "min_load",          "anchor_time",
-               "swing_anchor_time", "anchor_yaw",         "ground_deadband",  "ground_settle_time"});
+  st.onlyKeys({"enabled",           "torso_tilt_gain",    "torso_rate_gain",  "max_zmp_shift",   "admittance",
+               "admittance_leak",   "force_gain",         "force_leak",       "landing_gain",    "late_contact_depth",
+               "touchdown_release", "edge_contact_speed", "zmp_gain",         "com_gain",        "zmp_leak",
+               "max_rotation",      "max_com_shift",      "max_height_shift", "min_load",        "anchor_time",
+               "swing_anchor_time", "anchor_yaw",         "swing_aim",        "ground_deadband", "ground_settle_time"});
   controllers::StabilizerParameters& k = o.stabilizer;
   o.stabilize = st["enabled"].choice({"true", "false"}) == "true";
   k.torsoTiltGain = st["torso_tilt_gain"].number("m/rad", 0.0, 10.0);
@@ -231,6 +231,7 @@ sim::ClosedLoopParameters parseControllerParameters(const std::string& text, con
   k.anchorTime = st["anchor_time"].number("s", 0.0, 10.0);
   k.swingAnchorTime = st["swing_anchor_time"].number("s", 0.0, 10.0);
   k.anchorOwnYaw = st["anchor_yaw"].choice({"load_weighted", "own"}) == "own";
+  k.swingAimStanceYaw = st["swing_aim"].choice({"world", "stance_yaw"}) == "stance_yaw";
   k.groundDeadband = st["ground_deadband"].number("m", 0.0, 0.1);
   k.groundSettleTime = st["ground_settle_time"].number("s", 0.0, 1.0);
 

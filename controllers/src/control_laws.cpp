@@ -118,26 +118,34 @@ double TouchdownControl::update(double t, double z, double zdot, bool plannedCon
 }
 
 void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
-                        double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt) {
+                        double leftShare, bool loaded, const std::array<bool, 2>& plannedContact,
+                        const std::array<Eigen::Vector2d, 2>& plannedSole, double dt) {
   const bool filtering = time_ > 0.0 && loaded;
-  const double a = filtering ? std::min(1.0, dt / time_) : 0.0;  // the filters' gain, this tick
+  const double a = filtering ? filterGain(dt, time_) : 0.0;  // the filters' gain, this tick
   if (filtering) {
     anchor_ += a * (leftShare * footOffset[0] + (1.0 - leftShare) * footOffset[1] - anchor_);
     yaw_ += a * (leftShare * footYawOffset[0] + (1.0 - leftShare) * footYawOffset[1] - yaw_);
   }
+  const auto anchored = [&](int f) { return plannedContact[f] || swingTime_ <= 0.0; };
   for (int f = 0; f < 2; ++f) {
-    if (plannedContact[f] || swingTime_ <= 0.0) {
-      footAnchor_[f] = anchor_;
-      if (!ownYaw_) {
-        footYaw_[f] = yaw_;
-      } else if (plannedContact[f] && filtering) {
-        footYaw_[f] += a * (footYawOffset[f] - footYaw_[f]);  // psi_f; a kept swing foot keeps its own
-      }
-    } else {
-      const double decay = std::min(1.0, dt / swingTime_);
-      footAnchor_[f] -= decay * footAnchor_[f];
-      footYaw_[f] -= decay * footYaw_[f];
+    if (!anchored(f)) continue;
+    footAnchor_[f] = anchor_;
+    if (!ownYaw_) {
+      footYaw_[f] = yaw_;
+    } else if (plannedContact[f] && filtering) {
+      footYaw_[f] += a * (footYawOffset[f] - footYaw_[f]);  // psi_f; a kept swing foot keeps its own
     }
+  }
+  for (int f = 0; f < 2; ++f) {  // after the stance foot's psi_o of this tick
+    if (anchored(f)) continue;
+    const int o = 1 - f;
+    const Eigen::Vector2d arm = plannedSole[f] - plannedSole[o];
+    const Eigen::Vector2d aim = stanceYawAim_ && plannedContact[o]
+                                    ? Eigen::Vector2d(Eigen::Rotation2Dd(footYaw_[o]) * arm - arm)
+                                    : Eigen::Vector2d::Zero();
+    const double decay = filterGain(dt, swingTime_);
+    footAnchor_[f] += decay * (aim - footAnchor_[f]);
+    footYaw_[f] -= decay * footYaw_[f];
   }
 }
 

@@ -51,8 +51,10 @@ void Stabilizer::update(const planner::PatternSample& sample, const EstimatedSta
   for (int f = 0; f < 2; ++f) foot[f]->position.z() += landing_[f].update(force[f], planned[f]->inContact, dt);
   updateTouchdown(sample, state, dt, targets);
 
-  anchor_.update(footOffset, footYawOffset, distribution_.leftShare, loaded,
-                 {sample.left.inContact, sample.right.inContact}, dt);
+  anchor_.update(
+      footOffset, footYawOffset, distribution_.leftShare, loaded, {sample.left.inContact, sample.right.inContact},
+      {Eigen::Vector2d(planned[0]->motion.position.head<2>()), Eigen::Vector2d(planned[1]->motion.position.head<2>())},
+      dt);
   for (int f = 0; f < 2; ++f) {
     foot[f]->position.head<2>() += anchor_.foot(f);
     foot[f]->orientation = Eigen::AngleAxisd(anchor_.footYaw(f), Eigen::Vector3d::UnitZ()) * foot[f]->orientation;

@@ -382,15 +382,16 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
 // load-weighted yaw for the feet; each foot's own: the next test.)
 TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   StabilizerParameters k;
-  k.anchorOwnYaw = false;
+  k.anchorOwnYaw = false;  // swingAimStanceYaw false: at its foothold in the world
   PlanAnchor a(k);
+  const std::array<Eigen::Vector2d, 2> planned = {Eigen::Vector2d(0.3, 0.1), Eigen::Vector2d(0.0, -0.1)};
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d(0.02, 0.0), Eigen::Vector2d(0.02, 0.0)};
   const std::array<double, 2> yaw = {0.01, 0.03};  // rad: the right foot has twisted more
-  for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.5, true, {true, true}, 0.001);  // 10 T
+  for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.5, true, {true, true}, planned, 0.001);  // 10 T
   EXPECT_NEAR(a.offset().x(), 0.02, 1e-6);
   EXPECT_NEAR(a.yaw(), 0.02, 1e-4 * 0.02) << "rad: the mean of the two, equally loaded";
   const double before = a.yaw();
-  for (int i = 0; i < 2000; ++i) a.update(offset, yaw, 1.0, true, {true, false}, 0.001);
+  for (int i = 0; i < 2000; ++i) a.update(offset, yaw, 1.0, true, {true, false}, planned, 0.001);
   EXPECT_NEAR(a.foot(0).x(), 0.02, 1e-6) << "stance foot keeps the anchor";
   EXPECT_NEAR(a.foot(1).x(), 0.0, 1e-6) << "swing foot let go";
   // rad: towards the left foot's alone (it carries all), the filter's discrete decay over 2 s.
@@ -398,7 +399,7 @@ TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   EXPECT_NEAR(a.footYaw(0), a.yaw(), 1e-12);
   EXPECT_NEAR(a.footYaw(1), 0.0, 1e-6) << "swing foot let go of the yaw";
   PlanAnchor unloaded(k);
-  for (int i = 0; i < 100; ++i) unloaded.update(offset, yaw, 0.5, false, {true, true}, 0.001);
+  for (int i = 0; i < 100; ++i) unloaded.update(offset, yaw, 0.5, false, {true, true}, planned, 0.001);
   EXPECT_EQ(unloaded.yaw(), 0.0) << "nothing to anchor to without load";
 }
 
@@ -410,16 +411,18 @@ TEST(PlanAnchor, WithItsOwnYawALandedFootIsNotTurnedByATwistedOne) {
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   const double twist = 10.0 * M_PI / 180.0;  // rad, the right (stance) foot
   const std::array<double, 2> yaw = {0.0, twist};
+  const std::array<Eigen::Vector2d, 2> planned = {Eigen::Vector2d(0.3, 0.1), Eigen::Vector2d(0.0, -0.1)};
   for (const bool own : {false, true}) {
     StabilizerParameters k;
     k.anchorOwnYaw = own;
     PlanAnchor a(k);
-    for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.0, true, {false, true}, 0.001);  // 10 T, left swings
+    for (int i = 0; i < 3000; ++i)
+      a.update(offset, yaw, 0.0, true, {false, true}, planned, 0.001);  // 10 T, left swings
     EXPECT_NEAR(a.footYaw(1), twist, 1e-4 * twist) << "rad: the stance foot at the yaw it has";
     EXPECT_NEAR(a.footYaw(0), 0.0, 1e-4 * twist) << "rad: the swing foot let go";
     double largest = 0.0;
     for (int i = 0; i < 300; ++i) {  // double support, the load passing to the left foot
-      a.update(offset, yaw, i / 300.0, true, {true, true}, 0.001);
+      a.update(offset, yaw, i / 300.0, true, {true, true}, planned, 0.001);
       largest = std::max(largest, std::abs(a.footYaw(0)));
     }
     if (own) {
@@ -427,6 +430,37 @@ TEST(PlanAnchor, WithItsOwnYawALandedFootIsNotTurnedByATwistedOne) {
       EXPECT_NEAR(a.footYaw(1), twist, 1e-4 * twist) << "rad";
     } else {
       EXPECT_NEAR(largest, twist, 1e-4 * twist) << "rad: turned at once by the other's twist";
+    }
+  }
+}
+
+// With swingAimStanceYaw a swing foot aims at the planned step turned by the yaw the stance foot has
+// on the ground: seen from the stance foot's target turned by that yaw, the step it makes is the
+// planned one (within 1e-6 m after 15 swing time constants), and its own yaw goes to the planned one
+// in the world. Without, it aims at its foothold in the world (the step seen turned by psi_o).
+TEST(PlanAnchor, ASwingFootAimsAtThePlannedStepTurnedByTheStanceFootsYaw) {
+  const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  const double psi = 2.0 * M_PI / 180.0;          // rad, the right (stance) foot has turned on the ground
+  const std::array<double, 2> yaw = {0.01, psi};  // rad, the left foot's before it lifts off
+  const std::array<Eigen::Vector2d, 2> planned = {Eigen::Vector2d(0.3, 0.1), Eigen::Vector2d(0.0, -0.1)};
+  const Eigen::Vector2d step = planned[0] - planned[1];  // m, 0.36 m long
+  for (const bool stanceYaw : {true, false}) {
+    StabilizerParameters k;
+    k.swingAimStanceYaw = stanceYaw;
+    PlanAnchor a(k);
+    for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.5, true, {true, true}, planned, 0.001);  // 10 T
+    ASSERT_NEAR(a.footYaw(0), 0.01, 1e-6) << "rad";
+    for (int i = 0; i < 3000; ++i) a.update(offset, yaw, 0.0, true, {false, true}, planned, 0.001);  // left swings
+    ASSERT_NEAR(a.footYaw(1), psi, 1e-4 * psi) << "rad: the stance foot at the yaw it has";
+    const Eigen::Vector2d made =
+        Eigen::Rotation2Dd(-a.footYaw(1)) * ((planned[0] + a.foot(0)) - (planned[1] + a.foot(1)));
+    EXPECT_NEAR(a.footYaw(0), 0.0, 1e-8) << "rad: the swing foot at its planned yaw in the world";
+    if (stanceYaw) {
+      EXPECT_NEAR((made - step).norm(), 0.0, 1e-6) << "m: the planned step, in the stance foot's frame";
+    } else {
+      EXPECT_NEAR(a.foot(0).norm(), 0.0, 1e-9) << "m: at its foothold in the world";
+      EXPECT_NEAR((made - step).norm(), step.norm() * 2.0 * std::sin(psi / 2.0), 1e-6)
+          << "m: the step turned by -psi_o";
     }
   }
 }

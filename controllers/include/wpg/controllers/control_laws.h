@@ -168,13 +168,22 @@ class TouchdownControl {
 /// offset psi_f instead of psi: a foot that lands at its planned yaw beside a stance foot twisted
 /// by 10 deg is then not turned by the other's twist at its touchdown (with psi its heel hit the
 /// other's toe). psi_f needs no contact foot to be turned away from the yaw it has.
+/// With swingAimStanceYaw a swing foot f lets go of them towards the planned step turned by the
+/// yaw psi_o of the foot o it steps from, p_f + (R(psi_o) - I)(p_f - p_o) (p the planned sole
+/// centres): the step is made in the stance foot's frame, as planned, when that foot has turned on
+/// the ground; f's own yaw still goes to its planned one in the world.
 class PlanAnchor {
  public:
   explicit PlanAnchor(const StabilizerParameters& k)
-      : time_(k.anchorTime), swingTime_(k.swingAnchorTime), ownYaw_(k.anchorOwnYaw) {}
-  /// footOffset: estimated - planned sole centre [m]; footYawOffset: estimated - planned sole yaw [rad].
+      : time_(k.anchorTime),
+        swingTime_(k.swingAnchorTime),
+        ownYaw_(k.anchorOwnYaw),
+        stanceYawAim_(k.swingAimStanceYaw) {}
+  /// footOffset: estimated - planned sole centre [m]; footYawOffset: estimated - planned sole yaw [rad];
+  /// plannedSole: the planned sole centres p_f [m].
   void update(const std::array<Eigen::Vector2d, 2>& footOffset, const std::array<double, 2>& footYawOffset,
-              double leftShare, bool loaded, const std::array<bool, 2>& plannedContact, double dt);
+              double leftShare, bool loaded, const std::array<bool, 2>& plannedContact,
+              const std::array<Eigen::Vector2d, 2>& plannedSole, double dt);
   const Eigen::Vector2d& offset() const { return anchor_; }            ///< for the CoM [m]
   const Eigen::Vector2d& foot(int f) const { return footAnchor_[f]; }  ///< for foot f [m]
   double yaw() const { return yaw_; }                                  ///< psi, filtered [rad]
@@ -182,7 +191,7 @@ class PlanAnchor {
 
  private:
   double time_, swingTime_;
-  bool ownYaw_;
+  bool ownYaw_, stanceYawAim_;
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector2d, 2> footAnchor_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double yaw_ = 0.0;

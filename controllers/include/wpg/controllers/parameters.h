@@ -56,6 +56,8 @@ struct IkParameters {
 /// | swingAnchorTime | s           | a swing foot's anchor decays with it (0: keeps it)      |
 /// | anchorOwnYaw    | -           | a foot on the ground turns with its own yaw offset, not |
 /// |                 |             | the load-weighted one (PlanAnchor)                  |
+/// | swingAimStanceYaw | -         | a swing foot aims at the planned step turned by the stance foot's |
+/// |                 |             | yaw offset, not at its foothold in the world (PlanAnchor) |
 /// | groundDeadband  | m           | a landed foot's ground measured from the other foot further off |
 /// |                 |             | its believed one corrects the belief; swing feet aim by it (0: off; GroundFrame) |
 /// | groundSettleTime | s          | both feet in contact and flat this long before that measurement |
@@ -81,6 +83,7 @@ struct StabilizerParameters {
   double anchorTime = 0.3;
   double swingAnchorTime = 0.2;
   bool anchorOwnYaw = true;
+  bool swingAimStanceYaw = false;
   double groundDeadband = 0.005;
   double groundSettleTime = 0.05;
 };
