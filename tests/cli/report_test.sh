@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `wpg report` end to end on flat_10_steps: every figure exists and is a valid PNG with content,
-# the HTML references only files that exist; bad input (a scenario that fails to plan, a missing
-# log, a non-empty output directory) gives a clear error, exit code 2 and no half-written report.
+# the HTML references only files that exist; the unannounced platform is run as `wpg sim` runs it;
+# bad input (a scenario that fails to plan, a missing log, a non-empty output directory) gives a
+# clear error, exit code 2 and no half-written report.
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$1" "$2"
 
@@ -29,6 +30,17 @@ print('references', len(refs), 'missing', missing)
 sys.exit(0 if len(refs) >= 5 and not missing else 1)" "$work/report"
 check "the HTML has the runtime table" grep -q "Runtime of the planner" "$work/report/index.html"
 check "the data are in the report" test -s "$work/report/data/sim_quintic.csv" -a -s "$work/report/data/plan_cubic.csv"
+
+# The report runs a scenario as `wpg sim` does: on the unannounced platform both modes stop at the
+# blocked foot and walk on, with sim's verdicts.
+"$wpg" report "$root/scenarios/unknown_platform.yaml" --out "$work/platform" >"$work/out" 2>&1
+check "platform report exits 0" test $? -eq 0
+for mode in cubic quintic; do
+  "$wpg" sim "$root/scenarios/unknown_platform.yaml" --collocation "$mode" >"$work/sim_$mode" 2>&1
+  verdict=$(sed -n 's/^verdict  *//p' "$work/sim_$mode")
+  check "$mode: sim walks on" grep -q "walked on from" "$work/sim_$mode"
+  check "$mode: the report's run is sim's" grep -qF "$mode closed loop: $verdict" <(sed 's/  */ /' "$work/out")
+done
 
 # A scenario that fails to plan: exit 2, the reason, no report.
 sed 's/x: 0.45, y: 0.10/x: 1.45, y: 0.10/' "$root/scenarios/flat_10_steps.yaml" >"$work/far.yaml"

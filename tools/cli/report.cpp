@@ -42,7 +42,8 @@ void planAndRun(ReportRun& run, const Inputs& in) {
     stopIfInterrupted();
     run.log.record(r);
   };
-  run.summary = sim::runClosedLoop(*run.pattern, in.robot, simulation, loop);
+  // As `wpg sim` runs it (its plan is *run.pattern): a stop at a blocked foot walks on from there.
+  run.summary = sim::runScenario(in.scenario, in.robot, options, simulation, loop, false);
   std::printf("%-8s closed loop: %s\n", run.name, sim::verdictLine(run.summary).c_str());
 }
 
