@@ -161,11 +161,17 @@ void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
       continue;
     }
     if (measured_[f]) continue;
-    settled_[f] = feet[f].flat && feet[f].contact && feet[o].contact ? settled_[f] + dt : 0.0;
+    settled_[f] = feet[f].flat && feet[f].contact ? settled_[f] + dt : 0.0;
     if (settled_[f] + 1e-9 < settleTime_) continue;
-    const double e = ground_[o] + delta_[o] + (feet[f].lowest - feet[o].lowest) - ground_[f];
+    const bool stands = feet[o].contact;  // else: from where it last stood
+    const double e = (stands ? ground_[o] + delta_[o] : stoodGround_[o]) +
+                     (feet[f].lowest - (stands ? feet[o].lowest : stoodLowest_[o])) - ground_[f];
     delta_[f] = std::abs(e) > deadband_ ? e : 0.0;
     measured_[f] = true;
+  }
+  for (int f = 0; f < 2; ++f) {
+    if (feet[f].contact && feet[f].plannedContact)
+      stoodGround_[f] = ground_[f] + delta_[f], stoodLowest_[f] = feet[f].lowest;
   }
 }
 

@@ -646,26 +646,25 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
   }
 }
 
-// The planned box of missing_box 5 cm high instead of 2 (late contact beyond issue 30's 4 cm),
-// quintic, sensor seed 4: the left foot lands 5 cm low at 3.67 s, and in the next second the feet
-// leave the ground three times (40-64 ms each) and strike it again at up to 2.6 kN. With the IMU's
-// velocity pulled towards the leg odometry's (velocity_fusion_time 0.02 s) the robot walks on
-// within issue 30's 3 deg (2.54), and the estimated CoM stays within 2 cm of the truth (the
-// stabiliser's ZMP margin: 2 cm inside each side of the 16 cm sole; 14.8 mm). With the odometry's
-// velocity alone (0) on the ground, a foot's velocity taken while it bounces carries into the
-// estimate: 10.1 cm off and 4.2 deg (2026-12-25, own yaw and GroundFrame; on earlier controllers the
-// 4 cm box, seed 5, showed the same, and with them that run keeps the estimate either way).
-TEST(VelocityFusionClosedLoop, TheMissing5cmBoxsBouncesDoNotLoseTheEstimate) {
+// The planned box of missing_box 4 cm high instead of 2 (the largest late contact of issue 30's
+// targets), quintic, sensor seed 2: the left foot lands 4 cm low. With the IMU's velocity pulled
+// towards the leg odometry's (velocity_fusion_time 0.02 s) the robot walks within issue 30's 3 deg
+// and the estimated CoM stays within 2 cm of the truth (the stabiliser's ZMP margin: 2 cm inside
+// each side of the 16 cm sole; 12.9 mm measured). With the odometry's velocity alone (0) on the
+// ground, a foot's velocity taken at the late landing carries into the estimate: 35.2 mm off
+// (2026-12-25, with GroundFrame measuring a late foot from where the other stood; before that the
+// 5 cm box's bounces, seed 4, lost 10 cm, and with it that run no longer bounces).
+TEST(VelocityFusionClosedLoop, TheMissing4cmBoxsLateLandingDoesNotLoseTheEstimate) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
       editedScenario("missing_box",
-                     {{"z: 0.02, duration", "z: 0.05, duration"},
+                     {{"z: 0.02, duration", "z: 0.04, duration"},
                       {"center: [1.05, 0.12, 0.01], size: [0.40, 0.24, 0.02], error: [0, 0, -0.02]",
-                       "center: [1.05, 0.12, 0.025], size: [0.40, 0.24, 0.05], error: [0, 0, -0.05]"}},
+                       "center: [1.05, 0.12, 0.02], size: [0.40, 0.24, 0.04], error: [0, 0, -0.04]"}},
                      robot);
   for (const double tau : {0.02, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.sensors.seed = 4;
+    options.sensors.seed = 2;
     ASSERT_EQ(options.parameters.controller.estimator.velocityFusionTime, 0.02) << "s: the shipped value";
     options.parameters.controller.estimator.velocityFusionTime = tau;
     const RunSummary r = walkElastic(file, planner::CollocationMode::kQuintic, options);
@@ -675,7 +674,7 @@ TEST(VelocityFusionClosedLoop, TheMissing5cmBoxsBouncesDoNotLoseTheEstimate) {
       EXPECT_LT(torsoErrorDegrees(r), 3.0) << "deg";
       EXPECT_LT(r.comEstimation.max, 0.02) << "m";
     } else {
-      EXPECT_GT(r.comEstimation.max, 0.05) << "m, with the odometry's velocity alone";
+      EXPECT_GT(r.comEstimation.max, 0.02) << "m, with the odometry's velocity alone: beyond the ZMP margin";
     }
   }
 }

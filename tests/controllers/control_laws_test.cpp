@@ -503,6 +503,29 @@ TEST(GroundFrame, ALandedFootIsMeasuredFromTheOtherBeyondTheDeadband) {
   EXPECT_EQ(off.foot(0), 0.0);
 }
 
+// The missing 4 cm box: the right foot's search stops 17 mm down (the foot ran ahead of its
+// target) and it finds the floor only after the left foot has lifted off. It is measured from where
+// the left foot last stood (its believed ground 0 and lowest point 0.4 mm): it stands
+// 0 + (0 - 0.0004) - (0.04 - 0.017) = -23.4 mm from its belief, and the left foot swinging to the
+// floor (other ground than the box's) is raised by that, to land at its planned height in the world.
+TEST(GroundFrame, ALateFootThatFindsTheGroundAfterTheOtherLiftedOffIsMeasuredFromWhereItStood) {
+  StabilizerParameters k;
+  k.groundDeadband = 0.005;
+  const double dt = 0.001;
+  GroundFrame g(k);
+  const auto stood = groundFoot(0.0, 0.0, 0.0004, true, true);
+  g.update({stood, groundFoot(0.04, 0.0, 0.2, false, false)}, 0.0, dt);  // the right foot swings
+  for (int i = 0; i < 100; ++i) g.update({stood, groundFoot(0.04, -0.017, 0.03, true, false)}, 0.5, dt);
+  const auto swinging = groundFoot(0.05, 0.0, 0.05, false, false, 0.0);  // to the floor
+  const auto found = groundFoot(0.04, -0.017, 0.0, true, true);
+  for (int i = 0; i < 40; ++i) g.update({swinging, found}, 0.0, dt);
+  EXPECT_EQ(g.error(1), 0.0) << "not before the settle time (40 ms < 50 ms)";
+  for (int i = 0; i < 20; ++i) g.update({swinging, found}, 0.0, dt);
+  EXPECT_NEAR(g.error(1), -0.0234, 1e-12) << "m";
+  for (int i = 0; i < 2000; ++i) g.update({swinging, found}, 0.0, dt);  // 10 swing time constants
+  EXPECT_NEAR(g.foot(0), 0.0234, 1e-4 * 0.0234) << "m: the swing foot raised to the floor in the world";
+}
+
 // Frame: with the right foot standing 14 mm below its belief, a left foot swinging to other ground
 // (the floor, 12.5 cm below the stance foot's planned ground) is raised by those 14 mm, so it lands
 // at its planned height in the world, with the swing's time constant; one swinging to the stance

@@ -208,8 +208,9 @@ class PlanAnchor {
 /// - Belief: once per stance, when both feet are in contact and the landed foot f has been flat
 ///   in the plan for settleTime, f is measured from the other foot o: m = b_o + (z_f - z_o), z the
 ///   lowest points of the estimated soles (a trailing toe's tip), b = plan + offset + delta the
-///   believed ground (o's from when it was last flat). If |m - (plan_f + offset_f)| > groundDeadband,
-///   delta_f = m - (plan_f + offset_f), else 0: the few mm per step that chaining gathers on flat
+///   believed ground (o's from when it was last flat). A late foot that finds the ground after o
+///   has lifted off is measured so from where o last stood (b_o and z_o then). If |m - (plan_f + offset_f)| >
+///   groundDeadband, delta_f = m - (plan_f + offset_f), else 0: the few mm per step that chaining gathers on flat
 ///   ground do not creep in. delta_f = 0 again when f lifts off.
 /// - Frame: the targets of the feet in planned contact lie e = sum_f s_f (c_f - delta_f) above the
 ///   ground they believe (s_f the plan's load shares, c_f each foot's target height shift). A swing foot
@@ -247,6 +248,8 @@ class GroundFrame {
   std::array<double, 2> delta_ = {0.0, 0.0}, shift_ = {0.0, 0.0}, settled_ = {0.0, 0.0};
   std::array<double, 2> ground_ = {0.0, 0.0}, plannedGround_ = {0.0, 0.0};  // when last flat in planned contact
   std::array<bool, 2> measured_ = {true, true};  // this stance's measurement taken (none before a first swing)
+  // Where each foot last stood: its believed ground b and lowest point z, while in contact.
+  std::array<double, 2> stoodGround_ = {0.0, 0.0}, stoodLowest_ = {0.0, 0.0};
   double frame_ = 0.0, com_ = 0.0;
 };
 
