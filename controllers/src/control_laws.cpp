@@ -163,9 +163,10 @@ void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
     if (measured_[f]) continue;
     settled_[f] = feet[f].flat && feet[f].contact ? settled_[f] + dt : 0.0;
     if (settled_[f] + 1e-9 < settleTime_) continue;
-    const bool stands = feet[o].contact;  // else: from where it last stood
-    const double e = (stands ? ground_[o] + delta_[o] : stoodGround_[o]) +
-                     (feet[f].lowest - (stands ? feet[o].lowest : stoodLowest_[o])) - ground_[f];
+    const bool stands = feet[o].contact;  // else: where o last stood
+    const double groundO = stands ? ground_[o] + delta_[o] : stoodGround_[o];
+    const double lowestO = stands ? feet[o].lowest : stoodLowest_[o];
+    const double e = groundO + (feet[f].lowest - lowestO) - ground_[f];
     delta_[f] = std::abs(e) > deadband_ ? e : 0.0;
     measured_[f] = true;
   }

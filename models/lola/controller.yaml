@@ -40,7 +40,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   swing_aim: world           # a swing foot aims at its foothold in the world, or (stance_yaw) at the planned step turned by the stance foot's yaw offset (docs/results.md, "The step in the stance foot's frame")
   ground_deadband: 0.005     # a landed foot whose ground, measured from the other foot, is further off its believed one than this corrects the belief,
                              #   and a swing foot to other ground aims at its planned height in the world, m (0: off; controllers::GroundFrame)
-  ground_settle_time: 0.05   # ... measured once both feet have been in contact and flat this long, s
+  ground_settle_time: 0.05   # ... measured once the landed foot has been in contact and flat this long, s
 
 estimator:                   # state estimation from the sensor readings (controllers/state_estimator.h)
   contact_force: 60.0        # a foot is in contact above this F/T normal force, N (1/10 of the weight)

@@ -205,13 +205,13 @@ class PlanAnchor {
 /// real feet. A swing foot placed from them lands that much lower in the world: on the same ground
 /// that is right (the ground found continues), but a planned step down to other ground becomes an
 /// early strike. So:
-/// - Belief: once per stance, when both feet are in contact and the landed foot f has been flat
-///   in the plan for settleTime, f is measured from the other foot o: m = b_o + (z_f - z_o), z the
-///   lowest points of the estimated soles (a trailing toe's tip), b = plan + offset + delta the
-///   believed ground (o's from when it was last flat). A late foot that finds the ground after o
-///   has lifted off is measured so from where o last stood (b_o and z_o then). If |m - (plan_f + offset_f)| >
-///   groundDeadband, delta_f = m - (plan_f + offset_f), else 0: the few mm per step that chaining gathers on flat
-///   ground do not creep in. delta_f = 0 again when f lifts off.
+/// - Belief: once per stance, when the landed foot f has been in contact and flat in the plan for
+///   settleTime, f is measured from the other foot o: m = b_o + (z_f - z_o), z the lowest points
+///   of the estimated soles (a trailing toe's tip), b = plan + offset + delta the believed ground
+///   (o's from when it was last flat). If o is in the air (a late foot that found the ground after
+///   o lifted off), b_o and z_o are those of where o last stood. If |m - (plan_f + offset_f)| >
+///   groundDeadband, delta_f = m - (plan_f + offset_f), else 0: the few mm per step that chaining
+///   gathers on flat ground do not creep in. delta_f = 0 again when f lifts off.
 /// - Frame: the targets of the feet in planned contact lie e = sum_f s_f (c_f - delta_f) above the
 ///   ground they believe (s_f the plan's load shares, c_f each foot's target height shift). A swing foot
 ///   whose foothold the plan has more than groundDeadband above or below the stance foot's ground

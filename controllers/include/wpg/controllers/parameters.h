@@ -60,7 +60,7 @@ struct IkParameters {
 /// |                 |             | yaw offset, not at its foothold in the world (PlanAnchor) |
 /// | groundDeadband  | m           | a landed foot's ground measured from the other foot further off |
 /// |                 |             | its believed one corrects the belief; swing feet aim by it (0: off; GroundFrame) |
-/// | groundSettleTime | s          | both feet in contact and flat this long before that measurement |
+/// | groundSettleTime | s          | the landed foot in contact and flat this long before that measurement |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;
   double torsoRateGain = 0.02;
