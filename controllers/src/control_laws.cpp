@@ -152,7 +152,9 @@ void PlanAnchor::update(const std::array<Eigen::Vector2d, 2>& footOffset, const 
 void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
   for (int f = 0; f < 2; ++f) {
     const Foot& x = feet[f];
-    if (x.plannedContact && x.flat) ground_[f] = x.planned + x.offset, plannedGround_[f] = x.planned;
+    if (x.plannedContact && x.flat) {
+      ground_[f] = x.planned + x.offset, plannedGround_[f] = x.planned, plannedSurface_[f] = x.surface;
+    }
   }
   for (int f = 0; f < 2; ++f) {
     const int o = 1 - f;
@@ -193,7 +195,8 @@ void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, doub
   for (int f = 0; f < 2; ++f) {
     const int o = 1 - f;
     if (feet[f].plannedContact || !feet[o].plannedContact) continue;
-    const bool otherGround = std::abs(feet[f].foothold - plannedGround_[o]) > deadband_;
+    const bool otherGround =
+        std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].surface != plannedSurface_[o];
     shift_[f] += a * ((otherGround ? frame_ : shift_[o]) - shift_[f]);
   }
 }

@@ -104,7 +104,8 @@ void Stabilizer::updateGround(const planner::PatternSample& sample, const Estima
     ground[f] = {planned[f]->motion.position.z(),
                  touchdown_[f].offset(),
                  lowestSolePoint(state.feet[f]),
-                 foothold_[f],
+                 foothold_[f].z,
+                 foothold_[f].surface,
                  planned[f]->inContact,
                  planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0,
                  state.feet[f].contact};

@@ -201,6 +201,12 @@ planner::FootSample WalkingController::plannedFoothold(int f) const {
 }
 
 // A replan's foothold step in (from, to] is the stabiliser's offset no longer.
+// The planned terrain box a foothold stands on (planner::boxUnder), in the terrain of the scenario
+// given to allowWalkOn; -1 on none, or without that scenario.
+int WalkingController::plannedSurface(const Eigen::Vector3d& foothold) const {
+  return walkOnScenario_ ? planner::boxUnder(walkOnScenario_->terrain, foothold) : -1;
+}
+
 void WalkingController::takeOverCorrections(double from, double to) {
   for (const planner::FootholdCorrection& c : pattern_->feet().corrections) {
     if (c.t > from + 1e-9 && c.t <= to + 1e-9) stabilizer_.footholdMoved(c.side == planner::Side::kLeft ? 0 : 1, c.dz);
@@ -212,10 +218,16 @@ void WalkingController::updateLandedFootholds() {
   const EstimatedState& s = estimator_.state();
   for (int f = 0; f < 2; ++f) {
     const bool flat = planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0;  // its sole centre on the ground
-    if (planned[f]->inContact && flat)
-      believed_[f] = planned[f]->motion.position.z() + stabilizer_.touchdownOffset(f) + stabilizer_.groundError(f);
+    if (planned[f]->inContact && flat) {
+      const Eigen::Vector3d& p = planned[f]->motion.position;
+      believed_[f] = p.z() + stabilizer_.touchdownOffset(f) + stabilizer_.groundError(f);
+      stabilizer_.setFoothold(f, p.z(), plannedSurface(p));
+    }
     // At a lift-off, where the plan puts the foot down (GroundFrame; used from the next tick on).
-    if (!planned[f]->inContact && !inAir_[f]) stabilizer_.setFoothold(f, plannedFoothold(f).motion.position.z());
+    if (!planned[f]->inContact && !inAir_[f]) {
+      const Eigen::Vector3d p = plannedFoothold(f).motion.position;
+      stabilizer_.setFoothold(f, p.z(), plannedSurface(p));
+    }
     inAir_[f] = !planned[f]->inContact;
     swung_[f] = swung_[f] || inAir_[f];
     const int o = 1 - f;

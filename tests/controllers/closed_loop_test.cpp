@@ -646,6 +646,42 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
   }
 }
 
+// An unannounced 4 cm box under the 4th step (the largest early contact of issue 30's targets),
+// sensor seed 6, both modes. The left foot stops where it touched the box, and GroundFrame measures
+// it some 2 cm above its belief. The next foothold, on the floor beside the box, has the planned
+// height of the left one but no planned box: the right foot aims at its planned height in the
+// world, so at its planned touchdown its true sole is within the ground deadband (5 mm) of the
+// floor: 1.5 / 1.6 mm (quintic / cubic), torso 1.6 deg. Aimed as the left foot stands (the rule
+// before), it was still 13.7 / 13.9 mm above the floor then, landed late, and the torso pitched to
+// 2.6 deg (2026-12-25).
+TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTouchdown) {
+  const planner::RobotParameters robot = lola();
+  const config::ScenarioFile file =
+      editedScenario("unknown_box_under_foot",
+                     {{"center: [1.05, 0.12, -0.01], size: [0.40, 0.24, 0.02], error: [0, 0, 0.02]",
+                       "center: [1.05, 0.12, -0.02], size: [0.40, 0.24, 0.04], error: [0, 0, 0.04]"}},
+                     robot);
+  for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
+    ClosedLoopOptions options = shippedOptions(true);
+    options.sensors.seed = 6;
+    const double deadband = options.parameters.controller.stabilizer.groundDeadband;
+    std::optional<double> atTouchdown;  // the true right sole's height at its planned touchdown at x = 1.35 m [m]
+    bool wasInAir = false;
+    options.onStep = [&](const StepRecord& r) {
+      const planner::FootSample& right = r.plan->right;
+      if (wasInAir && right.inContact && std::abs(right.motion.position.x() - 1.35) < 0.01 && !atTouchdown)
+        atTouchdown = r.simulation->soleCenter(planner::Side::kRight).z();
+      wasInAir = !right.inContact;
+    };
+    const RunSummary r = walkElastic(file, mode, options);
+    ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+    EXPECT_EQ(r.stops, 0);
+    ASSERT_TRUE(atTouchdown.has_value());
+    EXPECT_LT(std::abs(*atTouchdown), deadband) << "m above the floor at the planned touchdown";
+    EXPECT_LT(torsoErrorDegrees(r), 3.0) << "deg";
+  }
+}
+
 // The planned box of missing_box 4 cm high instead of 2 (the largest late contact of issue 30's
 // targets), quintic, sensor seed 2: the left foot lands 4 cm low. With the IMU's velocity pulled
 // towards the leg odometry's (velocity_fusion_time 0.02 s) the robot walks within issue 30's 3 deg

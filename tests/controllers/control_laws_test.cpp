@@ -469,9 +469,9 @@ TEST(PlanAnchor, ASwingFootAimsAtThePlannedStepTurnedByTheStanceFootsYaw) {
 // platform the plan has at 12.5 cm and the world at 10.5 cm. Its search stopped with the target
 // 14 mm above the foot (plan + offset = 11.9 cm), so it stands 14 mm below the ground it believes.
 GroundFrame::Foot groundFoot(double planned, double offset, double lowest, bool plannedContact, bool contact,
-                             double foothold = 0.0) {
+                             double foothold = 0.0, int surface = -1) {
   GroundFrame::Foot x;
-  x.planned = planned, x.offset = offset, x.lowest = lowest, x.foothold = foothold;
+  x.planned = planned, x.offset = offset, x.lowest = lowest, x.foothold = foothold, x.surface = surface;
   x.plannedContact = plannedContact, x.flat = true, x.contact = contact;
   return x;
 }
@@ -553,6 +553,31 @@ TEST(GroundFrame, ASwingFootToOtherGroundAimsAtItsPlannedHeightInTheWorld) {
       g.update({groundFoot(0.0, 0.0, 0.0, true, true), right}, 1.0, dt);  // all on the left
     EXPECT_NEAR(g.com(), shifted, 1e-4 * below + 1e-15) << "m: the CoM moved with the foot that carries it";
     EXPECT_EQ(g.foot(0), shifted) << "a foot on the ground keeps its shift";
+  }
+}
+
+// A 4 cm box under the left foot that the plan has flush with the floor (planned box 0): the left
+// foot stopped at its early contact with offset 19 mm and is measured from the right foot on the
+// floor 0 + (0.040 - 0) - (0 + 0.019) = 21 mm above its belief. The right foot swinging to the floor
+// beside the box (no planned box, the same planned height) is lowered by those 21 mm, to land at
+// its planned height in the world; one swinging to another foothold on the box lands as the left
+// foot stands (no shift).
+TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPlannedHeightInTheWorld) {
+  StabilizerParameters k;
+  k.groundDeadband = 0.005;
+  const double dt = 0.001, above = 0.021;
+  for (const int surface : {-1, 0}) {
+    GroundFrame g(k);
+    const auto floor = groundFoot(0.0, 0.0, 0.0, true, true);
+    g.update({groundFoot(0.0, 0.0, 0.05, false, false, 0.0, 0), floor}, 0.0, dt);  // the left foot swings
+    const auto onBox = groundFoot(0.0, 0.019, 0.040, true, true, 0.0, 0);
+    for (int i = 0; i < 100; ++i) g.update({onBox, floor}, 0.5, dt);
+    ASSERT_NEAR(g.error(0), above, 1e-12) << "m";
+    const int n = 1000;  // 1 s = 5 swing time constants, the right foot in the air
+    for (int i = 0; i < n; ++i) g.update({onBox, groundFoot(0.05, 0.0, 0.05, false, false, 0.0, surface)}, 1.0, dt);
+    const double decay = std::pow(1.0 - dt / k.swingAnchorTime, n);
+    EXPECT_NEAR(g.foot(1), surface < 0 ? -above * (1.0 - decay) : 0.0, 1e-12) << "m";
+    EXPECT_EQ(g.foot(0), 0.0) << "the stance foot keeps its shift";
   }
 }
 

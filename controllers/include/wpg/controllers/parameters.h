@@ -59,7 +59,8 @@ struct IkParameters {
 /// | swingAimStanceYaw | -         | a swing foot aims at the planned step turned by the stance foot's |
 /// |                 |             | yaw offset, not at its foothold in the world (PlanAnchor) |
 /// | groundDeadband  | m           | a landed foot's ground measured from the other foot further off |
-/// |                 |             | its believed one corrects the belief; swing feet aim by it (0: off; GroundFrame) |
+/// |                 |             | its believed one corrects the belief; a swing foot to other planned height or |
+/// |                 |             | terrain box aims at its planned height in the world (0: off; GroundFrame) |
 /// | groundSettleTime | s          | the landed foot in contact and flat this long before that measurement |
 struct StabilizerParameters {
   double torsoTiltGain = 0.1;

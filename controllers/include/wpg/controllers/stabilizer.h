@@ -49,8 +49,10 @@ class Stabilizer {
   /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
   /// share of it the offset had lifted, replanWalkingPattern).
   void footholdMoved(int foot, double dz);
-  /// Foot `foot`'s next planned touchdown is at height z [m] (set at its lift-off; GroundFrame).
-  void setFoothold(int foot, double z) { foothold_[foot] = z; }
+  /// Foot `foot`'s next planned touchdown is at height z [m] on the planned terrain box `surface`
+  /// (planner::boxUnder, -1 none), set at its lift-off; while it stands flat, where it stands
+  /// (GroundFrame).
+  void setFoothold(int foot, double z, int surface) { foothold_[foot] = {z, surface}; }
   /// From the next update on (`lower` true), the CoM follows the lower of the grounds its feet
   /// found, not their load-weighted mean: standing on two levels after a stop at a blocked foot
   /// (trip_stop.h), where the lower leg limits the height, as Stage 3.2's bounds do in a plan; false
@@ -75,7 +77,11 @@ class Stabilizer {
   std::array<TouchdownControl, 2> touchdown_;
   PlanAnchor anchor_;
   GroundFrame ground_;
-  std::array<double, 2> foothold_ = {0.0, 0.0};
+  struct Foothold {
+    double z = 0.0;    // [m]
+    int surface = -1;  // planner::boxUnder
+  };
+  std::array<Foothold, 2> foothold_;
   ComZmpFeedback comZmp_;
   ZmpDistribution distribution_;
   std::optional<Eigen::Vector2d> measuredZmp_;

@@ -44,6 +44,7 @@ class WalkingController {
   }
   /// Lets the robot walk on after a stop (TripParameters::walkOn): `scenario` (copied) is the walk of
   /// fixed steps the plan in force was made from, its rest planned again with `options` (walkOn).
+  /// Its terrain also tells GroundFrame which planned box a foothold is on.
   void allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options) {
     walkOnScenario_ = scenario, walkOnOptions_ = options;
   }
@@ -85,6 +86,7 @@ class WalkingController {
   void updateLandedFootholds();
   void takeOverCorrections(double from, double to);
   planner::FootSample plannedFoothold(int f) const;
+  int plannedSurface(const Eigen::Vector3d& foothold) const;
 
   RobotModel model_;
   const planner::WalkingPattern* pattern_;
