@@ -37,7 +37,7 @@ stabilizer:                  # ZMP force feedback (controllers/stabilizer.h)
   anchor_time: 0.3           # filter of the re-anchoring of the plan to the real feet (position, yaw), s (0: off)
   swing_anchor_time: 0.2     # a swing foot lets go of that anchor with this time constant, s (0: keeps it)
   anchor_yaw: own            # a foot on the ground turns with its own yaw offset, or (load_weighted) with the feet's load-weighted one (docs/results.md, "A foot's own yaw in the anchor")
-  swing_aim: world           # a swing foot aims at its foothold in the world, or (stance_yaw) at the planned step turned by the stance foot's yaw offset (docs/results.md, "The step in the stance foot's frame")
+  swing_aim: stance_yaw      # a swing foot aims at the planned step turned by the stance foot's yaw offset, or (world) at its foothold in the world (docs/results.md, "The step in the stance foot's frame, shipped")
   ground_deadband: 0.005     # a landed foot whose ground, measured from the other foot, is further off its believed one than this corrects the belief,
                              #   and a swing foot to other ground (other planned height or box) aims at its planned height in the world, m (0: off; controllers::GroundFrame)
   ground_settle_time: 0.05   # ... measured once the landed foot has been in contact and flat this long, s

@@ -41,7 +41,10 @@ expected="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) k[$i] = i; next }
   END { printf "%.6f", ((v["paper-new,1"] - v["paper-old,1"]) + (v["paper-new,2"] - v["paper-old,2"])) / 2 }' \
   "$work/out/results.csv")"
 got="$(awk -F, '$2 == "max_torso[deg]" { printf "%.6f", $10 }' "$work/cells.csv")"
-check "study: the paired difference ($got) is the mean of the seeds' differences ($expected)" test "$got" = "$expected"
+# Within 1e-5 deg: results.csv and cells.csv carry 6 significant digits (5e-6 deg each for a
+# torso error under 10 deg), so the last printed digit may differ by rounding.
+check "study: the paired difference ($got) is the mean of the seeds' differences ($expected) within 1e-5 deg" \
+  awk -v a="$got" -v b="$expected" 'BEGIN { d = a - b; exit !(d <= 1e-5 && d >= -1e-5) }'
 
 "$wpg" study "$work/nothing" >"$work/out2" 2>&1
 check "no results: exit 2" test $? -eq 2

@@ -250,7 +250,7 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.replanning.latency, 0.01);
   EXPECT_FALSE(o.controller.replanning.asynchronous);
   EXPECT_TRUE(o.controller.stabilizer.anchorOwnYaw);
-  EXPECT_FALSE(o.controller.stabilizer.swingAimStanceYaw);
+  EXPECT_TRUE(o.controller.stabilizer.swingAimStanceYaw);
   EXPECT_EQ(o.controller.stabilizer.groundDeadband, 0.005);
   EXPECT_EQ(o.controller.stabilizer.groundSettleTime, 0.05);
 
@@ -271,8 +271,8 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   expectControllerError("velocity_fusion_time: 0.02", "velocity_fusion_time: -0.1",
                         {"estimator.velocity_fusion_time", "[s]"});
   expectControllerError("anchor_yaw: own", "anchor_yaw: mine", {"stabilizer.anchor_yaw", "expected one of"});
-  expectControllerError("swing_aim: world", "swing_aim: stance", {"stabilizer.swing_aim", "expected one of"});
-  expectControllerError("  swing_aim: world", "", {"stabilizer", "missing field 'swing_aim'"});
+  expectControllerError("swing_aim: stance_yaw", "swing_aim: stance", {"stabilizer.swing_aim", "expected one of"});
+  expectControllerError("  swing_aim: stance_yaw", "", {"stabilizer", "missing field 'swing_aim'"});
   expectControllerError("ground_deadband: 0.005", "ground_deadband: -0.005", {"stabilizer.ground_deadband"});
   expectControllerError("ground_settle_time: 0.05", "ground_settle_time: 2", {"stabilizer.ground_settle_time"});
   expectControllerError("late_contact_depth: 0.04", "late_contact_depth: 0.5",

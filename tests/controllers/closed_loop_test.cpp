@@ -614,14 +614,15 @@ double torsoErrorDegrees(const RunSummary& r) {
 }
 
 // An unannounced 3 cm box under the 4th step (unknown_box_under_foot's box 1 cm higher), quintic,
-// sensor seed 14: the left heel meets the box's front edge mid-swing at 3.26 s, 10 cm before its
-// foothold, the plan moving the foot at 1.4 m/s, where no contact switch closes (the F/T reads
-// 76 N at once). Counted as touching on the F/T alone (edge_contact_speed), the foot stops descending
-// there and slides on onto the box: the walk ends without a fall or a stop, within issue 30's
-// 3 deg (0.76 deg then). With a switch required (edge_contact_speed 0) the foot is pressed onto the
-// edge (570 N down, -577 N along the walk at 3.30 s), stops 5.6 cm short on the box, the torso
-// pitches to 3.8 deg, and the robot falls at 6.3 s (2026-12-25, own yaw and GroundFrame; on
-// earlier controllers cubic seeds 7 and 4 showed the same, and with them these seeds walk either way).
+// sensor seed 5: the left heel meets the box's front edge mid-swing at 3.26 s, 10 cm before its
+// foothold, the plan moving the foot at 1.4 m/s, where no contact switch closes. Counted as
+// touching on the F/T alone (edge_contact_speed), the foot stops descending there and slides on
+// onto the box: the walk ends without a fall or a stop, within issue 30's 3 deg (1.24 deg). With a
+// switch required (edge_contact_speed 0) the foot is pressed onto the edge (625 N down, -419 N
+// along the walk at 3.30 s), stops 5.6 cm short on the box, the torso pitches to 3.5 deg, and the
+// robot stops at 5.4 s and falls at 7.7 s (2026-12-25, swing_aim stance_yaw and the planned box in
+// GroundFrame's aim; over seeds 1-24 quintic 23 and cubic 14 show the same; seed 14 quintic, this
+// test's seed before, walks either way now, as cubic seeds 7 and 4 did on earlier controllers).
 TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degrees) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
@@ -631,7 +632,7 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
                      robot);
   for (const double edgeSpeed : {0.5, 0.0}) {
     ClosedLoopOptions options = shippedOptions(true);
-    options.sensors.seed = 14;
+    options.sensors.seed = 5;
     ASSERT_EQ(options.parameters.controller.stabilizer.edgeContactSpeed, 0.5) << "m/s: the shipped value";
     options.parameters.controller.stabilizer.edgeContactSpeed = edgeSpeed;
     const RunSummary r = walkElastic(file, planner::CollocationMode::kQuintic, options);
@@ -653,7 +654,7 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
 // world, so at its planned touchdown its true sole is within the ground deadband (5 mm) of the
 // floor: 1.5 / 1.6 mm (quintic / cubic), torso 1.6 deg. Aimed as the left foot stands (the rule
 // before), it was still 13.7 / 13.9 mm above the floor then, landed late, and the torso pitched to
-// 2.6 deg (2026-12-25).
+// 2.6 deg (2026-12-25, both with swing_aim world).
 TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTouchdown) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
@@ -686,7 +687,7 @@ TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTou
 // targets), quintic, sensor seed 2: the left foot lands 4 cm low. With the IMU's velocity pulled
 // towards the leg odometry's (velocity_fusion_time 0.02 s) the robot walks within issue 30's 3 deg
 // and the estimated CoM stays within 2 cm of the truth (the stabiliser's ZMP margin: 2 cm inside
-// each side of the 16 cm sole; 12.9 mm measured). With the odometry's velocity alone (0) on the
+// each side of the 16 cm sole; 12.9 mm measured with swing_aim world). With the odometry's velocity alone (0) on the
 // ground, a foot's velocity taken at the late landing carries into the estimate: 35.2 mm off
 // (2026-12-25, with GroundFrame measuring a late foot from where the other stood; before that the
 // 5 cm box's bounces, seed 4, lost 10 cm, and with it that run no longer bounces).
