@@ -30,14 +30,14 @@ expect:                         # per mode, derived by tools/study/derive_bounds
                                 #   where the bound of the walk that stood still holds, that one is kept
   quintic:
     max_torso_error_deg: 2.8      # |roll| and |pitch| of the IMU vs the plan (the standing walk's bound, kept: 2.55 at most over seeds 1-24)
-    max_landing_error_mm: 24.6    # a landed foot vs the step as planned, from the other sole
+    max_landing_error_mm: 18      # a landed foot vs the step as planned, from the other sole (re-derived with swing_aim stance_yaw, 2026-12-25: 13.8 at most over seeds 1-8, 15.75 over 1-24)
     max_zmp_tracking_rms_mm: 50.7 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.345   # knee flexion distance to its limits (the standing walk's, kept: 0.442 at least)
     min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
     max_stops: 1                  # expected: the walk stops at a blocked foot
   cubic:
     max_torso_error_deg: 2.7      # |roll| and |pitch| of the IMU vs the plan (the standing walk's bound, kept: 2.49 at most over seeds 1-24)
-    max_landing_error_mm: 23.6    # a landed foot vs the step as planned, from the other sole
+    max_landing_error_mm: 19.3    # a landed foot vs the step as planned, from the other sole (re-derived with swing_aim stance_yaw, 2026-12-25: 14.8 at most over seeds 1-8 and 1-24)
     max_zmp_tracking_rms_mm: 50.3 # measured (F/T) vs planned ZMP, each in its support's frame, while walking
     min_knee_reserve_rad: 0.345   # knee flexion distance to its limits (the standing walk's, kept: 0.442 at least)
     min_ankle_reserve_rad: 0.014  # ankle flexion distance to its limits
