@@ -155,8 +155,7 @@ planner::PatternSample WalkingController::reference() {
   trip_.update(t, estimator_.state(), believed_[1 - trip_.trip()->foot]);
   s = trip_.sample(t);
   const TripParameters& p = parameters_.trip;
-  const bool tried = !walkOnRefusal_.empty();  // (walked on: returned above)
-  if (p.walkOn && walkOnScenario_ && !tried && t >= trip_.restTime() + p.walkOnDelay) walkOn(s);
+  if (p.walkOn && walkOnScenario_ && !walkOnTried_ && t >= trip_.restTime() + p.walkOnDelay) walkOn(s);
   return s;
 }
 
@@ -166,6 +165,7 @@ planner::PatternSample WalkingController::reference() {
 // walkOnBlend from now. A walk the planner refuses (out of reach, no fixed steps) leaves the robot
 // standing, and walkOnRefusal() says why.
 void WalkingController::walkOn(const planner::PatternSample& stop) {
+  walkOnTried_ = true;  // once: a refused walk on leaves the robot standing
   const planner::FootSample& found = trip_.trip()->foot == 0 ? stop.left : stop.right;
   const Eigen::Vector3d& planned = tripFoothold_.motion.position;
   const std::size_t k = static_cast<std::size_t>(tripStep_ + 1);
@@ -179,7 +179,7 @@ void WalkingController::walkOn(const planner::PatternSample& stop) {
     walkedOn_ = std::make_unique<planner::WalkingPattern>(planner::shiftedInTime(
         planner::planWalkingPattern(rest, robot_, walkOnOptions_), planTime_ + parameters_.trip.walkOnBlend));
   } catch (const InputError& e) {
-    walkOnRefusal_ = *e.what() ? e.what() : "refused";  // not empty: tried once
+    walkOnRefusal_ = *e.what() ? e.what() : "refused";
     return;
   }
   pattern_ = walkedOn_.get();

@@ -116,6 +116,7 @@ class WalkingController {
   std::unique_ptr<planner::WalkingPattern> walkedOn_;
   std::optional<double> walkedOnAt_;
   std::string walkOnRefusal_;
+  bool walkOnTried_ = false;  // walkOn ran (it runs once per stop; a second trip is not handled)
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).
