@@ -153,7 +153,7 @@ void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
   for (int f = 0; f < 2; ++f) {
     const Foot& x = feet[f];
     if (x.plannedContact && x.flat) {
-      ground_[f] = x.planned + x.offset, plannedGround_[f] = x.planned, plannedSurface_[f] = x.surface;
+      ground_[f] = x.planned + x.offset, plannedGround_[f] = x.planned, plannedBox_[f] = x.box;
     }
   }
   for (int f = 0; f < 2; ++f) {
@@ -196,7 +196,7 @@ void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, doub
     const int o = 1 - f;
     if (feet[f].plannedContact || !feet[o].plannedContact) continue;
     const bool otherGround =
-        std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].surface != plannedSurface_[o];
+        std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].box != plannedBox_[o];
     shift_[f] += a * ((otherGround ? frame_ : shift_[o]) - shift_[f]);
   }
 }

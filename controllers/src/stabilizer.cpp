@@ -105,7 +105,7 @@ void Stabilizer::updateGround(const planner::PatternSample& sample, const Estima
                  touchdown_[f].offset(),
                  lowestSolePoint(state.feet[f]),
                  foothold_[f].z,
-                 foothold_[f].surface,
+                 foothold_[f].box,
                  planned[f]->inContact,
                  planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0,
                  state.feet[f].contact};

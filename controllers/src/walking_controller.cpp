@@ -178,6 +178,7 @@ void WalkingController::walkOn(const planner::PatternSample& stop) {
     const planner::Scenario rest = planner::walkOnInput(*walkOnScenario_, k, pose(stop.left), pose(stop.right), moves);
     walkedOn_ = std::make_unique<planner::WalkingPattern>(planner::shiftedInTime(
         planner::planWalkingPattern(rest, robot_, walkOnOptions_), planTime_ + parameters_.trip.walkOnBlend));
+    plannedTerrain_ = rest.terrain;
   } catch (const InputError& e) {
     walkOnRefusal_ = *e.what() ? e.what() : "refused";
     return;
@@ -200,13 +201,13 @@ planner::FootSample WalkingController::plannedFoothold(int f) const {
   return f == 0 ? s.left : s.right;
 }
 
-// A replan's foothold step in (from, to] is the stabiliser's offset no longer.
-// The planned terrain box a foothold stands on (planner::boxUnder), in the terrain of the scenario
-// given to allowWalkOn; -1 on none, or without that scenario.
-int WalkingController::plannedSurface(const Eigen::Vector3d& foothold) const {
-  return walkOnScenario_ ? planner::boxUnder(walkOnScenario_->terrain, foothold) : -1;
+// The planned terrain box a foothold stands on (planner::boxUnder) in the plan's terrain (allowWalkOn's
+// scenario's, after a walk on its rest's with the box moved); -1 on none, or without that scenario.
+int WalkingController::plannedBox(const Eigen::Vector3d& foothold) const {
+  return planner::boxUnder(plannedTerrain_, foothold);
 }
 
+// A replan's foothold step in (from, to] is the stabiliser's offset no longer.
 void WalkingController::takeOverCorrections(double from, double to) {
   for (const planner::FootholdCorrection& c : pattern_->feet().corrections) {
     if (c.t > from + 1e-9 && c.t <= to + 1e-9) stabilizer_.footholdMoved(c.side == planner::Side::kLeft ? 0 : 1, c.dz);
@@ -221,12 +222,12 @@ void WalkingController::updateLandedFootholds() {
     if (planned[f]->inContact && flat) {
       const Eigen::Vector3d& p = planned[f]->motion.position;
       believed_[f] = p.z() + stabilizer_.touchdownOffset(f) + stabilizer_.groundError(f);
-      stabilizer_.setFoothold(f, p.z(), plannedSurface(p));
+      stabilizer_.setFoothold(f, p.z(), plannedBox(p));
     }
     // At a lift-off, where the plan puts the foot down (GroundFrame; used from the next tick on).
     if (!planned[f]->inContact && !inAir_[f]) {
       const Eigen::Vector3d p = plannedFoothold(f).motion.position;
-      stabilizer_.setFoothold(f, p.z(), plannedSurface(p));
+      stabilizer_.setFoothold(f, p.z(), plannedBox(p));
     }
     inAir_[f] = !planned[f]->inContact;
     swung_[f] = swung_[f] || inAir_[f];

@@ -293,6 +293,8 @@ TEST(ControllerYaml, ShippedGainsAndBadInput) {
   EXPECT_EQ(o.controller.stabilizer.touchdownRelease, defaults.touchdownRelease);
   EXPECT_EQ(o.controller.stabilizer.edgeContactSpeed, defaults.edgeContactSpeed);
   EXPECT_EQ(o.controller.stabilizer.landingGain, defaults.landingGain);
+  EXPECT_EQ(o.controller.stabilizer.swingAimStanceYaw, defaults.swingAimStanceYaw);
+  EXPECT_EQ(o.controller.stabilizer.anchorOwnYaw, defaults.anchorOwnYaw);
   EXPECT_EQ(o.controller.estimator.velocityFusionTime, controllers::EstimatorParameters().velocityFusionTime);
   const controllers::TripParameters trip;  // the stop at a blocked foot
   EXPECT_EQ(o.controller.trip.enabled, trip.enabled);

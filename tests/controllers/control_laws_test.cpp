@@ -382,7 +382,8 @@ TEST(TouchdownControl, TheOffsetReturnsToThePlanInTheNextSwingsDescentOrStays) {
 // load-weighted yaw for the feet; each foot's own: the next test.)
 TEST(PlanAnchor, FollowsTheLoadedFeetAndASwingFootLetsGo) {
   StabilizerParameters k;
-  k.anchorOwnYaw = false;  // swingAimStanceYaw false: at its foothold in the world
+  k.anchorOwnYaw = false;
+  k.swingAimStanceYaw = false;  // at its foothold in the world
   PlanAnchor a(k);
   const std::array<Eigen::Vector2d, 2> planned = {Eigen::Vector2d(0.3, 0.1), Eigen::Vector2d(0.0, -0.1)};
   const std::array<Eigen::Vector2d, 2> offset = {Eigen::Vector2d(0.02, 0.0), Eigen::Vector2d(0.02, 0.0)};
@@ -469,9 +470,9 @@ TEST(PlanAnchor, ASwingFootAimsAtThePlannedStepTurnedByTheStanceFootsYaw) {
 // platform the plan has at 12.5 cm and the world at 10.5 cm. Its search stopped with the target
 // 14 mm above the foot (plan + offset = 11.9 cm), so it stands 14 mm below the ground it believes.
 GroundFrame::Foot groundFoot(double planned, double offset, double lowest, bool plannedContact, bool contact,
-                             double foothold = 0.0, int surface = -1) {
+                             double foothold = 0.0, int box = -1) {
   GroundFrame::Foot x;
-  x.planned = planned, x.offset = offset, x.lowest = lowest, x.foothold = foothold, x.surface = surface;
+  x.planned = planned, x.offset = offset, x.lowest = lowest, x.foothold = foothold, x.box = box;
   x.plannedContact = plannedContact, x.flat = true, x.contact = contact;
   return x;
 }
@@ -566,7 +567,7 @@ TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPla
   StabilizerParameters k;
   k.groundDeadband = 0.005;
   const double dt = 0.001, above = 0.021;
-  for (const int surface : {-1, 0}) {
+  for (const int box : {-1, 0}) {
     GroundFrame g(k);
     const auto floor = groundFoot(0.0, 0.0, 0.0, true, true);
     g.update({groundFoot(0.0, 0.0, 0.05, false, false, 0.0, 0), floor}, 0.0, dt);  // the left foot swings
@@ -574,9 +575,9 @@ TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPla
     for (int i = 0; i < 100; ++i) g.update({onBox, floor}, 0.5, dt);
     ASSERT_NEAR(g.error(0), above, 1e-12) << "m";
     const int n = 1000;  // 1 s = 5 swing time constants, the right foot in the air
-    for (int i = 0; i < n; ++i) g.update({onBox, groundFoot(0.05, 0.0, 0.05, false, false, 0.0, surface)}, 1.0, dt);
+    for (int i = 0; i < n; ++i) g.update({onBox, groundFoot(0.05, 0.0, 0.05, false, false, 0.0, box)}, 1.0, dt);
     const double decay = std::pow(1.0 - dt / k.swingAnchorTime, n);
-    EXPECT_NEAR(g.foot(1), surface < 0 ? -above * (1.0 - decay) : 0.0, 1e-12) << "m";
+    EXPECT_NEAR(g.foot(1), box < 0 ? -above * (1.0 - decay) : 0.0, 1e-12) << "m";
     EXPECT_EQ(g.foot(0), 0.0) << "the stance foot keeps its shift";
   }
 }

@@ -219,7 +219,8 @@ class PlanAnchor {
 ///   the floor beside it: a box the plan has flush with the floor may stand higher), moves c_f to e
 ///   with swingAnchorTime: it lands at its planned height in the world. Otherwise c_f goes to the
 ///   stance foot's c: it lands as the stance foot stands (a planned box found lower is lower on
-///   all of its top). A foot on the ground
+///   all of its top). Every change of planned box is other ground, even at equal planned height:
+///   at a seam between two boxes the plan has level, a foot aims at its planned height too. A foot on the ground
 ///   keeps its c_f; the CoM target moves by sum_f s_f c_f (filtered with anchorTime), with the feet
 ///   that carry it.
 ///   groundDeadband 0: off (c = delta = 0).
@@ -230,8 +231,8 @@ class GroundFrame {
     double planned = 0.0;   ///< the plan's sole height
     double offset = 0.0;    ///< its touchdown offset (TouchdownControl)
     double lowest = 0.0;    ///< the estimated sole's lowest point (lowestSolePoint)
-    double foothold = 0.0;  ///< a swing foot's next planned touchdown height
-    int surface = -1;       ///< the planned terrain box under its foothold, or where it stands (-1: none)
+    double foothold = 0.0;  ///< a swing foot's next planned touchdown height, or where it stands while flat
+    int box = -1;           ///< the planned terrain box under that foothold (planner::boxUnder; -1: none)
     bool plannedContact = false, flat = false, contact = false;  ///< flat: phi_F = phi_T = 0 in the plan
   };
   explicit GroundFrame(const StabilizerParameters& k)
@@ -251,7 +252,7 @@ class GroundFrame {
   double deadband_, swingTime_, settleTime_, comTime_;
   std::array<double, 2> delta_ = {0.0, 0.0}, shift_ = {0.0, 0.0}, settled_ = {0.0, 0.0};
   std::array<double, 2> ground_ = {0.0, 0.0}, plannedGround_ = {0.0, 0.0};  // when last flat in planned contact
-  std::array<int, 2> plannedSurface_ = {-1, -1};                            // ... and its planned box
+  std::array<int, 2> plannedBox_ = {-1, -1};                                // ... and its planned box
   std::array<bool, 2> measured_ = {true, true};  // this stance's measurement taken (none before a first swing)
   // Where each foot last stood: its believed ground b and lowest point z, while in contact.
   std::array<double, 2> stoodGround_ = {0.0, 0.0}, stoodLowest_ = {0.0, 0.0};

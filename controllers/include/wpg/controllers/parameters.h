@@ -84,7 +84,7 @@ struct StabilizerParameters {
   double anchorTime = 0.3;
   double swingAnchorTime = 0.2;
   bool anchorOwnYaw = true;
-  bool swingAimStanceYaw = false;
+  bool swingAimStanceYaw = true;
   double groundDeadband = 0.005;
   double groundSettleTime = 0.05;
 };

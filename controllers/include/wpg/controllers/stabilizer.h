@@ -49,10 +49,10 @@ class Stabilizer {
   /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
   /// share of it the offset had lifted, replanWalkingPattern).
   void footholdMoved(int foot, double dz);
-  /// Foot `foot`'s next planned touchdown is at height z [m] on the planned terrain box `surface`
+  /// Foot `foot`'s next planned touchdown is at height z [m] on the planned terrain box `box`
   /// (planner::boxUnder, -1 none), set at its lift-off; while it stands flat, where it stands
   /// (GroundFrame).
-  void setFoothold(int foot, double z, int surface) { foothold_[foot] = {z, surface}; }
+  void setFoothold(int foot, double z, int box) { foothold_[foot] = {z, box}; }
   /// From the next update on (`lower` true), the CoM follows the lower of the grounds its feet
   /// found, not their load-weighted mean: standing on two levels after a stop at a blocked foot
   /// (trip_stop.h), where the lower leg limits the height, as Stage 3.2's bounds do in a plan; false
@@ -78,8 +78,8 @@ class Stabilizer {
   PlanAnchor anchor_;
   GroundFrame ground_;
   struct Foothold {
-    double z = 0.0;    // [m]
-    int surface = -1;  // planner::boxUnder
+    double z = 0.0;  // [m]
+    int box = -1;    // planner::boxUnder
   };
   std::array<Foothold, 2> foothold_;
   ComZmpFeedback comZmp_;

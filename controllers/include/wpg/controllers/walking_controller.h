@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wpg/controllers/estimated_state.h"
 #include "wpg/controllers/inverse_kinematics.h"
@@ -44,9 +45,10 @@ class WalkingController {
   }
   /// Lets the robot walk on after a stop (TripParameters::walkOn): `scenario` (copied) is the walk of
   /// fixed steps the plan in force was made from, its rest planned again with `options` (walkOn).
-  /// Its terrain also tells GroundFrame which planned box a foothold is on.
+  /// Its terrain also tells GroundFrame which planned box a foothold is on; without it (runClosedLoop)
+  /// every foothold is on the floor's, and a foot goes to other ground by its planned height alone.
   void allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options) {
-    walkOnScenario_ = scenario, walkOnOptions_ = options;
+    walkOnScenario_ = scenario, walkOnOptions_ = options, plannedTerrain_ = scenario.terrain;
   }
   /// The plan in force: the one given, a replan, or the walk on's after a stop.
   const planner::WalkingPattern& pattern() const { return *pattern_; }
@@ -86,7 +88,7 @@ class WalkingController {
   void updateLandedFootholds();
   void takeOverCorrections(double from, double to);
   planner::FootSample plannedFoothold(int f) const;
-  int plannedSurface(const Eigen::Vector3d& foothold) const;
+  int plannedBox(const Eigen::Vector3d& foothold) const;
 
   RobotModel model_;
   const planner::WalkingPattern* pattern_;
@@ -116,7 +118,9 @@ class WalkingController {
   std::unique_ptr<planner::WalkingPattern> walkedOn_;
   std::optional<double> walkedOnAt_;
   std::string walkOnRefusal_;
-  bool walkOnTried_ = false;  // walkOn ran (it runs once per stop; a second trip is not handled)
+  bool walkOnTried_ =
+      false;  // walkOn ran: once per run (after a walk on no trip is detected; refused, the robot stands)
+  std::vector<planner::TerrainBox> plannedTerrain_;  // the plan's, for plannedBox
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).

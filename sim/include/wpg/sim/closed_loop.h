@@ -82,7 +82,8 @@ class ClosedLoop {
   /// the next tick on; reported with the scenario's disturbances. InputError for an unknown body.
   void push(const std::string& body, const Eigen::Vector3d& force, double duration);
   /// After a stop at a blocked foot the walk goes on, planned from standing (its steps, terrain and
-  /// stepping from `scenario`, the walk the plan was made from; WalkingController::allowWalkOn).
+  /// stepping from `scenario`, the walk the plan was made from; WalkingController::allowWalkOn). Its
+  /// terrain also tells GroundFrame which planned box a foothold is on.
   void allowWalkOn(const planner::Scenario& scenario, const planner::PlannerOptions& options);
   /// The run's metrics so far (all of them once it has ended).
   RunSummary summary() const;
