@@ -178,6 +178,12 @@ void GroundFrame::measure(const std::array<Foot, 2>& feet, double dt) {
   }
 }
 
+bool GroundFrame::aimsAtOtherGround(const std::array<Foot, 2>& feet, int f) const {
+  const int o = 1 - f;
+  if (feet[f].plannedContact || !feet[o].plannedContact) return false;
+  return std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].box != plannedBox_[o];
+}
+
 void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, double dt) {
   if (!(deadband_ > 0.0)) return;
   measure(feet, dt);
@@ -190,14 +196,18 @@ void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, doub
     com += w * shift_[f];
     weight += w;
   }
-  if (weight > 0.0) frame_ = e / weight, com_ += filterGain(dt, comTime_) * (com / weight - com_);
+  const std::array<bool, 2> other = {aimsAtOtherGround(feet, 0), aimsAtOtherGround(feet, 1)};
+  if (weight > 0.0) {
+    frame_ = e / weight;
+    // A swing foot aiming at its planned height in the world takes the body down with it, never up.
+    const double target = other[0] || other[1] ? std::min(com / weight, frame_) : com / weight;
+    com_ += filterGain(dt, comTime_) * (target - com_);
+  }
   const double a = filterGain(dt, swingTime_);
   for (int f = 0; f < 2; ++f) {
     const int o = 1 - f;
     if (feet[f].plannedContact || !feet[o].plannedContact) continue;
-    const bool otherGround =
-        std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].box != plannedBox_[o];
-    shift_[f] += a * ((otherGround ? frame_ : shift_[o]) - shift_[f]);
+    shift_[f] += a * ((other[f] ? frame_ : shift_[o]) - shift_[f]);
   }
 }
 

@@ -652,8 +652,8 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
 // it some 2 cm above its belief. The next foothold, on the floor beside the box, has the planned
 // height of the left one but no planned box: the right foot aims at its planned height in the
 // world, so at its planned touchdown its true sole is within the ground deadband (5 mm) of the
-// floor: 1.2 / 0.9 mm (quintic / cubic), torso 2.2 / 1.8 deg (swing_aim stance_yaw, shipped; with
-// world 1.5 / 1.6 mm). Aimed as the left foot stands (the rule before), it was still 13.7 / 13.9 mm
+// floor: 0.8 / 0.5 mm (quintic / cubic), torso 2.1 / 1.7 deg (swing_aim stance_yaw, shipped, and the
+// body going down with the swing foot; 1.2 / 0.9 mm before that; with world 1.5 / 1.6 mm). Aimed as the left foot stands (the rule before), it was still 13.7 / 13.9 mm
 // above the floor then (with world), landed late, and the torso pitched to 2.6 deg (2026-12-25).
 TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTouchdown) {
   const planner::RobotParameters robot = lola();
@@ -680,6 +680,39 @@ TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTou
     ASSERT_TRUE(atTouchdown.has_value());
     EXPECT_LT(std::abs(*atTouchdown), deadband) << "m above the floor at the planned touchdown";
     EXPECT_LT(torsoErrorDegrees(r), 3.0) << "deg";
+  }
+}
+
+// The shipped unknown 2 cm box, sensor seed 1, both modes: the left foot stands on it, 16 mm above
+// the ground it believes once GroundFrame has measured it (its touchdown offset holds the other
+// 5 mm), and the right foot swings off it to the floor, aiming at its planned height in the world.
+// The body goes down with it: at the right foot's planned touchdown at x = 1.35 m the true CoM is
+// within the ground deadband (5 mm) of where flat_10_steps has it at that time (the same plan and
+// seed): 2.8 / 1.9 mm (quintic / cubic). Left where the stance foot carried it (the law before), it
+// was 17.2 / 16.9 mm higher, and the swing knee's least reserve in the walk was 0.400 / 0.406 rad,
+// against 0.437 / 0.447 rad now and flat ground's 0.454 / 0.451 rad (2026-12-25).
+TEST(GroundFrameClosedLoop, TheBodyGoesDownWithTheFootThatStepsOffAnUnknownBox) {
+  const planner::RobotParameters robot = lola();
+  for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
+    std::array<std::optional<double>, 2> comAtTouchdown;  // true CoM height [m]: on the box run, on flat ground
+    for (int run = 0; run < 2; ++run) {
+      ClosedLoopOptions options = shippedOptions(true);
+      options.sensors.seed = 1;
+      bool wasInAir = false;
+      options.onStep = [&](const StepRecord& r) {
+        const planner::FootSample& right = r.plan->right;
+        if (wasInAir && right.inContact && std::abs(right.motion.position.x() - 1.35) < 0.01 && !comAtTouchdown[run])
+          comAtTouchdown[run] = r.simulation->centerOfMass().z();
+        wasInAir = !right.inContact;
+      };
+      const RunSummary r =
+          walkElastic(editedScenario(run == 0 ? "unknown_box_under_foot" : "flat_10_steps", {}, robot), mode, options);
+      ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
+      ASSERT_TRUE(comAtTouchdown[run].has_value());
+    }
+    const double deadband = shippedOptions(true).parameters.controller.stabilizer.groundDeadband;
+    EXPECT_LT(std::abs(*comAtTouchdown[0] - *comAtTouchdown[1]), deadband)
+        << "m: the CoM above the floor beside the box vs flat ground's, at the planned touchdown";
   }
 }
 

@@ -531,7 +531,8 @@ TEST(GroundFrame, ALateFootThatFindsTheGroundAfterTheOtherLiftedOffIsMeasuredFro
 // (the floor, 12.5 cm below the stance foot's planned ground) is raised by those 14 mm, so it lands
 // at its planned height in the world, with the swing's time constant; one swinging to the stance
 // foot's level lands as that foot stands (no shift). The CoM's shift follows the feet's, by the
-// plan's shares, filtered.
+// plan's shares, filtered. The body does not go up with the raised swing foot: that would stretch
+// the stance leg, which stands 14 mm lower than believed.
 TEST(GroundFrame, ASwingFootToOtherGroundAimsAtItsPlannedHeightInTheWorld) {
   StabilizerParameters k;
   k.groundDeadband = 0.005;
@@ -562,7 +563,9 @@ TEST(GroundFrame, ASwingFootToOtherGroundAimsAtItsPlannedHeightInTheWorld) {
 // floor 0 + (0.040 - 0) - (0 + 0.019) = 21 mm above its belief. The right foot swinging to the floor
 // beside the box (no planned box, the same planned height) is lowered by those 21 mm, to land at
 // its planned height in the world; one swinging to another foothold on the box lands as the left
-// foot stands (no shift).
+// foot stands (no shift). The CoM target goes down with the foot that aims at the floor, filtered
+// with the anchor's time: otherwise the body stands 21 mm higher above the floor than planned, and
+// the swing leg reaches those 21 mm further (its knee nearer the stretched limit).
 TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPlannedHeightInTheWorld) {
   StabilizerParameters k;
   k.groundDeadband = 0.005;
@@ -579,6 +582,8 @@ TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPla
     const double decay = std::pow(1.0 - dt / k.swingAnchorTime, n);
     EXPECT_NEAR(g.foot(1), box < 0 ? -above * (1.0 - decay) : 0.0, 1e-12) << "m";
     EXPECT_EQ(g.foot(0), 0.0) << "the stance foot keeps its shift";
+    const double comDecay = std::pow(1.0 - dt / k.anchorTime, n);
+    EXPECT_NEAR(g.com(), box < 0 ? -above * (1.0 - comDecay) : 0.0, 1e-12) << "m: the body down with the swing foot";
   }
 }
 

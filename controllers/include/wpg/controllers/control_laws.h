@@ -222,7 +222,11 @@ class PlanAnchor {
 ///   all of its top). Every change of planned box is other ground, even at equal planned height:
 ///   at a seam between two boxes the plan has level, a foot aims at its planned height too. A foot on the ground
 ///   keeps its c_f; the CoM target moves by sum_f s_f c_f (filtered with anchorTime), with the feet
-///   that carry it.
+///   that carry it. While a swing foot aims at its planned height in the world, the CoM target
+///   moves by min(sum_f s_f c_f, e): the body goes down with it, by the stance foot's delta_o > 0
+///   (else the swing leg reaches delta_o further than planned: on a 2 cm box the plan does not
+///   know, the swing knee's least reserve went from 0.44 to 0.40 rad), never up (a stance foot
+///   standing lower than believed would be stretched).
 ///   groundDeadband 0: off (c = delta = 0).
 class GroundFrame {
  public:
@@ -248,6 +252,8 @@ class GroundFrame {
 
  private:
   void measure(const std::array<Foot, 2>& feet, double dt);
+  /// Swing foot f's foothold is other ground than its stance foot's: it aims at its planned height.
+  bool aimsAtOtherGround(const std::array<Foot, 2>& feet, int f) const;
 
   double deadband_, swingTime_, settleTime_, comTime_;
   std::array<double, 2> delta_ = {0.0, 0.0}, shift_ = {0.0, 0.0}, settled_ = {0.0, 0.0};
