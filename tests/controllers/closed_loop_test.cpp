@@ -652,9 +652,10 @@ TEST(EdgeContactClosedLoop, AHeelOnABoxEdgeMidSwingSlidesOntoTheBoxWithin3Degree
 // it some 2 cm above its belief. The next foothold, on the floor beside the box, has the planned
 // height of the left one but no planned box: the right foot aims at its planned height in the
 // world, so at its planned touchdown its true sole is within the ground deadband (5 mm) of the
-// floor: 0.8 / 0.5 mm (quintic / cubic), torso 2.1 / 1.7 deg (swing_aim stance_yaw, shipped, and the
-// body going down with the swing foot; 1.2 / 0.9 mm before that; with world 1.5 / 1.6 mm). Aimed as the left foot stands (the rule before), it was still 13.7 / 13.9 mm
-// above the floor then (with world), landed late, and the torso pitched to 2.6 deg (2026-12-25).
+// floor: 0.8 / 0.5 mm (quintic / cubic), torso 2.1 / 1.7 deg (swing_aim stance_yaw, shipped, and
+// the body going down with the swing foot; 1.2 / 0.9 mm before that; with world 1.5 / 1.6 mm).
+// Aimed as the left foot stands (the rule before), it was still 13.7 / 13.9 mm above the floor then
+// (with world), landed late, and the torso pitched to 2.6 deg (2026-12-25).
 TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTouchdown) {
   const planner::RobotParameters robot = lola();
   const config::ScenarioFile file =
