@@ -178,7 +178,7 @@ void WalkingController::walkOn(const planner::PatternSample& stop) {
     const planner::Scenario rest = planner::walkOnInput(*walkOnScenario_, k, pose(stop.left), pose(stop.right), moves);
     walkedOn_ = std::make_unique<planner::WalkingPattern>(planner::shiftedInTime(
         planner::planWalkingPattern(rest, robot_, walkOnOptions_), planTime_ + parameters_.trip.walkOnBlend));
-    plannedTerrain_ = rest.terrain;
+    plannedTerrain_ = rest.terrain, standingBox_ = {};
   } catch (const InputError& e) {
     walkOnRefusal_ = *e.what() ? e.what() : "refused";
     return;
@@ -219,11 +219,14 @@ void WalkingController::updateLandedFootholds() {
   const EstimatedState& s = estimator_.state();
   for (int f = 0; f < 2; ++f) {
     const bool flat = planned[f]->phi_F == 0.0 && planned[f]->phi_T == 0.0;  // its sole centre on the ground
-    if (planned[f]->inContact && flat) {
+    const bool standing = planned[f]->inContact && flat;
+    if (standing) {
       const Eigen::Vector3d& p = planned[f]->motion.position;
       believed_[f] = p.z() + stabilizer_.touchdownOffset(f) + stabilizer_.groundError(f);
-      stabilizer_.setFoothold(f, p.z(), plannedBox(p));
+      if (!standingBox_[f]) standingBox_[f] = plannedBox(p);  // a stance's box is found once
+      stabilizer_.setFoothold(f, p.z(), *standingBox_[f]);
     }
+    if (!standing) standingBox_[f].reset();
     // At a lift-off, where the plan puts the foot down (GroundFrame; used from the next tick on).
     if (!planned[f]->inContact && !inAir_[f]) {
       const Eigen::Vector3d p = plannedFoothold(f).motion.position;

@@ -118,9 +118,10 @@ class WalkingController {
   std::unique_ptr<planner::WalkingPattern> walkedOn_;
   std::optional<double> walkedOnAt_;
   std::string walkOnRefusal_;
-  bool walkOnTried_ =
-      false;  // walkOn ran: once per run (after a walk on no trip is detected; refused, the robot stands)
+  // walkOn ran: once per run (after a walk on no trip is detected; refused, the robot stands).
+  bool walkOnTried_ = false;
   std::vector<planner::TerrainBox> plannedTerrain_;  // the plan's, for plannedBox
+  std::array<std::optional<int>, 2> standingBox_;    // plannedBox of a foot standing flat, this stance
 };
 
 /// The IK targets of a planned sample; `moving` false: zero velocities (standing).
