@@ -184,8 +184,17 @@ bool GroundFrame::aimsAtOtherGround(const std::array<Foot, 2>& feet, int f) cons
   return std::abs(feet[f].foothold - plannedGround_[o]) > deadband_ || feet[f].box != plannedBox_[o];
 }
 
+double GroundFrame::giveToPlan(int f, double d) {
+  if (!(deadband_ > 0.0) || delta_[f] * d <= 0.0) return 0.0;
+  const double x = std::abs(delta_[f]) < std::abs(d) ? delta_[f] : d;
+  delta_[f] -= x, shift_[f] -= x;
+  com_ -= (f == 0 ? leftShare_ : 1.0 - leftShare_) * x;
+  return x;
+}
+
 void GroundFrame::update(const std::array<Foot, 2>& feet, double leftShare, double dt) {
   if (!(deadband_ > 0.0)) return;
+  leftShare_ = leftShare;
   measure(feet, dt);
   // Weighted by the plan's load shares s_f of the feet in planned contact; the CoM's filtered.
   double e = 0.0, com = 0.0, weight = 0.0;

@@ -115,6 +115,6 @@ void Stabilizer::updateGround(const planner::PatternSample& sample, const Estima
   targets.com.z() += ground_.com();
 }
 
-void Stabilizer::footholdMoved(int foot, double dz) { touchdown_[foot].giveToPlan(dz); }
+void Stabilizer::footholdMoved(int foot, double dz) { touchdown_[foot].giveToPlan(dz - ground_.giveToPlan(foot, dz)); }
 
 }  // namespace wpg::controllers

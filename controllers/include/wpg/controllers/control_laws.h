@@ -249,6 +249,10 @@ class GroundFrame {
   double error(int f) const { return delta_[f]; }  ///< delta_f, the believed ground's correction [m]
   double foot(int f) const { return shift_[f]; }   ///< c_f, foot f's target height shift [m]
   double com() const { return com_; }              ///< the CoM target's height shift [m]
+  /// A replan moved foot f's planned ground by d [m] (a correction from where it landed): the part of
+  /// delta_f that d covers goes into the plan, and c_f and the CoM's shift give it back, so that
+  /// the targets stay where they are. Returns that part; the touchdown offset gives back the rest.
+  double giveToPlan(int f, double d);
 
  private:
   void measure(const std::array<Foot, 2>& feet, double dt);
@@ -263,6 +267,7 @@ class GroundFrame {
   // Where each foot last stood: its believed ground b and lowest point z, while in contact.
   std::array<double, 2> stoodGround_ = {0.0, 0.0}, stoodLowest_ = {0.0, 0.0};
   double frame_ = 0.0, com_ = 0.0;
+  double leftShare_ = 0.5;  // the last update's
 };
 
 }  // namespace wpg::controllers

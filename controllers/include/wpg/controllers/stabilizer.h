@@ -46,8 +46,8 @@ class Stabilizer {
   /// measured from the other foot once it landed (GroundFrame) [m].
   double groundError(int foot) const { return ground_.error(foot); }
   /// From this tick on the plan has foot `foot` dz [m] higher (a replan from where it landed,
-  /// planner::FootholdCorrection): its touchdown offset gives dz back (the plan's CoM rose by the
-  /// share of it the offset had lifted, replanWalkingPattern).
+  /// planner::FootholdCorrection): GroundFrame gives back the part of dz its delta held and the
+  /// touchdown offset the rest (the plan's CoM rose by the share of dz, replanWalkingPattern).
   void footholdMoved(int foot, double dz);
   /// Foot `foot`'s next planned touchdown is at height z [m] on the planned terrain box `box`
   /// (planner::boxUnder, -1 none), set at its lift-off; while it stands flat, where it stands
