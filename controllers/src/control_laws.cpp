@@ -185,7 +185,7 @@ bool GroundFrame::aimsAtOtherGround(const std::array<Foot, 2>& feet, int f) cons
 }
 
 double GroundFrame::giveToPlan(int f, double d) {
-  if (!(deadband_ > 0.0) || delta_[f] * d <= 0.0) return 0.0;
+  if (delta_[f] * d <= 0.0) return 0.0;  // nothing measured, or a correction against it
   const double x = std::abs(delta_[f]) < std::abs(d) ? delta_[f] : d;
   delta_[f] -= x, shift_[f] -= x;
   com_ -= (f == 0 ? leftShare_ : 1.0 - leftShare_) * x;

@@ -210,7 +210,10 @@ int WalkingController::plannedBox(const Eigen::Vector3d& foothold) const {
 // A replan's foothold step in (from, to] is the stabiliser's offset no longer.
 void WalkingController::takeOverCorrections(double from, double to) {
   for (const planner::FootholdCorrection& c : pattern_->feet().corrections) {
-    if (c.t > from + 1e-9 && c.t <= to + 1e-9) stabilizer_.footholdMoved(c.side == planner::Side::kLeft ? 0 : 1, c.dz);
+    if (c.t > from + 1e-9 && c.t <= to + 1e-9) {
+      stabilizer_.footholdMoved(c.side == planner::Side::kLeft ? 0 : 1, c.dz);
+      standingBox_ = {};  // looked up again at the moved foothold
+    }
   }
 }
 

@@ -133,7 +133,7 @@ WalkingPattern replanWalkingPattern(const WalkingPattern& current, const Scenari
   detail::PlanStart from;  // in the remainder's own time, which starts at 0
   from.zmp = {current.zmp().position(t_r), current.zmp().velocity(t_r + kAfter)};
   from.z_t = tripleAt(current.torsoHeight().z_t, t_r);
-  if (correction) {  // z_t rises at once by the share of dz the stabiliser's offset had lifted the CoM by
+  if (correction) {  // z_t rises at once by the foot's load share of dz, which the stabiliser gives back
     const double left = leftLoadShare(current.sample(t_r));
     from.z_t.value += (correction->side == Side::kLeft ? left : 1.0 - left) * correction->dz;
   }

@@ -687,33 +687,37 @@ TEST(GroundFrameClosedLoop, TheFootOffAnUnknownBoxLandsOnTheFloorAtItsPlannedTou
 // The shipped unknown 2 cm box, sensor seed 1, both modes: the left foot stands on it, 16 mm above
 // the ground it believes once GroundFrame has measured it (its touchdown offset holds the other
 // 5 mm), and the right foot swings off it to the floor, aiming at its planned height in the world.
-// The body goes down with it: at the right foot's planned touchdown at x = 1.35 m the true CoM is
-// within the ground deadband (5 mm) of where flat_10_steps has it at that time (the same plan and
-// seed): 2.8 / 1.9 mm (quintic / cubic). Left where the stance foot carried it (the law before), it
-// was 17.2 / 16.9 mm higher, and the swing knee's least reserve in the walk was 0.400 / 0.406 rad,
-// against 0.437 / 0.447 rad now and flat ground's 0.454 / 0.451 rad (2026-12-25).
+// The body goes down with it: from the right foot's planned touchdown at x = 1.35 m through the
+// double support after it (0.16 s) the true CoM stays within the ground deadband (5 mm) of where
+// flat_10_steps has it at the same times (the same plan and seed): at most 3.9 / 3.8 mm
+// (quintic / cubic). Left where the stance foot carried it (the law before), it was 17.2 /
+// 16.9 mm higher at the touchdown, and the swing knee's least reserve in the walk was 0.400 /
+// 0.406 rad, against 0.437 / 0.447 rad now and flat ground's 0.454 / 0.451 rad (2026-12-25).
 TEST(GroundFrameClosedLoop, TheBodyGoesDownWithTheFootThatStepsOffAnUnknownBox) {
   const planner::RobotParameters robot = lola();
+  const int n = 160;  // control steps of 1 ms: the double support
   for (const auto mode : {planner::CollocationMode::kQuintic, planner::CollocationMode::kCubic}) {
-    std::array<std::optional<double>, 2> comAtTouchdown;  // true CoM height [m]: on the box run, on flat ground
+    std::array<std::vector<double>, 2> com;  // the true CoM's height from the touchdown on [m]: box, flat
     for (int run = 0; run < 2; ++run) {
       ClosedLoopOptions options = shippedOptions(true);
       options.sensors.seed = 1;
       bool wasInAir = false;
       options.onStep = [&](const StepRecord& r) {
         const planner::FootSample& right = r.plan->right;
-        if (wasInAir && right.inContact && std::abs(right.motion.position.x() - 1.35) < 0.01 && !comAtTouchdown[run])
-          comAtTouchdown[run] = r.simulation->centerOfMass().z();
+        const bool touchdown = wasInAir && right.inContact && std::abs(right.motion.position.x() - 1.35) < 0.01;
+        if ((touchdown && com[run].empty()) || (!com[run].empty() && com[run].size() < n))
+          com[run].push_back(r.simulation->centerOfMass().z());
         wasInAir = !right.inContact;
       };
       const RunSummary r =
           walkElastic(editedScenario(run == 0 ? "unknown_box_under_foot" : "flat_10_steps", {}, robot), mode, options);
       ASSERT_FALSE(r.fall.fallen()) << r.fall.detail << " at " << r.fall.time << " s";
-      ASSERT_TRUE(comAtTouchdown[run].has_value());
+      ASSERT_EQ(com[run].size(), static_cast<std::size_t>(n));
     }
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(com[0][i] - com[1][i]));
     const double deadband = shippedOptions(true).parameters.controller.stabilizer.groundDeadband;
-    EXPECT_LT(std::abs(*comAtTouchdown[0] - *comAtTouchdown[1]), deadband)
-        << "m: the CoM above the floor beside the box vs flat ground's, at the planned touchdown";
+    EXPECT_LT(worst, deadband) << "m: the CoM above the floor beside the box vs flat ground's, after the touchdown";
   }
 }
 

@@ -592,28 +592,31 @@ TEST(GroundFrame, ASwingFootOffThePlannedBoxTheStanceFootFoundHigherAimsAtItsPla
 // the plan with it: delta 0, and c_l and the CoM's shift give it back, so the foot's target (plan +
 // offset + c) and the frame e stay where they were; the offset gives back the other 19 mm
 // (Stabilizer::footholdMoved). Left in delta, the same ground was counted twice: in the plan and
-// in the frame (the unannounced 2 cm step up's torso error 0.74 -> 1.66 deg with the replans on).
-// A correction against delta's sign, or with GroundFrame off, leaves delta alone.
+// in the frame (the unannounced 2 cm step up's torso error, with the replans on: 1.60 deg, 0.99
+// with this; 0.74 with them off). A smaller correction takes only its own size out of delta; one
+// against delta's sign leaves it alone.
 TEST(GroundFrame, AReplanFromTheLandedFootholdTakesItsGroundErrorIntoThePlan) {
   StabilizerParameters k;
   k.groundDeadband = 0.005;
-  const double dt = 0.001, above = 0.021, offset = 0.019, d = 0.040;
-  GroundFrame g(k);
-  const auto floor = groundFoot(0.0, 0.0, 0.0, true, true);
-  g.update({groundFoot(0.0, 0.0, 0.05, false, false, 0.0, 0), floor}, 0.0, dt);
-  const auto onBox = groundFoot(0.0, offset, 0.040, true, true, 0.0, 0);
-  for (int i = 0; i < 100; ++i) g.update({onBox, floor}, 0.6, dt);
-  ASSERT_NEAR(g.error(0), above, 1e-12);
-  const double target = 0.0 + offset + g.foot(0), frame = g.foot(0) - g.error(0), com = g.com();
-  EXPECT_NEAR(g.giveToPlan(0, d), above, 1e-15) << "m: the part of d that delta held";
-  EXPECT_EQ(g.error(0), 0.0);
-  EXPECT_NEAR(d + (offset - (d - above)) + g.foot(0), target, 1e-15) << "m: the left foot's target where it was";
-  EXPECT_NEAR(g.foot(0) - g.error(0), frame, 1e-15) << "m: the frame e";
-  EXPECT_NEAR(g.com(), com - 0.6 * above, 1e-15) << "m: the CoM's shift by the left foot's share";
-  EXPECT_NEAR(d + (offset - (d - above)) + g.error(0), 0.040, 1e-15) << "m: the believed ground, the box's top";
-  EXPECT_EQ(g.giveToPlan(0, -0.01), 0.0) << "nothing to give against delta's sign";
-  k.groundDeadband = 0.0;
-  EXPECT_EQ(GroundFrame(k).giveToPlan(0, d), 0.0) << "off";
+  const double dt = 0.001, above = 0.021, offset = 0.019;
+  const auto measured = [&] {  // the left foot on the box, delta_l = 21 mm
+    GroundFrame g(k);
+    const auto floor = groundFoot(0.0, 0.0, 0.0, true, true);
+    g.update({groundFoot(0.0, 0.0, 0.05, false, false, 0.0, 0), floor}, 0.0, dt);
+    for (int i = 0; i < 100; ++i) g.update({groundFoot(0.0, offset, 0.040, true, true, 0.0, 0), floor}, 0.6, dt);
+    return g;
+  };
+  for (const double d : {0.040, 0.010, -0.010}) {
+    GroundFrame g = measured();
+    ASSERT_NEAR(g.error(0), above, 1e-12);
+    const double target = 0.0 + offset + g.foot(0), frame = g.foot(0) - g.error(0), com = g.com();
+    const double x = d > 0.0 ? std::min(d, above) : 0.0;  // the part of d that delta held
+    EXPECT_NEAR(g.giveToPlan(0, d), x, 1e-15) << "m";
+    EXPECT_NEAR(g.error(0), above - x, 1e-15) << "m";
+    EXPECT_NEAR(d + (offset - (d - x)) + g.foot(0), target, 1e-15) << "m: the left foot's target where it was";
+    EXPECT_NEAR(g.foot(0) - g.error(0), frame, 1e-15) << "m: the frame e";
+    EXPECT_NEAR(g.com(), com - 0.6 * x, 1e-15) << "m: the CoM's shift by the left foot's share";
+  }
 }
 
 // The ZMP from two wrenches is where the total contact wrench has no horizontal moment: point

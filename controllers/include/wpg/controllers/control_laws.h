@@ -252,6 +252,9 @@ class GroundFrame {
   /// A replan moved foot f's planned ground by d [m] (a correction from where it landed): the part of
   /// delta_f that d covers goes into the plan, and c_f and the CoM's shift give it back, so that
   /// the targets stay where they are. Returns that part; the touchdown offset gives back the rest.
+  /// The frame e is unchanged, so while a swing foot aims at other ground the CoM's shift then
+  /// returns to e, s_f x above where it was: the plan's torso height, which has that ground now,
+  /// takes over the part of the body's height the frame had kept low.
   double giveToPlan(int f, double d);
 
  private:
@@ -267,7 +270,7 @@ class GroundFrame {
   // Where each foot last stood: its believed ground b and lowest point z, while in contact.
   std::array<double, 2> stoodGround_ = {0.0, 0.0}, stoodLowest_ = {0.0, 0.0};
   double frame_ = 0.0, com_ = 0.0;
-  double leftShare_ = 0.5;  // the last update's
+  double leftShare_ = 0.5;  // the last update's, for giveToPlan's CoM share (a replan comes before the update)
 };
 
 }  // namespace wpg::controllers

@@ -8,7 +8,7 @@
 //   5. landing: an early-loaded swing foot gives way (LandingControl);
 //   6. early and late contact: a foot stops where it touches early, goes on down when late, and
 //      the CoM follows the ground its feet found (TouchdownControl, updateTouchdown), until a
-//      replan from the landed foothold takes the offset over (footholdMoved);
+//      replan from the landed foothold takes the offset and GroundFrame's delta over (footholdMoved);
 //   7. re-anchoring of the plan to the estimated feet (PlanAnchor), and in height to the ground
 //      the landed feet were measured on (GroundFrame);
 //   8. CoM-ZMP feedback on the CoM target (ComZmpFeedback).
